@@ -1,0 +1,140 @@
+"""Build the FMUs from the installed package and complete their modelDescription.
+
+pythonfmu writes the variables; this adds what FMI 2.0 asks for and pythonfmu
+leaves out (unit definitions, ModelStructure/InitialUnknowns), makes the GUID a
+hash of the description so that a build is reproducible, and vendors the
+physics package into the FMU's resources under a name unique to its contents,
+so that FMUs of different builds, and the host's own finger_fmu, never share
+a module.
+"""
+from __future__ import annotations
+
+import hashlib
+import re
+import shutil
+import tempfile
+import uuid
+import xml.etree.ElementTree as ET
+import zipfile
+from pathlib import Path
+
+import finger_fmu
+
+PACKAGE_DIR = Path(finger_fmu.__file__).parent
+VERSION = "0.1.0"
+
+# unit -> SI base unit exponents (FMI 2.0 BaseUnit attributes)
+UNITS = {
+    "1": {},
+    "kg": {"kg": 1},
+    "m": {"m": 1},
+    "s": {"s": 1},
+    "rad": {"rad": 1},
+    "kg.m2": {"kg": 1, "m": 2},
+    "m/s": {"m": 1, "s": -1},
+    "m/s2": {"m": 1, "s": -2},
+    "rad/s": {"rad": 1, "s": -1},
+    "N": {"kg": 1, "m": 1, "s": -2},
+    "N/m": {"kg": 1, "s": -2},
+    "N.s/m": {"kg": 1, "s": -1},
+    "N.m": {"kg": 1, "m": 2, "s": -2},
+    "N.m/rad": {"kg": 1, "m": 2, "s": -2, "rad": -1},
+    "N.m.s/rad": {"kg": 1, "m": 2, "s": -1, "rad": -1},
+    "J": {"kg": 1, "m": 2, "s": -2},
+    "W": {"kg": 1, "m": 2, "s": -3},
+}
+DISPLAY_UNITS = {"rad": ("deg", 57.29577951308232), "rad/s": ("deg/s", 57.29577951308232)}
+
+
+# what an FMU does not need of the package: the build tooling, the command line, the FMU scripts
+NOT_VENDORED = {"__pycache__", "build.py", "cli.py", "slave.py", "torque_profile.py"}
+
+
+def _ignore(_dir, names):
+    return [n for n in names if n in NOT_VENDORED or n.endswith(".pyc")]
+
+
+def content_tag(root: Path) -> str:
+    """8 hex digits of a hash over the package's files (names and bytes)."""
+    h = hashlib.sha256()
+    for f in sorted(p for p in root.rglob("*") if p.is_file() and "__pycache__" not in p.parts):
+        h.update(str(f.relative_to(root)).encode())
+        h.update(f.read_bytes())
+    return h.hexdigest()[:8]
+
+
+def complete_model_description(xml: bytes) -> bytes:
+    """Add UnitDefinitions and InitialUnknowns, fix the generation info, derive the GUID."""
+    root = ET.fromstring(xml)
+    root.attrib.pop("generationDateAndTime", None)
+    root.set("generationTool", f"finger-fmu {VERSION} (PythonFMU)")
+    variables = root.find("ModelVariables")
+    used = sorted({r.get("unit") for r in variables.iter("Real") if r.get("unit")})
+    unknown = [u for u in used if u not in UNITS]
+    if unknown:
+        raise ValueError(f"units without a definition: {unknown}")
+    if used:
+        defs = ET.Element("UnitDefinitions")
+        for name in used:
+            unit = ET.SubElement(defs, "Unit", name=name)
+            ET.SubElement(unit, "BaseUnit", {k: str(v) for k, v in UNITS[name].items()})
+            if name in DISPLAY_UNITS:
+                display, factor = DISPLAY_UNITS[name]
+                ET.SubElement(unit, "DisplayUnit", name=display, factor=repr(factor))
+        root.insert(list(root).index(root.find("CoSimulation")) + 1, defs)
+    structure = root.find("ModelStructure")
+    for child in list(structure):
+        if child.tag == "InitialUnknowns":
+            structure.remove(child)
+    initial = ET.SubElement(structure, "InitialUnknowns")
+    for index, sv in enumerate(variables, start=1):
+        causality = sv.get("causality", "local")
+        if causality in ("output", "calculatedParameter") and sv.get("initial", "calculated") != "exact":
+            ET.SubElement(initial, "Unknown", index=str(index))
+    if len(initial) == 0:
+        structure.remove(initial)
+    root.set("guid", "{00000000-0000-0000-0000-000000000000}")
+    ET.indent(root)
+    body = ET.tostring(root, encoding="unicode")
+    guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, "finger-fmu:" + body)) + "}"
+    body = body.replace("{00000000-0000-0000-0000-000000000000}", guid, 1)
+    return ('<?xml version="1.0" encoding="UTF-8"?>\n' + body + "\n").encode()
+
+
+def _replace_model_description(fmu: Path, xml: bytes) -> None:
+    tmp = fmu.with_suffix(".tmp")
+    with zipfile.ZipFile(fmu) as src, zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as dst:
+        for item in src.infolist():
+            data = xml if item.filename == "modelDescription.xml" else src.read(item.filename)
+            dst.writestr(item.filename, data)
+    tmp.replace(fmu)
+
+
+def build_fmu(slave_module: str, fmu_name: str, dest: Path, description_dir: Path | None) -> Path:
+    """Build dest/<fmu_name>.fmu from finger_fmu.<slave_module> with the package vendored."""
+    from pythonfmu.builder import FmuBuilder
+
+    dest.mkdir(parents=True, exist_ok=True)
+    tag = content_tag(PACKAGE_DIR)
+    vendored = f"finger_fmu_{tag}"
+    with tempfile.TemporaryDirectory(prefix="finger_fmu_build_") as tmp:
+        tmp = Path(tmp)
+        shutil.copytree(PACKAGE_DIR, tmp / vendored, ignore=_ignore)
+        source = (PACKAGE_DIR / f"{slave_module}.py").read_text()
+        script = tmp / f"{fmu_name.lower()}_{tag}.py"
+        script.write_text(re.sub(r"^from \.", f"from {vendored}.", source, flags=re.M))
+        fmu = FmuBuilder.build_FMU(script, dest=dest / f"{fmu_name}.fmu", project_files=[tmp / vendored])
+    with zipfile.ZipFile(fmu) as z:
+        xml = complete_model_description(z.read("modelDescription.xml"))
+    _replace_model_description(Path(fmu), xml)
+    if description_dir is not None:
+        description_dir.mkdir(parents=True, exist_ok=True)
+        (description_dir / f"{fmu_name}.xml").write_bytes(xml)
+    return Path(fmu)
+
+
+def build_all(dest="build", description_dir="modeldescription") -> list:
+    """Build every FMU of the project; returns their paths."""
+    dest = Path(dest)
+    desc = Path(description_dir) if description_dir is not None else None
+    return [build_fmu("slave", "Finger", dest, desc)]

@@ -1,0 +1,172 @@
+/* finger_core: the compiled multibond graph of the finger pair and its stiff
+ * integrator.  Plain C99, no Python API in the model; loaded with ctypes by
+ * finger_fmu.core.
+ *
+ * The bond graph modules in bondgraph/ are written once over a scalar type
+ * and instantiated twice: for double (the model) and for double complex, which
+ * gives the Jacobian by complex-step differentiation, exact to round-off.
+ */
+#include <complex.h>
+#include <math.h>
+#include <string.h>
+
+#include "finger_types.h"
+
+#define SCALAR double
+#define FN(name) name##_r
+#include "bondgraph/vec3.h"
+#include "bondgraph/rigid_body.h"
+#include "bondgraph/translational_coupling.h"
+#include "bondgraph/rotational_coupling.h"
+#include "bondgraph/string_tube.h"
+#include "bondgraph/finger_pair.h"
+#undef SCALAR
+#undef FN
+
+#define SCALAR double complex
+#define FN(name) name##_c
+#include "bondgraph/vec3.h"
+#include "bondgraph/rigid_body.h"
+#include "bondgraph/translational_coupling.h"
+#include "bondgraph/rotational_coupling.h"
+#include "bondgraph/string_tube.h"
+#include "bondgraph/finger_pair.h"
+#undef SCALAR
+#undef FN
+
+#if defined(_WIN32)
+#define EXPORT __declspec(dllexport)
+#else
+#define EXPORT __attribute__((visibility("default")))
+#endif
+
+#include "sdirk4.h"
+
+#define N_OUT 150
+
+EXPORT int fp_sizes(int *out)
+{
+    out[0] = NX;
+    out[1] = NQUAD;
+    out[2] = NU;
+    out[3] = (int)sizeof(fp_params);
+    out[4] = (int)sizeof(fp_work);
+    out[5] = N_OUT;
+    return 6;
+}
+
+/* The rest configuration of the paper (sec. 3.1.1): planar chains in the x-y
+ * plane of the inertial frame, Denavit-Hartenberg angles theta0 relative to
+ * the previous link (the first to the base x axis), joints coincident, at rest. */
+EXPORT void fp_initial_state(const fp_params *p, double *x)
+{
+    memset(x, 0, NX * sizeof(double));
+    for (int side = 0; side < 2; side++) {
+        double joint[3] = {p->base[side][0], p->base[side][1], p->base[side][2]}, phi = 0.0;
+        for (int k = 0; k < 3; k++) {
+            int b = 3 * side + k;
+            phi += p->theta0[b];
+            double c = cos(phi), s = sin(phi), half = 0.5 * p->length[b];
+            double R[9] = {c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0};
+            memcpy(x + X_ROT(b), R, sizeof R);
+            for (int i = 0; i < 3; i++) x[X_R(b) + i] = joint[i] + half * R[3 * i];
+            for (int i = 0; i < 3; i++) joint[i] += 2.0 * half * R[3 * i];
+            x[X_THETA(b)] = p->theta0[b];
+        }
+    }
+}
+
+EXPORT void fp_rhs(const fp_params *p, const double *x, const double *u, double *xd, double *quad_dot)
+{
+    aux_r aux;
+    finger_rhs_r(p, x, u, xd, quad_dot, &aux);
+}
+
+/* Full NX x NX Jacobian d xdot / d x (row major), for tests. */
+EXPORT void fp_jacobian(const fp_params *p, const double *x, const double *u, double *J)
+{
+    static const double hcs = 1e-30;
+    double complex xc[NX], xdc[NX], qc[NQUAD];
+    aux_c aux;
+    for (int k = 0; k < NX; k++) xc[k] = x[k];
+    for (int k = 0; k < NX; k++) {
+        xc[k] = x[k] + I * hcs;
+        finger_rhs_c(p, xc, u, xdc, qc, &aux);
+        for (int i = 0; i < NX; i++) J[i * NX + k] = cimag(xdc[i]) / hcs;
+        xc[k] = x[k];
+    }
+}
+
+static void axis_angle(const double *R, double *out)
+{
+    /* quaternion by Shepperd's method, then axis and angle in [0, pi] */
+    double tr = R[0] + R[4] + R[8], q[4];
+    if (tr >= R[0] && tr >= R[4] && tr >= R[8]) {
+        double s = 2.0 * sqrt(1.0 + tr);
+        q[0] = 0.25 * s, q[1] = (R[7] - R[5]) / s, q[2] = (R[2] - R[6]) / s, q[3] = (R[3] - R[1]) / s;
+    } else if (R[0] >= R[4] && R[0] >= R[8]) {
+        double s = 2.0 * sqrt(1.0 + R[0] - R[4] - R[8]);
+        q[0] = (R[7] - R[5]) / s, q[1] = 0.25 * s, q[2] = (R[1] + R[3]) / s, q[3] = (R[2] + R[6]) / s;
+    } else if (R[4] >= R[8]) {
+        double s = 2.0 * sqrt(1.0 + R[4] - R[0] - R[8]);
+        q[0] = (R[2] - R[6]) / s, q[1] = (R[1] + R[3]) / s, q[2] = 0.25 * s, q[3] = (R[5] + R[7]) / s;
+    } else {
+        double s = 2.0 * sqrt(1.0 + R[8] - R[0] - R[4]);
+        q[0] = (R[3] - R[1]) / s, q[1] = (R[2] + R[6]) / s, q[2] = (R[5] + R[7]) / s, q[3] = 0.25 * s;
+    }
+    if (q[0] < 0.0)
+        for (int i = 0; i < 4; i++) q[i] = -q[i];
+    double n = sqrt(q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    if (n > 0.0) {
+        out[0] = q[1] / n, out[1] = q[2] / n, out[2] = q[3] / n;
+    } else {
+        out[0] = 0.0, out[1] = 0.0, out[2] = 1.0;
+    }
+    out[3] = 2.0 * atan2(n, q[0]);
+}
+
+/* All FMU outputs, in the order of finger_fmu.variables.OUTPUTS. */
+EXPORT void fp_outputs(const fp_params *p, const double *x, const double *quad, const double *u, double *out)
+{
+    double xd[NX], qd[NQUAD];
+    aux_r aux;
+    finger_rhs_r(p, x, u, xd, qd, &aux);
+    double *o = out;
+    for (int j = 0; j < NJ; j++) *o++ = x[X_THETA(j)];
+    for (int j = 0; j < NJ; j++) *o++ = aux.theta_dot[j];
+    for (int b = 0; b < NB; b++)
+        for (int i = 0; i < 3; i++) *o++ = x[X_R(b) + i];
+    for (int b = 0; b < NB; b++, o += 4) axis_angle(x + X_ROT(b), o);
+    for (int b = 0; b < NB; b++)
+        for (int i = 0; i < 3; i++) *o++ = x[X_V(b) + i];
+    for (int b = 0; b < NB; b++, o += 3) mv_r(x + X_ROT(b), x + X_W(b), o);
+    for (int i = 0; i < NPAIR; i++)
+        for (int s = 0; s < 2; s++) *o++ = aux.e_S[i][s];
+    for (int i = 0; i < NPAIR; i++)
+        for (int s = 0; s < 2; s++) *o++ = aux.F_S[i][s];
+    for (int j = 0; j < NJ; j++)
+        for (int i = 0; i < 3; i++) *o++ = aux.F_J[j][i];
+    for (int j = 0; j < NJ; j++)
+        for (int i = 0; i < 3; i++) *o++ = aux.T_J[j][i];
+    for (int j = 0; j < NJ; j++) *o++ = aux.tau_S[j];
+    double E_kin = 0.0;
+    for (int b = 0; b < NB; b++) {
+        const double *v = x + X_V(b), *w = x + X_W(b), *I3 = p->inertia[b];
+        E_kin += 0.5 * p->mass[b] * dot_r(v, v);
+        E_kin += 0.5 * (I3[0] * w[0] * w[0] + I3[1] * w[1] * w[1] + I3[2] * w[2] * w[2]);
+    }
+    *o++ = aux.P_in;
+    *o++ = aux.P_diss;
+    *o++ = E_kin;
+    *o++ = aux.E_stored;
+    *o++ = quad[0];
+    *o++ = quad[1];
+}
+
+#ifdef FINGER_CORE_PYINIT
+/* Only so that setuptools can build and link this as an extension module on
+ * every platform; the library is used through ctypes. */
+#include <Python.h>
+static struct PyModuleDef core_module = {PyModuleDef_HEAD_INIT, "_core", "finger_core (use via ctypes)", -1, NULL};
+PyMODINIT_FUNC PyInit__core(void) { return PyModule_Create(&core_module); }
+#endif

@@ -1,0 +1,86 @@
+/* Data layout of the finger pair: parameters, state vector, integrator work.
+ *
+ * Links (rigid bodies) b = 0..5 are 1A 2A 3A 1P 2P 3P; joint j = 0..5 drives
+ * link j and connects it to its parent (the finger's base for j = 0, 3, or
+ * link j-1).  Joint pair i = 0..2 couples active joint i with passive joint
+ * 3+i through two string-tubes.
+ *
+ * State x (all SI units):
+ *   q-part (position-like, NQ = 78): per link r (3, inertial frame, m) and the
+ *     rotation matrix R (9, row major, body -> inertial), then the joint angles
+ *     theta (6, rad), the displacements of the 1-junctions of the string-tubes;
+ *   v-part (velocity-like, NV = 36): per link v (3, inertial frame, m/s) and
+ *     w (3, body frame angular velocity, rad/s).
+ * Quadratures (integrated alongside, do not feed back): W_in, E_diss (J).
+ */
+#ifndef FINGER_TYPES_H
+#define FINGER_TYPES_H
+
+#define NB 6
+#define NJ 6
+#define NPAIR 3
+#define NQ (NB * 12 + NJ)
+#define NV (NB * 6)
+#define NX (NQ + NV)
+#define NQUAD 2
+#define NU 6 /* tau_A[3] (N m), F_tip[3] (N, inertial frame) */
+
+#define X_R(b) ((b) * 12)          /* r of link b */
+#define X_ROT(b) ((b) * 12 + 3)    /* R of link b */
+#define X_THETA(j) (NB * 12 + (j)) /* theta of joint j */
+#define X_V(b) (NQ + (b) * 6)      /* v of link b */
+#define X_W(b) (NQ + (b) * 6 + 3)  /* w of link b */
+
+typedef struct {
+    double mass[NB];          /* kg */
+    double inertia[NB][3];    /* principal moments about the centre of mass, body axes, kg m^2 */
+    double length[NB];        /* l_x, distance proximal -> distal joint, m */
+    double K_t[NJ], R_t[NJ];  /* translational coupling, N/m and N s/m per inertial axis */
+    double k_r[NJ][2];        /* rotational coupling stiffness about joint x, y, N m/rad */
+    double R_r[NJ][2];        /* rotational coupling damping about joint x, y, N m s/rad */
+    double K_S[NPAIR][2];     /* string stiffness, N/m */
+    double R_S[NPAIR][2];     /* string damping, N s/m */
+    double r_A[NPAIR][2];     /* pulley radius of string s on the active joint, m */
+    double r_P[NPAIR][2];     /* pulley radius of string s on the passive joint, m */
+    double c[NPAIR];          /* configuration: +1 like, -1 unlike */
+    double theta0[NJ];        /* joint angles at which the strings are at rest length, rad */
+    double base[2][3];        /* joint point of joint 1 of the active, passive finger, m */
+    double gravity[3];        /* m/s^2, inertial frame */
+    double rtol, atol;        /* integrator tolerances */
+    double h_max;             /* largest internal step, s */
+} fp_params;
+
+/* Everything the integrator carries from one communication step to the next. */
+typedef struct {
+    double h;              /* step size proposed for the next step, s */
+    double h_lu;           /* step size of the factorised Newton matrix, 0 = none */
+    double eta;            /* Newton convergence rate estimate */
+    double Jvv[NV][NV];    /* Jacobian block d vdot / d v */
+    double P[NV][NV];      /* Jvq Jqv, reused at every refactorisation */
+    /* the non-zeros of the blocks Jvq = d vdot / d q and Jqv = d qdot / d v
+     * by rows (compressed sparse rows) */
+    int vq_start[NV + 1], vq_col[NV * NQ], qv_start[NQ + 1], qv_col[NQ * NV];
+    double vq_val[NV * NQ], qv_val[NQ * NV];
+    double S[NV][NV];      /* LU factors of the Schur complement */
+    double k_prev[5][NX];  /* stage derivatives of the last step (predictor) */
+    int piv[NV];
+    int have_jac;          /* Jacobian valid at some recent state */
+    int jac_stale;         /* recompute the Jacobian before the next step */
+    int have_k;            /* k_prev is valid */
+    long n_steps, n_reject, n_newton_fail, n_jac, n_lu, n_rhs;
+} fp_work;
+
+/* Efforts and flows of the couplings, computed with the derivative. */
+#define DECLARE_AUX(T, NAME)                                                    \
+    typedef struct {                                                            \
+        T F_J[NJ][3];     /* translational coupling force on the child, inertial, N */ \
+        T T_J[NJ][3];     /* rotational coupling torque on the child, inertial, N m */ \
+        T tau_S[NJ];      /* string torque about the joint axis on the child, N m */  \
+        T theta_dot[NJ];  /* joint rate, rad/s */                                 \
+        T e_S[NPAIR][2];  /* string extension, m */                               \
+        T F_S[NPAIR][2];  /* string tension, N */                                 \
+        T P_in, P_diss;   /* input power, dissipated power, W */                  \
+        T E_stored;       /* energy in the C elements and gravity, J */           \
+    } NAME;
+
+#endif

@@ -1,0 +1,197 @@
+"""The finger pair: parameters -> compiled multibond graph, state, stepping, outputs.
+
+Knows nothing of FMI.  Frames: inertial frame 0 with the fingers' plane x-y
+and joint axes along +z; the body frame of a link has its origin at the centre
+of mass, x along the link from the proximal to the distal joint, z along the
+joint axis.
+"""
+from __future__ import annotations
+
+import ctypes
+from dataclasses import dataclass
+
+import numpy as np
+
+from .core import LIB, FP_ERRORS, FpParams, N_OUT, NQUAD, NU, NX
+from .params import FingerParams
+
+
+@dataclass(frozen=True)
+class OutputBlock:
+    """One (array) output: FMI name, shape, unit, description."""
+
+    name: str
+    shape: tuple
+    unit: str
+    description: str
+
+
+_LINK = "link i (1 = proximal)"
+# The order and shapes are those fp_outputs (finger_core.c) writes.
+OUTPUTS: tuple = (
+    OutputBlock("theta_A", (3,), "rad", "angle of active joint i (Denavit-Hartenberg, relative to the previous "
+                "link; joint 1 to the base x axis), continuous"),
+    OutputBlock("theta_P", (3,), "rad", "angle of passive joint i, as theta_A"),
+    OutputBlock("dtheta_A", (3,), "rad/s", "rate of active joint i"),
+    OutputBlock("dtheta_P", (3,), "rad/s", "rate of passive joint i"),
+    OutputBlock("r_A", (3, 3), "m", f"centre of mass of active {_LINK}, component k, inertial frame"),
+    OutputBlock("r_P", (3, 3), "m", f"centre of mass of passive {_LINK}, component k, inertial frame"),
+    OutputBlock("rot_A", (3, 4), "", f"orientation of active {_LINK} as VRML/X3D rotation: unit axis "
+                "(k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])"),
+    OutputBlock("rot_P", (3, 4), "", f"orientation of passive {_LINK} as VRML/X3D rotation: unit axis "
+                "(k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])"),
+    OutputBlock("v_A", (3, 3), "m/s", f"velocity of the centre of mass of active {_LINK}, inertial frame"),
+    OutputBlock("v_P", (3, 3), "m/s", f"velocity of the centre of mass of passive {_LINK}, inertial frame"),
+    OutputBlock("omega_A", (3, 3), "rad/s", f"angular velocity of active {_LINK}, inertial frame"),
+    OutputBlock("omega_P", (3, 3), "rad/s", f"angular velocity of passive {_LINK}, inertial frame"),
+    OutputBlock("e_S", (3, 2), "m", "extension of string j of joint pair i (0 at the initial angles)"),
+    OutputBlock("F_S", (3, 2), "N", "tension of string j of joint pair i, K_S e + R_S de/dt"),
+    OutputBlock("F_J_A", (3, 3), "N", "force of the translational coupling of active joint i on link i "
+                "(reaction from the previous link or the base), inertial frame"),
+    OutputBlock("F_J_P", (3, 3), "N", "force of the translational coupling of passive joint i on link i, "
+                "inertial frame"),
+    OutputBlock("T_J_A", (3, 3), "N.m", "torque of the rotational coupling of active joint i on link i, "
+                "inertial frame"),
+    OutputBlock("T_J_P", (3, 3), "N.m", "torque of the rotational coupling of passive joint i on link i, "
+                "inertial frame"),
+    OutputBlock("tau_S_A", (3,), "N.m", "torque of the string-tubes about active joint i on link i"),
+    OutputBlock("tau_S_P", (3,), "N.m", "torque of the string-tubes about passive joint i on link i"),
+    OutputBlock("P_in", (), "W", "power put in by tau_A and F_tip"),
+    OutputBlock("P_diss", (), "W", "power dissipated in all R elements (couplings and strings)"),
+    OutputBlock("E_kin", (), "J", "kinetic energy of the six links"),
+    OutputBlock("E_stored", (), "J", "energy stored in all C elements (couplings, strings) plus the "
+                "gravitational potential -sum m g.r_C"),
+    OutputBlock("W_in", (), "J", "work put in since the start, integral of P_in"),
+    OutputBlock("E_diss", (), "J", "energy dissipated since the start, integral of P_diss"),
+)
+assert sum(int(np.prod(b.shape)) for b in OUTPUTS) == N_OUT
+
+
+def output_slices() -> dict:
+    """name -> slice of the flat output vector."""
+    out, k = {}, 0
+    for b in OUTPUTS:
+        n = int(np.prod(b.shape))
+        out[b.name] = slice(k, k + n)
+        k += n
+    return out
+
+
+OUTPUT_SLICES = output_slices()
+
+
+def to_struct(p: FingerParams) -> FpParams:
+    """Fill the C parameter struct; inertias from Table 1, links ordered 1A 2A 3A 1P 2P 3P."""
+    s = FpParams()
+    both = lambda name: np.concatenate([p[f"{name}_A"], p[f"{name}_P"]])  # noqa: E731
+    s.mass[:] = both("M")
+    s.length[:] = both("l_x")
+    s.K_t[:] = both("K_t")
+    s.R_t[:] = both("R_t")
+    for b, row in enumerate(np.concatenate([p.inertia("A"), p.inertia("P")])):
+        s.inertia[b][:] = row
+    for j, (k, r) in enumerate(zip(both("k_r"), both("R_r"))):
+        s.k_r[j][:] = k
+        s.R_r[j][:] = r
+    for i in range(3):
+        s.K_S[i][:] = p["K_S"][i]
+        s.R_S[i][:] = p["R_S"][i]
+        s.r_A[i][:] = p["r_pulley_A"][i]
+        s.r_P[i][:] = p["r_pulley_P"][i]
+        s.c[i] = 1.0 if p["like"][i] else -1.0
+    s.theta0[:] = both("theta0")
+    s.base[0][:] = p["r_base_A"]
+    s.base[1][:] = p["r_base_P"]
+    s.gravity[:] = p["g"]
+    s.rtol, s.atol, s.h_max = float(p["rtol"]), float(p["atol"]), float(p["h_max"])
+    return s
+
+
+class StepError(RuntimeError):
+    """The integrator could not complete a communication step; the state is unchanged."""
+
+
+class FingerPair:
+    """The active and passive finger coupled by string-tubes, integrated in time.
+
+    ``u`` holds the inputs: tau_A[1..3] (N m, about the active joints) and
+    F_tip[1..3] (N, on the passive fingertip, inertial frame); ``advance(H)``
+    integrates over H seconds with them held.  The whole integrator state is
+    kept between calls.
+    """
+
+    def __init__(self, params: FingerParams | None = None):
+        self.params = params if params is not None else FingerParams()
+        self._struct = to_struct(self.params)
+        self._p = ctypes.addressof(self._struct)
+        self.x = np.zeros(NX)
+        self.quad = np.zeros(NQUAD)
+        self.u = np.zeros(NU)
+        self.work = np.zeros(LIB.work_size, dtype=np.uint8)
+        self.out = np.zeros(N_OUT)
+        self._ptr = (self.x.ctypes.data, self.quad.ctypes.data, self.u.ctypes.data, self.work.ctypes.data,
+                     self.out.ctypes.data)
+        self.reset()
+
+    def reset(self) -> None:
+        """Back to the initial configuration (sec. 3.1.1) at t = 0, at rest."""
+        LIB.fp_initial_state(self._p, self._ptr[0])
+        self.quad[:] = 0.0
+        self.u[:] = 0.0
+        LIB.fp_reset_work(self._ptr[3])
+        self.time = 0.0
+        self.update_outputs()
+
+    def advance(self, H: float) -> None:
+        """Integrate over H seconds with the inputs in self.u; raise StepError (state kept) on failure."""
+        status = LIB.fp_advance(self._p, self._ptr[3], self._ptr[0], self._ptr[1], self.time, H, self._ptr[2],
+                                self._ptr[4])
+        if status != 0:
+            raise StepError(FP_ERRORS.get(status, f"status {status}"))
+        self.time += H
+
+    def update_outputs(self) -> None:
+        """Recompute self.out (after changing the inputs or the state by hand)."""
+        LIB.fp_outputs(self._p, self._ptr[0], self._ptr[1], self._ptr[2], self._ptr[4])
+
+    def output(self, name: str) -> np.ndarray:
+        """One output block, shaped as declared in OUTPUTS (a copy)."""
+        block = next(b for b in OUTPUTS if b.name == name)
+        return self.out[OUTPUT_SLICES[name]].reshape(block.shape).copy()
+
+    def rhs(self, x=None) -> tuple:
+        """(dx/dt, d quad/dt) at state x (default: the current state) and the current inputs."""
+        x = np.ascontiguousarray(self.x if x is None else x, dtype=float)
+        xd, qd = np.zeros(NX), np.zeros(NQUAD)
+        LIB.fp_rhs(self._p, x.ctypes.data, self._ptr[2], xd.ctypes.data, qd.ctypes.data)
+        return xd, qd
+
+    def jacobian(self, x=None) -> np.ndarray:
+        """d(dx/dt)/dx by complex-step differentiation, NX x NX."""
+        x = np.ascontiguousarray(self.x if x is None else x, dtype=float)
+        J = np.zeros((NX, NX))
+        LIB.fp_jacobian(self._p, x.ctypes.data, self._ptr[2], J.ctypes.data)
+        return J
+
+    def stats(self) -> dict:
+        """Integrator counters since reset."""
+        v = np.zeros(6, dtype=np.int64)
+        LIB.fp_stats(self._ptr[3], v.ctypes.data)
+        return dict(zip(("steps", "rejected", "newton_failures", "jacobians", "factorisations", "rhs"), v.tolist()))
+
+    def get_state(self) -> bytes:
+        """Everything needed to continue bit-identically: time, state, quadratures, inputs, integrator."""
+        return np.float64(self.time).tobytes() + self.x.tobytes() + self.quad.tobytes() + self.u.tobytes() \
+            + self.work.tobytes()
+
+    def set_state(self, blob: bytes) -> None:
+        n = 8 * (1 + NX + NQUAD + NU) + self.work.size
+        if len(blob) != n:
+            raise ValueError(f"state of {len(blob)} bytes, expected {n}")
+        a = np.frombuffer(blob, dtype=np.float64, count=1 + NX + NQUAD + NU)
+        self.time = float(a[0])
+        self.x[:] = a[1:1 + NX]
+        self.quad[:] = a[1 + NX:1 + NX + NQUAD]
+        self.u[:] = a[1 + NX + NQUAD:]
+        self.work[:] = np.frombuffer(blob, dtype=np.uint8, offset=8 * (1 + NX + NQUAD + NU))
+        self.update_outputs()

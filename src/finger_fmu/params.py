@@ -1,0 +1,141 @@
+"""The paper's parameters (Tables 1-3, sec. 3.1.1) as data: names, shapes, units, checks.
+
+Indices follow the paper: link/joint i = 1..3 from the palm outwards, string
+j = 1..2 of a joint pair, k = 1..3 the x, y, z axes.  Angles are in rad.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+DEG = math.pi / 180.0
+
+
+@dataclass(frozen=True)
+class ParamSpec:
+    """One (array) parameter: FMI name, shape, default, unit, description, check."""
+
+    name: str
+    shape: tuple
+    default: tuple
+    unit: str
+    description: str
+    check: str  # "positive", "nonnegative", "finite" or "boolean"
+
+    def default_array(self) -> np.ndarray:
+        dtype = bool if self.check == "boolean" else float
+        return np.broadcast_to(np.asarray(self.default, dtype=dtype), self.shape).copy()
+
+
+def _side(side: str, word: str) -> list:
+    """The per-finger parameters of Tables 1-3 for side 'A' (active) or 'P' (passive)."""
+    return [
+        ParamSpec(f"M_{side}", (3,), (0.05, 0.0375, 0.0281), "kg", f"mass of {word} link i (Table 1)", "positive"),
+        ParamSpec(f"l_x_{side}", (3,), (0.05, 0.0375, 0.0375), "m",
+                  f"length of {word} link i along its x axis, proximal to distal joint (Table 1)", "positive"),
+        ParamSpec(f"t_y_{side}", (3,), 0.01, "m", f"thickness of {word} link i along y (Table 1)", "positive"),
+        ParamSpec(f"t_z_{side}", (3,), 0.01, "m", f"thickness of {word} link i along z (Table 1)", "positive"),
+        ParamSpec(f"K_t_{side}", (3,), 1e4, "N/m",
+                  f"translational coupling stiffness of {word} joint i, each inertial axis (Table 2)", "positive"),
+        ParamSpec(f"R_t_{side}", (3,), 20.0, "N.s/m",
+                  f"translational coupling damping of {word} joint i, each inertial axis (Table 2)", "nonnegative"),
+        ParamSpec(f"k_r_{side}", (3, 2), 1e2, "N.m/rad",
+                  f"rotational coupling stiffness of {word} joint i about its x (k=1), y (k=2) axis (Table 3)",
+                  "nonnegative"),
+        ParamSpec(f"R_r_{side}", (3, 2), 20.0, "N.m.s/rad",
+                  f"rotational coupling damping of {word} joint i about its x (k=1), y (k=2) axis (Table 3)",
+                  "nonnegative"),
+        ParamSpec(f"r_pulley_{side}", (3, 2), 0.005, "m",
+                  f"radius of the pulley of string j on {word} joint i (sec. 3.1.1)", "positive"),
+    ]
+
+
+PARAMETERS: tuple = tuple(
+    _side("A", "active") + _side("P", "passive") + [
+        ParamSpec("K_S", (3, 2), 1e4, "N/m", "stiffness of string j of joint pair i (C:K_S)", "nonnegative"),
+        ParamSpec("R_S", (3, 2), 20.0, "N.s/m", "damping of string j of joint pair i (R:R_S)", "nonnegative"),
+        ParamSpec("like", (3,), False, "",
+                  "configuration of joint pair i: true = like (same sense), false = unlike (opposite sense)",
+                  "boolean"),
+        ParamSpec("theta0_A", (3,), (60 * DEG, 30 * DEG, 30 * DEG), "rad",
+                  "initial angle of active joint i, relative to the previous link (joint 1: to the base x axis); "
+                  "the strings are at rest length here", "finite"),
+        ParamSpec("theta0_P", (3,), (-60 * DEG, -30 * DEG, -30 * DEG), "rad",
+                  "initial angle of passive joint i, relative to the previous link (joint 1: to the base x axis); "
+                  "the strings are at rest length here", "finite"),
+        ParamSpec("r_base_A", (3,), (0.0, 0.01, 0.0), "m", "position of active joint 1 (the base), inertial frame",
+                  "finite"),
+        ParamSpec("r_base_P", (3,), (0.0, -0.01, 0.0), "m", "position of passive joint 1 (the base), inertial frame",
+                  "finite"),
+        ParamSpec("g", (3,), 0.0, "m/s2", "gravitational acceleration, inertial frame", "finite"),
+        ParamSpec("rtol", (), 1e-5, "1", "relative tolerance of the integrator", "positive"),
+        ParamSpec("atol", (), 1e-8, "1", "absolute tolerance of the integrator (SI units of each state)", "positive"),
+        ParamSpec("h_max", (), 1e-2, "s", "largest internal integrator step", "positive"),
+    ]
+)
+SPECS = {s.name: s for s in PARAMETERS}
+
+
+def element_names(spec: ParamSpec) -> list:
+    """FMI structured names of the scalar elements, 1-based: 'K_S[2,1]'."""
+    if spec.shape == ():
+        return [spec.name]
+    return [f"{spec.name}[{','.join(str(i + 1) for i in idx)}]" for idx in np.ndindex(*spec.shape)]
+
+
+def cuboid_inertia(m, l_x, t_y, t_z) -> np.ndarray:
+    """Principal moments of inertia of a cuboid link (Table 1), kg m^2, shape (..., 3)."""
+    m, l_x, t_y, t_z = (np.asarray(a, dtype=float) for a in (m, l_x, t_y, t_z))
+    return np.stack([m * (t_y**2 + t_z**2), m * (l_x**2 + t_z**2), m * (l_x**2 + t_y**2)], axis=-1) / 12.0
+
+
+class FingerParams:
+    """Values of all parameters, by name, as numpy arrays; the paper's defaults."""
+
+    def __init__(self, **values):
+        self.values = {s.name: s.default_array() for s in PARAMETERS}
+        for name, value in values.items():
+            self[name] = value
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        return self.values[name]
+
+    def __setitem__(self, name: str, value) -> None:
+        spec = SPECS[name]  # KeyError names the unknown parameter
+        self.values[name] = np.broadcast_to(np.asarray(value, dtype=self.values[name].dtype), spec.shape).copy()
+
+    def copy(self) -> "FingerParams":
+        return FingerParams(**self.values)
+
+    def inertia(self, side: str) -> np.ndarray:
+        """Principal inertias (3 links x 3 axes) of side 'A' or 'P', from Table 1."""
+        return cuboid_inertia(self[f"M_{side}"], self[f"l_x_{side}"], self[f"t_y_{side}"], self[f"t_z_{side}"])
+
+    def problems(self) -> list:
+        """Messages naming every non-physical value (empty when all are fine)."""
+        out = []
+        for spec in PARAMETERS:
+            if spec.check == "boolean":
+                continue
+            for label, v in zip(element_names(spec), self.values[spec.name].ravel()):
+                if not math.isfinite(v):
+                    out.append(f"{label} = {v} is not a finite number")
+                elif spec.check == "positive" and v <= 0.0:
+                    out.append(f"{label} = {v} {spec.unit} must be > 0 ({spec.description})")
+                elif spec.check == "nonnegative" and v < 0.0:
+                    out.append(f"{label} = {v} {spec.unit} must be >= 0 ({spec.description})")
+        return out
+
+    def warnings(self) -> list:
+        """Physically possible but suspicious settings: strings of a pair with different ratios."""
+        out = []
+        ratio = self["r_pulley_P"] / self["r_pulley_A"]
+        for i in range(3):
+            if abs(ratio[i, 0] - ratio[i, 1]) > 1e-12 * abs(ratio[i, 0]):
+                out.append(
+                    f"joint pair {i + 1}: string 1 has r_P/r_A = {ratio[i, 0]:.6g} but string 2 has "
+                    f"{ratio[i, 1]:.6g}; the strings cannot both stay at rest length and will strain (eq. 3)"
+                )
+        return out

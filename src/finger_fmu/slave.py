@@ -1,0 +1,205 @@
+"""Finger.fmu: the pythonfmu facade of the finger pair (FMI 2.0 co-simulation).
+
+A thin adapter: every variable is declared once from the tables of
+``params.PARAMETERS`` and ``finger.OUTPUTS``; the physics is
+``finger.FingerPair``.  Nothing here raises into the host: bad values are
+logged through the FMI logger and the step is refused (fmi2Discard).
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from pythonfmu import Boolean, DefaultExperiment, Fmi2Causality, Fmi2Slave, Fmi2Variability, Real
+from pythonfmu.enums import Fmi2Status
+
+from .finger import OUTPUTS, FingerPair, StepError
+from .params import PARAMETERS, FingerParams, element_names
+
+INPUTS = (
+    ("tau_A", "N.m", "torque applied by the natural finger about active joint i (+z: flexes the joint)"),
+    ("F_tip", "N", "external force on the distal end of passive link 3 (grasp load), component k, inertial frame"),
+)
+
+
+class UnitReal(Real):
+    """pythonfmu Real with the unit attribute (FMI 2.0 Real/@unit)."""
+
+    def __init__(self, name, unit="", **kwargs):
+        super().__init__(name, **kwargs)
+        self.unit = unit
+
+    def to_xml(self):
+        node = super().to_xml()
+        if self.unit:
+            node.find("Real").set("unit", self.unit)
+        return node
+
+
+class Finger(Fmi2Slave):
+    """Three-joint prosthetic finger driven by a natural finger through string-tubes."""
+
+    author = "finger-fmu"
+    description = ("Three-joint prosthetic finger actuated by the remaining natural finger through string-tube "
+                   "(Bowden cable) mechanisms: multibond graph of two 3-link chains with compliant joints")
+    version = "0.1.0"
+    license = "MIT"
+    default_experiment = DefaultExperiment(start_time=0.0, stop_time=5.0, step_size=1e-3)
+
+    def __init__(self, **kwargs):
+        super().__init__(**kwargs)
+        self.params = FingerParams()
+        self.model = FingerPair(self.params)
+        self.initialized = False
+        self.failed = False  # parameters were refused at initialization
+        self.bad_inputs = {}  # input name -> non-finite value, until replaced
+        self._params_changed = False
+        self._outputs_stale = False
+        self._declare()
+        # value of every Real by value reference (None for Booleans): getReal reads this list
+        self._values = [float(v.getter()) if isinstance(v, Real) and vr < self._first_output else None
+                        for vr, v in self.vars.items()]
+        self._store_outputs()
+
+    # -- variables ---------------------------------------------------------
+    def _declare(self):
+        for spec in PARAMETERS:
+            for idx, name in zip(np.ndindex(*spec.shape), element_names(spec)):
+                getter = (lambda s=spec.name, i=idx: self.params[s][i])
+                setter = (lambda v, s=spec.name, i=idx, n=name, vr=len(self.vars): self._set_parameter(s, i, n, vr, v))
+                common = dict(causality=Fmi2Causality.parameter, variability=Fmi2Variability.fixed,
+                              description=spec.description, getter=getter, setter=setter)
+                if spec.check == "boolean":
+                    self.register_variable(Boolean(name, **common))
+                else:
+                    self.register_variable(UnitReal(name, unit=spec.unit, **common))
+        self._calculated = []
+        for side in "AP":
+            for i in range(3):
+                for k in range(3):
+                    self.register_variable(UnitReal(
+                        f"I_{side}[{i + 1},{k + 1}]", unit="kg.m2",
+                        causality=Fmi2Causality.calculatedParameter, variability=Fmi2Variability.fixed,
+                        description=f"principal moment of inertia of {'active' if side == 'A' else 'passive'} "
+                                    f"link i about its body axis k through the centre of mass (Table 1)",
+                        getter=lambda s=side, i=i, k=k: self.params.inertia(s)[i, k]))
+                    self._calculated.append(len(self.vars) - 1)
+        k = 0
+        for name, unit, description in INPUTS:
+            for i in range(3):
+                self.register_variable(UnitReal(
+                    f"{name}[{i + 1}]", unit=unit, causality=Fmi2Causality.input,
+                    variability=Fmi2Variability.continuous, description=description,
+                    getter=lambda k=k: self.model.u[k],
+                    setter=lambda v, k=k, vr=len(self.vars), n=f"{name}[{i + 1}]": self._set_input(k, vr, n, v)))
+                k += 1
+        self._first_output = len(self.vars)
+        k = 0
+        for block in OUTPUTS:
+            for name in element_names(block):
+                self.register_variable(UnitReal(
+                    name, unit=block.unit, causality=Fmi2Causality.output, variability=Fmi2Variability.continuous,
+                    description=block.description, getter=lambda k=k: self._outputs()[k]))
+                k += 1
+
+    def _set_parameter(self, spec_name, idx, name, vr, value):
+        if self.initialized:
+            self.log(f"{name} is a fixed parameter: it can only be set before initialization; "
+                     f"the value {value} is ignored", Fmi2Status.warning)
+            return
+        self.params.values[spec_name][idx] = value
+        if self._values[vr] is not None:
+            self._values[vr] = float(value)
+        self._params_changed = True
+        self._outputs_stale = True
+
+    def _set_input(self, k, vr, name, value):
+        self.model.u[k] = value
+        self._values[vr] = float(value)
+        if math.isfinite(value):
+            self.bad_inputs.pop(name, None)
+        else:
+            self.bad_inputs[name] = value
+        self._outputs_stale = True
+
+    def _outputs(self) -> list:
+        """Current output values (python floats), recomputed only when something changed."""
+        if self._outputs_stale:
+            self._refresh()
+        return self._values[self._first_output:]
+
+    def _refresh(self):
+        if self._params_changed and not self.initialized:
+            if not self.params.problems():
+                self._rebuild()
+            for vr in self._calculated:
+                self._values[vr] = float(self.vars[vr].getter())
+        self.model.update_outputs()
+        self._store_outputs()
+
+    def _store_outputs(self):
+        self._values[self._first_output:] = self.model.out.tolist()
+        self._outputs_stale = False
+
+    def get_real(self, vrs):
+        # one refresh and one list look-up for the whole request instead of a getter per variable
+        if self._outputs_stale:
+            self._refresh()
+        values = self._values
+        try:
+            out = [values[vr] for vr in vrs]
+        except IndexError:
+            out = [None]
+        return out if None not in out else super().get_real(vrs)
+
+    def _rebuild(self):
+        u = self.model.u.copy()
+        self.model = FingerPair(self.params)
+        self.model.u[:] = u
+        self._params_changed = False
+
+    # -- FMI life cycle ------------------------------------------------------
+    def exit_initialization_mode(self):
+        problems = self.params.problems()
+        if problems:
+            for p in problems:
+                self.log(f"invalid parameter: {p}", Fmi2Status.error)
+            self.log("Finger refuses to initialise: correct the parameters above and instantiate again",
+                     Fmi2Status.error)
+            self.failed = True
+            return
+        for w in self.params.warnings():
+            self.log(w, Fmi2Status.warning)
+        if self._params_changed:
+            self._refresh()
+        self.initialized = True
+
+    def do_step(self, current_time: float, step_size: float) -> bool:
+        try:
+            return self._do_step(current_time, step_size)
+        except Exception as e:  # never let an exception reach pythonfmu (it would turn it into fmi2Fatal)
+            self.log(f"internal error in doStep at t = {current_time}: {e!r}; the step is refused and the "
+                     "state kept", Fmi2Status.error)
+            return False
+
+    def _do_step(self, current_time: float, step_size: float) -> bool:
+        if not self.initialized:
+            why = "its parameters were refused" if self.failed else "it has not been initialised"
+            self.log(f"doStep refused: {why}", Fmi2Status.error)
+            return False
+        if not (math.isfinite(step_size) and step_size > 0.0):
+            self.log(f"doStep refused: communication step size {step_size} must be a finite number > 0",
+                     Fmi2Status.error)
+            return False
+        if self.bad_inputs:
+            bad = ", ".join(f"{n} = {v}" for n, v in self.bad_inputs.items())
+            self.log(f"doStep refused: non-finite input {bad}; set finite values and step again", Fmi2Status.error)
+            return False
+        try:
+            self.model.advance(step_size)
+        except StepError as e:
+            self.log(f"doStep refused at t = {current_time} over {step_size} s: {e}; the state is kept. "
+                     "Reduce the inputs or the communication step, or loosen rtol/atol", Fmi2Status.error)
+            return False
+        self._store_outputs()
+        return True
