@@ -18,12 +18,19 @@ from .params import FingerParams
 
 @dataclass(frozen=True)
 class OutputBlock:
-    """One (array) output: FMI name, shape, unit, description."""
+    """One (array) output: FMI name, shape, unit (or one unit per last index), description."""
 
     name: str
     shape: tuple
-    unit: str
+    unit: object
     description: str
+
+    def units(self) -> list:
+        """The unit of every element, in the order of params.element_names."""
+        n = int(np.prod(self.shape))
+        if isinstance(self.unit, str):
+            return [self.unit] * n
+        return list(self.unit) * (n // len(self.unit))
 
 
 _LINK = "link i (1 = proximal)"
@@ -36,9 +43,9 @@ OUTPUTS: tuple = (
     OutputBlock("dtheta_P", (3,), "rad/s", "rate of passive joint i"),
     OutputBlock("r_A", (3, 3), "m", f"centre of mass of active {_LINK}, component k, inertial frame"),
     OutputBlock("r_P", (3, 3), "m", f"centre of mass of passive {_LINK}, component k, inertial frame"),
-    OutputBlock("rot_A", (3, 4), "", f"orientation of active {_LINK} as VRML/X3D rotation: unit axis "
+    OutputBlock("rot_A", (3, 4), ("1", "1", "1", "rad"), f"orientation of active {_LINK} as VRML/X3D rotation: unit axis "
                 "(k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])"),
-    OutputBlock("rot_P", (3, 4), "", f"orientation of passive {_LINK} as VRML/X3D rotation: unit axis "
+    OutputBlock("rot_P", (3, 4), ("1", "1", "1", "rad"), f"orientation of passive {_LINK} as VRML/X3D rotation: unit axis "
                 "(k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])"),
     OutputBlock("v_A", (3, 3), "m/s", f"velocity of the centre of mass of active {_LINK}, inertial frame"),
     OutputBlock("v_P", (3, 3), "m/s", f"velocity of the centre of mass of passive {_LINK}, inertial frame"),

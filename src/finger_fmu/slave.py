@@ -96,9 +96,9 @@ class Finger(Fmi2Slave):
         self._first_output = len(self.vars)
         k = 0
         for block in OUTPUTS:
-            for name in element_names(block):
+            for name, unit in zip(element_names(block), block.units()):
                 self.register_variable(UnitReal(
-                    name, unit=block.unit, causality=Fmi2Causality.output, variability=Fmi2Variability.continuous,
+                    name, unit=unit, causality=Fmi2Causality.output, variability=Fmi2Variability.continuous,
                     description=block.description, getter=lambda k=k: self._outputs()[k]))
                 k += 1
 

@@ -1,0 +1,50 @@
+"""Shared helpers: the paper scenario (eqs 7-9) on the model, and the built FMUs."""
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+sys.path.insert(0, str(Path(__file__).parent))
+
+from finger_fmu.finger import OUTPUTS, FingerPair  # noqa: E402
+
+AMPLITUDES = np.array([0.001, 0.00025, 0.00005])  # N m, eqs 7-9
+
+
+def paper_torques(t):
+    """tau_A of eqs 7-9 at times t, shape (len(t), 3)."""
+    return np.outer(np.sin(np.pi * np.asarray(t)), AMPLITUDES)
+
+
+def run(params=None, T=5.0, H=1e-3, torques=paper_torques, F_tip=(0.0, 0.0, 0.0)):
+    """Step the model with zero-order-hold inputs; returns (times, {output name: array (n+1, *shape)})."""
+    f = FingerPair(params)
+    n = int(round(T / H))
+    times = np.arange(n + 1) * H
+    tau = torques(times[:-1])
+    rows = [f.out.copy()]
+    f.u[3:] = F_tip
+    for k in range(n):
+        f.u[:3] = tau[k]
+        f.advance(H)
+        rows.append(f.out.copy())
+    rows = np.array(rows)
+    out, i = {}, 0
+    for b in OUTPUTS:
+        size = int(np.prod(b.shape))
+        out[b.name] = rows[:, i:i + size].reshape((len(times),) + b.shape)
+        i += size
+    out["tau_A"] = np.vstack([np.zeros((1, 3)), tau])  # the input at each recorded row (held over the step before)
+    out["model"] = f
+    return times, out
+
+
+@pytest.fixture(scope="session")
+def fmus(tmp_path_factory):
+    """Build the FMUs once from the installed package; returns {name: path}."""
+    from finger_fmu.build import build_all
+
+    dest = tmp_path_factory.mktemp("fmus")
+    paths = build_all(dest, dest / "modeldescription")
+    return {p.stem: p for p in paths} | {"modeldescription": dest / "modeldescription"}
