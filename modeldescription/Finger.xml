@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Finger" guid="{b678d58f-d5a7-5933-9a4b-4f0ee06c1e57}" generationTool="finger-fmu 0.1.0 (PythonFMU)" variableNamingConvention="structured" description="Three-joint prosthetic finger actuated by the remaining natural finger through string-tube (Bowden cable) mechanisms: multibond graph of two 3-link chains with compliant joints" author="finger-fmu" license="MIT" version="0.1.0">
+<fmiModelDescription fmiVersion="2.0" modelName="Finger" guid="{6dada8f9-6895-5a2c-8c73-5473432bf134}" generationTool="finger-fmu 0.1.0 (PythonFMU)" variableNamingConvention="structured" description="Three-joint prosthetic finger actuated by the remaining natural finger through string-tube (Bowden cable) mechanisms: multibond graph of two 3-link chains with compliant joints" author="finger-fmu" license="MIT" version="0.1.0">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="false" canSerializeFMUstate="false" modelIdentifier="Finger" canNotUseMemoryManagementFunctions="true" />
   <UnitDefinitions>
     <Unit name="1">
@@ -543,76 +543,76 @@
       <Real unit="m" />
     </ScalarVariable>
     <ScalarVariable name="rot_A[1,1]" valueReference="159" description="orientation of active link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="rot_A[1,2]" valueReference="160" description="orientation of active link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="rot_A[1,3]" valueReference="161" description="orientation of active link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="rot_A[1,4]" valueReference="162" description="orientation of active link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
-      <Real />
+      <Real unit="rad" />
     </ScalarVariable>
     <ScalarVariable name="rot_A[2,1]" valueReference="163" description="orientation of active link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="rot_A[2,2]" valueReference="164" description="orientation of active link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="rot_A[2,3]" valueReference="165" description="orientation of active link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="rot_A[2,4]" valueReference="166" description="orientation of active link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
-      <Real />
+      <Real unit="rad" />
     </ScalarVariable>
     <ScalarVariable name="rot_A[3,1]" valueReference="167" description="orientation of active link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="rot_A[3,2]" valueReference="168" description="orientation of active link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="rot_A[3,3]" valueReference="169" description="orientation of active link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="rot_A[3,4]" valueReference="170" description="orientation of active link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
-      <Real />
+      <Real unit="rad" />
     </ScalarVariable>
     <ScalarVariable name="rot_P[1,1]" valueReference="171" description="orientation of passive link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="rot_P[1,2]" valueReference="172" description="orientation of passive link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="rot_P[1,3]" valueReference="173" description="orientation of passive link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="rot_P[1,4]" valueReference="174" description="orientation of passive link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
-      <Real />
+      <Real unit="rad" />
     </ScalarVariable>
     <ScalarVariable name="rot_P[2,1]" valueReference="175" description="orientation of passive link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="rot_P[2,2]" valueReference="176" description="orientation of passive link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="rot_P[2,3]" valueReference="177" description="orientation of passive link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="rot_P[2,4]" valueReference="178" description="orientation of passive link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
-      <Real />
+      <Real unit="rad" />
     </ScalarVariable>
     <ScalarVariable name="rot_P[3,1]" valueReference="179" description="orientation of passive link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="rot_P[3,2]" valueReference="180" description="orientation of passive link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="rot_P[3,3]" valueReference="181" description="orientation of passive link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="rot_P[3,4]" valueReference="182" description="orientation of passive link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
-      <Real />
+      <Real unit="rad" />
     </ScalarVariable>
     <ScalarVariable name="v_A[1,1]" valueReference="183" description="velocity of the centre of mass of active link i (1 = proximal), inertial frame" causality="output" variability="continuous">
       <Real unit="m/s" />

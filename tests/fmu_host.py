@@ -1,0 +1,54 @@
+"""A small fmpy host for the tests: an FMU2Slave whose log messages are kept."""
+from ctypes import byref
+
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
+                       fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
+from fmpy.fmi1 import calloc, free
+
+
+class Host:
+    """Instantiate an FMU with a logger that records (status, message)."""
+
+    def __init__(self, fmu, instance_name="finger", unzip_dir=None):
+        self.md = read_model_description(fmu)
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.messages = []
+        self.slave = FMU2Slave(guid=self.md.guid, unzipDirectory=unzip_dir or extract(fmu),
+                               modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=instance_name)
+
+        def log(_env, _name, status, _category, message):
+            self.messages.append((status, message.decode()))
+
+        self._callbacks = fmi2CallbackFunctions()
+        self._callbacks.logger = fmi2CallbackLoggerTYPE(log)
+        self._callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        self._callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        from fmpy.logging import addLoggerProxy
+        addLoggerProxy(byref(self._callbacks))
+        self.slave.instantiate(callbacks=self._callbacks, loggingOn=True)
+
+    def set_named(self, values: dict):
+        """Set Reals and Booleans by their FMI names."""
+        reals = {k: v for k, v in values.items() if not isinstance(v, bool)}
+        bools = {k: v for k, v in values.items() if isinstance(v, bool)}
+        if reals:
+            self.slave.setReal([self.vr[k] for k in reals], list(reals.values()))
+        if bools:
+            self.slave.setBoolean([self.vr[k] for k in bools], list(bools.values()))
+
+    def get(self, names):
+        return self.slave.getReal([self.vr[n] for n in names])
+
+    def initialize(self, **start):
+        self.slave.setupExperiment(startTime=0.0)
+        self.slave.enterInitializationMode()
+        self.set_named(start)
+        self.slave.exitInitializationMode()
+
+    def text(self):
+        return "\n".join(m for _, m in self.messages)
+
+    def close(self):
+        self.slave.terminate()
+        self.slave.freeInstance()

@@ -1,0 +1,131 @@
+"""Finger.fmu through fmpy: validation, simulate_fmu, an FMU2Slave loop, the command line, errors."""
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy import simulate_fmu
+from fmpy.fmi1 import FMICallException
+from fmpy.validation import validate_fmu
+
+from conftest import paper_torques, run
+from fmu_host import Host
+from finger_fmu.params import FingerParams
+
+
+def test_fmpy_validate_finds_no_problems(fmus):
+    assert validate_fmu(str(fmus["Finger"])) == []
+
+
+def paper_input(T=5.0, H=1e-3):
+    t = np.arange(0.0, T + H / 2, H)
+    tau = paper_torques(t)
+    signals = np.zeros(len(t), dtype=[("time", float)] + [(f"tau_A[{i}]", float) for i in (1, 2, 3)])
+    signals["time"] = t
+    for i in range(3):
+        signals[f"tau_A[{i + 1}]"] = tau[:, i]
+    return signals
+
+
+def test_simulate_fmu_gives_the_model_result(fmus):
+    res = simulate_fmu(str(fmus["Finger"]), stop_time=2.0, step_size=1e-3, output_interval=1e-3,
+                       input=paper_input(2.0), output=["theta_A[1]", "theta_P[2]", "r_P[3,1]", "W_in"])
+    t, out = run(T=2.0)
+    assert res["time"][-1] == pytest.approx(2.0)
+    np.testing.assert_allclose(res["theta_A[1]"], out["theta_A"][:, 0], atol=1e-9)
+    np.testing.assert_allclose(res["theta_P[2]"], out["theta_P"][:, 1], atol=1e-9)
+    np.testing.assert_allclose(res["r_P[3,1]"], out["r_P"][:, 2, 0], atol=1e-11)
+    np.testing.assert_allclose(res["W_in"], out["W_in"], rtol=1e-9, atol=1e-15)
+
+
+def test_fmu2slave_loop_and_parameters(fmus):
+    host = Host(fmus["Finger"])
+    host.initialize(**{"like[1]": True, "like[2]": True, "like[3]": True, "r_pulley_P[1,1]": 0.01,
+                       "r_pulley_P[1,2]": 0.01})
+    names = [f"theta_A[{i}]" for i in (1, 2, 3)] + [f"theta_P[{i}]" for i in (1, 2, 3)]
+    first = np.array(host.get(names))
+    H, n = 1e-3, 1000
+    tau = paper_torques(np.arange(n) * H)
+    for k in range(n):
+        host.set_named({f"tau_A[{i + 1}]": tau[k, i] for i in range(3)})
+        host.slave.doStep(currentCommunicationPoint=k * H, communicationStepSize=H)
+    last = np.array(host.get(names))
+    host.close()
+    p = FingerParams(like=True)
+    p["r_pulley_P"] = [[0.01, 0.01], [0.005, 0.005], [0.005, 0.005]]
+    _, out = run(p, T=n * H)
+    np.testing.assert_allclose(last, np.concatenate([out["theta_A"][-1], out["theta_P"][-1]]), atol=1e-12)
+    d = last - first
+    assert d[3] / d[0] == pytest.approx(0.5, rel=5e-3)  # like, r_P = 2 r_A on joint pair 1
+
+
+def test_fmpy_command_line_runs_the_default_experiment(fmus, tmp_path):
+    out = tmp_path / "result.csv"
+    fmpy = Path(sys.executable).with_name("fmpy")  # the console script of the environment running the tests
+    subprocess.run([str(fmpy), "simulate", str(fmus["Finger"]), "--output-file", str(out)],
+                   check=True, capture_output=True, timeout=120)
+    rows = out.read_text().splitlines()
+    assert rows[0].startswith('"time","theta_A[1]"')
+    assert float(rows[-1].split(",")[0]) == pytest.approx(5.0)
+
+
+def test_the_fmu_needs_no_installed_finger_fmu(fmus, tmp_path):
+    # a host in which `import finger_fmu` fails still runs the FMU: it carries its own model code
+    code = f"""
+import sys, importlib.abc
+class Block(importlib.abc.MetaPathFinder):
+    def find_spec(self, name, path, target=None):
+        if name == "finger_fmu" or name.startswith("finger_fmu."):
+            raise ImportError("blocked " + name)
+sys.meta_path.insert(0, Block())
+from fmpy import simulate_fmu
+r = simulate_fmu({str(fmus["Finger"])!r}, stop_time=0.1, output=["theta_A[1]"])
+assert len(r) > 10
+print([m for m in sys.modules if m.startswith("finger_fmu")])
+"""
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert res.returncode == 0, res.stderr
+    loaded = eval(res.stdout.strip().splitlines()[-1])
+    assert loaded and all(m.startswith("finger_fmu_") for m in loaded)  # the vendored, uniquely named copy
+
+
+def test_bad_parameter_is_logged_and_refused(fmus):
+    host = Host(fmus["Finger"])
+    host.initialize(**{"M_A[2]": -1.0, "K_S[1,1]": float("nan")})
+    text = host.text()
+    assert "M_A[2] = -1.0 kg must be > 0" in text
+    assert "K_S[1,1] = nan is not a finite number" in text
+    with pytest.raises(FMICallException) as e:
+        host.slave.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-3)
+    assert e.value.status == 2  # fmi2Discard, not fmi2Fatal
+    assert "refused" in host.text()
+    host.close()
+
+
+def test_non_finite_input_refuses_the_step_and_keeps_the_state(fmus):
+    host = Host(fmus["Finger"])
+    host.initialize()
+    host.set_named({"tau_A[1]": 1e-3})
+    host.slave.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-3)
+    before = host.get(["theta_A[1]", "W_in"])
+    host.set_named({"tau_A[2]": float("nan")})
+    with pytest.raises(FMICallException) as e:
+        host.slave.doStep(currentCommunicationPoint=1e-3, communicationStepSize=1e-3)
+    assert e.value.status == 2
+    assert "tau_A[2] = nan" in host.text()
+    assert host.get(["theta_A[1]", "W_in"]) == before
+    host.set_named({"tau_A[2]": 0.0})
+    host.slave.doStep(currentCommunicationPoint=1e-3, communicationStepSize=1e-3)
+    assert host.get(["W_in"])[0] > before[1]
+    host.close()
+
+
+@pytest.mark.parametrize("h", [0.0, -1e-3, float("nan")])
+def test_bad_step_size_is_refused(fmus, h):
+    host = Host(fmus["Finger"])
+    host.initialize()
+    with pytest.raises(FMICallException) as e:
+        host.slave.doStep(currentCommunicationPoint=0.0, communicationStepSize=h)
+    assert e.value.status == 2 and "step size" in host.text()
+    host.close()
