@@ -4,21 +4,11 @@
 
 Also writes the shipped modelDescription of each FMU into modeldescription/
 (tests/test_model_description.py fails when the committed one differs).
+Same as `finger-fmu build`.
 """
-import argparse
+import sys
 
-from finger_fmu.build import build_all
-
-
-def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--dest", default="build", help="folder for the .fmu files (default: build)")
-    parser.add_argument("--model-description", default="modeldescription",
-                        help="folder for the shipped modelDescription files (default: modeldescription)")
-    args = parser.parse_args(argv)
-    for path in build_all(args.dest, args.model_description):
-        print(path)
-
+from finger_fmu.cli import main
 
 if __name__ == "__main__":
-    main()
+    main(["build", *sys.argv[1:]])

@@ -3,9 +3,9 @@
 pythonfmu writes the variables; this adds what FMI 2.0 asks for and pythonfmu
 leaves out (unit definitions, ModelStructure/InitialUnknowns), makes the GUID a
 hash of the description so that a build is reproducible, and vendors the
-physics package into the FMU's resources under a name unique to its contents,
-so that FMUs of different builds, and the host's own finger_fmu, never share
-a module.
+physics package into the FMU's resources under a name unique to the FMU and
+its contents, so that different FMUs and builds, and the host's own
+finger_fmu, never share a module.
 """
 from __future__ import annotations
 
@@ -33,6 +33,7 @@ UNITS = {
     "kg.m2": {"kg": 1, "m": 2},
     "m/s": {"m": 1, "s": -1},
     "m/s2": {"m": 1, "s": -2},
+    "Hz": {"s": -1},
     "rad/s": {"rad": 1, "s": -1},
     "N": {"kg": 1, "m": 1, "s": -2},
     "N/m": {"kg": 1, "s": -2},
@@ -116,7 +117,7 @@ def build_fmu(slave_module: str, fmu_name: str, dest: Path, description_dir: Pat
 
     dest.mkdir(parents=True, exist_ok=True)
     tag = content_tag(PACKAGE_DIR)
-    vendored = f"finger_fmu_{tag}"
+    vendored = f"finger_fmu_{fmu_name.lower()}_{tag}"
     with tempfile.TemporaryDirectory(prefix="finger_fmu_build_") as tmp:
         tmp = Path(tmp)
         shutil.copytree(PACKAGE_DIR, tmp / vendored, ignore=_ignore)
@@ -137,4 +138,4 @@ def build_all(dest="build", description_dir="modeldescription") -> list:
     """Build every FMU of the project; returns their paths."""
     dest = Path(dest)
     desc = Path(description_dir) if description_dir is not None else None
-    return [build_fmu("slave", "Finger", dest, desc)]
+    return [build_fmu("slave", "Finger", dest, desc), build_fmu("torque_profile", "TorqueProfile", dest, desc)]

@@ -14,26 +14,13 @@ from pythonfmu import Boolean, DefaultExperiment, Fmi2Causality, Fmi2Slave, Fmi2
 from pythonfmu.enums import Fmi2Status
 
 from .finger import OUTPUTS, FingerPair, StepError
+from .fmi_variables import UnitReal
 from .params import PARAMETERS, FingerParams, element_names
 
 INPUTS = (
     ("tau_A", "N.m", "torque applied by the natural finger about active joint i (+z: flexes the joint)"),
     ("F_tip", "N", "external force on the distal end of passive link 3 (grasp load), component k, inertial frame"),
 )
-
-
-class UnitReal(Real):
-    """pythonfmu Real with the unit attribute (FMI 2.0 Real/@unit)."""
-
-    def __init__(self, name, unit="", **kwargs):
-        super().__init__(name, **kwargs)
-        self.unit = unit
-
-    def to_xml(self):
-        node = super().to_xml()
-        if self.unit:
-            node.find("Real").set("unit", self.unit)
-        return node
 
 
 class Finger(Fmi2Slave):
@@ -51,6 +38,7 @@ class Finger(Fmi2Slave):
         self.params = FingerParams()
         self.model = FingerPair(self.params)
         self.initialized = False
+        self.start_time = 0.0
         self.failed = False  # parameters were refused at initialization
         self.bad_inputs = {}  # input name -> non-finite value, until replaced
         self._params_changed = False
@@ -156,9 +144,18 @@ class Finger(Fmi2Slave):
         u = self.model.u.copy()
         self.model = FingerPair(self.params)
         self.model.u[:] = u
+        self.model.time = self.start_time
         self._params_changed = False
 
     # -- FMI life cycle ------------------------------------------------------
+    def setup_experiment(self, start_time, stop_time=None, tolerance=None):
+        if tolerance is not None and math.isfinite(tolerance) and tolerance > 0.0:
+            # the host's tolerance (fmi2SetupExperiment) is the integrator's relative tolerance
+            vr = next(vr for vr, v in self.vars.items() if v.name == "rtol")
+            self.vars[vr].setter(tolerance)
+            self.log(f"rtol = {tolerance} from fmi2SetupExperiment", Fmi2Status.ok)
+        self.start_time = self.model.time = float(start_time)
+
     def exit_initialization_mode(self):
         problems = self.params.problems()
         if problems:

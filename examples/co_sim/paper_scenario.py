@@ -1,0 +1,40 @@
+"""The paper scenario (sec. 3.1): TorqueProfile.fmu drives Finger.fmu for 5 s, co-simulated with fmpy.
+
+    python examples/co_sim/paper_scenario.py [--step 1e-3] [--stop 5] [--fmus build] [--out results/paper]
+
+Connects TorqueProfile.tau[i] -> Finger.tau_A[i] (eqs 7-9 are the profile's
+defaults), steps both FMUs at a fixed communication step, writes every input
+and output of the finger to result.csv and the paper's figures (9-11) plus
+torques, joint reactions and the power bookkeeping as PNG.
+"""
+import argparse
+from pathlib import Path
+
+from finger_fmu import cosim, plots
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--step", type=float, default=1e-3, help="communication step, s (default 1e-3)")
+    ap.add_argument("--stop", type=float, default=5.0, help="stop time, s (default 5)")
+    ap.add_argument("--fmus", type=Path, default=Path("build"), help="folder with Finger.fmu, TorqueProfile.fmu")
+    ap.add_argument("--out", type=Path, default=Path("results/paper"), help="folder for the CSV and figures")
+    a = ap.parse_args(argv)
+    fmus = {name: a.fmus / f"{name}.fmu" for name in ("TorqueProfile", "Finger")}
+    missing = [str(p) for p in fmus.values() if not p.exists()]
+    if missing:
+        raise SystemExit(f"missing {', '.join(missing)}: run `python build_fmu.py` first")
+    result = cosim.run(fmus, stop_time=a.stop, step_size=a.step)
+    a.out.mkdir(parents=True, exist_ok=True)
+    cosim.write_csv(result, a.out / "result.csv")
+    figures = plots.plot_all(result, a.out)
+    th = [result[f"theta_{s}[1]"][-1] for s in "AP"]
+    print(f"co-simulated {a.stop:g} s at a communication step of {a.step:g} s "
+          f"({len(result) - 1} steps); final theta_A[1] = {th[0]:.6f} rad, theta_P[1] = {th[1]:.6f} rad")
+    print(f"results: {a.out / 'result.csv'}")
+    for f in figures:
+        print(f"figure:  {f}")
+
+
+if __name__ == "__main__":
+    main()
