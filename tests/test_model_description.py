@@ -8,7 +8,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 
 
-@pytest.mark.parametrize("name", ["Finger"])
+@pytest.mark.parametrize("name", ["Finger", "TorqueProfile"])
 def test_committed_model_description_is_the_built_one(fmus, name):
     built = (fmus["modeldescription"] / f"{name}.xml").read_bytes()
     committed = (ROOT / "modeldescription" / f"{name}.xml").read_bytes()
@@ -17,12 +17,12 @@ def test_committed_model_description_is_the_built_one(fmus, name):
         assert z.read("modelDescription.xml") == committed
 
 
-@pytest.mark.parametrize("name", ["Finger"])
+@pytest.mark.parametrize("name", ["Finger", "TorqueProfile"])
 def test_every_variable_has_unit_description_and_start(name):
     root = ET.parse(ROOT / "modeldescription" / f"{name}.xml").getroot()
     units = {u.get("name") for u in root.iter("Unit")}
     variables = list(root.find("ModelVariables"))
-    assert len(variables) > 100
+    assert len(variables) > 20
     for sv in variables:
         assert sv.get("description"), sv.get("name")
         real = sv.find("Real")

@@ -105,7 +105,13 @@ def write_csv(result: np.ndarray, path: Path) -> None:
 
 
 def read_csv(path: Path) -> np.ndarray:
-    """A result CSV of write_csv or of `fmpy simulate` as a structured array."""
-    from fmpy.util import read_csv as fmpy_read_csv
+    """A result CSV of write_csv or of `fmpy simulate` as a structured array (names may contain commas)."""
+    import csv
 
-    return fmpy_read_csv(str(path))
+    with open(path, newline="") as f:
+        names = next(csv.reader(f))
+        data = np.loadtxt(f, delimiter=",", ndmin=2)
+    result = np.zeros(len(data), dtype=[(n, float) for n in names])
+    for j, n in enumerate(names):
+        result[n] = data[:, j]
+    return result

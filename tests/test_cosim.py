@@ -1,0 +1,67 @@
+"""The co-simulation of TorqueProfile.fmu and Finger.fmu (the paper scenario) and the shipped inputs."""
+import numpy as np
+import pytest
+from conftest import paper_torques, run
+from finger_fmu import cosim
+
+ROOT = __import__("pathlib").Path(__file__).resolve().parents[1]
+
+
+def test_shipped_torques_are_eqs_7_to_9():
+    table = cosim.read_csv(ROOT / "examples" / "paper_torques.csv")
+    assert len(table) == 5001 and table["time"][-1] == 5.0
+    tau = paper_torques(table["time"])
+    for i in range(3):
+        np.testing.assert_allclose(table[f"tau_A[{i + 1}]"], tau[:, i], rtol=1e-15, atol=1e-20)
+
+
+@pytest.fixture(scope="module")
+def paper_cosim(fmus):
+    return cosim.run({"TorqueProfile": fmus["TorqueProfile"], "Finger": fmus["Finger"]}, stop_time=2.0,
+                     step_size=1e-3)
+
+
+def test_cosimulation_equals_the_finger_driven_directly(paper_cosim):
+    t, direct = run(T=2.0)
+    np.testing.assert_allclose(paper_cosim["time"], t, atol=1e-12)
+    for k in (1, 2, 3):
+        # the profile computes sin(2 pi f t) with f = 0.5 Hz: the same as sin(pi t) to rounding
+        np.testing.assert_allclose(paper_cosim[f"tau_A[{k}]"], paper_torques(t)[:, k - 1], rtol=1e-12, atol=1e-20)
+        np.testing.assert_allclose(paper_cosim[f"theta_A[{k}]"], direct["theta_A"][:, k - 1], atol=1e-9)
+        np.testing.assert_allclose(paper_cosim[f"theta_P[{k}]"], direct["theta_P"][:, k - 1], atol=1e-9)
+
+
+def test_communication_steps_converge(fmus):
+    pair = {"TorqueProfile": fmus["TorqueProfile"], "Finger": fmus["Finger"]}
+    runs = {h: cosim.run(pair, stop_time=1.0, step_size=h) for h in (1e-2, 1e-3, 1e-4)}
+    ref = runs[1e-4]
+
+    def deviation(h):
+        sel = np.searchsorted(ref["time"], runs[h]["time"] - 1e-12)
+        return max(np.abs(runs[h][f"theta_A[{i}]"] - ref[f"theta_A[{i}]"][sel]).max() for i in (1, 2, 3))
+
+    assert deviation(1e-3) < 2e-3
+    assert 5.0 < deviation(1e-2) / deviation(1e-3) < 20.0  # first order: the zero-order hold of the torques
+
+
+def test_result_csv_round_trip(paper_cosim, tmp_path):
+    cosim.write_csv(paper_cosim, tmp_path / "r.csv")
+    back = cosim.read_csv(tmp_path / "r.csv")
+    assert back.dtype.names == paper_cosim.dtype.names
+    np.testing.assert_array_equal(back["theta_P[3]"], paper_cosim["theta_P[3]"])
+
+
+def test_paper_scenario_script_writes_csv_and_figures(fmus, tmp_path):
+    import subprocess
+    import sys
+
+    out = tmp_path / "paper"
+    res = subprocess.run([sys.executable, str(ROOT / "examples" / "co_sim" / "paper_scenario.py"), "--stop", "0.2",
+                          "--fmus", str(fmus["Finger"].parent), "--out", str(out)], capture_output=True, text=True,
+                         timeout=300)
+    assert res.returncode == 0, res.stderr
+    assert (out / "result.csv").exists() and str(out / "result.csv") in res.stdout
+    for name in ("fig09_centres_of_mass", "fig10_string_extensions", "fig11_joint_angles", "input_torques",
+                 "joint_reactions", "power_bookkeeping"):
+        png = (out / f"{name}.png").read_bytes()
+        assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 20000
