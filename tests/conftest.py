@@ -47,4 +47,5 @@ def fmus(tmp_path_factory):
 
     dest = tmp_path_factory.mktemp("fmus")
     paths = build_all(dest, dest / "modeldescription")
-    return {p.stem: p for p in paths} | {"modeldescription": dest / "modeldescription"}
+    return {p.stem: p for p in paths} | {"modeldescription": dest / "modeldescription"}  # Finger, TorqueProfile,
+    # FingerPaper (the .ssp) and the folder of the modelDescriptions

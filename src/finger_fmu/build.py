@@ -48,7 +48,7 @@ DISPLAY_UNITS = {"rad": ("deg", 57.29577951308232), "rad/s": ("deg/s", 57.295779
 
 
 # what an FMU does not need of the package: the build tooling, the command line, the FMU scripts
-NOT_VENDORED = {"__pycache__", "build.py", "cli.py", "slave.py", "torque_profile.py"}
+NOT_VENDORED = {"__pycache__", "build.py", "cli.py", "ssp.py", "cosim.py", "plots.py", "slave.py", "torque_profile.py"}
 
 
 def _ignore(_dir, names):
@@ -135,7 +135,11 @@ def build_fmu(slave_module: str, fmu_name: str, dest: Path, description_dir: Pat
 
 
 def build_all(dest="build", description_dir="modeldescription") -> list:
-    """Build every FMU of the project; returns their paths."""
+    """Build every FMU of the project and the SSP of the paper scenario; returns their paths."""
+    from .ssp import build_ssp
+
     dest = Path(dest)
     desc = Path(description_dir) if description_dir is not None else None
-    return [build_fmu("slave", "Finger", dest, desc), build_fmu("torque_profile", "TorqueProfile", dest, desc)]
+    fmus = {"Finger": build_fmu("slave", "Finger", dest, desc),
+            "TorqueProfile": build_fmu("torque_profile", "TorqueProfile", dest, desc)}
+    return [*fmus.values(), build_ssp(fmus, dest / "FingerPaper.ssp")]

@@ -1,0 +1,47 @@
+"""The paper scenario from build/FingerPaper.ssp in two SSP engines, against the fmpy master.
+
+    python examples/co_sim/ssp_engines.py [--ssp build/FingerPaper.ssp] [--step 1e-3] [--stop 5]
+
+Runs the .ssp in fmpy's SSP support and in libcosim (libcosimpy, `pip install '.[ssp]'`),
+co-simulates the same FMUs with finger_fmu.cosim, and prints the largest
+deviation of the joint angles and fingertip position between the hosts.
+"""
+import argparse
+import time
+from pathlib import Path
+
+import numpy as np
+
+from finger_fmu import cosim, ssp
+
+NAMES = [f"theta_{s}[{i}]" for s in "AP" for i in (1, 2, 3)] + [f"r_P[3,{k}]" for k in (1, 2)]
+
+
+def deviation(result, reference):
+    idx = np.searchsorted(reference["time"], result["time"] - 1e-9)
+    return max(np.abs(result[n] - reference[n][idx]).max() for n in NAMES)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--ssp", type=Path, default=Path("build/FingerPaper.ssp"))
+    ap.add_argument("--step", type=float, default=1e-3)
+    ap.add_argument("--stop", type=float, default=5.0)
+    a = ap.parse_args(argv)
+    fmus = {n: a.ssp.parent / f"{n}.fmu" for n in ("TorqueProfile", "Finger")}
+    runs = {}
+    for label, fn in (("fmpy master (finger_fmu.cosim)", lambda: cosim.run(fmus, stop_time=a.stop, step_size=a.step)),
+                      ("fmpy SSP support", lambda: ssp.simulate_fmpy(a.ssp, a.stop, a.step)),
+                      ("libcosim (libcosimpy)", lambda: ssp.simulate_libcosim(a.ssp, a.stop, a.step))):
+        t0 = time.perf_counter()
+        runs[label] = fn()
+        print(f"{label:32s} {time.perf_counter() - t0:6.2f} s wall, theta_A[1](end) = "
+              f"{runs[label]['theta_A[1]'][-1]:.9f} rad at t = {runs[label]['time'][-1]:.3f} s")
+    ref = runs["fmpy master (finger_fmu.cosim)"]
+    for label, r in runs.items():
+        if r is not ref:
+            print(f"largest deviation from the master, {label}: {deviation(r, ref):.2e} (rad, m)")
+
+
+if __name__ == "__main__":
+    main()

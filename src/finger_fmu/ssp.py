@@ -1,0 +1,173 @@
+"""The paper scenario as an SSP 1.0 package (System Structure and Parameterization).
+
+FingerPaper.ssp holds both FMUs, their connections TorqueProfile.tau[i] ->
+Finger.tau_A[i], every output of the finger as a connector (so that an SSP
+engine records it), the paper's parameter values bound to each component
+(inline ssv:ParameterSet) and the default experiment (0-5 s).  It runs in
+fmpy's SSP support (simulate_fmpy) and in libcosim (simulate_libcosim).
+"""
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+import zipfile
+from pathlib import Path
+
+import numpy as np
+
+SSD = "http://ssp-standard.org/SSP1/SystemStructureDescription"
+SSC = "http://ssp-standard.org/SSP1/SystemStructureCommon"
+SSV = "http://ssp-standard.org/SSP1/SystemStructureParameterValues"
+for prefix, uri in (("ssd", SSD), ("ssc", SSC), ("ssv", SSV)):
+    ET.register_namespace(prefix, uri)
+
+CONNECTIONS = tuple(("TorqueProfile", f"tau[{i}]", "Finger", f"tau_A[{i}]") for i in (1, 2, 3))
+TYPES = {"Real": "Real", "Integer": "Integer", "Boolean": "Boolean", "String": "String"}
+
+
+def _q(ns, tag):
+    return f"{{{ns}}}{tag}"
+
+
+def _variables(fmu: Path):
+    """(name, type, causality, start, unit) of every variable in the FMU's modelDescription."""
+    with zipfile.ZipFile(fmu) as z:
+        root = ET.fromstring(z.read("modelDescription.xml"))
+    for sv in root.find("ModelVariables"):
+        typ = next(iter(sv))
+        yield sv.get("name"), typ.tag, sv.get("causality", "local"), typ.get("start"), typ.get("unit")
+
+
+def _component(system_elements, name: str, fmu: Path, overrides: dict):
+    comp = ET.SubElement(system_elements, _q(SSD, "Component"), name=name, type="application/x-fmu-sharedlibrary",
+                         source=f"resources/{fmu.name}")
+    connectors = ET.SubElement(comp, _q(SSD, "Connectors"))
+    params = []
+    connected = {vb for _a, _va, b, vb in CONNECTIONS if b == name}
+    for vname, typ, causality, start, unit in _variables(fmu):
+        # only connected inputs: fmpy 0.3's SSP reader wires an unconnected input to the source of the
+        # connection it looked at last (F_tip would follow tau[3]); unconnected inputs keep their start value
+        if causality == "output" or (causality == "input" and vname in connected):
+            c = ET.SubElement(connectors, _q(SSD, "Connector"), name=vname, kind=causality)
+            t = ET.SubElement(c, _q(SSC, TYPES[typ]))
+            if unit and typ == "Real":
+                t.set("unit", unit)
+        elif causality == "parameter":
+            params.append((vname, typ, start, unit))
+    bindings = ET.SubElement(comp, _q(SSD, "ParameterBindings"))
+    binding = ET.SubElement(bindings, _q(SSD, "ParameterBinding"))
+    values = ET.SubElement(binding, _q(SSD, "ParameterValues"))
+    pset = ET.SubElement(values, _q(SSV, "ParameterSet"), version="1.0", name=f"{name}_paper")
+    plist = ET.SubElement(pset, _q(SSV, "Parameters"))
+    unknown = set(overrides) - {p[0] for p in params}
+    if unknown:
+        raise KeyError(f"{name} has no parameters {sorted(unknown)}")
+    for vname, typ, start, unit in params:
+        value = overrides.get(vname, start)
+        if typ == "Boolean" and isinstance(value, bool):
+            value = "true" if value else "false"
+        p = ET.SubElement(plist, _q(SSV, "Parameter"), name=vname)
+        v = ET.SubElement(p, _q(SSV, TYPES[typ]), value=str(value))
+        if unit and typ == "Real":
+            v.set("unit", unit)
+    return comp
+
+
+def system_structure(fmus: dict, parameters: dict | None = None) -> bytes:
+    """SystemStructure.ssd for {'TorqueProfile': path, 'Finger': path}.
+
+    parameters: {component: {parameter: value}} to bind instead of the FMU's start values.
+    """
+    parameters = parameters or {}
+    root = ET.Element(_q(SSD, "SystemStructureDescription"), version="1.0", name="FingerPaper")
+    system = ET.SubElement(root, _q(SSD, "System"), name="FingerPaper",
+                           description="The paper scenario: TorqueProfile (eqs 7-9) drives the finger pair")
+    elements = ET.SubElement(system, _q(SSD, "Elements"))
+    for name in ("TorqueProfile", "Finger"):
+        _component(elements, name, Path(fmus[name]), parameters.get(name, {}))
+    connections = ET.SubElement(system, _q(SSD, "Connections"))
+    for a, va, b, vb in CONNECTIONS:
+        ET.SubElement(connections, _q(SSD, "Connection"), startElement=a, startConnector=va, endElement=b,
+                      endConnector=vb)
+    ET.SubElement(root, _q(SSD, "DefaultExperiment"), startTime="0.0", stopTime="5.0")
+    ET.indent(root)
+    return b'<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="utf-8", xml_declaration=False)
+
+
+def build_ssp(fmus: dict, path: Path, parameters: dict | None = None) -> Path:
+    """Write the .ssp archive (SystemStructure.ssd and resources/*.fmu)."""
+    path = Path(path)
+    with zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as z:
+        z.writestr("SystemStructure.ssd", system_structure(fmus, parameters))
+        for fmu in fmus.values():
+            z.write(fmu, f"resources/{Path(fmu).name}")
+    return path
+
+
+def _as_result(times, columns: dict) -> np.ndarray:
+    result = np.zeros(len(times), dtype=[("time", float)] + [(n, float) for n in columns])
+    result["time"] = times
+    for n, v in columns.items():
+        result[n] = v
+    return result
+
+
+def simulate_fmpy(ssp: Path, stop_time=5.0, step_size=1e-3, component="Finger") -> np.ndarray:
+    """Run the .ssp in fmpy's SSP support; returns time and the connectors of `component`.
+
+    fmpy's simulate_ssp applies only the parameter set it is given, so the SSP's
+    own bindings are handed to it here (Real, Integer and Boolean ones; it cannot
+    set Strings).  Its rows carry the time at the start of each step and the values
+    after it: the times are shifted to the end of the step.
+    """
+    from fmpy.ssp.simulation import simulate_ssp
+    from fmpy.ssp.ssd import Parameter, ParameterSet, read_ssd
+
+    pset = ParameterSet(name="bindings")
+    for comp in read_ssd(str(ssp)).system.elements:
+        for binding in comp.parameterBindings:
+            for ps in binding.parameterValues:
+                for p in ps.parameters:
+                    if p.type == "Real":
+                        value = float(p.value)
+                    elif p.type == "Integer":
+                        value = int(p.value)
+                    elif p.type == "Boolean":
+                        value = 1.0 if p.value in ("true", "1") else 0.0
+                    else:
+                        continue
+                    pset.parameters.append(Parameter(name=f"{comp.name}.{p.name}", type=p.type, value=value))
+    rows = simulate_ssp(str(ssp), stop_time=stop_time, step_size=step_size, parameter_set=pset)
+    prefix = component + "."
+    names = [n for n in rows.dtype.names if n.startswith(prefix)]
+    return _as_result(rows["time"] + step_size, {n[len(prefix):]: rows[n] for n in names})
+
+
+def simulate_libcosim(ssp: Path, stop_time=5.0, step_size=1e-3, component="Finger") -> np.ndarray:
+    """Run the .ssp in libcosim (libcosimpy, the 'ssp' extra); returns time and the inputs and outputs
+    of `component` as the engine's time-series observer recorded them (times in s)."""
+    from libcosimpy.CosimEnums import CosimVariableCausality, CosimVariableType
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+
+    log_output_level(CosimLogLevel.WARNING)
+    ns = 1_000_000_000
+    execution = CosimExecution.from_ssp_file(str(ssp), step_size=int(round(step_size * ns)))
+    observer = CosimObserver.create_time_series()
+    execution.add_observer(observer)
+    index = execution.slave_index_from_instance_name(component)
+    io = (CosimVariableCausality.INPUT.value, CosimVariableCausality.OUTPUT.value)
+    refs = {v.name.decode(): v.reference for v in execution.slave_variables(index)
+            if v.causality in io and v.type == CosimVariableType.REAL.value}
+    for ref in refs.values():
+        observer.start_time_series(index, ref, CosimVariableType.REAL)
+    if not execution.simulate_until(int(round(stop_time * ns))):
+        raise RuntimeError("libcosim stopped before the stop time")
+    n = int(round(stop_time / step_size)) + 1
+    columns, times = {}, None
+    for name, ref in refs.items():
+        t, _steps, values = observer.time_series_real_samples(index, ref, from_step=0, sample_count=n)
+        times = np.asarray(t) / ns if times is None else times
+        columns[name] = values
+    return _as_result(times, columns)
+
