@@ -129,3 +129,30 @@ def test_bad_step_size_is_refused(fmus, h):
         host.slave.doStep(currentCommunicationPoint=0.0, communicationStepSize=h)
     assert e.value.status == 2 and "step size" in host.text()
     host.close()
+
+
+def test_fmpy_command_line_runs_the_paper_scenario_from_the_shipped_input_file(fmus, tmp_path):
+    out = tmp_path / "result.csv"
+    fmpy = Path(sys.executable).with_name("fmpy")
+    root = Path(__file__).resolve().parents[1]
+    subprocess.run([str(fmpy), "simulate", str(fmus["Finger"]), "--input-file",
+                    str(root / "examples" / "paper_torques.csv"), "--output-interval", "0.001", "--stop-time", "1.0",
+                    "--output-file", str(out)], check=True, capture_output=True, timeout=120)
+    from finger_fmu.cosim import read_csv
+
+    res = read_csv(out)
+    t, direct = run(T=1.0)
+    np.testing.assert_allclose(res["time"], t, atol=1e-12)
+    np.testing.assert_allclose(res["theta_A[1]"], direct["theta_A"][:, 0], atol=1e-9)
+    np.testing.assert_allclose(res["r_P[3,2]"], direct["r_P"][:, 2, 1], atol=1e-11)
+
+
+def test_inconsistent_string_ratios_are_warned_about_and_run(fmus):
+    host = Host(fmus["Finger"])
+    host.initialize(**{"r_pulley_P[1,2]": 0.006})
+    assert any(status == 1 and "joint pair 1" in m for status, m in host.messages)  # fmi2Warning
+    host.set_named({"tau_A[1]": 1e-3})
+    for k in range(100):
+        host.slave.doStep(currentCommunicationPoint=k * 1e-3, communicationStepSize=1e-3)
+    assert abs(host.get(["e_S[1,1]"])[0]) > 1e-7  # the strings of pair 1 strain
+    host.close()

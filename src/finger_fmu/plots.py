@@ -52,44 +52,37 @@ def fig9_centres_of_mass(res, path: Path) -> Path:
     return _save(fig, path)
 
 
-def fig10_string_extensions(res, path: Path) -> Path:
+def _time_plot(res, path: Path, series, title: str, ylabel: str, ncol=2) -> Path:
+    """One panel over time; series: (column, scale, line style, colour index, label)."""
     plt = _plt()
     t = _col(res, "time")
     fig, ax = plt.subplots(figsize=(8, 4.5))
-    for i in range(3):
-        for j, ls in ((1, "-"), (2, "--")):
-            ax.plot(t, 1e6 * _col(res, f"e_S[{i + 1},{j}]"), ls, color=f"C{i}", label=f"joint pair {i + 1}, string {j}")
-    ax.set(title="Fig. 10: extension in the string-tubes", xlabel="time (s)", ylabel="extension e_S (µm)")
-    ax.legend(fontsize=8, ncol=3)
+    for column, scale, ls, c, label in series:
+        ax.plot(t, scale(_col(res, column)), ls, color=f"C{c}", label=label)
+    ax.set(title=title, xlabel="time (s)", ylabel=ylabel)
+    ax.legend(fontsize=8, ncol=ncol)
     ax.grid(alpha=0.3)
     return _save(fig, path)
+
+
+def fig10_string_extensions(res, path: Path) -> Path:
+    micro = lambda v: 1e6 * v  # noqa: E731
+    series = [(f"e_S[{i + 1},{j}]", micro, ls, i, f"joint pair {i + 1}, string {j}")
+              for i in range(3) for j, ls in ((1, "-"), (2, "--"))]
+    return _time_plot(res, path, series, "Fig. 10: extension in the string-tubes", "extension e_S (µm)", ncol=3)
 
 
 def fig11_joint_angles(res, path: Path) -> Path:
-    plt = _plt()
-    t = _col(res, "time")
-    fig, ax = plt.subplots(figsize=(8, 4.5))
-    for side, label, ls in SIDES:
-        for i in range(3):
-            ax.plot(t, np.degrees(_col(res, f"theta_{side}[{i + 1}]")), ls, color=f"C{i}",
-                    label=f"{label} joint {i + 1}")
-    ax.set(title="Fig. 11: angular trajectories of the active and passive joints", xlabel="time (s)",
-           ylabel="joint angle theta (deg)")
-    ax.legend(fontsize=8, ncol=2)
-    ax.grid(alpha=0.3)
-    return _save(fig, path)
+    series = [(f"theta_{side}[{i + 1}]", np.degrees, ls, i, f"{label} joint {i + 1}")
+              for side, label, ls in SIDES for i in range(3)]
+    return _time_plot(res, path, series, "Fig. 11: angular trajectories of the active and passive joints",
+                      "joint angle theta (deg)")
 
 
 def input_torques(res, path: Path) -> Path:
-    plt = _plt()
-    t = _col(res, "time")
-    fig, ax = plt.subplots(figsize=(8, 4))
-    for i in range(3):
-        ax.plot(t, 1e3 * _col(res, f"tau_A[{i + 1}]"), color=f"C{i}", label=f"tau_A[{i + 1}] (eq. {7 + i})")
-    ax.set(title="Torques applied at the active joints", xlabel="time (s)", ylabel="torque (mN m)")
-    ax.legend()
-    ax.grid(alpha=0.3)
-    return _save(fig, path)
+    milli = lambda v: 1e3 * v  # noqa: E731
+    series = [(f"tau_A[{i + 1}]", milli, "-", i, f"tau_A[{i + 1}] (eq. {7 + i})") for i in range(3)]
+    return _time_plot(res, path, series, "Torques applied at the active joints", "torque (mN m)", ncol=1)
 
 
 def joint_reactions(res, path: Path) -> Path:
