@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TorqueProfile" guid="{3cd586ba-e360-5161-8f0a-047d70a32c69}" generationTool="finger-fmu 0.1.0 (PythonFMU)" variableNamingConvention="structured" description="Prescribed joint torques tau[1..3]: sine (default: the paper's eqs 7-9), step, ramp or table" author="finger-fmu" license="MIT" version="0.1.0">
-  <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="false" canSerializeFMUstate="false" modelIdentifier="TorqueProfile" canNotUseMemoryManagementFunctions="true" />
+<fmiModelDescription fmiVersion="2.0" modelName="TorqueProfile" guid="{a8a11a47-0370-5a39-84f4-c94dab3c5614}" generationTool="finger-fmu 0.1.0 (PythonFMU)" variableNamingConvention="structured" description="Prescribed joint torques tau[1..3]: sine (default: the paper's eqs 7-9), step, ramp or table" author="finger-fmu" license="MIT" version="0.1.0">
+  <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="TorqueProfile" canNotUseMemoryManagementFunctions="true" />
   <UnitDefinitions>
     <Unit name="Hz">
       <BaseUnit s="-1" />

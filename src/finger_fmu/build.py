@@ -124,7 +124,8 @@ def build_fmu(slave_module: str, fmu_name: str, dest: Path, description_dir: Pat
         source = (PACKAGE_DIR / f"{slave_module}.py").read_text()
         script = tmp / f"{fmu_name.lower()}_{tag}.py"
         script.write_text(re.sub(r"^from \.", f"from {vendored}.", source, flags=re.M))
-        fmu = FmuBuilder.build_FMU(script, dest=dest / f"{fmu_name}.fmu", project_files=[tmp / vendored])
+        fmu = FmuBuilder.build_FMU(script, dest=dest / f"{fmu_name}.fmu", project_files=[tmp / vendored],
+                                   canGetAndSetFMUstate=True, canSerializeFMUstate=True)
     with zipfile.ZipFile(fmu) as z:
         xml = complete_model_description(z.read("modelDescription.xml"))
     _replace_model_description(Path(fmu), xml)

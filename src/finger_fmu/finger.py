@@ -191,8 +191,14 @@ class FingerPair:
         return np.float64(self.time).tobytes() + self.x.tobytes() + self.quad.tobytes() + self.u.tobytes() \
             + self.work.tobytes()
 
+    @staticmethod
+    def state_size() -> int:
+        """Bytes of get_state()."""
+        return 8 * (1 + NX + NQUAD + NU) + LIB.work_size
+
     def set_state(self, blob: bytes) -> None:
-        n = 8 * (1 + NX + NQUAD + NU) + self.work.size
+        """Continue from a get_state() of a FingerPair with the same parameters."""
+        n = self.state_size()
         if len(blob) != n:
             raise ValueError(f"state of {len(blob)} bytes, expected {n}")
         a = np.frombuffer(blob, dtype=np.float64, count=1 + NX + NQUAD + NU)

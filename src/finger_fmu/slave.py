@@ -7,12 +7,15 @@ logged through the FMI logger and the step is refused (fmi2Discard).
 """
 from __future__ import annotations
 
+import json
 import math
+import struct
 
 import numpy as np
 from pythonfmu import Boolean, DefaultExperiment, Fmi2Causality, Fmi2Slave, Fmi2Variability, Real
 from pythonfmu.enums import Fmi2Status
 
+from .core import LIB
 from .finger import OUTPUTS, FingerPair, StepError
 from .fmi_variables import UnitReal
 from .params import PARAMETERS, FingerParams, element_names
@@ -188,6 +191,12 @@ class Finger(Fmi2Slave):
             self.log(f"doStep refused: communication step size {step_size} must be a finite number > 0",
                      Fmi2Status.error)
             return False
+        largest = LIB.max_steps * float(self.params["h_max"])
+        if step_size > largest:
+            self.log(f"doStep refused: communication step size {step_size} s is larger than one call can take "
+                     f"({LIB.max_steps} internal steps of at most h_max = {float(self.params['h_max'])} s = "
+                     f"{largest} s); split it into smaller steps", Fmi2Status.error)
+            return False
         if self.bad_inputs:
             bad = ", ".join(f"{n} = {v}" for n, v in self.bad_inputs.items())
             self.log(f"doStep refused: non-finite input {bad}; set finite values and step again", Fmi2Status.error)
@@ -200,3 +209,50 @@ class Finger(Fmi2Slave):
             return False
         self._store_outputs()
         return True
+
+    # -- FMU state: everything, the integrator's own history included -------------
+    STATE_MAGIC = b"FINGERFMU-STATE-1"
+
+    def _get_fmu_state(self):
+        return {"params": {k: v.tolist() for k, v in self.params.values.items()}, "initialized": self.initialized,
+                "failed": self.failed, "start_time": self.start_time, "bad_inputs": dict(self.bad_inputs),
+                "model": self.model.get_state()}
+
+    def _set_fmu_state(self, state):
+        if "invalid" in state:
+            self.log(f"fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: {state['invalid']}; the state is kept",
+                     Fmi2Status.error)
+            return
+        params = FingerParams(**state["params"])
+        if any(not np.array_equal(params[k], self.params[k]) for k in params.values):
+            self.params = params
+            self.model = FingerPair(params)
+        self.model.set_state(state["model"])
+        self.initialized, self.failed = state["initialized"], state["failed"]
+        self.start_time, self.bad_inputs = state["start_time"], dict(state["bad_inputs"])
+        self._params_changed = False
+        for vr, var in self.vars.items():
+            if self._values[vr] is not None and vr < self._first_output:
+                self._values[vr] = float(var.getter())
+        self._store_outputs()
+
+    @staticmethod
+    def _fmu_state_to_bytes(state) -> bytes:
+        header = json.dumps({k: v for k, v in state.items() if k != "model"}).encode()
+        return Finger.STATE_MAGIC + struct.pack("<Q", len(header)) + header + state["model"]
+
+    @staticmethod
+    def _fmu_state_from_bytes(data: bytes):
+        """The state, or {'invalid': why} (raising here would be fmi2Fatal)."""
+        n = len(Finger.STATE_MAGIC)
+        if data[:n] != Finger.STATE_MAGIC or len(data) < n + 8:
+            return {"invalid": "the bytes are not a serialized Finger state"}
+        size = struct.unpack("<Q", data[n:n + 8])[0]
+        try:
+            state = json.loads(data[n + 8:n + 8 + size].decode())
+        except ValueError as e:
+            return {"invalid": f"the serialized Finger state is damaged ({e})"}
+        state["model"] = bytes(data[n + 8 + size:])
+        if len(state["model"]) != FingerPair.state_size():
+            return {"invalid": "the serialized Finger state has the wrong size (another version of Finger.fmu?)"}
+        return state

@@ -13,6 +13,7 @@ Knows nothing of the finger: the two FMUs meet only through their variables.
 """
 from __future__ import annotations
 
+import json
 import math
 
 import numpy as np
@@ -167,3 +168,25 @@ class TorqueProfile(Fmi2Slave):
         self.time = current_time + step_size
         self.tau = [p.value(self.time) for p in self.profiles]
         return True
+
+    # -- FMU state: parameters, time and outputs (JSON, the pythonfmu default serialization) --
+    def _get_fmu_state(self):
+        return {"kind": list(self.kind), "values": {k: list(v) for k, v in self.values.items()},
+                "table": list(self.table), "time": self.time, "initialized": self.initialized}
+
+    def _set_fmu_state(self, state):
+        try:
+            self.kind, self.table = list(state["kind"]), list(state["table"])
+            self.values = {k: list(v) for k, v in state["values"].items()}
+            self.time, self.initialized = float(state["time"]), bool(state["initialized"])
+        except (KeyError, TypeError, ValueError) as e:
+            self.log(f"fmi2SetFMUstate refused: not a TorqueProfile state ({e!r})", Fmi2Status.error)
+            return
+        self._build()
+
+    @staticmethod
+    def _fmu_state_from_bytes(data: bytes):
+        try:
+            return json.loads(bytes(data).decode())
+        except ValueError as e:  # raising here would be fmi2Fatal: _set_fmu_state reports it
+            return {"invalid": str(e)}

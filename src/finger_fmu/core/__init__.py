@@ -25,7 +25,8 @@ X_THETA = [NB * 12 + j for j in range(NJ)]
 X_V = [NQ + 6 * b for b in range(NB)]
 X_W = [NQ + 6 * b + 3 for b in range(NB)]
 
-FP_ERRORS = {-1: "the integrator step size fell below its minimum", -2: "the state became non-finite"}
+FP_ERRORS = {-1: "the integrator step size fell below its minimum", -2: "the state became non-finite",
+             -3: "the integrator needed more internal steps than one communication step may take"}
 
 _d = ctypes.c_double
 
@@ -78,6 +79,7 @@ def _load() -> ctypes.CDLL:
         if want is not None and got != want:
             raise ImportError(f"finger core layout mismatch: library {list(sizes)}, binding {expected}")
     lib.work_size = int(sizes[4])
+    lib.max_steps = int(lib.fp_max_steps())
     return lib
 
 

@@ -26,7 +26,10 @@ static const double SD_A[5][5] = {
 /* b - b_hat, with b the last row of A and b_hat = (59/48, -17/96, 225/32, -85/12, 0) */
 static const double SD_E[5] = {-3.0 / 16.0, -27.0 / 32.0, 25.0 / 32.0, 0.0, 0.25};
 
-enum { FP_OK = 0, FP_ERR_STEP_TOO_SMALL = -1, FP_ERR_NONFINITE = -2 };
+enum { FP_OK = 0, FP_ERR_STEP_TOO_SMALL = -1, FP_ERR_NONFINITE = -2, FP_ERR_TOO_MANY_STEPS = -3 };
+
+/* Internal steps (accepted or not) one communication step may take before it is refused. */
+#define FP_MAX_STEPS 20000
 
 static void sd_jacobian(const fp_params *p, fp_work *w, const double *x, const double *u)
 {
@@ -258,7 +261,8 @@ EXPORT int fp_advance(const fp_params *p, fp_work *w, double *x, double *quad, d
     double remaining = H;
     if (w->h <= 0.0) w->h = fmin(1e-4, H);
     int jac_here = 0; /* the Jacobian was taken at xa */
-    while (remaining > 0.0) {
+    for (long attempts = 0; remaining > 0.0; attempts++) {
+        if (attempts >= FP_MAX_STEPS) return FP_ERR_TOO_MANY_STEPS;
         double h_want = fmin(w->h, p->h_max);
         double n = ceil(remaining / h_want * (1.0 - 1e-12));
         double h = n <= 1.0 ? remaining : remaining / n;
@@ -291,6 +295,8 @@ EXPORT int fp_advance(const fp_params *p, fp_work *w, double *x, double *quad, d
     if (out) fp_outputs(p, x, quad, u, out);
     return FP_OK;
 }
+
+EXPORT int fp_max_steps(void) { return FP_MAX_STEPS; }
 
 EXPORT void fp_stats(const fp_work *w, long *out)
 {
