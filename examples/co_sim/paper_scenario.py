@@ -5,12 +5,14 @@
 Connects TorqueProfile.tau[i] -> Finger.tau_A[i] (eqs 7-9 are the profile's
 defaults), steps both FMUs at a fixed communication step, writes every input
 and output of the finger to result.csv and the paper's figures (9-11) plus
-torques, joint reactions and the power bookkeeping as PNG.
+torques, joint reactions and the power bookkeeping as PNG, and the animation
+(finger.wrl, finger.x3d, finger.html with X3DOM, finger.gif; `npm ci --prefix
+viewer` first, for the HTML viewer).
 """
 import argparse
 from pathlib import Path
 
-from finger_fmu import cosim, plots
+from finger_fmu import animation, cosim, plots
 
 
 def main(argv=None):
@@ -28,12 +30,15 @@ def main(argv=None):
     a.out.mkdir(parents=True, exist_ok=True)
     cosim.write_csv(result, a.out / "result.csv")
     figures = plots.plot_all(result, a.out)
+    animations = animation.export_all(result, a.out)
     th = [result[f"theta_{s}[1]"][-1] for s in "AP"]
     print(f"co-simulated {a.stop:g} s at a communication step of {a.step:g} s "
           f"({len(result) - 1} steps); final theta_A[1] = {th[0]:.6f} rad, theta_P[1] = {th[1]:.6f} rad")
     print(f"results: {a.out / 'result.csv'}")
     for f in figures:
         print(f"figure:  {f}")
+    for f in animations:
+        print(f"animation: {f}")
 
 
 if __name__ == "__main__":

@@ -1,5 +1,6 @@
-"""`finger-fmu`: build the FMUs (a thin command line; the work is in the modules)."""
+"""`finger-fmu`: build the FMUs, animate a result (a thin command line; the work is in the modules)."""
 import argparse
+from pathlib import Path
 
 
 def main(argv=None):
@@ -9,11 +10,27 @@ def main(argv=None):
     b.add_argument("--dest", default="build", help="folder for the FMUs (default: build)")
     b.add_argument("--model-description", default="modeldescription",
                    help="folder for the shipped modelDescription files (default: modeldescription)")
+    an = sub.add_parser("animate", help="VRML97, X3D, offline HTML viewer (X3DOM) and GIF of a result CSV")
+    an.add_argument("result", type=Path, help="result CSV (finger_fmu.cosim.write_csv or `fmpy simulate`)")
+    an.add_argument("--out", type=Path, help="folder for the files (default: the CSV's folder)")
+    an.add_argument("--rate", type=float, default=50.0, help="keys per second of simulated time (default 50)")
+    an.add_argument("--speed", type=float, default=1.0,
+                    help="simulated seconds per second of play (default 1 = real time)")
+    an.add_argument("--viewer-dir", type=Path,
+                    help="folder with x3dom.js and x3dom.css, or with node_modules/x3dom "
+                         "(default: $FINGER_FMU_X3DOM, else ./viewer after `npm ci --prefix viewer`)")
     a = ap.parse_args(argv)
     if a.command == "build":
         from .build import build_all
 
         for path in build_all(a.dest, a.model_description):
+            print(path)
+    elif a.command == "animate":
+        from .animation import export_all
+        from .cosim import read_csv
+
+        out = a.out or a.result.parent
+        for path in export_all(read_csv(a.result), out, rate=a.rate, speed=a.speed, viewer_dir=a.viewer_dir):
             print(path)
 
 

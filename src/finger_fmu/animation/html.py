@@ -1,0 +1,69 @@
+"""A self-contained HTML page that plays the X3D scene with X3DOM, offline.
+
+The scene is inline (a browser does not fetch an .x3d beside a file:// page); the page loads
+x3dom.js and x3dom.css from its own folder.  `finger.html?t=1.25` pauses at simulated time
+1.25 s (the clock is disabled and every interpolator set to that fraction); without `t` the
+animation loops.
+"""
+from __future__ import annotations
+
+import json
+import xml.etree.ElementTree as ET
+from string import Template
+
+from .scene import TITLE, Scene, legend
+from .x3d import scene_element
+
+X3DOM_FILES = ("x3dom.js", "x3dom.css")
+MISSING_X3DOM = ("X3DOM (x3dom.js, x3dom.css) was not found beside this page: run `npm ci --prefix viewer` "
+                 "and export again")
+
+PAGE = Template("""<!DOCTYPE html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<title>$title</title>
+<link rel="stylesheet" href="x3dom.css">
+<style>
+html, body { margin: 0; height: 100%; overflow: hidden; background: #fff; color: #333; font: 14px sans-serif; }
+x3d { display: block; width: 100%; height: 100%; border: none; }
+#caption { position: absolute; left: 0.6em; top: 0.4em; z-index: 10; }
+</style>
+</head>
+<body>
+<div id="caption">$title: $legend. <span id="state"></span></div>
+<x3d id="view" showProgress="false">
+$scene
+</x3d>
+<script src="x3dom.js"></script>
+<script>
+(function (clip) {
+  var state = document.getElementById("state");
+  var t = parseFloat(new URLSearchParams(window.location.search).get("t"));
+  if (typeof x3dom === "undefined") {
+    state.textContent = clip.missing;
+  } else if (isNaN(t)) {
+    state.textContent = "Playing " + clip.start + " to " + (clip.start + clip.duration) + " s in a loop at " +
+      clip.speed + " x real time (finger.html?t=SECONDS pauses at that time).";
+  } else {
+    var fraction = Math.min(Math.max((t - clip.start) / clip.duration, 0), 1);
+    document.querySelector("TimeSensor").setAttribute("enabled", "false");
+    x3dom.runtime.ready = function () {
+      document.querySelectorAll("PositionInterpolator, OrientationInterpolator").forEach(function (n) {
+        n.setAttribute("set_fraction", String(fraction));
+      });
+    };
+    state.textContent = "Paused at t = " + (clip.start + fraction * clip.duration) + " s.";
+  }
+})($clip);
+</script>
+</body>
+</html>
+""")
+
+
+def html(scene: Scene) -> str:
+    """The page's text."""
+    clip = {"start": scene.start, "duration": scene.duration, "speed": scene.speed, "missing": MISSING_X3DOM}
+    return PAGE.substitute(title=TITLE, legend=legend(), clip=json.dumps(clip),
+                           scene=ET.tostring(scene_element(scene), encoding="unicode", method="html"))

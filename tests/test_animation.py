@@ -1,0 +1,362 @@
+"""The animation (issue 4): pose math of the keys, the joints of the exported poses, the VRML97 and
+X3D files read by independent readers (pyvrml97, x3d.py), the offline X3DOM page in headless Chromium."""
+import re
+import subprocess
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import numpy as np
+import pytest
+from conftest import run
+from PIL import Image
+from scipy.spatial.transform import Rotation
+
+from finger_fmu import cosim
+from finger_fmu.animation import X3domMissing, export_all, find_x3dom, sample
+from finger_fmu.animation.keys import LINKS, joint_points, link_sizes, rotation_matrix
+from finger_fmu.animation.scene import COLOURS, FIELD_OF_VIEW, build
+from finger_fmu.animation.vrml import vrml
+from finger_fmu.animation.x3d import x3d
+from finger_fmu.cli import main
+from finger_fmu.params import FingerParams
+
+ROOT = Path(__file__).resolve().parents[1]
+CHROMIUM = Path("/usr/bin/chromium")
+POSE_BLOCKS = ("r_A", "r_P", "rot_A", "rot_P")
+
+
+def as_result(times, out, rows=slice(None)):
+    """The model's run (conftest.run) as a result: a structured array with the FMU's variable names."""
+    columns = {"time": times}
+    for block in POSE_BLOCKS:
+        for idx in np.ndindex(out[block].shape[1:]):
+            columns[f"{block}[{','.join(str(i + 1) for i in idx)}]"] = out[block][(slice(None),) + idx]
+    result = np.zeros(len(times), dtype=[(n, float) for n in columns])
+    for name, values in columns.items():
+        result[name] = values
+    return result[rows]
+
+
+@pytest.fixture(scope="module")
+def paper():
+    """The paper scenario, 5 s: rot_A[1] passes pi after 3.7 s, so the FMU's axis of link 1 flips."""
+    return as_result(*run(T=5.0))
+
+
+@pytest.fixture(scope="module")
+def keys(paper):
+    return sample(paper)
+
+
+@pytest.fixture(scope="module")
+def viewer():
+    try:
+        return find_x3dom(ROOT / "viewer")
+    except FileNotFoundError as e:
+        pytest.fail(str(e))
+
+
+def link_rows(result, rows, link):
+    """Centre of mass (n, 3) and axis-angle (n, 4) of link 'A1'.. in result rows."""
+    side, i = link
+    return (np.column_stack([result[f"r_{side}[{i},{k}]"][rows] for k in (1, 2, 3)]),
+            np.column_stack([result[f"rot_{side}[{i},{k}]"][rows] for k in (1, 2, 3, 4)]))
+
+
+# (a) pose math
+
+
+def test_keys_are_the_link_rotations_without_flips(paper, keys):
+    rows = np.searchsorted(paper["time"], keys.time)
+    np.testing.assert_array_equal(paper["time"][rows], keys.time)
+    np.testing.assert_allclose(np.diff(keys.time), 0.02, atol=1e-12)  # 50 keys per simulated second
+    assert keys.time[-1] == 5.0
+    fmu_axis_flips = 0
+    for j, link in enumerate(LINKS):
+        r, rot = link_rows(paper, rows, link)
+        np.testing.assert_array_equal(keys.position[j], r)
+        fmu_axis_flips += np.count_nonzero(np.sum(rot[1:, :3] * rot[:-1, :3], axis=1) < 0.0)
+        key = keys.rotation[j]
+        np.testing.assert_allclose(np.linalg.norm(key[:, :3], axis=1), 1.0, atol=1e-12)
+        expected = Rotation.from_rotvec(rot[:, :3] * rot[:, 3:]).as_matrix()
+        np.testing.assert_allclose(Rotation.from_rotvec(key[:, :3] * key[:, 3:]).as_matrix(), expected, atol=1e-9)
+        np.testing.assert_allclose(rotation_matrix(key), expected, atol=1e-9)
+        q = np.column_stack([np.cos(key[:, 3] / 2), np.sin(key[:, 3] / 2)[:, None] * key[:, :3]])
+        dots = np.sum(q[1:] * q[:-1], axis=1)
+        assert dots.min() >= 0.0
+        # each step between keys is far from the half turn where the short way (slerp) is ambiguous
+        assert 2 * np.arccos(min(dots.min(), 1.0)) < 0.5
+    assert fmu_axis_flips > 0  # the FMU's axis flips (angle through pi); the keys' do not
+
+
+def test_a_turn_past_pi_keeps_its_axis_and_the_identity_gets_the_joint_axis():
+    t = np.linspace(0.0, 1.0, 101)
+    phi = 1.5 * np.pi * t  # about +z; written as the FMU does: angle in [0, pi], axis -z past pi
+    rot = (0 * t, 0 * t, np.where(phi <= np.pi, 1.0, -1.0), np.where(phi <= np.pi, phi, 2 * np.pi - phi))
+    result = {"time": t}  # a mapping works as a result too
+    for side, i in LINKS:
+        result |= {f"rot_{side}[{i},{k}]": v for k, v in enumerate(rot, 1)}
+        result |= {f"r_{side}[{i},{k}]": 0 * t for k in (1, 2, 3)}
+    keys = sample(result, rate=100.0)
+    assert len(keys.time) == 101
+    np.testing.assert_allclose(keys.rotation[..., :3], np.broadcast_to([0.0, 0.0, 1.0], (6, 101, 3)), atol=1e-15)
+    np.testing.assert_allclose(keys.rotation[..., 3], np.broadcast_to(phi, (6, 101)), atol=1e-12)
+
+
+def test_keys_take_the_rows_nearest_to_the_rate_and_the_last_row(paper):
+    keys = sample(paper[:1001], rate=3.0)  # 0 to 1 s
+    np.testing.assert_allclose(keys.time, [0.0, 0.333, 0.667, 1.0], atol=1e-12)
+    with pytest.raises(ValueError, match="positive time"):
+        sample(paper[:1])
+
+
+# (b) the joints of the exported poses
+
+
+def test_joint_points_of_the_poses_meet_within_the_joint_compliance(keys):
+    p = FingerParams()
+    sizes = link_sizes(p)
+    gaps = []
+    for side in "AP":
+        previous = np.broadcast_to(p[f"r_base_{side}"], keys.position.shape[1:])  # joint 1 at the base
+        for i in (1, 2, 3):
+            j = LINKS.index(f"{side}{i}")
+            R = Rotation.from_rotvec(keys.rotation[j, :, :3] * keys.rotation[j, :, 3:])
+            half = np.array([0.5 * sizes[j, 0], 0.0, 0.0])
+            proximal, distal = keys.position[j] - R.apply(half), keys.position[j] + R.apply(half)
+            np.testing.assert_allclose(joint_points(keys, p)[j], np.stack([proximal, distal], axis=1), atol=1e-12)
+            gaps.append(np.linalg.norm(proximal - previous, axis=1).max())
+            previous = distal
+    assert max(gaps) < 1e-5, gaps  # m, the translational couplings' compliance
+
+
+# (c) VRML97
+
+
+def has_event(node, name: str, out: bool) -> bool:
+    """Whether pyvrml97's definition of node has eventOut (out) / eventIn `name` (or the exposedField)."""
+    event = getattr(type(node), name, None)
+    if event is not None and getattr(event, "direction", None) == int(out):
+        return True
+    base = re.sub(r"_changed$", "", name) if out else re.sub(r"^set_", "", name)
+    return getattr(getattr(type(node), base, None), "exposure", 0) == 1
+
+
+@pytest.fixture(scope="module")
+def scene(keys):
+    return build(keys, speed=2.0)
+
+
+def test_vrml97_reads_back_in_an_independent_parser(scene, keys):
+    from vrml.vrml97 import parser  # pyvrml97
+
+    text = vrml(scene)
+    assert text.startswith("#VRML V2.0 utf8\n")
+    ok, (_, world, _), consumed = parser.buildParser().parse(text)  # raises on a syntax, node or field error
+    assert ok and consumed == len(text)
+    defs = {n.DEF: n for n in world.children if n.DEF}
+    clock = defs["CLOCK"]
+    assert clock.loop and clock.cycleInterval == pytest.approx(keys.duration / 2.0)
+    sizes, colours = link_sizes(), {}
+    for j, link in enumerate(LINKS):
+        transform, pos, rot = defs[link], defs[f"{link}_POS"], defs[f"{link}_ROT"]
+        assert len(pos.key) == len(pos.keyValue) == len(rot.key) == len(rot.keyValue) == len(keys.time)
+        np.testing.assert_allclose(pos.key, keys.fraction, atol=1e-9)
+        np.testing.assert_allclose(rot.key, keys.fraction, atol=1e-9)
+        np.testing.assert_allclose(pos.keyValue, keys.position[j], atol=1e-9)
+        np.testing.assert_allclose(rot.keyValue, keys.rotation[j], atol=1e-8)
+        np.testing.assert_allclose(transform.translation, keys.position[j, 0], rtol=1e-7)
+        box = transform.children[0]
+        np.testing.assert_allclose(box.geometry.size, sizes[j], rtol=1e-7)  # pyvrml97: SFVec3f in float32
+        colours.setdefault(link[0], tuple(box.appearance.material.diffuseColor))
+    assert colours == {s: pytest.approx(c) for s, c in COLOURS.items()} and colours["A"] != colours["P"]
+    routes = {(r.source.DEF, r.sourceField, r.destination.DEF, r.destinationField) for r in world.routes}
+    assert len(routes) == len(world.routes) == 4 * len(LINKS)
+    for r in world.routes:
+        assert defs[r.source.DEF] is r.source and defs[r.destination.DEF] is r.destination
+        assert has_event(r.source, r.sourceField, out=True) and has_event(r.destination, r.destinationField, out=False)
+    for link in LINKS:
+        assert {("CLOCK", "fraction_changed", f"{link}_{k}", "set_fraction") for k in ("POS", "ROT")} <= routes
+        assert {(f"{link}_POS", "value_changed", link, "set_translation"),
+                (f"{link}_ROT", "value_changed", link, "set_rotation")} <= routes
+    # the Viewpoint (looking along -z) sees every joint at every key
+    viewpoint = next(n for n in world.children if type(n).__name__ == "Viewpoint")
+    points = joint_points(keys).reshape(-1, 3)
+    reach = (viewpoint.position[2] - points[:, 2]) * np.tan(viewpoint.fieldOfView / 2)
+    assert np.all(np.abs(points[:, :2] - viewpoint.position[:2]) <= reach[:, None])
+
+
+# (d) X3D
+
+
+def typed(text: str, kind: str):
+    """An X3D XML attribute as the Python value x3d.py expects for field type `kind`."""
+    if kind == "SFBool":
+        assert text in ("true", "false")
+        return text == "true"
+    if kind == "SFString":
+        return text
+    if kind == "MFString":
+        return re.findall(r'"((?:[^"\\]|\\.)*)"', text)
+    numbers = [float(x) for x in re.split(r"[\s,]+", text.strip())]
+    if kind in ("SFFloat", "SFTime"):
+        (number,) = numbers
+        return number
+    if kind.startswith("SF"):
+        return tuple(numbers)
+    if kind == "MFFloat":
+        return numbers
+    width = {"MFVec3f": 3, "MFColor": 3, "MFRotation": 4}[kind]
+    assert len(numbers) % width == 0
+    return [tuple(numbers[k:k + width]) for k in range(0, len(numbers), width)]
+
+
+def check_with_the_x3d_object_model(element, X) -> None:
+    """Every element a node of x3d.py (the X3D Unified Object Model), every attribute a field of it whose
+    value x3d.py accepts for its type, every child element in a node field of its parent."""
+    cls = getattr(X, element.tag)
+    kinds = {name: kind.__name__ for name, _, kind, *_ in cls.FIELD_DECLARATIONS()}
+    cls(**{name: typed(v, kinds[name]) for name, v in element.attrib.items()})  # raises X3DTypeError, X3DValueError
+    for child in element:
+        if child.tag != "ROUTE":
+            assert kinds[getattr(X, child.tag).CONTAINERFIELD_DEFAULT()] in ("SFNode", "MFNode")
+        check_with_the_x3d_object_model(child, X)
+
+
+def test_x3d_is_the_same_scene_and_valid_for_the_x3d_object_model(scene, keys):
+    from x3d import x3d as X  # x3d.py, the X3D Python Scene Access Interface Library
+
+    text = x3d(scene)
+    assert text.startswith('<?xml version="1.0" encoding="UTF-8"?>\n<!DOCTYPE X3D PUBLIC "ISO//Web3D//DTD X3D 3.3//EN"')
+    root = ET.fromstring(text)
+    assert root.tag == "X3D" and root.get("profile") == "Interchange" and root.get("version") == "3.3"
+    (world,) = root.findall("Scene")
+    check_with_the_x3d_object_model(world, X)
+    defs = {e.get("DEF"): e for e in world.iter() if e.get("DEF")}
+    assert defs["CLOCK"].tag == "TimeSensor" and defs["CLOCK"].get("loop") == "true"
+    assert float(defs["CLOCK"].get("cycleInterval")) == pytest.approx(keys.duration / 2.0)
+    for j, link in enumerate(LINKS):
+        assert defs[link].tag == "Transform"
+        for kind, tag, values in (("POS", "PositionInterpolator", keys.position[j]),
+                                  ("ROT", "OrientationInterpolator", keys.rotation[j])):
+            e = defs[f"{link}_{kind}"]
+            assert e.tag == tag
+            np.testing.assert_allclose(typed(e.get("key"), "MFFloat"), keys.fraction, atol=1e-9)
+            np.testing.assert_allclose(typed(e.get("keyValue"), "MFVec3f" if kind == "POS" else "MFRotation"), values,
+                                       atol=1e-8)
+    routes = [(r.get("fromNode"), r.get("fromField"), r.get("toNode"), r.get("toField")) for r in world.iter("ROUTE")]
+    assert all(r[0] in defs and r[2] in defs for r in routes)
+    # the ROUTEs are those of the .wrl (whose fields pyvrml97 checked): the nodes are VRML97's in both
+    assert sorted(routes) == sorted(re.findall(r"^ROUTE (\w+)\.(\w+) TO (\w+)\.(\w+)$", vrml(scene), re.M))
+
+
+# export_all, the command line, where X3DOM comes from
+
+
+@pytest.fixture(scope="module")
+def exported(paper, viewer, tmp_path_factory):
+    """export_all of the first 2 s of the paper scenario: (result, folder, paths)."""
+    out = tmp_path_factory.mktemp("animation")
+    return paper[:2001], out, export_all(paper[:2001], out, viewer_dir=viewer)
+
+
+def test_export_all_writes_every_file(exported):
+    _, out, paths = exported
+    names = ["finger.wrl", "finger.x3d", "finger.html", "x3dom.js", "x3dom.css", "finger.gif"]
+    assert paths == [out / n for n in names] and all(p.stat().st_size > 0 for p in paths)
+    assert "X3DOM 1.8.3" in (out / "x3dom.js").read_text()[:200]
+    page = (out / "finger.html").read_text()
+    assert not re.search(r"""(src|href)\s*=\s*["']?(https?:)?//""", page)  # nothing from the network
+    gif = Image.open(out / "finger.gif")
+    assert gif.n_frames == 51 and gif.info["duration"] == 40  # 2 s at 25 frames per second, real time
+    frame = np.asarray(gif.convert("RGB"), dtype=int)
+    assert all(colour_mask(frame, side).sum() > 200 for side in "AP")
+
+
+def test_without_x3dom_the_rest_is_written_and_the_warning_says_how_to_get_it(paper, tmp_path):
+    with pytest.warns(X3domMissing, match=r"npm ci --prefix viewer"):
+        paths = export_all(paper[:101], tmp_path, viewer_dir=tmp_path / "nowhere")
+    assert [p.name for p in paths] == ["finger.wrl", "finger.x3d", "finger.html", "finger.gif"]
+    assert not (tmp_path / "x3dom.js").exists()
+
+
+def test_x3dom_is_found_from_the_environment_then_the_working_directory(viewer, tmp_path, monkeypatch):
+    monkeypatch.setenv("FINGER_FMU_X3DOM", str(viewer))
+    monkeypatch.chdir(tmp_path)
+    assert find_x3dom() == viewer
+    monkeypatch.delenv("FINGER_FMU_X3DOM")
+    with pytest.raises(FileNotFoundError, match=r"npm ci --prefix viewer"):
+        find_x3dom()
+    monkeypatch.chdir(ROOT)
+    assert find_x3dom() == ROOT / "viewer" / "node_modules" / "x3dom"
+
+
+def test_command_line_animates_a_result_csv(paper, viewer, tmp_path, capsys):
+    csv = tmp_path / "result.csv"
+    cosim.write_csv(paper[:301], csv)
+    main(["animate", str(csv), "--out", str(tmp_path / "anim"), "--rate", "20", "--speed", "0.5",
+          "--viewer-dir", str(viewer.parents[1])])  # viewer/, holding node_modules/x3dom
+    printed = capsys.readouterr().out.split()
+    assert printed == [str(tmp_path / "anim" / n) for n in
+                       ("finger.wrl", "finger.x3d", "finger.html", "x3dom.js", "x3dom.css", "finger.gif")]
+    root = ET.parse(tmp_path / "anim" / "finger.x3d").getroot()
+    clock = root.find(".//TimeSensor")
+    assert float(clock.get("cycleInterval")) == pytest.approx(0.6)  # 0.3 s at half speed
+    assert len(typed(root.find(".//PositionInterpolator").get("key"), "MFFloat")) == 7  # 20 keys/s over 0.3 s
+
+
+# (e) the page in a real browser
+
+
+def colour_mask(image: np.ndarray, side: str) -> np.ndarray:
+    """Pixels (RGB 0-255) of side's colour: red well above blue (orange) or blue well above red."""
+    sign = np.sign(COLOURS[side][0] - COLOURS[side][2])
+    return sign * (image[..., 0] - image[..., 2]) > 80
+
+
+def screenshot(page: Path, t: float, tmp_path: Path) -> np.ndarray:
+    png, profile = tmp_path / f"t{t:g}.png", tmp_path / f"profile{t:g}"
+    command = [str(CHROMIUM), "--headless", "--no-sandbox", "--disable-gpu", "--use-angle=swiftshader",
+               "--enable-unsafe-swiftshader", "--disable-quic", "--no-first-run", "--disable-background-networking",
+               "--disable-component-update", "--disable-sync", "--host-resolver-rules=MAP * ~NOTFOUND",
+               f"--user-data-dir={profile}", f"--screenshot={png}", "--window-size=800,600",
+               "--virtual-time-budget=4000", f"{page.as_uri()}?t={t:g}"]
+    done = subprocess.run(command, capture_output=True, text=True, timeout=60)
+    assert png.is_file(), done.stderr[-2000:]
+    return np.asarray(Image.open(png).convert("RGB"), dtype=int)
+
+
+def pixel_of(points: np.ndarray, viewpoint: np.ndarray, size=(800, 600)) -> np.ndarray:
+    """Where inertial points land on the canvas (x right, y down, px); fieldOfView spans the height."""
+    scale = 0.5 * size[1] / ((viewpoint[2] - points[..., 2]) * np.tan(FIELD_OF_VIEW / 2))
+    return np.stack([0.5 * size[0] + scale * (points[..., 0] - viewpoint[0]),
+                     0.5 * size[1] - scale * (points[..., 1] - viewpoint[1])], axis=-1)
+
+
+@pytest.mark.skipif(not CHROMIUM.exists(), reason="needs Debian's chromium at /usr/bin/chromium "
+                                                   "(apt-get install -y chromium)")
+def test_the_page_renders_both_fingers_offline_and_pauses_at_t(exported, tmp_path):
+    result, out, _ = exported
+    keys = sample(result)
+    viewpoint = np.array(typed(ET.parse(out / "finger.x3d").getroot().find(".//Viewpoint").get("position"), "SFVec3f"))
+    lengths = link_sizes()[:, 0]
+
+    def expected_centre(side, t):  # px: the links' centres of mass on the canvas, weighted by their length
+        links = [j for j, link in enumerate(LINKS) if link[0] == side]
+        centres = pixel_of(keys.position[links, np.searchsorted(keys.time, t)], viewpoint)
+        return np.average(centres, axis=0, weights=lengths[links])
+
+    images, seen = {}, {}
+    for t in (0.5, 1.5):
+        images[t] = screenshot(out / "finger.html", t, tmp_path)
+        assert images[t].shape == (600, 800, 3) and images[t].reshape(-1, 3).std(axis=0).max() > 10  # not blank
+        for side in "AP":
+            mask = colour_mask(images[t], side)
+            assert mask.sum() > 1000, f"the {side} finger is not visible at t = {t} s"
+            seen[side, t] = np.argwhere(mask)[:, ::-1].mean(axis=0)  # (x, y) px
+    assert np.mean(np.any(images[0.5] != images[1.5], axis=-1)) > 0.005  # the two times differ
+    for side in "AP":  # each finger is where the result has it at that time, not at the other time
+        for t, other in ((0.5, 1.5), (1.5, 0.5)):
+            error = np.linalg.norm(seen[side, t] - expected_centre(side, t))
+            assert error < 12 and error < 0.5 * np.linalg.norm(seen[side, t] - expected_centre(side, other)), \
+                (side, t, error)
