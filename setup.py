@@ -6,7 +6,8 @@ setup(
         Extension(
             "finger_fmu.core._core",
             sources=["src/finger_fmu/core/finger_core.c"],
-            depends=["src/finger_fmu/core/finger_types.h", "src/finger_fmu/core/sdirk4.h"],
+            depends=["src/finger_fmu/core/finger_types.h", "src/finger_fmu/core/sdirk4.h",
+                     "src/finger_fmu/core/exit_guard.h"],
             define_macros=[("FINGER_CORE_PYINIT", "1")],
             extra_compile_args=["-O2", "-std=c99"],
             libraries=["m"],

@@ -12,6 +12,7 @@ from __future__ import annotations
 import hashlib
 import re
 import shutil
+import sys
 import tempfile
 import uuid
 import xml.etree.ElementTree as ET
@@ -102,13 +103,31 @@ def complete_model_description(xml: bytes) -> bytes:
     return ('<?xml version="1.0" encoding="UTF-8"?>\n' + body + "\n").encode()
 
 
-def _replace_model_description(fmu: Path, xml: bytes) -> None:
+def _rewrite_fmu(fmu: Path, files: dict) -> None:
+    """Replace or add the archive members in files ({name: bytes})."""
     tmp = fmu.with_suffix(".tmp")
     with zipfile.ZipFile(fmu) as src, zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as dst:
         for item in src.infolist():
-            data = xml if item.filename == "modelDescription.xml" else src.read(item.filename)
-            dst.writestr(item.filename, data)
+            if item.filename not in files:
+                dst.writestr(item.filename, src.read(item.filename))
+        for name, data in files.items():
+            dst.writestr(name, data)
     tmp.replace(fmu)
+
+
+def _exit_guard(model_identifier: str) -> dict:
+    """resources/exit_guard.json for the pythonfmu binary of this platform (empty if it has no symbols)."""
+    import json
+
+    from pythonfmu import builder
+    from pythonfmu.osutil import get_lib_extension, get_platform
+
+    from .exit_guard import GUARD_FILE, locate
+
+    platform, ext = get_platform(), get_lib_extension()
+    binaries = list((Path(builder.__file__).parent / "resources" / "binaries" / platform).glob(f"*.{ext}"))
+    info = locate(binaries[0], f"binaries/{platform}/{model_identifier}.{ext}") if binaries and ext == "so" else None
+    return {f"resources/{GUARD_FILE}": json.dumps(info).encode()} if info else {}
 
 
 def build_fmu(slave_module: str, fmu_name: str, dest: Path, description_dir: Path | None) -> Path:
@@ -126,9 +145,13 @@ def build_fmu(slave_module: str, fmu_name: str, dest: Path, description_dir: Pat
         script.write_text(re.sub(r"^from \.", f"from {vendored}.", source, flags=re.M))
         fmu = FmuBuilder.build_FMU(script, dest=dest / f"{fmu_name}.fmu", project_files=[tmp / vendored],
                                    canGetAndSetFMUstate=True, canSerializeFMUstate=True)
+    # the builder imported the FMU's modules from the temporary folder: forget them, so that an FMU
+    # instantiated in this process imports its own resources
+    for name in [m for m in sys.modules if m == script.stem or m == vendored or m.startswith(vendored + ".")]:
+        del sys.modules[name]
     with zipfile.ZipFile(fmu) as z:
         xml = complete_model_description(z.read("modelDescription.xml"))
-    _replace_model_description(Path(fmu), xml)
+    _rewrite_fmu(Path(fmu), {"modelDescription.xml": xml, **_exit_guard(fmu_name)})
     if description_dir is not None:
         description_dir.mkdir(parents=True, exist_ok=True)
         (description_dir / f"{fmu_name}.xml").write_bytes(xml)

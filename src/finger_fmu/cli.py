@@ -1,4 +1,4 @@
-"""`finger-fmu`: build the FMUs, animate a result (a thin command line; the work is in the modules)."""
+"""`finger-fmu`: build the FMUs, animate a result, set up a host without Python (a thin command line)."""
 import argparse
 from pathlib import Path
 
@@ -19,8 +19,18 @@ def main(argv=None):
     an.add_argument("--viewer-dir", type=Path,
                     help="folder with x3dom.js and x3dom.css, or with node_modules/x3dom "
                          "(default: $FINGER_FMU_X3DOM, else ./viewer after `npm ci --prefix viewer`)")
+    he = sub.add_parser("host-env", help="the environment a C/C++ FMI host needs for these pythonfmu FMUs: "
+                                         "print it as shell exports, or run COMMAND with it")
+    he.add_argument("host_command", nargs=argparse.REMAINDER, metavar="COMMAND",
+                    help="host program and its arguments (optional)")
     a = ap.parse_args(argv)
-    if a.command == "build":
+    if a.command == "host-env":
+        from .host_env import run_host, shell_exports
+
+        if a.host_command:
+            return run_host(a.host_command)
+        print(shell_exports())
+    elif a.command == "build":
         from .build import build_all
 
         for path in build_all(a.dest, a.model_description):

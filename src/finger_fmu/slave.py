@@ -16,6 +16,7 @@ from pythonfmu import Boolean, DefaultExperiment, Fmi2Causality, Fmi2Slave, Fmi2
 from pythonfmu.enums import Fmi2Status
 
 from .core import LIB
+from .exit_guard import install as guard_exit
 from .finger import OUTPUTS, FingerPair, StepError
 from .fmi_variables import UnitReal
 from .params import PARAMETERS, FingerParams, element_names
@@ -38,6 +39,7 @@ class Finger(Fmi2Slave):
 
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
+        guard_exit(self.resources)
         self.params = FingerParams()
         self.model = FingerPair(self.params)
         self.initialized = False

@@ -20,6 +20,7 @@ import numpy as np
 from pythonfmu import DefaultExperiment, Fmi2Causality, Fmi2Slave, Fmi2Variability, Integer, String
 from pythonfmu.enums import Fmi2Status
 
+from .exit_guard import install as guard_exit
 from .fmi_variables import UnitReal
 
 KINDS = {1: "sine", 2: "step", 3: "ramp", 4: "table"}
@@ -96,6 +97,7 @@ class TorqueProfile(Fmi2Slave):
 
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
+        guard_exit(self.resources)
         self.kind = [1, 1, 1]
         self.values = {name: list(default) for name, _, default, _ in CHANNEL_PARAMETERS}
         self.table = ["0,0; 1,0", "0,0; 1,0", "0,0; 1,0"]

@@ -72,6 +72,7 @@ def _load() -> ctypes.CDLL:
     lib.fp_advance.argtypes = [P, P, P, P, _d, _d, P, P]
     lib.fp_advance.restype = ctypes.c_int
     lib.fp_stats.argtypes = [P, P]
+    lib.fp_guard_at_exit.argtypes = [P]
     sizes = np.zeros(6, dtype=np.intc)
     lib.fp_sizes(sizes.ctypes.data)
     expected = (NX, NQUAD, NU, ctypes.sizeof(FpParams), None, N_OUT)

@@ -41,6 +41,7 @@
 #endif
 
 #include "sdirk4.h"
+#include "exit_guard.h"
 
 #define N_OUT 150
 

@@ -1,0 +1,97 @@
+"""Exit codes of fresh processes that run the FMUs (issue: 0 crashes in 50 each).
+
+    python benchmarks/clean_exits.py [--runs 50] [--build build] [--without-guard]
+
+Kinds: `fmpy simulate build/Finger.fmu` with the paper's input file; a Python script that
+instantiates three fingers and a torque profile, runs and frees them; the C host of
+tests/c_host with LD_PRELOAD of libpython.  --without-guard runs copies of the FMUs without
+resources/exit_guard.json, to show what the guard (src/finger_fmu/core/exit_guard.h) prevents.
+"""
+import argparse
+import collections
+import os
+import subprocess
+import sys
+import tempfile
+import zipfile
+from pathlib import Path
+
+import fmpy
+from fmpy import read_model_description
+
+from finger_fmu.host_env import host_environment
+
+ROOT = Path(__file__).resolve().parents[1]
+
+SCRIPT = r"""
+import sys
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+finger, profile = sys.argv[1], sys.argv[2]
+slaves = []
+for i, path in enumerate([finger, finger, finger, profile]):
+    md = read_model_description(path)
+    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(path), modelIdentifier=md.coSimulation.modelIdentifier,
+                  instanceName=f"i{i}")
+    s.instantiate(); s.setupExperiment(startTime=0.0); s.enterInitializationMode(); s.exitInitializationMode()
+    slaves.append(s)
+for k in range(500):
+    for s in slaves:
+        s.doStep(currentCommunicationPoint=k * 1e-3, communicationStepSize=1e-3)
+for s in slaves:
+    s.terminate(); s.freeInstance()
+"""
+
+
+def without_guard(fmu: Path, dest: Path) -> Path:
+    out = dest / fmu.name
+    with zipfile.ZipFile(fmu) as src, zipfile.ZipFile(out, "w") as dst:
+        for item in src.infolist():
+            if not item.filename.endswith("exit_guard.json"):
+                dst.writestr(item, src.read(item.filename))
+    return out
+
+
+def count(commands, runs, env=None):
+    codes = collections.Counter()
+    for _ in range(runs):
+        for cmd in commands:
+            codes[subprocess.run(cmd, capture_output=True, env=env, timeout=600).returncode] += 1
+    return dict(codes)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--runs", type=int, default=50)
+    ap.add_argument("--build", type=Path, default=ROOT / "build")
+    ap.add_argument("--without-guard", action="store_true")
+    a = ap.parse_args()
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        finger, profile = a.build / "Finger.fmu", a.build / "TorqueProfile.fmu"
+        if a.without_guard:
+            finger, profile = without_guard(finger, tmp), without_guard(profile, tmp)
+        exe = tmp / "finger_host"
+        subprocess.run(["cc", "-O2", "-std=c99", "-D_DEFAULT_SOURCE", f"-I{Path(fmpy.__file__).parent / 'c-code'}",
+                        "-o", str(exe), str(ROOT / "tests" / "c_host" / "finger_host.c"), "-ldl", "-lm"], check=True)
+        zipfile.ZipFile(finger).extractall(tmp / "Finger")
+        vr = {v.name: v.valueReference for v in read_model_description(str(finger)).modelVariables}
+        fmpy_cli = str(Path(sys.executable).with_name("fmpy"))
+        kinds = {
+            "fmpy simulate (paper input file)": [[fmpy_cli, "simulate", str(finger), "--input-file",
+                                                  str(ROOT / "examples" / "paper_torques.csv"), "--output-interval",
+                                                  "0.001", "--output-file", str(tmp / "r.csv")]],
+            "python: 3 fingers + torque profile": [[sys.executable, "-c", SCRIPT, str(finger), str(profile)]],
+            "C host (LD_PRELOAD libpython)": [[str(exe), str(tmp / "Finger"), str(tmp / "c.csv"), "5000", "0.001",
+                                              *[str(vr[f"tau_A[{i}]"]) for i in (1, 2, 3)], str(vr["theta_A[1]"])]],
+        }
+        env = dict(os.environ, **host_environment())
+        print(f"{'guard off' if a.without_guard else 'guard on'}: exit codes of {a.runs} fresh processes each")
+        for label, cmds in kinds.items():
+            codes = count(cmds, a.runs, env if label.startswith("C host") else None)
+            crashes = sum(n for c, n in codes.items() if c != 0)
+            print(f"  {label:38s} {crashes:3d} crashes   exit codes {codes}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,69 @@
+"""A C host (tests/c_host/finger_host.c) runs Finger.fmu: same result as fmpy, clean exits every time."""
+import os
+import shutil
+import subprocess
+import sysconfig
+import zipfile
+from pathlib import Path
+
+import fmpy
+import numpy as np
+import pytest
+from fmpy import read_model_description
+
+from conftest import run
+from finger_fmu.host_env import host_environment
+
+HERE = Path(__file__).parent
+RECORD = ["theta_A[1]", "theta_A[3]", "theta_P[1]", "theta_P[2]", "r_P[3,1]", "r_P[3,2]", "W_in"]
+
+pytestmark = pytest.mark.skipif(shutil.which("cc") is None or not sysconfig.get_config_var("INSTSONAME"),
+                                reason="needs a C compiler and a shared libpython")
+
+
+@pytest.fixture(scope="module")
+def host(tmp_path_factory, fmus):
+    d = tmp_path_factory.mktemp("c_host")
+    exe = d / "finger_host"
+    headers = Path(fmpy.__file__).parent / "c-code"
+    subprocess.run(["cc", "-O2", "-std=c99", "-D_DEFAULT_SOURCE", f"-I{headers}", "-o", str(exe),
+                    str(HERE / "c_host" / "finger_host.c"), "-ldl", "-lm"], check=True)
+    unzipped = d / "Finger"
+    zipfile.ZipFile(fmus["Finger"]).extractall(unzipped)
+    md = read_model_description(str(fmus["Finger"]))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    args = [str(vr[f"tau_A[{i}]"]) for i in (1, 2, 3)] + [str(vr[n]) for n in RECORD]
+    return exe, unzipped, args
+
+
+def run_host(host, out, steps, env):
+    exe, unzipped, args = host
+    return subprocess.run([str(exe), str(unzipped), str(out), str(steps), "0.001", *args], env=env,
+                          capture_output=True, text=True, timeout=120)
+
+
+def test_c_host_gives_the_fmpy_result(host, tmp_path):
+    env = dict(os.environ, **host_environment())
+    res = run_host(host, tmp_path / "c.csv", 2000, env)
+    assert res.returncode == 0, res.stderr
+    c = np.loadtxt(tmp_path / "c.csv", delimiter=",")
+    t, direct = run(T=2.0)
+    np.testing.assert_allclose(c[:, 0], t, atol=1e-12)
+    np.testing.assert_allclose(c[:, 1], direct["theta_A"][:, 0], atol=1e-9)
+    np.testing.assert_allclose(c[:, 3], direct["theta_P"][:, 0], atol=1e-9)
+    np.testing.assert_allclose(c[:, 5], direct["r_P"][:, 2, 0], atol=1e-11)
+
+
+@pytest.mark.parametrize("preload", [True, False], ids=["LD_PRELOAD", "dlopen RTLD_GLOBAL"])
+def test_c_host_exits_cleanly_20_times_in_a_row(host, tmp_path, preload):
+    env = dict(os.environ, **host_environment())
+    if not preload:
+        env["FINGER_FMU_LIBPYTHON"] = env.pop("LD_PRELOAD")
+    codes = [run_host(host, tmp_path / f"c{i}.csv", 200, env).returncode for i in range(20)]
+    assert codes == [0] * 20
+
+
+def test_host_env_names_what_exists():
+    env = host_environment()
+    assert Path(env["LD_PRELOAD"]).is_file() and Path(env["PYTHONHOME"], "lib").is_dir()
+    assert any(Path(p, "numpy").is_dir() for p in env["PYTHONPATH"].split(os.pathsep))
