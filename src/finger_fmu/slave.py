@@ -174,7 +174,12 @@ class Finger(Fmi2Slave):
             self.log(w, Fmi2Status.warning)
         if self._params_changed:
             self._refresh()
+        self._set_largest_step()
         self.initialized = True
+
+    def _set_largest_step(self):
+        """The longest communication step one doStep may take, s."""
+        self._largest_step = LIB.max_steps * float(self.params["h_max"])
 
     def do_step(self, current_time: float, step_size: float) -> bool:
         try:
@@ -193,7 +198,7 @@ class Finger(Fmi2Slave):
             self.log(f"doStep refused: communication step size {step_size} must be a finite number > 0",
                      Fmi2Status.error)
             return False
-        largest = LIB.max_steps * float(self.params["h_max"])
+        largest = self._largest_step
         if step_size > largest:
             self.log(f"doStep refused: communication step size {step_size} s is larger than one call can take "
                      f"({LIB.max_steps} internal steps of at most h_max = {float(self.params['h_max'])} s = "
@@ -230,6 +235,7 @@ class Finger(Fmi2Slave):
             self.params = params
             self.model = FingerPair(params)
         self.model.set_state(state["model"])
+        self._set_largest_step()
         self.initialized, self.failed = state["initialized"], state["failed"]
         self.start_time, self.bad_inputs = state["start_time"], dict(state["bad_inputs"])
         self._params_changed = False
