@@ -210,3 +210,13 @@ def test_inertia_is_the_cuboid_formula():
     I = FingerParams().inertia("A")
     m, l, t = 0.05, 0.05, 0.01
     np.testing.assert_allclose(I[0], [m * (t**2 + t**2) / 12, m * (l**2 + t**2) / 12, m * (l**2 + t**2) / 12])
+
+
+def test_gravity_does_work_through_the_stored_energy():
+    p = FingerParams(g=(0.0, -9.81, 0.0))
+    t, out = run(p, T=0.5, torques=lambda t: np.zeros((len(t), 3)))
+    assert out["r_A"][-1, 2, 1] < out["r_A"][0, 2, 1] - 1e-3  # the free fingers fall
+    assert out["W_in"][-1] == 0.0
+    drop = out["E_stored"][0] - out["E_stored"][-1]  # potential energy given up
+    assert drop > 1e-4
+    np.testing.assert_allclose(out["E_kin"][-1] + out["E_diss"][-1], drop, rtol=1e-4)
