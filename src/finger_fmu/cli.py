@@ -1,4 +1,5 @@
-"""`finger-fmu`: build the FMUs, animate a result, set up a host without Python (a thin command line)."""
+"""`finger-fmu`: build the FMUs, animate a result, set up a host without Python, run a design study (a thin
+command line)."""
 import argparse
 from pathlib import Path
 
@@ -23,6 +24,18 @@ def main(argv=None):
                                          "print it as shell exports, or run COMMAND with it")
     he.add_argument("host_command", nargs=argparse.REMAINDER, metavar="COMMAND",
                     help="host program and its arguments (optional)")
+    sw = sub.add_parser("sweep", help="run a design study (a parameter sweep of the co-simulation) on Dask")
+    sw.add_argument("study", type=Path, help="study file (TOML)")
+    where = sw.add_mutually_exclusive_group()
+    where.add_argument("--scheduler", metavar="ADDRESS",
+                       help="address of a running Dask scheduler, e.g. tcp://10.0.0.5:8786 (default: a local cluster)")
+    where.add_argument("--workers", type=int, metavar="N",
+                       help="worker processes of the local cluster (default: one per core)")
+    sw.add_argument("--out", type=Path, help="results folder of Parquet parts (default: the study file's name with "
+                                             ".parquet)")
+    sw.add_argument("--fmus", type=Path, default=Path("build"),
+                    help="folder with Finger.fmu and TorqueProfile.fmu (default: build)")
+    sw.add_argument("--resume", action="store_true", help="continue the results in --out, skipping the cases it holds")
     a = ap.parse_args(argv)
     if a.command == "host-env":
         from .host_env import run_host, shell_exports
@@ -42,6 +55,18 @@ def main(argv=None):
         out = a.out or a.result.parent
         for path in export_all(read_csv(a.result), out, rate=a.rate, speed=a.speed, viewer_dir=a.viewer_dir):
             print(path)
+    elif a.command == "sweep":
+        from .sweep import load_study, run_study
+
+        fmus = {name: a.fmus / f"{name}.fmu" for name in ("Finger", "TorqueProfile")}
+        out = a.out or a.study.with_suffix(".parquet")
+        try:
+            counts = run_study(load_study(a.study, fmus), fmus, out, scheduler=a.scheduler, workers=a.workers,
+                               resume=a.resume)
+        except (ValueError, FileExistsError) as e:
+            sw.error(str(e))
+        print(f"{out}: {counts['cases']} cases: {counts['skipped']} finished before, {counts['ran']} ran, "
+              f"{counts['failed']} of them failed")
 
 
 if __name__ == "__main__":

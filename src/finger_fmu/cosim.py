@@ -3,49 +3,75 @@
 At every communication point t the outputs of each connection's source are
 copied to the destination's input, then every FMU steps from t to t + h (a
 Jacobi master; the inputs are held over the step, as FMI co-simulation
-prescribes).  Needs the 'fmu' extra (fmpy).
+prescribes).  `Session` instantiates the FMUs once and re-uses them (fmi2Reset
+between runs); `run` is one session of one run.  Needs the 'fmu' extra (fmpy).
 """
 from __future__ import annotations
 
+from ctypes import byref
 from pathlib import Path
 
 import numpy as np
 from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave
+from fmpy.fmi1 import FMICallException, calloc, free
+from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
+                       fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
 
 # the paper scenario: TorqueProfile.tau[i] drives Finger.tau_A[i]
 PAPER_CONNECTIONS = tuple(("TorqueProfile", f"tau[{i}]", "Finger", f"tau_A[{i}]") for i in (1, 2, 3))
+STATUS = ("ok", "warning", "discard", "error", "fatal", "pending")  # fmi2Status by value
+
+
+class CoSimulationError(FMICallException):
+    """An FMI call of one instance failed: which instance, when, and what the FMUs logged in the run."""
+
+    def __init__(self, instance: str, time: float, cause: FMICallException, log: list):
+        super().__init__(cause.function, cause.status)
+        self.instance, self.time, self.log = instance, time, list(log)
+
+    def __str__(self):
+        logged = "; ".join(f"{name} [{STATUS[status]}] {text}" for name, status, text in self.log if status > 0)
+        return (f"{self.instance}: {super().__str__()[:-1]} at t = {self.time} s"
+                + (f"; the FMUs logged: {logged}" if logged else ""))
 
 
 class Instance:
-    """One instantiated FMU: its variables by name and an FMU2Slave."""
+    """One instantiated FMU: its variables by name, an FMU2Slave; its log messages go to `log`."""
 
-    def __init__(self, name: str, fmu: Path, start_values: dict | None = None):
+    def __init__(self, name: str, fmu: Path, log: list):
         self.name = name
         self.md = read_model_description(str(fmu))
         self.variables = {v.name: v for v in self.md.modelVariables}
         self.unzip_dir = extract(str(fmu))
         self.slave = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzip_dir,
                                modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
-        self.slave.instantiate()
-        self.start_values = dict(start_values or {})
+        self._callbacks = _logging_callbacks(name, log)
+        self.slave.instantiate(callbacks=self._callbacks, loggingOn=True)
+        self.fresh = True  # False once initialised: the next initialize() resets first
 
     def vr(self, name: str) -> int:
         return self.variables[name].valueReference
 
-    def initialize(self, start_time: float) -> None:
+    def initialize(self, start_time: float, start_values: dict | None = None) -> None:
+        """fmi2Reset (unless fresh), setup, the start values {variable: value}, initialisation."""
+        if not self.fresh:
+            self.slave.reset()
+        self.fresh = False
         self.slave.setupExperiment(startTime=start_time)
         self.slave.enterInitializationMode()
-        for name, value in self.start_values.items():
-            kind = self.variables[name].type
+        by_type = {}
+        for name, value in (start_values or {}).items():
+            by_type.setdefault(self.variables[name].type, []).append((self.vr(name), value))
+        for kind, pairs in by_type.items():
+            vrs = [vr for vr, _ in pairs]
             if kind == "Real":
-                self.slave.setReal([self.vr(name)], [float(value)])
+                self.slave.setReal(vrs, [float(v) for _, v in pairs])
             elif kind == "Boolean":
-                self.slave.setBoolean([self.vr(name)], [bool(value)])
+                self.slave.setBoolean(vrs, [bool(v) for _, v in pairs])
             elif kind == "Integer":
-                self.slave.setInteger([self.vr(name)], [int(value)])
+                self.slave.setInteger(vrs, [int(v) for _, v in pairs])
             else:
-                self.slave.setString([self.vr(name)], [str(value)])
+                self.slave.setString(vrs, [str(v) for _, v in pairs])
         self.slave.exitInitializationMode()
 
     def outputs(self) -> list:
@@ -59,41 +85,98 @@ class Instance:
         self.slave.freeInstance()
 
 
+def _logging_callbacks(name: str, log: list) -> fmi2CallbackFunctions:
+    """fmi2 callbacks whose logger appends (instance name, status, message) to log."""
+    from fmpy.logging import addLoggerProxy
+
+    def logger(_env, _instance, status, _category, message):
+        log.append((name, int(status), message.decode(errors="replace")))
+
+    callbacks = fmi2CallbackFunctions()
+    callbacks.logger = fmi2CallbackLoggerTYPE(logger)
+    callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+    callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    addLoggerProxy(byref(callbacks))
+    return callbacks
+
+
+class Session:
+    """The FMUs instantiated once; every run() resets them, sets its start values and co-simulates.
+
+    fmus: {instance name: path to .fmu}; connections: (source, output, destination, input) tuples;
+    record: the instance whose inputs and outputs run() returns.  `log` holds the (instance, fmi2Status,
+    message) the FMUs logged during the last run.  A context manager: leaving it frees the instances.
+    """
+
+    def __init__(self, fmus: dict, connections=PAPER_CONNECTIONS, record: str = "Finger"):
+        self.log = []
+        self.instances = {}
+        self.connections, self.record = tuple(connections), record
+        try:
+            for name, path in fmus.items():
+                self.instances[name] = Instance(name, Path(path), self.log)
+        except BaseException:
+            self.close()
+            raise
+
+    def run(self, stop_time=5.0, step_size=1e-3, start_values=None, start_time=0.0) -> np.ndarray:
+        """Co-simulate; a structured array: time, then the inputs and outputs of the recorded instance.
+
+        start_values: {instance name: {variable: value}}.  A refused FMI call raises CoSimulationError.
+        """
+        self.log.clear()
+        start_values = start_values or {}
+        inst = self.instances
+        current, t = None, start_time
+        try:
+            for current, i in inst.items():
+                i.initialize(start_time, start_values.get(current))
+            links = [(inst[a].slave, inst[a].vr(va), inst[b].slave, inst[b].vr(vb))
+                     for a, va, b, vb in self.connections]
+            rec = inst[self.record]
+            names = rec.inputs() + rec.outputs()
+            vrs = [rec.vr(n) for n in names]
+            n_steps = int(round((stop_time - start_time) / step_size))
+            rows = np.empty((n_steps + 1, len(names) + 1))
+            for k in range(n_steps + 1):
+                t = start_time + k * step_size
+                current = None
+                for src, vs, dst, vd in links:
+                    dst.setReal([vd], src.getReal([vs]))
+                rows[k, 0] = t
+                rows[k, 1:] = rec.slave.getReal(vrs)
+                if k == n_steps:
+                    break
+                for current, i in inst.items():
+                    i.slave.doStep(currentCommunicationPoint=t, communicationStepSize=step_size)
+        except FMICallException as e:
+            raise CoSimulationError(current or "connection", t, e, self.log) from e
+        result = np.zeros(n_steps + 1, dtype=[("time", float)] + [(n, float) for n in names])
+        for j, n in enumerate(["time"] + names):
+            result[n] = rows[:, j]
+        return result
+
+    def close(self) -> None:
+        for i in self.instances.values():
+            i.close()
+        self.instances = {}
+
+    def __enter__(self) -> "Session":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+
 def run(fmus: dict, connections=PAPER_CONNECTIONS, stop_time=5.0, step_size=1e-3, start_values=None,
         record: str = "Finger", start_time=0.0) -> np.ndarray:
-    """Co-simulate; returns a structured array: time, then the inputs and outputs of FMU `record`.
+    """Co-simulate once; returns a structured array: time, then the inputs and outputs of FMU `record`.
 
     fmus: {instance name: path to .fmu}; connections: (source, output, destination, input) tuples;
     start_values: {instance name: {variable: value}}.
     """
-    start_values = start_values or {}
-    inst = {n: Instance(n, Path(p), start_values.get(n)) for n, p in fmus.items()}
-    try:
-        for i in inst.values():
-            i.initialize(start_time)
-        links = [(inst[a].slave, inst[a].vr(va), inst[b].slave, inst[b].vr(vb)) for a, va, b, vb in connections]
-        rec = inst[record]
-        names = rec.inputs() + rec.outputs()
-        vrs = [rec.vr(n) for n in names]
-        n_steps = int(round((stop_time - start_time) / step_size))
-        rows = np.empty((n_steps + 1, len(names) + 1))
-        for k in range(n_steps + 1):
-            t = start_time + k * step_size
-            for src, vs, dst, vd in links:
-                dst.setReal([vd], src.getReal([vs]))
-            rows[k, 0] = t
-            rows[k, 1:] = rec.slave.getReal(vrs)
-            if k == n_steps:
-                break
-            for i in inst.values():
-                i.slave.doStep(currentCommunicationPoint=t, communicationStepSize=step_size)
-    finally:
-        for i in inst.values():
-            i.close()
-    result = np.zeros(n_steps + 1, dtype=[("time", float)] + [(n, float) for n in names])
-    for j, n in enumerate(["time"] + names):
-        result[n] = rows[:, j]
-    return result
+    with Session(fmus, connections, record) as session:
+        return session.run(stop_time, step_size, start_values, start_time)
 
 
 def write_csv(result: np.ndarray, path: Path) -> None:

@@ -1,0 +1,91 @@
+"""A study's cases on Dask: a LocalCluster of one single-threaded worker process per core, or a cluster."""
+from __future__ import annotations
+
+import itertools
+import os
+import sys
+import uuid
+from contextlib import ExitStack, contextmanager
+from pathlib import Path
+
+from .progress import Progress
+from .store import ResultStore
+from .study import INSTANCES
+from .worker import ShipFMUs, run_case
+
+
+@contextmanager
+def client_for(scheduler: str | None = None, workers: int | None = None):
+    """A distributed.Client of the cluster at scheduler, else of a new LocalCluster of `workers` processes
+    (default: one per core), each with one thread: the pythonfmu FMUs of a process share its GIL."""
+    from distributed import Client, LocalCluster
+
+    with ExitStack() as stack:
+        if scheduler is None:
+            scheduler = stack.enter_context(LocalCluster(n_workers=workers or os.cpu_count(), threads_per_worker=1,
+                                                         processes=True, dashboard_address=":0"))
+        yield stack.enter_context(Client(scheduler))
+
+
+def run_study(study, fmus: dict, out, *, client=None, scheduler: str | None = None, workers: int | None = None,
+              resume: bool = False, progress=sys.stderr, retries: int = 2) -> dict:
+    """Run the study's cases that the results folder out does not hold yet; returns the counts.
+
+    fmus: {"Finger": path, "TorqueProfile": path}; client: a distributed.Client to use (else one of
+    client_for(scheduler, workers)); resume: continue the results already in out (else out must be new).
+    Rows are written as cases finish, also when the study is interrupted.
+    """
+    store = ResultStore(out, study, resume)
+    todo = [c for c in study.cases if c.id not in store.finished]
+    counts = {"cases": len(study.cases), "skipped": len(study.cases) - len(todo), "ran": 0, "failed": 0}
+    if not todo:
+        return counts
+    bar = Progress(len(todo), progress, counts["skipped"])
+    with ExitStack() as stack:
+        client = client or stack.enter_context(client_for(scheduler, workers))
+        plugin = ShipFMUs({name: Path(fmus[name]).read_bytes() for name in INSTANCES})
+        client.register_plugin(plugin)
+        try:
+            for row in _rows(client, plugin.key, study, todo, retries):
+                store.add(row)
+                counts["ran"] += 1
+                counts["failed"] += row["status"] != "ok"
+                bar.update(row["status"] == "ok")
+        finally:
+            store.flush()
+            bar.close()
+    return counts
+
+
+def _rows(client, key: str, study, todo: list, retries: int):
+    """The rows of the cases as they finish; at most max(1024, 4 threads) cases are submitted at a time."""
+    from distributed import as_completed
+
+    token = uuid.uuid4().hex[:8]
+    pending = iter(todo)
+    running = {}
+    finished = as_completed(loop=client.loop, with_results=True, raise_errors=False)
+
+    def submit(case):
+        future = client.submit(run_case, key, case.start_values, study.stop_time, study.step_size, study.series,
+                               study.series_every, key=f"finger-case-{case.id}-{token}", retries=retries)
+        running[future] = case
+        finished.add(future)
+
+    for case in itertools.islice(pending, max(1024, 4 * sum(client.nthreads().values()))):
+        submit(case)
+    try:
+        for future, result in finished:
+            case = running.pop(future)
+            row = {"case_id": case.id, **case.values}
+            if future.status == "finished":
+                row.update(result)
+            else:  # the task raised (after its retries) or its worker died too often (KilledWorker)
+                exc = result[1] if isinstance(result, tuple) else result
+                row.update(status="failed", error=f"{type(exc).__name__}: {exc}")
+            following = next(pending, None)
+            if following is not None:
+                submit(following)
+            yield row
+    finally:
+        client.cancel(list(running))
