@@ -49,7 +49,8 @@ DISPLAY_UNITS = {"rad": ("deg", 57.29577951308232), "rad/s": ("deg/s", 57.295779
 
 
 # what an FMU does not need of the package: the build tooling, the command line, the FMU scripts
-NOT_VENDORED = {"__pycache__", "build.py", "cli.py", "ssp.py", "cosim.py", "plots.py", "slave.py", "torque_profile.py"}
+NOT_VENDORED = {"__pycache__", "build.py", "cli.py", "ssp.py", "cosim.py", "plots.py", "slave.py", "torque_profile.py",
+                "animation", "sweep"}
 
 
 def _ignore(_dir, names):

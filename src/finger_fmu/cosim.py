@@ -8,6 +8,7 @@ between runs); `run` is one session of one run.  Needs the 'fmu' extra (fmpy).
 """
 from __future__ import annotations
 
+import shutil
 from ctypes import byref
 from pathlib import Path
 
@@ -83,6 +84,7 @@ class Instance:
     def close(self) -> None:
         self.slave.terminate()
         self.slave.freeInstance()
+        shutil.rmtree(self.unzip_dir, ignore_errors=True)  # as fmpy's simulate_fmu does
 
 
 def _logging_callbacks(name: str, log: list) -> fmi2CallbackFunctions:

@@ -166,8 +166,8 @@ class Finger(Fmi2Slave):
         if problems:
             for p in problems:
                 self.log(f"invalid parameter: {p}", Fmi2Status.error)
-            self.log("Finger refuses to initialise: correct the parameters above and instantiate again",
-                     Fmi2Status.error)
+            self.log("Finger refuses to initialise: correct the parameters above after fmi2Reset (or in a new "
+                     "instance)", Fmi2Status.error)
             self.failed = True
             return
         for w in self.params.warnings():
