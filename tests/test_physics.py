@@ -220,3 +220,10 @@ def test_gravity_does_work_through_the_stored_energy():
     drop = out["E_stored"][0] - out["E_stored"][-1]  # potential energy given up
     assert drop > 1e-4
     np.testing.assert_allclose(out["E_kin"][-1] + out["E_diss"][-1], drop, rtol=1e-4)
+
+
+def test_joint_angles_are_continuous_past_180_degrees(paper):
+    t, out = paper
+    theta = out["theta_A"][:, 0]
+    assert theta.max() > np.pi  # joint 1 turns past 180 deg in the paper scenario ...
+    assert np.abs(np.diff(theta)).max() < 0.05  # ... and reads on (190 deg, not -170 deg)
