@@ -47,9 +47,9 @@ def main(argv=None):
         print(f"{h:9.0e} {err:30.3e} {final:14.3e} {order:>6} {wall:9.2f}")
     print(f"{STEPS[-1]:9.0e} {'(reference)':>30} {'':>14} {'':>6} {runs[STEPS[-1]][1]:9.2f}")
 
-    from finger_fmu.plots import _plt
+    from finger_fmu.plots import pyplot
 
-    plt = _plt()
+    plt = pyplot()
     fig, ax = plt.subplots(1, 2, figsize=(13, 4.5))
     for h in STEPS:
         res = runs[h][0]

@@ -19,10 +19,9 @@ R_A = 0.005  # m, "Finger.r_pulley_A" of the study
 
 
 def plot(table, path: Path) -> Path:
-    import matplotlib
+    from finger_fmu.plots import pyplot
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     rows = [r for r in table.to_pylist() if r["status"] == "ok"]
     fig, (ax_ratio, ax_tension) = plt.subplots(1, 2, figsize=(11, 4.2), constrained_layout=True)

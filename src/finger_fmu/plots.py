@@ -12,7 +12,8 @@ import numpy as np
 SIDES = (("A", "active (natural)", "-"), ("P", "passive (prosthetic)", "--"))
 
 
-def _plt():
+def pyplot():
+    """matplotlib.pyplot on the non-interactive Agg backend (files only)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -28,12 +29,12 @@ def _col(res, name):
 def _save(fig, path: Path) -> Path:
     fig.tight_layout()
     fig.savefig(path, dpi=120)
-    _plt().close(fig)
+    pyplot().close(fig)
     return path
 
 
 def fig9_centres_of_mass(res, path: Path) -> Path:
-    plt = _plt()
+    plt = pyplot()
     t = _col(res, "time")
     fig, ax = plt.subplots(1, 3, figsize=(15, 4.5))
     for side, label, ls in SIDES:
@@ -54,7 +55,7 @@ def fig9_centres_of_mass(res, path: Path) -> Path:
 
 def _time_plot(res, path: Path, series, title: str, ylabel: str, ncol=2) -> Path:
     """One panel over time; series: (column, scale, line style, colour index, label)."""
-    plt = _plt()
+    plt = pyplot()
     t = _col(res, "time")
     fig, ax = plt.subplots(figsize=(8, 4.5))
     for column, scale, ls, c, label in series:
@@ -86,7 +87,7 @@ def input_torques(res, path: Path) -> Path:
 
 
 def joint_reactions(res, path: Path) -> Path:
-    plt = _plt()
+    plt = pyplot()
     t = _col(res, "time")
     fig, ax = plt.subplots(1, 2, figsize=(13, 4.5))
     for side, label, ls in SIDES:
@@ -104,7 +105,7 @@ def joint_reactions(res, path: Path) -> Path:
 
 
 def power_bookkeeping(res, path: Path) -> Path:
-    plt = _plt()
+    plt = pyplot()
     t = _col(res, "time")
     W, K, S, D = (_col(res, n) for n in ("W_in", "E_kin", "E_stored", "E_diss"))
     fig, ax = plt.subplots(1, 2, figsize=(13, 4.5))

@@ -15,11 +15,11 @@ from .scene import COLOURS, JOINT_COLOUR, SIDE_NAMES
 
 def write_gif(result, path: Path, params: FingerParams | None = None, fps: float = 25.0, speed: float = 1.0) -> Path:
     """GIF of result at fps frames per second of play, speed simulated seconds per second of play."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
     from matplotlib.animation import PillowWriter
+
+    from ..plots import pyplot
+
+    plt = pyplot()
 
     keys = sample(result, rate=fps / speed)
     half = 0.5 * link_sizes(params)
