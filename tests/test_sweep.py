@@ -210,6 +210,14 @@ def test_resume_skips_finished_cases(client, pair, tmp_path):
     longer = sweep.load_study(write_study(tmp_path / "d.toml", [0.05], [5e3], [0.005], stop=0.2), pair)
     with pytest.raises(ValueError, match="another study"):
         sweep.run_study(longer, pair, tmp_path / "out", client=client, resume=True)
+    # the same study with FMUs built from other code is another study too
+    from finger_fmu.sweep.study import builds, model_variables, parse_study
+    tomllib = pytest.importorskip("tomllib")
+    text = (tmp_path / "c.toml").read_text()
+    rebuilt = parse_study(tomllib.loads(text), model_variables(pair), text, dict(builds(pair), Finger="finger_other"))
+    assert rebuilt.cases[0].id == fewer.cases[0].id and rebuilt.fingerprint != fewer.fingerprint
+    with pytest.raises(ValueError, match="another study"):
+        sweep.run_study(rebuilt, pair, tmp_path / "out", client=client, resume=True)
 
 
 class InterruptAfter:

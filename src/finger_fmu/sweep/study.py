@@ -66,11 +66,25 @@ def load_study(path, fmus: dict) -> Study:
         import tomli as tomllib
 
     text = Path(path).read_text()
-    return parse_study(tomllib.loads(text), model_variables(fmus), text)
+    return parse_study(tomllib.loads(text), model_variables(fmus), text, builds(fmus))
 
 
-def parse_study(doc: dict, variables: dict, text: str = "") -> Study:
-    """The study of a parsed TOML document; ValueError names what is wrong."""
+def builds(fmus: dict) -> dict:
+    """{instance: the FMU's slave module, named after the hash of the code it carries} (.fmu paths only)."""
+    import zipfile
+
+    out = {}
+    for name, path in fmus.items():
+        if str(path).endswith(".fmu"):
+            with zipfile.ZipFile(path) as z:
+                out[name] = z.read("resources/slavemodule.txt").decode().strip()
+    return out
+
+
+def parse_study(doc: dict, variables: dict, text: str = "", fmu_builds: dict | None = None) -> Study:
+    """The study of a parsed TOML document; ValueError names what is wrong.
+
+    fmu_builds (see builds()) enters the fingerprint: results of other FMU code are another study."""
     unknown = set(doc) - {"scenario", "fixed", "vary", "results"}
     if unknown:
         raise ValueError(f"unknown tables {sorted(unknown)}: a study has [scenario], [fixed], [vary], [results]")
@@ -99,7 +113,8 @@ def parse_study(doc: dict, variables: dict, text: str = "") -> Study:
     series, series_every = _series(dict(doc.get("results", {})), variables)
 
     shared = {"fixed": sorted([*k, v] for k, v in fixed.items()), "varied": sorted(columns),
-              "stop_time": stop_time, "step_size": step_size, "series": series, "series_every": series_every}
+              "stop_time": stop_time, "step_size": step_size, "series": series, "series_every": series_every,
+              "builds": dict(sorted((fmu_builds or {}).items()))}
     cases, ids = [], set()
     for row in rows:
         values = {name: _coerce(name, columns[name], v) for name, v in zip(specs, row)}
