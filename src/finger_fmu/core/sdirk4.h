@@ -31,24 +31,15 @@ enum { FP_OK = 0, FP_ERR_STEP_TOO_SMALL = -1, FP_ERR_NONFINITE = -2, FP_ERR_TOO_
 /* Internal steps (accepted or not) one communication step may take before it is refused. */
 #define FP_MAX_STEPS 20000
 
+EXPORT void fp_jacobian(const fp_params *p, const double *x, const double *u, double *J);
+
 static void sd_jacobian(const fp_params *p, fp_work *w, const double *x, const double *u)
 {
-    static const double hcs = 1e-30;
-    double complex xc[NX], xdc[NX], qc[NQUAD];
-    double Jvq[NV][NQ], Jqv[NQ][NV];
-    aux_c aux;
-    for (int k = 0; k < NX; k++) xc[k] = x[k];
-    for (int k = 0; k < NX; k++) {
-        xc[k] = x[k] + I * hcs;
-        finger_rhs_c(p, xc, u, xdc, qc, &aux);
-        if (k < NQ) {
-            for (int i = 0; i < NV; i++) Jvq[i][k] = cimag(xdc[NQ + i]) / hcs;
-        } else {
-            for (int i = 0; i < NQ; i++) Jqv[i][k - NQ] = cimag(xdc[i]) / hcs;
-            for (int i = 0; i < NV; i++) w->Jvv[i][k - NQ] = cimag(xdc[NQ + i]) / hcs;
-        }
-        xc[k] = x[k];
-    }
+    double J[NX * NX]; /* the full complex-step Jacobian; only the blocks below are kept */
+    fp_jacobian(p, x, u, J);
+    double (*Jvq)[NX] = (double (*)[NX])(J + NQ * NX);  /* rows of vdot; columns q then v */
+    for (int i = 0; i < NV; i++)
+        for (int k = 0; k < NV; k++) w->Jvv[i][k] = Jvq[i][NQ + k];
     int n = 0;
     for (int i = 0; i < NV; i++) {
         w->vq_start[i] = n;
@@ -60,7 +51,7 @@ static void sd_jacobian(const fp_params *p, fp_work *w, const double *x, const d
     for (int m = 0; m < NQ; m++) {
         w->qv_start[m] = n;
         for (int k = 0; k < NV; k++)
-            if (Jqv[m][k] != 0.0) w->qv_col[n] = k, w->qv_val[n++] = Jqv[m][k];
+            if (J[m * NX + NQ + k] != 0.0) w->qv_col[n] = k, w->qv_val[n++] = J[m * NX + NQ + k];
     }
     w->qv_start[NQ] = n;
     for (int i = 0; i < NV; i++) {
