@@ -15,14 +15,20 @@ DEG = math.pi / 180.0
 
 @dataclass(frozen=True)
 class ParamSpec:
-    """One (array) parameter: FMI name, shape, default, unit, description, check."""
+    """One (array) parameter: FMI name, shape, default, unit, description, check and range.
+
+    check: "positive" (> 0), "nonnegative" (>= 0), "finite" or "boolean"; every real value must also
+    lie in [low, high], the range in which the integrator represents the model faithfully.
+    """
 
     name: str
     shape: tuple
     default: tuple
     unit: str
     description: str
-    check: str  # "positive", "nonnegative", "finite" or "boolean"
+    check: str
+    low: float = 0.0
+    high: float = 0.0
 
     def default_array(self) -> np.ndarray:
         dtype = bool if self.check == "boolean" else float
@@ -32,47 +38,60 @@ class ParamSpec:
 def _side(side: str, word: str) -> list:
     """The per-finger parameters of Tables 1-3 for side 'A' (active) or 'P' (passive)."""
     return [
-        ParamSpec(f"M_{side}", (3,), (0.05, 0.0375, 0.0281), "kg", f"mass of {word} link i (Table 1)", "positive"),
+        ParamSpec(f"M_{side}", (3,), (0.05, 0.0375, 0.0281), "kg", f"mass of {word} link i (Table 1)", "positive",
+                  1e-6, 10.0),
         ParamSpec(f"l_x_{side}", (3,), (0.05, 0.0375, 0.0375), "m",
-                  f"length of {word} link i along its x axis, proximal to distal joint (Table 1)", "positive"),
-        ParamSpec(f"t_y_{side}", (3,), 0.01, "m", f"thickness of {word} link i along y (Table 1)", "positive"),
-        ParamSpec(f"t_z_{side}", (3,), 0.01, "m", f"thickness of {word} link i along z (Table 1)", "positive"),
+                  f"length of {word} link i along its x axis, proximal to distal joint (Table 1)", "positive",
+                  1e-4, 1.0),
+        ParamSpec(f"t_y_{side}", (3,), 0.01, "m", f"thickness of {word} link i along y (Table 1)", "positive",
+                  1e-4, 1.0),
+        ParamSpec(f"t_z_{side}", (3,), 0.01, "m", f"thickness of {word} link i along z (Table 1)", "positive",
+                  1e-4, 1.0),
         ParamSpec(f"K_t_{side}", (3,), 1e4, "N/m",
-                  f"translational coupling stiffness of {word} joint i, each inertial axis (Table 2)", "positive"),
+                  f"translational coupling stiffness of {word} joint i, each inertial axis (Table 2)", "positive",
+                  1.0, 1e9),
         ParamSpec(f"R_t_{side}", (3,), 20.0, "N.s/m",
-                  f"translational coupling damping of {word} joint i, each inertial axis (Table 2)", "nonnegative"),
+                  f"translational coupling damping of {word} joint i, each inertial axis (Table 2)", "nonnegative",
+                  0.0, 1e6),
         ParamSpec(f"k_r_{side}", (3, 2), 1e2, "N.m/rad",
                   f"rotational coupling stiffness of {word} joint i about its x (k=1), y (k=2) axis (Table 3)",
-                  "nonnegative"),
+                  "nonnegative", 0.0, 1e6),
         ParamSpec(f"R_r_{side}", (3, 2), 20.0, "N.m.s/rad",
                   f"rotational coupling damping of {word} joint i about its x (k=1), y (k=2) axis (Table 3)",
-                  "nonnegative"),
+                  "nonnegative", 0.0, 1e4),
         ParamSpec(f"r_pulley_{side}", (3, 2), 0.005, "m",
-                  f"radius of the pulley of string j on {word} joint i (sec. 3.1.1)", "positive"),
+                  f"radius of the pulley of string j on {word} joint i (sec. 3.1.1)", "positive",
+                  1e-4, 0.1),
     ]
 
 
 PARAMETERS: tuple = tuple(
     _side("A", "active") + _side("P", "passive") + [
-        ParamSpec("K_S", (3, 2), 1e4, "N/m", "stiffness of string j of joint pair i (C:K_S)", "nonnegative"),
-        ParamSpec("R_S", (3, 2), 20.0, "N.s/m", "damping of string j of joint pair i (R:R_S)", "nonnegative"),
+        ParamSpec("K_S", (3, 2), 1e4, "N/m", "stiffness of string j of joint pair i (C:K_S)", "nonnegative",
+                  0.0, 1e9),
+        ParamSpec("R_S", (3, 2), 20.0, "N.s/m", "damping of string j of joint pair i (R:R_S)", "nonnegative",
+                  0.0, 1e6),
         ParamSpec("like", (3,), False, "",
                   "configuration of joint pair i: true = like (same sense), false = unlike (opposite sense)",
                   "boolean"),
         ParamSpec("theta0_A", (3,), (60 * DEG, 30 * DEG, 30 * DEG), "rad",
                   "initial angle of active joint i, relative to the previous link (joint 1: to the base x axis); "
-                  "the strings are at rest length here", "finite"),
+                  "the strings are at rest length here", "finite", -2 * math.pi, 2 * math.pi),
         ParamSpec("theta0_P", (3,), (-60 * DEG, -30 * DEG, -30 * DEG), "rad",
                   "initial angle of passive joint i, relative to the previous link (joint 1: to the base x axis); "
-                  "the strings are at rest length here", "finite"),
+                  "the strings are at rest length here", "finite", -2 * math.pi, 2 * math.pi),
         ParamSpec("r_base_A", (3,), (0.0, 0.01, 0.0), "m", "position of active joint 1 (the base), inertial frame",
-                  "finite"),
+                  "finite", -1.0, 1.0),
         ParamSpec("r_base_P", (3,), (0.0, -0.01, 0.0), "m", "position of passive joint 1 (the base), inertial frame",
-                  "finite"),
-        ParamSpec("g", (3,), 0.0, "m/s2", "gravitational acceleration, inertial frame", "finite"),
-        ParamSpec("rtol", (), 1e-5, "1", "relative tolerance of the integrator", "positive"),
-        ParamSpec("atol", (), 1e-8, "1", "absolute tolerance of the integrator (SI units of each state)", "positive"),
-        ParamSpec("h_max", (), 1e-2, "s", "largest internal integrator step", "positive"),
+                  "finite", -1.0, 1.0),
+        ParamSpec("g", (3,), 0.0, "m/s2", "gravitational acceleration, inertial frame", "finite",
+                  -1e3, 1e3),
+        ParamSpec("rtol", (), 1e-5, "1", "relative tolerance of the integrator", "positive",
+                  1e-12, 0.1),
+        ParamSpec("atol", (), 1e-8, "1", "absolute tolerance of the integrator (SI units of each state)", "positive",
+                  1e-16, 1.0),
+        ParamSpec("h_max", (), 1e-2, "s", "largest internal integrator step", "positive",
+                  1e-8, 1.0),
     ]
 )
 SPECS = {s.name: s for s in PARAMETERS}
@@ -126,6 +145,9 @@ class FingerParams:
                     out.append(f"{label} = {v} {spec.unit} must be > 0 ({spec.description})")
                 elif spec.check == "nonnegative" and v < 0.0:
                     out.append(f"{label} = {v} {spec.unit} must be >= 0 ({spec.description})")
+                elif not spec.low <= v <= spec.high:
+                    out.append(f"{label} = {v} {spec.unit} is outside [{spec.low:g}, {spec.high:g}] {spec.unit}, "
+                               f"the range the integrator is made for ({spec.description})")
         return out
 
     def warnings(self) -> list:
