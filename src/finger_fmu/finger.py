@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .core import LIB, FP_ERRORS, FpParams, N_OUT, NQUAD, NU, NX
-from .params import FingerParams
+from .params import N_PAR, FingerParams
 
 
 @dataclass(frozen=True)
@@ -118,13 +118,21 @@ class StepError(RuntimeError):
     """The integrator could not complete a communication step; the state is unchanged."""
 
 
+class StateError(ValueError):
+    """Bytes that are not an acceptable serialized state; the message says why."""
+
+
+# flags of a serialized state (core/fp_state.h)
+STATE_INITIALIZED, STATE_PARAMETERS_REFUSED = 1, 2
+
+
 class FingerPair:
     """The active and passive finger coupled by string-tubes, integrated in time.
 
     ``u`` holds the inputs: tau_A[1..3] (N m, about the active joints) and
     F_tip[1..3] (N, on the passive fingertip, inertial frame); ``advance(H)``
-    integrates over H seconds with them held.  The whole integrator state is
-    kept between calls.
+    integrates over H seconds with them held (or, given ``du``, linear in time).
+    The whole integrator state is kept between calls.
     """
 
     def __init__(self, params: FingerParams | None = None):
@@ -149,10 +157,15 @@ class FingerPair:
         self.time = 0.0
         self.update_outputs()
 
-    def advance(self, H: float) -> None:
-        """Integrate over H seconds with the inputs in self.u; raise StepError (state kept) on failure."""
+    def advance(self, H: float, du=None) -> None:
+        """Integrate over H seconds with the inputs self.u (+ du (t - t0) if du, the inputs' derivatives, is
+        given); raise StepError on failure, with the state and the integrator exactly as before."""
+        du_ptr = None
+        if du is not None:
+            du = np.ascontiguousarray(du, dtype=float)
+            du_ptr = du.ctypes.data
         status = LIB.fp_advance(self._p, self._ptr[3], self._ptr[0], self._ptr[1], self.time, H, self._ptr[2],
-                                self._ptr[4])
+                                du_ptr, self._ptr[4])
         if status != 0:
             raise StepError(FP_ERRORS.get(status, f"status {status}"))
         self.time += H
@@ -186,25 +199,39 @@ class FingerPair:
         LIB.fp_stats(self._ptr[3], v.ctypes.data)
         return dict(zip(("steps", "rejected", "newton_failures", "jacobians", "factorisations", "rhs"), v.tolist()))
 
-    def get_state(self) -> bytes:
-        """Everything needed to continue bit-identically: time, state, quadratures, inputs, integrator."""
-        return np.float64(self.time).tobytes() + self.x.tobytes() + self.quad.tobytes() + self.u.tobytes() \
-            + self.work.tobytes()
+    # -- the serialized state (core/fp_state.h), the same bytes as the native Finger.fmu's ----------
+    def get_state(self, params: FingerParams | None = None, flags: int = 0, start_time: float = 0.0) -> bytes:
+        """Everything needed to continue bit-identically: params (default: the model's; an FMU passes the
+        values its host set), the flags STATE_*, the start time, time, state, quadratures, inputs and the
+        integrator's carried state."""
+        par = (params or self.params).vector()
+        buf = ctypes.create_string_buffer(LIB.fp_state_size(N_PAR))
+        n = LIB.fp_state_write(self._ptr[3], self.time, self._ptr[0], self._ptr[1], self._ptr[2], par.ctypes.data,
+                               N_PAR, flags, start_time, buf, len(buf))
+        return buf.raw[:n]
 
-    @staticmethod
-    def state_size() -> int:
-        """Bytes of get_state()."""
-        return 8 * (1 + NX + NQUAD + NU) + LIB.work_size
-
-    def set_state(self, blob: bytes) -> None:
-        """Continue from a get_state() of a FingerPair with the same parameters."""
-        n = self.state_size()
-        if len(blob) != n:
-            raise ValueError(f"state of {len(blob)} bytes, expected {n}")
-        a = np.frombuffer(blob, dtype=np.float64, count=1 + NX + NQUAD + NU)
-        self.time = float(a[0])
-        self.x[:] = a[1:1 + NX]
-        self.quad[:] = a[1 + NX:1 + NX + NQUAD]
-        self.u[:] = a[1 + NX + NQUAD:]
-        self.work[:] = np.frombuffer(blob, dtype=np.uint8, offset=8 * (1 + NX + NQUAD + NU))
-        self.update_outputs()
+    @classmethod
+    def from_state(cls, blob: bytes) -> tuple:
+        """(FingerPair, parameters, flags, start time) of a get_state(); StateError (with the reason) for
+        bytes that are damaged, of another format, with non-finite or out-of-range values, or with
+        parameters the model refuses in a state that says it was initialized."""
+        blob = bytes(blob)
+        par, x, quad, u = np.zeros(N_PAR), np.zeros(NX), np.zeros(NQUAD), np.zeros(NU)
+        flags, start_time, t = ctypes.c_int(), ctypes.c_double(), ctypes.c_double()
+        work = np.zeros(LIB.work_size, dtype=np.uint8)
+        why = ctypes.create_string_buffer(512)
+        if LIB.fp_state_read(blob, len(blob), N_PAR, par.ctypes.data, ctypes.byref(flags), ctypes.byref(start_time),
+                             ctypes.byref(t), x.ctypes.data, quad.ctypes.data, u.ctypes.data, work.ctypes.data,
+                             why, len(why)) != 0:
+            raise StateError(why.value.decode())
+        params = FingerParams.from_vector(par)
+        problems = params.problems()
+        if flags.value & STATE_INITIALIZED and problems:
+            raise StateError(f"the Finger state holds invalid parameters: {'; '.join(problems)}")
+        model = cls(params)
+        if not problems and LIB.fp_work_rebuild(model._p, work.ctypes.data, why, len(why)) != 0:
+            raise StateError(why.value.decode())
+        model.x[:], model.quad[:], model.u[:], model.work[:] = x, quad, u, work
+        model.time = t.value
+        model.update_outputs()
+        return model, params, flags.value, start_time.value

@@ -104,6 +104,9 @@ def element_names(spec: ParamSpec) -> list:
     return [f"{spec.name}[{','.join(str(i + 1) for i in idx)}]" for idx in np.ndindex(*spec.shape)]
 
 
+N_PAR = sum(int(np.prod(s.shape)) for s in PARAMETERS)  # scalar parameters (value references 0..N_PAR-1)
+
+
 def cuboid_inertia(m, l_x, t_y, t_z) -> np.ndarray:
     """Principal moments of inertia of a cuboid link (Table 1), kg m^2, shape (..., 3)."""
     m, l_x, t_y, t_z = (np.asarray(a, dtype=float) for a in (m, l_x, t_y, t_z))
@@ -127,6 +130,22 @@ class FingerParams:
 
     def copy(self) -> "FingerParams":
         return FingerParams(**self.values)
+
+    def vector(self) -> np.ndarray:
+        """Every scalar value (Booleans as 0.0/1.0) in the order of PARAMETERS and element_names: the
+        order of the FMU's value references."""
+        return np.concatenate([self.values[s.name].ravel().astype(float) for s in PARAMETERS])
+
+    @classmethod
+    def from_vector(cls, v) -> "FingerParams":
+        """The inverse of vector(); a Boolean is true when its value is not 0."""
+        p, k = cls(), 0
+        for spec in PARAMETERS:
+            n = int(np.prod(spec.shape))
+            chunk = np.asarray(v[k:k + n], dtype=float).reshape(spec.shape)
+            p[spec.name] = chunk != 0.0 if spec.check == "boolean" else chunk
+            k += n
+        return p
 
     def inertia(self, side: str) -> np.ndarray:
         """Principal inertias (3 links x 3 axes) of side 'A' or 'P', from Table 1."""

@@ -7,18 +7,16 @@ logged through the FMI logger and the step is refused (fmi2Discard).
 """
 from __future__ import annotations
 
-import json
 import math
-import struct
 
 import numpy as np
-from pythonfmu import Boolean, DefaultExperiment, Fmi2Causality, Fmi2Slave, Fmi2Variability, Real
+from pythonfmu import Boolean, DefaultExperiment, Fmi2Causality, Fmi2Variability, Real
 from pythonfmu.enums import Fmi2Status
 
 from .core import LIB
 from .exit_guard import install as guard_exit
-from .finger import OUTPUTS, FingerPair, StepError
-from .fmi_variables import UnitReal
+from .finger import OUTPUTS, STATE_INITIALIZED, STATE_PARAMETERS_REFUSED, FingerPair, StateError, StepError
+from .fmi_variables import Fmi2Slave, UnitReal
 from .params import PARAMETERS, FingerParams, element_names
 
 INPUTS = (
@@ -139,11 +137,11 @@ class Finger(Fmi2Slave):
         if self._outputs_stale:
             self._refresh()
         values = self._values
-        try:
+        if vrs and min(vrs) >= 0 and max(vrs) < len(values):
             out = [values[vr] for vr in vrs]
-        except IndexError:
-            out = [None]
-        return out if None not in out else super().get_real(vrs)
+            if None not in out:
+                return out
+        return super().get_real(vrs)  # Booleans asked for as Reals, or references outside the model
 
     def _rebuild(self):
         u = self.model.u.copy()
@@ -217,27 +215,24 @@ class Finger(Fmi2Slave):
         self._store_outputs()
         return True
 
-    # -- FMU state: everything, the integrator's own history included -------------
-    STATE_MAGIC = b"FINGERFMU-STATE-1"
-
-    def _get_fmu_state(self):
-        return {"params": {k: v.tolist() for k, v in self.params.values.items()}, "initialized": self.initialized,
-                "failed": self.failed, "start_time": self.start_time, "bad_inputs": dict(self.bad_inputs),
-                "model": self.model.get_state()}
+    # -- FMU state: the bytes of core/fp_state.h, the same as the native Finger.fmu's ------------------
+    def _get_fmu_state(self) -> bytes:
+        flags = STATE_INITIALIZED * self.initialized | STATE_PARAMETERS_REFUSED * self.failed
+        return self.model.get_state(self.params, flags, self.start_time)
 
     def _set_fmu_state(self, state):
-        if "invalid" in state:
-            self.log(f"fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: {state['invalid']}; the state is kept",
+        try:
+            model, params, flags, start_time = FingerPair.from_state(state)
+        except StateError as e:
+            self.log(f"fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: {e}; the instance keeps its state",
                      Fmi2Status.error)
             return
-        params = FingerParams(**state["params"])
-        if any(not np.array_equal(params[k], self.params[k]) for k in params.values):
-            self.params = params
-            self.model = FingerPair(params)
-        self.model.set_state(state["model"])
+        self.params, self.model = params, model
+        self.initialized, self.failed = bool(flags & STATE_INITIALIZED), bool(flags & STATE_PARAMETERS_REFUSED)
+        self.start_time = start_time
+        names = [f"{name}[{i + 1}]" for name, _, _ in INPUTS for i in range(3)]
+        self.bad_inputs = {n: float(v) for n, v in zip(names, model.u) if not math.isfinite(v)}
         self._set_largest_step()
-        self.initialized, self.failed = state["initialized"], state["failed"]
-        self.start_time, self.bad_inputs = state["start_time"], dict(state["bad_inputs"])
         self._params_changed = False
         for vr, var in self.vars.items():
             if self._values[vr] is not None and vr < self._first_output:
@@ -246,21 +241,8 @@ class Finger(Fmi2Slave):
 
     @staticmethod
     def _fmu_state_to_bytes(state) -> bytes:
-        header = json.dumps({k: v for k, v in state.items() if k != "model"}).encode()
-        return Finger.STATE_MAGIC + struct.pack("<Q", len(header)) + header + state["model"]
+        return state if isinstance(state, bytes) else b""  # never raise: that would be fmi2Fatal
 
     @staticmethod
-    def _fmu_state_from_bytes(data: bytes):
-        """The state, or {'invalid': why} (raising here would be fmi2Fatal)."""
-        n = len(Finger.STATE_MAGIC)
-        if data[:n] != Finger.STATE_MAGIC or len(data) < n + 8:
-            return {"invalid": "the bytes are not a serialized Finger state"}
-        size = struct.unpack("<Q", data[n:n + 8])[0]
-        try:
-            state = json.loads(data[n + 8:n + 8 + size].decode())
-        except ValueError as e:
-            return {"invalid": f"the serialized Finger state is damaged ({e})"}
-        state["model"] = bytes(data[n + 8 + size:])
-        if len(state["model"]) != FingerPair.state_size():
-            return {"invalid": "the serialized Finger state has the wrong size (another version of Finger.fmu?)"}
-        return state
+    def _fmu_state_from_bytes(data) -> bytes:
+        return bytes(data)  # checked, completely, by _set_fmu_state

@@ -69,8 +69,16 @@ def _load() -> ctypes.CDLL:
     lib.fp_jacobian.argtypes = [P, P, P, P]
     lib.fp_outputs.argtypes = [P, P, P, P, P]
     lib.fp_reset_work.argtypes = [P]
-    lib.fp_advance.argtypes = [P, P, P, P, _d, _d, P, P]
+    lib.fp_advance.argtypes = [P, P, P, P, _d, _d, P, P, P]
     lib.fp_advance.restype = ctypes.c_int
+    lib.fp_state_size.argtypes = [ctypes.c_int]
+    lib.fp_state_size.restype = ctypes.c_long
+    lib.fp_state_write.argtypes = [P, _d, P, P, P, P, ctypes.c_int, ctypes.c_int, _d, P, ctypes.c_long]
+    lib.fp_state_write.restype = ctypes.c_long
+    lib.fp_state_read.argtypes = [P, ctypes.c_long, ctypes.c_int, P, P, P, P, P, P, P, P, P, ctypes.c_int]
+    lib.fp_state_read.restype = ctypes.c_int
+    lib.fp_work_rebuild.argtypes = [P, P, P, ctypes.c_int]
+    lib.fp_work_rebuild.restype = ctypes.c_int
     lib.fp_stats.argtypes = [P, P]
     lib.fp_guard_at_exit.argtypes = [P]
     sizes = np.zeros(6, dtype=np.intc)

@@ -8,6 +8,7 @@
  */
 #include <complex.h>
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "finger_types.h"
@@ -41,7 +42,10 @@
 #endif
 
 #include "sdirk4.h"
+#include "fp_state.h"
+#ifndef FP_NO_EXIT_GUARD /* the pythonfmu binding only */
 #include "exit_guard.h"
+#endif
 
 #define N_OUT 150
 

@@ -63,6 +63,9 @@ typedef struct {
     double vq_val[NV * NQ], qv_val[NQ * NV];
     double S[NV][NV];      /* LU factors of the Schur complement */
     double k_prev[5][NX];  /* stage derivatives of the last step (predictor) */
+    double x_jac[NX];      /* state and inputs at which the Jacobian was taken: with h_lu they */
+    double u_jac[NU];      /* determine Jvv, P, the sparse blocks and S, which are rebuilt on restore */
+    double J[NX * NX];     /* scratch: the full Jacobian while the blocks above are taken from it */
     int piv[NV];
     int have_jac;          /* Jacobian valid at some recent state */
     int jac_stale;         /* recompute the Jacobian before the next step */

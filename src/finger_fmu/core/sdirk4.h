@@ -35,7 +35,9 @@ EXPORT void fp_jacobian(const fp_params *p, const double *x, const double *u, do
 
 static void sd_jacobian(const fp_params *p, fp_work *w, const double *x, const double *u)
 {
-    double J[NX * NX]; /* the full complex-step Jacobian; only the blocks below are kept */
+    double *J = w->J;
+    memcpy(w->x_jac, x, sizeof w->x_jac);
+    memcpy(w->u_jac, u, sizeof w->u_jac);
     fp_jacobian(p, x, u, J);
     double (*Jvq)[NX] = (double (*)[NX])(J + NQ * NX);  /* rows of vdot; columns q then v */
     for (int i = 0; i < NV; i++)
@@ -151,15 +153,19 @@ static void sd_orthonormalise(double *x)
     }
 }
 
-/* One step of size h from (x, quad).  Returns 1 accepted, 0 rejected (h_new
- * says how to retry), -1 Newton failure (no step size proposal). */
-static int sd_step(const fp_params *p, fp_work *w, const double *x, const double *quad, const double *u,
-                   double h, double *x_new, double *quad_new, double *h_new)
+/* Stage abscissae c_i = sum_j a_ij: the times t + c_i h of the stages. */
+static const double SD_C[5] = {0.25, 0.75, 11.0 / 20.0, 0.5, 1.0};
+
+/* One step of size h from (x, quad) with the inputs u0 at its start and their
+ * derivative du (NULL: held).  Returns 1 accepted, 0 rejected (h_new says how
+ * to retry), -1 Newton failure (no step size proposal). */
+static int sd_step(const fp_params *p, fp_work *w, const double *x, const double *quad, const double *u0,
+                   const double *du, double h, double *x_new, double *quad_new, double *h_new)
 {
     static const double uround = 2.2e-16;
     const double rtol = p->rtol, atol = p->atol;
     const double fnewt = fmax(10.0 * uround / rtol, fmin(0.03, sqrt(rtol)));
-    double k[5][NX], kq[5][NQUAD], sc[NX], s[NX], Y[NX], f[NX], d[NX];
+    double k[5][NX], kq[5][NQUAD], sc[NX], s[NX], Y[NX], f[NX], d[NX], u[NU];
     aux_r aux;
     double theta_max = 0.0;
 
@@ -167,6 +173,7 @@ static int sd_step(const fp_params *p, fp_work *w, const double *x, const double
     for (int i = 0; i < NX; i++) sc[i] = atol + rtol * fabs(x[i]);
 
     for (int st = 0; st < 5; st++) {
+        for (int i = 0; i < NU; i++) u[i] = du ? u0[i] + du[i] * SD_C[st] * h : u0[i];
         for (int i = 0; i < NX; i++) {
             double acc = 0.0;
             for (int j = 0; j < st; j++) acc += SD_A[st][j] * k[j][i];
@@ -237,37 +244,88 @@ static int sd_step(const fp_params *p, fp_work *w, const double *x, const double
 
 EXPORT void fp_reset_work(fp_work *w) { memset(w, 0, sizeof *w); }
 
-/* Advance (x, quad) from t over a communication step H with the inputs u held
- * and write the outputs at the new time into out (if not NULL).  On failure x,
- * quad and out are left as they were. */
+/* What fp_advance needs to undo a refused communication step: everything of
+ * the work but its matrices, which sd_rebuild recomputes from x_jac, u_jac, h_lu. */
+typedef struct {
+    double h, h_lu, eta, k_prev[5][NX], x_jac[NX], u_jac[NU];
+    int have_jac, jac_stale, have_k;
+    long n_steps, n_reject, n_newton_fail, n_jac, n_lu, n_rhs;
+} sd_carried;
+
+static void sd_save(const fp_work *w, sd_carried *c)
+{
+    c->h = w->h, c->h_lu = w->h_lu, c->eta = w->eta;
+    memcpy(c->k_prev, w->k_prev, sizeof c->k_prev);
+    memcpy(c->x_jac, w->x_jac, sizeof c->x_jac);
+    memcpy(c->u_jac, w->u_jac, sizeof c->u_jac);
+    c->have_jac = w->have_jac, c->jac_stale = w->jac_stale, c->have_k = w->have_k;
+    c->n_steps = w->n_steps, c->n_reject = w->n_reject, c->n_newton_fail = w->n_newton_fail;
+    c->n_jac = w->n_jac, c->n_lu = w->n_lu, c->n_rhs = w->n_rhs;
+}
+
+static void sd_load(fp_work *w, const sd_carried *c)
+{
+    w->h = c->h, w->h_lu = c->h_lu, w->eta = c->eta;
+    memcpy(w->k_prev, c->k_prev, sizeof c->k_prev);
+    memcpy(w->x_jac, c->x_jac, sizeof c->x_jac);
+    memcpy(w->u_jac, c->u_jac, sizeof c->u_jac);
+    w->have_jac = c->have_jac, w->jac_stale = c->jac_stale, w->have_k = c->have_k;
+    w->n_steps = c->n_steps, w->n_reject = c->n_reject, w->n_newton_fail = c->n_newton_fail;
+    w->n_jac = c->n_jac, w->n_lu = c->n_lu, w->n_rhs = c->n_rhs;
+}
+
+/* Give w the carried part c and recompute its matrices from it: the Jacobian at
+ * (x_jac, u_jac) if it had one, factorised at h_lu if it was.  The computations
+ * are those that made them, so the result is the same bit for bit.  0, or -1
+ * when the Newton matrix is singular. */
+static int sd_rebuild(const fp_params *p, fp_work *w, const sd_carried *c, int jacobian, int factors)
+{
+    if (c->have_jac && jacobian) sd_jacobian(p, w, c->x_jac, c->u_jac);
+    int status = (c->have_jac && c->h_lu > 0.0 && (jacobian || factors)) ? sd_factor(w, c->h_lu) : 0;
+    sd_load(w, c);
+    return status;
+}
+
+/* Advance (x, quad) from t over a communication step H with the inputs
+ * u + du (tau - t) (du NULL: u held) and write the outputs at t + H into out
+ * (if not NULL).  On failure x, quad, out and the whole integrator work (step
+ * size, predictor, Jacobian, factors, counters) are left as they were. */
 EXPORT void fp_outputs(const fp_params *p, const double *x, const double *quad, const double *u, double *out);
 
 EXPORT int fp_advance(const fp_params *p, fp_work *w, double *x, double *quad, double t, double H,
-                      const double *u, double *out)
+                      const double *u, const double *du, double *out)
 {
-    double xa[NX], qa[NQUAD], xb[NX], qb[NQUAD];
+    double xa[NX], qa[NQUAD], xb[NX], qb[NQUAD], ua[NU];
+    sd_carried before;
+    sd_save(w, &before);
     memcpy(xa, x, sizeof xa);
     memcpy(qa, quad, sizeof qa);
     const double h_min = 1e-12 * fmax(1.0, fabs(t));
     double remaining = H;
+    int status = FP_OK;
     if (w->h <= 0.0) w->h = fmin(1e-4, H);
     int jac_here = 0; /* the Jacobian was taken at xa */
     for (long attempts = 0; remaining > 0.0; attempts++) {
-        if (attempts >= FP_MAX_STEPS) return FP_ERR_TOO_MANY_STEPS;
+        if (attempts >= FP_MAX_STEPS) {
+            status = FP_ERR_TOO_MANY_STEPS;
+            break;
+        }
         double h_want = fmin(w->h, p->h_max);
         double n = ceil(remaining / h_want * (1.0 - 1e-12));
         double h = n <= 1.0 ? remaining : remaining / n;
+        for (int i = 0; i < NU; i++) ua[i] = du ? u[i] + du[i] * (H - remaining) : u[i];
         if (!w->have_jac || w->jac_stale) {
-            sd_jacobian(p, w, xa, u);
+            sd_jacobian(p, w, xa, ua);
             jac_here = 1;
         }
         double h_new;
-        int r = sd_step(p, w, xa, qa, u, h, xb, qb, &h_new);
+        int r = sd_step(p, w, xa, qa, ua, du, h, xb, qb, &h_new);
         if (r == 1) {
             memcpy(xa, xb, sizeof xa);
             memcpy(qa, qb, sizeof qa);
             remaining = n <= 1.0 ? 0.0 : remaining - h;
-            w->h = h_new;
+            /* a step cut short by the end of the interval says nothing against the longer one planned */
+            w->h = (h < h_want && h_new > h) ? fmax(h_new, h_want) : h_new;
             jac_here = 0;
         } else if (r == 0) {
             w->h = h_new;
@@ -277,13 +335,23 @@ EXPORT int fp_advance(const fp_params *p, fp_work *w, double *x, double *quad, d
             w->jac_stale = 1;
             w->h = jac_here ? 0.5 * h : h;
         }
-        if (w->h < h_min) return FP_ERR_STEP_TOO_SMALL;
+        if (w->h < h_min) {
+            status = FP_ERR_STEP_TOO_SMALL;
+            break;
+        }
     }
-    for (int i = 0; i < NX; i++)
-        if (!isfinite(xa[i])) return FP_ERR_NONFINITE;
+    for (int i = 0; i < NX && status == FP_OK; i++)
+        if (!isfinite(xa[i])) status = FP_ERR_NONFINITE;
+    if (status != FP_OK) {
+        sd_rebuild(p, w, &before, w->n_jac != before.n_jac, w->n_lu != before.n_lu);
+        return status;
+    }
     memcpy(x, xa, sizeof xa);
     memcpy(quad, qa, sizeof qa);
-    if (out) fp_outputs(p, x, quad, u, out);
+    if (out) {
+        for (int i = 0; i < NU; i++) ua[i] = du ? u[i] + du[i] * H : u[i];
+        fp_outputs(p, x, quad, ua, out);
+    }
     return FP_OK;
 }
 
