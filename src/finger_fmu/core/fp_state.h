@@ -72,14 +72,18 @@ static uint64_t fs_u64(const unsigned char *b)
     return v;
 }
 
-/* Read n doubles; 0 when all are finite (or allow_nonfinite), else -1. */
-static int fs_f64(const unsigned char **b, double *v, int n, int allow_nonfinite)
+/* Largest magnitude of a stored model or integrator value: far beyond any state of the model, small
+ * enough that the energies (squares) stay finite. */
+#define FS_MAX 1e100
+
+/* Read n doubles; 0 when all are finite and at most FS_MAX in magnitude (or any_value), else -1. */
+static int fs_f64(const unsigned char **b, double *v, int n, int any_value)
 {
     int ok = 1;
     for (int k = 0; k < n; k++, *b += 8) {
         uint64_t bits = fs_u64(*b);
         memcpy(v + k, &bits, 8);
-        ok &= allow_nonfinite || isfinite(v[k]);
+        ok &= any_value || fabs(v[k]) <= FS_MAX; /* false for NaN too */
     }
     return ok ? 0 : -1;
 }
@@ -162,14 +166,14 @@ EXPORT int fp_state_read(const unsigned char *buf, long len, int n_par, double *
     double scalars[3];
     long counters[6];
     if (fs_f64(&b, start_time, 1, 0) || fs_f64(&b, t, 1, 0))
-        FS_REFUSE(FP_STATE_BAD_VALUE, "the Finger state's time is not finite");
+        FS_REFUSE(FP_STATE_BAD_VALUE, "the Finger state's time is not finite or out of range");
     fs_f64(&b, par, n_par, 1); /* parameters: checked by the binding */
     if (fs_f64(&b, x, NX, 0) || fs_f64(&b, quad, NQUAD, 0))
-        FS_REFUSE(FP_STATE_BAD_VALUE, "the Finger state's model state is not finite");
+        FS_REFUSE(FP_STATE_BAD_VALUE, "the Finger state's model state is not finite or out of range");
     fs_f64(&b, u, NU, 1); /* a non-finite input is the host's, refused at the next doStep as when set */
     if (fs_f64(&b, scalars, 3, 0) || fs_f64(&b, w->x_jac, NX, 0) || fs_f64(&b, w->u_jac, NU, 0) ||
         fs_f64(&b, &w->k_prev[0][0], 5 * NX, 0))
-        FS_REFUSE(FP_STATE_BAD_VALUE, "the Finger state's integrator data is not finite");
+        FS_REFUSE(FP_STATE_BAD_VALUE, "the Finger state's integrator data is not finite or out of range");
     for (int k = 0; k < 6; k++, b += 8) {
         uint64_t c = fs_u64(b);
         if (c > (uint64_t)INT32_MAX * 1024) FS_REFUSE(FP_STATE_BAD_VALUE, "the Finger state has a bad counter");

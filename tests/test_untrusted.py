@@ -1,0 +1,283 @@
+"""Untrusted input to Finger.fmu: serialized states from a file, value references, extreme parameters, and
+steps that fail.  Every damaged state is refused with a message and the instance goes on as before."""
+import os
+import struct
+import zlib
+
+import numpy as np
+import pytest
+from fmpy.fmi1 import FMICallException
+
+from conftest import paper_torques
+from fmu_host import Host
+from finger_fmu.params import N_PAR
+
+OK, WARNING, DISCARD, ERROR, FATAL = 0, 1, 2, 3, 4
+HEADER = 48  # core/fp_state.h: magic, version, n_par, NX, NU, flags, integrator flags, start time, time
+NX, NQUAD, NU = 114, 2, 6
+
+
+def outputs(host):
+    return host.slave.getReal([v.valueReference for v in host.md.modelVariables if v.causality == "output"])
+
+
+def step_paper(host, k0, n, h=1e-3):
+    """n paper steps from k0 h; the statuses (OK, or the status of the refusal)."""
+    vrs = [host.vr[f"tau_A[{i}]"] for i in (1, 2, 3)]
+    statuses = []
+    for k in range(k0, k0 + n):
+        host.slave.setReal(vrs, list(paper_torques([k * h])[0]))
+        try:
+            host.slave.doStep(currentCommunicationPoint=k * h, communicationStepSize=h)
+            statuses.append(OK)
+        except FMICallException as e:
+            statuses.append(e.status)
+    return statuses
+
+
+def with_crc(blob: bytes) -> bytes:
+    """The state with its CRC-32 made right again (a crafted, not a damaged, state)."""
+    return blob[:-4] + struct.pack("<I", zlib.crc32(blob[:-4]))
+
+
+def put_f64(blob: bytes, index: int, value: float) -> bytes:
+    """Replace the index-th double after the header."""
+    at = HEADER + 8 * index
+    return with_crc(blob[:at] + struct.pack("<d", value) + blob[at + 8:])
+
+
+# doubles after the header: par[N_PAR], x[NX], quad, u, h, h_lu, eta, x_jac, u_jac, k_prev, then 6 counters
+PAR, X, QUAD, U = 0, N_PAR, N_PAR + NX, N_PAR + NX + NQUAD
+H = U + NU
+
+
+@pytest.fixture
+def saved(fmus):
+    """An initialized instance 200 steps into the paper scenario, and its serialized state."""
+    host = Host(fmus["Finger"])
+    host.initialize()
+    step_paper(host, 0, 200)
+    state = host.slave.getFMUstate()
+    blob = host.slave.serializeFMUstate(state)
+    host.slave.freeFMUstate(state)
+    yield host, bytes(blob)
+    host.close()
+
+
+def try_state(host, blob):
+    """Restore blob; True when the FMU took it, False when it refused it (logged error or error status)."""
+    n = len(host.messages)
+    try:
+        host.slave.setFMUstate(host.slave.deSerializeFMUstate(blob))
+    except FMICallException as e:
+        assert e.status in (ERROR, DISCARD), e.status
+        return False
+    refused = [m for s, m in host.messages[n:] if s >= ERROR]
+    assert all(s < FATAL for s, _ in host.messages[n:])
+    return not refused
+
+
+def test_the_state_format_is_the_documented_one(saved):
+    host, blob = saved
+    assert blob[:8] == b"FINGERST" and struct.unpack_from("<II", blob, 8) == (1, N_PAR)
+    assert struct.unpack_from("<II", blob, 16) == (NX, NU)
+    assert len(blob) == HEADER + 8 * (N_PAR + NX + NQUAD + NU + 3 + NX + NU + 5 * NX) + 8 * 6 + 4
+    assert struct.unpack("<I", blob[-4:])[0] == zlib.crc32(blob[:-4])
+    par = np.frombuffer(blob, dtype="<f8", count=N_PAR, offset=HEADER)
+    assert par[0] == 0.05  # M_A[1], value reference 0
+
+
+@pytest.mark.parametrize("damage, reason", [
+    (lambda b: b[:-1], "wrong size"),
+    (lambda b: b + b"\0", "wrong size"),
+    (lambda b: b"NOTSTATE" + b[8:], "not a serialized Finger state"),
+    (lambda b: with_crc(b[:8] + struct.pack("<I", 2) + b[12:]), "format version 2"),
+    (lambda b: b[:100] + bytes([b[100] ^ 1]) + b[101:], "CRC-32"),
+    (lambda b: with_crc(b[:24] + struct.pack("<I", 9) + b[28:]), "unknown flags"),
+    (lambda b: put_f64(b, X + 5, float("nan")), "model state is not finite"),
+    (lambda b: put_f64(b, X + 3, 2.0), "orientation of link 1 is not a rotation"),
+    (lambda b: put_f64(b, H, -1e-3), "step sizes are out of range"),
+    (lambda b: put_f64(b, H + 1, 2.0), "step sizes are out of range"),
+    (lambda b: put_f64(b, H + 1, 1e300), "integrator data is not finite or out of range"),
+    (lambda b: put_f64(b, PAR, -1.0), "M_A[1] = -1.0 kg must be > 0"),
+    (lambda b: put_f64(b, PAR + 1, 1e300), "M_A[2] = 1e+300 kg is outside"),
+    (lambda b: b"", "not a serialized Finger state"),
+], ids=["truncated", "extended", "magic", "version", "bit flip", "flags", "nan", "not a rotation", "negative h",
+        "h_lu 2 s", "huge h_lu", "negative mass", "huge mass", "empty"])
+def test_a_damaged_or_crafted_state_is_refused_with_its_reason_and_the_instance_goes_on(saved, fmus, damage, reason):
+    host, blob = saved
+    before = outputs(host)
+    assert not try_state(host, damage(blob))
+    assert reason in host.messages[-1][1], host.messages[-1]
+    assert outputs(host) == before  # bit for bit: nothing of the refused state was used
+    clean = Host(fmus["Finger"], instance_name="clean")
+    clean.initialize()
+    step_paper(clean, 0, 200)
+    assert step_paper(host, 200, 50) == step_paper(clean, 200, 50) == [OK] * 50
+    assert outputs(host) == outputs(clean)
+    clean.close()
+
+
+def test_a_state_restores_bit_for_bit_in_another_instance_with_its_parameters(fmus):
+    a = Host(fmus["Finger"], instance_name="a")
+    a.initialize(**{"K_S[1,1]": 2e4, "like[2]": True})
+    step_paper(a, 0, 150)
+    blob = a.slave.serializeFMUstate(a.slave.getFMUstate())
+    b = Host(fmus["Finger"], instance_name="b")  # default parameters, not even initialized
+    assert try_state(b, blob)
+    assert b.slave.getReal([b.vr["K_S[1,1]"]]) == [2e4] and b.slave.getBoolean([b.vr["like[2]"]]) == [True]
+    assert outputs(b) == outputs(a)
+    step_paper(a, 150, 100)
+    step_paper(b, 150, 100)
+    assert outputs(b) == outputs(a)
+    a.close()
+    b.close()
+
+
+def run_forked(host, blobs):
+    """Restore each blob in a child process of its own and step it on; per blob (exit status, taken, statuses,
+    outputs finite).  A crash of the host shows as a signal in the exit status."""
+    results = []
+    for blob in blobs:
+        r, w = os.pipe()
+        pid = os.fork()
+        if pid == 0:  # the child: restore, step, report, and leave without any clean-up
+            os.close(r)
+            code = 0
+            try:
+                taken = try_state(host, blob)
+                statuses = step_paper(host, 200, 20)
+                report = f"{int(taken)} {max(statuses)} {int(np.all(np.isfinite(outputs(host))))}"
+            except BaseException as e:  # noqa: BLE001 - an FMI fatal or an assertion: report it
+                report, code = f"exception {e!r}", 3
+            os.write(w, report.encode())
+            os._exit(code)
+        os.close(w)
+        report = b""
+        while chunk := os.read(r, 4096):
+            report += chunk
+        os.close(r)
+        _, status = os.waitpid(pid, 0)
+        results.append((status, report.decode()))
+    return results
+
+
+def mutations(blob: bytes, seed: int = 14, n_random: int = 300, n_crafted: int = 100):
+    """Seeded mutations of a valid state: (kind, bytes).  'random' damages bytes and leaves the CRC;
+    'crafted' writes extreme values into fields and makes the CRC right again."""
+    rng = np.random.default_rng(seed)
+    out = []
+    for _ in range(n_random):
+        b = bytearray(blob)
+        how = rng.integers(4)
+        if how == 0:
+            for at in rng.integers(0, len(b), rng.integers(1, 9)):
+                b[at] ^= int(rng.integers(1, 256))
+        elif how == 1:
+            b = b[:rng.integers(0, len(b))]
+        elif how == 2:
+            b += bytes(rng.integers(0, 256, rng.integers(1, 64), dtype=np.uint8))
+        else:
+            at = int(rng.integers(0, len(b) - 8))
+            b[at:at + 8] = bytes(rng.integers(0, 256, 8, dtype=np.uint8))
+        out.append(("random", bytes(b)))
+    n_doubles = (len(blob) - HEADER - 4 - 48) // 8
+    extremes = [float("nan"), float("inf"), -float("inf"), 1e308, -1e308, 1e-308, 0.0, -0.0, 1e10, -1.0]
+    for _ in range(n_crafted):
+        how = rng.integers(3)
+        if how == 0:  # a double field
+            b = put_f64(blob, int(rng.integers(0, n_doubles)), extremes[rng.integers(len(extremes))])
+        elif how == 1:  # a header word or a counter
+            at = int(rng.choice([8, 12, 16, 20, 24, 28, len(blob) - 52 + 8 * int(rng.integers(6))]))
+            b = with_crc(blob[:at] + struct.pack("<I", int(rng.integers(0, 2**32))) + blob[at + 4:])
+        else:  # a whole run of bytes, with a correct CRC
+            at = int(rng.integers(0, len(blob) - 40))
+            b = with_crc(blob[:at] + bytes(rng.integers(0, 256, 32, dtype=np.uint8)) + blob[at + 32:])
+        out.append(("crafted", b))
+    return out
+
+
+@pytest.mark.skipif(not hasattr(os, "fork"), reason="needs fork")
+def test_fuzzed_states_never_crash_never_fatal_and_damage_is_always_refused(saved):
+    host, blob = saved
+    cases = mutations(blob)
+    results = run_forked(host, [b for _, b in cases])
+    crashed = [(k, s, r) for (k, _), (s, r) in zip(cases, results) if s != 0]
+    assert not crashed, crashed[:5]
+    taken = {"random": 0, "crafted": 0}
+    for (kind, b), (_, report) in zip(cases, results):
+        accepted, worst, finite = (int(v) for v in report.split())
+        assert worst in (OK, DISCARD, ERROR)  # never fmi2Fatal
+        if kind == "random" and b != blob:
+            assert not accepted  # a damaged state is never taken
+        if accepted:
+            taken[kind] += 1
+            changed = [i for i in range(len(b)) if b[i] != blob[i]]
+            in_inputs = all(HEADER + 8 * U <= i < HEADER + 8 * H for i in changed[:-4])  # bytes of u, and the CRC
+            # a crafted state that was taken has finite outputs, unless it holds inputs the host could have set
+            assert finite or (in_inputs and worst == DISCARD), (changed, worst)
+    print(f"{len(cases)} mutations in as many processes: 0 crashes, 0 fmi2Fatal, accepted {taken}")
+
+
+def test_a_refused_step_leaves_the_integrator_as_it_was(fmus):
+    clean = Host(fmus["Finger"], instance_name="clean")
+    clean.initialize()
+    step_paper(clean, 0, 300)
+    host = Host(fmus["Finger"])
+    host.initialize()
+    step_paper(host, 0, 100)
+    held = host.slave.getReal([host.vr["tau_A[1]"]])
+    host.set_named({"tau_A[1]": 1e6})  # far more than the integrator can follow in 20000 steps
+    with pytest.raises(FMICallException) as e:
+        host.slave.doStep(currentCommunicationPoint=0.1, communicationStepSize=1e-3)
+    assert e.value.status == DISCARD
+    host.set_named({"tau_A[1]": held[0]})
+    assert step_paper(host, 100, 200) == [OK] * 200
+    assert outputs(host) == outputs(clean)  # bit for bit: step size, predictor, factors and counters rolled back
+    host.close()
+    clean.close()
+
+
+def test_a_tiny_step_does_not_poison_the_next_ones(fmus):
+    host = Host(fmus["Finger"])
+    host.initialize()
+    step_paper(host, 0, 100)
+    try:
+        host.slave.doStep(currentCommunicationPoint=0.1, communicationStepSize=1e-300)
+    except FMICallException as e:
+        assert e.value.status == DISCARD
+    assert step_paper(host, 100, 500) == [OK] * 500
+    host.close()
+
+
+@pytest.mark.parametrize("vr", [2**32 - 1, 2**32 - 279, 2**31, 100000])
+def test_value_references_outside_the_model_are_errors_not_other_variables(fmus, vr):
+    host = Host(fmus["Finger"])
+    host.initialize()
+    n = len(host.md.modelVariables)
+    value = host.slave.getReal([vr])[0]
+    assert np.isnan(value)
+    assert host.messages[-1][0] == ERROR and f"value reference {vr} is outside 0..{n - 1}" in host.messages[-1][1]
+    host.slave.setReal([vr], [1.0])
+    assert host.messages[-1][0] == ERROR
+    e_diss = host.vr["E_diss"]
+    host.slave.setReal([e_diss], [5.0])  # an output cannot be set
+    assert host.messages[-1][0] == ERROR and "E_diss" in host.messages[-1][1]
+    assert host.slave.getReal([e_diss]) == [0.0]
+    assert step_paper(host, 0, 10) == [OK] * 10
+    host.close()
+
+
+@pytest.mark.parametrize("name, value, text", [
+    ("M_A[1]", 1e300, "M_A[1] = 1e+300 kg is outside [1e-06, 10] kg"),
+    ("theta0_P[2]", -1e300, "theta0_P[2] = -1e+300 rad is outside"),
+    ("r_base_A[1]", 1e300, "r_base_A[1] = 1e+300 m is outside [-1, 1] m"),
+    ("K_t_A[2]", 1e12, "K_t_A[2] = 1000000000000.0 N/m is outside [1, 1e+09] N/m"),
+])
+def test_extreme_finite_parameters_are_refused_with_the_range(fmus, name, value, text):
+    host = Host(fmus["Finger"])
+    host.initialize(**{name: value})
+    assert any(s == ERROR and text in m for s, m in host.messages), host.text()
+    assert step_paper(host, 0, 1) == [DISCARD]
+    host.close()
+
