@@ -156,3 +156,16 @@ def test_inconsistent_string_ratios_are_warned_about_and_run(fmus):
         host.slave.doStep(currentCommunicationPoint=k * 1e-3, communicationStepSize=1e-3)
     assert abs(host.get(["e_S[1,1]"])[0]) > 1e-7  # the strings of pair 1 strain
     host.close()
+
+
+@pytest.mark.parametrize("name", ["Finger", "TorqueProfile"])
+def test_the_fmu_offers_only_the_platform_its_compiled_core_runs_on(fmus, name):
+    import zipfile
+
+    from pythonfmu.osutil import get_platform
+
+    with zipfile.ZipFile(fmus[name]) as z:
+        platforms = {n.split("/")[1] for n in z.namelist() if n.startswith("binaries/") and n.count("/") >= 2}
+        cores = [n for n in z.namelist() if "/core/_core" in n]
+    assert platforms == {get_platform()}  # pythonfmu ships a win64 binary too, but the vendored core is this one's
+    assert cores and all(n.endswith(".so") for n in cores)

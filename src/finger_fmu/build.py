@@ -104,12 +104,12 @@ def complete_model_description(xml: bytes) -> bytes:
     return ('<?xml version="1.0" encoding="UTF-8"?>\n' + body + "\n").encode()
 
 
-def _rewrite_fmu(fmu: Path, files: dict) -> None:
-    """Replace or add the archive members in files ({name: bytes})."""
+def _rewrite_fmu(fmu: Path, files: dict, drop: tuple = ()) -> None:
+    """Replace or add the archive members in files ({name: bytes}); leave out those starting with drop."""
     tmp = fmu.with_suffix(".tmp")
     with zipfile.ZipFile(fmu) as src, zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as dst:
         for item in src.infolist():
-            if item.filename not in files:
+            if item.filename not in files and not item.filename.startswith(drop):
                 dst.writestr(item.filename, src.read(item.filename))
         for name, data in files.items():
             dst.writestr(name, data)
@@ -152,7 +152,13 @@ def build_fmu(slave_module: str, fmu_name: str, dest: Path, description_dir: Pat
         del sys.modules[name]
     with zipfile.ZipFile(fmu) as z:
         xml = complete_model_description(z.read("modelDescription.xml"))
-    _rewrite_fmu(Path(fmu), {"modelDescription.xml": xml, **_exit_guard(fmu_name)})
+    # the vendored core is compiled for this platform only: the FMU must not offer pythonfmu's other binaries
+    from pythonfmu.osutil import get_platform
+
+    with zipfile.ZipFile(fmu) as z:
+        other = tuple(sorted({n.rsplit("/", 1)[0] + "/" for n in z.namelist()
+                              if n.startswith("binaries/") and not n.startswith(f"binaries/{get_platform()}/")}))
+    _rewrite_fmu(Path(fmu), {"modelDescription.xml": xml, **_exit_guard(fmu_name)}, drop=other)
     if description_dir is not None:
         description_dir.mkdir(parents=True, exist_ok=True)
         (description_dir / f"{fmu_name}.xml").write_bytes(xml)
