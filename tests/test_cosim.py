@@ -65,3 +65,33 @@ def test_paper_scenario_script_writes_csv_and_figures(fmus, tmp_path):
                  "joint_reactions", "power_bookkeeping"):
         png = (out / f"{name}.png").read_bytes()
         assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 20000
+
+
+def test_log_messages_carry_the_instance_that_logged_them(fmus):
+    """fmpy's logger proxy calls one process-wide logger; the Session tells instances apart by their environment."""
+    from fmu_host import Host
+
+    pair = {"TorqueProfile": fmus["TorqueProfile"], "Finger": fmus["Finger"]}
+    bad = {"TorqueProfile": {"kind[1]": 4, "table[1]": "0,1; 0,2"}, "Finger": {"M_A[1]": -1.0}}
+    table_error = (cosim.STATUS.index("error"), "invalid parameter: channel 1: the times of the table must increase "
+                   "strictly")
+    with cosim.Session(pair) as first, cosim.Session(pair) as second:
+        other = Host(fmus["TorqueProfile"])  # another host in the process: its logger becomes the proxy's target
+        with pytest.raises(cosim.CoSimulationError) as e:
+            first.run(stop_time=0.01, start_values=bad)
+        assert ("TorqueProfile",) + table_error in first.log
+        assert any(n == "Finger" and s == 3 and m.startswith("invalid parameter: M_A[1] = -1.0 kg must be > 0")
+                   for n, s, m in first.log)
+        assert not [m for n, _, m in first.log if n == "Finger" and ("table" in m or "TorqueProfile" in m)]
+        assert not [m for n, _, m in first.log if n == "TorqueProfile" and "M_A" in m]
+        assert "TorqueProfile [error] invalid parameter: channel 1: the times of the table" in str(e.value)
+        assert "Finger [error] invalid parameter: M_A[1] = -1.0 kg" in str(e.value)
+        assert second.log == [] and other.messages == []  # nothing went to the session created last, or the host
+        before = list(first.log)
+        with pytest.raises(cosim.CoSimulationError) as e:
+            second.run(stop_time=0.01, start_values={"Finger": {"K_S[2,1]": -5.0}})
+        assert e.value.instance == "Finger"
+        assert {n for n, s, _ in second.log if s >= 3} == {"Finger"}
+        assert any("K_S[2,1] = -5.0" in m for _, _, m in second.log)
+        assert first.log == before
+        other.close()

@@ -8,8 +8,9 @@ between runs); `run` is one session of one run.  Needs the 'fmu' extra (fmpy).
 """
 from __future__ import annotations
 
+import itertools
 import shutil
-from ctypes import byref
+from ctypes import byref, c_void_p
 from pathlib import Path
 
 import numpy as np
@@ -46,8 +47,13 @@ class Instance:
         self.unzip_dir = extract(str(fmu))
         self.slave = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzip_dir,
                                modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
-        self._callbacks = _logging_callbacks(name, log)
-        self.slave.instantiate(callbacks=self._callbacks, loggingOn=True)
+        self._callbacks = logging_callbacks(lambda status, _category, message: log.append((name, status, message)))
+        try:
+            self.slave.instantiate(callbacks=self._callbacks, loggingOn=True)
+        except BaseException:
+            release_callbacks(self._callbacks)
+            shutil.rmtree(self.unzip_dir, ignore_errors=True)
+            raise
         self.fresh = True  # False once initialised: the next initialize() resets first
 
     def vr(self, name: str) -> int:
@@ -82,24 +88,70 @@ class Instance:
         return [v.name for v in self.md.modelVariables if v.causality == "input" and v.type == "Real"]
 
     def close(self) -> None:
-        self.slave.terminate()
-        self.slave.freeInstance()
-        shutil.rmtree(self.unzip_dir, ignore_errors=True)  # as fmpy's simulate_fmu does
+        try:
+            self.slave.terminate()
+            self.slave.freeInstance()
+        finally:
+            release_callbacks(self._callbacks)
+            shutil.rmtree(self.unzip_dir, ignore_errors=True)  # as fmpy's simulate_fmu does
 
 
-def _logging_callbacks(name: str, log: list) -> fmi2CallbackFunctions:
-    """fmi2 callbacks whose logger appends (instance name, status, message) to log."""
+# -- log messages, attributed to the instance that logged them ------------------------------
+# fmpy's addLoggerProxy replaces the logger of a callbacks struct by one C function that formats the
+# message (as the printf format the FMI 2.0 logger contract makes it) and hands it to ONE
+# process-wide Python logger: the one of the struct proxied last.  A logger closure per instance
+# therefore receives every instance's messages once a later instance has been created.  Instead
+# every struct made here points to the same dispatcher, and tells its instance apart by the
+# fmi2ComponentEnvironment it carries (an FMU passes it back with every message).
+_SINKS: dict = {}  # componentEnvironment -> sink(status, category, message)
+_ENVIRONMENTS = itertools.count(1)
+
+
+def _dispatch(env, instance_name, status, category, message):
+    sink = _SINKS.get(env)
+    if sink is None:  # not an instance of ours: print it as fmpy's default logger would
+        from fmpy.fmi2 import printLogMessage
+
+        printLogMessage(env, instance_name, status, category, message)
+        return
+    sink(int(status), (category or b"").decode(errors="replace"), (message or b"").decode(errors="replace"))
+
+
+_DISPATCH = fmi2CallbackLoggerTYPE(_dispatch)
+
+
+def _install_dispatcher() -> None:
+    """Make the dispatcher the target of fmpy's logger proxy again (another host may have replaced it)."""
     from fmpy.logging import addLoggerProxy
 
-    def logger(_env, _instance, status, _category, message):
-        log.append((name, int(status), message.decode(errors="replace")))
+    probe = fmi2CallbackFunctions()
+    probe.logger = _DISPATCH
+    addLoggerProxy(byref(probe))
 
+
+def logging_callbacks(sink) -> fmi2CallbackFunctions:
+    """fmi2 callbacks whose log messages, formatted by fmpy's proxy, go to sink(status, category, message).
+
+    Each call gets its own componentEnvironment, so the messages of every instance instantiated with
+    its own callbacks reach its own sink, however many instances the process has.  Keep the struct
+    alive while the instance lives; release_callbacks() after fmi2FreeInstance.
+    """
+    from fmpy.logging import addLoggerProxy
+
+    env = next(_ENVIRONMENTS)
+    _SINKS[env] = sink
     callbacks = fmi2CallbackFunctions()
-    callbacks.logger = fmi2CallbackLoggerTYPE(logger)
+    callbacks.logger = _DISPATCH
     callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
     callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    callbacks.componentEnvironment = c_void_p(env)
     addLoggerProxy(byref(callbacks))
     return callbacks
+
+
+def release_callbacks(callbacks: fmi2CallbackFunctions) -> None:
+    """Forget the sink of callbacks made by logging_callbacks (its messages are then printed)."""
+    _SINKS.pop(callbacks.componentEnvironment, None)
 
 
 class Session:
@@ -127,6 +179,7 @@ class Session:
         start_values: {instance name: {variable: value}}.  A refused FMI call raises CoSimulationError.
         """
         self.log.clear()
+        _install_dispatcher()
         start_values = start_values or {}
         inst = self.instances
         current, t = None, start_time
