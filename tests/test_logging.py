@@ -195,7 +195,7 @@ def _state_checks(name):
         def payload(**changes):
             p = {"kind": [1, 1, 1], "values": {n: [0.5, 0.5, 0.5] for n in ("amplitude", "frequency", "phase", "offset",
                                                                              "height", "t_start", "duration")},
-                 "table": ["0,0", "0,0", "0,0"], "time": 0.0, "initialized": True}
+                 "table": ["0,0", "0,0", "0,0"], "time": 0.0, "initialized": True, "tau": [0.0, 0.0, 0.0]}
             p.update(changes)
             return pack_state(p)
 

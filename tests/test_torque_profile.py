@@ -169,16 +169,19 @@ def test_kind_outside_1_to_4_is_refused_at_initialization(tp, kind):
     assert tp.step(0.0, 1e-3) == DISCARD
 
 
-def test_non_finite_start_time_and_over_long_table_are_refused_at_initialization(tp):
+def test_non_finite_start_time_is_refused_at_initialization_and_an_over_long_table_when_set(tp):
     tp.slave.setupExperiment(startTime=math.inf)
     tp.slave.enterInitializationMode()
     tp.slave.setInteger([tp.vr["kind[3]"]], [4])
     tp.slave.setString([tp.vr["table[3]"]], ["0,0;" * (MAX_TABLE_CHARS // 4 + 1)])
+    assert tp.slave.getString([tp.vr["table[3]"]]) == [b"0,0; 1,0"]
     tp.slave.exitInitializationMode()
-    assert tp.errors()[:3] == [
+    assert tp.errors() == [
         "the start time inf of fmi2SetupExperiment is not a finite number",
-        f"invalid parameter: channel 3: the table has {MAX_TABLE_CHARS + 4} characters, more than {MAX_TABLE_CHARS}",
-        "invalid parameter: the start time inf of fmi2SetupExperiment is not a finite number"]
+        f"table[3] refused: {MAX_TABLE_CHARS + 4} characters, more than {MAX_TABLE_CHARS}; the value '0,0; 1,0' is kept",
+        "invalid parameter: the start time inf of fmi2SetupExperiment is not a finite number",
+        "TorqueProfile instance 'tp' refuses to initialise: correct the parameters above after fmi2Reset (or in a new "
+        "instance)"]
     assert tp.step(0.0, 1e-3) == DISCARD
 
 
@@ -246,25 +249,28 @@ def test_damaged_states_are_refused_and_the_instance_keeps_its_state(tp):
         (_raw(b"\xff\xfe{}"), "the state is not readable"),
         (_raw(b"[" * 100000 + b"]" * 100000), "the state is nested too deeply"),
         (_raw(body[:-1] + b',"time":1}'), "key 'time' appears twice"),
-        (_raw(body.replace(b'"time":0.5', b'"time":NaN')), "the number NaN is not allowed"),
+        (_raw(body.replace(b'"time":0.5', b'"time":NaN')), "time = nan is not a finite number"),
+        (edit(tau=[math.inf, 0.0, 1.0]), "tau[1] = inf is not a finite number"),
         (_raw(body.replace(b'"time":0.5', b'"time":1e999')), "time = inf is not a finite number"),
         (_raw(b"[1, 2, 3]"), "the state is not a JSON object"),
         (edit(extra=1), "unknown key 'extra'"),
         (edit(time=KeyError), "the key 'time' is missing"),
-        (edit(kind=[1, 9, 1]), "kind[2] = 9 is not a kind (an integer 1..4)"),
-        (edit(kind=[1, 1.0, 1]), "kind[2] = 1.0 is not a kind"),
-        (edit(kind=[True, 1, 1]), "kind[1] = True is not a kind"),
-        (edit(kind=[1, 1]), "kind must be a list of 3"),
-        (edit(kind={"1": 1}), "kind must be a list of 3"),
-        (edit(values={**good["values"], "amplitude": [0.1, 0.2]}), "amplitude must be a list of 3 finite numbers"),
-        (edit(values={**good["values"], "phase": [0.1, [0.2], 0.3]}), "phase[2] = [0.2] is not a finite number"),
-        (edit(values={**good["values"], "offset": [0.1, "0.2", 0.3]}), "offset[2] = '0.2' is not a finite number"),
+        (edit(kind=[1, 9, 1]), "an initialised state with parameters that do not initialise: channel 2: kind = 9 is not one of 1 (sine), 2 (step), 3 (ramp), 4 (table)"),
+        (edit(kind=[1, 1.0, 1]), "kind[2] = 1.0 is not an fmi2Integer"),
+        (edit(kind=[True, 1, 1]), "kind[1] = True is not an fmi2Integer"),
+        (edit(kind=[1, 2**31, 1], initialized=False), "kind[2] = 2147483648 is not an fmi2Integer"),
+        (edit(kind=[1, 1]), "kind must be a list of 3 fmi2Integers"),
+        (edit(kind={"1": 1}), "kind must be a list of 3 fmi2Integers"),
+        (edit(values={**good["values"], "amplitude": [0.1, 0.2]}), "amplitude must be a list of 3 numbers"),
+        (edit(values={**good["values"], "phase": [0.1, [0.2], 0.3]}), "phase[2] = [0.2] is not a number"),
+        (edit(values={**good["values"], "offset": [0.1, "0.2", 0.3]}), "offset[2] = '0.2' is not a number"),
+        (edit(values={**good["values"], "amplitude": [math.nan, 0.1, 0.1]}),
+         "an initialised state with parameters that do not initialise: channel 1: amplitude = nan is not a finite number"),
         (edit(values={**good["values"], "mass": [1, 2, 3]}), "unknown parameter 'mass' in values"),
         (edit(values={k: v for k, v in good["values"].items() if k != "height"}), "height must be a list of 3"),
         (edit(values=[1, 2, 3]), "values must be an object"),
         (edit(table=["0,0", "0,0", 5]), "table[3] = 5 is not a string"),
-        (edit(table=["0,0", "0,0", "0,1; 0,2"]),
-         "its parameters are refused: channel 3: the times of the table must increase strictly"),
+        (edit(table=["0,0", "0,0", "0,1; 0,2"]), "an initialised state with parameters that do not initialise: channel 3: the times of the table must increase strictly"),
         (edit(table=["0,0", "0,0", "x" * (MAX_TABLE_CHARS + 1)]), "table[3] = 'xxxx"),
         (edit(kind=[3, 1, 4], values={**good["values"], "duration": [0.0, 1.0, 1.0]}),
          "channel 1: duration = 0.0 s must be > 0 for a ramp"),
@@ -272,6 +278,8 @@ def test_damaged_states_are_refused_and_the_instance_keeps_its_state(tp):
          "channel 1: the sine profile is not a finite number at t = 0.5 s"),
         (edit(time="0.5"), "time = '0.5' is not a finite number"),
         (edit(initialized=1), "initialized = 1 is not true or false"),
+        (edit(tau=[good["tau"][0], good["tau"][1], 1.25]), "tau[3] = 1.25 is not the profile at t = 0.5 s (1.0)"),
+        (edit(tau=KeyError), "the key 'tau' is missing"),
         (pack_state({"refused": "something"}), "it was serialized from a refused state (something)"),
     ]
     for data, says in cases:
@@ -288,6 +296,32 @@ def test_the_parameters_in_a_state_get_the_checks_of_initialization(fmus, tp):
     other = Instance(fmus["TorqueProfile"], "other")
     other.initialize(**{"kind[1]": 3, "duration[1]": -1.0})
     assert other.errors()[0] == "invalid parameter: channel 1: duration = -1.0 s must be > 0 for a ramp"
+    other.close()
+
+
+def test_a_state_before_initialization_holds_what_the_setters_accept_and_restores_exactly(fmus, tp):
+    """kind 9, NaN, a table that does not parse: refused at initialization, not in the state (issue 14: a state
+    with kind = 9 was accepted and the next doStep was fmi2Fatal; now the next doStep is a refusal)."""
+    tp.slave.setupExperiment(startTime=0.25)
+    tp.slave.enterInitializationMode()
+    tp.slave.setReal([tp.vr["offset[1]"]], [0.5])
+    tp.slave.setInteger([tp.vr["kind[1]"], tp.vr["kind[3]"]], [9, 4])
+    tp.slave.setReal([tp.vr["amplitude[2]"]], [math.nan])
+    tp.slave.setString([tp.vr["table[3]"]], ["not a table"])
+    blob = tp.slave.serializeFMUstate(tp.slave.getFMUstate())
+    assert b'"kind":[9,1,4]' in blob and b"NaN" in blob
+    other = Instance(fmus["TorqueProfile"], "other")
+    other.initialize()
+    other.slave.setFMUstate(other.slave.deSerializeFMUstate(blob))
+    assert other.errors() == [] and other.tau() == tp.tau()  # the outputs of before the bad values, bit for bit
+    assert struct.unpack("<d", other.tau()[:8])[0] == 0.5 + 0.001 * math.sin(math.pi * 0.25)
+    other.slave.exitInitializationMode()
+    tp.slave.exitInitializationMode()
+    assert other.errors()[:3] == tp.errors()[:3] == [
+        "invalid parameter: channel 1: kind = 9 is not one of 1 (sine), 2 (step), 3 (ramp), 4 (table)",
+        "invalid parameter: channel 2: amplitude = nan is not a finite number",
+        "invalid parameter: channel 3: point 'not a table' is not 't,value'"]
+    assert other.step(0.25, 1e-3) == DISCARD and other.tau() == tp.tau()
     other.close()
 
 
@@ -322,3 +356,4 @@ def test_every_mutation_of_a_state_is_refused(tp):
         tp.slave.setFMUstate(tp.slave.deSerializeFMUstate(bytes(data)))
     assert len(tp.errors()) == n and all("refused" in m for m in tp.errors())
     assert tp.tau() == kept
+

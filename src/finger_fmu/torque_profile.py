@@ -137,11 +137,13 @@ def build_profiles(kind, values, table, time):
 # -- the serialized state -------------------------------------------------------------
 # magic (20 bytes) | format version, payload length, CRC-32 of the payload (<HII) | payload
 # The payload is UTF-8 JSON: {"kind": [3 int], "values": {name: [3 float]}, "table": [3 str],
-# "time": float, "initialized": bool}.  Floats are written by repr, so a round trip is exact.
+# "time": float, "initialized": bool, "tau": [3 float]}.  Floats are written by repr (NaN and
+# Infinity as JSON's common extension), so a round trip is exact.
 STATE_MAGIC = b"TORQUEPROFILE-STATE\0"
 STATE_VERSION = 1
 _HEADER = struct.Struct("<HII")
-STATE_KEYS = ("kind", "values", "table", "time", "initialized")
+STATE_KEYS = ("kind", "values", "table", "time", "initialized", "tau")
+FMI2_INTEGER = range(-2**31, 2**31)
 # the largest payload a valid state can have: three tables of MAX_TABLE_CHARS, each character
 # JSON-escaped to at most 6 bytes, plus the numbers
 MAX_PAYLOAD_BYTES = 3 * 6 * MAX_TABLE_CHARS + 65536
@@ -167,12 +169,8 @@ class RefusedState:
 
 def pack_state(payload: dict) -> bytes:
     """The bytes of a serialized state holding payload (which must be JSON-serializable)."""
-    body = json.dumps(payload, allow_nan=False, separators=(",", ":")).encode()
+    body = json.dumps(payload, separators=(",", ":")).encode()
     return STATE_MAGIC + _HEADER.pack(STATE_VERSION, len(body), zlib.crc32(body)) + body
-
-
-def _refuse_constant(name):
-    raise StateError(f"the number {name} is not allowed")
 
 
 def _unique_keys(pairs):
@@ -204,7 +202,7 @@ def unpack_state(data) -> dict | RefusedState:
         if zlib.crc32(body) != crc:
             raise StateError("the checksum does not match: the state is damaged")
         try:
-            payload = json.loads(body.decode(), parse_constant=_refuse_constant, object_pairs_hook=_unique_keys)
+            payload = json.loads(body.decode(), object_pairs_hook=_unique_keys)
         except RecursionError:
             raise StateError("the state is nested too deeply") from None
         except (UnicodeDecodeError, json.JSONDecodeError) as e:
@@ -222,20 +220,24 @@ def _is_number(x) -> bool:
     return type(x) in (int, float)
 
 
-def _triple(value, what, check, kind_name):
+def _triple(value, what, check, one, many):
     if not isinstance(value, list) or len(value) != 3:
-        raise StateError(f"{what} must be a list of 3 {kind_name}s")
+        raise StateError(f"{what} must be a list of 3 {many}")
     for i, x in enumerate(value):
         if not check(x):
-            raise StateError(f"{what}[{i + 1}] = {shown(repr(x))} is not a {kind_name}")
+            raise StateError(f"{what}[{i + 1}] = {shown(repr(x))} is not {one}")
     return list(value)
 
 
 def check_payload(payload) -> dict:
     """The payload with every field checked and normalised; StateError says what is wrong.
 
-    The parameters go through the same checks as at fmi2ExitInitializationMode (build_profiles):
-    a state can hold only parameters that initialise.
+    A state holds only what the instance could have held.  Its parameters get the checks of the
+    setters (fmi2SetInteger/-Real/-String: integers in the range of fmi2Integer, numbers, strings of at
+    most MAX_TABLE_CHARS characters), and an initialised state also those of
+    fmi2ExitInitializationMode (build_profiles: kinds 1..4, finite numbers, tables that parse,
+    a finite profile at the state's time).  Its time and outputs are finite, and the outputs of
+    parameters that build are the profile at that time, bit for bit.
     """
     if not isinstance(payload, dict):
         raise StateError("the state is not a JSON object")
@@ -245,28 +247,35 @@ def check_payload(payload) -> dict:
     missing = [k for k in STATE_KEYS if k not in payload]
     if missing:
         raise StateError(f"the key '{missing[0]}' is missing")
-    kind = _triple(payload["kind"], "kind", lambda x: type(x) is int and x in KINDS, "kind (an integer 1..4)")
+    kind = _triple(payload["kind"], "kind", lambda x: type(x) is int and x in FMI2_INTEGER, "an fmi2Integer",
+                   "fmi2Integers")
     values = payload["values"]
     if not isinstance(values, dict):
         raise StateError("values must be an object")
     unknown = [k for k in values if k not in VALUE_NAMES]
     if unknown:
         raise StateError(f"unknown parameter '{shown(unknown[0])}' in values")
-    values = {name: [float(x) for x in _triple(values.get(name), name,
-                                               lambda x: _is_number(x) and math.isfinite(x), "finite number")]
+    values = {name: [float(x) for x in _triple(values.get(name), name, _is_number, "a number", "numbers")]
               for name in VALUE_NAMES}
     table = _triple(payload["table"], "table", lambda x: isinstance(x, str) and len(x) <= MAX_TABLE_CHARS,
-                    f"string of at most {MAX_TABLE_CHARS} characters")
+                    f"a string of at most {MAX_TABLE_CHARS} characters", "strings")
     time = payload["time"]
     if not (_is_number(time) and math.isfinite(time)):
         raise StateError(f"time = {shown(repr(time))} is not a finite number")
-    if type(payload["initialized"]) is not bool:
-        raise StateError(f"initialized = {shown(repr(payload['initialized']))} is not true or false")
-    _, problems = build_profiles(kind, values, table, float(time))
-    if problems:
-        raise StateError("its parameters are refused: " + "; ".join(problems))
-    return {"kind": kind, "values": values, "table": table, "time": float(time),
-            "initialized": payload["initialized"]}
+    time = float(time)
+    initialized = payload["initialized"]
+    if type(initialized) is not bool:
+        raise StateError(f"initialized = {shown(repr(initialized))} is not true or false")
+    tau = [float(x) for x in _triple(payload["tau"], "tau", lambda x: _is_number(x) and math.isfinite(x),
+                                     "a finite number", "finite numbers")]
+    profiles, problems = build_profiles(kind, values, table, time)
+    if problems and initialized:
+        raise StateError("an initialised state with parameters that do not initialise: " + "; ".join(problems))
+    if profiles is not None:
+        for i, p in enumerate(profiles):
+            if p.value(time) != tau[i]:
+                raise StateError(f"tau[{i + 1}] = {tau[i]} is not the profile at t = {time} s ({p.value(time)})")
+    return {"kind": kind, "values": values, "table": table, "time": time, "initialized": initialized, "tau": tau}
 
 
 def _guarded(what, default):
@@ -340,6 +349,10 @@ class TorqueProfile(Fmi2Slave):
             self.log(f"{name} is a fixed parameter: set it before initialization; the value "
                      f"'{shown(value)}' is ignored", Fmi2Status.warning)
             return
+        if isinstance(value, str) and len(value) > MAX_TABLE_CHARS:
+            self.log(f"{name} refused: {len(value)} characters, more than {MAX_TABLE_CHARS}; the value "
+                     f"'{shown(target[i])}' is kept", Fmi2Status.error)
+            return
         target[i] = value
         self._build()
 
@@ -353,7 +366,8 @@ class TorqueProfile(Fmi2Slave):
     # the setters run inside pythonfmu's set_* calls: guard them there
     set_real = _guarded("fmi2SetReal", None)(Fmi2Slave.set_real)
     set_integer = _guarded("fmi2SetInteger", None)(Fmi2Slave.set_integer)
-    set_string = _guarded("fmi2SetString", None)(Fmi2Slave.set_string)
+    # a string that is not UTF-8 reaches Python as a pending UnicodeDecodeError that surfaces in the call
+    set_string = _guarded("fmi2SetString (is every string UTF-8?)", None)(Fmi2Slave.set_string)
 
     # -- life cycle --------------------------------------------------------------------
     @_guarded("fmi2SetupExperiment", None)
@@ -404,11 +418,12 @@ class TorqueProfile(Fmi2Slave):
         self.time, self.tau = time, tau
         return True
 
-    # -- FMU state: parameters and time (the outputs follow from them) ---------------------------
+    # -- FMU state: parameters, time and outputs ---------------------------------------------------
     @_guarded("fmi2GetFMUstate", None)
     def _get_fmu_state(self):
         return {"kind": list(self.kind), "values": {k: list(v) for k, v in self.values.items()},
-                "table": list(self.table), "time": self.time, "initialized": self.initialized}
+                "table": list(self.table), "time": self.time, "initialized": self.initialized,
+                "tau": list(self.tau)}
 
     @_guarded("fmi2SetFMUstate", None)
     def _set_fmu_state(self, state):
@@ -422,9 +437,8 @@ class TorqueProfile(Fmi2Slave):
             return
         profiles, _ = build_profiles(state["kind"], state["values"], state["table"], state["time"])
         self.kind, self.values, self.table = state["kind"], state["values"], state["table"]
-        self.time, self.initialized = state["time"], state["initialized"]
-        self.profiles = profiles
-        self.tau = [p.value(self.time) for p in profiles]
+        self.time, self.initialized, self.tau = state["time"], state["initialized"], state["tau"]
+        self.profiles = profiles  # None: parameters that exitInitializationMode will refuse
         self.start_problem = None
 
     @staticmethod
