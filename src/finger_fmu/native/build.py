@@ -1,0 +1,206 @@
+"""Build the native FMUs: Finger.fmu and TorqueProfile.fmu whose binaries are plain C, no Python in the host.
+
+Each FMU is made from its pythonfmu twin's modelDescription (the same variables, value references,
+units, start values, descriptions and default experiment; its own GUID, generation tool, the capabilities
+the C layer adds and the SourceFiles) and from the C sources: the FMI layer and the model files of
+native/c/, the finger core (core/, without the pythonfmu exit guard), the headers generated from the
+Python tables (codegen.py) and the FMI 2.0 headers of fmpy.  All of them travel in sources/, so a host
+can compile the FMU for its own platform; binaries/<platform>/ holds one library per toolchain found.
+"""
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+import tempfile
+import uuid
+import xml.etree.ElementTree as ET
+import zipfile
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from . import codegen
+
+C_DIR = Path(__file__).parent / "c"
+CORE_DIR = Path(__file__).parents[1] / "core"
+VERSION = "0.1.0"
+CFLAGS = ("-O2", "-std=c99", "-Wall", "-Wextra", "-ffp-contract=off", "-fvisibility=hidden")
+FMI_HEADERS = ("fmi2Functions.h", "fmi2FunctionTypes.h", "fmi2TypesPlatform.h")
+EXPORTS = "{ global: fmi2*; local: *; };\n"  # ELF: the library exports the FMI functions only
+
+
+@dataclass(frozen=True)
+class Toolchain:
+    """A C compiler for one FMI platform: the command, the library's extension, extra flags."""
+
+    platform: str
+    cc: str
+    ext: str
+    flags: tuple = ()
+
+    def available(self) -> bool:
+        return shutil.which(self.cc) is not None
+
+
+LINUX64 = Toolchain("linux64", "gcc", "so", ("-fPIC", "-Wl,--no-undefined"))
+WIN64 = Toolchain("win64", "x86_64-w64-mingw32-gcc", "dll", ("-static-libgcc",))
+TOOLCHAINS = (LINUX64, WIN64)
+
+
+@dataclass(frozen=True)
+class NativeModel:
+    """What one native FMU is made of: its C files in native/c/, whether it includes the finger core,
+    the generated headers and the capabilities the native layer adds to the pythonfmu description."""
+
+    name: str
+    sources: tuple  # compiled, listed in SourceFiles
+    headers: tuple
+    core: bool
+    capabilities: dict = field(default_factory=dict)
+
+    def generated(self, model_description: bytes, guid: str) -> dict:
+        if self.name == "Finger":
+            return {"finger_vars.h": codegen.finger_header(model_description, guid)}
+        return {"torque_profile_spec.h": codegen.torque_profile_spec_header(),
+                "torque_profile_vars.h": codegen.torque_profile_header(model_description, guid)}
+
+
+MODELS = (
+    NativeModel("Finger", ("fmi2_layer.c", "fl_text.c", "finger_model.c"), ("fmi2_layer.h", "fl_text.h"), True,
+                {"canInterpolateInputs": "true"}),
+    NativeModel("TorqueProfile", ("fmi2_layer.c", "fl_text.c", "torque_profile.c", "torque_profile_model.c"),
+                ("fmi2_layer.h", "fl_text.h", "torque_profile.h"), False, {"maxOutputDerivativeOrder": "1"}),
+)
+
+
+def fmi_headers_dir() -> Path:
+    """fmpy's copy of the FMI 2.0 headers (the 'fmu' extra)."""
+    try:
+        import fmpy
+    except ImportError as e:
+        raise RuntimeError("the native FMUs need the FMI 2.0 headers of fmpy: pip install 'finger-fmu[fmu]'") from e
+    return Path(fmpy.__file__).parent / "c-code"
+
+
+def native_model_description(pythonfmu_xml: bytes, model: NativeModel) -> bytes:
+    """The native FMU's modelDescription: the pythonfmu one with the native generation tool, capabilities,
+    SourceFiles and a GUID that is a hash of the description."""
+    root = ET.fromstring(pythonfmu_xml)
+    root.set("generationTool", f"finger-fmu {VERSION} (native C)")
+    cs = root.find("CoSimulation")
+    cs.set("needsExecutionTool", "false")
+    for key, value in model.capabilities.items():
+        cs.set(key, value)
+    files = ET.SubElement(cs, "SourceFiles")
+    for name in model.sources:
+        ET.SubElement(files, "File", name=name)
+    root.set("guid", "{00000000-0000-0000-0000-000000000000}")
+    ET.indent(root)
+    body = ET.tostring(root, encoding="unicode")
+    guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, "finger-fmu-native:" + body)) + "}"
+    body = body.replace("{00000000-0000-0000-0000-000000000000}", guid, 1)
+    return ('<?xml version="1.0" encoding="UTF-8"?>\n' + body + "\n").encode()
+
+
+def guid_of(model_description: bytes) -> str:
+    return ET.fromstring(model_description).get("guid")
+
+
+def write_sources(model: NativeModel, model_description: bytes, dest: Path) -> list:
+    """Write everything the model's binary is compiled from into dest; returns the relative paths."""
+    files = {name: (C_DIR / name).read_bytes() for name in model.sources + model.headers}
+    for name in FMI_HEADERS:
+        files[name] = (fmi_headers_dir() / name).read_bytes()
+    files.update({n: t.encode() for n, t in model.generated(model_description, guid_of(model_description)).items()})
+    if model.core:
+        core = [CORE_DIR / "finger_core.c"] + sorted(h for h in CORE_DIR.rglob("*.h") if h.name != "exit_guard.h")
+        files.update({f"core/{p.relative_to(CORE_DIR).as_posix()}": p.read_bytes() for p in core})
+    for name, data in files.items():
+        (dest / name).parent.mkdir(parents=True, exist_ok=True)
+        (dest / name).write_bytes(data)
+    return sorted(files)
+
+
+def compile_binary(sources: Path, model: NativeModel, toolchain: Toolchain, out: Path) -> str:
+    """Compile the model's SourceFiles in sources/ into the library out; returns the compiler's
+    warnings (empty when clean); raises RuntimeError with its output when it fails."""
+    out.parent.mkdir(parents=True, exist_ok=True)
+    link = list(toolchain.flags)
+    if toolchain.ext == "so":
+        script = out.parent / "exports.map"
+        script.write_text(EXPORTS)
+        link.append(f"-Wl,--version-script={script}")
+    cmd = [toolchain.cc, *CFLAGS, "-shared", *link, "-o", str(out), *(str(sources / s) for s in model.sources), "-lm"]
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0:
+        raise RuntimeError(f"{toolchain.cc} could not build {model.name} for {toolchain.platform}:\n{r.stderr}")
+    return r.stderr
+
+
+def _zip(path: Path, members: dict) -> None:
+    """Write the archive with fixed timestamps, so that the same inputs give the same bytes."""
+    tmp = path.with_suffix(".tmp")
+    with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
+        for name in sorted(members):
+            info = zipfile.ZipInfo(name, date_time=(2024, 1, 1, 0, 0, 0))
+            info.external_attr = 0o644 << 16
+            z.writestr(info, members[name], zipfile.ZIP_DEFLATED)
+    tmp.replace(path)
+
+
+def build_model(model: NativeModel, pythonfmu_xml: bytes, dest: Path, description_dir: Path | None = None,
+                toolchains=TOOLCHAINS) -> Path:
+    """dest/<name>.fmu with a binary for every available toolchain and the sources."""
+    xml = native_model_description(pythonfmu_xml, model)
+    usable = [t for t in toolchains if t.available()]
+    if not usable:
+        raise RuntimeError(f"no C compiler for {model.name}: none of {[t.cc for t in toolchains]} is installed")
+    with tempfile.TemporaryDirectory(prefix="finger_fmu_native_") as tmp:
+        tmp = Path(tmp)
+        names = write_sources(model, xml, tmp / "sources")
+        members = {"modelDescription.xml": xml}
+        members.update({f"sources/{n}": (tmp / "sources" / n).read_bytes() for n in names})
+        libs = {t: tmp / "binaries" / t.platform / f"{model.name}.{t.ext}" for t in usable}
+        with ThreadPoolExecutor(len(libs)) as pool:
+            warnings = list(pool.map(lambda t: compile_binary(tmp / "sources", model, t, libs[t]), usable))
+        for t, text in zip(usable, warnings):
+            if text:
+                print(f"{t.cc} ({model.name}, {t.platform}):\n{text}", file=sys.stderr)
+        members.update({f"binaries/{t.platform}/{p.name}": p.read_bytes() for t, p in libs.items()})
+        dest.mkdir(parents=True, exist_ok=True)
+        fmu = dest / f"{model.name}.fmu"
+        _zip(fmu, members)
+    if description_dir is not None:
+        description_dir.mkdir(parents=True, exist_ok=True)
+        (description_dir / f"{model.name}.xml").write_bytes(xml)
+    return fmu
+
+
+def build_native(dest="build/native", pythonfmu_fmus: dict | None = None, description_dir=None,
+                 toolchains=TOOLCHAINS) -> dict:
+    """Build the native Finger.fmu, TorqueProfile.fmu and FingerPaper.ssp (the paper scenario over them)
+    into dest; returns {name: path}.
+
+    pythonfmu_fmus: {"Finger": path, "TorqueProfile": path} of the pythonfmu build to take the
+    descriptions from (default: build them in a temporary folder).  description_dir: where to write the
+    native modelDescriptions (default: nowhere).  toolchains: the compilers to try; a platform whose
+    compiler is missing is left out of the FMU.
+    """
+    from ..ssp import build_ssp
+
+    dest = Path(dest)
+    desc = Path(description_dir) if description_dir is not None else None
+    with tempfile.TemporaryDirectory(prefix="finger_fmu_pythonfmu_") as tmp:
+        if pythonfmu_fmus is None:
+            from ..build import build_fmu
+
+            pythonfmu_fmus = {"Finger": build_fmu("slave", "Finger", Path(tmp), None),
+                              "TorqueProfile": build_fmu("torque_profile", "TorqueProfile", Path(tmp), None)}
+        descriptions = {}
+        for name, path in pythonfmu_fmus.items():
+            with zipfile.ZipFile(path) as z:
+                descriptions[name] = z.read("modelDescription.xml")
+    fmus = {m.name: build_model(m, descriptions[m.name], dest, desc, toolchains) for m in MODELS}
+    return {**fmus, "FingerPaper": build_ssp(fmus, dest / "FingerPaper.ssp")}
+

@@ -1,0 +1,429 @@
+/* Finger.fmu: the compiled finger pair of core/ behind the FMI layer, with the variables, semantics and
+ * messages of finger_fmu.slave.Finger (the pythonfmu binding):
+ *   parameters (value references 0 .. FV_N_PAR-1, finger_vars.h): fixed, checked at
+ *     fmi2ExitInitializationMode with the rules and words of params.FingerParams.problems();
+ *   I_A, I_P: the cuboid inertias of Table 1 from the current parameters (kg m^2, body axes);
+ *   tau_A[1..3] (N m about the active joints), F_tip[1..3] (N, inertial frame): inputs; a non-finite one
+ *     is kept and refuses the next fmi2DoStep; with fmi2SetRealInputDerivatives (order 1) the inputs are
+ *     u + du (tau - t) over the next step, and u + du h after it;
+ *   outputs: fp_outputs, recomputed when an input or (before initialization) a parameter changed.
+ * FMU state: the core's serialized state (core/fp_state.h), shared with the pythonfmu binding.
+ */
+#include "fl_text.h" /* first: it selects mingw's C99 stdio */
+
+#define FP_NO_EXIT_GUARD /* the exit guard is for pythonfmu's binary only */
+#include "core/finger_core.c"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "finger_vars.h"
+#include "fmi2_layer.h"
+
+/* the generated table and the core agree on the layout (a negative array size stops the build) */
+typedef char fn_layout_matches_the_core[FV_N_OUTPUT == N_OUT && FV_N_INPUT == NU ? 1 : -1];
+
+typedef struct {
+    double par[FV_N_PAR];    /* parameter values by value reference, Booleans 0 or 1 */
+    int par_dirty;           /* par changed since p and the initial state were made (before initialization) */
+    fp_params p;             /* from the last valid par */
+    double start_time, time; /* s */
+    double x[NX], quad[NQUAD], u[NU];
+    double du[NU];           /* d u/dt over the next doStep (unit of u per s), if have_du */
+    int have_du;
+    int n_bad, bad[NU];      /* the non-finite inputs, in the order they became so */
+    double out[N_OUT];
+    int out_stale;           /* out is not fp_outputs of the current x, quad, u */
+    double largest;          /* longest communication step, fp_max_steps() h_max (s) */
+    fp_work w;
+} fn_model;
+
+/* Principal moments of inertia (kg m^2) of link i (0..2) of side (0 active, 1 passive), Table 1's
+ * cuboid, in the operations of params.cuboid_inertia. */
+static void fn_inertia(const double *par, int side, int i, double I3[3])
+{
+    const double m = par[(side ? FV_M_P : FV_M_A) + i], lx = par[(side ? FV_l_x_P : FV_l_x_A) + i];
+    const double ty = par[(side ? FV_t_y_P : FV_t_y_A) + i], tz = par[(side ? FV_t_z_P : FV_t_z_A) + i];
+    I3[0] = m * (ty * ty + tz * tz) / 12.0;
+    I3[1] = m * (lx * lx + tz * tz) / 12.0;
+    I3[2] = m * (lx * lx + ty * ty) / 12.0;
+}
+
+/* par -> fp_params, as finger.to_struct: links 1A 2A 3A 1P 2P 3P, like -> c = +1, unlike -> -1. */
+static void fn_make_params(const double *par, fp_params *p)
+{
+    memset(p, 0, sizeof *p);
+    for (int side = 0; side < 2; side++) {
+        const int A = side == 0;
+        for (int i = 0; i < 3; i++) {
+            const int b = 3 * side + i;
+            p->mass[b] = par[(A ? FV_M_A : FV_M_P) + i];
+            p->length[b] = par[(A ? FV_l_x_A : FV_l_x_P) + i];
+            p->K_t[b] = par[(A ? FV_K_t_A : FV_K_t_P) + i];
+            p->R_t[b] = par[(A ? FV_R_t_A : FV_R_t_P) + i];
+            fn_inertia(par, side, i, p->inertia[b]);
+            for (int k = 0; k < 2; k++) {
+                p->k_r[b][k] = par[(A ? FV_k_r_A : FV_k_r_P) + 2 * i + k];
+                p->R_r[b][k] = par[(A ? FV_R_r_A : FV_R_r_P) + 2 * i + k];
+            }
+            p->theta0[b] = par[(A ? FV_theta0_A : FV_theta0_P) + i];
+            p->base[side][i] = par[(A ? FV_r_base_A : FV_r_base_P) + i];
+        }
+    }
+    for (int i = 0; i < NPAIR; i++) {
+        for (int s = 0; s < 2; s++) {
+            p->K_S[i][s] = par[FV_K_S + 2 * i + s];
+            p->R_S[i][s] = par[FV_R_S + 2 * i + s];
+            p->r_A[i][s] = par[FV_r_pulley_A + 2 * i + s];
+            p->r_P[i][s] = par[FV_r_pulley_P + 2 * i + s];
+        }
+        p->c[i] = par[FV_like + i] != 0.0 ? 1.0 : -1.0;
+    }
+    for (int k = 0; k < 3; k++) p->gravity[k] = par[FV_g + k];
+    p->rtol = par[FV_rtol], p->atol = par[FV_atol], p->h_max = par[FV_h_max];
+}
+
+/* The problem with parameter vr = v, in the words of FingerParams.problems(): 1 and msg, or 0. */
+static int fn_problem(unsigned vr, double v, char *msg, size_t size)
+{
+    const fv_parameter *s = &FV_PARAMETERS[vr];
+    const char *name = FV_VARIABLES[vr].name;
+    char a[FL_NUM], lo[FL_NUM], hi[FL_NUM];
+    if (s->check == FV_BOOLEAN) return 0;
+    fl_repr(v, a);
+    if (!isfinite(v))
+        snprintf(msg, size, "%s = %s is not a finite number", name, a);
+    else if (s->check == FV_POSITIVE && v <= 0.0)
+        snprintf(msg, size, "%s = %s %s must be > 0 (%s)", name, a, s->unit, s->description);
+    else if (s->check == FV_NONNEGATIVE && v < 0.0)
+        snprintf(msg, size, "%s = %s %s must be >= 0 (%s)", name, a, s->unit, s->description);
+    else if (!(s->low <= v && v <= s->high))
+        snprintf(msg, size, "%s = %s %s is outside [%s, %s] %s, the range the integrator is made for (%s)", name, a,
+                 s->unit, fl_fmt_g(s->low, 6, lo), fl_fmt_g(s->high, 6, hi), s->unit, s->description);
+    else
+        return 0;
+    return 1;
+}
+
+/* Number of refused parameters; each logged as "invalid parameter: ..." if fi is given, and the first
+ * ones written into text, joined by "; ", if it is given. */
+static int fn_problems(const fl_instance *fi, const double *par, char *text, size_t size)
+{
+    char msg[512];
+    int n = 0;
+    if (text) text[0] = '\0';
+    for (unsigned vr = 0; vr < FV_N_PAR; vr++)
+        if (fn_problem(vr, par[vr], msg, sizeof msg)) {
+            if (fi) fl_log(fi, fmi2Error, "invalid parameter: %s", msg);
+            if (text) {
+                const size_t k = strlen(text);
+                snprintf(text + k, size - k, "%s%s", n ? "; " : "", msg);
+            }
+            n++;
+        }
+    return n;
+}
+
+/* params.FingerParams.warnings(): strings of a joint pair with different pulley ratios. */
+static int fn_warnings(const fl_instance *fi, const double *par)
+{
+    int n = 0;
+    for (int i = 0; i < NPAIR; i++) {
+        const double r1 = par[FV_r_pulley_P + 2 * i] / par[FV_r_pulley_A + 2 * i];
+        const double r2 = par[FV_r_pulley_P + 2 * i + 1] / par[FV_r_pulley_A + 2 * i + 1];
+        if (fabs(r1 - r2) > 1e-12 * fabs(r1)) {
+            char a[FL_NUM], b[FL_NUM];
+            fl_log(fi, fmi2Warning, "joint pair %d: string 1 has r_P/r_A = %s but string 2 has %s; the strings cannot "
+                   "both stay at rest length and will strain (eq. 3)", i + 1, fl_fmt_g(r1, 6, a), fl_fmt_g(r2, 6, b));
+            n++;
+        }
+    }
+    return n;
+}
+
+/* The model at the start time in the initial configuration of (valid) par, at rest; inputs kept. */
+static void fn_restart(fn_model *m)
+{
+    fn_make_params(m->par, &m->p);
+    fp_initial_state(&m->p, m->x);
+    memset(m->quad, 0, sizeof m->quad);
+    fp_reset_work(&m->w);
+    m->time = m->start_time;
+    m->par_dirty = 0;
+    m->out_stale = 1;
+}
+
+static void fn_update_outputs(fn_model *m)
+{
+    fp_outputs(&m->p, m->x, m->quad, m->u, m->out);
+    m->out_stale = 0;
+}
+
+/* Track input k as finite or not, keeping the order in which inputs became non-finite. */
+static void fn_track_input(fn_model *m, int k)
+{
+    int at = 0;
+    while (at < m->n_bad && m->bad[at] != k) at++;
+    if (!isfinite(m->u[k])) {
+        if (at == m->n_bad) m->bad[m->n_bad++] = k;
+    } else if (at < m->n_bad) {
+        memmove(m->bad + at, m->bad + at + 1, sizeof(int) * (size_t)(m->n_bad - at - 1));
+        m->n_bad--;
+    }
+}
+
+static void *fn_create(fl_instance *fi)
+{
+    fn_model *m = calloc(1, sizeof *m);
+    if (!m) {
+        fl_log(fi, fmi2Error, "Finger: out of memory");
+        return NULL;
+    }
+    for (unsigned vr = 0; vr < FV_N_PAR; vr++) m->par[vr] = FV_PARAMETERS[vr].start;
+    fn_restart(m);
+    fn_update_outputs(m);
+    return m;
+}
+
+static void fn_destroy(void *m) { free(m); }
+
+static void fn_setup(fl_instance *fi, void *model, int tolerance_defined, double tolerance, double start_time)
+{
+    fn_model *m = model;
+    char a[FL_NUM], b[FL_NUM];
+    if (tolerance_defined) {
+        if (isfinite(tolerance) && tolerance > 0.0) { /* the host's tolerance is the integrator's rtol */
+            m->par[FV_rtol] = tolerance;
+            m->par_dirty = m->out_stale = 1;
+            fl_log(fi, fmi2OK, "rtol = %s from fmi2SetupExperiment", fl_repr(tolerance, a));
+        } else {
+            fl_log(fi, fmi2Warning, "the tolerance %s of fmi2SetupExperiment is not a number > 0; rtol stays %s",
+                   fl_repr(tolerance, a), fl_repr(m->par[FV_rtol], b));
+        }
+    }
+    m->start_time = m->time = start_time;
+}
+
+static fmi2Status fn_exit_init(fl_instance *fi, void *model)
+{
+    fn_model *m = model;
+    if (fn_problems(fi, m->par, NULL, 0)) {
+        fl_log(fi, fmi2Error, "Finger refuses to initialise: correct the parameters above after fmi2Reset (or in a "
+               "new instance)");
+        return fmi2Error;
+    }
+    const int warned = fn_warnings(fi, m->par);
+    fn_restart(m);
+    fn_update_outputs(m);
+    m->largest = fp_max_steps() * m->p.h_max;
+    return warned ? fmi2Warning : fmi2OK;
+}
+
+static fmi2Status fn_do_step(fl_instance *fi, void *model, double t, double h)
+{
+    fn_model *m = model;
+    char a[FL_NUM], b[FL_NUM], c[FL_NUM];
+    if (h > m->largest) {
+        fl_log(fi, fmi2Error, "doStep refused: communication step size %s s is larger than one call can take (%d "
+               "internal steps of at most h_max = %s s = %s s); split it into smaller steps", fl_repr(h, a),
+               fp_max_steps(), fl_repr(m->p.h_max, b), fl_repr(m->largest, c));
+        return fmi2Discard;
+    }
+    if (m->n_bad) {
+        char list[NU * (16 + FL_NUM)] = "";
+        for (int i = 0; i < m->n_bad; i++) {
+            const int k = m->bad[i];
+            snprintf(list + strlen(list), sizeof list - strlen(list), "%s%s = %s", i ? ", " : "",
+                     FV_VARIABLES[FV_VR_INPUT + k].name, fl_repr(m->u[k], a));
+        }
+        fl_log(fi, fmi2Error, "doStep refused: non-finite input %s; set finite values and step again", list);
+        return fmi2Discard;
+    }
+    const int status = fp_advance(&m->p, &m->w, m->x, m->quad, m->time, h, m->u, m->have_du ? m->du : NULL, m->out);
+    if (status != 0) {
+        fl_log(fi, fmi2Error, "doStep refused at t = %s over %s s: %s; the state is kept. Reduce the inputs or the "
+               "communication step, or loosen rtol/atol", fl_repr(t, a), fl_repr(h, b), FV_STEP_ERRORS[-status - 1]);
+        return fmi2Discard;
+    }
+    m->time += h;
+    if (m->have_du) { /* the inputs at the new communication point, as fp_advance used them for out */
+        for (int k = 0; k < NU; k++) m->u[k] = m->u[k] + m->du[k] * h;
+        memset(m->du, 0, sizeof m->du);
+        m->have_du = 0;
+    }
+    m->out_stale = 0;
+    return fmi2OK;
+}
+
+static double fn_time(const void *model) { return ((const fn_model *)model)->time; }
+
+static void fn_prepare_get(void *model, int flags)
+{
+    fn_model *m = model;
+    if (!flags && m->par_dirty && !fn_problems(NULL, m->par, NULL, 0)) fn_restart(m);
+    if (m->out_stale) fn_update_outputs(m);
+}
+
+static double fn_get_real(const void *model, unsigned vr)
+{
+    const fn_model *m = model;
+    if (vr < FV_N_PAR) return m->par[vr];
+    if (vr < FV_VR_INPUT) {
+        const unsigned k = vr - FV_VR_CALCULATED; /* I_A[i,k] then I_P[i,k] */
+        double I3[3];
+        fn_inertia(m->par, (int)(k / 9), (int)(k % 9 / 3), I3);
+        return I3[k % 3];
+    }
+    if (vr < FV_VR_OUTPUT) return m->u[vr - FV_VR_INPUT];
+    return m->out[vr - FV_VR_OUTPUT];
+}
+
+static fmi2Status fixed_parameter(fl_instance *fi, unsigned vr, const char *value)
+{
+    fl_log(fi, fmi2Warning, "%s is a fixed parameter: it can only be set before initialization; the value %s is "
+           "ignored", FV_VARIABLES[vr].name, value);
+    return fmi2Warning;
+}
+
+static fmi2Status fn_set_real(fl_instance *fi, void *model, unsigned vr, double v, int flags)
+{
+    fn_model *m = model;
+    if (vr < FV_N_PAR) {
+        char a[FL_NUM];
+        if (flags) return fixed_parameter(fi, vr, fl_repr(v, a));
+        m->par[vr] = v;
+        m->par_dirty = 1;
+    } else {
+        m->u[vr - FV_VR_INPUT] = v;
+        fn_track_input(m, (int)(vr - FV_VR_INPUT));
+    }
+    m->out_stale = 1;
+    return fmi2OK;
+}
+
+static int fn_get_boolean(const void *model, unsigned vr) { return ((const fn_model *)model)->par[vr] != 0.0; }
+
+static fmi2Status fn_set_boolean(fl_instance *fi, void *model, unsigned vr, int v, int flags)
+{
+    fn_model *m = model;
+    if (flags) return fixed_parameter(fi, vr, v ? "True" : "False");
+    m->par[vr] = v ? 1.0 : 0.0;
+    m->par_dirty = m->out_stale = 1;
+    return fmi2OK;
+}
+
+static void fn_set_input_derivative(void *model, unsigned vr, double v)
+{
+    fn_model *m = model;
+    m->du[vr - FV_VR_INPUT] = v;
+    m->have_du = 1;
+}
+
+static long fn_state_size(const void *model)
+{
+    (void)model;
+    return fp_state_size(FV_N_PAR);
+}
+
+static long fn_state_write(const void *model, int flags, unsigned char *buf, long cap)
+{
+    const fn_model *m = model;
+    return fp_state_write(&m->w, m->time, m->x, m->quad, m->u, m->par, FV_N_PAR, flags, m->start_time, buf, cap);
+}
+
+/* Restore: decode into temporaries, check the parameters as fmi2SetBoolean and fmi2ExitInitializationMode
+ * do, rebuild the integrator's matrices under them, and only then replace the model's state.  A state
+ * from before initialization carries the settable values (parameters, inputs, start time); its model
+ * is made from them as after fmi2SetReal. */
+static int fn_state_read(fl_instance *fi, void *model, const unsigned char *buf, long len, int commit)
+{
+    fn_model *m = model, *t = malloc(sizeof *t);
+    char why[300], problems_text[2048];
+    int flags = -1;
+    if (!t) {
+        fl_log(fi, fmi2Error, "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: out of memory");
+        return -1;
+    }
+    if (fp_state_read(buf, len, FV_N_PAR, t->par, &flags, &t->start_time, &t->time, t->x, t->quad, t->u, &t->w, why,
+                      (int)sizeof why) != 0) {
+        fl_log(fi, fmi2Error, "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: %s; the instance keeps its state", why);
+        flags = -1;
+    }
+    for (unsigned vr = 0; flags >= 0 && vr < FV_N_PAR; vr++)
+        if (FV_PARAMETERS[vr].check == FV_BOOLEAN && t->par[vr] != 0.0 && t->par[vr] != 1.0) {
+            char a[FL_NUM];
+            fl_log(fi, fmi2Error, "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: its %s = %s is not a Boolean "
+                   "(0 or 1); the instance keeps its state", FV_VARIABLES[vr].name, fl_repr(t->par[vr], a));
+            flags = -1;
+        }
+    const int problems = flags >= 0 ? fn_problems(NULL, t->par, problems_text, sizeof problems_text) : 0;
+    if (flags == FL_FLAG_INITIALIZED && problems) {
+        fl_log(fi, fmi2Error, "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: the Finger state holds invalid "
+               "parameters: %s; the instance keeps its state", problems_text);
+        flags = -1;
+    } else if (flags == (FL_FLAG_INITIALIZED | FL_FLAG_REFUSED) || (flags == FL_FLAG_REFUSED && !problems)) {
+        fl_log(fi, fmi2Error, "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: the Finger state's parameters (%d "
+               "refused) contradict its flags (%d); the instance keeps its state", problems, flags);
+        flags = -1;
+    } else if (flags == FL_FLAG_INITIALIZED) {
+        fn_make_params(t->par, &t->p);
+        if (fp_work_rebuild(&t->p, &t->w, why, (int)sizeof why) != 0) {
+            fl_log(fi, fmi2Error, "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: %s; the instance keeps its state",
+                   why);
+            flags = -1;
+        }
+    } else if (flags >= 0 && t->w.have_jac) {
+        fl_log(fi, fmi2Error, "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: a Finger state from before "
+               "initialization has integrator history; the instance keeps its state");
+        flags = -1;
+    }
+    if (flags >= 0 && commit) {
+        memcpy(m->par, t->par, sizeof m->par);
+        memcpy(m->u, t->u, sizeof m->u);
+        memcpy(m->x, t->x, sizeof m->x);
+        memcpy(m->quad, t->quad, sizeof m->quad);
+        m->start_time = t->start_time, m->time = t->time;
+        if (flags == FL_FLAG_INITIALIZED) {
+            m->p = t->p;
+            m->w = t->w;
+            m->par_dirty = 0;
+            m->largest = fp_max_steps() * m->p.h_max;
+            fn_update_outputs(m);
+        } else { /* made again from par when they are valid, at the next read or initialization */
+            fp_reset_work(&m->w);
+            m->par_dirty = m->out_stale = 1;
+        }
+        memset(m->du, 0, sizeof m->du);
+        m->have_du = 0;
+        m->n_bad = 0;
+        for (int k = 0; k < NU; k++) fn_track_input(m, k);
+    }
+    free(t);
+    return flags;
+}
+
+const fl_model FL_MODEL = {
+    .name = "Finger",
+    .guid = FV_GUID,
+    .n_vars = FV_N_VARS,
+    .vars = FV_VARIABLES,
+    .input_derivative_order = 1,
+    .output_derivative_order = 0,
+    .create = fn_create,
+    .destroy = fn_destroy,
+    .setup = fn_setup,
+    .exit_init = fn_exit_init,
+    .do_step = fn_do_step,
+    .time = fn_time,
+    .prepare_get = fn_prepare_get,
+    .get_real = fn_get_real,
+    .set_real = fn_set_real,
+    .get_boolean = fn_get_boolean,
+    .set_boolean = fn_set_boolean,
+    .set_input_derivative = fn_set_input_derivative,
+    .state_size = fn_state_size,
+    .state_write = fn_state_write,
+    .state_read = fn_state_read,
+};

@@ -1,0 +1,173 @@
+/* Python-compatible number formatting and parsing (see fl_text.h). */
+#include "fl_text.h" /* first: it selects mingw's C99 stdio */
+
+#include <locale.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* The decimal point printf and strtod use in the host's current locale. */
+static char locale_point(void)
+{
+    const struct lconv *lc = localeconv();
+    return lc && lc->decimal_point && lc->decimal_point[0] ? lc->decimal_point[0] : '.';
+}
+
+char *fl_repr(double v, char buf[FL_NUM])
+{
+    if (isnan(v)) return strcpy(buf, "nan");
+    if (isinf(v)) return strcpy(buf, v > 0.0 ? "inf" : "-inf");
+    char e[40], digits[20];
+    for (int p = 0; p < 17; p++) { /* the fewest significant digits that read back to v */
+        snprintf(e, sizeof e, "%.*e", p, v);
+        if (strtod(e, NULL) == v) break;
+    }
+    const char *c = e;
+    char *out = buf;
+    if (*c == '-') *out++ = *c++;
+    int nd = 0;
+    for (; *c && *c != 'e'; c++)
+        if (*c >= '0' && *c <= '9') digits[nd++] = *c;
+    const int exp10 = atoi(c + 1);
+    while (nd > 1 && digits[nd - 1] == '0') nd--;
+    if (exp10 >= -4 && exp10 < 16) { /* Python's repr: positional notation in this range */
+        if (exp10 < 0) {
+            *out++ = '0', *out++ = '.';
+            for (int i = 0; i < -exp10 - 1; i++) *out++ = '0';
+            for (int i = 0; i < nd; i++) *out++ = digits[i];
+        } else {
+            for (int i = 0; i <= exp10; i++) *out++ = i < nd ? digits[i] : '0';
+            *out++ = '.';
+            if (nd > exp10 + 1)
+                for (int i = exp10 + 1; i < nd; i++) *out++ = digits[i];
+            else
+                *out++ = '0';
+        }
+        *out = '\0';
+    } else {
+        *out++ = digits[0];
+        if (nd > 1) {
+            *out++ = '.';
+            for (int i = 1; i < nd; i++) *out++ = digits[i];
+        }
+        const int e = abs(exp10); /* at least two digits, as Python */
+        *out++ = 'e', *out++ = exp10 < 0 ? '-' : '+';
+        if (e >= 100) *out++ = (char)('0' + e / 100);
+        *out++ = (char)('0' + e / 10 % 10), *out++ = (char)('0' + e % 10), *out = '\0';
+    }
+    return buf;
+}
+
+char *fl_fmt_g(double v, int prec, char buf[FL_NUM])
+{
+    if (isnan(v)) return strcpy(buf, "nan");
+    snprintf(buf, FL_NUM, "%.*g", prec, v);
+    const char point = locale_point();
+    for (char *c = buf; *c; c++)
+        if (*c == point) *c = '.';
+    return buf;
+}
+
+int fl_isspace(char c)
+{
+    return c == ' ' || (c >= '\t' && c <= '\r') || (c >= '\x1c' && c <= '\x1f');
+}
+
+static int is_digit(char c) { return c >= '0' && c <= '9'; }
+
+/* the whitespace float() strips: str.isspace() without the separators \x1c .. \x1f */
+static int float_space(char c) { return c == ' ' || (c >= '\t' && c <= '\r'); }
+
+/* Python's digitpart, digit (["_"] digit)*, at s[0..n): the bytes it covers (0: none); its digits
+ * are appended to out at *k. */
+static size_t digit_part(const char *s, size_t n, char *out, size_t *k)
+{
+    size_t i = 0;
+    while (i < n && is_digit(s[i])) {
+        out[(*k)++] = s[i++];
+        if (i + 1 < n && s[i] == '_' && is_digit(s[i + 1])) i++;
+    }
+    return i;
+}
+
+static int equals_nocase(const char *s, size_t n, const char *word)
+{
+    size_t i = 0;
+    for (; i < n && word[i]; i++)
+        if ((s[i] | 0x20) != word[i]) return 0;
+    return i == n && word[i] == '\0';
+}
+
+int fl_parse_float(const char *s, size_t n, double *v)
+{
+    size_t a = 0, b = n;
+    while (a < b && float_space(s[a])) a++;
+    while (b > a && float_space(s[b - 1])) b--;
+    int neg = 0;
+    if (a < b && (s[a] == '+' || s[a] == '-')) neg = s[a++] == '-';
+    const char *t = s + a;
+    const size_t m = b - a;
+    if (equals_nocase(t, m, "inf") || equals_nocase(t, m, "infinity")) {
+        *v = neg ? -INFINITY : INFINITY;
+        return 0;
+    }
+    if (equals_nocase(t, m, "nan")) {
+        *v = NAN;
+        return 0;
+    }
+    char *clean = malloc(m + 3); /* sign, the digits and marks of t, terminator */
+    if (!clean) return -1;
+    size_t k = 0, i = 0;
+    clean[k++] = neg ? '-' : '+';
+    const size_t int_digits = digit_part(t, m, clean, &k);
+    i += int_digits;
+    size_t frac_digits = 0;
+    if (i < m && t[i] == '.') {
+        clean[k++] = locale_point();
+        i++;
+        frac_digits = digit_part(t + i, m - i, clean, &k);
+        i += frac_digits;
+    }
+    int ok = int_digits + frac_digits > 0;
+    if (ok && i < m && (t[i] == 'e' || t[i] == 'E')) {
+        clean[k++] = 'e';
+        i++;
+        if (i < m && (t[i] == '+' || t[i] == '-')) clean[k++] = t[i++];
+        const size_t exp_digits = digit_part(t + i, m - i, clean, &k);
+        ok = exp_digits > 0;
+        i += exp_digits;
+    }
+    ok = ok && i == m;
+    clean[k] = '\0';
+    if (ok) {
+        char *end;
+        *v = strtod(clean, &end);
+        ok = *end == '\0';
+    }
+    free(clean);
+    return ok ? 0 : -1;
+}
+
+size_t fl_chars(const char *s, size_t n)
+{
+    size_t k = 0;
+    for (size_t i = 0; i < n; i++) k += ((unsigned char)s[i] & 0xC0) != 0x80; /* not a continuation byte */
+    return k;
+}
+
+char *fl_shown(const char *s, size_t n, size_t limit, char *buf, size_t size)
+{
+    const size_t chars = fl_chars(s, n);
+    size_t end = n;
+    if (chars > limit) { /* the byte where character limit + 1 starts */
+        size_t k = 0;
+        for (end = 0; end < n; end++)
+            if (((unsigned char)s[end] & 0xC0) != 0x80 && k++ == limit) break;
+    }
+    if (end + 32 > size) end = size > 32 ? size - 32 : 0; /* malformed UTF-8 (continuation bytes) is cut */
+    memcpy(buf, s, end);
+    if (chars > limit) snprintf(buf + end, size - end, "... (%zu characters)", chars);
+    else buf[end] = '\0';
+    return buf;
+}

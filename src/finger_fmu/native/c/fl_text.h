@@ -1,0 +1,37 @@
+/* Numbers and strings as text the way the Python side of finger-fmu writes and reads them, so that
+ * the native FMUs log the same messages as the pythonfmu ones.  Independent of the C locale the host
+ * may have set (the decimal point is always '.').  No FMI here. */
+#ifndef FL_TEXT_H
+#define FL_TEXT_H
+
+/* mingw-w64: its C99 printf and strtod (%zu, correctly rounded digits) instead of msvcrt's, in every
+ * file that includes this header before any system header (all the native C files do) */
+#ifndef __USE_MINGW_ANSI_STDIO
+#define __USE_MINGW_ANSI_STDIO 1
+#endif
+
+#include <stddef.h>
+
+#define FL_NUM 32 /* room for any number written by fl_repr or fl_fmt_g */
+
+/* Python repr(float): shortest text that reads back to v ("0.05", "-1.0", "1e-05", "1e+16", "nan", "inf"). */
+char *fl_repr(double v, char buf[FL_NUM]);
+
+/* Python format(v, ".<prec>g"), which is C's %.<prec>g in the "C" locale. */
+char *fl_fmt_g(double v, int prec, char buf[FL_NUM]);
+
+/* Python float(s) of the n bytes at s (ASCII): surrounding whitespace, sign, digits with single underscores
+ * between them, "inf", "infinity", "nan" in any case.  0 and *v, or -1 when Python raises ValueError. */
+int fl_parse_float(const char *s, size_t n, double *v);
+
+/* Characters (UTF-8 code points) of the n bytes at s, as Python's len(str). */
+size_t fl_chars(const char *s, size_t n);
+
+/* torque_profile.shown(text, limit): the n bytes at s if they hold at most limit characters, else the
+ * first limit characters and "... (N characters)"; into buf (size >= 4 limit + 32 bytes). */
+char *fl_shown(const char *s, size_t n, size_t limit, char *buf, size_t size);
+
+/* Python str.isspace() for one ASCII byte. */
+int fl_isspace(char c);
+
+#endif

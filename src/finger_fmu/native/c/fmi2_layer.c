@@ -1,0 +1,656 @@
+/* The FMI 2.0 co-simulation functions of the native FMUs, once for every model (see fmi2_layer.h).
+ *
+ * The state machine is that of the FMI 2.0 standard (section 4.2.4) as the Modelica Reference-FMUs
+ * implement it: each function states the instance states it may be called in; a call out of turn,
+ * an unknown value reference, a NULL array or a damaged FMU state returns fmi2Error with a logged
+ * message and changes nothing.  Refusals that leave the model as it was:
+ *   - fmi2ExitInitializationMode with refused parameters: fmi2Error, the instance goes to the error
+ *     state (fmi2Reset or fmi2SetFMUstate leave it);
+ *   - fmi2DoStep refused or failed: fmi2Discard, the model stays at its last communication point and
+ *     the instance goes to step failed.  There, beyond the standard's table, inputs may be set and
+ *     fmi2DoStep called again: nothing of the discarded step remains.
+ */
+#include "fl_text.h" /* first: it selects mingw's C99 stdio */
+
+#include <limits.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fmi2_layer.h"
+
+enum {
+    S_INSTANTIATED = 1 << 0,
+    S_INIT = 1 << 1,          /* initialization mode */
+    S_STEP_COMPLETE = 1 << 2,
+    S_STEP_FAILED = 1 << 3,   /* the last fmi2DoStep returned fmi2Discard */
+    S_TERMINATED = 1 << 4,
+    S_ERROR = 1 << 5,         /* parameters refused */
+    S_FATAL = 1 << 6          /* out of memory in fmi2Reset: only fmi2FreeInstance is left */
+};
+#define S_STEPPING (S_STEP_COMPLETE | S_STEP_FAILED)
+#define S_LIVE (S_INSTANTIATED | S_INIT | S_STEPPING | S_TERMINATED | S_ERROR)
+#define MASK_GET (S_INIT | S_STEPPING | S_TERMINATED | S_ERROR)
+#define MASK_SET (S_INSTANTIATED | S_INIT | S_STEPPING)
+
+/* the log categories of the modelDescription; the first four by status, logAll for debug messages */
+static const char *const CATEGORIES[] = {"logStatusWarning", "logStatusDiscard", "logStatusError", "logStatusFatal",
+                                         "logAll"};
+#define N_CATEGORIES 5
+#define ALL_CATEGORIES ((1u << N_CATEGORIES) - 1u)
+#define CATEGORY_DEBUG 4
+
+struct fl_instance {
+    fmi2CallbackLogger logger;
+    fmi2ComponentEnvironment env;
+    char *name;
+    int state;
+    unsigned categories; /* bit i: debug logging on for CATEGORIES[i] */
+    void *model;
+};
+
+/* An FMU state: the model's bytes, tagged with the model that wrote them. */
+typedef struct {
+    const fl_model *model;
+    long len;
+    unsigned char bytes[];
+} fl_state;
+
+void fl_log(const fl_instance *fi, fmi2Status status, const char *fmt, ...)
+{
+    const int category = status == fmi2Warning ? 0 : status == fmi2Discard ? 1 : status == fmi2Error ? 2
+                       : status == fmi2Fatal ? 3 : CATEGORY_DEBUG;
+    if (category == CATEGORY_DEBUG && !(fi->categories & 1u << CATEGORY_DEBUG)) return;
+    char small[512], *text = small;
+    va_list ap;
+    va_start(ap, fmt);
+    const int n = vsnprintf(small, sizeof small, fmt, ap);
+    va_end(ap);
+    if (n < 0) return;
+    if ((size_t)n >= sizeof small && (text = malloc((size_t)n + 1)) != NULL) {
+        va_start(ap, fmt);
+        vsnprintf(text, (size_t)n + 1, fmt, ap);
+        va_end(ap);
+    }
+    fi->logger(fi->env, fi->name, status, CATEGORIES[category], "%s", text ? text : small);
+    if (text != small) free(text);
+}
+
+const char *fl_instance_name(const fl_instance *fi) { return fi->name; }
+
+static const char *state_name(int state)
+{
+    switch (state) {
+    case S_INSTANTIATED: return "instantiated";
+    case S_INIT: return "initialization mode";
+    case S_STEP_COMPLETE: return "step complete";
+    case S_STEP_FAILED: return "step failed";
+    case S_TERMINATED: return "terminated";
+    case S_ERROR: return "error (its parameters were refused)";
+    default: return "fatal";
+    }
+}
+
+static fmi2Status refuse_call(const fl_instance *fi, const char *function, int allowed)
+{
+    char list[200] = "";
+    for (int s = S_INSTANTIATED; s <= S_ERROR; s <<= 1)
+        if (allowed & s) {
+            if (list[0]) strcat(list, ", ");
+            strcat(list, state_name(s));
+        }
+    fl_log(fi, fmi2Error, "%s refused: not allowed in state %s (only in: %s)", function, state_name(fi->state), list);
+    return fmi2Error;
+}
+
+/* The start of every function with an instance: the instance and the states it may be called in. */
+#define ENTER(function, allowed)                                                                   \
+    fl_instance *fi = (fl_instance *)c;                                                            \
+    if (!fi) return fmi2Error;                                                                     \
+    if (!(fi->state & (allowed))) return refuse_call(fi, function, allowed)
+
+#define REQUIRE(pointer, function)                                                                 \
+    do {                                                                                           \
+        if (!(pointer)) {                                                                          \
+            fl_log(fi, fmi2Error, "%s refused: the argument %s is NULL", function, #pointer);      \
+            return fmi2Error;                                                                      \
+        }                                                                                          \
+    } while (0)
+
+static int flags(const fl_instance *fi)
+{
+    return (fi->state & (S_STEPPING | S_TERMINATED) ? FL_FLAG_INITIALIZED : 0) | (fi->state & S_ERROR ? FL_FLAG_REFUSED : 0);
+}
+
+static const char *const TYPE_NAMES[] = {"Real", "Integer", "Boolean", "String"};
+static const char *const CAUSALITY_NAMES[] = {"parameter", "calculated parameter", "input", "output"};
+
+/* 0 when every vr[i] is a variable of the type; else -1, logged. */
+static int check_references(const fl_instance *fi, const char *function, const fmi2ValueReference vr[], size_t nvr,
+                            int type)
+{
+    for (size_t i = 0; i < nvr; i++) {
+        if (vr[i] >= FL_MODEL.n_vars) {
+            fl_log(fi, fmi2Error, "%s refused: value reference %u is not a variable of %s (0..%u)", function, vr[i],
+                   FL_MODEL.name, FL_MODEL.n_vars - 1);
+            return -1;
+        }
+        const fl_variable *v = &FL_MODEL.vars[vr[i]];
+        if (v->type != type) {
+            fl_log(fi, fmi2Error, "%s refused: value reference %u is the %s variable %s, not a %s", function, vr[i],
+                   TYPE_NAMES[v->type], v->name, TYPE_NAMES[type]);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+/* check_references, and that each is a parameter or an input. */
+static int check_settable(const fl_instance *fi, const char *function, const fmi2ValueReference vr[], size_t nvr,
+                          int type)
+{
+    if (check_references(fi, function, vr, nvr, type)) return -1;
+    for (size_t i = 0; i < nvr; i++) {
+        const fl_variable *v = &FL_MODEL.vars[vr[i]];
+        if (v->causality != FL_PARAMETER && v->causality != FL_INPUT) {
+            fl_log(fi, fmi2Error, "%s refused: %s (value reference %u) is an %s and cannot be set", function, v->name,
+                   vr[i], CAUSALITY_NAMES[v->causality]);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+static fmi2Status worse(fmi2Status a, fmi2Status b) { return a > b ? a : b; }
+
+/* ---- creation, life cycle --------------------------------------------------------------------- */
+
+fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2String fmuGUID,
+                              fmi2String fmuResourceLocation, const fmi2CallbackFunctions *functions,
+                              fmi2Boolean visible, fmi2Boolean loggingOn)
+{
+    (void)fmuResourceLocation, (void)visible; /* the models need no resources and have no window */
+    if (!functions || !functions->logger) return NULL;
+    fl_instance early = {functions->logger, functions->componentEnvironment, (char *)(instanceName ? instanceName : ""),
+                         S_INSTANTIATED, 0, NULL};
+    if (!instanceName) {
+        fl_log(&early, fmi2Error, "fmi2Instantiate refused: instanceName is NULL");
+        return NULL;
+    }
+    if (fmuType != fmi2CoSimulation) {
+        fl_log(&early, fmi2Error, "fmi2Instantiate refused: %s is a co-simulation FMU (fmuType %d asked for)",
+               FL_MODEL.name, (int)fmuType);
+        return NULL;
+    }
+    if (!fmuGUID || strcmp(fmuGUID, FL_MODEL.guid) != 0) {
+        fl_log(&early, fmi2Error, "fmi2Instantiate refused: the GUID %s is not this binary's %s (the modelDescription "
+               "and the binary come from different builds)", fmuGUID ? fmuGUID : "(NULL)", FL_MODEL.guid);
+        return NULL;
+    }
+    fl_instance *fi = calloc(1, sizeof *fi);
+    char *name = malloc(strlen(instanceName) + 1);
+    if (!fi || !name) {
+        fl_log(&early, fmi2Error, "fmi2Instantiate: out of memory");
+        free(fi), free(name);
+        return NULL;
+    }
+    *fi = early;
+    fi->name = strcpy(name, instanceName);
+    fi->categories = loggingOn ? ALL_CATEGORIES : 0u;
+    fi->model = FL_MODEL.create(fi);
+    if (!fi->model) {
+        free(fi->name), free(fi);
+        return NULL;
+    }
+    return fi;
+}
+
+void fmi2FreeInstance(fmi2Component c)
+{
+    fl_instance *fi = (fl_instance *)c;
+    if (!fi) return;
+    if (fi->model) FL_MODEL.destroy(fi->model);
+    free(fi->name);
+    free(fi);
+}
+
+const char *fmi2GetTypesPlatform(void) { return fmi2TypesPlatform; }
+
+const char *fmi2GetVersion(void) { return fmi2Version; }
+
+fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t nCategories, const fmi2String categories[])
+{
+    ENTER("fmi2SetDebugLogging", S_LIVE);
+    if (nCategories == 0) {
+        fi->categories = loggingOn ? ALL_CATEGORIES : 0u;
+        return fmi2OK;
+    }
+    REQUIRE(categories, "fmi2SetDebugLogging");
+    unsigned bits = 0;
+    for (size_t i = 0; i < nCategories; i++) {
+        int k = 0;
+        while (k < N_CATEGORIES && !(categories[i] && strcmp(categories[i], CATEGORIES[k]) == 0)) k++;
+        if (k == N_CATEGORIES) {
+            fl_log(fi, fmi2Error, "fmi2SetDebugLogging refused: %s is not a log category of %s (logStatusWarning, "
+                   "logStatusDiscard, logStatusError, logStatusFatal, logAll)", categories[i] ? categories[i] : "(NULL)",
+                   FL_MODEL.name);
+            return fmi2Error;
+        }
+        bits |= 1u << k;
+    }
+    fi->categories = loggingOn ? fi->categories | bits : fi->categories & ~bits;
+    return fmi2OK;
+}
+
+fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fmi2Real tolerance, fmi2Real startTime,
+                               fmi2Boolean stopTimeDefined, fmi2Real stopTime)
+{
+    ENTER("fmi2SetupExperiment", S_INSTANTIATED);
+    char a[FL_NUM], b[FL_NUM];
+    if (!isfinite(startTime)) {
+        fl_log(fi, fmi2Error, "fmi2SetupExperiment refused: the start time %s must be a finite number", fl_repr(startTime, a));
+        return fmi2Error;
+    }
+    if (stopTimeDefined && !(stopTime >= startTime)) {
+        fl_log(fi, fmi2Error, "fmi2SetupExperiment refused: the stop time %s is not after the start time %s",
+               fl_repr(stopTime, a), fl_repr(startTime, b));
+        return fmi2Error;
+    }
+    FL_MODEL.setup(fi, fi->model, toleranceDefined != fmi2False, tolerance, startTime);
+    return fmi2OK;
+}
+
+fmi2Status fmi2EnterInitializationMode(fmi2Component c)
+{
+    ENTER("fmi2EnterInitializationMode", S_INSTANTIATED);
+    fi->state = S_INIT;
+    return fmi2OK;
+}
+
+fmi2Status fmi2ExitInitializationMode(fmi2Component c)
+{
+    ENTER("fmi2ExitInitializationMode", S_INIT);
+    const fmi2Status status = FL_MODEL.exit_init(fi, fi->model);
+    fi->state = status == fmi2Error ? S_ERROR : S_STEP_COMPLETE;
+    return status;
+}
+
+fmi2Status fmi2Terminate(fmi2Component c)
+{
+    ENTER("fmi2Terminate", S_STEPPING);
+    fi->state = S_TERMINATED;
+    return fmi2OK;
+}
+
+fmi2Status fmi2Reset(fmi2Component c)
+{
+    ENTER("fmi2Reset", S_LIVE);
+    FL_MODEL.destroy(fi->model);
+    fi->model = FL_MODEL.create(fi);
+    fi->state = fi->model ? S_INSTANTIATED : S_FATAL;
+    return fi->model ? fmi2OK : fmi2Fatal;
+}
+
+/* ---- variables -------------------------------------------------------------------------------- */
+
+/* Checks shared by the getters; 0 to go on. */
+static int begin_get(fl_instance *fi, const char *function, const fmi2ValueReference vr[], size_t nvr,
+                     const void *value, int type)
+{
+    if (nvr == 0) return 1;
+    if (!vr || !value) {
+        fl_log(fi, fmi2Error, "%s refused: the argument %s is NULL", function, vr ? "value" : "vr");
+        return -1;
+    }
+    if (check_references(fi, function, vr, nvr, type)) return -1;
+    if (FL_MODEL.prepare_get) FL_MODEL.prepare_get(fi->model, flags(fi));
+    return 0;
+}
+
+#define GET(Type, TYPE, getter, convert)                                                           \
+    ENTER("fmi2Get" #Type, MASK_GET);                                                              \
+    const int go = begin_get(fi, "fmi2Get" #Type, vr, nvr, value, TYPE);                           \
+    if (go) return go > 0 ? fmi2OK : fmi2Error;                                                    \
+    for (size_t i = 0; i < nvr; i++) value[i] = convert(FL_MODEL.getter(fi->model, vr[i]));        \
+    return fmi2OK
+
+#define AS_IS(v) (v)
+#define AS_BOOLEAN(v) ((v) ? fmi2True : fmi2False)
+
+fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Real value[])
+{
+    GET(Real, FL_REAL, get_real, AS_IS);
+}
+
+fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Integer value[])
+{
+    GET(Integer, FL_INTEGER, get_integer, AS_IS);
+}
+
+fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Boolean value[])
+{
+    GET(Boolean, FL_BOOLEAN, get_boolean, AS_BOOLEAN);
+}
+
+fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2String value[])
+{
+    GET(String, FL_STRING, get_string, AS_IS);
+}
+
+#define SET(Type, TYPE, setter, check_value)                                                       \
+    ENTER("fmi2Set" #Type, MASK_SET);                                                              \
+    if (nvr == 0) return fmi2OK;                                                                   \
+    REQUIRE(vr, "fmi2Set" #Type);                                                                  \
+    REQUIRE(value, "fmi2Set" #Type);                                                               \
+    if (check_settable(fi, "fmi2Set" #Type, vr, nvr, TYPE)) return fmi2Error;                      \
+    check_value;                                                                                   \
+    fmi2Status status = fmi2OK;                                                                    \
+    for (size_t i = 0; i < nvr; i++)                                                               \
+        status = worse(status, FL_MODEL.setter(fi, fi->model, vr[i], value[i], flags(fi)));        \
+    return status
+
+fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2Real value[])
+{
+    SET(Real, FL_REAL, set_real, (void)0);
+}
+
+fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2Integer value[])
+{
+    SET(Integer, FL_INTEGER, set_integer, (void)0);
+}
+
+fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2Boolean value[])
+{
+    SET(Boolean, FL_BOOLEAN, set_boolean, (void)0);
+}
+
+#define NO_NULL_STRINGS                                                                            \
+    for (size_t i = 0; i < nvr; i++)                                                               \
+        if (!value[i]) {                                                                           \
+            fl_log(fi, fmi2Error, "fmi2SetString refused: the value for %s is NULL",               \
+                   FL_MODEL.vars[vr[i]].name);                                                     \
+            return fmi2Error;                                                                      \
+        }
+
+fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2String value[])
+{
+    SET(String, FL_STRING, set_string, NO_NULL_STRINGS);
+}
+
+fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference vUnknown_ref[], size_t nUnknown,
+                                        const fmi2ValueReference vKnown_ref[], size_t nKnown, const fmi2Real dvKnown[],
+                                        fmi2Real dvUnknown[])
+{
+    (void)vUnknown_ref, (void)nUnknown, (void)vKnown_ref, (void)nKnown, (void)dvKnown, (void)dvUnknown;
+    ENTER("fmi2GetDirectionalDerivative", S_LIVE);
+    fl_log(fi, fmi2Error, "fmi2GetDirectionalDerivative refused: %s does not provide directional derivatives",
+           FL_MODEL.name);
+    return fmi2Error;
+}
+
+/* Checks of the derivative functions: a Real of the causality, order 1 .. max; 0 when all are fine. */
+static int check_derivatives(const fl_instance *fi, const char *function, const fmi2ValueReference vr[], size_t nvr,
+                             const fmi2Integer order[], int causality, int max_order)
+{
+    if (check_references(fi, function, vr, nvr, FL_REAL)) return -1;
+    for (size_t i = 0; i < nvr; i++) {
+        const fl_variable *v = &FL_MODEL.vars[vr[i]];
+        if (v->causality != causality) {
+            fl_log(fi, fmi2Error, "%s refused: %s (value reference %u) is not an %s", function, v->name, vr[i],
+                   CAUSALITY_NAMES[causality]);
+            return -1;
+        }
+        if (order[i] < 1 || order[i] > max_order) {
+            fl_log(fi, fmi2Error, "%s refused: order %d for %s; %s offers derivatives of order 1 only (the %s are "
+                   "linear over a communication step)", function, (int)order[i], v->name, FL_MODEL.name,
+                   causality == FL_INPUT ? "inputs" : "outputs' extrapolation");
+            return -1;
+        }
+    }
+    return 0;
+}
+
+fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
+                                       const fmi2Integer order[], const fmi2Real value[])
+{
+    ENTER("fmi2SetRealInputDerivatives", MASK_SET);
+    if (FL_MODEL.input_derivative_order == 0) {
+        fl_log(fi, fmi2Error, "fmi2SetRealInputDerivatives refused: %s has no inputs to interpolate", FL_MODEL.name);
+        return fmi2Error;
+    }
+    if (nvr == 0) return fmi2OK;
+    REQUIRE(vr, "fmi2SetRealInputDerivatives");
+    REQUIRE(order, "fmi2SetRealInputDerivatives");
+    REQUIRE(value, "fmi2SetRealInputDerivatives");
+    if (check_derivatives(fi, "fmi2SetRealInputDerivatives", vr, nvr, order, FL_INPUT, FL_MODEL.input_derivative_order))
+        return fmi2Error;
+    for (size_t i = 0; i < nvr; i++)
+        if (!isfinite(value[i])) {
+            char a[FL_NUM];
+            fl_log(fi, fmi2Error, "fmi2SetRealInputDerivatives refused: the derivative of %s = %s is not a finite "
+                   "number", FL_MODEL.vars[vr[i]].name, fl_repr(value[i], a));
+            return fmi2Error;
+        }
+    for (size_t i = 0; i < nvr; i++) FL_MODEL.set_input_derivative(fi->model, vr[i], value[i]);
+    return fmi2OK;
+}
+
+fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
+                                        const fmi2Integer order[], fmi2Real value[])
+{
+    ENTER("fmi2GetRealOutputDerivatives", S_STEPPING | S_TERMINATED | S_ERROR);
+    if (FL_MODEL.output_derivative_order == 0) {
+        fl_log(fi, fmi2Error, "fmi2GetRealOutputDerivatives refused: %s provides no output derivatives "
+               "(maxOutputDerivativeOrder = 0)", FL_MODEL.name);
+        return fmi2Error;
+    }
+    if (nvr == 0) return fmi2OK;
+    REQUIRE(vr, "fmi2GetRealOutputDerivatives");
+    REQUIRE(order, "fmi2GetRealOutputDerivatives");
+    REQUIRE(value, "fmi2GetRealOutputDerivatives");
+    if (check_derivatives(fi, "fmi2GetRealOutputDerivatives", vr, nvr, order, FL_OUTPUT,
+                          FL_MODEL.output_derivative_order))
+        return fmi2Error;
+    if (FL_MODEL.prepare_get) FL_MODEL.prepare_get(fi->model, flags(fi));
+    for (size_t i = 0; i < nvr; i++) value[i] = FL_MODEL.get_output_derivative(fi->model, vr[i]);
+    return fmi2OK;
+}
+
+/* ---- stepping --------------------------------------------------------------------------------- */
+
+fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2Real communicationStepSize,
+                      fmi2Boolean noSetFMUStatePriorToCurrentPoint)
+{
+    (void)noSetFMUStatePriorToCurrentPoint; /* the model keeps no history to drop */
+    fl_instance *fi = (fl_instance *)c;
+    if (!fi) return fmi2Error;
+    if (!(fi->state & S_STEPPING)) {
+        if (fi->state & (S_INSTANTIATED | S_INIT))
+            fl_log(fi, fmi2Error, "doStep refused: it has not been initialised (call fmi2ExitInitializationMode first)");
+        else if (fi->state & S_ERROR)
+            fl_log(fi, fmi2Error, "doStep refused: its parameters were refused (see the errors logged at "
+                   "fmi2ExitInitializationMode); correct them after fmi2Reset");
+        else
+            refuse_call(fi, "fmi2DoStep", S_STEPPING);
+        return fmi2Error;
+    }
+    char a[FL_NUM];
+    fmi2Status status;
+    if (!isfinite(currentCommunicationPoint)) {
+        fl_log(fi, fmi2Error, "doStep refused: communication point %s must be a finite number",
+               fl_repr(currentCommunicationPoint, a));
+        status = fmi2Discard;
+    } else if (!(isfinite(communicationStepSize) && communicationStepSize > 0.0)) {
+        fl_log(fi, fmi2Error, "doStep refused: communication step size %s must be a finite number > 0",
+               fl_repr(communicationStepSize, a));
+        status = fmi2Discard;
+    } else {
+        status = FL_MODEL.do_step(fi, fi->model, currentCommunicationPoint, communicationStepSize);
+    }
+    fi->state = status == fmi2OK ? S_STEP_COMPLETE : S_STEP_FAILED;
+    return status;
+}
+
+fmi2Status fmi2CancelStep(fmi2Component c)
+{
+    ENTER("fmi2CancelStep", S_LIVE);
+    fl_log(fi, fmi2Error, "fmi2CancelStep refused: fmi2DoStep runs to its end before it returns; there is no step "
+           "to cancel");
+    return fmi2Error;
+}
+
+static fmi2Status no_status(fl_instance *fi, const char *function, int kind)
+{
+    fl_log(fi, fmi2Discard, "%s: status kind %d is not available (fmi2DoStep never returns fmi2Pending)", function, kind);
+    return fmi2Discard;
+}
+
+fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status *value)
+{
+    ENTER("fmi2GetStatus", S_STEPPING | S_TERMINATED);
+    REQUIRE(value, "fmi2GetStatus");
+    return no_status(fi, "fmi2GetStatus", (int)s);
+}
+
+fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real *value)
+{
+    ENTER("fmi2GetRealStatus", S_STEPPING | S_TERMINATED);
+    REQUIRE(value, "fmi2GetRealStatus");
+    if (s != fmi2LastSuccessfulTime) return no_status(fi, "fmi2GetRealStatus", (int)s);
+    *value = FL_MODEL.time(fi->model);
+    return fmi2OK;
+}
+
+fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind s, fmi2Integer *value)
+{
+    ENTER("fmi2GetIntegerStatus", S_STEPPING | S_TERMINATED);
+    REQUIRE(value, "fmi2GetIntegerStatus");
+    return no_status(fi, "fmi2GetIntegerStatus", (int)s);
+}
+
+fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boolean *value)
+{
+    ENTER("fmi2GetBooleanStatus", S_STEPPING | S_TERMINATED);
+    REQUIRE(value, "fmi2GetBooleanStatus");
+    if (s != fmi2Terminated) return no_status(fi, "fmi2GetBooleanStatus", (int)s);
+    *value = fmi2False; /* the model never asks to end the simulation */
+    return fmi2OK;
+}
+
+fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind s, fmi2String *value)
+{
+    ENTER("fmi2GetStringStatus", S_STEPPING | S_TERMINATED);
+    REQUIRE(value, "fmi2GetStringStatus");
+    return no_status(fi, "fmi2GetStringStatus", (int)s);
+}
+
+/* ---- FMU state -------------------------------------------------------------------------------- */
+
+static fl_state *new_state(const fl_instance *fi, long len)
+{
+    fl_state *s = len >= 0 ? malloc(sizeof *s + (size_t)len) : NULL;
+    if (!s) {
+        fl_log(fi, fmi2Error, "FMU state: out of memory (%ld bytes)", len);
+        return NULL;
+    }
+    s->model = &FL_MODEL;
+    s->len = len;
+    return s;
+}
+
+/* The state behind an fmi2FMUstate, or NULL (logged) if it was not made by this FMU. */
+static fl_state *own_state(const fl_instance *fi, const char *function, fmi2FMUstate state)
+{
+    fl_state *s = (fl_state *)state;
+    if (!s || s->model != &FL_MODEL) {
+        fl_log(fi, fmi2Error, "%s refused: the FMU state is %s", function, s ? "not one of this FMU" : "NULL");
+        return NULL;
+    }
+    return s;
+}
+
+fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *FMUstate)
+{
+    ENTER("fmi2GetFMUstate", S_LIVE);
+    REQUIRE(FMUstate, "fmi2GetFMUstate");
+    if (*FMUstate && !own_state(fi, "fmi2GetFMUstate", *FMUstate)) return fmi2Error;
+    fl_state *s = new_state(fi, FL_MODEL.state_size(fi->model));
+    if (!s) return fmi2Error;
+    if (FL_MODEL.state_write(fi->model, flags(fi), s->bytes, s->len) != s->len) {
+        fl_log(fi, fmi2Error, "fmi2GetFMUstate: the state could not be written");
+        free(s);
+        return fmi2Error;
+    }
+    free(*FMUstate); /* a state the host hands back to be overwritten */
+    *FMUstate = s;
+    return fmi2OK;
+}
+
+fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate FMUstate)
+{
+    ENTER("fmi2SetFMUstate", S_LIVE);
+    const fl_state *s = own_state(fi, "fmi2SetFMUstate", FMUstate);
+    if (!s) return fmi2Error;
+    const int restored = FL_MODEL.state_read(fi, fi->model, s->bytes, s->len, 1);
+    if (restored < 0) return fmi2Error;
+    if (restored & FL_FLAG_INITIALIZED) fi->state = S_STEP_COMPLETE;
+    else if (restored & FL_FLAG_REFUSED) fi->state = S_ERROR;
+    else if (!(fi->state & (S_INSTANTIATED | S_INIT))) fi->state = S_INSTANTIATED;
+    return fmi2OK;
+}
+
+fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *FMUstate)
+{
+    ENTER("fmi2FreeFMUstate", S_LIVE | S_FATAL);
+    REQUIRE(FMUstate, "fmi2FreeFMUstate");
+    if (*FMUstate && !own_state(fi, "fmi2FreeFMUstate", *FMUstate)) return fmi2Error;
+    free(*FMUstate);
+    *FMUstate = NULL;
+    return fmi2OK;
+}
+
+fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate FMUstate, size_t *size)
+{
+    ENTER("fmi2SerializedFMUstateSize", S_LIVE);
+    REQUIRE(size, "fmi2SerializedFMUstateSize");
+    const fl_state *s = own_state(fi, "fmi2SerializedFMUstateSize", FMUstate);
+    if (!s) return fmi2Error;
+    *size = (size_t)s->len;
+    return fmi2OK;
+}
+
+fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate FMUstate, fmi2Byte serializedState[], size_t size)
+{
+    ENTER("fmi2SerializeFMUstate", S_LIVE);
+    REQUIRE(serializedState, "fmi2SerializeFMUstate");
+    const fl_state *s = own_state(fi, "fmi2SerializeFMUstate", FMUstate);
+    if (!s) return fmi2Error;
+    if (size < (size_t)s->len) {
+        fl_log(fi, fmi2Error, "fmi2SerializeFMUstate refused: %zu bytes given, the state has %ld "
+               "(fmi2SerializedFMUstateSize)", size, s->len);
+        return fmi2Error;
+    }
+    memcpy(serializedState, s->bytes, (size_t)s->len);
+    return fmi2OK;
+}
+
+fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte serializedState[], size_t size,
+                                   fmi2FMUstate *FMUstate)
+{
+    ENTER("fmi2DeSerializeFMUstate", S_LIVE);
+    REQUIRE(serializedState, "fmi2DeSerializeFMUstate");
+    REQUIRE(FMUstate, "fmi2DeSerializeFMUstate");
+    if (size > (size_t)LONG_MAX / 2) {
+        fl_log(fi, fmi2Error, "fmi2DeSerializeFMUstate refused: %zu bytes are not a state of %s", size, FL_MODEL.name);
+        return fmi2Error;
+    }
+    const unsigned char *bytes = (const unsigned char *)serializedState;
+    if (FL_MODEL.state_read(fi, fi->model, bytes, (long)size, 0) < 0) return fmi2Error;
+    fl_state *s = new_state(fi, (long)size);
+    if (!s) return fmi2Error;
+    memcpy(s->bytes, bytes, size);
+    *FMUstate = s;
+    return fmi2OK;
+}
