@@ -357,3 +357,16 @@ def test_every_mutation_of_a_state_is_refused(tp):
     assert len(tp.errors()) == n and all("refused" in m for m in tp.errors())
     assert tp.tau() == kept
 
+
+@pytest.mark.parametrize("name", ["TorqueProfile", "Finger"])
+def test_instantiations_keep_no_copy_of_the_slave_class(fmus, name):
+    """pythonfmu's binary re-executes the slave module per fmi2Instantiate; the built module creates no class."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    bench = Path(__file__).resolve().parents[1] / "benchmarks" / "bench_instantiate.py"
+    res = subprocess.run([sys.executable, str(bench), "--child", str(fmus[name]), "--cycles", "30"],
+                         capture_output=True, text=True, timeout=300)
+    assert res.returncode == 0, res.stderr  # 100 instances: the module's dict is still alive
+    assert json.loads(res.stdout)["classes"] == 1

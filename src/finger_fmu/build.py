@@ -10,7 +10,6 @@ finger_fmu, never share a module.
 from __future__ import annotations
 
 import hashlib
-import re
 import shutil
 import sys
 import tempfile
@@ -50,7 +49,22 @@ DISPLAY_UNITS = {"rad": ("deg", 57.29577951308232), "rad/s": ("deg/s", 57.295779
 
 # what an FMU does not need of the package: the build tooling, the command line, the FMU scripts
 NOT_VENDORED = {"__pycache__", "build.py", "cli.py", "ssp.py", "cosim.py", "plots.py", "slave.py", "torque_profile.py",
-                "animation", "sweep"}
+                "animation", "sweep", "native"}
+
+
+# The FMU's slave module (resources/<fmu>_<tag>.py) only imports the slave class from the vendored package.
+# pythonfmu 0.7.0's binary executes that file again at every fmi2Instantiate to find the class, and keeps
+# a reference to every class the execution creates (the list it makes of the class's __mro__ is never
+# released): with the class body in the file, each instance leaked a copy of the class and its methods
+# (57 KiB for Finger, 41 KiB for TorqueProfile).  An imported class is the same object every time.  The
+# binary also releases, per execution, a reference to the module's dict that it does not own (the
+# borrowed result of PyModule_GetDict); the methods of the leaked classes used to make up for it, now the
+# last line keeps one reference per execution, without which the dict is freed by the second instance.
+SLAVE_SCRIPT = '''"""Slave module of {name}.fmu: the class is {package}.{module}.{name} (see finger_fmu.build)."""
+from {package}.{module} import {name}  # noqa: F401
+
+globals().setdefault("_references_pythonfmu_releases", []).append(globals())
+'''
 
 
 def _ignore(_dir, names):
@@ -141,9 +155,9 @@ def build_fmu(slave_module: str, fmu_name: str, dest: Path, description_dir: Pat
     with tempfile.TemporaryDirectory(prefix="finger_fmu_build_") as tmp:
         tmp = Path(tmp)
         shutil.copytree(PACKAGE_DIR, tmp / vendored, ignore=_ignore)
-        source = (PACKAGE_DIR / f"{slave_module}.py").read_text()
+        shutil.copy2(PACKAGE_DIR / f"{slave_module}.py", tmp / vendored)
         script = tmp / f"{fmu_name.lower()}_{tag}.py"
-        script.write_text(re.sub(r"^from \.", f"from {vendored}.", source, flags=re.M))
+        script.write_text(SLAVE_SCRIPT.format(name=fmu_name, package=vendored, module=slave_module))
         fmu = FmuBuilder.build_FMU(script, dest=dest / f"{fmu_name}.fmu", project_files=[tmp / vendored],
                                    canGetAndSetFMUstate=True, canSerializeFMUstate=True)
     # the builder imported the FMU's modules from the temporary folder: forget them, so that an FMU
@@ -173,4 +187,8 @@ def build_all(dest="build", description_dir="modeldescription") -> list:
     desc = Path(description_dir) if description_dir is not None else None
     fmus = {"Finger": build_fmu("slave", "Finger", dest, desc),
             "TorqueProfile": build_fmu("torque_profile", "TorqueProfile", dest, desc)}
-    return [*fmus.values(), build_ssp(fmus, dest / "FingerPaper.ssp")]
+    from .native import build_native
+
+    native = build_native(dest / "native", fmus, desc / "native" if desc is not None else None)
+    # the native build first, so that a {stem: path} of the list keeps the pythonfmu FMUs, the default build
+    return [*native.values(), *fmus.values(), build_ssp(fmus, dest / "FingerPaper.ssp")]
