@@ -281,3 +281,22 @@ def test_extreme_finite_parameters_are_refused_with_the_range(fmus, name, value,
     assert step_paper(host, 0, 1) == [DISCARD]
     host.close()
 
+
+
+@pytest.mark.parametrize("start", [1e300, float("nan"), -float("inf"), 2e6])
+def test_a_start_time_outside_the_model_range_is_refused(fmus, start):
+    host = Host(fmus["Finger"])
+    try:
+        host.slave.setupExperiment(startTime=start)
+    except FMICallException as e:
+        assert e.value.status == ERROR
+    host.slave.enterInitializationMode()
+    try:
+        host.slave.exitInitializationMode()
+    except FMICallException as e:
+        assert e.value.status == ERROR
+    assert any(s == ERROR and "start time" in m for s, m in host.messages), host.text()
+    assert step_paper(host, 0, 1) == [DISCARD]
+    host.slave.setFMUstate(host.slave.getFMUstate())  # its own state is still its own
+    assert not [m for s, m in host.messages if "refused: the" in m]
+    host.close()

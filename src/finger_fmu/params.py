@@ -110,7 +110,8 @@ N_PAR = sum(int(np.prod(s.shape)) for s in PARAMETERS)  # scalar parameters (val
 def cuboid_inertia(m, l_x, t_y, t_z) -> np.ndarray:
     """Principal moments of inertia of a cuboid link (Table 1), kg m^2, shape (..., 3)."""
     m, l_x, t_y, t_z = (np.asarray(a, dtype=float) for a in (m, l_x, t_y, t_z))
-    return np.stack([m * (t_y**2 + t_z**2), m * (l_x**2 + t_z**2), m * (l_x**2 + t_y**2)], axis=-1) / 12.0
+    with np.errstate(over="ignore", invalid="ignore"):  # a refused value (1e300, inf) gives inf or nan, silently
+        return np.stack([m * (t_y**2 + t_z**2), m * (l_x**2 + t_z**2), m * (l_x**2 + t_y**2)], axis=-1) / 12.0
 
 
 class FingerParams:

@@ -43,6 +43,7 @@ class Finger(Fmi2Slave):
         self.initialized = False
         self.start_time = 0.0
         self.failed = False  # parameters were refused at initialization
+        self.bad_start = False  # fmi2SetupExperiment was given a start time out of range
         self.bad_inputs = {}  # input name -> non-finite value, until replaced
         self._params_changed = False
         self._outputs_stale = False
@@ -152,18 +153,22 @@ class Finger(Fmi2Slave):
 
     # -- FMI life cycle ------------------------------------------------------
     def setup_experiment(self, start_time, stop_time=None, tolerance=None):
-        if tolerance is not None and math.isfinite(tolerance) and tolerance > 0.0:
-            # the host's tolerance (fmi2SetupExperiment) is the integrator's relative tolerance
-            vr = next(vr for vr, v in self.vars.items() if v.name == "rtol")
-            self.vars[vr].setter(tolerance)
-            self.log(f"rtol = {tolerance} from fmi2SetupExperiment", Fmi2Status.ok)
+        # pythonfmu 0.7.0 passes the start time only: a host's tolerance never reaches (nor loosens) rtol
+        if not abs(start_time) <= LIB.time_limit:
+            self.log(f"fmi2SetupExperiment: start time {start_time} s is not a finite number within "
+                     f"+-{LIB.time_limit:g} s; Finger refuses to initialise", Fmi2Status.error)
+            self.bad_start = True
+            return
+        self.bad_start = False
         self.start_time = self.model.time = float(start_time)
 
     def exit_initialization_mode(self):
-        problems = self.params.problems()
+        problems = [f"invalid parameter: {p}" for p in self.params.problems()]
+        if self.bad_start:
+            problems.append(f"the start time is outside +-{LIB.time_limit:g} s (see fmi2SetupExperiment)")
         if problems:
             for p in problems:
-                self.log(f"invalid parameter: {p}", Fmi2Status.error)
+                self.log(p, Fmi2Status.error)
             self.log("Finger refuses to initialise: correct the parameters above after fmi2Reset (or in a new "
                      "instance)", Fmi2Status.error)
             self.failed = True

@@ -26,7 +26,8 @@ X_V = [NQ + 6 * b for b in range(NB)]
 X_W = [NQ + 6 * b + 3 for b in range(NB)]
 
 FP_ERRORS = {-1: "the integrator step size fell below its minimum", -2: "the state became non-finite",
-             -3: "the integrator needed more internal steps than one communication step may take"}
+             -3: "the integrator needed more internal steps than one communication step may take",
+             -4: "the time is outside the model's range"}
 
 _d = ctypes.c_double
 
@@ -80,6 +81,7 @@ def _load() -> ctypes.CDLL:
     lib.fp_work_rebuild.argtypes = [P, P, P, ctypes.c_int]
     lib.fp_work_rebuild.restype = ctypes.c_int
     lib.fp_stats.argtypes = [P, P]
+    lib.fp_time_limit.restype = _d
     lib.fp_guard_at_exit.argtypes = [P]
     sizes = np.zeros(6, dtype=np.intc)
     lib.fp_sizes(sizes.ctypes.data)
@@ -89,6 +91,7 @@ def _load() -> ctypes.CDLL:
             raise ImportError(f"finger core layout mismatch: library {list(sizes)}, binding {expected}")
     lib.work_size = int(sizes[4])
     lib.max_steps = int(lib.fp_max_steps())
+    lib.time_limit = float(lib.fp_time_limit())
     return lib
 
 

@@ -24,6 +24,7 @@
 #define NX (NQ + NV)
 #define NQUAD 2
 #define NU 6 /* tau_A[3] (N m), F_tip[3] (N, inertial frame) */
+#define FP_T_MAX 1e6 /* s: the largest |time| (the integrator's smallest step is 1e-12 |t|) */
 
 #define X_R(b) ((b) * 12)          /* r of link b */
 #define X_ROT(b) ((b) * 12 + 3)    /* R of link b */

@@ -165,8 +165,8 @@ EXPORT int fp_state_read(const unsigned char *buf, long len, int n_par, double *
     const unsigned char *b = buf + 32;
     double scalars[3];
     long counters[6];
-    if (fs_f64(&b, start_time, 1, 0) || fs_f64(&b, t, 1, 0))
-        FS_REFUSE(FP_STATE_BAD_VALUE, "the Finger state's time is not finite or out of range");
+    if (fs_f64(&b, start_time, 1, 0) || fs_f64(&b, t, 1, 0) || !(fabs(*start_time) <= FP_T_MAX) || !(fabs(*t) <= FP_T_MAX))
+        FS_REFUSE(FP_STATE_BAD_VALUE, "the Finger state's time is not finite or outside +-%g s", FP_T_MAX);
     fs_f64(&b, par, n_par, 1); /* parameters: checked by the binding */
     if (fs_f64(&b, x, NX, 0) || fs_f64(&b, quad, NQUAD, 0))
         FS_REFUSE(FP_STATE_BAD_VALUE, "the Finger state's model state is not finite or out of range");

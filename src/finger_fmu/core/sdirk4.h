@@ -26,7 +26,7 @@ static const double SD_A[5][5] = {
 /* b - b_hat, with b the last row of A and b_hat = (59/48, -17/96, 225/32, -85/12, 0) */
 static const double SD_E[5] = {-3.0 / 16.0, -27.0 / 32.0, 25.0 / 32.0, 0.0, 0.25};
 
-enum { FP_OK = 0, FP_ERR_STEP_TOO_SMALL = -1, FP_ERR_NONFINITE = -2, FP_ERR_TOO_MANY_STEPS = -3 };
+enum { FP_OK = 0, FP_ERR_STEP_TOO_SMALL = -1, FP_ERR_NONFINITE = -2, FP_ERR_TOO_MANY_STEPS = -3, FP_ERR_TIME = -4 };
 
 /* Internal steps (accepted or not) one communication step may take before it is refused. */
 #define FP_MAX_STEPS 20000
@@ -296,6 +296,7 @@ EXPORT int fp_advance(const fp_params *p, fp_work *w, double *x, double *quad, d
                       const double *u, const double *du, double *out)
 {
     double xa[NX], qa[NQUAD], xb[NX], qb[NQUAD], ua[NU];
+    if (!(fabs(t) <= FP_T_MAX && fabs(t + H) <= FP_T_MAX)) return FP_ERR_TIME;
     sd_carried before;
     sd_save(w, &before);
     memcpy(xa, x, sizeof xa);
@@ -356,6 +357,8 @@ EXPORT int fp_advance(const fp_params *p, fp_work *w, double *x, double *quad, d
 }
 
 EXPORT int fp_max_steps(void) { return FP_MAX_STEPS; }
+
+EXPORT double fp_time_limit(void) { return FP_T_MAX; }
 
 EXPORT void fp_stats(const fp_work *w, long *out)
 {
