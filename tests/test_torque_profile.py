@@ -178,7 +178,8 @@ def test_non_finite_start_time_is_refused_at_initialization_and_an_over_long_tab
     tp.slave.exitInitializationMode()
     assert tp.errors() == [
         "the start time inf of fmi2SetupExperiment is not a finite number",
-        f"table[3] refused: {MAX_TABLE_CHARS + 4} characters, more than {MAX_TABLE_CHARS}; the value '0,0; 1,0' is kept",
+        f"table[3] refused: {MAX_TABLE_CHARS + 4} characters, more than {MAX_TABLE_CHARS}; the value '0,0; 1,0' is "
+        "kept",
         "invalid parameter: the start time inf of fmi2SetupExperiment is not a finite number",
         "TorqueProfile instance 'tp' refuses to initialise: correct the parameters above after fmi2Reset (or in a new "
         "instance)"]
@@ -209,6 +210,9 @@ def _payload(blob):
 
 def _raw(body: bytes, version=1):
     return STATE_MAGIC + struct.pack("<HII", version, len(body), zlib.crc32(body)) + body
+
+
+INIT = "an initialised state with parameters that do not initialise: "
 
 
 def _refused(tp, blob, says):
@@ -255,7 +259,7 @@ def test_damaged_states_are_refused_and_the_instance_keeps_its_state(tp):
         (_raw(b"[1, 2, 3]"), "the state is not a JSON object"),
         (edit(extra=1), "unknown key 'extra'"),
         (edit(time=KeyError), "the key 'time' is missing"),
-        (edit(kind=[1, 9, 1]), "an initialised state with parameters that do not initialise: channel 2: kind = 9 is not one of 1 (sine), 2 (step), 3 (ramp), 4 (table)"),
+        (edit(kind=[1, 9, 1]), INIT + "channel 2: kind = 9 is not one of 1 (sine), 2 (step), 3 (ramp), 4 (table)"),
         (edit(kind=[1, 1.0, 1]), "kind[2] = 1.0 is not an fmi2Integer"),
         (edit(kind=[True, 1, 1]), "kind[1] = True is not an fmi2Integer"),
         (edit(kind=[1, 2**31, 1], initialized=False), "kind[2] = 2147483648 is not an fmi2Integer"),
@@ -265,12 +269,12 @@ def test_damaged_states_are_refused_and_the_instance_keeps_its_state(tp):
         (edit(values={**good["values"], "phase": [0.1, [0.2], 0.3]}), "phase[2] = [0.2] is not a number"),
         (edit(values={**good["values"], "offset": [0.1, "0.2", 0.3]}), "offset[2] = '0.2' is not a number"),
         (edit(values={**good["values"], "amplitude": [math.nan, 0.1, 0.1]}),
-         "an initialised state with parameters that do not initialise: channel 1: amplitude = nan is not a finite number"),
+         INIT + "channel 1: amplitude = nan is not a finite number"),
         (edit(values={**good["values"], "mass": [1, 2, 3]}), "unknown parameter 'mass' in values"),
         (edit(values={k: v for k, v in good["values"].items() if k != "height"}), "height must be a list of 3"),
         (edit(values=[1, 2, 3]), "values must be an object"),
         (edit(table=["0,0", "0,0", 5]), "table[3] = 5 is not a string"),
-        (edit(table=["0,0", "0,0", "0,1; 0,2"]), "an initialised state with parameters that do not initialise: channel 3: the times of the table must increase strictly"),
+        (edit(table=["0,0", "0,0", "0,1; 0,2"]), INIT + "channel 3: the times of the table must increase strictly"),
         (edit(table=["0,0", "0,0", "x" * (MAX_TABLE_CHARS + 1)]), "table[3] = 'xxxx"),
         (edit(kind=[3, 1, 4], values={**good["values"], "duration": [0.0, 1.0, 1.0]}),
          "channel 1: duration = 0.0 s must be > 0 for a ramp"),
