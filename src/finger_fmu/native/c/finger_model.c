@@ -189,10 +189,15 @@ static void *fn_create(fl_instance *fi)
 
 static void fn_destroy(void *m) { free(m); }
 
-static void fn_setup(fl_instance *fi, void *model, int tolerance_defined, double tolerance, double start_time)
+static fmi2Status fn_setup(fl_instance *fi, void *model, int tolerance_defined, double tolerance, double start_time)
 {
     fn_model *m = model;
     char a[FL_NUM], b[FL_NUM];
+    if (!(fabs(start_time) <= fp_time_limit())) {
+        fl_log(fi, fmi2Error, "fmi2SetupExperiment refused: start time %s s is not a finite number within +-%s s",
+               fl_repr(start_time, a), fl_fmt_g(fp_time_limit(), 6, b));
+        return fmi2Error;
+    }
     if (tolerance_defined) {
         if (isfinite(tolerance) && tolerance > 0.0) { /* the host's tolerance is the integrator's rtol */
             m->par[FV_rtol] = tolerance;
@@ -204,6 +209,7 @@ static void fn_setup(fl_instance *fi, void *model, int tolerance_defined, double
         }
     }
     m->start_time = m->time = start_time;
+    return fmi2OK;
 }
 
 static fmi2Status fn_exit_init(fl_instance *fi, void *model)

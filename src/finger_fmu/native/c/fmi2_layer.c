@@ -258,8 +258,7 @@ fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fm
                fl_repr(stopTime, a), fl_repr(startTime, b));
         return fmi2Error;
     }
-    FL_MODEL.setup(fi, fi->model, toleranceDefined != fmi2False, tolerance, startTime);
-    return fmi2OK;
+    return FL_MODEL.setup(fi, fi->model, toleranceDefined != fmi2False, tolerance, startTime);
 }
 
 fmi2Status fmi2EnterInitializationMode(fmi2Component c)

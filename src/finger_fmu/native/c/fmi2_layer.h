@@ -44,8 +44,8 @@ typedef struct {
 
     void *(*create)(fl_instance *fi); /* a model with its start values, or NULL (logged) */
     void (*destroy)(void *m);
-    /* fmi2SetupExperiment, checked: start_time finite */
-    void (*setup)(fl_instance *fi, void *m, int tolerance_defined, double tolerance, double start_time);
+    /* fmi2SetupExperiment, checked: start_time finite; fmi2OK or fmi2Error (logged, nothing changed) */
+    fmi2Status (*setup)(fl_instance *fi, void *m, int tolerance_defined, double tolerance, double start_time);
     /* fmi2ExitInitializationMode: fmi2OK/fmi2Warning, or fmi2Error when the parameters are refused
      * (each problem logged); the instance then goes to the error state */
     fmi2Status (*exit_init)(fl_instance *fi, void *m);

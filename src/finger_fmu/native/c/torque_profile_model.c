@@ -98,12 +98,13 @@ static void *tq_create(fl_instance *fi)
     return ok ? m : NULL;
 }
 
-static void tq_setup(fl_instance *fi, void *model, int tolerance_defined, double tolerance, double start_time)
+static fmi2Status tq_setup(fl_instance *fi, void *model, int tolerance_defined, double tolerance, double start_time)
 {
     (void)fi, (void)tolerance_defined, (void)tolerance; /* the profiles are exact */
     tq_model *m = model;
     m->time = start_time;
     tq_build(NULL, m, NULL, 0);
+    return fmi2OK;
 }
 
 static fmi2Status tq_exit_init(fl_instance *fi, void *model)
