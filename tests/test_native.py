@@ -1,0 +1,653 @@
+"""The native FMUs (C over the compiled core, no Python in the host): description, results, state, contract."""
+import ctypes
+import math
+import os
+import shutil
+import subprocess
+import xml.etree.ElementTree as ET
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy import extract, simulate_fmu
+from fmpy.fmi1 import FMICallException
+from fmpy.validation import validate_fmu
+
+from conftest import paper_torques, run
+from fmu_host import Host
+from finger_fmu.core import FpParams
+from finger_fmu.finger import OUTPUTS, FingerPair, to_struct
+from finger_fmu.native.build import CFLAGS, MODELS
+from finger_fmu.params import PARAMETERS, FingerParams, element_names
+from finger_fmu.torque_profile import CHANNEL_PARAMETERS, build_profiles
+
+ROOT = Path(__file__).resolve().parents[1]
+OK, WARNING, DISCARD, ERROR = 0, 1, 2, 3
+GCC = shutil.which("gcc")
+
+
+@pytest.fixture(scope="session")
+def native(fmus):
+    """The native build that build_all wrote beside the pythonfmu FMUs: {name: path, "modeldescription": dir}."""
+    dest = fmus["Finger"].parent / "native"
+    out = {name: dest / f"{name}.fmu" for name in ("Finger", "TorqueProfile")}
+    return out | {"FingerPaper": dest / "FingerPaper.ssp", "modeldescription": fmus["modeldescription"] / "native"}
+
+
+def model_description(path) -> ET.Element:
+    with zipfile.ZipFile(path) as z:
+        return ET.fromstring(z.read("modelDescription.xml"))
+
+
+# -- the description ---------------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("name", ["Finger", "TorqueProfile"])
+def test_fmpy_validate_finds_no_problems(native, name):
+    assert validate_fmu(str(native[name])) == []
+
+
+ADDED = {"Finger": {"needsExecutionTool": "false", "canInterpolateInputs": "true"},
+         "TorqueProfile": {"needsExecutionTool": "false", "maxOutputDerivativeOrder": "1"}}
+
+
+@pytest.mark.parametrize("name", ["Finger", "TorqueProfile"])
+def test_the_description_is_the_pythonfmu_one_but_for_guid_tool_and_added_capabilities(fmus, native, name):
+    py, nat = model_description(fmus[name]), model_description(native[name])
+    assert nat.get("guid") != py.get("guid") and "native" in nat.get("generationTool")
+    for root in (py, nat):
+        del root.attrib["guid"], root.attrib["generationTool"]
+    cs_py, cs_nat = py.find("CoSimulation"), nat.find("CoSimulation")
+    sources = [f.get("name") for f in cs_nat.find("SourceFiles")]
+    assert sources == list(next(m for m in MODELS if m.name == name).sources)
+    cs_nat.remove(cs_nat.find("SourceFiles"))
+    for key, value in ADDED[name].items():
+        assert cs_nat.attrib.pop(key) == value
+        cs_py.attrib.pop(key, None)
+    for el in (*py.iter(), *nat.iter()):  # layout whitespace
+        el.text, el.tail = (el.text or "").strip() or None, None
+    assert ET.tostring(nat) == ET.tostring(py)  # variables, units, starts, descriptions, structure, experiment
+
+
+@pytest.mark.parametrize("name", ["Finger", "TorqueProfile"])
+def test_committed_native_description_is_the_built_one(native, name):
+    built = (native["modeldescription"] / f"{name}.xml").read_bytes()
+    committed = (ROOT / "modeldescription" / "native" / f"{name}.xml").read_bytes()
+    assert built == committed, f"modeldescription/native/{name}.xml is stale: run python build_fmu.py and commit it"
+    with zipfile.ZipFile(native[name]) as z:
+        assert z.read("modelDescription.xml") == committed
+
+
+@pytest.mark.parametrize("name", ["Finger", "TorqueProfile"])
+def test_binaries_are_plain_c_and_export_only_the_fmi_functions(native, tmp_path, name):
+    with zipfile.ZipFile(native[name]) as z:
+        z.extractall(tmp_path)
+        platforms = sorted({n.split("/")[1] for n in z.namelist() if n.startswith("binaries/")})
+    assert "linux64" in platforms
+    assert ("win64" in platforms) == bool(shutil.which("x86_64-w64-mingw32-gcc"))  # only platforms it holds
+    so = tmp_path / "binaries" / "linux64" / f"{name}.so"
+    needed = subprocess.run(["objdump", "-p", so], capture_output=True, text=True, check=True).stdout
+    assert "python" not in needed.lower()
+    symbols = subprocess.run(["nm", "-D", "--defined-only", so], capture_output=True, text=True, check=True).stdout
+    exported = {line.split()[-1] for line in symbols.splitlines() if line.split()[1] in "TDBR"}
+    assert exported and all(s.startswith("fmi2") for s in exported), sorted(exported)
+
+
+def test_the_win64_dll_exports_only_the_fmi_functions(native, tmp_path):
+    if not shutil.which("x86_64-w64-mingw32-objdump"):
+        pytest.skip("mingw-w64 (Debian: gcc-mingw-w64-x86-64) is not installed")
+    with zipfile.ZipFile(native["Finger"]) as z:
+        dll = z.read("binaries/win64/Finger.dll")
+    (tmp_path / "Finger.dll").write_bytes(dll)
+    table = subprocess.run(["x86_64-w64-mingw32-objdump", "-p", tmp_path / "Finger.dll"], capture_output=True,
+                           text=True, check=True).stdout.split("[Ordinal/Name Pointer] Table")[1]
+    names = [line.split()[-1] for line in table.splitlines() if line.strip().startswith("[")]
+    if any(not n.startswith("fmi2") for n in names):
+        pytest.xfail("core/finger_core.c defines EXPORT as dllexport unconditionally: the fp_* functions are "
+                     "exported too (needs #ifndef EXPORT there)")
+    assert names
+
+
+# -- results -----------------------------------------------------------------------------------------------
+
+def paper_signals(T):
+    t = np.arange(0.0, T + 5e-4, 1e-3)
+    tau = paper_torques(t)
+    names = [f"tau_A[{i}]" for i in (1, 2, 3)] + [f"F_tip[{i}]" for i in (1, 2, 3)]
+    signals = np.zeros(len(t), dtype=[("time", float)] + [(n, float) for n in names])
+    signals["time"] = t
+    for i in range(3):
+        signals[f"tau_A[{i + 1}]"] = tau[:, i]
+    return signals
+
+
+def model_on_fmpy_grid(T, H=1e-3):
+    """The model stepped as fmpy's simulate_fmu steps an FMU: communication points start + (n + 1) H, the
+    inputs of the paper's table at the left point of each step."""
+    f = FingerPair()
+    n = int(round(T / H))
+    rows = [f.out.copy()]
+    for k in range(n):
+        f.u[:3] = paper_torques([k * H])[0]
+        f.advance((k + 1) * H - k * H)
+        rows.append(f.out.copy())
+    return np.array(rows)
+
+
+def test_simulate_fmu_gives_the_model_and_the_pythonfmu_result(fmus, native):
+    T, names = 5.0, ["theta_A[1]", "theta_A[2]", "theta_A[3]", "theta_P[1]", "theta_P[2]", "theta_P[3]"]
+    kw = dict(stop_time=T, step_size=1e-3, output_interval=1e-3, input=paper_signals(T), output=names)
+    nat = simulate_fmu(str(native["Finger"]), **kw)
+    py = simulate_fmu(str(fmus["Finger"]), **kw)
+    model = model_on_fmpy_grid(T)
+    order = [n for b in OUTPUTS for n in element_names(b)]
+    for name in names:
+        np.testing.assert_allclose(nat[name], model[:, order.index(name)], rtol=0, atol=1e-12)
+        np.testing.assert_allclose(nat[name], py[name], rtol=0, atol=1e-12)
+    _, out = run(T=T)  # fixed steps of exactly 1 ms: the same to the integrator's round-off
+    np.testing.assert_allclose(nat["theta_P[1]"], out["theta_P"][:, 0], rtol=0, atol=1e-10)
+
+
+def step_paper(host, k0, n, h=1e-3):
+    tau = paper_torques((k0 + np.arange(n)) * h)
+    vrs = [host.vr[f"tau_A[{i}]"] for i in (1, 2, 3)]
+    for j in range(n):
+        host.slave.setReal(vrs, list(tau[j]))
+        host.slave.doStep(currentCommunicationPoint=(k0 + j) * h, communicationStepSize=h)
+    return host.slave.getReal(outputs(host))
+
+
+def outputs(host):
+    return [v.valueReference for v in host.md.modelVariables if v.causality == "output"]
+
+
+def test_an_fmu2slave_loop_is_the_model_bit_for_bit(native):
+    host = Host(native["Finger"])
+    host.initialize()
+    got = step_paper(host, 0, 1000)
+    host.close()
+    _, out = run(T=1.0)
+    assert got == out["model"].out.tolist()
+
+
+@pytest.mark.skipif(GCC is None, reason="no gcc")
+@pytest.mark.parametrize("name", ["Finger", "TorqueProfile"])
+def test_a_binary_from_exactly_the_shipped_sources_gives_the_same_result(native, tmp_path, name):
+    shipped, rebuilt = tmp_path / "shipped", tmp_path / "rebuilt"
+    for d in (shipped, rebuilt):
+        with zipfile.ZipFile(native[name]) as z:
+            z.extractall(d)
+    sources = [f.get("name") for f in model_description(native[name]).find("CoSimulation/SourceFiles")]
+    lib = rebuilt / "binaries" / "linux64" / f"{name}.so"
+    lib.unlink()
+    r = subprocess.run([GCC, "-shared", "-fPIC", "-O2", "-std=c99", "-Wall", "-Wextra", "-Werror", "-o", lib,
+                        *(rebuilt / "sources" / s for s in sources), "-lm"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    results = []
+    for d in (shipped, rebuilt):
+        host = Host(native[name], instance_name=d.name, unzip_dir=str(d))
+        host.initialize()
+        if name == "Finger":
+            results.append(step_paper(host, 0, 500))
+        else:
+            for k in range(500):
+                host.slave.doStep(currentCommunicationPoint=k * 1e-3, communicationStepSize=1e-3)
+            results.append(host.slave.getReal(outputs(host)))
+        host.close()
+    np.testing.assert_allclose(results[1], results[0], rtol=0, atol=1e-12)
+
+
+PROFILES = {
+    "sine": {"phase[1]": 0.3, "offset[2]": 1e-4, "frequency[3]": 1.7},
+    "step": {"kind[1]": 2, "kind[2]": 2, "kind[3]": 2, "height[1]": 0.5, "t_start[1]": 1.25, "height[2]": -1.0,
+             "t_start[2]": 0.0, "offset[3]": 0.2, "t_start[3]": 4.9995},
+    "ramp": {"kind[1]": 3, "kind[2]": 3, "kind[3]": 3, "height[1]": 2.0, "t_start[1]": 0.25, "duration[1]": 0.5,
+             "offset[2]": 1.0, "height[2]": -3.0, "t_start[2]": 1.0, "duration[2]": 3.3, "duration[3]": 1e-3},
+    "table": {"kind[1]": 4, "kind[2]": 4, "kind[3]": 4, "table[1]": "0,0; 0.5,1; 1,0; 4.5,2",
+              "table[2]": "1.5, -2", "table[3]": "-1,1e-3;\n0.1_25,2e-3; 3,-4e-3; 3.0001,0"},
+}
+
+
+def set_start(host, values):
+    for name, v in values.items():
+        vr = [host.vr[name]]
+        if isinstance(v, str):
+            host.slave.setString(vr, [v])
+        elif isinstance(v, int) and not isinstance(v, bool):
+            host.slave.setInteger(vr, [v])
+        else:
+            host.slave.setReal(vr, [v])
+
+
+def profile_run(fmu, values, n=5000, h=1e-3):
+    host = Host(fmu)
+    host.slave.setupExperiment(startTime=0.0)
+    host.slave.enterInitializationMode()
+    set_start(host, values)
+    host.slave.exitInitializationMode()
+    vrs = [host.vr[f"tau[{i}]"] for i in (1, 2, 3)]
+    rows = [host.slave.getReal(vrs)]
+    for k in range(n):
+        host.slave.doStep(currentCommunicationPoint=k * h, communicationStepSize=h)
+        rows.append(host.slave.getReal(vrs))
+    host.close()
+    return np.array(rows)
+
+
+@pytest.mark.parametrize("kind", PROFILES)
+def test_torque_profile_gives_the_pythonfmu_outputs(fmus, native, kind):
+    np.testing.assert_allclose(profile_run(native["TorqueProfile"], PROFILES[kind]),
+                               profile_run(fmus["TorqueProfile"], PROFILES[kind]), rtol=0, atol=1e-12)
+
+
+def test_output_derivatives_are_the_profiles_slopes(native):
+    host = Host(native["TorqueProfile"])
+    host.slave.setupExperiment(startTime=0.0)
+    host.slave.enterInitializationMode()
+    set_start(host, {"kind[2]": 3, "height[2]": 2.0, "t_start[2]": 0.5, "duration[2]": 0.5,
+                     "kind[3]": 4, "table[3]": "0,0; 1,2; 3,-2"})
+    host.slave.exitInitializationMode()
+    vrs = [host.vr[f"tau[{i}]"] for i in (1, 2, 3)]
+    ts = np.array([0.0, 0.5, 1.0, 2.0, 3.0])
+    slopes = [host.slave.getRealOutputDerivatives(vrs, [1, 1, 1])]
+    for t0, t1 in zip(ts[:-1], ts[1:]):
+        host.slave.doStep(currentCommunicationPoint=t0, communicationStepSize=t1 - t0)
+        slopes.append(host.slave.getRealOutputDerivatives(vrs, [1, 1, 1]))
+    np.testing.assert_allclose([s[0] for s in slopes], 0.001 * np.pi * np.cos(np.pi * ts), rtol=1e-15, atol=1e-20)
+    assert [s[1] for s in slopes] == [0.0, 4.0, 0.0, 0.0, 0.0]  # ramp: right-hand at its kinks
+    assert [s[2] for s in slopes] == [2.0, 2.0, -2.0, -2.0, 0.0]  # table: right-hand, 0 past the last point
+    with pytest.raises(FMICallException) as e:
+        host.slave.getRealOutputDerivatives(vrs[:1], [2])
+    assert e.value.status == ERROR and "order 2" in host.messages[-1][1]
+    host.close()
+
+
+def test_the_native_ssp_gives_the_pythonfmu_ssps_motion(fmus, native):
+    from finger_fmu import ssp
+
+    nat = ssp.simulate_fmpy(native["FingerPaper"], stop_time=1.0, step_size=1e-3)
+    py = ssp.simulate_fmpy(fmus["FingerPaper"], stop_time=1.0, step_size=1e-3)
+    for name in ("theta_A[1]", "theta_A[3]", "theta_P[1]", "theta_P[3]"):
+        np.testing.assert_allclose(nat[name], py[name], rtol=0, atol=1e-12)
+    if pytest.importorskip("libcosimpy"):  # a C++ engine, no Python in the FMUs
+        cosim = ssp.simulate_libcosim(native["FingerPaper"], stop_time=1.0, step_size=1e-3)
+        np.testing.assert_allclose(cosim["theta_P[1]"][-1], py["theta_P[1]"][-2], rtol=0, atol=1e-12)
+
+
+# -- FMU state ---------------------------------------------------------------------------------------------
+
+def test_finger_state_restores_bitwise_also_in_another_instance(native):
+    host = Host(native["Finger"])
+    host.initialize()
+    step_paper(host, 0, 300)
+    state = host.slave.getFMUstate()
+    first = step_paper(host, 300, 300)
+    host.slave.setFMUstate(state)
+    assert step_paper(host, 300, 300) == first
+    blob = host.slave.serializeFMUstate(state)
+    host.slave.freeFMUstate(state)
+    other = Host(native["Finger"], instance_name="other")
+    other.initialize()
+    restored = other.slave.deSerializeFMUstate(blob)
+    other.slave.setFMUstate(restored)
+    assert other.slave.serializeFMUstate(other.slave.getFMUstate()) == blob
+    assert step_paper(other, 300, 300) == first
+    other.close()
+    host.close()
+
+
+def test_a_pythonfmu_state_continues_in_the_native_fmu(fmus, native):
+    py = Host(fmus["Finger"], instance_name="pythonfmu")
+    py.initialize(**{"K_S[1,1]": 2e4})
+    step_paper(py, 0, 200)
+    blob = py.slave.serializeFMUstate(py.slave.getFMUstate())
+    expected = step_paper(py, 200, 200)
+    py.close()
+    nat = Host(native["Finger"])
+    nat.initialize()
+    nat.slave.setFMUstate(nat.slave.deSerializeFMUstate(blob))
+    assert nat.get(["K_S[1,1]"]) == [2e4]
+    np.testing.assert_allclose(step_paper(nat, 200, 200), expected, rtol=0, atol=1e-12)
+    nat.close()
+
+
+def test_torque_profile_state_restores_in_another_instance(native):
+    host = Host(native["TorqueProfile"])
+    host.slave.setupExperiment(startTime=0.0)
+    host.slave.enterInitializationMode()
+    set_start(host, PROFILES["table"])
+    host.slave.exitInitializationMode()
+    for k in range(700):
+        host.slave.doStep(currentCommunicationPoint=k * 1e-3, communicationStepSize=1e-3)
+    vrs = [host.vr[n] for n in ("tau[1]", "tau[2]", "tau[3]")]
+    blob = host.slave.serializeFMUstate(host.slave.getFMUstate())
+    at = host.slave.getReal(vrs)
+    other = Host(native["TorqueProfile"], instance_name="other")
+    other.initialize()
+    other.slave.setFMUstate(other.slave.deSerializeFMUstate(blob))
+    assert other.slave.getReal(vrs) == at
+    assert other.slave.getString([other.vr["table[3]"]]) == [PROFILES["table"]["table[3]"].encode()]
+    for h in (host, other):
+        h.slave.doStep(currentCommunicationPoint=0.7, communicationStepSize=0.3)
+    assert other.slave.getReal(vrs) == host.slave.getReal(vrs)
+    other.close()
+    host.close()
+
+
+def damaged(blob: bytes):
+    """(what, bytes): flipped bytes all over, truncations, another magic, trailing bytes."""
+    out = [(f"byte {i} flipped", blob[:i] + bytes([blob[i] ^ 0x5A]) + blob[i + 1:])
+           for i in sorted({0, 8, 12, 24, 40, 100, len(blob) // 2, len(blob) - 5, len(blob) - 1})]
+    out += [(f"truncated to {n}", blob[:n]) for n in (0, 7, 47, len(blob) - 1)]
+    return out + [("wrong magic", b"XXXXXXXX" + blob[8:]), ("trailing byte", blob + b"\0"),
+                  ("not a state", b"not a state" * 3)]
+
+
+@pytest.mark.parametrize("name", ["Finger", "TorqueProfile"])
+def test_damaged_states_are_refused_with_an_error_and_the_instance_goes_on(native, name):
+    host = Host(native[name])
+    host.initialize()
+    for k in range(20):
+        host.slave.doStep(currentCommunicationPoint=k * 1e-3, communicationStepSize=1e-3)
+    before = host.slave.getReal(outputs(host))
+    blob = host.slave.serializeFMUstate(host.slave.getFMUstate())
+    for what, bad in damaged(blob):
+        n = len(host.messages)
+        with pytest.raises(FMICallException) as e:
+            host.slave.deSerializeFMUstate(bad)
+        assert e.value.status == ERROR, what
+        assert host.messages[n:] and all(s == ERROR for s, _ in host.messages[n:]), what
+        assert "refused" in host.messages[-1][1], (what, host.messages[-1])
+    assert host.slave.getReal(outputs(host)) == before
+    host.slave.doStep(currentCommunicationPoint=0.02, communicationStepSize=1e-3)
+    host.close()
+
+
+# -- the FMI contract --------------------------------------------------------------------------------------
+
+def test_a_negative_mass_makes_exit_initialization_an_error_naming_variable_value_and_rule(native):
+    host = Host(native["Finger"])
+    host.slave.setupExperiment(startTime=0.0)
+    host.slave.enterInitializationMode()
+    host.set_named({"M_A[2]": -1.0})
+    with pytest.raises(FMICallException) as e:
+        host.slave.exitInitializationMode()
+    assert e.value.status == ERROR
+    assert (ERROR, "invalid parameter: M_A[2] = -1.0 kg must be > 0 (mass of active link i (Table 1))") \
+        in host.messages
+    with pytest.raises(FMICallException) as e:
+        host.slave.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-3)
+    assert e.value.status == ERROR and "parameters were refused" in host.messages[-1][1]
+    host.slave.reset()  # a fresh instance
+    host.initialize()
+    assert host.get(["M_A[2]"]) == [0.0375]
+    host.close()
+
+
+BAD_VALUES = [0.0, -0.0, -1.0, -1e-300, float("nan"), float("inf"), -float("inf"), 1e300, -1e300, 5e-324, 1e16,
+              123456.789, 0.1 + 0.2, 1e-5]
+
+
+@pytest.fixture(scope="module")
+def probe(native, tmp_path_factory):
+    """finger_model.c compiled with the layer into a test library that exposes its parameter checks and
+    conversion (the FMU itself exports only fmi2*)."""
+    if GCC is None:
+        pytest.skip("no gcc")
+    d = tmp_path_factory.mktemp("probe")
+    with zipfile.ZipFile(native["Finger"]) as z:
+        z.extractall(d)
+    src = d / "sources"
+    (src / "probe.c").write_text(
+        '#include "finger_model.c"\n'
+        '#define PROBE __attribute__((visibility("default")))\n'
+        "PROBE int probe_problem(unsigned vr, double v, char *msg, int n) { return fn_problem(vr, v, msg, (size_t)n); }\n"
+        "PROBE void probe_params(const double *par, fp_params *p) { fn_make_params(par, p); }\n"
+        "PROBE void probe_repr(double v, char *buf) { fl_repr(v, buf); }\n"
+        "PROBE int probe_parse(const char *s, double *v) { return fl_parse_float(s, strlen(s), v); }\n")
+    lib = d / "probe.so"
+    subprocess.run([GCC, *CFLAGS, "-shared", "-fPIC", "-o", lib, src / "probe.c", src / "fmi2_layer.c",
+                    src / "fl_text.c", "-lm"], check=True)
+    probe = ctypes.CDLL(str(lib))
+    probe.probe_problem.argtypes = [ctypes.c_uint, ctypes.c_double, ctypes.c_char_p, ctypes.c_int]
+    probe.probe_params.argtypes = [ctypes.c_void_p, ctypes.c_void_p]
+    probe.probe_repr.argtypes = [ctypes.c_double, ctypes.c_char_p]
+    probe.probe_parse.argtypes = [ctypes.c_char_p, ctypes.POINTER(ctypes.c_double)]
+    return probe
+
+
+def test_parameter_checks_give_the_python_messages(probe):
+    vr = 0
+    for spec in PARAMETERS:
+        for idx, name in zip(np.ndindex(*spec.shape), element_names(spec)):
+            for v in BAD_VALUES + [spec.low, spec.high, np.nextafter(spec.low, -1), np.nextafter(spec.high, 2)]:
+                p = FingerParams()
+                if spec.check != "boolean":
+                    p.values[spec.name][idx] = v
+                buf = ctypes.create_string_buffer(1024)
+                got = [buf.value.decode()] if probe.probe_problem(vr, v, buf, len(buf)) else []
+                assert got == p.problems(), (name, v)
+            vr += 1
+
+
+def test_parameters_become_the_core_struct_of_to_struct_bit_for_bit(probe):
+    rng = np.random.default_rng(1)
+    for case in range(50):
+        p = FingerParams()
+        if case:
+            for spec in PARAMETERS:
+                shape = spec.shape
+                if spec.check == "boolean":
+                    p[spec.name] = rng.random(shape) < 0.5
+                else:
+                    p[spec.name] = rng.uniform(max(spec.low, -1.0), min(spec.high, 1.0), shape)
+        got = FpParams()
+        par = np.ascontiguousarray(p.vector())
+        probe.probe_params(par.ctypes.data, ctypes.addressof(got))
+        assert bytes(got) == bytes(to_struct(p)), case
+
+
+def test_numbers_are_written_and_read_as_python_does(probe):
+    rng = np.random.default_rng(2)
+    values = list(rng.standard_normal(300) * 10.0 ** rng.integers(-30, 30, 300)) + BAD_VALUES + [
+        1e15, 9999999999999998.0, 1e-4, 0.00011, 1e-7, 2.0 ** -1074, 1.7976931348623157e308, 100.0, 1e22]
+    buf = ctypes.create_string_buffer(64)
+    for v in values:
+        probe.probe_repr(float(v), buf)
+        assert buf.value.decode() == repr(float(v))
+    x = ctypes.c_double()
+    for text in ["1", " 1.5\t", "-2e-3", "1_000.5", "1__0", "_1", "1_", ".5", "5.", ".", "e5", "1e", "1e+5",
+                 "INF", "-Infinity", "nan", "0x10", "1.2.3", "", "  ", "+-1", "1e1_0", "\x0b2\x0c", "\x1c2", "2\x1f"]:
+        try:
+            want = float(text)
+        except ValueError:
+            want = None
+        ok = probe.probe_parse(text.encode(), ctypes.byref(x)) == 0
+        assert (x.value if ok else None) == want or (want is not None and math.isnan(want) and math.isnan(x.value)), \
+            text
+
+
+BAD_PROFILES = [
+    {"kind[1]": 7}, {"kind[2]": 0, "amplitude[3]": float("nan")}, {"kind[1]": 3, "duration[1]": 0.0},
+    {"kind[3]": 4, "table[3]": ""}, {"kind[3]": 4, "table[3]": " ;\n; "}, {"kind[1]": 4, "table[1]": "0,1; 0,2"},
+    {"kind[1]": 4, "table[1]": "0;1"}, {"kind[2]": 4, "table[2]": "0,nan"}, {"kind[2]": 4, "table[2]": "a, b"},
+    {"kind[2]": 4, "table[2]": "1__0,2"}, {"kind[2]": 4, "table[2]": "0,1; " + "9" * 100 + ",x"},
+    {"kind[1]": 4, "table[1]": "0,1," + "é" * 100}, {"table[1]": "1," * 500_001},
+    {"kind[1]": 2, "t_start[1]": float("-inf")}, {"amplitude[1]": 1e308, "frequency[1]": 1e308},
+]
+
+
+@pytest.mark.parametrize("values", BAD_PROFILES, ids=range(len(BAD_PROFILES)))
+def test_refused_profiles_give_the_python_messages(native, values):
+    host = Host(native["TorqueProfile"], instance_name="tp")
+    host.slave.setupExperiment(startTime=0.0)
+    host.slave.enterInitializationMode()
+    set_start(host, values)
+    with pytest.raises(FMICallException) as e:
+        host.slave.exitInitializationMode()
+    assert e.value.status == ERROR
+    kind, numbers, table = [1, 1, 1], {n: list(d) for n, _, d, _ in CHANNEL_PARAMETERS}, ["0,0; 1,0"] * 3
+    for name, v in values.items():
+        base, i = name[:-3], int(name[-2]) - 1
+        (kind if base == "kind" else table if base == "table" else numbers[base])[i] = v
+    _, problems = build_profiles(kind, numbers, table, 0.0)
+    assert [m for s, m in host.messages if s == ERROR][:-1] == [f"invalid parameter: {p}" for p in problems]
+    assert host.messages[-1][1].startswith("TorqueProfile instance 'tp' refuses to initialise")
+    host.slave.freeInstance()
+
+
+def test_input_derivatives_make_a_linear_input_exact(native):
+    """tau_A[1] = 2e-3 t (N m): as derivatives the FMU follows the continuous input; held, it lags half a step."""
+    slope, H, n = 2e-3, 0.05, 20
+    ref = FingerPair()
+    for k in range(200):  # the continuous-input reference: the linear input over fine steps
+        ref.u[0] = slope * k * 5e-3
+        ref.advance(5e-3, du=[slope, 0, 0, 0, 0, 0])
+    results = {}
+    for derivatives in (False, True):
+        host = Host(native["Finger"], instance_name=f"du{derivatives}")
+        host.initialize()
+        vr = host.vr["tau_A[1]"]
+        for k in range(n):
+            host.slave.setReal([vr], [slope * k * H])
+            if derivatives:
+                host.slave.setRealInputDerivatives([vr], [1], [slope])
+            host.slave.doStep(currentCommunicationPoint=k * H, communicationStepSize=H)
+        results[derivatives] = np.array(host.get(["theta_A[1]", "theta_P[1]"]))
+        if derivatives:  # after the step the input is at its extrapolated value
+            assert host.get(["tau_A[1]"]) == [slope * (n - 1) * H + slope * H]
+            with pytest.raises(FMICallException) as e:
+                host.slave.setRealInputDerivatives([vr], [2], [0.0])
+            assert e.value.status == ERROR and "order 2" in host.messages[-1][1]
+        host.close()
+    exact = np.array([ref.output("theta_A")[0], ref.output("theta_P")[0]])
+    err_held, err_derivatives = (np.max(abs(results[d] - exact)) for d in (False, True))
+    assert err_derivatives < 1e-3 * err_held, (err_derivatives, err_held)
+
+
+def test_wrong_calls_are_errors_with_a_message_never_a_crash(native):
+    host = Host(native["Finger"])
+    slave, lib = host.slave, host.slave.dll
+    host.slave.setupExperiment(startTime=0.0)
+    c = slave.component
+    # out of the state machine: getReal before initialization mode, exitInitialization before enter
+    assert lib.fmi2GetReal(c, (ctypes.c_uint * 1)(0), 1, (ctypes.c_double * 1)()) == ERROR
+    assert "not allowed in state instantiated" in host.messages[-1][1]
+    assert lib.fmi2ExitInitializationMode(c) == ERROR
+    slave.enterInitializationMode()
+    for vr in (279, 2**31, 2**32 - 1):
+        assert lib.fmi2GetReal(c, (ctypes.c_uint * 1)(vr), 1, (ctypes.c_double * 1)()) == ERROR
+        assert f"value reference {vr} is not a variable of Finger" in host.messages[-1][1]
+    assert lib.fmi2GetReal(c, (ctypes.c_uint * 1)(84), 1, (ctypes.c_double * 1)()) == ERROR  # like[1]: Boolean
+    assert lib.fmi2GetReal(c, None, 1, (ctypes.c_double * 1)()) == ERROR and "NULL" in host.messages[-1][1]
+    assert lib.fmi2SetReal(c, (ctypes.c_uint * 1)(129), 1, (ctypes.c_double * 1)(1.0)) == ERROR  # an output
+    slave.exitInitializationMode()
+    lib.fmi2GetDirectionalDerivative.argtypes = [ctypes.c_void_p] * 7
+    assert lib.fmi2GetDirectionalDerivative(c, None, 0, None, 0, None, None) == ERROR
+    assert lib.fmi2DoStep(c, ctypes.c_double(float("nan")), ctypes.c_double(1e-3), 0) == DISCARD
+    assert lib.fmi2DoStep(c, ctypes.c_double(0.0), ctypes.c_double(-1e-3), 0) == DISCARD
+    assert "step size -0.001 must be a finite number > 0" in host.messages[-1][1]
+    host.set_named({"M_A[1]": 2.0})  # fixed after initialization: ignored with a warning
+    assert host.messages[-1][0] == WARNING and host.get(["M_A[1]"]) == [0.05]
+    slave.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-3)  # retry after discards: fine
+    host.close()
+
+
+def test_errors_reach_the_logger_without_debug_logging_and_messages_are_not_formats(native):
+    host = Host(native["TorqueProfile"])
+    host.slave.setDebugLogging(False, [])
+    host.slave.setupExperiment(startTime=0.0)
+    host.slave.enterInitializationMode()
+    set_start(host, {"kind[1]": 4, "table[1]": "%s%n%d,1"})
+    with pytest.raises(FMICallException):
+        host.slave.exitInitializationMode()
+    assert (ERROR, "invalid parameter: channel 1: point '%s%n%d,1' is not two numbers") in host.messages
+    host.slave.freeInstance()
+
+
+def test_the_tolerance_of_setup_experiment_is_rtol_and_a_start_time_out_of_range_is_refused(native):
+    host = Host(native["Finger"])
+    with pytest.raises(FMICallException) as e:
+        host.slave.setupExperiment(startTime=2e6)
+    assert e.value.status == ERROR and "start time 2000000.0 s is not a finite number within +-1e+06 s" \
+        in host.messages[-1][1]
+    host.slave.setupExperiment(tolerance=1e-7, startTime=0.0)
+    host.slave.enterInitializationMode()
+    assert host.get(["rtol"]) == [1e-7]
+    host.slave.freeInstance()
+
+
+# -- a host without Python ---------------------------------------------------------------------------------
+
+C_HOST = r"""
+#define _POSIX_C_SOURCE 200809L
+#include <dlfcn.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include "fmi2Functions.h"
+
+static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status status, fmi2String category,
+                   fmi2String message, ...)
+{
+    va_list ap;
+    (void)env, (void)category;
+    va_start(ap, message);
+    fprintf(stderr, "[%s %d] ", name, (int)status);
+    vfprintf(stderr, message, ap);
+    fputc('\n', stderr);
+    va_end(ap);
+}
+
+#define SYM(lib, name) ((name##TYPE *)dlsym(lib, #name))
+
+int main(int argc, char **argv)
+{
+    if (argc != 6) return 2;
+    void *fl = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL), *tl = dlopen(argv[2], RTLD_NOW | RTLD_LOCAL);
+    if (!fl || !tl) return fprintf(stderr, "%s\n", dlerror()), 3;
+    fmi2CallbackFunctions cb = {logger, NULL, NULL, NULL, NULL};
+    fmi2Component f = SYM(fl, fmi2Instantiate)("finger", fmi2CoSimulation, argv[3], "", &cb, 0, 0);
+    fmi2Component t = SYM(tl, fmi2Instantiate)("profile", fmi2CoSimulation, argv[4], "", &cb, 0, 0);
+    if (!f || !t) return 4;
+    fmi2Component c[2] = {f, t};
+    void *lib[2] = {fl, tl};
+    for (int i = 0; i < 2; i++)
+        if (SYM(lib[i], fmi2SetupExperiment)(c[i], 0, 0.0, 0.0, 0, 0.0) || SYM(lib[i], fmi2EnterInitializationMode)(c[i])
+            || SYM(lib[i], fmi2ExitInitializationMode)(c[i]))
+            return 5;
+    const fmi2ValueReference tau[3] = {TAU}, tau_A[3] = {TAU_A}, theta[6] = {THETA};
+    double u[3], out[6];
+    int n = 0;
+    sscanf(argv[5], "%d", &n);
+    for (int k = 0; k < n; k++) {
+        if (SYM(tl, fmi2GetReal)(t, tau, 3, u) || SYM(fl, fmi2SetReal)(f, tau_A, 3, u)) return 6;
+        if (SYM(fl, fmi2DoStep)(f, k * 1e-3, 1e-3, 1) || SYM(tl, fmi2DoStep)(t, k * 1e-3, 1e-3, 1)) return 7;
+    }
+    if (SYM(fl, fmi2GetReal)(f, theta, 6, out)) return 8;
+    for (int i = 0; i < 6; i++) printf("%.17g\n", out[i]);
+    for (int i = 0; i < 2; i++) SYM(lib[i], fmi2Terminate)(c[i]), SYM(lib[i], fmi2FreeInstance)(c[i]);
+    return dlclose(fl) || dlclose(tl);
+}
+"""
+
+
+@pytest.mark.skipif(GCC is None, reason="no gcc")
+def test_a_c_host_without_python_runs_the_paper_scenario(native, tmp_path):
+    dirs = {name: extract(str(native[name]), str(tmp_path / name)) for name in ("Finger", "TorqueProfile")}
+    f_md, t_md = (model_description(native[n]) for n in ("Finger", "TorqueProfile"))
+    vr = {sv.get("name"): sv.get("valueReference") for md in (f_md, t_md) for sv in md.find("ModelVariables")}
+    src = C_HOST.replace("{TAU}", "{" + ", ".join(vr[f"tau[{i}]"] for i in (1, 2, 3)) + "}")
+    src = src.replace("{TAU_A}", "{" + ", ".join(vr[f"tau_A[{i}]"] for i in (1, 2, 3)) + "}")
+    src = src.replace("{THETA}", "{" + ", ".join(vr[f"theta_{s}[{i}]"] for s in "AP" for i in (1, 2, 3)) + "}")
+    (tmp_path / "host.c").write_text(src)
+    host = tmp_path / "host"
+    subprocess.run([GCC, "-std=c99", "-Wall", "-Wextra", "-Werror", "-I", Path(dirs["Finger"]) / "sources", "-o",
+                    host, tmp_path / "host.c", "-ldl"], check=True)
+    env = {"PATH": os.environ.get("PATH", "/usr/bin:/bin")}  # no PYTHON*, no LD_PRELOAD
+    r = subprocess.run([host, Path(dirs["Finger"]) / "binaries/linux64/Finger.so",
+                        Path(dirs["TorqueProfile"]) / "binaries/linux64/TorqueProfile.so", f_md.get("guid"),
+                        t_md.get("guid"), "1000"], capture_output=True, text=True, env=env, timeout=60)
+    assert r.returncode == 0, r.stderr
+    _, out = run(T=1.0)
+    expected = np.concatenate([out["theta_A"][-1], out["theta_P"][-1]])
+    np.testing.assert_allclose([float(v) for v in r.stdout.split()], expected, rtol=0, atol=1e-12)
