@@ -1,10 +1,9 @@
-"""A small fmpy host for the tests: an FMU2Slave whose log messages are kept."""
-from ctypes import byref
-
+"""A small fmpy host for the tests: an FMU2Slave whose log messages are kept (its own, also when several
+instances are alive: finger_fmu.cosim.logging_callbacks tells them apart)."""
 from fmpy import extract, read_model_description
-from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
-                       fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
-from fmpy.fmi1 import calloc, free
+from fmpy.fmi2 import FMU2Slave
+
+from finger_fmu.cosim import logging_callbacks, release_callbacks
 
 
 class Host:
@@ -16,16 +15,7 @@ class Host:
         self.messages = []
         self.slave = FMU2Slave(guid=self.md.guid, unzipDirectory=unzip_dir or extract(fmu),
                                modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=instance_name)
-
-        def log(_env, _name, status, _category, message):
-            self.messages.append((status, message.decode()))
-
-        self._callbacks = fmi2CallbackFunctions()
-        self._callbacks.logger = fmi2CallbackLoggerTYPE(log)
-        self._callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        self._callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        from fmpy.logging import addLoggerProxy
-        addLoggerProxy(byref(self._callbacks))
+        self._callbacks = logging_callbacks(lambda status, _category, text: self.messages.append((status, text)))
         self.slave.instantiate(callbacks=self._callbacks, loggingOn=True)
 
     def set_named(self, values: dict):
@@ -52,3 +42,4 @@ class Host:
     def close(self):
         self.slave.terminate()
         self.slave.freeInstance()
+        release_callbacks(self._callbacks)

@@ -2,12 +2,12 @@
 
 pythonfmu 0.7.0 turns every Python exception into fmi2Fatal, passes each message to the host's logger
 as its printf format, and hands value references over as signed C ints (2**32 - 1 arrives as -1).
-The base class escapes every message, checks every value reference against the model's variables and
-answers a bad one with a logged error instead of an exception.
-
-It is named Fmi2Slave on purpose: pythonfmu's binary finds the slave class of an FMU by the text
-``class X(Fmi2Slave):`` in its module, so a slave module imports this class under that name.
+The base class escapes every message, checks every value reference against the model's variables,
+answers a bad one with a logged error, and wraps every FMI entry point of a slave so that no exception
+reaches pythonfmu: one is logged as an error and the call answers as refused.
 """
+import functools
+
 from pythonfmu import Boolean, Integer, Real, String
 from pythonfmu import Fmi2Slave as _PythonFmuSlave
 from pythonfmu.enums import Fmi2Status
@@ -30,8 +30,64 @@ class UnitReal(Real):
         return node
 
 
+def _shown(text, limit: int = 200) -> str:
+    text = str(text)
+    return text if len(text) <= limit else text[:limit] + "..."
+
+
+def _never_raising(method, what: str, refused):
+    """method, with an exception logged as an error and refused(self, *args) returned instead."""
+
+    @functools.wraps(method)
+    def guarded(self, *args):
+        try:
+            return method(self, *args)
+        except Exception as e:  # noqa: BLE001 - pythonfmu would turn it into fmi2Fatal
+            try:
+                self.log(f"internal error in {what}: {_shown(repr(e))}; the call is refused", Fmi2Status.error)
+            except Exception:  # noqa: BLE001 - not even the log may raise
+                pass
+            return refused(self, *args)
+
+    guarded.never_raises = True
+    return guarded
+
+
+def _placeholders(kind):
+    return lambda self, vrs, *_: [_PLACEHOLDER[kind]] * len(vrs)
+
+
+# every method pythonfmu calls on a slave instance, and what it answers when the method fails
+_ENTRY_POINTS = {
+    "setup_experiment": ("fmi2SetupExperiment", lambda *_: None),
+    "enter_initialization_mode": ("fmi2EnterInitializationMode", lambda *_: None),
+    "exit_initialization_mode": ("fmi2ExitInitializationMode", lambda *_: None),
+    "do_step": ("fmi2DoStep", lambda *_: False),
+    "terminate": ("fmi2Terminate", lambda *_: None),
+    "get_real": ("fmi2GetReal", _placeholders(Real)),
+    "get_integer": ("fmi2GetInteger", _placeholders(Integer)),
+    "get_boolean": ("fmi2GetBoolean", _placeholders(Boolean)),
+    "get_string": ("fmi2GetString", _placeholders(String)),
+    "set_real": ("fmi2SetReal", lambda *_: None),
+    "set_integer": ("fmi2SetInteger", lambda *_: None),
+    "set_boolean": ("fmi2SetBoolean", lambda *_: None),
+    # a string that is not UTF-8 reaches Python as a pending UnicodeDecodeError that surfaces in the call
+    "set_string": ("fmi2SetString (is every string UTF-8?)", lambda *_: None),
+    "_get_fmu_state": ("fmi2GetFMUstate", lambda *_: b""),  # empty bytes: a state fmi2SetFMUstate refuses
+    "_set_fmu_state": ("fmi2SetFMUstate", lambda *_: None),
+}
+
+
 class Fmi2Slave(_PythonFmuSlave):
-    """A pythonfmu slave whose log text is data and whose value references are checked."""
+    """A pythonfmu slave whose log text is data, whose value references are checked, and none of whose FMI
+    entry points (_ENTRY_POINTS, also those a subclass defines) raises into pythonfmu."""
+
+    def __init_subclass__(cls, **kwargs):
+        super().__init_subclass__(**kwargs)
+        for name, (what, refused) in _ENTRY_POINTS.items():
+            method = getattr(cls, name)
+            if not getattr(method, "never_raises", False):
+                setattr(cls, name, _never_raising(method, what, refused))
 
     def log(self, msg, status=Fmi2Status.ok, category=None, debug=None):
         """Log msg through the FMI logger; '%' is doubled, as the logger reads the message as a format."""
@@ -43,7 +99,7 @@ class Fmi2Slave(_PythonFmuSlave):
         bad = [vr for vr in vrs if not (0 <= vr < n and isinstance(self.vars[vr], kind))]
         for vr in bad:
             unsigned = vr % 2**32
-            what = f"is not a {kind.__name__}" if 0 <= vr < n else f"is outside 0..{n - 1}"
+            what = f"is not of type {kind.__name__}" if 0 <= vr < n else f"is outside 0..{n - 1}"
             self.log(f"value reference {unsigned} {what}: the call is ignored for it (check the host's "
                      "variable mapping against modelDescription.xml)", Fmi2Status.error)
         return bad

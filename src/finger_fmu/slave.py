@@ -185,14 +185,6 @@ class Finger(Fmi2Slave):
         self._largest_step = LIB.max_steps * float(self.params["h_max"])
 
     def do_step(self, current_time: float, step_size: float) -> bool:
-        try:
-            return self._do_step(current_time, step_size)
-        except Exception as e:  # never let an exception reach pythonfmu (it would turn it into fmi2Fatal)
-            self.log(f"internal error in doStep at t = {current_time}: {e!r}; the step is refused and the "
-                     "state kept", Fmi2Status.error)
-            return False
-
-    def _do_step(self, current_time: float, step_size: float) -> bool:
         if not self.initialized:
             why = "its parameters were refused" if self.failed else "it has not been initialised"
             self.log(f"doStep refused: {why}", Fmi2Status.error)

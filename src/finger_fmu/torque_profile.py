@@ -18,7 +18,6 @@ Knows nothing of the finger: the two FMUs meet only through their variables.
 """
 from __future__ import annotations
 
-import functools
 import json
 import math
 import struct
@@ -278,27 +277,6 @@ def check_payload(payload) -> dict:
     return {"kind": kind, "values": values, "table": table, "time": time, "initialized": initialized, "tau": tau}
 
 
-def _guarded(what, default):
-    """A slave method that never raises: an exception is logged as an error and `default` returned."""
-
-    def wrap(method):
-        @functools.wraps(method)
-        def guarded(self, *args):
-            try:
-                return method(self, *args)
-            except Exception as e:  # pythonfmu would turn it into fmi2Fatal
-                try:
-                    self.log(f"internal error in {what}: {shown(repr(e), 200)}; the call is ignored",
-                             Fmi2Status.error)
-                except Exception:
-                    pass
-                return default
-
-        return guarded
-
-    return wrap
-
-
 class TorqueProfile(Fmi2Slave):
     """Prescribed active-joint torques for the finger: sine (the paper's eqs 7-9), step, ramp or table."""
 
@@ -363,14 +341,7 @@ class TorqueProfile(Fmi2Slave):
             self.tau = [p.value(self.time) for p in self.profiles]
         return problems
 
-    # the setters run inside pythonfmu's set_* calls: guard them there
-    set_real = _guarded("fmi2SetReal", None)(Fmi2Slave.set_real)
-    set_integer = _guarded("fmi2SetInteger", None)(Fmi2Slave.set_integer)
-    # a string that is not UTF-8 reaches Python as a pending UnicodeDecodeError that surfaces in the call
-    set_string = _guarded("fmi2SetString (is every string UTF-8?)", None)(Fmi2Slave.set_string)
-
     # -- life cycle --------------------------------------------------------------------
-    @_guarded("fmi2SetupExperiment", None)
     def setup_experiment(self, start_time, stop_time=None, tolerance=None):
         if not math.isfinite(start_time):
             self.start_problem = f"the start time {start_time} of fmi2SetupExperiment is not a finite number"
@@ -380,7 +351,6 @@ class TorqueProfile(Fmi2Slave):
         self.time = float(start_time)
         self._build()
 
-    @_guarded("fmi2ExitInitializationMode", None)
     def exit_initialization_mode(self):
         problems = self._build()
         if self.start_problem:
@@ -392,7 +362,6 @@ class TorqueProfile(Fmi2Slave):
                      "parameters above after fmi2Reset (or in a new instance)", Fmi2Status.error)
         self.initialized = not problems
 
-    @_guarded("fmi2DoStep", False)
     def do_step(self, current_time, step_size):
         if not self.initialized:
             self.log("doStep refused: TorqueProfile is not initialised (see the parameter errors above)",
@@ -419,13 +388,11 @@ class TorqueProfile(Fmi2Slave):
         return True
 
     # -- FMU state: parameters, time and outputs ---------------------------------------------------
-    @_guarded("fmi2GetFMUstate", None)
     def _get_fmu_state(self):
         return {"kind": list(self.kind), "values": {k: list(v) for k, v in self.values.items()},
                 "table": list(self.table), "time": self.time, "initialized": self.initialized,
                 "tau": list(self.tau)}
 
-    @_guarded("fmi2SetFMUstate", None)
     def _set_fmu_state(self, state):
         try:
             if isinstance(state, RefusedState):
