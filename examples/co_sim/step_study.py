@@ -1,12 +1,16 @@
-"""What the communication step costs: the paper scenario co-simulated at 1e-2, 1e-3 and 1e-4 s.
+"""What the communication step costs, with and without input derivatives: the paper scenario co-simulated at
+steps from 2e-2 to 1e-3 s against a 1e-4 s run.
 
-    python examples/co_sim/step_study.py [--fmus build] [--out results/step_study] [--stop 5]
+    python examples/co_sim/step_study.py [--fmus build/native] [--out results/step_study] [--stop 5] [--rtol 1e-8]
 
-Each run couples TorqueProfile.fmu to Finger.fmu with fmpy; the finger holds
-each torque over a step (zero-order hold), which delays the input by about
-half a step.  The study prints the deviation of the joint angles from the
-finest run, the observed order of convergence, and the wall time, and plots
-theta_A[1] and the deviations.
+Each run couples TorqueProfile.fmu to Finger.fmu with finger_fmu.cosim.  Held
+torques (zero-order hold) delay the input by half a step: first order in the
+step.  With the first derivatives passed (the native FMUs: TorqueProfile gives
+them, Finger interpolates its inputs) the torques are linear over each step:
+second order.  The reference is the 1e-4 s run with derivatives.  The finger's
+integrator runs at --rtol (default 1e-8) so that the coupling error is what is
+measured.  Prints the maximum joint-angle deviation, the observed order and
+the wall time per mode and step, and plots them.
 """
 import argparse
 import time
@@ -16,56 +20,57 @@ import numpy as np
 
 from finger_fmu import cosim
 
-STEPS = (1e-2, 1e-3, 1e-4)
+STEPS = (2e-2, 1e-2, 5e-3, 2e-3, 1e-3)
+REFERENCE_STEP = 1e-4
+MODES = {"held (zero-order hold)": False, "with input derivatives": True}
+ANGLES = [f"theta_{s}[{i}]" for s in "AP" for i in (1, 2, 3)]
+
+
+def deviation(res, ref) -> float:
+    """Max over time and joints of |theta - theta_ref| (rad), on the run's own communication points."""
+    idx = np.searchsorted(ref["time"], res["time"] - 1e-12)
+    return max(np.abs(res[n] - ref[n][idx]).max() for n in ANGLES)
 
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--fmus", type=Path, default=Path("build"))
+    ap.add_argument("--fmus", type=Path, default=Path("build/native"))
     ap.add_argument("--out", type=Path, default=Path("results/step_study"))
     ap.add_argument("--stop", type=float, default=5.0)
+    ap.add_argument("--rtol", type=float, default=1e-8, help="the finger's integrator tolerance (default 1e-8)")
     a = ap.parse_args(argv)
     fmus = {name: a.fmus / f"{name}.fmu" for name in ("TorqueProfile", "Finger")}
-    runs = {}
-    for h in STEPS:
-        t0 = time.perf_counter()
-        runs[h] = (cosim.run(fmus, stop_time=a.stop, step_size=h), time.perf_counter() - t0)
-    ref = runs[STEPS[-1]][0]
-    names = [f"theta_{s}[{i}]" for s in "AP" for i in (1, 2, 3)]
-    coarse_t = runs[STEPS[0]][0]["time"]
-    print(f"{'step (s)':>9} {'max |theta - theta_ref| (rad)':>30} {'at t = ' + format(a.stop, 'g') + ' s':>14} "
-          f"{'order':>6} {'wall (s)':>9}")
-    errors = {}
-    for h in STEPS[:-1]:
-        res, wall = runs[h]
-        idx = np.searchsorted(ref["time"], coarse_t - 1e-12)  # compare on the coarsest grid
-        sel = np.searchsorted(res["time"], coarse_t - 1e-12)
-        err = max(np.abs(res[n][sel] - ref[n][idx]).max() for n in names)
-        final = max(abs(res[n][-1] - ref[n][-1]) for n in names)
-        errors[h] = err
-        order = "" if h == STEPS[0] else f"{np.log10(errors[STEPS[0]] / err) / np.log10(STEPS[0] / h):6.2f}"
-        print(f"{h:9.0e} {err:30.3e} {final:14.3e} {order:>6} {wall:9.2f}")
-    print(f"{STEPS[-1]:9.0e} {'(reference)':>30} {'':>14} {'':>6} {runs[STEPS[-1]][1]:9.2f}")
+    start = {"Finger": {"rtol": a.rtol}}
+    errors = {mode: {} for mode in MODES}
+    with cosim.Session(fmus) as session:
+        ref = session.run(a.stop, REFERENCE_STEP, start, derivatives=True)
+        print(f"{'mode':>24} {'step (s)':>9} {'max |theta - theta_ref| (rad)':>30} {'order':>6} {'wall (s)':>9}")
+        for mode, derivatives in MODES.items():
+            for h in STEPS:
+                t0 = time.perf_counter()
+                res = session.run(a.stop, h, start, derivatives=derivatives)
+                wall = time.perf_counter() - t0
+                errors[mode][h] = err = deviation(res, ref)
+                coarser = STEPS[STEPS.index(h) - 1] if h != STEPS[0] else None
+                order = f"{np.log(errors[mode][coarser] / err) / np.log(coarser / h):6.2f}" if coarser else ""
+                print(f"{mode:>24} {h:9.0e} {err:30.3e} {order:>6} {wall:9.2f}")
 
     from finger_fmu.plots import pyplot
 
     plt = pyplot()
-    fig, ax = plt.subplots(1, 2, figsize=(13, 4.5))
-    for h in STEPS:
-        res = runs[h][0]
-        ax[0].plot(res["time"], np.degrees(res["theta_A[1]"]), label=f"step {h:g} s")
-    for h in STEPS[:-1]:
-        res = runs[h][0]
-        sel = np.searchsorted(ref["time"], res["time"] - 1e-12)
-        ax[1].semilogy(res["time"], np.abs(res["theta_A[1]"] - ref["theta_A[1]"][sel]) + 1e-16,
-                       label=f"step {h:g} s")
-    ax[0].set(title="theta_A[1] co-simulated at three communication steps", xlabel="time (s)",
-              ylabel="theta_A[1] (deg)")
-    ax[1].set(title="deviation from the 1e-4 s run (zero-order hold of the torques)", xlabel="time (s)",
-              ylabel="|theta_A[1] - theta_ref| (rad)")
-    for x in ax:
-        x.legend()
-        x.grid(alpha=0.3)
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for mode in MODES:
+        ax.loglog(STEPS, [errors[mode][h] for h in STEPS], "o-", label=mode)
+    h = np.array(STEPS)
+    for order, mode, dy in ((1, "held (zero-order hold)", 10), (2, "with input derivatives", -16)):
+        scale = errors[mode][STEPS[-1]] / STEPS[-1] ** order
+        ax.loglog(h, scale * h ** order, ":", color="grey")
+        ax.annotate(f"slope {order}", (h[-2], scale * h[-2] ** order), xytext=(4, dy), textcoords="offset points",
+                    color="grey")
+    ax.set(title=f"Coupling error of the paper scenario (0-{a.stop:g} s, rtol {a.rtol:g})",
+           xlabel="communication step (s)", ylabel="max joint-angle deviation from a 1e-4 s run (rad)")
+    ax.legend(loc="upper left")
+    ax.grid(alpha=0.3, which="both")
     a.out.mkdir(parents=True, exist_ok=True)
     fig.tight_layout()
     fig.savefig(a.out / "step_study.png", dpi=120)

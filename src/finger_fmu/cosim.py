@@ -2,22 +2,27 @@
 
 At every communication point t the outputs of each connection's source are
 copied to the destination's input, then every FMU steps from t to t + h (a
-Jacobi master; the inputs are held over the step, as FMI co-simulation
-prescribes).  `Session` instantiates the FMUs once and re-uses them (fmi2Reset
-between runs); `run` is one session of one run.  Needs the 'fmu' extra (fmpy).
+Jacobi master).  The inputs are held over the step (zero-order hold), unless
+the destination can interpolate its inputs (canInterpolateInputs) and the
+source gives the first derivatives of its outputs (maxOutputDerivativeOrder
+>= 1): then the derivatives are passed too (fmi2SetRealInputDerivatives), the
+inputs are linear over the step and the coupling is second order in the step.
+`Session` instantiates the FMUs once and re-uses them (fmi2Reset between
+runs); `run` is one session of one run.  Needs the 'fmu' extra (fmpy).
 """
 from __future__ import annotations
 
 import itertools
 import shutil
-from ctypes import byref, c_void_p
+from ctypes import POINTER, byref, c_void_p
 from pathlib import Path
 
 import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException, calloc, free
 from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
-                       fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
+                       fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2Integer, fmi2Real, fmi2True,
+                       fmi2ValueReference)
 
 # the paper scenario: TorqueProfile.tau[i] drives Finger.tau_A[i]
 PAPER_CONNECTIONS = tuple(("TorqueProfile", f"tau[{i}]", "Finger", f"tau_A[{i}]") for i in (1, 2, 3))
@@ -173,10 +178,13 @@ class Session:
             self.close()
             raise
 
-    def run(self, stop_time=5.0, step_size=1e-3, start_values=None, start_time=0.0) -> np.ndarray:
+    def run(self, stop_time=5.0, step_size=1e-3, start_values=None, start_time=0.0,
+            derivatives: bool = True) -> np.ndarray:
         """Co-simulate; a structured array: time, then the inputs and outputs of the recorded instance.
 
-        start_values: {instance name: {variable: value}}.  A refused FMI call raises CoSimulationError.
+        start_values: {instance name: {variable: value}}; derivatives: pass first derivatives over the
+        connections whose two ends support it (False: hold every input).  A refused FMI call raises
+        CoSimulationError.
         """
         self.log.clear()
         _install_dispatcher()
@@ -186,24 +194,25 @@ class Session:
         try:
             for current, i in inst.items():
                 i.initialize(start_time, start_values.get(current))
-            links = [(inst[a].slave, inst[a].vr(va), inst[b].slave, inst[b].vr(vb))
-                     for a, va, b, vb in self.connections]
+            current = None
+            transfers = _transfers(inst, self.connections, derivatives)
             rec = inst[self.record]
             names = rec.inputs() + rec.outputs()
-            vrs = [rec.vr(n) for n in names]
+            recorded = _Values(rec.slave, [rec.vr(n) for n in names])
+            steppers = [(name, i.slave.fmi2DoStep, i.slave.component) for name, i in inst.items()]
             n_steps = int(round((stop_time - start_time) / step_size))
             rows = np.empty((n_steps + 1, len(names) + 1))
             for k in range(n_steps + 1):
                 t = start_time + k * step_size
-                current = None
-                for src, vs, dst, vd in links:
-                    dst.setReal([vd], src.getReal([vs]))
+                for transfer in transfers:
+                    transfer()
                 rows[k, 0] = t
-                rows[k, 1:] = rec.slave.getReal(vrs)
+                rows[k, 1:] = recorded.get()
                 if k == n_steps:
                     break
-                for current, i in inst.items():
-                    i.slave.doStep(currentCommunicationPoint=t, communicationStepSize=step_size)
+                for current, do_step, component in steppers:
+                    do_step(component, t, step_size, fmi2True)
+                current = None
         except FMICallException as e:
             raise CoSimulationError(current or "connection", t, e, self.log) from e
         result = np.zeros(n_steps + 1, dtype=[("time", float)] + [(n, float) for n in names])
@@ -223,15 +232,74 @@ class Session:
         self.close()
 
 
+class _Values:
+    """Real values of one instance read or written in one call, through arrays made once."""
+
+    def __init__(self, slave: FMU2Slave, vrs: list, order: int = 0):
+        self.n, self.component = len(vrs), slave.component
+        self.vrs = (fmi2ValueReference * self.n)(*vrs)
+        self.buffer = np.zeros(self.n)
+        self.values = self.buffer.ctypes.data_as(POINTER(fmi2Real))
+        self.order = (fmi2Integer * self.n)(*[order] * self.n)
+        self.slave = slave
+
+    def get(self) -> np.ndarray:
+        self.slave.fmi2GetReal(self.component, self.vrs, self.n, self.values)
+        return self.buffer
+
+    def set(self) -> None:
+        self.slave.fmi2SetReal(self.component, self.vrs, self.n, self.values)
+
+    def get_derivatives(self) -> np.ndarray:
+        self.slave.fmi2GetRealOutputDerivatives(self.component, self.vrs, self.n, self.order, self.values)
+        return self.buffer
+
+    def set_derivatives(self) -> None:
+        self.slave.fmi2SetRealInputDerivatives(self.component, self.vrs, self.n, self.order, self.values)
+
+
+def _transfers(instances: dict, connections, derivatives: bool) -> list:
+    """One function per (source, destination) pair of instances that copies all its connections: one
+    fmi2GetReal and one fmi2SetReal (and, where both ends support it and derivatives is true, one
+    fmi2GetRealOutputDerivatives and one fmi2SetRealInputDerivatives)."""
+    pairs = {}
+    for a, va, b, vb in connections:
+        pairs.setdefault((a, b), []).append((instances[a].vr(va), instances[b].vr(vb)))
+    out = []
+    for (a, b), links in pairs.items():
+        src, dst = instances[a], instances[b]
+        get, put = _Values(src.slave, [v for v, _ in links]), _Values(dst.slave, [v for _, v in links])
+        put.buffer = get.buffer  # the destination sends what the source wrote
+        put.values = get.values
+
+        def values(get=get, put=put):
+            get.get()
+            put.set()
+
+        out.append(values)
+        if derivatives and dst.md.coSimulation.canInterpolateInputs and \
+                (src.md.coSimulation.maxOutputDerivativeOrder or 0) >= 1:
+            dget = _Values(src.slave, [v for v, _ in links], order=1)
+            dput = _Values(dst.slave, [v for _, v in links], order=1)
+            dput.buffer, dput.values = dget.buffer, dget.values
+
+            def slopes(get=dget, put=dput):
+                get.get_derivatives()
+                put.set_derivatives()
+
+            out.append(slopes)
+    return out
+
+
 def run(fmus: dict, connections=PAPER_CONNECTIONS, stop_time=5.0, step_size=1e-3, start_values=None,
-        record: str = "Finger", start_time=0.0) -> np.ndarray:
+        record: str = "Finger", start_time=0.0, derivatives: bool = True) -> np.ndarray:
     """Co-simulate once; returns a structured array: time, then the inputs and outputs of FMU `record`.
 
     fmus: {instance name: path to .fmu}; connections: (source, output, destination, input) tuples;
-    start_values: {instance name: {variable: value}}.
+    start_values: {instance name: {variable: value}}; derivatives: see Session.run.
     """
     with Session(fmus, connections, record) as session:
-        return session.run(stop_time, step_size, start_values, start_time)
+        return session.run(stop_time, step_size, start_values, start_time, derivatives)
 
 
 def write_csv(result: np.ndarray, path: Path) -> None:
