@@ -28,11 +28,15 @@ GCC = shutil.which("gcc")
 
 
 @pytest.fixture(scope="session")
-def native(fmus):
-    """The native build that build_all wrote beside the pythonfmu FMUs: {name: path, "modeldescription": dir}."""
-    dest = fmus["Finger"].parent / "native"
-    out = {name: dest / f"{name}.fmu" for name in ("Finger", "TorqueProfile")}
-    return out | {"FingerPaper": dest / "FingerPaper.ssp", "modeldescription": fmus["modeldescription"] / "native"}
+def native(native_fmus):
+    """The native build: {name: path, "modeldescription": dir}."""
+    return native_fmus
+
+
+@pytest.fixture(scope="session")
+def fmus(pythonfmu_fmus):
+    """Here: the pythonfmu build, to compare the native one with."""
+    return pythonfmu_fmus
 
 
 def model_description(path) -> ET.Element:
@@ -472,7 +476,7 @@ BAD_PROFILES = [
     {"kind[3]": 4, "table[3]": ""}, {"kind[3]": 4, "table[3]": " ;\n; "}, {"kind[1]": 4, "table[1]": "0,1; 0,2"},
     {"kind[1]": 4, "table[1]": "0;1"}, {"kind[2]": 4, "table[2]": "0,nan"}, {"kind[2]": 4, "table[2]": "a, b"},
     {"kind[2]": 4, "table[2]": "1__0,2"}, {"kind[2]": 4, "table[2]": "0,1; " + "9" * 100 + ",x"},
-    {"kind[1]": 4, "table[1]": "0,1," + "é" * 100}, {"table[1]": "1," * 500_001},
+    {"kind[1]": 4, "table[1]": "0,1," + "é" * 100},
     {"kind[1]": 2, "t_start[1]": float("-inf")}, {"amplitude[1]": 1e308, "frequency[1]": 1e308},
 ]
 
@@ -494,6 +498,38 @@ def test_refused_profiles_give_the_python_messages(native, values):
     assert [m for s, m in host.messages if s == ERROR][:-1] == [f"invalid parameter: {p}" for p in problems]
     assert host.messages[-1][1].startswith("TorqueProfile instance 'tp' refuses to initialise")
     host.slave.freeInstance()
+
+
+def test_an_over_long_table_is_refused_when_set_and_the_old_one_kept(native):
+    host = Host(native["TorqueProfile"])
+    host.slave.setupExperiment(startTime=0.0)
+    host.slave.enterInitializationMode()
+    with pytest.raises(FMICallException) as e:
+        host.slave.setString([host.vr["table[2]"]], ["1," * 500_001])
+    assert e.value.status == ERROR
+    assert host.messages[-1] == (ERROR, "table[2] refused: 1000002 characters, more than 1000000; the value "
+                                        "'0,0; 1,0' is kept")
+    assert host.slave.getString([host.vr["table[2]"]]) == [b"0,0; 1,0"]
+    host.slave.exitInitializationMode()
+    host.close()
+
+
+def test_a_state_from_before_initialization_may_hold_parameters_initialization_refuses(native):
+    host = Host(native["TorqueProfile"])
+    host.slave.setupExperiment(startTime=0.0)
+    host.slave.enterInitializationMode()
+    set_start(host, {"kind[1]": 9, "amplitude[2]": float("nan")})
+    blob = host.slave.serializeFMUstate(host.slave.getFMUstate())
+    other = Host(native["TorqueProfile"], instance_name="other")
+    other.slave.setupExperiment(startTime=0.0)
+    other.slave.enterInitializationMode()
+    other.slave.setFMUstate(other.slave.deSerializeFMUstate(blob))
+    assert other.slave.getInteger([other.vr["kind[1]"]]) == [9]
+    with pytest.raises(FMICallException):
+        other.slave.exitInitializationMode()
+    assert "invalid parameter: channel 1: kind = 9 is not one of 1 (sine)" in other.text()
+    for h in (host, other):
+        h.slave.freeInstance()
 
 
 def test_input_derivatives_make_a_linear_input_exact(native):

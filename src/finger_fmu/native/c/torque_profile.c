@@ -87,9 +87,6 @@ int tp_make(tp_profile *p, int kind, const double *numbers, const char *table, c
     }
     if (kind == TP_RAMP && numbers[TP_DURATION] <= 0.0)
         return REFUSE("duration = %s s must be > 0 for a ramp", fl_repr(numbers[TP_DURATION], a));
-    const size_t chars = fl_chars(table, strlen(table));
-    if (chars > TP_MAX_TABLE_CHARS)
-        return REFUSE("the table has %zu characters, more than %d", chars, TP_MAX_TABLE_CHARS);
     p->kind = kind;
     return kind == TP_TABLE ? parse_table(p, table, why, why_size) : 0;
 }

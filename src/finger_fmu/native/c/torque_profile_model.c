@@ -188,6 +188,14 @@ static fmi2Status tq_set_string(fl_instance *fi, void *model, unsigned vr, const
 {
     tq_model *m = model;
     if (flags) return ignored(fi, vr, v);
+    const size_t chars = fl_chars(v, strlen(v));
+    if (chars > TP_MAX_TABLE_CHARS) {
+        char kept[4 * TP_SHOWN + 32];
+        const char *old = m->table[vr - TV_VR_TABLE];
+        fl_log(fi, fmi2Error, "%s refused: %zu characters, more than %d; the value '%s' is kept", TV_VARIABLES[vr].name,
+               chars, TP_MAX_TABLE_CHARS, fl_shown(old, strlen(old), TP_SHOWN, kept, sizeof kept));
+        return fmi2Error;
+    }
     char *copy = copy_text(v, strlen(v));
     if (!copy) {
         fl_log(fi, fmi2Error, "fmi2SetString: out of memory for %s", TV_VARIABLES[vr].name);
@@ -207,11 +215,14 @@ static double tq_get_output_derivative(const void *model, unsigned vr)
 
 /* ---- FMU state -------------------------------------------------------------------------------------
  *   "TQPROFST" magic (8)   u32 version   u32 length of the whole state   u32 flags (FL_FLAG_*)
- *   i32 kind[3]            f64 numbers[TP_N_NUMBERS][3]   f64 time (s)   u32 table length[3] (bytes)
- *   the three table texts (UTF-8, no terminators)         u32 CRC-32 (IEEE, as zlib.crc32) of all before
- * As in the Python binding, a state holds only parameters that initialise; tau follows from them. */
+ *   i32 kind[3]            f64 numbers[TP_N_NUMBERS][3]   f64 time (s), tau[3] (N m)
+ *   u32 table length[3] (bytes)   the three table texts (UTF-8, no terminators)
+ *   u32 CRC-32 (IEEE, as zlib.crc32) of all bytes before it
+ * As in the Python binding a state holds only what the instance could have held: parameters the setters
+ * accept, valid ones once initialised (invalid ones when refused), a finite time, and outputs that are
+ * the profiles at that time, bit for bit, whenever the parameters make profiles. */
 #define TQ_VERSION 1u
-#define TQ_FIXED (8 + 4 * 3 + 4 * NC + 8 * TP_N_NUMBERS * NC + 8 + 4 * NC)
+#define TQ_FIXED (8 + 4 * 3 + 4 * NC + 8 * TP_N_NUMBERS * NC + 8 * (1 + NC) + 4 * NC)
 
 static uint32_t crc32(const unsigned char *b, long n)
 {
@@ -275,6 +286,7 @@ static long tq_state_write(const void *model, int flags, unsigned char *buf, lon
     for (int j = 0; j < TP_N_NUMBERS; j++)
         for (int i = 0; i < NC; i++) b = put_f64(b, m->num[j][i]);
     b = put_f64(b, m->time);
+    for (int i = 0; i < NC; i++) b = put_f64(b, m->tau[i]);
     for (int i = 0; i < NC; i++) b = put_u32(b, (uint32_t)strlen(m->table[i]));
     for (int i = 0; i < NC; i++) {
         const size_t len = strlen(m->table[i]);
@@ -295,7 +307,7 @@ static int tq_state_read(fl_instance *fi, void *model, const unsigned char *buf,
 {
     tq_model *m = model, t;
     int result = -1;
-    char problems[3 * 700], why[sizeof problems + 100];
+    char why_build[3 * 700], why[sizeof why_build + 100];
     memset(&t, 0, sizeof t);
     if (len < TQ_FIXED + 4 || memcmp(buf, "TQPROFST", 8) != 0)
         STATE_REFUSED("the bytes are not a serialized TorqueProfile state");
@@ -313,29 +325,47 @@ static int tq_state_read(fl_instance *fi, void *model, const unsigned char *buf,
     for (int j = 0; j < TP_N_NUMBERS; j++)
         for (int i = 0; i < NC; i++, b += 8) t.num[j][i] = get_f64(b);
     t.time = get_f64(b), b += 8;
+    for (int i = 0; i < NC; i++, b += 8) t.tau[i] = get_f64(b);
     uint64_t text = 0;
     uint32_t lengths[NC];
     for (int i = 0; i < NC; i++, b += 4) text += lengths[i] = get_u32(b);
     if (text != (uint64_t)(len - 4 - TQ_FIXED)) STATE_REFUSED("the lengths of its tables do not add up");
     if (!isfinite(t.time)) STATE_REFUSED("its time is not a finite number");
+    for (int i = 0; i < NC; i++)
+        if (!isfinite(t.tau[i])) STATE_REFUSED("its tau[%d] is not a finite number", i + 1);
     for (int i = 0; i < NC; b += lengths[i++]) {
         if (memchr(b, '\0', lengths[i])) STATE_REFUSED("table[%d] holds a NUL character", i + 1);
+        if (fl_chars((const char *)b, lengths[i]) > TP_MAX_TABLE_CHARS)
+            STATE_REFUSED("table[%d] has more than %d characters", i + 1, TP_MAX_TABLE_CHARS);
         if (!(t.table[i] = copy_text((const char *)b, lengths[i]))) STATE_REFUSED("out of memory");
     }
-    if (tq_build(NULL, &t, problems, sizeof problems)) /* the checks of initialization, into t.prof, t.tau */
-        STATE_REFUSED("its parameters are refused: %s", problems);
-    if (flags == FL_FLAG_REFUSED) STATE_REFUSED("the state says its parameters were refused, but they initialise");
+    const double tau[NC] = {t.tau[0], t.tau[1], t.tau[2]};
+    const int problems = tq_build(NULL, &t, why_build, sizeof why_build); /* into t.prof, t.tau when valid */
+    if (problems && flags == FL_FLAG_INITIALIZED)
+        STATE_REFUSED("an initialised state with parameters that do not initialise: %s", why_build);
+    if (!problems && flags == FL_FLAG_REFUSED)
+        STATE_REFUSED("the state says its parameters were refused, but they initialise");
+    for (int i = 0; i < NC; i++)
+        if (!problems && tau[i] != t.tau[i]) {
+            char a[FL_NUM], b2[FL_NUM], c[FL_NUM];
+            STATE_REFUSED("tau[%d] = %s is not the profile at t = %s s (%s)", i + 1, fl_repr(tau[i], a),
+                          fl_repr(t.time, b2), fl_repr(t.tau[i], c));
+        }
     result = flags;
     if (commit) {
         for (int i = 0; i < NC; i++) {
-            free(m->table[i]), tp_clear(&m->prof[i]);
-            m->table[i] = t.table[i], m->prof[i] = t.prof[i];
-            t.table[i] = NULL, memset(&t.prof[i], 0, sizeof t.prof[i]);
+            free(m->table[i]);
+            m->table[i] = t.table[i], t.table[i] = NULL;
+            if (!problems) { /* else m keeps its last valid profiles (for the derivatives) */
+                tp_clear(&m->prof[i]);
+                m->prof[i] = t.prof[i];
+                memset(&t.prof[i], 0, sizeof t.prof[i]);
+            }
         }
         memcpy(m->kind, t.kind, sizeof t.kind);
         memcpy(m->num, t.num, sizeof t.num);
         m->time = t.time;
-        memcpy(m->tau, t.tau, sizeof t.tau);
+        memcpy(m->tau, tau, sizeof tau);
     }
 done:
     for (int i = 0; i < NC; i++) free(t.table[i]), tp_clear(&t.prof[i]);
