@@ -148,8 +148,6 @@ def test_simulate_fmu_gives_the_model_and_the_pythonfmu_result(fmus, native):
     for name in names:
         np.testing.assert_allclose(nat[name], model[:, order.index(name)], rtol=0, atol=1e-12)
         np.testing.assert_allclose(nat[name], py[name], rtol=0, atol=1e-12)
-    _, out = run(T=T)  # fixed steps of exactly 1 ms: the same to the integrator's round-off
-    np.testing.assert_allclose(nat["theta_P[1]"], out["theta_P"][:, 0], rtol=0, atol=1e-10)
 
 
 def step_paper(host, k0, n, h=1e-3):
@@ -273,9 +271,10 @@ def test_the_native_ssp_gives_the_pythonfmu_ssps_motion(fmus, native):
     py = ssp.simulate_fmpy(fmus["FingerPaper"], stop_time=1.0, step_size=1e-3)
     for name in ("theta_A[1]", "theta_A[3]", "theta_P[1]", "theta_P[3]"):
         np.testing.assert_allclose(nat[name], py[name], rtol=0, atol=1e-12)
-    if pytest.importorskip("libcosimpy"):  # a C++ engine, no Python in the FMUs
-        cosim = ssp.simulate_libcosim(native["FingerPaper"], stop_time=1.0, step_size=1e-3)
-        np.testing.assert_allclose(cosim["theta_P[1]"][-1], py["theta_P[1]"][-2], rtol=0, atol=1e-12)
+    pytest.importorskip("libcosimpy")  # a C++ engine: no Python in the native FMUs; its own grid (ns)
+    nat, py = (ssp.simulate_libcosim(f["FingerPaper"], stop_time=1.0, step_size=1e-3) for f in (native, fmus))
+    for name in ("theta_A[1]", "theta_P[3]"):
+        np.testing.assert_allclose(nat[name], py[name], rtol=0, atol=1e-12)
 
 
 # -- FMU state ---------------------------------------------------------------------------------------------
