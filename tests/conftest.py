@@ -40,12 +40,35 @@ def run(params=None, T=5.0, H=1e-3, torques=paper_torques, F_tip=(0.0, 0.0, 0.0)
     return times, out
 
 
+BUILDS = ("pythonfmu", "native")  # the two bindings of every FMU: pythonfmu (the default) and native C
+
+
 @pytest.fixture(scope="session")
-def fmus(tmp_path_factory):
-    """Build the FMUs once from the installed package; returns {name: path}."""
+def builds(tmp_path_factory):
+    """Build every FMU once from the installed package: {build: {name: path, "modeldescription": dir}} with
+    the names Finger, TorqueProfile and FingerPaper (the .ssp)."""
     from finger_fmu.build import build_all
 
     dest = tmp_path_factory.mktemp("fmus")
     paths = build_all(dest, dest / "modeldescription")
-    return {p.stem: p for p in paths} | {"modeldescription": dest / "modeldescription"}  # Finger, TorqueProfile,
-    # FingerPaper (the .ssp) and the folder of the modelDescriptions
+    return {build: {p.stem: p for p in paths if p.parent == folder} | {"modeldescription": md, "build": build}
+            for build, folder, md in (("pythonfmu", dest, dest / "modeldescription"),
+                                      ("native", dest / "native", dest / "modeldescription" / "native"))}
+
+
+@pytest.fixture(scope="session", params=BUILDS)
+def fmus(request, builds):
+    """The FMUs of one build; every test that takes this fixture runs against both."""
+    return builds[request.param]
+
+
+@pytest.fixture(scope="session")
+def pythonfmu_fmus(builds):
+    """The pythonfmu build only, for what only it has (vendored Python, the exit guard, host-env)."""
+    return builds["pythonfmu"]
+
+
+@pytest.fixture(scope="session")
+def native_fmus(builds):
+    """The native build only."""
+    return builds["native"]

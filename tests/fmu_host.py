@@ -1,6 +1,7 @@
 """A small fmpy host for the tests: an FMU2Slave whose log messages are kept (its own, also when several
 instances are alive: finger_fmu.cosim.logging_callbacks tells them apart)."""
 from fmpy import extract, read_model_description
+from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave
 
 from finger_fmu.cosim import logging_callbacks, release_callbacks
@@ -31,15 +32,36 @@ class Host:
         return self.slave.getReal([self.vr[n] for n in names])
 
     def initialize(self, **start):
+        """Setup, start values, initialization; the status of fmi2ExitInitializationMode (fmi2Error for refused
+        parameters in the native build; pythonfmu can only log the error and answer fmi2OK)."""
         self.slave.setupExperiment(startTime=0.0)
         self.slave.enterInitializationMode()
         self.set_named(start)
-        self.slave.exitInitializationMode()
+        return self.status(self.slave.exitInitializationMode)
+
+    @staticmethod
+    def status(call, *args, **kwargs) -> int:
+        """The fmi2Status of a call that fmpy would raise for: 0 (fmi2OK) or the status of the exception."""
+        try:
+            call(*args, **kwargs)
+            return 0
+        except FMICallException as e:
+            return e.status
+
+    def restore(self, blob: bytes) -> bool:
+        """fmi2DeSerializeFMUstate + fmi2SetFMUstate; True when the FMU took the state (no error status and no
+        error logged)."""
+        n = len(self.messages)
+        try:
+            self.slave.setFMUstate(self.slave.deSerializeFMUstate(blob))
+        except FMICallException:
+            return False
+        return not any(status >= 3 for status, _ in self.messages[n:])
 
     def text(self):
         return "\n".join(m for _, m in self.messages)
 
     def close(self):
-        self.slave.terminate()
+        self.status(self.slave.terminate)  # fmi2Error in the native build's error state: free it all the same
         self.slave.freeInstance()
         release_callbacks(self._callbacks)

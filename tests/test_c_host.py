@@ -1,4 +1,5 @@
-"""A C host (tests/c_host/finger_host.c) runs Finger.fmu: same result as fmpy, clean exits every time."""
+"""A C host (tests/c_host/finger_host.c) runs Finger.fmu of both builds: same result as fmpy, clean exits every time;
+the native build with no Python in the environment at all, the pythonfmu build with what host-env supplies."""
 import os
 import shutil
 import subprocess
@@ -21,6 +22,16 @@ pytestmark = pytest.mark.skipif(shutil.which("cc") is None or not sysconfig.get_
                                 reason="needs a C compiler and a shared libpython")
 
 
+def environment(fmus, preload=True) -> dict:
+    """The host's environment: the pythonfmu build's Python (host-env), or for the native build none at all."""
+    if fmus["build"] == "native":
+        return {k: v for k, v in os.environ.items() if not k.startswith("PYTHON") and k != "LD_PRELOAD"}
+    env = dict(os.environ, **host_environment())
+    if not preload:
+        env["FINGER_FMU_LIBPYTHON"] = env.pop("LD_PRELOAD")
+    return env
+
+
 @pytest.fixture(scope="module")
 def host(tmp_path_factory, fmus):
     d = tmp_path_factory.mktemp("c_host")
@@ -33,18 +44,17 @@ def host(tmp_path_factory, fmus):
     md = read_model_description(str(fmus["Finger"]))
     vr = {v.name: v.valueReference for v in md.modelVariables}
     args = [str(vr[f"tau_A[{i}]"]) for i in (1, 2, 3)] + [str(vr[n]) for n in RECORD]
-    return exe, unzipped, args
+    return exe, unzipped, md.guid, args
 
 
 def run_host(host, out, steps, env):
-    exe, unzipped, args = host
-    return subprocess.run([str(exe), str(unzipped), str(out), str(steps), "0.001", *args], env=env,
+    exe, unzipped, guid, args = host
+    return subprocess.run([str(exe), str(unzipped), guid, str(out), str(steps), "0.001", *args], env=env,
                           capture_output=True, text=True, timeout=120)
 
 
-def test_c_host_gives_the_fmpy_result(host, tmp_path):
-    env = dict(os.environ, **host_environment())
-    res = run_host(host, tmp_path / "c.csv", 2000, env)
+def test_c_host_gives_the_fmpy_result(host, fmus, tmp_path):
+    res = run_host(host, tmp_path / "c.csv", 2000, environment(fmus))
     assert res.returncode == 0, res.stderr
     c = np.loadtxt(tmp_path / "c.csv", delimiter=",")
     t, direct = run(T=2.0)
@@ -55,10 +65,10 @@ def test_c_host_gives_the_fmpy_result(host, tmp_path):
 
 
 @pytest.mark.parametrize("preload", [True, False], ids=["LD_PRELOAD", "dlopen RTLD_GLOBAL"])
-def test_c_host_exits_cleanly_20_times_in_a_row(host, tmp_path, preload):
-    env = dict(os.environ, **host_environment())
-    if not preload:
-        env["FINGER_FMU_LIBPYTHON"] = env.pop("LD_PRELOAD")
+def test_c_host_exits_cleanly_20_times_in_a_row(host, fmus, tmp_path, preload):
+    if fmus["build"] == "native" and not preload:
+        pytest.skip("the native build needs no libpython to preload or dlopen")
+    env = environment(fmus, preload)
     codes = [run_host(host, tmp_path / f"c{i}.csv", 200, env).returncode for i in range(20)]
     assert codes == [0] * 20
 

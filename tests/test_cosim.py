@@ -17,8 +17,9 @@ def test_shipped_torques_are_eqs_7_to_9():
 
 @pytest.fixture(scope="module")
 def paper_cosim(fmus):
+    """The paper scenario with the torques held over each step (zero-order hold), as conftest.run drives it."""
     return cosim.run({"TorqueProfile": fmus["TorqueProfile"], "Finger": fmus["Finger"]}, stop_time=2.0,
-                     step_size=1e-3)
+                     step_size=1e-3, derivatives=False)
 
 
 def test_cosimulation_equals_the_finger_driven_directly(paper_cosim):
@@ -33,7 +34,7 @@ def test_cosimulation_equals_the_finger_driven_directly(paper_cosim):
 
 def test_communication_steps_converge(fmus):
     pair = {"TorqueProfile": fmus["TorqueProfile"], "Finger": fmus["Finger"]}
-    runs = {h: cosim.run(pair, stop_time=1.0, step_size=h) for h in (1e-2, 1e-3, 1e-4)}
+    runs = {h: cosim.run(pair, stop_time=1.0, step_size=h, derivatives=False) for h in (1e-2, 1e-3, 1e-4)}
     ref = runs[1e-4]
 
     def deviation(h):
@@ -72,26 +73,41 @@ def test_log_messages_carry_the_instance_that_logged_them(fmus):
     from fmu_host import Host
 
     pair = {"TorqueProfile": fmus["TorqueProfile"], "Finger": fmus["Finger"]}
-    bad = {"TorqueProfile": {"kind[1]": 4, "table[1]": "0,1; 0,2"}, "Finger": {"M_A[1]": -1.0}}
-    table_error = (cosim.STATUS.index("error"), "invalid parameter: channel 1: the times of the table must increase "
-                   "strictly")
     with cosim.Session(pair) as first, cosim.Session(pair) as second:
         other = Host(fmus["TorqueProfile"])  # another host in the process: its logger becomes the proxy's target
         with pytest.raises(cosim.CoSimulationError) as e:
-            first.run(stop_time=0.01, start_values=bad)
-        assert ("TorqueProfile",) + table_error in first.log
-        assert any(n == "Finger" and s == 3 and m.startswith("invalid parameter: M_A[1] = -1.0 kg must be > 0")
-                   for n, s, m in first.log)
-        assert not [m for n, _, m in first.log if n == "Finger" and ("table" in m or "TorqueProfile" in m)]
-        assert not [m for n, _, m in first.log if n == "TorqueProfile" and "M_A" in m]
+            first.run(stop_time=0.01, start_values={"TorqueProfile": {"kind[1]": 4, "table[1]": "0,1; 0,2"}})
+        assert ("TorqueProfile", cosim.STATUS.index("error"), "invalid parameter: channel 1: the times of the table "
+                "must increase strictly") in first.log
         assert "TorqueProfile [error] invalid parameter: channel 1: the times of the table" in str(e.value)
-        assert "Finger [error] invalid parameter: M_A[1] = -1.0 kg" in str(e.value)
+        assert not [m for n, _, m in first.log if n != "TorqueProfile"]
         assert second.log == [] and other.messages == []  # nothing went to the session created last, or the host
         before = list(first.log)
         with pytest.raises(cosim.CoSimulationError) as e:
-            second.run(stop_time=0.01, start_values={"Finger": {"K_S[2,1]": -5.0}})
+            second.run(stop_time=0.01, start_values={"Finger": {"K_S[2,1]": -5.0, "M_A[1]": -1.0}})
         assert e.value.instance == "Finger"
         assert {n for n, s, _ in second.log if s >= 3} == {"Finger"}
+        assert any(n == "Finger" and s == 3 and m.startswith("invalid parameter: M_A[1] = -1.0 kg must be > 0")
+                   for n, s, m in second.log)
         assert any("K_S[2,1] = -5.0" in m for _, _, m in second.log)
-        assert first.log == before
+        assert "Finger [error] invalid parameter: M_A[1] = -1.0 kg" in str(e.value)
+        assert first.log == before and other.messages == []
         other.close()
+
+
+def test_input_derivatives_make_the_coupling_second_order(fmus):
+    """Where TorqueProfile gives output derivatives and Finger interpolates its inputs (the native build), the
+    master passes them: the coupling error falls by ~100 per tenfold smaller step (order 2), against ~10 held."""
+    pair = {"TorqueProfile": fmus["TorqueProfile"], "Finger": fmus["Finger"]}
+    start = {"Finger": {"rtol": 1e-8}}  # the integrator's error well below the coupling's
+    with cosim.Session(pair) as session:
+        supported = session.instances["Finger"].md.coSimulation.canInterpolateInputs
+        ref = session.run(1.0, 1e-4, start)
+        runs = {h: session.run(1.0, h, start) for h in (1e-2, 1e-3)}
+
+    def deviation(h):
+        sel = np.searchsorted(ref["time"], runs[h]["time"] - 1e-12)
+        return max(np.abs(runs[h][f"theta_A[{i}]"] - ref[f"theta_A[{i}]"][sel]).max() for i in (1, 2, 3))
+
+    ratio = deviation(1e-2) / deviation(1e-3)
+    assert (60.0 < ratio < 140.0) if supported else (5.0 < ratio < 20.0), ratio

@@ -33,10 +33,13 @@ def test_simulate_fmu_gives_the_model_result(fmus):
                        input=paper_input(2.0), output=["theta_A[1]", "theta_P[2]", "r_P[3,1]", "W_in"])
     t, out = run(T=2.0)
     assert res["time"][-1] == pytest.approx(2.0)
-    np.testing.assert_allclose(res["theta_A[1]"], out["theta_A"][:, 0], atol=1e-9)
-    np.testing.assert_allclose(res["theta_P[2]"], out["theta_P"][:, 1], atol=1e-9)
-    np.testing.assert_allclose(res["r_P[3,1]"], out["r_P"][:, 2, 0], atol=1e-11)
-    np.testing.assert_allclose(res["W_in"], out["W_in"], rtol=1e-9, atol=1e-15)
+    # fmpy steps by t_next - t, which differs from 1e-3 in the last bits: the integrator's Newton iterations
+    # then stop one iteration earlier or later here and there, which moves the result within its iteration
+    # tolerance (3 % of atol = 3e-10 rad per step), 3e-9 rad after 2 s
+    np.testing.assert_allclose(res["theta_A[1]"], out["theta_A"][:, 0], atol=1e-8)
+    np.testing.assert_allclose(res["theta_P[2]"], out["theta_P"][:, 1], atol=1e-8)
+    np.testing.assert_allclose(res["r_P[3,1]"], out["r_P"][:, 2, 0], atol=1e-10)
+    np.testing.assert_allclose(res["W_in"], out["W_in"], rtol=1e-8, atol=1e-15)
 
 
 def test_fmu2slave_loop_and_parameters(fmus):
@@ -87,7 +90,10 @@ print([m for m in sys.modules if m.startswith("finger_fmu")])
     res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert res.returncode == 0, res.stderr
     loaded = eval(res.stdout.strip().splitlines()[-1])
-    assert loaded and all(m.startswith("finger_fmu_") for m in loaded)  # the vendored, uniquely named copy
+    if fmus["build"] == "pythonfmu":
+        assert loaded and all(m.startswith("finger_fmu_") for m in loaded)  # the vendored, uniquely named copy
+    else:
+        assert loaded == []  # plain C
 
 
 def test_bad_parameter_is_logged_and_refused(fmus):
@@ -98,7 +104,7 @@ def test_bad_parameter_is_logged_and_refused(fmus):
     assert "K_S[1,1] = nan is not a finite number" in text
     with pytest.raises(FMICallException) as e:
         host.slave.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-3)
-    assert e.value.status == 2  # fmi2Discard, not fmi2Fatal
+    assert e.value.status in (2, 3)  # fmi2Discard (pythonfmu) or fmi2Error (native: not initialised), not fmi2Fatal
     assert "refused" in host.text()
     host.close()
 
@@ -127,7 +133,7 @@ def test_bad_step_size_is_refused(fmus, h):
     host.initialize()
     with pytest.raises(FMICallException) as e:
         host.slave.doStep(currentCommunicationPoint=0.0, communicationStepSize=h)
-    assert e.value.status == 2 and "step size" in host.text()
+    assert e.value.status in (2, 3) and "step size" in host.text()
     host.close()
 
 
@@ -159,7 +165,8 @@ def test_inconsistent_string_ratios_are_warned_about_and_run(fmus):
 
 
 @pytest.mark.parametrize("name", ["Finger", "TorqueProfile"])
-def test_the_fmu_offers_only_the_platform_its_compiled_core_runs_on(fmus, name):
+def test_the_fmu_offers_only_the_platforms_it_runs_on(fmus, name):
+    import shutil
     import zipfile
 
     from pythonfmu.osutil import get_platform
@@ -167,5 +174,9 @@ def test_the_fmu_offers_only_the_platform_its_compiled_core_runs_on(fmus, name):
     with zipfile.ZipFile(fmus[name]) as z:
         platforms = {n.split("/")[1] for n in z.namelist() if n.startswith("binaries/") and n.count("/") >= 2}
         cores = [n for n in z.namelist() if "/core/_core" in n]
-    assert platforms == {get_platform()}  # pythonfmu ships a win64 binary too, but the vendored core is this one's
-    assert cores and all(n.endswith(".so") for n in cores)
+    if fmus["build"] == "pythonfmu":
+        assert platforms == {get_platform()}  # pythonfmu ships a win64 binary too, but the vendored core is this one's
+        assert cores and all(n.endswith(".so") for n in cores)
+    else:  # C: this platform's, and Windows' where the cross compiler was there at build time
+        assert platforms == {"linux64"} | ({"win64"} if shutil.which("x86_64-w64-mingw32-gcc") else set())
+        assert not cores

@@ -8,8 +8,8 @@ once formatted exactly as given (every '%' shown once), and never crash the host
 
 Each group of checks runs in its own process (this file is also the child script): a check that
 crashes the process is recorded with the return code and the process is started again after it,
-so one crash never hides another.  The FMUs come from a fixture per build (`build`), so a second
-build of the same FMUs (the native binding) is one more entry in BUILDS.
+so one crash never hides another.  The `fmus` fixture runs every check against both builds (pythonfmu and
+native); a call an FMU refuses with fmi2Error (the native build can, pythonfmu only logs) is part of the check.
 """
 from __future__ import annotations
 
@@ -37,20 +37,20 @@ PRINTF = [
     "%",
 ]
 OK, WARNING, DISCARD, ERROR, FATAL = 0, 1, 2, 3, 4
-BUILDS = ["pythonfmu"]  # the native binding adds "native" (a fixture native_fmus with the same names)
 GROUPS = {"TorqueProfile": ["table", "instance_name", "state"], "Finger": ["instance_name", "state"]}
 
 
 # -- the parent: pytest ----------------------------------------------------------------------------------------
-@pytest.fixture(params=BUILDS)
-def build(request, fmus):
-    """{FMU name: path} of one build of the FMUs."""
-    return fmus if request.param == "pythonfmu" else request.getfixturevalue(f"{request.param}_fmus")
+def is_native(fmu: Path) -> bool:
+    import zipfile
+
+    with zipfile.ZipFile(fmu) as z:
+        return 'needsExecutionTool="false"' in z.read("modelDescription.xml").decode()
 
 
 def run_group(fmu: Path, group: str) -> dict:
     """Run the checks of a group in child processes: {index: (ok, detail)}, a crash as (False, 'crashed ...')."""
-    n = len(checks(Path(fmu).stem, group))
+    n = len(checks(Path(fmu).stem, group, is_native(fmu)))
     results, start = {}, 0
     while start < n:
         proc = subprocess.run([sys.executable, __file__, str(fmu), group, str(start)], capture_output=True,
@@ -71,9 +71,9 @@ def run_group(fmu: Path, group: str) -> dict:
 
 
 @pytest.mark.parametrize("name, group", [(n, g) for n, gs in GROUPS.items() for g in gs])
-def test_printf_conversions_in_host_strings_arrive_literally_and_never_crash(build, name, group):
-    results = run_group(build[name], group)
-    labels = [label for label, _ in checks(name, group)]
+def test_printf_conversions_in_host_strings_arrive_literally_and_never_crash(fmus, name, group):
+    results = run_group(fmus[name], group)
+    labels = [label for label, _ in checks(name, group, is_native(fmus[name]))]
     failed = {labels[i] if i != "exit" else i: detail for i, (ok, detail) in results.items() if not ok}
     assert not failed, "\n".join(f"{k}: {v}" for k, v in failed.items())
     assert sorted(results) == list(range(len(labels)))  # every check ran
@@ -108,6 +108,7 @@ class Recorder:
         addLoggerProxy(byref(self.callbacks))  # the proxy formats every message as printf does
         self.slave = FMU2Slave(guid=self.md.guid, unzipDirectory=extract(str(fmu)),
                                modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName="host")
+        self.native = self.md.coSimulation.needsExecutionTool is False  # the state formats are binary in C
         self.instantiate("host")
 
     def instantiate(self, name):
@@ -133,6 +134,32 @@ class Recorder:
             self.slave.exitInitializationMode()
         self.messages.clear()
 
+    @staticmethod
+    def refusable(call, *args, **kwargs) -> int:
+        """The status of a call the FMU may refuse (fmi2Error, fmi2Discard); fmi2Fatal still raises."""
+        from fmpy.fmi1 import FMICallException
+
+        try:
+            call(*args, **kwargs)
+            return OK
+        except FMICallException as e:
+            if e.status >= FATAL:
+                raise
+            return e.status
+
+    def restore(self, blob: bytes) -> None:
+        """fmi2DeSerializeFMUstate + fmi2SetFMUstate of untrusted bytes (refused or taken, never fatal)."""
+        from ctypes import POINTER, byref, c_char, cast
+
+        from fmpy.fmi2 import fmi2FMUstate
+
+        state = fmi2FMUstate()
+        buffer = (c_char * len(blob)).from_buffer_copy(blob)
+        if self.refusable(self.slave.fmi2DeSerializeFMUstate, self.slave.component, cast(buffer, POINTER(c_char)),
+                          len(blob), byref(state)) == OK:
+            self.refusable(self.slave.fmi2SetFMUstate, self.slave.component, state)
+            self.slave.fmi2FreeFMUstate(self.slave.component, byref(state))
+
     def bits(self) -> bytes:
         return struct.pack(f"<{len(self.outputs)}d", *self.slave.getReal(self.outputs))
 
@@ -153,7 +180,7 @@ def literal(messages, text, expect, status=ERROR, instance=None):
 def _table_checks():
     def at_initialization(host, s):
         host.fresh(initialize=False, **{"kind[1]": 4, "table[1]": s})
-        host.slave.exitInitializationMode()
+        host.refusable(host.slave.exitInitializationMode)
         return literal(host.messages, s, f"invalid parameter: channel 1: point '{s}' is not 't,value'")
 
     def set_after_initialization(host, s):
@@ -179,7 +206,7 @@ def _instance_name_checks(name):
         else:
             host.slave.setReal([host.vr["M_A[1]"]], [-1.0])
             expect = "invalid parameter: M_A[1] = -1.0 kg must be > 0"
-        host.slave.exitInitializationMode()
+        host.refusable(host.slave.exitInitializationMode)
         result = literal(host.messages, s, expect, instance=s)
         host.free()
         host.instantiate("host")
@@ -188,8 +215,8 @@ def _instance_name_checks(name):
     return [(f"instance name {s!r}", check) for s in PRINTF]
 
 
-def _state_checks(name):
-    if name == "TorqueProfile":
+def _state_checks(name, native):
+    if name == "TorqueProfile" and not native:
         from finger_fmu.torque_profile import pack_state
 
         def payload(**changes):
@@ -203,14 +230,14 @@ def _state_checks(name):
             def check(host, s):
                 host.fresh()
                 kept = host.bits()
-                host.slave.setFMUstate(host.slave.deSerializeFMUstate(make(host, s)))
+                host.restore(make(host, s))
                 ok, detail = literal(host.messages, s, says(s))
                 return (ok, detail) if host.bits() == kept or not ok else (False, "the outputs changed")
             return check
 
         def via_placeholder(host, s):
             refused = host.slave.deSerializeFMUstate(payload(**{s: 1}))
-            return host.slave.serializeFMUstate(refused)
+            return host.slave.serializeFMUstate(refused)  # pythonfmu only: its placeholder serializes
 
         cases = [
             ("an unknown key", lambda h, s: payload(**{s: 1}), lambda s: f"unknown key '{s}'"),
@@ -221,7 +248,7 @@ def _state_checks(name):
              lambda s: f"it was serialized from a refused state (unknown key '{s}')"),
             ("the bytes", lambda h, s: s.encode(), lambda s: "the bytes are not a serialized TorqueProfile state"),
         ]
-    else:
+    else:  # the Finger's state, the same in both builds, and the native TorqueProfile's: binary, CRC-checked
         def crc(blob):
             return blob[:-4] + struct.pack("<I", zlib.crc32(blob[:-4]))
 
@@ -236,7 +263,7 @@ def _state_checks(name):
                 blob = host.slave.serializeFMUstate(host.slave.getFMUstate())
                 kept = host.bits()
                 host.messages.clear()
-                host.slave.setFMUstate(host.slave.deSerializeFMUstate(make(blob, s)))
+                host.restore(make(blob, s))
                 ok, detail = literal(host.messages, s, says(s))
                 refused = any(st == ERROR for _, st, _ in host.messages)
                 return (ok, detail) if host.bits() == kept or not (ok and refused) else (False, "the outputs changed")
@@ -252,15 +279,15 @@ def _state_checks(name):
     return [(f"{s!r} in {what}", state(make, says)) for what, make, says in cases for s in PRINTF]
 
 
-def checks(name: str, group: str) -> list:
+def checks(name: str, group: str, native: bool = False) -> list:
     """[(label, check(host, text) -> (ok, detail))] of a group; the text of check i is PRINTF[i % len(PRINTF)]."""
     return {"table": _table_checks, "instance_name": lambda: _instance_name_checks(name),
-            "state": lambda: _state_checks(name)}[group]()
+            "state": lambda: _state_checks(name, native)}[group]()
 
 
 def child(fmu: Path, group: str, start: int) -> None:
     host = Recorder(fmu)
-    for i, (label, check) in enumerate(checks(fmu.stem, group)):
+    for i, (label, check) in enumerate(checks(fmu.stem, group, host.native)):
         if i < start:
             continue
         try:

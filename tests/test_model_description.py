@@ -10,9 +10,10 @@ ROOT = Path(__file__).resolve().parents[1]
 
 @pytest.mark.parametrize("name", ["Finger", "TorqueProfile"])
 def test_committed_model_description_is_the_built_one(fmus, name):
+    shipped = Path("modeldescription", *(["native"] if fmus["build"] == "native" else []), f"{name}.xml")
     built = (fmus["modeldescription"] / f"{name}.xml").read_bytes()
-    committed = (ROOT / "modeldescription" / f"{name}.xml").read_bytes()
-    assert built == committed, f"modeldescription/{name}.xml is stale: run python build_fmu.py and commit it"
+    committed = (ROOT / shipped).read_bytes()
+    assert built == committed, f"{shipped} is stale: run python build_fmu.py and commit it"
     with zipfile.ZipFile(fmus[name]) as z:
         assert z.read("modelDescription.xml") == committed
 

@@ -106,10 +106,7 @@ def test_the_win64_dll_exports_only_the_fmi_functions(native, tmp_path):
     table = subprocess.run(["x86_64-w64-mingw32-objdump", "-p", tmp_path / "Finger.dll"], capture_output=True,
                            text=True, check=True).stdout.split("[Ordinal/Name Pointer] Table")[1]
     names = [line.split()[-1] for line in table.splitlines() if line.strip().startswith("[")]
-    if any(not n.startswith("fmi2") for n in names):
-        pytest.xfail("core/finger_core.c defines EXPORT as dllexport unconditionally: the fp_* functions are "
-                     "exported too (needs #ifndef EXPORT there)")
-    assert names
+    assert names and all(n.startswith("fmi2") for n in names), names
 
 
 # -- results -----------------------------------------------------------------------------------------------
@@ -600,15 +597,36 @@ def test_errors_reach_the_logger_without_debug_logging_and_messages_are_not_form
     host.slave.freeInstance()
 
 
-def test_the_tolerance_of_setup_experiment_is_rtol_and_a_start_time_out_of_range_is_refused(native):
+@pytest.mark.parametrize("host_tolerance, rtol, effective", [
+    (1e-4, 1e-6, 1e-6),    # OMSimulator's 1e-4: looser than the FMU's own, ignored
+    (1e-9, 1e-6, 1e-9),    # tighter: taken
+    (1e-14, 1e-6, 1e-12),  # tighter than rtol's range: its lower end
+])
+def test_a_hosts_tolerance_can_tighten_rtol_but_never_loosen_it(native, host_tolerance, rtol, effective):
+    """The rule: the integrator runs at min(rtol, the tolerance of fmi2SetupExperiment), within rtol's range."""
+    host = Host(native["Finger"])
+    host.slave.setupExperiment(tolerance=host_tolerance, startTime=0.0)
+    host.slave.enterInitializationMode()
+    host.set_named({"rtol": rtol})
+    host.slave.exitInitializationMode()
+    assert host.get(["rtol"]) == [effective]
+    reference = Host(native["Finger"], instance_name="reference")
+    reference.initialize(rtol=effective)
+    for k in range(200):
+        for h in (host, reference):
+            h.set_named({"tau_A[1]": 1e-3 * math.sin(math.pi * k * 1e-3)})
+            h.slave.doStep(currentCommunicationPoint=k * 1e-3, communicationStepSize=1e-3)
+    assert host.get(["theta_A[1]", "theta_P[1]"]) == reference.get(["theta_A[1]", "theta_P[1]"])
+    host.close()
+    reference.close()
+
+
+def test_a_start_time_out_of_range_is_refused(native):
     host = Host(native["Finger"])
     with pytest.raises(FMICallException) as e:
         host.slave.setupExperiment(startTime=2e6)
     assert e.value.status == ERROR and "start time 2000000.0 s is not a finite number within +-1e+06 s" \
         in host.messages[-1][1]
-    host.slave.setupExperiment(tolerance=1e-7, startTime=0.0)
-    host.slave.enterInitializationMode()
-    assert host.get(["rtol"]) == [1e-7]
     host.slave.freeInstance()
 
 

@@ -64,7 +64,7 @@ def test_damaged_state_is_refused_and_the_instance_goes_on(fmus):
     host.initialize()
     before = step_paper(host, 0, 50)
     for _ in range(100):
-        host.slave.setFMUstate(host.slave.deSerializeFMUstate(b"not a state" * 3))
+        assert not host.restore(b"not a state" * 3)
     assert "not a serialized Finger state" in host.text()
     assert host.slave.getReal(finger_outputs(host)) == before
     host.close()
@@ -155,8 +155,8 @@ def test_out_of_order_and_bad_parameters_are_refused(fmus):
     for _ in range(100):  # doStep before initialization
         with pytest.raises(FMICallException) as e:
             host.slave.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-3)
-        assert e.value.status == DISCARD
-    assert "not been initialised" in host.messages[-1][1]
+        assert e.value.status in (DISCARD, ERROR)  # pythonfmu: discard; native: a call in the wrong state
+    assert "not been initialised" in host.messages[-1][1] or "fmi2DoStep" in host.messages[-1][1]
     host.initialize(**{"r_pulley_A[2,1]": 0.0, "K_t_P[3]": float("inf"), "R_S[1,1]": -5.0})
     text = host.text()
     for problem in ("r_pulley_A[2,1] = 0.0 m must be > 0", "K_t_P[3] = inf is not a finite number",

@@ -10,7 +10,9 @@ T = 1.0
 
 @pytest.fixture(scope="module")
 def master(fmus):
-    return cosim.run({"TorqueProfile": fmus["TorqueProfile"], "Finger": fmus["Finger"]}, stop_time=T, step_size=1e-3)
+    """The SSP engines hold the inputs over each step: so does the master here."""
+    return cosim.run({"TorqueProfile": fmus["TorqueProfile"], "Finger": fmus["Finger"]}, stop_time=T, step_size=1e-3,
+                     derivatives=False)
 
 
 def _agree(result, reference, atol):

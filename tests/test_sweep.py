@@ -163,9 +163,12 @@ def test_metrics_equal_those_of_single_runs_and_a_bad_case_is_reported(client, p
         assert row["Finger.M_A[1]"] == case.values["Finger.M_A[1]"]
         if case.values["Finger.M_A[1]"] < 0:
             assert row["status"] == "failed" and row["theta_A_end[1]"] is None
-            assert "fmi2DoStep failed with status 2 (discard)" in row["error"]
+            # pythonfmu can only log the refusal and discard the first step; the native build ends initialization
+            # with fmi2Error
+            assert ("fmi2DoStep failed with status 2 (discard)" in row["error"] and
+                    "doStep refused: its parameters were refused" in row["log"]) or \
+                "fmi2ExitInitializationMode failed with status 3 (error)" in row["error"]
             assert "invalid parameter: M_A[1] = -1.0 kg must be > 0" in row["error"]
-            assert "doStep refused: its parameters were refused" in row["log"]
             continue
         assert row["status"] == "ok" and row["error"] is None
         r = cosim.run(pair, stop_time=0.3, step_size=1e-3, start_values=case.start_values)

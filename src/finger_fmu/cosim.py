@@ -94,7 +94,10 @@ class Instance:
 
     def close(self) -> None:
         try:
-            self.slave.terminate()
+            try:
+                self.slave.terminate()
+            except FMICallException:  # an instance in its error state (fmi2Error earlier): free it all the same
+                pass
             self.slave.freeInstance()
         finally:
             release_callbacks(self._callbacks)

@@ -230,11 +230,12 @@ class Finger(Fmi2Slave):
         names = [f"{name}[{i + 1}]" for name, _, _ in INPUTS for i in range(3)]
         self.bad_inputs = {n: float(v) for n, v in zip(names, model.u) if not math.isfinite(v)}
         self._set_largest_step()
-        self._params_changed = False
         for vr, var in self.vars.items():
             if self._values[vr] is not None and vr < self._first_output:
                 self._values[vr] = float(var.getter())
         self._store_outputs()
+        # before initialization the model is made from the parameters (as the native build does), not the state
+        self._params_changed = self._outputs_stale = not self.initialized
 
     @staticmethod
     def _fmu_state_to_bytes(state) -> bytes:

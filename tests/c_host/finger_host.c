@@ -1,6 +1,6 @@
 /* A minimal FMI 2.0 co-simulation host in C for Finger.fmu (built and run by tests/test_c_host.py).
  *
- *   finger_host <unzipped FMU dir> <out.csv> <steps> <h> <vr tau_A[1..3]> <vr of each output to record...>
+ *   finger_host <unzipped FMU dir> <GUID> <out.csv> <steps> <h> <vr tau_A[1..3]> <vr of each output to record...>
  *
  * Runs the paper scenario: tau_A = (0.001, 0.00025, 0.00005) sin(pi t), computed here, held over
  * each step; writes time and the recorded outputs at every communication point.  The process must
@@ -36,18 +36,18 @@ static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status sta
 
 int main(int argc, char **argv)
 {
-    if (argc < 9) {
-        fprintf(stderr, "usage: %s dir out.csv steps h vr_tau1 vr_tau2 vr_tau3 vr_out...\n", argv[0]);
+    if (argc < 10) {
+        fprintf(stderr, "usage: %s dir guid out.csv steps h vr_tau1 vr_tau2 vr_tau3 vr_out...\n", argv[0]);
         return 1;
     }
-    const char *dir = argv[1];
-    const int steps = atoi(argv[3]);
-    const double h = atof(argv[4]);
-    fmi2ValueReference tau_vr[3] = {atoi(argv[5]), atoi(argv[6]), atoi(argv[7])};
-    const int n_out = argc - 8;
+    const char *dir = argv[1], *guid = argv[2], *csv = argv[3];
+    const int steps = atoi(argv[4]);
+    const double h = atof(argv[5]);
+    fmi2ValueReference tau_vr[3] = {atoi(argv[6]), atoi(argv[7]), atoi(argv[8])};
+    const int n_out = argc - 9;
     fmi2ValueReference *out_vr = calloc(n_out, sizeof *out_vr);
     fmi2Real *out = calloc(n_out, sizeof *out);
-    for (int i = 0; i < n_out; i++) out_vr[i] = atoi(argv[8 + i]);
+    for (int i = 0; i < n_out; i++) out_vr[i] = atoi(argv[9 + i]);
 
     const char *libpython = getenv("FINGER_FMU_LIBPYTHON");
     if (libpython && !dlopen(libpython, RTLD_NOW | RTLD_GLOBAL)) {
@@ -64,13 +64,13 @@ int main(int argc, char **argv)
 
     fmi2CallbackFunctions cb = {logger, calloc, free, NULL, NULL};
     snprintf(uri, sizeof uri, "file://%s/resources", dir);
-    fmi2Component c = fmi2Instantiate("finger", fmi2CoSimulation, "", uri, &cb, fmi2False, fmi2False);
+    fmi2Component c = fmi2Instantiate("finger", fmi2CoSimulation, guid, uri, &cb, fmi2False, fmi2False);
     if (!c) { fprintf(stderr, "fmi2Instantiate failed\n"); return 3; }
     CHECK(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0))
     CHECK(fmi2EnterInitializationMode(c))
     CHECK(fmi2ExitInitializationMode(c))
 
-    FILE *f = fopen(argv[2], "w");
+    FILE *f = fopen(csv, "w");
     const double amp[3] = {0.001, 0.00025, 0.00005}, pi = 3.14159265358979323846;
     for (int k = 0; k <= steps; k++) {
         const double t = k * h;

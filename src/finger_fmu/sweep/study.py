@@ -70,14 +70,19 @@ def load_study(path, fmus: dict) -> Study:
 
 
 def builds(fmus: dict) -> dict:
-    """{instance: the FMU's slave module, named after the hash of the code it carries} (.fmu paths only)."""
+    """{instance: a hash of the code its FMU carries (binaries, sources, resources)} (.fmu paths only)."""
+    import hashlib
     import zipfile
 
     out = {}
     for name, path in fmus.items():
         if str(path).endswith(".fmu"):
+            h = hashlib.sha256()
             with zipfile.ZipFile(path) as z:
-                out[name] = z.read("resources/slavemodule.txt").decode().strip()
+                for member in sorted(n for n in z.namelist() if n.startswith(("binaries/", "sources/", "resources/"))):
+                    h.update(member.encode())
+                    h.update(z.read(member))
+            out[name] = h.hexdigest()[:16]
     return out
 
 
