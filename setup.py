@@ -12,7 +12,7 @@ setup(
             sources=["src/finger_fmu/core/finger_core.c"],
             depends=sorted(str(h) for h in CORE.rglob("*.h")),  # every header: an edited module recompiles
             define_macros=[("FINGER_CORE_PYINIT", "1")],
-            extra_compile_args=["-O2", "-std=c99"],
+            extra_compile_args=["-O3", "-std=c99"],  # -O3: vectorised solves; no fast-math, results stay IEEE
             libraries=["m"],
         )
     ]

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Finger" guid="{ee131acc-3499-5725-8e7d-93593061c106}" generationTool="finger-fmu 0.1.0 (PythonFMU)" variableNamingConvention="structured" description="Three-joint prosthetic finger actuated by the remaining natural finger through string-tube (Bowden cable) mechanisms: multibond graph of two 3-link chains with compliant joints" author="finger-fmu" license="MIT" version="0.1.0">
+<fmiModelDescription fmiVersion="2.0" modelName="Finger" guid="{fff0af65-840d-5b17-af44-bdaaab0822df}" generationTool="finger-fmu 0.1.0 (PythonFMU)" variableNamingConvention="structured" description="Three-joint prosthetic finger actuated by the remaining natural finger through string-tube (Bowden cable) mechanisms: multibond graph of two 3-link chains with compliant joints" author="finger-fmu" license="MIT" version="0.1.0">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="Finger" canNotUseMemoryManagementFunctions="true" />
   <UnitDefinitions>
     <Unit name="1">
@@ -371,10 +371,10 @@
     <ScalarVariable name="g[3]" valueReference="101" description="gravitational acceleration, inertial frame" causality="parameter" variability="fixed">
       <Real start="0" unit="m/s2" />
     </ScalarVariable>
-    <ScalarVariable name="rtol" valueReference="102" description="relative tolerance of the integrator" causality="parameter" variability="fixed">
-      <Real start="1e-05" unit="1" />
+    <ScalarVariable name="rtol" valueReference="102" description="relative tolerance of the integrator: adds rtol |v| to the tolerance of every velocity and angular velocity (angles and positions have none: their zero is arbitrary)" causality="parameter" variability="fixed">
+      <Real start="1e-06" unit="1" />
     </ScalarVariable>
-    <ScalarVariable name="atol" valueReference="103" description="absolute tolerance of the integrator (SI units of each state)" causality="parameter" variability="fixed">
+    <ScalarVariable name="atol" valueReference="103" description="absolute tolerance of one integrator step, per kind of state: atol rad in the joint angles and link orientations, atol x 0.01 m in positions, atol / 1 ms in angular velocities (rad/s), atol x 0.01 m / 1 ms in velocities; Newton iterations stop at 3 % of it, with 10 s in place of 1 ms" causality="parameter" variability="fixed">
       <Real start="1e-08" unit="1" />
     </ScalarVariable>
     <ScalarVariable name="h_max" valueReference="104" description="largest internal integrator step" causality="parameter" variability="fixed">

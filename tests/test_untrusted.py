@@ -46,7 +46,8 @@ def put_f64(blob: bytes, index: int, value: float) -> bytes:
     return with_crc(blob[:at] + struct.pack("<d", value) + blob[at + 8:])
 
 
-# doubles after the header: par[N_PAR], x[NX], quad, u, h, h_lu, eta, x_jac, u_jac, k_prev, then 6 counters
+# doubles after the header: par[N_PAR], x[NX], quad, u, h, h_lu, eta, h_k, x_jac, u_jac, k_prev,
+# then 7 counters
 PAR, X, QUAD, U = 0, N_PAR, N_PAR + NX, N_PAR + NX + NQUAD
 H = U + NU
 
@@ -79,9 +80,9 @@ def try_state(host, blob):
 
 def test_the_state_format_is_the_documented_one(saved):
     host, blob = saved
-    assert blob[:8] == b"FINGERST" and struct.unpack_from("<II", blob, 8) == (1, N_PAR)
+    assert blob[:8] == b"FINGERST" and struct.unpack_from("<II", blob, 8) == (2, N_PAR)
     assert struct.unpack_from("<II", blob, 16) == (NX, NU)
-    assert len(blob) == HEADER + 8 * (N_PAR + NX + NQUAD + NU + 3 + NX + NU + 5 * NX) + 8 * 6 + 4
+    assert len(blob) == HEADER + 8 * (N_PAR + NX + NQUAD + NU + 4 + NX + NU + 5 * NX) + 8 * 7 + 4
     assert struct.unpack("<I", blob[-4:])[0] == zlib.crc32(blob[:-4])
     par = np.frombuffer(blob, dtype="<f8", count=N_PAR, offset=HEADER)
     assert par[0] == 0.05  # M_A[1], value reference 0
@@ -91,7 +92,7 @@ def test_the_state_format_is_the_documented_one(saved):
     (lambda b: b[:-1], "wrong size"),
     (lambda b: b + b"\0", "wrong size"),
     (lambda b: b"NOTSTATE" + b[8:], "not a serialized Finger state"),
-    (lambda b: with_crc(b[:8] + struct.pack("<I", 2) + b[12:]), "format version 2"),
+    (lambda b: with_crc(b[:8] + struct.pack("<I", 1) + b[12:]), "format version 1"),
     (lambda b: b[:100] + bytes([b[100] ^ 1]) + b[101:], "CRC-32"),
     (lambda b: with_crc(b[:24] + struct.pack("<I", 9) + b[28:]), "unknown flags"),
     (lambda b: put_f64(b, X + 5, float("nan")), "model state is not finite"),

@@ -195,9 +195,10 @@ class FingerPair:
 
     def stats(self) -> dict:
         """Integrator counters since reset."""
-        v = np.zeros(6, dtype=np.int64)
+        v = np.zeros(7, dtype=np.int64)
         LIB.fp_stats(self._ptr[3], v.ctypes.data)
-        return dict(zip(("steps", "rejected", "newton_failures", "jacobians", "factorisations", "rhs"), v.tolist()))
+        return dict(zip(("steps", "rejected", "newton_failures", "jacobians", "factorisations", "rhs",
+                         "newton_iterations"), v.tolist()))
 
     # -- the serialized state (core/fp_state.h), the same bytes as the native Finger.fmu's ----------
     def get_state(self, params: FingerParams | None = None, flags: int = 0, start_time: float = 0.0) -> bytes:

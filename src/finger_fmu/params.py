@@ -86,10 +86,13 @@ PARAMETERS: tuple = tuple(
                   "finite", -1.0, 1.0),
         ParamSpec("g", (3,), 0.0, "m/s2", "gravitational acceleration, inertial frame", "finite",
                   -1e3, 1e3),
-        ParamSpec("rtol", (), 1e-5, "1", "relative tolerance of the integrator", "positive",
-                  1e-12, 0.1),
-        ParamSpec("atol", (), 1e-8, "1", "absolute tolerance of the integrator (SI units of each state)", "positive",
-                  1e-16, 1.0),
+        ParamSpec("rtol", (), 1e-6, "1", "relative tolerance of the integrator: adds rtol |v| to the tolerance of "
+                  "every velocity and angular velocity (angles and positions have none: their zero is arbitrary)",
+                  "positive", 1e-12, 0.1),
+        ParamSpec("atol", (), 1e-8, "1", "absolute tolerance of one integrator step, per kind of state: atol rad in "
+                  "the joint angles and link orientations, atol x 0.01 m in positions, atol / 1 ms in angular "
+                  "velocities (rad/s), atol x 0.01 m / 1 ms in velocities; Newton iterations stop at 3 % of it, "
+                  "with 10 s in place of 1 ms", "positive", 1e-13, 1e-4),
         ParamSpec("h_max", (), 1e-2, "s", "largest internal integrator step", "positive",
                   1e-8, 1.0),
     ]

@@ -47,7 +47,7 @@ typedef struct {
     double theta0[NJ];        /* joint angles at which the strings are at rest length, rad */
     double base[2][3];        /* joint point of joint 1 of the active, passive finger, m */
     double gravity[3];        /* m/s^2, inertial frame */
-    double rtol, atol;        /* integrator tolerances */
+    double rtol, atol;        /* integrator tolerances (their meaning: sdirk4.h) */
     double h_max;             /* largest internal step, s */
 } fp_params;
 
@@ -56,6 +56,7 @@ typedef struct {
     double h;              /* step size proposed for the next step, s */
     double h_lu;           /* step size of the factorised Newton matrix, 0 = none */
     double eta;            /* Newton convergence rate estimate */
+    double h_k;            /* step size of the last accepted step, whose stage derivatives k_prev are */
     double Jvv[NV][NV];    /* Jacobian block d vdot / d v */
     double P[NV][NV];      /* Jvq Jqv, reused at every refactorisation */
     /* the non-zeros of the blocks Jvq = d vdot / d q and Jqv = d qdot / d v
@@ -63,15 +64,16 @@ typedef struct {
     int vq_start[NV + 1], vq_col[NV * NQ], qv_start[NQ + 1], qv_col[NQ * NV];
     double vq_val[NV * NQ], qv_val[NQ * NV];
     double S[NV][NV];      /* LU factors of the Schur complement */
+    double Si[NV][NV];     /* its inverse by columns: Si[c] = S^-1 e_c */
     double k_prev[5][NX];  /* stage derivatives of the last step (predictor) */
     double x_jac[NX];      /* state and inputs at which the Jacobian was taken: with h_lu they */
-    double u_jac[NU];      /* determine Jvv, P, the sparse blocks and S, which are rebuilt on restore */
+    double u_jac[NU];      /* determine Jvv, P, the sparse blocks, S and Si, which are rebuilt on restore */
     double J[NX * NX];     /* scratch: the full Jacobian while the blocks above are taken from it */
     int piv[NV];
     int have_jac;          /* Jacobian valid at some recent state */
     int jac_stale;         /* recompute the Jacobian before the next step */
     int have_k;            /* k_prev is valid */
-    long n_steps, n_reject, n_newton_fail, n_jac, n_lu, n_rhs;
+    long n_steps, n_reject, n_newton_fail, n_jac, n_lu, n_rhs, n_newton;
 } fp_work;
 
 /* Efforts and flows of the couplings, computed with the derivative. */

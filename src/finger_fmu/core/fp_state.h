@@ -9,9 +9,11 @@
  *   f64 start_time, t (s)              f64 par[n_par]: the FMU's parameters in value-reference order
  *   f64 x[NX], quad[NQUAD], u[NU]      the model state, quadratures and inputs
  *   f64 h, h_lu, eta                   step size, step of the factorised Newton matrix, Newton rate
+ *   f64 h_k                            step of the last accepted step, whose stage derivatives k_prev are
  *   f64 x_jac[NX], u_jac[NU]           where the Jacobian was taken
  *   f64 k_prev[5][NX]                  predictor
- *   i64 counters[6]                    steps, rejected, Newton failures, Jacobians, factorisations, rhs
+ *   i64 counters[7]                    steps, rejected, Newton failures, Jacobians, factorisations, rhs,
+ *                                      Newton iterations
  *   u32 CRC-32 (IEEE 802.3, as zlib.crc32) of all bytes before it.
  * No index, pivot or matrix is stored: on restore the Jacobian, its sparse blocks and the LU factors
  * are recomputed from (x_jac, u_jac, h_lu) by the code that made them, so a restored instance goes on
@@ -20,9 +22,11 @@
  */
 #include <stdint.h>
 
-#define FP_STATE_VERSION 1u
+#define FP_STATE_VERSION 2u
 #define FP_STATE_HEADER 48
-#define FP_STATE_BODY (8 * (NX + NQUAD + NU + 3 + NX + NU + 5 * NX) + 8 * 6)
+#define FP_STATE_N_SCALARS 4
+#define FP_STATE_N_COUNTERS 7
+#define FP_STATE_BODY (8 * (NX + NQUAD + NU + FP_STATE_N_SCALARS + NX + NU + 5 * NX) + 8 * FP_STATE_N_COUNTERS)
 
 enum { FP_STATE_OK = 0, FP_STATE_BAD_FORMAT = -1, FP_STATE_BAD_VALUE = -2, FP_STATE_SINGULAR = -3 };
 
@@ -115,13 +119,14 @@ EXPORT long fp_state_write(const fp_work *w, double t, const double *x, const do
     b = fs_put_f64(b, x, NX);
     b = fs_put_f64(b, quad, NQUAD);
     b = fs_put_f64(b, u, NU);
-    double scalars[3] = {w->h, w->h_lu, w->eta};
-    b = fs_put_f64(b, scalars, 3);
+    double scalars[FP_STATE_N_SCALARS] = {w->h, w->h_lu, w->eta, w->h_k};
+    b = fs_put_f64(b, scalars, FP_STATE_N_SCALARS);
     b = fs_put_f64(b, w->x_jac, NX);
     b = fs_put_f64(b, w->u_jac, NU);
     b = fs_put_f64(b, &w->k_prev[0][0], 5 * NX);
-    const long counters[6] = {w->n_steps, w->n_reject, w->n_newton_fail, w->n_jac, w->n_lu, w->n_rhs};
-    for (int k = 0; k < 6; k++) b = fs_put_u64(b, (uint64_t)counters[k]);
+    const long counters[FP_STATE_N_COUNTERS] = {w->n_steps, w->n_reject, w->n_newton_fail, w->n_jac, w->n_lu,
+                                                w->n_rhs, w->n_newton};
+    for (int k = 0; k < FP_STATE_N_COUNTERS; k++) b = fs_put_u64(b, (uint64_t)counters[k]);
     b = fs_put_u32(b, fs_crc32(buf, (long)(b - buf)));
     return (long)(b - buf);
 }
@@ -163,18 +168,18 @@ EXPORT int fp_state_read(const unsigned char *buf, long len, int n_par, double *
     const uint32_t fl = fs_u32(buf + 24), wf = fs_u32(buf + 28);
     if (fl > 3u || wf > 7u) FS_REFUSE(FP_STATE_BAD_VALUE, "the Finger state has unknown flags");
     const unsigned char *b = buf + 32;
-    double scalars[3];
-    long counters[6];
+    double scalars[FP_STATE_N_SCALARS];
+    long counters[FP_STATE_N_COUNTERS];
     if (fs_f64(&b, start_time, 1, 0) || fs_f64(&b, t, 1, 0) || !(fabs(*start_time) <= FP_T_MAX) || !(fabs(*t) <= FP_T_MAX))
         FS_REFUSE(FP_STATE_BAD_VALUE, "the Finger state's time is not finite or outside +-%g s", FP_T_MAX);
     fs_f64(&b, par, n_par, 1); /* parameters: checked by the binding */
     if (fs_f64(&b, x, NX, 0) || fs_f64(&b, quad, NQUAD, 0))
         FS_REFUSE(FP_STATE_BAD_VALUE, "the Finger state's model state is not finite or out of range");
     fs_f64(&b, u, NU, 1); /* a non-finite input is the host's, refused at the next doStep as when set */
-    if (fs_f64(&b, scalars, 3, 0) || fs_f64(&b, w->x_jac, NX, 0) || fs_f64(&b, w->u_jac, NU, 0) ||
+    if (fs_f64(&b, scalars, FP_STATE_N_SCALARS, 0) || fs_f64(&b, w->x_jac, NX, 0) || fs_f64(&b, w->u_jac, NU, 0) ||
         fs_f64(&b, &w->k_prev[0][0], 5 * NX, 0))
         FS_REFUSE(FP_STATE_BAD_VALUE, "the Finger state's integrator data is not finite or out of range");
-    for (int k = 0; k < 6; k++, b += 8) {
+    for (int k = 0; k < FP_STATE_N_COUNTERS; k++, b += 8) {
         uint64_t c = fs_u64(b);
         if (c > (uint64_t)INT32_MAX * 1024) FS_REFUSE(FP_STATE_BAD_VALUE, "the Finger state has a bad counter");
         counters[k] = (long)c;
@@ -184,13 +189,15 @@ EXPORT int fp_state_read(const unsigned char *buf, long len, int n_par, double *
             FS_REFUSE(FP_STATE_BAD_VALUE, "the Finger state's orientation of link %d is not a rotation", i + 1);
     }
     if (!(scalars[0] >= 0.0 && scalars[0] <= 1.0 && scalars[1] >= 0.0 && scalars[1] <= 1.0 && scalars[2] >= 0.0 &&
-          scalars[2] <= 1e6) || (!(wf & 1u) && scalars[1] != 0.0))
+          scalars[2] <= 1e6 && scalars[3] >= 0.0 && scalars[3] <= 1.0) || (!(wf & 1u) && scalars[1] != 0.0) ||
+        (wf & 4u && !(scalars[3] > 0.0)))
         FS_REFUSE(FP_STATE_BAD_VALUE, "the Finger state's integrator step sizes are out of range");
     *flags = (int)fl;
     w->have_jac = (int)(wf & 1u), w->jac_stale = (int)(wf >> 1 & 1u), w->have_k = (int)(wf >> 2 & 1u);
     w->h = scalars[0], w->h_lu = scalars[1], w->eta = scalars[2];
+    w->h_k = scalars[3];
     w->n_steps = counters[0], w->n_reject = counters[1], w->n_newton_fail = counters[2];
-    w->n_jac = counters[3], w->n_lu = counters[4], w->n_rhs = counters[5];
+    w->n_jac = counters[3], w->n_lu = counters[4], w->n_rhs = counters[5], w->n_newton = counters[6];
     return FP_STATE_OK;
 }
 

@@ -3,18 +3,34 @@
  * with simplified Newton iterations on one factorisation of I - h gamma J.
  *
  * Everything it carries between calls lives in fp_work (step size, Jacobian,
- * LU factors, Newton rate, predictor), so a communication step continues the
- * previous one and saving the work struct saves the whole integrator.
+ * inverse Newton matrix, Newton rate, predictor), so a communication step
+ * continues the previous one and saving the carried part (sd_carried) saves
+ * the whole integrator.
  *
  * Newton matrix: J's blocks d qdot/dv, d vdot/dq, d vdot/dv come from the
  * complex-step Jacobian; d qdot/dq (the slow kinematic terms R [w]x, of size
  * |w|) is left out, which keeps the iteration convergent and lets
  *   M = [[I, -hg Jqv], [-hg Jvq, I - hg Jvv]]
- * be solved through its 36 x 36 Schur complement S = I - hg Jvv - hg^2 Jvq Jqv.
+ * be solved through its 36 x 36 Schur complement S = I - hg Jvv - hg^2 Jvq Jqv,
+ * whose inverse is formed once per factorisation (a solve is then one dense
+ * product over contiguous memory).
+ *
+ * Error control in the quantities users read, component by component (maximum
+ * norm, so that the six joint angles are never averaged away among 114 states).
+ * With a = atol, the error allowed in one step is
+ *   a rad         in the joint angles and the rotation-matrix entries,
+ *   a x 1 cm      in the positions (the arc of a 1 cm lever turned by a rad),
+ *   a / 1 ms      in the angular velocities, a x 1 cm / 1 ms in the velocities
+ *                 (the angle or displacement the error makes within 1 ms),
+ * plus rtol |value| for the velocities and angular velocities.  Angles and
+ * positions have no relative part: their zero is arbitrary (a joint at 60 deg
+ * is not to be integrated less accurately than one at 0 deg).
+ * The Newton iterations stop at SD_KAPPA of those tolerances, with the
+ * velocities' time 10 s instead of 1 ms: a velocity error in a free mode of the
+ * chains (their rotation about the joint axes, which no spring holds) is never
+ * damped and turns into an angle error for the rest of the run, so the
+ * iteration error of the velocities must stay below a / 10 s.
  */
-#ifdef FP_DEBUG
-#include <stdio.h>
-#endif
 static const double SD_G = 0.25;
 static const double SD_A[5][5] = {
     {0.25, 0, 0, 0, 0},
@@ -25,6 +41,17 @@ static const double SD_A[5][5] = {
 };
 /* b - b_hat, with b the last row of A and b_hat = (59/48, -17/96, 225/32, -85/12, 0) */
 static const double SD_E[5] = {-3.0 / 16.0, -27.0 / 32.0, 25.0 / 32.0, 0.0, 0.25};
+/* Stage abscissae c_i = sum_j a_ij: the times t + c_i h of the stages. */
+static const double SD_C[5] = {0.25, 0.75, 11.0 / 20.0, 0.5, 1.0};
+
+/* Scales of the tolerances (see the head of this file). */
+#define SD_LENGTH 0.01      /* m: positions weigh as the arc of a 1 cm lever */
+#define SD_T_ERR 1e-3       /* s: velocities weigh as the displacement they make within 1 ms */
+#define SD_T_NEWTON 10.0    /* s: their Newton iteration error, as the drift it makes within 10 s */
+#define SD_KAPPA 0.03       /* Newton stops at this fraction of the tolerance */
+#define SD_THETA_JAC 0.03   /* a Newton contraction above this asks for a fresh Jacobian */
+#define SD_MAX_NEWTON 10    /* iterations per stage before the step is retried */
+
 
 enum { FP_OK = 0, FP_ERR_STEP_TOO_SMALL = -1, FP_ERR_NONFINITE = -2, FP_ERR_TOO_MANY_STEPS = -3, FP_ERR_TIME = -4 };
 
@@ -71,30 +98,60 @@ static void sd_jacobian(const fp_params *p, fp_work *w, const double *x, const d
     w->n_rhs += NX;
 }
 
+/* Factorise S (LU with partial pivoting) and form its inverse by columns, Si[c] = S^-1 e_c. */
 static int sd_factor(fp_work *w, double h)
 {
     double hg = h * SD_G;
+    double (*S)[NV] = w->S;
     for (int i = 0; i < NV; i++)
-        for (int k = 0; k < NV; k++) w->S[i][k] = (i == k) - hg * w->Jvv[i][k] - hg * hg * w->P[i][k];
-    for (int c = 0; c < NV; c++) { /* LU with partial pivoting */
+        for (int k = 0; k < NV; k++) S[i][k] = (i == k) - hg * w->Jvv[i][k] - hg * hg * w->P[i][k];
+    for (int c = 0; c < NV; c++) {
         int piv = c;
         for (int i = c + 1; i < NV; i++)
-            if (fabs(w->S[i][c]) > fabs(w->S[piv][c])) piv = i;
+            if (fabs(S[i][c]) > fabs(S[piv][c])) piv = i;
         w->piv[c] = piv;
-        if (w->S[piv][c] == 0.0) return -1;
+        if (S[piv][c] == 0.0) return -1;
         if (piv != c)
             for (int k = 0; k < NV; k++) {
-                double t = w->S[c][k];
-                w->S[c][k] = w->S[piv][k];
-                w->S[piv][k] = t;
+                double t = S[c][k];
+                S[c][k] = S[piv][k];
+                S[piv][k] = t;
             }
-        double inv = 1.0 / w->S[c][c];
+        double inv = 1.0 / S[c][c];
         for (int i = c + 1; i < NV; i++) {
-            double f = (w->S[i][c] *= inv);
+            double f = (S[i][c] *= inv);
             if (f != 0.0)
-                for (int k = c + 1; k < NV; k++) w->S[i][k] -= f * w->S[c][k];
+                for (int k = c + 1; k < NV; k++) S[i][k] -= f * S[c][k];
         }
     }
+    /* the inverse X = U^-1 L^-1 P by whole-row operations (contiguous, vectorisable), into Si = X^T */
+    double X[NV][NV];
+    for (int i = 0; i < NV; i++)
+        for (int k = 0; k < NV; k++) X[i][k] = (i == k);
+    for (int c = 0; c < NV; c++) /* the row swaps, in the order the factorisation made them */
+        if (w->piv[c] != c)
+            for (int k = 0; k < NV; k++) {
+                double t = X[c][k];
+                X[c][k] = X[w->piv[c]][k];
+                X[w->piv[c]][k] = t;
+            }
+    for (int c = 0; c < NV; c++)
+        for (int i = c + 1; i < NV; i++) {
+            const double f = S[i][c];
+            if (f != 0.0)
+                for (int k = 0; k < NV; k++) X[i][k] -= f * X[c][k];
+        }
+    for (int c = NV - 1; c >= 0; c--) {
+        const double inv = 1.0 / S[c][c];
+        for (int k = 0; k < NV; k++) X[c][k] *= inv;
+        for (int i = 0; i < c; i++) {
+            const double f = S[i][c];
+            if (f != 0.0)
+                for (int k = 0; k < NV; k++) X[i][k] -= f * X[c][k];
+        }
+    }
+    for (int i = 0; i < NV; i++)
+        for (int c = 0; c < NV; c++) w->Si[c][i] = X[i][c];
     w->h_lu = h;
     w->n_lu++;
     return 0;
@@ -103,25 +160,18 @@ static int sd_factor(fp_work *w, double h)
 /* Solve M d = r in place (r = [rq; rv]). */
 static void sd_solve(const fp_work *w, double *r)
 {
-    double hg = w->h_lu * SD_G, *rq = r, *rv = r + NQ;
+    double hg = w->h_lu * SD_G, *rq = r, *rv = r + NQ, y[NV];
     for (int i = 0; i < NV; i++) {
         double s = 0.0;
         for (int a = w->vq_start[i]; a < w->vq_start[i + 1]; a++) s += w->vq_val[a] * rq[w->vq_col[a]];
         rv[i] += hg * s;
+        y[i] = 0.0;
     }
-    for (int c = 0; c < NV; c++) { /* the factorisation swapped whole rows: permute first */
-        int piv = w->piv[c];
-        double t = rv[c];
-        rv[c] = rv[piv];
-        rv[piv] = t;
+    for (int c = 0; c < NV; c++) {
+        const double rc = rv[c], *col = w->Si[c];
+        for (int i = 0; i < NV; i++) y[i] += col[i] * rc;
     }
-    for (int c = 0; c < NV; c++)
-        for (int i = c + 1; i < NV; i++) rv[i] -= w->S[i][c] * rv[c];
-    for (int c = NV - 1; c >= 0; c--) {
-        double s = rv[c];
-        for (int k = c + 1; k < NV; k++) s -= w->S[c][k] * rv[k];
-        rv[c] = s / w->S[c][c];
-    }
+    memcpy(rv, y, sizeof y);
     for (int m = 0; m < NQ; m++) {
         double s = 0.0;
         for (int b = w->qv_start[m]; b < w->qv_start[m + 1]; b++) s += w->qv_val[b] * rv[w->qv_col[b]];
@@ -129,11 +179,40 @@ static void sd_solve(const fp_work *w, double *r)
     }
 }
 
-static double sd_norm(const double *d, const double *sc)
+/* The tolerance of every state (see the head of the file): for the error estimate (rtol relative to the
+ * larger of |x|, |y| for the velocities; y may be NULL) and for the Newton iterations, never below what
+ * rounding leaves of a state (1e-13 |x|). */
+static void sd_weights(const fp_params *p, const double *x, const double *y, double *w_err, double *w_newton)
+{
+    const double a = p->atol, ang = a, pos = a * SD_LENGTH;
+    const double om = a / SD_T_ERR, vel = a * SD_LENGTH / SD_T_ERR;
+    const double om_n = a / SD_T_NEWTON, vel_n = a * SD_LENGTH / SD_T_NEWTON;
+    for (int b = 0; b < NB; b++) {
+        for (int i = 0; i < 3; i++) w_err[X_R(b) + i] = pos, w_newton[X_R(b) + i] = SD_KAPPA * pos;
+        for (int i = 0; i < 9; i++) w_err[X_ROT(b) + i] = ang, w_newton[X_ROT(b) + i] = SD_KAPPA * ang;
+    }
+    for (int j = 0; j < NJ; j++) w_err[X_THETA(j)] = ang, w_newton[X_THETA(j)] = SD_KAPPA * ang;
+    for (int i = NQ; i < NX; i++) {
+        const int rot = (i - NQ) % 6 >= 3;
+        w_err[i] = rot ? om : vel;
+        w_newton[i] = SD_KAPPA * (rot ? om_n : vel_n);
+    }
+    for (int i = 0; i < NX; i++) {
+        double m = fabs(x[i]), my = y ? fabs(y[i]) : 0.0;
+        m = my > m ? my : m;
+        if (i >= NQ) w_err[i] += p->rtol * m;
+        w_newton[i] += 1e-13 * m;
+    }
+}
+
+/* max |d_i| / w_i, infinite for a non-finite d */
+static double sd_norm(const double *d, const double *w)
 {
     double s = 0.0;
-    for (int i = 0; i < NX; i++) s += (d[i] / sc[i]) * (d[i] / sc[i]);
-    s = sqrt(s / NX);
+    for (int i = 0; i < NX; i++) {
+        double v = fabs(d[i]) / w[i];
+        if (!(v <= s)) s = v; /* a NaN sticks */
+    }
     return isfinite(s) ? s : INFINITY;
 }
 
@@ -153,8 +232,47 @@ static void sd_orthonormalise(double *x)
     }
 }
 
-/* Stage abscissae c_i = sum_j a_ij: the times t + c_i h of the stages. */
-static const double SD_C[5] = {0.25, 0.75, 11.0 / 20.0, 0.5, 1.0};
+/* Predictor of stage st: its derivative k_st extrapolated in time (Lagrange) from the stage derivatives
+ * at hand, those of this step and of the previous one (k_prev, step h_k, ending where this one starts):
+ * Y = s + h g k_st.  The nodes of each stage, nearest first: */
+static const int SD_NODES[5][4] = {
+    {-5, -2, -4, 0},  /* c = 0.25: previous step's c = 1, 0.75, 0.5 */
+    {0, -5, 0, 0},    /* c = 0.75: this step's 0.25, previous 1 */
+    {1, 0, -5, 0},    /* c = 0.55: 0.75, 0.25, previous 1 */
+    {2, 1, 0, -5},    /* c = 0.5: 0.55, 0.75, 0.25, previous 1 */
+    {1, 3, 0, 0},     /* c = 1: 0.75, 0.5, 0.25 */
+};
+static const int SD_N_NODES[5] = {3, 2, 3, 4, 3};
+
+static void sd_predict(const fp_work *w, int st, double h, double (*k)[NX], const double *s, double *Y)
+{
+    const double *node[4];
+    double t[4], l[4];
+    int n = 0, n_prev = 0;
+    /* a previous step much shorter than this one gives its end value only (no extrapolation over it) */
+    const int max_prev = !w->have_k ? 0 : w->h_k >= 0.2 * h ? 4 : 1;
+    for (int a = 0; a < SD_N_NODES[st]; a++) {
+        int j = SD_NODES[st][a];
+        if (j >= 0) {
+            t[n] = SD_C[j] * h, node[n++] = k[j];
+        } else if (n_prev < max_prev) {
+            t[n] = (SD_C[-j - 1] - 1.0) * w->h_k, node[n++] = w->k_prev[-j - 1];
+            n_prev++;
+        }
+    }
+    const double tq = SD_C[st] * h;
+    for (int a = 0; a < n; a++) {
+        double c = 1.0;
+        for (int b = 0; b < n; b++)
+            if (b != a) c *= (tq - t[b]) / (t[a] - t[b]);
+        l[a] = h * SD_G * c;
+    }
+    for (int i = 0; i < NX; i++) {
+        double y = s[i];
+        for (int a = 0; a < n; a++) y += l[a] * node[a][i];
+        Y[i] = y;
+    }
+}
 
 /* One step of size h from (x, quad) with the inputs u0 at its start and their
  * derivative du (NULL: held).  Returns 1 accepted, 0 rejected (h_new says how
@@ -162,15 +280,14 @@ static const double SD_C[5] = {0.25, 0.75, 11.0 / 20.0, 0.5, 1.0};
 static int sd_step(const fp_params *p, fp_work *w, const double *x, const double *quad, const double *u0,
                    const double *du, double h, double *x_new, double *quad_new, double *h_new)
 {
-    static const double uround = 2.2e-16;
-    const double rtol = p->rtol, atol = p->atol;
-    const double fnewt = fmax(10.0 * uround / rtol, fmin(0.03, sqrt(rtol)));
-    double k[5][NX], kq[5][NQUAD], sc[NX], s[NX], Y[NX], f[NX], d[NX], u[NU];
+    double k[5][NX], kq[5][NQUAD], w_err[NX], w_newton[NX], s[NX], Y[NX], f[NX], d[NX], u[NU];
     aux_r aux;
     double theta_max = 0.0;
 
-    if (w->h_lu != h && sd_factor(w, h) != 0) return -1;
-    for (int i = 0; i < NX; i++) sc[i] = atol + rtol * fabs(x[i]);
+    /* the factorisation of a step size within 0.1 % is kept (a host's t_next - t varies in the last bits):
+     * simplified Newton with it converges as fast, to the same stage values */
+    if (!(fabs(h - w->h_lu) <= 1e-3 * h) && sd_factor(w, h) != 0) return -1;
+    sd_weights(p, x, NULL, w_err, w_newton);
 
     for (int st = 0; st < 5; st++) {
         for (int i = 0; i < NU; i++) u[i] = du ? u0[i] + du[i] * SD_C[st] * h : u0[i];
@@ -178,30 +295,27 @@ static int sd_step(const fp_params *p, fp_work *w, const double *x, const double
             double acc = 0.0;
             for (int j = 0; j < st; j++) acc += SD_A[st][j] * k[j][i];
             s[i] = x[i] + h * acc;
-            const double kp = w->have_k ? w->k_prev[st][i] : (st > 0 ? k[st - 1][i] : 0.0);
-            Y[i] = s[i] + h * SD_G * kp;
         }
+        sd_predict(w, st, h, k, s, Y);
         /* first-iteration rate: the last one seen, but never trusted below 1e-2 */
-        double dn_old = 0.0, eta = pow(fmax(w->eta, 1e-2), 0.8);
+        double dn_old = 0.0, eta = pow(w->eta > 1e-2 ? w->eta : 1e-2, 0.8);
         int converged = 0;
-        for (int it = 0; it < 8; it++) {
+        for (int it = 0; it < SD_MAX_NEWTON; it++) {
             finger_rhs_r(p, Y, u, f, kq[st], &aux);
             w->n_rhs++;
+            w->n_newton++;
             for (int i = 0; i < NX; i++) d[i] = s[i] + h * SD_G * f[i] - Y[i];
             sd_solve(w, d);
             for (int i = 0; i < NX; i++) Y[i] += d[i];
-            double dn = sd_norm(d, sc);
-#ifdef FP_DEBUG
-            fprintf(stderr, "h=%g st=%d it=%d dn=%g eta=%g\n", h, st, it, dn, eta);
-#endif
+            double dn = sd_norm(d, w_newton);
             if (!isfinite(dn)) return -1;
             if (it > 0) {
                 double theta = dn / dn_old;
                 if (theta >= 0.99) return -1;
-                theta_max = fmax(theta_max, theta);
+                theta_max = theta > theta_max ? theta : theta_max;
                 eta = theta / (1.0 - theta);
             }
-            if (eta * dn <= fnewt || dn == 0.0) {
+            if (eta * dn <= 1.0 || dn == 0.0) {
                 converged = 1;
                 break;
             }
@@ -217,17 +331,17 @@ static int sd_step(const fp_params *p, fp_work *w, const double *x, const double
         double e = 0.0;
         for (int st = 0; st < 5; st++) e += SD_E[st] * k[st][i];
         d[i] = h * e;
-        sc[i] = atol + rtol * fmax(fabs(x[i]), fabs(Y[i]));
     }
     sd_solve(w, d);
-    double err = sd_norm(d, sc);
-    double fac = 0.9 * pow(fmax(err, 1e-10), -0.25);
+    sd_weights(p, x, Y, w_err, w_newton);
+    double err = sd_norm(d, w_err);
+    double fac = 0.9 * pow(err > 1e-10 ? err : 1e-10, -0.25);
     if (err > 1.0) {
-        *h_new = h * fmax(0.2, fmin(1.0, fac));
+        *h_new = h * (fac < 0.2 ? 0.2 : fac > 1.0 ? 1.0 : fac);
         w->n_reject++;
         return 0;
     }
-    *h_new = h * fmax(0.2, fmin(4.0, fac));
+    *h_new = h * (fac < 0.2 ? 0.2 : fac > 4.0 ? 4.0 : fac);
     memcpy(x_new, Y, sizeof Y);
     sd_orthonormalise(x_new);
     for (int q = 0; q < NQUAD; q++) {
@@ -236,8 +350,9 @@ static int sd_step(const fp_params *p, fp_work *w, const double *x, const double
         quad_new[q] = quad[q] + h * acc;
     }
     memcpy(w->k_prev, k, sizeof k);
+    w->h_k = h;
     w->have_k = 1;
-    if (theta_max > 0.1) w->jac_stale = 1;
+    if (theta_max > SD_THETA_JAC) w->jac_stale = 1;
     w->n_steps++;
     return 1;
 }
@@ -247,31 +362,33 @@ EXPORT void fp_reset_work(fp_work *w) { memset(w, 0, sizeof *w); }
 /* What fp_advance needs to undo a refused communication step: everything of
  * the work but its matrices, which sd_rebuild recomputes from x_jac, u_jac, h_lu. */
 typedef struct {
-    double h, h_lu, eta, k_prev[5][NX], x_jac[NX], u_jac[NU];
+    double h, h_lu, eta, h_k, k_prev[5][NX], x_jac[NX], u_jac[NU];
     int have_jac, jac_stale, have_k;
-    long n_steps, n_reject, n_newton_fail, n_jac, n_lu, n_rhs;
+    long n_steps, n_reject, n_newton_fail, n_jac, n_lu, n_rhs, n_newton;
 } sd_carried;
 
 static void sd_save(const fp_work *w, sd_carried *c)
 {
     c->h = w->h, c->h_lu = w->h_lu, c->eta = w->eta;
+    c->h_k = w->h_k;
     memcpy(c->k_prev, w->k_prev, sizeof c->k_prev);
     memcpy(c->x_jac, w->x_jac, sizeof c->x_jac);
     memcpy(c->u_jac, w->u_jac, sizeof c->u_jac);
     c->have_jac = w->have_jac, c->jac_stale = w->jac_stale, c->have_k = w->have_k;
     c->n_steps = w->n_steps, c->n_reject = w->n_reject, c->n_newton_fail = w->n_newton_fail;
-    c->n_jac = w->n_jac, c->n_lu = w->n_lu, c->n_rhs = w->n_rhs;
+    c->n_jac = w->n_jac, c->n_lu = w->n_lu, c->n_rhs = w->n_rhs, c->n_newton = w->n_newton;
 }
 
 static void sd_load(fp_work *w, const sd_carried *c)
 {
     w->h = c->h, w->h_lu = c->h_lu, w->eta = c->eta;
+    w->h_k = c->h_k;
     memcpy(w->k_prev, c->k_prev, sizeof c->k_prev);
     memcpy(w->x_jac, c->x_jac, sizeof c->x_jac);
     memcpy(w->u_jac, c->u_jac, sizeof c->u_jac);
     w->have_jac = c->have_jac, w->jac_stale = c->jac_stale, w->have_k = c->have_k;
     w->n_steps = c->n_steps, w->n_reject = c->n_reject, w->n_newton_fail = c->n_newton_fail;
-    w->n_jac = c->n_jac, w->n_lu = c->n_lu, w->n_rhs = c->n_rhs;
+    w->n_jac = c->n_jac, w->n_lu = c->n_lu, w->n_rhs = c->n_rhs, w->n_newton = c->n_newton;
 }
 
 /* Give w the carried part c and recompute its matrices from it: the Jacobian at
@@ -360,8 +477,9 @@ EXPORT int fp_max_steps(void) { return FP_MAX_STEPS; }
 
 EXPORT double fp_time_limit(void) { return FP_T_MAX; }
 
+/* steps, rejected, Newton failures, Jacobians, factorisations, rhs evaluations, Newton iterations */
 EXPORT void fp_stats(const fp_work *w, long *out)
 {
     out[0] = w->n_steps, out[1] = w->n_reject, out[2] = w->n_newton_fail;
-    out[3] = w->n_jac, out[4] = w->n_lu, out[5] = w->n_rhs;
+    out[3] = w->n_jac, out[4] = w->n_lu, out[5] = w->n_rhs, out[6] = w->n_newton;
 }
