@@ -130,7 +130,7 @@ def test_the_reference_is_converged(runs):
 
 def test_the_chaotic_cases_are_chaotic(runs):
     """What makes them exceptions: a 1e-9 rad change of an initial angle grows beyond 1e-3 deg within 5 s
-    (in the other cases it stays below 1e-4 deg; benchmarks/work_precision.py)."""
+    (in the other cases it stays below 3e-4 deg; benchmarks/work_precision.py)."""
     for name, case in CASES.items():
         if case[3]:
             assert error_deg(runs[name, 1e-10, 0.0], runs[name, 1e-10, 1e-9]) > 1e-3, name
