@@ -1,10 +1,11 @@
-"""The paper scenario from build/FingerPaper.ssp in two SSP engines, against the fmpy master.
+"""The paper scenario from build/FingerPaper.ssp in three SSP engines, against the fmpy master.
 
     python examples/co_sim/ssp_engines.py [--ssp build/FingerPaper.ssp] [--step 1e-3] [--stop 5]
 
-Runs the .ssp in fmpy's SSP support and in libcosim (libcosimpy, `pip install '.[ssp]'`),
-co-simulates the same FMUs with finger_fmu.cosim, and prints the largest
-deviation of the joint angles and fingertip position between the hosts.
+Runs the .ssp in fmpy's SSP support, in libcosim (libcosimpy) and in Ecos (ecospy; both C++ engines,
+`pip install '.[ssp]'`; Ecos needs Debian's libtbb12), co-simulates the same FMUs with
+finger_fmu.cosim, and prints the largest deviation of the joint angles and fingertip position
+between the hosts.
 """
 import argparse
 import time
@@ -32,7 +33,8 @@ def main(argv=None):
     runs = {}
     for label, fn in (("fmpy master (finger_fmu.cosim)", lambda: cosim.run(fmus, stop_time=a.stop, step_size=a.step)),
                       ("fmpy SSP support", lambda: ssp.simulate_fmpy(a.ssp, a.stop, a.step)),
-                      ("libcosim (libcosimpy)", lambda: ssp.simulate_libcosim(a.ssp, a.stop, a.step))):
+                      ("libcosim (libcosimpy)", lambda: ssp.simulate_libcosim(a.ssp, a.stop, a.step)),
+                      ("Ecos (ecospy)", lambda: ssp.simulate_ecos(a.ssp, a.stop, a.step))):
         t0 = time.perf_counter()
         runs[label] = fn()
         print(f"{label:32s} {time.perf_counter() - t0:6.2f} s wall, theta_A[1](end) = "

@@ -4,7 +4,8 @@ FingerPaper.ssp holds both FMUs, their connections TorqueProfile.tau[i] ->
 Finger.tau_A[i], every output of the finger as a connector (so that an SSP
 engine records it), the paper's parameter values bound to each component
 (inline ssv:ParameterSet) and the default experiment (0-5 s).  It runs in
-fmpy's SSP support (simulate_fmpy) and in libcosim (simulate_libcosim).
+fmpy's SSP support (simulate_fmpy), in libcosim (simulate_libcosim) and in
+Ecos (simulate_ecos).
 """
 from __future__ import annotations
 
@@ -171,3 +172,54 @@ def simulate_libcosim(ssp: Path, stop_time=5.0, step_size=1e-3, component="Finge
         columns[name] = values
     return _as_result(times, columns)
 
+
+def simulate_ecos(ssp: Path, stop_time=5.0, step_size=1e-3, component="Finger") -> np.ndarray:
+    """Run the .ssp in Ecos (ecospy, the 'ssp' extra: a C++ engine with its own binaries; on Debian it needs
+    libtbb12); returns time and the Real connectors of `component`, read after initialization and after
+    every step (Ecos's time is the sum of its steps).
+
+    Ecos applies one parameter set, named at initialization, and the SSP has one per component: the
+    SSP's bindings are set here before initialization instead.  Ecos 0.7 leaves the SSP it unpacks in
+    the temporary directory ($TMPDIR): it gets one of its own here, removed afterwards.
+    """
+    import os
+    import tempfile
+
+    from ecospy import EcosLib, EcosSimulation
+
+    with zipfile.ZipFile(ssp) as z:
+        root = ET.fromstring(z.read("SystemStructure.ssd"))
+    setters = {"Real": ("set_real", float), "Integer": ("set_integer", int),
+               "Boolean": ("set_bool", lambda v: v in ("true", "1")), "String": ("set_string", str)}
+    EcosLib.set_log_level("warn")
+    with tempfile.TemporaryDirectory(prefix="ecos_") as scratch:
+        tmpdir = os.environ.get("TMPDIR")
+        os.environ["TMPDIR"] = scratch
+        try:
+            sim = EcosSimulation(step_size=step_size, ssp_path=str(Path(ssp).resolve()))
+        finally:
+            if tmpdir is None:
+                del os.environ["TMPDIR"]
+            else:
+                os.environ["TMPDIR"] = tmpdir
+        try:
+            names = []
+            for comp in root.iter(_q(SSD, "Component")):
+                if comp.get("name") == component:
+                    names = [c.get("name") for c in comp.iter(_q(SSD, "Connector"))
+                             if c.find(_q(SSC, "Real")) is not None]
+                for p in comp.iter(_q(SSV, "Parameter")):
+                    value = next(iter(p))
+                    setter, convert = setters[value.tag.split("}")[1]]
+                    getattr(sim, setter)(f"{comp.get('name')}::{p.get('name')}", convert(value.get("value")))
+            if not sim.init():
+                raise RuntimeError(f"Ecos could not initialize {ssp}: {EcosLib.get_last_error()}")
+            ids = [f"{component}::{n}" for n in names]
+            rows = [[sim.get_time()] + [sim.get_real(i) for i in ids]]
+            for _ in range(int(round(stop_time / step_size))):
+                rows.append([sim.step()] + [sim.get_real(i) for i in ids])
+            sim.terminate()
+        finally:
+            sim.free()
+    rows = np.array(rows)
+    return _as_result(rows[:, 0], {n: rows[:, 1 + i] for i, n in enumerate(names)})
