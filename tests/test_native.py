@@ -567,7 +567,7 @@ def test_wrong_calls_are_errors_with_a_message_never_a_crash(native):
     assert "not allowed in state instantiated" in host.messages[-1][1]
     assert lib.fmi2ExitInitializationMode(c) == ERROR
     slave.enterInitializationMode()
-    for vr in (279, 2**31, 2**32 - 1):
+    for vr in (283, 2**31, 2**32 - 1):  # 283: one past the last output
         assert lib.fmi2GetReal(c, (ctypes.c_uint * 1)(vr), 1, (ctypes.c_double * 1)()) == ERROR
         assert f"value reference {vr} is not a variable of Finger" in host.messages[-1][1]
     assert lib.fmi2GetReal(c, (ctypes.c_uint * 1)(84), 1, (ctypes.c_double * 1)()) == ERROR  # like[1]: Boolean

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Finger" guid="{444c877b-1d21-5c4c-bb6c-9603eda6d4dc}" generationTool="finger-fmu 0.1.0 (native C)" variableNamingConvention="structured" description="Three-joint prosthetic finger actuated by the remaining natural finger through string-tube (Bowden cable) mechanisms: multibond graph of two 3-link chains with compliant joints" author="finger-fmu" license="MIT" version="0.1.0">
+<fmiModelDescription fmiVersion="2.0" modelName="Finger" guid="{cd9a7625-332f-580d-a3be-dc8f49a27e9f}" generationTool="finger-fmu 0.1.0 (native C)" variableNamingConvention="structured" description="Three-joint prosthetic finger actuated by the remaining natural finger through string-tube (Bowden cable) mechanisms: multibond graph of two 3-link chains with compliant joints" author="finger-fmu" license="MIT" version="0.1.0">
   <CoSimulation needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="Finger" canNotUseMemoryManagementFunctions="true">
     <SourceFiles>
       <File name="fmi2_layer.c" />
@@ -908,6 +908,18 @@
     <ScalarVariable name="E_diss" valueReference="278" description="energy dissipated since the start, integral of P_diss" causality="output" variability="continuous">
       <Real unit="J" />
     </ScalarVariable>
+    <ScalarVariable name="n_steps" valueReference="279" description="integrator: internal steps accepted since the start (what a setting costs)" causality="output" variability="continuous">
+      <Real unit="1" />
+    </ScalarVariable>
+    <ScalarVariable name="n_rejected" valueReference="280" description="integrator: internal steps rejected by its error control since the start" causality="output" variability="continuous">
+      <Real unit="1" />
+    </ScalarVariable>
+    <ScalarVariable name="n_newton" valueReference="281" description="integrator: Newton iterations since the start (one right-hand side evaluation and one linear solve each)" causality="output" variability="continuous">
+      <Real unit="1" />
+    </ScalarVariable>
+    <ScalarVariable name="n_jacobians" valueReference="282" description="integrator: Jacobian evaluations since the start (114 complex-step right-hand sides each)" causality="output" variability="continuous">
+      <Real unit="1" />
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -1061,6 +1073,10 @@
       <Unknown index="277" />
       <Unknown index="278" />
       <Unknown index="279" />
+      <Unknown index="280" />
+      <Unknown index="281" />
+      <Unknown index="282" />
+      <Unknown index="283" />
     </Outputs>
     <InitialUnknowns>
       <Unknown index="106" />
@@ -1231,6 +1247,10 @@
       <Unknown index="277" />
       <Unknown index="278" />
       <Unknown index="279" />
+      <Unknown index="280" />
+      <Unknown index="281" />
+      <Unknown index="282" />
+      <Unknown index="283" />
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

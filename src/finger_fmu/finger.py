@@ -70,6 +70,12 @@ OUTPUTS: tuple = (
                 "gravitational potential -sum m g.r_C"),
     OutputBlock("W_in", (), "J", "work put in since the start, integral of P_in"),
     OutputBlock("E_diss", (), "J", "energy dissipated since the start, integral of P_diss"),
+    OutputBlock("n_steps", (), "1", "integrator: internal steps accepted since the start (what a setting costs)"),
+    OutputBlock("n_rejected", (), "1", "integrator: internal steps rejected by its error control since the start"),
+    OutputBlock("n_newton", (), "1", "integrator: Newton iterations since the start (one right-hand side "
+                "evaluation and one linear solve each)"),
+    OutputBlock("n_jacobians", (), "1", "integrator: Jacobian evaluations since the start (114 complex-step "
+                "right-hand sides each)"),
 )
 assert sum(int(np.prod(b.shape)) for b in OUTPUTS) == N_OUT
 
@@ -172,7 +178,7 @@ class FingerPair:
 
     def update_outputs(self) -> None:
         """Recompute self.out (after changing the inputs or the state by hand)."""
-        LIB.fp_outputs(self._p, self._ptr[0], self._ptr[1], self._ptr[2], self._ptr[4])
+        LIB.fp_outputs(self._p, self._ptr[3], self._ptr[0], self._ptr[1], self._ptr[2], self._ptr[4])
 
     def output(self, name: str) -> np.ndarray:
         """One output block, shaped as declared in OUTPUTS (a copy)."""

@@ -16,7 +16,7 @@ NV = NB * 6
 NX = NQ + NV
 NQUAD = 2
 NU = 6
-N_OUT = 150
+N_OUT = 154
 
 # finger_types.h layout of the state vector
 X_R = [12 * b for b in range(NB)]
@@ -68,7 +68,7 @@ def _load() -> ctypes.CDLL:
     lib.fp_initial_state.argtypes = [P, P]
     lib.fp_rhs.argtypes = [P, P, P, P, P]
     lib.fp_jacobian.argtypes = [P, P, P, P]
-    lib.fp_outputs.argtypes = [P, P, P, P, P]
+    lib.fp_outputs.argtypes = [P, P, P, P, P, P]
     lib.fp_reset_work.argtypes = [P]
     lib.fp_advance.argtypes = [P, P, P, P, _d, _d, P, P, P]
     lib.fp_advance.restype = ctypes.c_int

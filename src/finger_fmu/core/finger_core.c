@@ -47,7 +47,7 @@
 #include "exit_guard.h"
 #endif
 
-#define N_OUT 150
+#define N_OUT 154
 
 EXPORT int fp_sizes(int *out)
 {
@@ -130,8 +130,9 @@ static void axis_angle(const double *R, double *out)
     out[3] = 2.0 * atan2(n, q[0]);
 }
 
-/* All FMU outputs, in the order of finger_fmu.variables.OUTPUTS. */
-EXPORT void fp_outputs(const fp_params *p, const double *x, const double *quad, const double *u, double *out)
+/* All FMU outputs, in the order of finger_fmu.finger.OUTPUTS; the integrator statistics from w (0 if NULL). */
+EXPORT void fp_outputs(const fp_params *p, const fp_work *w, const double *x, const double *quad, const double *u,
+                       double *out)
 {
     double xd[NX], qd[NQUAD];
     aux_r aux;
@@ -166,6 +167,10 @@ EXPORT void fp_outputs(const fp_params *p, const double *x, const double *quad, 
     *o++ = aux.E_stored;
     *o++ = quad[0];
     *o++ = quad[1];
+    *o++ = w ? (double)w->n_steps : 0.0;
+    *o++ = w ? (double)w->n_reject : 0.0;
+    *o++ = w ? (double)w->n_newton : 0.0;
+    *o++ = w ? (double)w->n_jac : 0.0;
 }
 
 #ifdef FINGER_CORE_PYINIT

@@ -407,7 +407,8 @@ static int sd_rebuild(const fp_params *p, fp_work *w, const sd_carried *c, int j
  * u + du (tau - t) (du NULL: u held) and write the outputs at t + H into out
  * (if not NULL).  On failure x, quad, out and the whole integrator work (step
  * size, predictor, Jacobian, factors, counters) are left as they were. */
-EXPORT void fp_outputs(const fp_params *p, const double *x, const double *quad, const double *u, double *out);
+EXPORT void fp_outputs(const fp_params *p, const fp_work *w, const double *x, const double *quad, const double *u,
+                       double *out);
 
 EXPORT int fp_advance(const fp_params *p, fp_work *w, double *x, double *quad, double t, double H,
                       const double *u, const double *du, double *out)
@@ -468,7 +469,7 @@ EXPORT int fp_advance(const fp_params *p, fp_work *w, double *x, double *quad, d
     memcpy(quad, qa, sizeof qa);
     if (out) {
         for (int i = 0; i < NU; i++) ua[i] = du ? u[i] + du[i] * H : u[i];
-        fp_outputs(p, x, quad, ua, out);
+        fp_outputs(p, w, x, quad, ua, out);
     }
     return FP_OK;
 }

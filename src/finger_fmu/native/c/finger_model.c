@@ -157,7 +157,7 @@ static void fn_restart(fn_model *m)
 
 static void fn_update_outputs(fn_model *m)
 {
-    fp_outputs(&m->p, m->x, m->quad, m->u, m->out);
+    fp_outputs(&m->p, &m->w, m->x, m->quad, m->u, m->out);
     m->out_stale = 0;
 }
 
