@@ -3,8 +3,8 @@ item 3): the paper scenario gives the model's result.
 
 The host is tests/c_host/win_host.c, built from the same source with x86_64-w64-mingw32-gcc (LoadLibrary on
 binaries/win64/<id>.dll, run under wine) and with cc (dlopen on binaries/linux64/<id>.so, the reference).
-One wine prefix per session, initialized once, with a persistent wineserver: after the ~10 s of wineboot
-each run of the host costs about 0.4 s.
+One wine prefix per session, initialized once, with a wineserver kept between the runs: after the ~10 s of
+wineboot each run of the host costs well under a second.
 
 What agreement to expect.  The DLL's math (sin, cos, sqrt, ... statically linked from mingw-w64's libm, the
 DLL imports only KERNEL32 and msvcrt) differs from glibc's in the last bits:
@@ -77,14 +77,14 @@ def wine_env(tmp_path_factory):
     log = prefix.parent / f"{prefix.name}.log"
     boot = run_logged([WINE, "wineboot", "--init"], env, log, timeout=600)
     assert boot.returncode == 0, f"wineboot failed in {prefix}: {log.read_text()[-2000:]}"
-    server = subprocess.Popen([WINESERVER, "--persistent"], env=env, stdin=subprocess.DEVNULL,
-                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    subprocess.run([WINESERVER, "--wait"], env=env, timeout=600)  # wineboot's processes are done
+    subprocess.run([WINESERVER, "--wait"], env=env, timeout=300)  # wineboot's server and services are gone
+    # a server for the runs of the host, kept 60 s after its last client (so gone even without the teardown)
+    subprocess.run([WINESERVER, "--persistent=60"], env=env, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
+                   stderr=subprocess.DEVNULL, timeout=60)
     try:
         yield env
     finally:
         subprocess.run([WINESERVER, "--kill"], env=env, timeout=60)  # this prefix's server only
-        server.wait(timeout=60)
         shutil.rmtree(prefix, ignore_errors=True)  # ~700 MB
 
 
