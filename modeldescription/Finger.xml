@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Finger" guid="{2f7a36d4-dd8b-5757-a98a-d3c248e4c4ca}" generationTool="finger-fmu 0.1.0 (PythonFMU)" variableNamingConvention="structured" description="Three-joint prosthetic finger actuated by the remaining natural finger through string-tube (Bowden cable) mechanisms: multibond graph of two 3-link chains with compliant joints" author="finger-fmu" license="MIT" version="0.1.0">
+<fmiModelDescription fmiVersion="2.0" modelName="Finger" guid="{d8aaba09-4d3e-5659-afd9-1cabfed0709e}" generationTool="finger-fmu 0.1.0 (PythonFMU)" variableNamingConvention="structured" description="Three-joint prosthetic finger actuated by the remaining natural finger through string-tube (Bowden cable) mechanisms: multibond graph of two 3-link chains with compliant joints" author="finger-fmu" license="MIT" version="0.1.0">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="Finger" canNotUseMemoryManagementFunctions="true" />
   <UnitDefinitions>
     <Unit name="1">
@@ -327,7 +327,7 @@
       <Boolean start="false" />
     </ScalarVariable>
     <ScalarVariable name="theta0_A[1]" valueReference="87" description="initial angle of active joint i, relative to the previous link (joint 1: to the base x axis); the strings are at rest length here" causality="parameter" variability="fixed">
-      <Real start="1.047197551196598" unit="rad" />
+      <Real start="1.0471975511965976" unit="rad" />
     </ScalarVariable>
     <ScalarVariable name="theta0_A[2]" valueReference="88" description="initial angle of active joint i, relative to the previous link (joint 1: to the base x axis); the strings are at rest length here" causality="parameter" variability="fixed">
       <Real start="0.5235987755982988" unit="rad" />
@@ -336,7 +336,7 @@
       <Real start="0.5235987755982988" unit="rad" />
     </ScalarVariable>
     <ScalarVariable name="theta0_P[1]" valueReference="90" description="initial angle of passive joint i, relative to the previous link (joint 1: to the base x axis); the strings are at rest length here" causality="parameter" variability="fixed">
-      <Real start="-1.047197551196598" unit="rad" />
+      <Real start="-1.0471975511965976" unit="rad" />
     </ScalarVariable>
     <ScalarVariable name="theta0_P[2]" valueReference="91" description="initial angle of passive joint i, relative to the previous link (joint 1: to the base x axis); the strings are at rest length here" causality="parameter" variability="fixed">
       <Real start="-0.5235987755982988" unit="rad" />

@@ -42,5 +42,20 @@ def test_paper_defaults_are_the_start_values():
     start = {sv.get("name"): next(iter(sv)).get("start") for sv in root.find("ModelVariables")}
     assert float(start["M_A[3]"]) == 0.0281 and float(start["K_t_P[2]"]) == 1e4
     assert float(start["K_S[1,2]"]) == 1e4 and float(start["r_pulley_A[3,2]"]) == 0.005
-    assert float(start["theta0_P[1]"]) == pytest.approx(-1.0471975511965976)
+    assert float(start["theta0_P[1]"]) == -1.0471975511965976  # -pi/3 exactly
     assert start["like[1]"] == "false" and float(start["tau_A[1]"]) == 0.0
+
+
+def test_every_start_value_reads_back_as_the_models_own_number():
+    """pythonfmu writes 16 digits; pi/3 needs 17: a host applying the declared starts must start where the model
+    does, bit for bit."""
+    from finger_fmu.params import PARAMETERS, FingerParams, element_names
+
+    for path in (ROOT / "modeldescription" / "Finger.xml", ROOT / "modeldescription" / "native" / "Finger.xml"):
+        root = ET.parse(path).getroot()
+        start = {sv.get("name"): next(iter(sv)).get("start") for sv in root.find("ModelVariables")}
+        names = [n for spec in PARAMETERS for n in element_names(spec)]
+        for name, value in zip(names, FingerParams().vector()):
+            declared = start[name]
+            assert (declared == "true") == bool(value) if declared in ("true", "false") else \
+                float(declared) == value, (path.name, name, declared, value)

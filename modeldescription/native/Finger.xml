@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Finger" guid="{cd9a7625-332f-580d-a3be-dc8f49a27e9f}" generationTool="finger-fmu 0.1.0 (native C)" variableNamingConvention="structured" description="Three-joint prosthetic finger actuated by the remaining natural finger through string-tube (Bowden cable) mechanisms: multibond graph of two 3-link chains with compliant joints" author="finger-fmu" license="MIT" version="0.1.0">
+<fmiModelDescription fmiVersion="2.0" modelName="Finger" guid="{73886f0c-fbaf-5b64-9593-7f0cf45546b4}" generationTool="finger-fmu 0.1.0 (native C)" variableNamingConvention="structured" description="Three-joint prosthetic finger actuated by the remaining natural finger through string-tube (Bowden cable) mechanisms: multibond graph of two 3-link chains with compliant joints" author="finger-fmu" license="MIT" version="0.1.0">
   <CoSimulation needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="Finger" canNotUseMemoryManagementFunctions="true">
     <SourceFiles>
       <File name="fmi2_layer.c" />
@@ -333,7 +333,7 @@
       <Boolean start="false" />
     </ScalarVariable>
     <ScalarVariable name="theta0_A[1]" valueReference="87" description="initial angle of active joint i, relative to the previous link (joint 1: to the base x axis); the strings are at rest length here" causality="parameter" variability="fixed">
-      <Real start="1.047197551196598" unit="rad" />
+      <Real start="1.0471975511965976" unit="rad" />
     </ScalarVariable>
     <ScalarVariable name="theta0_A[2]" valueReference="88" description="initial angle of active joint i, relative to the previous link (joint 1: to the base x axis); the strings are at rest length here" causality="parameter" variability="fixed">
       <Real start="0.5235987755982988" unit="rad" />
@@ -342,7 +342,7 @@
       <Real start="0.5235987755982988" unit="rad" />
     </ScalarVariable>
     <ScalarVariable name="theta0_P[1]" valueReference="90" description="initial angle of passive joint i, relative to the previous link (joint 1: to the base x axis); the strings are at rest length here" causality="parameter" variability="fixed">
-      <Real start="-1.047197551196598" unit="rad" />
+      <Real start="-1.0471975511965976" unit="rad" />
     </ScalarVariable>
     <ScalarVariable name="theta0_P[2]" valueReference="91" description="initial angle of passive joint i, relative to the previous link (joint 1: to the base x axis); the strings are at rest length here" causality="parameter" variability="fixed">
       <Real start="-0.5235987755982988" unit="rad" />

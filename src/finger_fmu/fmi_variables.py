@@ -25,8 +25,12 @@ class UnitReal(Real):
 
     def to_xml(self):
         node = super().to_xml()
+        real = node.find("Real")
         if self.unit:
-            node.find("Real").set("unit", self.unit)
+            real.set("unit", self.unit)
+        if self.start is not None:  # pythonfmu writes 16 digits: pi/3 needs 17 to read back as itself
+            value = float(self.start)
+            real.set("start", f"{value:.16g}" if float(f"{value:.16g}") == value else f"{value:.17g}")
         return node
 
 
