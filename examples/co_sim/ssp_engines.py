@@ -4,8 +4,9 @@
 
 Runs the .ssp in fmpy's SSP support, in libcosim (libcosimpy) and in Ecos (ecospy; both C++ engines,
 `pip install '.[ssp]'`; Ecos needs Debian's libtbb12), co-simulates the same FMUs with
-finger_fmu.cosim, and prints the largest deviation of the joint angles and fingertip position
-between the hosts.
+finger_fmu.cosim (with the inputs held over each step, as the SSP engines hold them; the native FMUs
+could take derivatives, see step_study.py), and prints the largest deviation of the joint angles and
+fingertip position between the hosts.  --ssp build/native/FingerPaper.ssp runs the native build.
 """
 import argparse
 import time
@@ -31,10 +32,13 @@ def main(argv=None):
     a = ap.parse_args(argv)
     fmus = {n: a.ssp.parent / f"{n}.fmu" for n in ("TorqueProfile", "Finger")}
     runs = {}
-    for label, fn in (("fmpy master (finger_fmu.cosim)", lambda: cosim.run(fmus, stop_time=a.stop, step_size=a.step)),
-                      ("fmpy SSP support", lambda: ssp.simulate_fmpy(a.ssp, a.stop, a.step)),
-                      ("libcosim (libcosimpy)", lambda: ssp.simulate_libcosim(a.ssp, a.stop, a.step)),
-                      ("Ecos (ecospy)", lambda: ssp.simulate_ecos(a.ssp, a.stop, a.step))):
+    engines = {
+        "fmpy master (finger_fmu.cosim)": lambda: cosim.run(fmus, stop_time=a.stop, step_size=a.step, derivatives=False),
+        "fmpy SSP support": lambda: ssp.simulate_fmpy(a.ssp, a.stop, a.step),
+        "libcosim (libcosimpy)": lambda: ssp.simulate_libcosim(a.ssp, a.stop, a.step),
+        "Ecos (ecospy)": lambda: ssp.simulate_ecos(a.ssp, a.stop, a.step),
+    }
+    for label, fn in engines.items():
         t0 = time.perf_counter()
         runs[label] = fn()
         print(f"{label:32s} {time.perf_counter() - t0:6.2f} s wall, theta_A[1](end) = "
