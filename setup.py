@@ -1,4 +1,5 @@
-"""Builds the compiled finger core; all metadata is in pyproject.toml."""
+"""Builds the compiled libraries (the finger core, the pythonfmu exit guard), each an extension module
+loaded with ctypes; all metadata is in pyproject.toml."""
 from pathlib import Path
 
 from setuptools import Extension, setup
@@ -14,6 +15,12 @@ setup(
             define_macros=[("FINGER_CORE_PYINIT", "1")],
             extra_compile_args=["-O3", "-std=c99"],  # -O3: vectorised solves; no fast-math, results stay IEEE
             libraries=["m"],
-        )
+        ),
+        Extension(  # what both pythonfmu FMUs carry against pythonfmu 0.7.0's exit crash (exit_guard.py)
+            "finger_fmu._exit_guard",
+            sources=["src/finger_fmu/exit_guard.c"],
+            define_macros=[("FP_GUARD_PYINIT", "1")],
+            extra_compile_args=["-O2", "-std=c99"],
+        ),
     ]
 )

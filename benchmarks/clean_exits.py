@@ -5,7 +5,7 @@
 Kinds: `fmpy simulate build/Finger.fmu` with the paper's input file; a Python script that
 instantiates three fingers and a torque profile, runs and frees them; the C host of
 tests/c_host with LD_PRELOAD of libpython.  --without-guard runs copies of the FMUs without
-resources/exit_guard.json, to show what the guard (src/finger_fmu/core/exit_guard.h) prevents.
+resources/exit_guard.json, to show what the guard (src/finger_fmu/exit_guard.c) prevents.
 """
 import argparse
 import collections

@@ -1,9 +1,11 @@
-"""Guard the host process against the exit crash of the pythonfmu 0.7.0 binary (see core/exit_guard.h).
+"""Guard the host process against the exit crash of the pythonfmu 0.7.0 binary (see exit_guard.c).
 
 At build time `locate()` reads the ELF symbol table of the binary for the offsets of the static
 `(anonymous namespace)::pyState` and of an exported anchor; the FMU carries them in
 resources/exit_guard.json.  Every FMU instance calls `install(resources)`, which finds the
-loaded library, computes the address and hands it to the compiled core once per library.
+loaded library, computes the address and hands it to the guard library (_exit_guard, compiled from
+exit_guard.c beside this file; it needs nothing but the C runtime) once per library.  Both pythonfmu
+FMUs carry it; neither needs the other's compiled model for it.
 """
 from __future__ import annotations
 
@@ -13,12 +15,24 @@ import os
 import struct
 from pathlib import Path
 
-from .core import LIB
-
 GUARD_FILE = "exit_guard.json"
 TARGET = "_ZN12_GLOBAL__N_17pyStateE"  # (anonymous namespace)::pyState
 ANCHOR = "fmi2Instantiate"
 _installed: set = set()
+
+
+def _load() -> ctypes.CDLL:
+    here = Path(__file__).parent
+    candidates = sorted(p for ext in ("so", "pyd", "dylib") for p in here.glob(f"_exit_guard*.{ext}"))
+    if not candidates:
+        raise ImportError(f"the compiled exit guard (_exit_guard.*) is missing in {here}; reinstall finger-fmu")
+    lib = ctypes.CDLL(str(candidates[0]))
+    lib.fp_guard_at_exit.argtypes = [ctypes.c_void_p]
+    lib.fp_guard_at_exit.restype = ctypes.c_int
+    return lib
+
+
+LIB = _load()
 
 
 def elf_symbols(path: Path, names) -> dict:

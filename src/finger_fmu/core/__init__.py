@@ -82,7 +82,6 @@ def _load() -> ctypes.CDLL:
     lib.fp_work_rebuild.restype = ctypes.c_int
     lib.fp_stats.argtypes = [P, P]
     lib.fp_time_limit.restype = _d
-    lib.fp_guard_at_exit.argtypes = [P]
     sizes = np.zeros(6, dtype=np.intc)
     lib.fp_sizes(sizes.ctypes.data)
     expected = (NX, NQUAD, NU, ctypes.sizeof(FpParams), None, N_OUT)

@@ -43,9 +43,6 @@
 
 #include "sdirk4.h"
 #include "fp_state.h"
-#ifndef FP_NO_EXIT_GUARD /* the pythonfmu binding only */
-#include "exit_guard.h"
-#endif
 
 #define N_OUT 154
 

@@ -11,7 +11,6 @@
  */
 #include "fl_text.h" /* first: it selects mingw's C99 stdio */
 
-#define FP_NO_EXIT_GUARD /* the exit guard is for pythonfmu's binary only */
 #include "core/finger_core.c"
 
 #include <math.h>

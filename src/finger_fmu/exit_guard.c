@@ -1,6 +1,8 @@
-/* Exit guard for the pythonfmu 0.7.0 binary that carries each FMU.
+/* Exit guard for the pythonfmu 0.7.0 binary that carries each pythonfmu FMU (Finger, TorqueProfile):
+ * a library of its own, so that neither model's compiled code carries it and each pythonfmu FMU
+ * vendors only this (finger_fmu._exit_guard, loaded by exit_guard.py with ctypes).
  *
- * That library keeps its interpreter state in a static std::shared_ptr<PyState>.  At process exit
+ * That binary keeps its interpreter state in a static std::shared_ptr<PyState>.  At process exit
  * the C++ runtime destroys the static first (an exit handler) and then the library's destructor
  * hook assigns nullptr to the destroyed shared_ptr, releasing freed memory again: a use-after-free
  * that corrupts the heap (abort, status 134, in a later free()).  The guard zeroes the static
@@ -8,7 +10,17 @@
  * static's destructor: both then see an empty pointer and do nothing.  The PyState is left to the
  * operating system with the rest of the process; the interpreter is not finalised at exit.
  */
+#ifdef FP_GUARD_PYINIT
+#include <Python.h> /* first, as Python asks; only for the module stub at the end */
+#endif
 #include <stdlib.h>
+#include <string.h>
+
+#if defined(_WIN32)
+#define EXPORT __declspec(dllexport)
+#else
+#define EXPORT __attribute__((visibility("default")))
+#endif
 
 #define FP_MAX_GUARDS 32
 static void *fp_guarded[FP_MAX_GUARDS];
@@ -29,3 +41,10 @@ EXPORT int fp_guard_at_exit(void *shared_ptr)
     /* one registration per library, after it was loaded: exit handlers run in reverse order */
     return atexit(fp_exit_guard);
 }
+
+#ifdef FP_GUARD_PYINIT
+/* Only so that setuptools can build and link this as an extension module; it is used through ctypes. */
+static struct PyModuleDef guard_module = {PyModuleDef_HEAD_INIT, "_exit_guard", "exit guard (use via ctypes)", -1,
+                                          NULL, NULL, NULL, NULL, NULL};
+PyMODINIT_FUNC PyInit__exit_guard(void) { return PyModule_Create(&guard_module); }
+#endif
