@@ -1,10 +1,11 @@
-"""Builds the compiled libraries (the finger core, the pythonfmu exit guard), each an extension module
-loaded with ctypes; all metadata is in pyproject.toml."""
+"""Builds the compiled libraries (the finger core, the TorqueProfile model, the pythonfmu exit guard), each
+an extension module loaded with ctypes; all metadata is in pyproject.toml."""
 from pathlib import Path
 
 from setuptools import Extension, setup
 
 CORE = Path("src/finger_fmu/core")
+PROFILE = Path("src/finger_fmu/profile")
 
 setup(
     ext_modules=[
@@ -14,6 +15,14 @@ setup(
             depends=sorted(str(h) for h in CORE.rglob("*.h")),  # every header: an edited module recompiles
             define_macros=[("FINGER_CORE_PYINIT", "1")],
             extra_compile_args=["-O3", "-std=c99"],  # -O3: vectorised solves; no fast-math, results stay IEEE
+            libraries=["m"],
+        ),
+        Extension(  # the TorqueProfile model, the same files and FP flags as the native TorqueProfile.fmu
+            "finger_fmu.profile._profile",
+            sources=[str(PROFILE / n) for n in ("fl_text.c", "torque_profile.c", "tq_model.c", "tq_library.c")],
+            depends=sorted(str(h) for h in PROFILE.glob("*.h")),
+            define_macros=[("TQ_LIBRARY", "1")],
+            extra_compile_args=["-O2", "-std=c99", "-ffp-contract=off"],
             libraries=["m"],
         ),
         Extension(  # what both pythonfmu FMUs carry against pythonfmu 0.7.0's exit crash (exit_guard.py)

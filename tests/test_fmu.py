@@ -173,10 +173,13 @@ def test_the_fmu_offers_only_the_platforms_it_runs_on(fmus, name):
 
     with zipfile.ZipFile(fmus[name]) as z:
         platforms = {n.split("/")[1] for n in z.namelist() if n.startswith("binaries/") and n.count("/") >= 2}
-        cores = [n for n in z.namelist() if "/core/_core" in n]
+        libraries = [n for n in z.namelist() if n.startswith("resources/") and "/_" in n and ".so" in n]
     if fmus["build"] == "pythonfmu":
         assert platforms == {get_platform()}  # pythonfmu ships a win64 binary too, but the vendored core is this one's
-        assert cores and all(n.endswith(".so") for n in cores)
+        # each FMU carries its own compiled model only, and the exit guard of pythonfmu's binary
+        model = {"Finger": "/core/_core", "TorqueProfile": "/profile/_profile"}[name]
+        assert sorted(n.split("/", 2)[2].split(".")[0] for n in libraries) == sorted([model[1:], "_exit_guard"])
+        assert all(n.endswith(".so") for n in libraries)
     else:  # C: this platform's, and Windows' where the cross compiler was there at build time
         assert platforms == {"linux64"} | ({"win64"} if shutil.which("x86_64-w64-mingw32-gcc") else set())
-        assert not cores
+        assert not libraries

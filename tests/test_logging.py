@@ -41,16 +41,9 @@ GROUPS = {"TorqueProfile": ["table", "instance_name", "state"], "Finger": ["inst
 
 
 # -- the parent: pytest ----------------------------------------------------------------------------------------
-def is_native(fmu: Path) -> bool:
-    import zipfile
-
-    with zipfile.ZipFile(fmu) as z:
-        return 'needsExecutionTool="false"' in z.read("modelDescription.xml").decode()
-
-
 def run_group(fmu: Path, group: str) -> dict:
     """Run the checks of a group in child processes: {index: (ok, detail)}, a crash as (False, 'crashed ...')."""
-    n = len(checks(Path(fmu).stem, group, is_native(fmu)))
+    n = len(checks(Path(fmu).stem, group))
     results, start = {}, 0
     while start < n:
         proc = subprocess.run([sys.executable, __file__, str(fmu), group, str(start)], capture_output=True,
@@ -73,7 +66,7 @@ def run_group(fmu: Path, group: str) -> dict:
 @pytest.mark.parametrize("name, group", [(n, g) for n, gs in GROUPS.items() for g in gs])
 def test_printf_conversions_in_host_strings_arrive_literally_and_never_crash(fmus, name, group):
     results = run_group(fmus[name], group)
-    labels = [label for label, _ in checks(name, group, is_native(fmus[name]))]
+    labels = [label for label, _ in checks(name, group)]
     failed = {labels[i] if i != "exit" else i: detail for i, (ok, detail) in results.items() if not ok}
     assert not failed, "\n".join(f"{k}: {v}" for k, v in failed.items())
     assert sorted(results) == list(range(len(labels)))  # every check ran
@@ -108,7 +101,6 @@ class Recorder:
         addLoggerProxy(byref(self.callbacks))  # the proxy formats every message as printf does
         self.slave = FMU2Slave(guid=self.md.guid, unzipDirectory=extract(str(fmu)),
                                modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName="host")
-        self.native = self.md.coSimulation.needsExecutionTool is False  # the state formats are binary in C
         self.instantiate("host")
 
     def instantiate(self, name):
@@ -215,79 +207,54 @@ def _instance_name_checks(name):
     return [(f"instance name {s!r}", check) for s in PRINTF]
 
 
-def _state_checks(name, native):
-    if name == "TorqueProfile" and not native:
-        from finger_fmu.torque_profile import pack_state
+def _state_checks(name):
+    """Both FMUs' states are binary and CRC-checked, one format per FMU for both builds (the Finger's
+    core/fp_state.h, TorqueProfile's profile/tq_model.c)."""
+    def crc(blob):
+        return blob[:-4] + struct.pack("<I", zlib.crc32(blob[:-4]))
 
-        def payload(**changes):
-            p = {"kind": [1, 1, 1], "values": {n: [0.5, 0.5, 0.5] for n in ("amplitude", "frequency", "phase", "offset",
-                                                                             "height", "t_start", "duration")},
-                 "table": ["0,0", "0,0", "0,0"], "time": 0.0, "initialized": True, "tau": [0.0, 0.0, 0.0]}
-            p.update(changes)
-            return pack_state(p)
+    def into(blob, s, fix):
+        b = blob[:32] + s.encode() + blob[32 + len(s.encode()):]
+        return crc(b) if fix else b
 
-        def state(make, says):
-            def check(host, s):
-                host.fresh()
-                kept = host.bits()
-                host.restore(make(host, s))
-                ok, detail = literal(host.messages, s, says(s))
-                return (ok, detail) if host.bits() == kept or not ok else (False, "the outputs changed")
-            return check
+    def state(make, says):
+        def check(host, s):
+            host.fresh()
+            host.slave.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-3)
+            blob = host.slave.serializeFMUstate(host.slave.getFMUstate())
+            kept = host.bits()
+            host.messages.clear()
+            host.restore(make(blob, s))
+            ok, detail = literal(host.messages, s, says(s))
+            refused = any(st == ERROR for _, st, _ in host.messages)
+            return (ok, detail) if host.bits() == kept or not (ok and refused) else (False, "the outputs changed")
+        return check
 
-        def via_placeholder(host, s):
-            refused = host.slave.deSerializeFMUstate(payload(**{s: 1}))
-            return host.slave.serializeFMUstate(refused)  # pythonfmu only: its placeholder serializes
+    # a crafted state with its CRC right may be a valid state (the text lands in numbers): accepted or refused
+    cases = [
+        ("the bytes", lambda b, s: s.encode(), lambda s: "refused"),
+        ("after the magic", lambda b, s: b[:8] + s.encode() * 8, lambda s: "refused"),
+        ("inside a state", lambda b, s: into(b, s, False), lambda s: "refused"),
+        ("inside a state, its CRC made right", lambda b, s: into(b, s, True), lambda s: None),
+    ]
+    if name == "TorqueProfile":  # a field the refusal echoes, crafted with tests/tq_state.py (length, CRC right)
+        import tq_state
 
-        cases = [
-            ("an unknown key", lambda h, s: payload(**{s: 1}), lambda s: f"unknown key '{s}'"),
-            ("a table", lambda h, s: payload(kind=[4, 1, 1], table=[s, "0,0", "0,0"]),
-             lambda s: f"channel 1: point '{s}' is not 't,value'"),
-            ("a parameter name", lambda h, s: payload(values={s: [1, 2, 3]}), lambda s: f"unknown parameter '{s}'"),
-            ("an unknown key, serialized again from the placeholder", via_placeholder,
-             lambda s: f"it was serialized from a refused state (unknown key '{s}')"),
-            ("the bytes", lambda h, s: s.encode(), lambda s: "the bytes are not a serialized TorqueProfile state"),
-        ]
-    else:  # the Finger's state, the same in both builds, and the native TorqueProfile's: binary, CRC-checked
-        def crc(blob):
-            return blob[:-4] + struct.pack("<I", zlib.crc32(blob[:-4]))
-
-        def into(blob, s, fix):
-            b = blob[:32] + s.encode() + blob[32 + len(s.encode()):]
-            return crc(b) if fix else b
-
-        def state(make, says):
-            def check(host, s):
-                host.fresh()
-                host.slave.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-3)
-                blob = host.slave.serializeFMUstate(host.slave.getFMUstate())
-                kept = host.bits()
-                host.messages.clear()
-                host.restore(make(blob, s))
-                ok, detail = literal(host.messages, s, says(s))
-                refused = any(st == ERROR for _, st, _ in host.messages)
-                return (ok, detail) if host.bits() == kept or not (ok and refused) else (False, "the outputs changed")
-            return check
-
-        # a crafted state with its CRC right may be a valid state (the text lands in numbers): accepted or refused
-        cases = [
-            ("the bytes", lambda b, s: s.encode(), lambda s: "refused"),
-            ("after the magic", lambda b, s: b[:8] + s.encode() * 8, lambda s: "refused"),
-            ("inside a state", lambda b, s: into(b, s, False), lambda s: "refused"),
-            ("inside a state, its CRC made right", lambda b, s: into(b, s, True), lambda s: None),
-        ]
+        cases.append(("a table of an initialised state",
+                      lambda b, s: tq_state.edit(b, kind=[4, 1, 1], tables=[s.encode(), b"0,0", b"0,0"]),
+                      lambda s: f"channel 1: point '{s}' is not 't,value'"))
     return [(f"{s!r} in {what}", state(make, says)) for what, make, says in cases for s in PRINTF]
 
 
-def checks(name: str, group: str, native: bool = False) -> list:
+def checks(name: str, group: str) -> list:
     """[(label, check(host, text) -> (ok, detail))] of a group; the text of check i is PRINTF[i % len(PRINTF)]."""
     return {"table": _table_checks, "instance_name": lambda: _instance_name_checks(name),
-            "state": lambda: _state_checks(name, native)}[group]()
+            "state": lambda: _state_checks(name)}[group]()
 
 
 def child(fmu: Path, group: str, start: int) -> None:
     host = Recorder(fmu)
-    for i, (label, check) in enumerate(checks(fmu.stem, group, host.native)):
+    for i, (label, check) in enumerate(checks(fmu.stem, group)):
         if i < start:
             continue
         try:

@@ -20,7 +20,6 @@ from finger_fmu.core import FpParams
 from finger_fmu.finger import OUTPUTS, FingerPair, to_struct
 from finger_fmu.native.build import CFLAGS, MODELS
 from finger_fmu.params import PARAMETERS, FingerParams, element_names
-from finger_fmu.torque_profile import CHANNEL_PARAMETERS, build_profiles
 
 ROOT = Path(__file__).resolve().parents[1]
 OK, WARNING, DISCARD, ERROR = 0, 1, 2, 3
@@ -234,9 +233,10 @@ def profile_run(fmu, values, n=5000, h=1e-3):
 
 
 @pytest.mark.parametrize("kind", PROFILES)
-def test_torque_profile_gives_the_pythonfmu_outputs(fmus, native, kind):
-    np.testing.assert_allclose(profile_run(native["TorqueProfile"], PROFILES[kind]),
-                               profile_run(fmus["TorqueProfile"], PROFILES[kind]), rtol=0, atol=1e-12)
+def test_torque_profile_gives_the_pythonfmu_outputs_bit_for_bit(fmus, native, kind):
+    """One model in C (profile/) behind both bindings: the same outputs, bit for bit."""
+    np.testing.assert_array_equal(profile_run(native["TorqueProfile"], PROFILES[kind]),
+                                  profile_run(fmus["TorqueProfile"], PROFILES[kind]))
 
 
 def test_output_derivatives_are_the_profiles_slopes(native):
@@ -478,22 +478,20 @@ BAD_PROFILES = [
 
 
 @pytest.mark.parametrize("values", BAD_PROFILES, ids=range(len(BAD_PROFILES)))
-def test_refused_profiles_give_the_python_messages(native, values):
-    host = Host(native["TorqueProfile"], instance_name="tp")
-    host.slave.setupExperiment(startTime=0.0)
-    host.slave.enterInitializationMode()
-    set_start(host, values)
-    with pytest.raises(FMICallException) as e:
-        host.slave.exitInitializationMode()
-    assert e.value.status == ERROR
-    kind, numbers, table = [1, 1, 1], {n: list(d) for n, _, d, _ in CHANNEL_PARAMETERS}, ["0,0; 1,0"] * 3
-    for name, v in values.items():
-        base, i = name[:-3], int(name[-2]) - 1
-        (kind if base == "kind" else table if base == "table" else numbers[base])[i] = v
-    _, problems = build_profiles(kind, numbers, table, 0.0)
-    assert [m for s, m in host.messages if s == ERROR][:-1] == [f"invalid parameter: {p}" for p in problems]
-    assert host.messages[-1][1].startswith("TorqueProfile instance 'tp' refuses to initialise")
-    host.slave.freeInstance()
+def test_refused_profiles_give_the_pythonfmu_messages(fmus, native, values):
+    messages = {}
+    for build, fmu in (("native", native["TorqueProfile"]), ("pythonfmu", fmus["TorqueProfile"])):
+        host = Host(fmu, instance_name="tp")
+        host.slave.setupExperiment(startTime=0.0)
+        host.slave.enterInitializationMode()
+        set_start(host, values)
+        status = host.status(host.slave.exitInitializationMode)
+        assert status == (ERROR if build == "native" else OK)  # pythonfmu can only log the refusal
+        messages[build] = host.messages
+        assert host.messages[-1][1].startswith("TorqueProfile instance 'tp' refuses to initialise")
+        assert all(m.startswith("invalid parameter: channel ") for _, m in host.messages[:-1]), host.messages
+        host.slave.freeInstance()
+    assert messages["native"] == messages["pythonfmu"]
 
 
 def test_an_over_long_table_is_refused_when_set_and_the_old_one_kept(native):

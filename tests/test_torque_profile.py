@@ -57,11 +57,11 @@ def test_bad_table_is_logged_and_refused(fmus):
     host.slave.enterInitializationMode()
     host.slave.setInteger([host.vr["kind[2]"]], [4])
     host.slave.setString([host.vr["table[2]"]], ["0,1; 0,2"])
-    host.slave.exitInitializationMode()
+    assert host.status(host.slave.exitInitializationMode) in (0, 3)  # fmi2Error where the binding can say it
     assert "channel 2: the times of the table must increase strictly" in host.text()
     with pytest.raises(FMICallException) as e:
         host.slave.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-3)
-    assert e.value.status == 2
+    assert e.value.status in (2, 3)
     host.close()
 
 
@@ -69,16 +69,17 @@ def test_bad_table_is_logged_and_refused(fmus):
 import json  # noqa: E402
 import random  # noqa: E402
 import struct  # noqa: E402
-import zlib  # noqa: E402
 
 from fmpy import extract, read_model_description  # noqa: E402
 from fmpy.fmi2 import FMU2Slave  # noqa: E402
 
+import tq_state  # noqa: E402
 from finger_fmu import cosim  # noqa: E402
-from finger_fmu.torque_profile import MAX_TABLE_CHARS, STATE_MAGIC, pack_state  # noqa: E402
+from finger_fmu.torque_profile import MAX_TABLE_CHARS, STATE_MAGIC  # noqa: E402
 
-OK, DISCARD, ERROR = 0, 2, 3
+OK, WARNING, DISCARD, ERROR = 0, 1, 2, 3
 TAU = [f"tau[{i}]" for i in (1, 2, 3)]
+KINDS = "is not one of 1 (sine), 2 (step), 3 (ramp), 4 (table)"
 
 
 class Instance:
@@ -87,13 +88,15 @@ class Instance:
     def __init__(self, fmu, name="tp"):
         md = read_model_description(str(fmu))
         self.vr = {v.name: v.valueReference for v in md.modelVariables}
+        self.native = md.coSimulation.needsExecutionTool is False  # C in the host; else pythonfmu
         self.messages = []
         self.callbacks = cosim.logging_callbacks(lambda status, _c, text: self.messages.append((status, text)))
         self.slave = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(fmu)),
                                modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
         self.slave.instantiate(callbacks=self.callbacks, loggingOn=True)
 
-    def initialize(self, start_time=0.0, **start):
+    def start(self, start_time=0.0, **start):
+        """fmi2SetupExperiment, fmi2EnterInitializationMode and the start values."""
         self.slave.setupExperiment(startTime=start_time)
         self.slave.enterInitializationMode()
         for name, value in start.items():
@@ -103,15 +106,45 @@ class Instance:
                 self.slave.setInteger([self.vr[name]], [value])
             else:
                 self.slave.setReal([self.vr[name]], [value])
-        self.slave.exitInitializationMode()
 
-    def step(self, t, h):
-        """The status of fmi2DoStep(t, h)."""
+    def initialize(self, start_time=0.0, **start):
+        """The status of fmi2ExitInitializationMode (fmi2Error for refused parameters in the native build;
+        pythonfmu can only log the errors)."""
+        self.start(start_time, **start)
+        return self.status(self.slave.exitInitializationMode)
+
+    @staticmethod
+    def status(call, *args, **kwargs) -> int:
+        """The fmi2Status of a call: OK, or the status fmpy raised for."""
         try:
-            self.slave.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+            call(*args, **kwargs)
             return OK
         except FMICallException as e:
             return e.status
+
+    def refusal(self, status, native=ERROR) -> bool:
+        """Whether status is how this build answers a call it refuses: `native` (fmi2Error) in the native build;
+        pythonfmu cannot return it from setup, initialization or the state functions, so there a refusal is
+        fmi2OK and an error message (the callers check the message)."""
+        return status == (native if self.native else OK)
+
+    def step(self, t, h):
+        """The status of fmi2DoStep(t, h)."""
+        return self.status(self.slave.doStep, currentCommunicationPoint=t, communicationStepSize=h)
+
+    def state(self) -> bytes:
+        return self.slave.serializeFMUstate(self.slave.getFMUstate())
+
+    def restore(self, blob: bytes) -> int:
+        """The status of fmi2DeSerializeFMUstate + fmi2SetFMUstate of blob (fmi2Error from the first call that
+        refuses in the native build; OK and an error message in pythonfmu, which refuses in fmi2SetFMUstate)."""
+        status = self.status(self.slave.deSerializeFMUstate, blob)
+        if status != OK:
+            return status
+        state = self.slave.deSerializeFMUstate(blob)
+        status = self.status(self.slave.setFMUstate, state)
+        self.slave.freeFMUstate(state)
+        return status
 
     def tau(self) -> bytes:
         """The outputs, bitwise."""
@@ -121,7 +154,7 @@ class Instance:
         return [m for s, m in self.messages if s == ERROR]
 
     def close(self):
-        self.slave.terminate()
+        self.status(self.slave.terminate)  # fmi2Error in the native build's error state: free it all the same
         self.slave.freeInstance()
         cosim.release_callbacks(self.callbacks)
 
@@ -162,65 +195,128 @@ def test_a_profile_that_is_not_finite_refuses_the_step(tp):
 
 @pytest.mark.parametrize("kind", [0, 5, 9, -1, 2**31 - 1])
 def test_kind_outside_1_to_4_is_refused_at_initialization(tp, kind):
-    tp.initialize(**{"kind[2]": kind})
-    assert tp.errors()[0] == (f"invalid parameter: channel 2: kind = {kind} is not one of 1 (sine), 2 (step), "
-                              "3 (ramp), 4 (table)")
+    assert tp.refusal(tp.initialize(**{"kind[2]": kind}))
+    assert tp.errors()[0] == f"invalid parameter: channel 2: kind = {kind} {KINDS}"
     assert "TorqueProfile instance 'tp' refuses to initialise" in tp.errors()[1]
-    assert tp.step(0.0, 1e-3) == DISCARD
+    assert tp.step(0.0, 1e-3) == (ERROR if tp.native else DISCARD)  # pythonfmu's doStep can only discard
+    assert tp.errors()[-1] == ("doStep refused: its parameters were refused (see the errors logged at "
+                               "fmi2ExitInitializationMode); correct them after fmi2Reset")
 
 
-def test_non_finite_start_time_is_refused_at_initialization_and_an_over_long_table_when_set(tp):
-    tp.slave.setupExperiment(startTime=math.inf)
+def test_non_finite_start_time_is_refused_and_an_over_long_table_when_set(tp):
+    told = tp.status(tp.slave.setupExperiment, startTime=math.inf)
+    assert tp.refusal(told)
     tp.slave.enterInitializationMode()
     tp.slave.setInteger([tp.vr["kind[3]"]], [4])
-    tp.slave.setString([tp.vr["table[3]"]], ["0,0;" * (MAX_TABLE_CHARS // 4 + 1)])
+    assert tp.refusal(tp.status(tp.slave.setString, [tp.vr["table[3]"]], ["0,0;" * (MAX_TABLE_CHARS // 4 + 1)]))
     assert tp.slave.getString([tp.vr["table[3]"]]) == [b"0,0; 1,0"]
-    tp.slave.exitInitializationMode()
-    assert tp.errors() == [
-        "the start time inf of fmi2SetupExperiment is not a finite number",
+    refused = [
+        "fmi2SetupExperiment refused: the start time inf must be a finite number",
         f"table[3] refused: {MAX_TABLE_CHARS + 4} characters, more than {MAX_TABLE_CHARS}; the value '0,0; 1,0' is "
-        "kept",
-        "invalid parameter: the start time inf of fmi2SetupExperiment is not a finite number",
-        "TorqueProfile instance 'tp' refuses to initialise: correct the parameters above after fmi2Reset (or in a new "
-        "instance)"]
-    assert tp.step(0.0, 1e-3) == DISCARD
+        "kept"]
+    status = tp.status(tp.slave.exitInitializationMode)
+    if told == ERROR:  # the host was told, and the refused call changed nothing: the start time is still 0
+        assert status == OK and tp.errors() == refused
+        assert tp.step(0.0, 1e-3) == OK
+    else:  # pythonfmu could only log it: initialization refuses
+        assert tp.errors() == refused + [
+            "invalid parameter: the start time inf of fmi2SetupExperiment is not a finite number",
+            "TorqueProfile instance 'tp' refuses to initialise: correct the parameters above after fmi2Reset (or in a "
+            "new instance)"]
+        assert tp.step(0.0, 1e-3) == DISCARD
+
+
+# -- the serialized state: one format for both builds (profile/tq_model.c; tests/tq_state.py reads it) ---------
+TABLE = {"kind[3]": 4, "table[3]": "0,0; 1,2"}
 
 
 def _state_at(tp, t=0.5):
-    tp.initialize(**{"kind[3]": 4, "table[3]": "0,0; 1,2"})
+    assert tp.initialize(**TABLE) == OK
     assert tp.step(0.0, t) == OK
-    return tp.slave.serializeFMUstate(tp.slave.getFMUstate())
+    return tp.state()
+
+
+def test_the_state_holds_the_instance_in_the_documented_format(tp):
+    blob = _state_at(tp)
+    f = tq_state.unpack(blob)
+    assert blob.startswith(STATE_MAGIC) and tq_state.pack(f) == blob  # the layout, length and CRC-32 of tq_state
+    assert (f["version"], f["length"], f["flags"]) == (1, len(blob), tq_state.INITIALIZED)
+    assert f["kind"] == [1, 1, 4] and f["tables"] == [b"0,0; 1,0", b"0,0; 1,0", b"0,0; 1,2"]
+    assert f["numbers"]["amplitude"] == [0.001, 0.00025, 0.00005] and f["numbers"]["duration"] == [1.0] * 3
+    assert f["time"] == 0.5 and struct.pack("<3d", *f["tau"]) == tp.tau()
 
 
 def test_state_round_trip_into_another_instance_is_exact(fmus, tp):
     blob = _state_at(tp)
-    assert blob.startswith(STATE_MAGIC)
     other = Instance(fmus["TorqueProfile"], "other")
     other.initialize()
-    other.slave.setFMUstate(other.slave.deSerializeFMUstate(blob))
+    assert other.restore(blob) == OK
     assert other.tau() == tp.tau() and other.errors() == []
+    assert other.state() == blob
     assert other.step(0.5, 0.25) == OK and tp.step(0.5, 0.25) == OK
     assert other.tau() == tp.tau() and struct.unpack("<3d", tp.tau())[2] == 1.5
     other.close()
 
 
-def _payload(blob):
-    return json.loads(blob[len(STATE_MAGIC) + 10:])
+PROFILES = {  # every kind on some channel, with kinks inside the 5 s
+    "sine": {"phase[1]": 0.3, "offset[2]": 1e-4, "frequency[3]": 1.7, "amplitude[3]": 2.5},
+    "step": {"kind[1]": 2, "kind[2]": 2, "kind[3]": 2, "height[1]": 0.5, "t_start[1]": 1.25, "height[2]": -1.0,
+             "offset[3]": 0.2, "t_start[3]": 4.9995},
+    "ramp": {"kind[1]": 3, "kind[2]": 3, "kind[3]": 3, "height[1]": 2.0, "t_start[1]": 0.25, "duration[1]": 0.5,
+             "offset[2]": 1.0, "height[2]": -3.0, "t_start[2]": 1.0, "duration[2]": 3.3, "duration[3]": 1e-3},
+    "table": {"kind[1]": 4, "kind[2]": 4, "kind[3]": 4, "table[1]": "0,0; 0.5,1; 1,0; 4.5,2",
+              "table[2]": "1.5, -2", "table[3]": "-1,1e-3;\n0.1_25,2e-3; 3,-4e-3; 3.0001,0"},
+}
 
 
-def _raw(body: bytes, version=1):
-    return STATE_MAGIC + struct.pack("<HII", version, len(body), zlib.crc32(body)) + body
+def _run(inst, k0, n, h=1e-3) -> bytes:
+    """The outputs, bitwise, after each of n steps from communication point k0 h."""
+    out = []
+    for k in range(k0, k0 + n):
+        assert inst.step(k * h, h) == OK
+        out.append(inst.tau())
+    return b"".join(out)
+
+
+@pytest.mark.parametrize("kind", PROFILES)
+def test_both_builds_give_the_same_outputs_bit_for_bit_over_5_s(builds, kind):
+    runs = {}
+    for build in ("pythonfmu", "native"):
+        inst = Instance(builds[build]["TorqueProfile"], build)
+        assert inst.initialize(**PROFILES[kind]) == OK
+        runs[build] = inst.tau() + _run(inst, 0, 5000)
+        inst.close()
+    assert runs["pythonfmu"] == runs["native"]
+
+
+@pytest.mark.parametrize("kind", PROFILES)
+@pytest.mark.parametrize("source, target", [("pythonfmu", "native"), ("native", "pythonfmu")])
+def test_a_state_saved_by_one_build_restores_in_the_other_bit_for_bit(builds, source, target, kind):
+    src = Instance(builds[source]["TorqueProfile"], source)
+    assert src.initialize(**PROFILES[kind]) == OK
+    _run(src, 0, 1200)
+    blob = src.state()
+    dst = Instance(builds[target]["TorqueProfile"], target)
+    dst.initialize()
+    assert dst.restore(blob) == OK and dst.errors() == []
+    assert dst.tau() == src.tau() and dst.state() == blob  # the same bytes back
+    names = [n for n in PROFILES[kind] if n.startswith("table")]
+    assert dst.slave.getString([dst.vr[n] for n in names]) == src.slave.getString([src.vr[n] for n in names])
+    assert _run(dst, 1200, 800) == _run(src, 1200, 800)
+    for inst in (src, dst):
+        inst.close()
 
 
 INIT = "an initialised state with parameters that do not initialise: "
 
 
 def _refused(tp, blob, says):
-    """Set the state of blob: it must be refused with `says` in the message, the instance unchanged."""
+    """Restore blob: it must be refused with `says` in the one message, the instance unchanged."""
     kept = tp.tau()
     tp.messages.clear()
-    tp.slave.setFMUstate(tp.slave.deSerializeFMUstate(blob))
+    status = tp.restore(blob)
     errors = tp.errors()
+    assert tp.refusal(status), (says, status)
     assert len(errors) == 1 and says in errors[0] and errors[0].startswith(
         "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: "), (says, tp.messages)
     assert errors[0].endswith("TorqueProfile instance 'tp' keeps its state")
@@ -229,63 +325,52 @@ def _refused(tp, blob, says):
 
 def test_damaged_states_are_refused_and_the_instance_keeps_its_state(tp):
     blob = _state_at(tp)
-    good = _payload(blob)
-
-    def edit(**changes):
-        p = json.loads(json.dumps(good))
-        for k, v in changes.items():
-            if v is KeyError:
-                del p[k]
-            else:
-                p[k] = v
-        return pack_state(p)
-
-    body = blob[len(STATE_MAGIC) + 10:]
+    good = tq_state.unpack(blob)
+    n = len(blob)
+    edit = lambda **changes: tq_state.edit(blob, **changes)  # noqa: E731 - fields changed, length and CRC right
+    numbers = good["numbers"]
     cases = [
         (b"not a state", "the bytes are not a serialized TorqueProfile state"),
         (b"", "the bytes are not a serialized TorqueProfile state"),
-        (STATE_MAGIC + b"\x01\x00", "the serialized state is truncated"),
-        (_raw(body, version=2), "state format version 2, this TorqueProfile reads version 1"),
-        (blob + b" ", f"holds {len(body) + 1} bytes after its header, its header says {len(body)}"),
-        (blob[:-1], f"holds {len(body) - 1} bytes after its header"),
-        (STATE_MAGIC + struct.pack("<HII", 1, 2**32 - 1, 0) + body, "more than a TorqueProfile state can have"),
+        (blob[:7], "the bytes are not a serialized TorqueProfile state"),
+        (b"XXXXXXXX" + blob[8:], "the bytes are not a serialized TorqueProfile state"),
+        (blob[:12], "the serialized state is truncated (12 bytes, at least 248)"),
+        (blob[:100], "the serialized state is truncated (100 bytes, at least 248)"),
+        (edit(version=2), "state format version 2, this TorqueProfile reads version 1"),
+        (edit(version=0), "state format version 0, this TorqueProfile reads version 1"),
+        (blob + b" ", f"the state has {n + 1} bytes, its header says {n}"),
+        (blob[:-1], f"the state has {n - 1} bytes, its header says {n}"),
+        (tq_state.pack(good, length=2**32 - 1), f"the state has {n} bytes, its header says 4294967295"),
         (blob[:-2] + bytes([blob[-2] ^ 1]) + blob[-1:], "the checksum does not match: the state is damaged"),
-        (_raw(b"\xff\xfe{}"), "the state is not readable"),
-        (_raw(b"[" * 100000 + b"]" * 100000), "the state is nested too deeply"),
-        (_raw(body[:-1] + b',"time":1}'), "key 'time' appears twice"),
-        (_raw(body.replace(b'"time":0.5', b'"time":NaN')), "time = nan is not a finite number"),
+        (blob[:n - 6] + b"3" + blob[n - 5:], "the checksum does not match: the state is damaged"),  # in the table
+        (tq_state.pack(good, lengths=[8, 8, 9]), "the lengths of its tables do not add up"),
+        (tq_state.pack(good, lengths=[2**32 - 1, 9, 8]), "the lengths of its tables do not add up"),
+        (edit(flags=3), "the state has unknown flags 3"),
+        (edit(flags=4), "the state has unknown flags 4"),
+        (edit(flags=2**32 - 1), "the state has unknown flags 4294967295"),
+        (edit(time=math.nan), "time = nan is not a finite number"),
+        (edit(time=-math.inf), "time = -inf is not a finite number"),
         (edit(tau=[math.inf, 0.0, 1.0]), "tau[1] = inf is not a finite number"),
-        (_raw(body.replace(b'"time":0.5', b'"time":1e999')), "time = inf is not a finite number"),
-        (_raw(b"[1, 2, 3]"), "the state is not a JSON object"),
-        (edit(extra=1), "unknown key 'extra'"),
-        (edit(time=KeyError), "the key 'time' is missing"),
-        (edit(kind=[1, 9, 1]), INIT + "channel 2: kind = 9 is not one of 1 (sine), 2 (step), 3 (ramp), 4 (table)"),
-        (edit(kind=[1, 1.0, 1]), "kind[2] = 1.0 is not an fmi2Integer"),
-        (edit(kind=[True, 1, 1]), "kind[1] = True is not an fmi2Integer"),
-        (edit(kind=[1, 2**31, 1], initialized=False), "kind[2] = 2147483648 is not an fmi2Integer"),
-        (edit(kind=[1, 1]), "kind must be a list of 3 fmi2Integers"),
-        (edit(kind={"1": 1}), "kind must be a list of 3 fmi2Integers"),
-        (edit(values={**good["values"], "amplitude": [0.1, 0.2]}), "amplitude must be a list of 3 numbers"),
-        (edit(values={**good["values"], "phase": [0.1, [0.2], 0.3]}), "phase[2] = [0.2] is not a number"),
-        (edit(values={**good["values"], "offset": [0.1, "0.2", 0.3]}), "offset[2] = '0.2' is not a number"),
-        (edit(values={**good["values"], "amplitude": [math.nan, 0.1, 0.1]}),
-         INIT + "channel 1: amplitude = nan is not a finite number"),
-        (edit(values={**good["values"], "mass": [1, 2, 3]}), "unknown parameter 'mass' in values"),
-        (edit(values={k: v for k, v in good["values"].items() if k != "height"}), "height must be a list of 3"),
-        (edit(values=[1, 2, 3]), "values must be an object"),
-        (edit(table=["0,0", "0,0", 5]), "table[3] = 5 is not a string"),
-        (edit(table=["0,0", "0,0", "0,1; 0,2"]), INIT + "channel 3: the times of the table must increase strictly"),
-        (edit(table=["0,0", "0,0", "x" * (MAX_TABLE_CHARS + 1)]), "table[3] = 'xxxx"),
-        (edit(kind=[3, 1, 4], values={**good["values"], "duration": [0.0, 1.0, 1.0]}),
-         "channel 1: duration = 0.0 s must be > 0 for a ramp"),
-        (edit(values={**good["values"], "frequency": [1e308, 0.5, 0.5]}),
-         "channel 1: the sine profile is not a finite number at t = 0.5 s"),
-        (edit(time="0.5"), "time = '0.5' is not a finite number"),
-        (edit(initialized=1), "initialized = 1 is not true or false"),
-        (edit(tau=[good["tau"][0], good["tau"][1], 1.25]), "tau[3] = 1.25 is not the profile at t = 0.5 s (1.0)"),
-        (edit(tau=KeyError), "the key 'tau' is missing"),
-        (pack_state({"refused": "something"}), "it was serialized from a refused state (something)"),
+        (edit(tau=[0.0, math.nan, 1.0], flags=0), "tau[2] = nan is not a finite number"),
+        (edit(tau=good["tau"][:2] + [1.25]), "tau[3] = 1.25 is not the profile at t = 0.5 s (1.0)"),
+        (edit(tau=good["tau"][:2] + [1.25], flags=0), "tau[3] = 1.25 is not the profile at t = 0.5 s (1.0)"),
+        (edit(tau=[good["tau"][0] * (1 + 2**-52)] + good["tau"][1:]), "tau[1] = "),  # one bit off
+        (edit(kind=[1, 9, 1]), INIT + f"channel 2: kind = 9 {KINDS}"),
+        (edit(kind=[0, 1, -2**31]), INIT + f"channel 1: kind = 0 {KINDS}; channel 3: kind = -2147483648 {KINDS}"),
+        (edit(numbers={"amplitude": [math.nan, 0.1, 0.1]}), INIT + "channel 1: amplitude = nan is not a finite number"),
+        (edit(numbers={"t_start": [0.0, math.inf, 0.0]}), INIT + "channel 2: t_start = inf is not a finite number"),
+        (edit(kind=[3, 1, 4], numbers={"duration": [0.0, 1.0, 1.0]}),
+         INIT + "channel 1: duration = 0.0 s must be > 0 for a ramp"),
+        (edit(numbers={"frequency": [1e308, 0.5, 0.5]}),
+         INIT + "channel 1: the sine profile is not a finite number at t = 0.5 s"),
+        (edit(tables=[b"0,0", b"0,0", b"0,1; 0,2"]), INIT + "channel 3: the times of the table must increase strictly"),
+        (edit(tables=[b"0,0", b"0,0", b""]), INIT + "channel 3: the table is empty"),
+        (edit(tables=[b"0,0", b"0,0", b"0,0\x00; 1,2"]), "table[3] holds a NUL character"),
+        (edit(tables=[b"\xff0,0", b"0,0", b"0,0"]), "table[1] is not UTF-8 text"),
+        (edit(tables=[b"0,0", "0,0 \ud800".encode("utf-8", "surrogatepass"), b"0,0"]), "table[2] is not UTF-8 text"),
+        (edit(tables=[b"0,0", b"0,0", b"x" * (MAX_TABLE_CHARS + 1)]), "table[3] has more than 1000000 characters"),
     ]
+    assert numbers["amplitude"] == [0.001, 0.00025, 0.00005]
     for data, says in cases:
         _refused(tp, data, says)
     assert tp.step(0.5, 0.25) == OK and struct.unpack("<3d", tp.tau())[2] == 1.5  # still the original instance
@@ -294,11 +379,10 @@ def test_damaged_states_are_refused_and_the_instance_keeps_its_state(tp):
 def test_the_parameters_in_a_state_get_the_checks_of_initialization(fmus, tp):
     """The same ramp refused by fmi2ExitInitializationMode is refused inside a state, with the same words."""
     blob = _state_at(tp)
-    p = _payload(blob)
-    p["kind"][0], p["values"]["duration"][0] = 3, -1.0
-    _refused(tp, pack_state(p), "channel 1: duration = -1.0 s must be > 0 for a ramp")
+    _refused(tp, tq_state.edit(blob, kind=[3, 1, 4], numbers={"duration": [-1.0, 1.0, 1.0]}),
+             INIT + "channel 1: duration = -1.0 s must be > 0 for a ramp")
     other = Instance(fmus["TorqueProfile"], "other")
-    other.initialize(**{"kind[1]": 3, "duration[1]": -1.0})
+    assert other.refusal(other.initialize(**{"kind[1]": 3, "duration[1]": -1.0}))
     assert other.errors()[0] == "invalid parameter: channel 1: duration = -1.0 s must be > 0 for a ramp"
     other.close()
 
@@ -306,47 +390,65 @@ def test_the_parameters_in_a_state_get_the_checks_of_initialization(fmus, tp):
 def test_a_state_before_initialization_holds_what_the_setters_accept_and_restores_exactly(fmus, tp):
     """kind 9, NaN, a table that does not parse: refused at initialization, not in the state (issue 14: a state
     with kind = 9 was accepted and the next doStep was fmi2Fatal; now the next doStep is a refusal)."""
-    tp.slave.setupExperiment(startTime=0.25)
-    tp.slave.enterInitializationMode()
-    tp.slave.setReal([tp.vr["offset[1]"]], [0.5])
-    tp.slave.setInteger([tp.vr["kind[1]"], tp.vr["kind[3]"]], [9, 4])
-    tp.slave.setReal([tp.vr["amplitude[2]"]], [math.nan])
-    tp.slave.setString([tp.vr["table[3]"]], ["not a table"])
-    blob = tp.slave.serializeFMUstate(tp.slave.getFMUstate())
-    assert b'"kind":[9,1,4]' in blob and b"NaN" in blob
+    tp.start(0.25, **{"offset[1]": 0.5, "kind[1]": 9, "kind[3]": 4, "amplitude[2]": math.nan,
+                      "table[3]": "not a table"})
+    blob = tp.state()
+    f = tq_state.unpack(blob)
+    assert f["flags"] == 0 and f["kind"] == [9, 1, 4] and math.isnan(f["numbers"]["amplitude"][1])
+    assert f["tables"][2] == b"not a table" and f["time"] == 0.25
     other = Instance(fmus["TorqueProfile"], "other")
-    other.initialize()
-    other.slave.setFMUstate(other.slave.deSerializeFMUstate(blob))
+    other.start()
+    assert other.restore(blob) == OK
     assert other.errors() == [] and other.tau() == tp.tau()  # the outputs of before the bad values, bit for bit
     assert struct.unpack("<d", other.tau()[:8])[0] == 0.5 + 0.001 * math.sin(math.pi * 0.25)
-    other.slave.exitInitializationMode()
-    tp.slave.exitInitializationMode()
+    assert other.slave.getInteger([other.vr["kind[1]"]]) == [9]
+    for inst in (other, tp):
+        assert inst.refusal(inst.status(inst.slave.exitInitializationMode))
     assert other.errors()[:3] == tp.errors()[:3] == [
-        "invalid parameter: channel 1: kind = 9 is not one of 1 (sine), 2 (step), 3 (ramp), 4 (table)",
+        f"invalid parameter: channel 1: kind = 9 {KINDS}",
         "invalid parameter: channel 2: amplitude = nan is not a finite number",
         "invalid parameter: channel 3: point 'not a table' is not 't,value'"]
-    assert other.step(0.25, 1e-3) == DISCARD and other.tau() == tp.tau()
+    assert other.step(0.25, 1e-3) in (DISCARD, ERROR) and other.tau() == tp.tau()
     other.close()
 
 
-def test_garbage_gives_a_placeholder_that_serializes_and_is_refused(tp):
+def test_a_refused_instance_restores_as_refused(fmus, tp):
+    """A state taken after fmi2ExitInitializationMode refused says so; restored, the instance refuses to step.
+    A refused state may hold parameters that initialise (pythonfmu also refuses for a start time it could
+    not refuse in fmi2SetupExperiment)."""
+    assert tp.refusal(tp.initialize(**{"kind[2]": 7}))
+    blob = tp.state()
+    assert tq_state.unpack(blob)["flags"] == tq_state.REFUSED
+    for data in (blob, tq_state.edit(blob, kind=[1, 1, 1])):
+        other = Instance(fmus["TorqueProfile"], "other")
+        other.initialize()
+        assert other.restore(data) == OK and other.errors() == []
+        assert other.step(0.0, 1e-3) in (DISCARD, ERROR)
+        assert other.errors() == ["doStep refused: its parameters were refused (see the errors logged at "
+                                  "fmi2ExitInitializationMode); correct them after fmi2Reset"]
+        assert other.state() == data
+        other.close()
+
+
+def test_garbage_is_refused_and_the_instance_keeps_its_state(tp):
     _state_at(tp)
     kept = tp.tau()
-    placeholder = tp.slave.deSerializeFMUstate(b"\x00garbage" * 10)
-    again = tp.slave.serializeFMUstate(placeholder)  # no error: the placeholder is a state like any other
-    assert again.startswith(STATE_MAGIC)
-    tp.slave.setFMUstate(placeholder)
-    tp.slave.setFMUstate(tp.slave.deSerializeFMUstate(again))
-    assert tp.errors() == [
-        "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: the bytes are not a serialized TorqueProfile state; "
-        "TorqueProfile instance 'tp' keeps its state",
-        "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: it was serialized from a refused state (the bytes are not "
-        "a serialized TorqueProfile state); TorqueProfile instance 'tp' keeps its state"]
+    garbage = b"\x00garbage" * 10
+    status = tp.status(tp.slave.deSerializeFMUstate, garbage)
+    if status == OK:  # pythonfmu cannot refuse here: it keeps the bytes, which serialize as they came
+        placeholder = tp.slave.deSerializeFMUstate(garbage)
+        assert tp.slave.serializeFMUstate(placeholder) == garbage
+        tp.slave.setFMUstate(placeholder)  # and are refused here
+        tp.slave.freeFMUstate(placeholder)
+    else:
+        assert status == ERROR
+    assert tp.errors() == ["fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: the bytes are not a serialized "
+                           "TorqueProfile state; TorqueProfile instance 'tp' keeps its state"]
     assert tp.tau() == kept
-    tp.slave.freeFMUstate(placeholder)
 
 
 def test_every_mutation_of_a_state_is_refused(tp):
+    """300 seeded mutations (1, 2 or 8 random bytes set at random places): each one refused with one message."""
     blob = _state_at(tp)
     kept = tp.tau()
     rng = random.Random(14)
@@ -357,20 +459,21 @@ def test_every_mutation_of_a_state_is_refused(tp):
             data[rng.randrange(len(data))] = rng.randrange(256)
         if bytes(data) == blob:
             data.append(0)
-        tp.slave.setFMUstate(tp.slave.deSerializeFMUstate(bytes(data)))
+        assert tp.refusal(tp.restore(bytes(data)))
     assert len(tp.errors()) == n and all("refused" in m for m in tp.errors())
     assert tp.tau() == kept
+    assert tp.step(0.5, 0.25) == OK and struct.unpack("<3d", tp.tau())[2] == 1.5
 
 
 @pytest.mark.parametrize("name", ["TorqueProfile", "Finger"])
-def test_instantiations_keep_no_copy_of_the_slave_class(fmus, name):
+def test_instantiations_keep_no_copy_of_the_slave_class(pythonfmu_fmus, name):
     """pythonfmu's binary re-executes the slave module per fmi2Instantiate; the built module creates no class."""
     import subprocess
     import sys
     from pathlib import Path
 
     bench = Path(__file__).resolve().parents[1] / "benchmarks" / "bench_instantiate.py"
-    res = subprocess.run([sys.executable, str(bench), "--child", str(fmus[name]), "--cycles", "30"],
+    res = subprocess.run([sys.executable, str(bench), "--child", str(pythonfmu_fmus[name]), "--cycles", "30"],
                          capture_output=True, text=True, timeout=300)
     assert res.returncode == 0, res.stderr  # 100 instances: the module's dict is still alive
     assert json.loads(res.stdout)["classes"] == 1

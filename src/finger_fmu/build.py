@@ -3,9 +3,11 @@
 pythonfmu writes the variables; this adds what FMI 2.0 asks for and pythonfmu
 leaves out (unit definitions, ModelStructure/InitialUnknowns), makes the GUID a
 hash of the description so that a build is reproducible, and vendors the
-physics package into the FMU's resources under a name unique to the FMU and
-its contents, so that different FMUs and builds, and the host's own
-finger_fmu, never share a module.
+package into the FMU's resources under a name unique to the FMU and its
+contents, so that different FMUs and builds, and the host's own finger_fmu,
+never share a module.  Each FMU carries only its own model (MODEL_FILES):
+Finger the compiled finger core, TorqueProfile the compiled profile model;
+both carry the exit guard of the pythonfmu binary (_exit_guard).
 """
 from __future__ import annotations
 
@@ -49,7 +51,14 @@ DISPLAY_UNITS = {"rad": ("deg", 57.29577951308232), "rad/s": ("deg/s", 57.295779
 
 # what an FMU does not need of the package: the build tooling, the command line, the FMU scripts
 NOT_VENDORED = {"__pycache__", "build.py", "cli.py", "ssp.py", "cosim.py", "plots.py", "slave.py", "torque_profile.py",
-                "animation", "sweep", "native"}
+                "animation", "sweep", "native", "exit_guard.c"}
+# the files of each FMU's model in the package: an FMU leaves out those of the other models
+MODEL_FILES = {"Finger": {"core", "finger.py", "params.py"}, "TorqueProfile": {"profile"}}
+
+
+def not_vendored(fmu_name: str) -> set:
+    """What the FMU fmu_name does not carry of the package (top-level names)."""
+    return NOT_VENDORED.union(*(files for name, files in MODEL_FILES.items() if name != fmu_name))
 
 
 # The FMU's slave module (resources/<fmu>_<tag>.py) only imports the slave class from the vendored package.
@@ -67,8 +76,14 @@ globals().setdefault("_references_pythonfmu_releases", []).append(globals())
 '''
 
 
-def _ignore(_dir, names):
-    return [n for n in names if n in NOT_VENDORED or n.endswith(".pyc")]
+def _ignorer(fmu_name: str):
+    skip = not_vendored(fmu_name)
+
+    def ignore(folder, names):
+        top = Path(folder) == PACKAGE_DIR
+        return [n for n in names if (n in skip if top else n == "__pycache__") or n.endswith(".pyc")]
+
+    return ignore
 
 
 def content_tag(root: Path) -> str:
@@ -154,7 +169,7 @@ def build_fmu(slave_module: str, fmu_name: str, dest: Path, description_dir: Pat
     vendored = f"finger_fmu_{fmu_name.lower()}_{tag}"
     with tempfile.TemporaryDirectory(prefix="finger_fmu_build_") as tmp:
         tmp = Path(tmp)
-        shutil.copytree(PACKAGE_DIR, tmp / vendored, ignore=_ignore)
+        shutil.copytree(PACKAGE_DIR, tmp / vendored, ignore=_ignorer(fmu_name))
         shutil.copy2(PACKAGE_DIR / f"{slave_module}.py", tmp / vendored)
         script = tmp / f"{fmu_name.lower()}_{tag}.py"
         script.write_text(SLAVE_SCRIPT.format(name=fmu_name, package=vendored, module=slave_module))

@@ -3,7 +3,8 @@
 Each FMU is made from its pythonfmu twin's modelDescription (the same variables, value references,
 units, start values, descriptions and default experiment; its own GUID, generation tool, the capabilities
 the C layer adds and the SourceFiles) and from the C sources: the FMI layer and the model files of
-native/c/, the finger core (core/, without the pythonfmu exit guard), the headers generated from the
+native/c/, the TorqueProfile model and the text helpers of profile/ (the same files the pythonfmu
+TorqueProfile's library is compiled from), the finger core (core/), the headers generated from the
 Python tables (codegen.py) and the FMI 2.0 headers of fmpy.  All of them travel in sources/, so a host
 can compile the FMU for its own platform; binaries/<platform>/ holds one library per toolchain found.
 """
@@ -24,8 +25,12 @@ from . import codegen
 
 C_DIR = Path(__file__).parent / "c"
 CORE_DIR = Path(__file__).parents[1] / "core"
+PROFILE_DIR = Path(__file__).parents[1] / "profile"  # the TorqueProfile model, shared with the pythonfmu build
+PROFILE_FILES = ("fl_text.c", "fl_text.h", "torque_profile.c", "torque_profile.h", "tq_model.c", "tq_model.h")
 VERSION = "0.1.0"
-CFLAGS = ("-O2", "-std=c99", "-Wall", "-Wextra", "-ffp-contract=off", "-fvisibility=hidden")
+# the core's flags of setup.py (-O3 vectorises its solves; no fast-math and no FMA contraction, so both builds
+# compute the same IEEE results bit for bit)
+CFLAGS = ("-O3", "-std=c99", "-Wall", "-Wextra", "-ffp-contract=off", "-fvisibility=hidden")
 FMI_HEADERS = ("fmi2Functions.h", "fmi2FunctionTypes.h", "fmi2TypesPlatform.h")
 EXPORTS = "{ global: fmi2*; local: *; };\n"  # ELF: the library exports the FMI functions only
 
@@ -62,15 +67,16 @@ class NativeModel:
     def generated(self, model_description: bytes, guid: str) -> dict:
         if self.name == "Finger":
             return {"finger_vars.h": codegen.finger_header(model_description, guid)}
-        return {"torque_profile_spec.h": codegen.torque_profile_spec_header(),
-                "torque_profile_vars.h": codegen.torque_profile_header(model_description, guid)}
+        return {"torque_profile_vars.h": codegen.torque_profile_header(model_description, guid)}
 
 
 MODELS = (
     NativeModel("Finger", ("fmi2_layer.c", "fl_text.c", "finger_model.c"), ("fmi2_layer.h", "fl_text.h"), True,
                 {"canInterpolateInputs": "true"}),
-    NativeModel("TorqueProfile", ("fmi2_layer.c", "fl_text.c", "torque_profile.c", "torque_profile_model.c"),
-                ("fmi2_layer.h", "fl_text.h", "torque_profile.h"), False, {"maxOutputDerivativeOrder": "1"}),
+    NativeModel("TorqueProfile", ("fmi2_layer.c", "fl_text.c", "torque_profile.c", "tq_model.c",
+                                  "torque_profile_model.c"),
+                ("fmi2_layer.h", "fl_text.h", "torque_profile.h", "tq_model.h"), False,
+                {"maxOutputDerivativeOrder": "1"}),
 )
 
 
@@ -109,12 +115,13 @@ def guid_of(model_description: bytes) -> str:
 
 def write_sources(model: NativeModel, model_description: bytes, dest: Path) -> list:
     """Write everything the model's binary is compiled from into dest; returns the relative paths."""
-    files = {name: (C_DIR / name).read_bytes() for name in model.sources + model.headers}
+    files = {name: ((PROFILE_DIR if name in PROFILE_FILES else C_DIR) / name).read_bytes()
+             for name in model.sources + model.headers}
     for name in FMI_HEADERS:
         files[name] = (fmi_headers_dir() / name).read_bytes()
     files.update({n: t.encode() for n, t in model.generated(model_description, guid_of(model_description)).items()})
     if model.core:
-        core = [CORE_DIR / "finger_core.c"] + sorted(h for h in CORE_DIR.rglob("*.h") if h.name != "exit_guard.h")
+        core = [CORE_DIR / "finger_core.c"] + sorted(CORE_DIR.rglob("*.h"))
         files.update({f"core/{p.relative_to(CORE_DIR).as_posix()}": p.read_bytes() for p in core})
     for name, data in files.items():
         (dest / name).parent.mkdir(parents=True, exist_ok=True)

@@ -2,8 +2,9 @@
 
 The variable table (name, type, causality by value reference) is read from the pythonfmu modelDescription,
 which pythonfmu writes from the same tables (params.PARAMETERS, slave.INPUTS, finger.OUTPUTS,
-torque_profile.CHANNEL_PARAMETERS), so the two builds cannot disagree on a value reference; what C needs
-beyond it (checks, ranges, exact start values, messages) comes from the tables themselves.  Every layout
+torque_profile.CHANNEL_PARAMETERS), so the two builds cannot disagree on a value reference; what the Finger's C
+needs beyond it (checks, ranges, exact start values, messages) comes from the tables themselves.  The
+TorqueProfile model is C in both builds (profile/): its header here only maps value references.  Every layout
 the C code relies on is checked here against both, so a change of a table either regenerates consistent
 headers or stops the build with the reason.
 
@@ -18,7 +19,7 @@ import numpy as np
 from ..core import FP_ERRORS
 from ..finger import OUTPUTS
 from ..params import PARAMETERS, element_names
-from ..torque_profile import CHANNEL_PARAMETERS, KINDS, MAX_TABLE_CHARS, shown
+from ..torque_profile import CHANNEL_PARAMETERS
 
 CAUSALITY = {"parameter": "FL_PARAMETER", "calculatedParameter": "FL_CALCULATED", "input": "FL_INPUT",
              "output": "FL_OUTPUT"}
@@ -137,31 +138,8 @@ def finger_header(model_description: bytes, guid: str) -> str:
     return "\n".join(lines)
 
 
-def torque_profile_spec_header() -> str:
-    """torque_profile_spec.h, for the profile model: the kinds and the names of the numbers of a channel."""
-    kinds = sorted(KINDS)
-    if kinds != list(range(1, len(kinds) + 1)):
-        raise ValueError(f"torque_profile.KINDS are not 1, 2, ...: {kinds}")
-    lines = [HEADER.format(sources="torque_profile.KINDS and CHANNEL_PARAMETERS"),
-             "#ifndef TORQUE_PROFILE_SPEC_H", "#define TORQUE_PROFILE_SPEC_H", ""]
-    kinds_text = ", ".join(f"{k} ({v})" for k, v in KINDS.items())  # as Profile's refusal lists them
-    lines += [f"#define TP_{KINDS[k].upper()} {k}" for k in kinds]
-    lines += [f"#define TP_N_KINDS {len(kinds)}",
-              f"static const char *const TP_KIND_NAMES[TP_N_KINDS] = {{{', '.join(c_string(KINDS[k]) for k in kinds)}}};",
-              f"#define TP_KINDS_TEXT {c_string(kinds_text)}",
-              f"#define TP_MAX_TABLE_CHARS {MAX_TABLE_CHARS} /* longest table text, characters */",
-              f"#define TP_SHOWN {shown.__defaults__[0]} /* characters of host text echoed in a message */", "",
-              "/* the numbers of a channel, in the order of CHANNEL_PARAMETERS (their units in brackets) */"]
-    lines += [f"#define TP_{name.upper()} {j} /* [{unit}] {description} */"
-              for j, (name, unit, _, description) in enumerate(CHANNEL_PARAMETERS)]
-    lines += [f"#define TP_N_NUMBERS {len(CHANNEL_PARAMETERS)}",
-              f"static const char *const TP_NUMBER_NAMES[TP_N_NUMBERS] = "
-              f"{{{', '.join(c_string(p[0]) for p in CHANNEL_PARAMETERS)}}};", "", "#endif", ""]
-    return "\n".join(lines)
-
-
 def torque_profile_header(model_description: bytes, guid: str) -> str:
-    """torque_profile_vars.h: TorqueProfile's variables by value reference and its exact start values."""
+    """torque_profile_vars.h: TorqueProfile's variables by value reference (the start values are the C model's)."""
     rows = variables(model_description)
     channels = (1, 2, 3)
     vr = _expect(rows, 0, [f"kind[{i}]" for i in channels], "parameter", "kinds")
@@ -177,20 +155,13 @@ def torque_profile_header(model_description: bytes, guid: str) -> str:
     types = [r[2] for r in rows]
     if set(types[:3]) != {"Integer"} or set(types[vr_table:vr_tau]) != {"String"}:
         raise ValueError("kind must be Integer and table String variables")
-    kind_start = ", ".join(str(int(rows[i][4])) for i in range(3))
-    table_start = ", ".join(c_string(rows[vr_table + i][4]) for i in range(3))
-    number_start = ",\n    ".join("{" + ", ".join(c_double(v) for v in default) + "}"
-                                   for _, _, default, _ in CHANNEL_PARAMETERS)
     lines = [HEADER.format(sources="torque_profile.CHANNEL_PARAMETERS"),
              "#ifndef TORQUE_PROFILE_VARS_H", "#define TORQUE_PROFILE_VARS_H", "",
-             '#include "fmi2_layer.h" /* fl_variable */', '#include "torque_profile_spec.h"', "",
+             '#include "fmi2_layer.h" /* fl_variable */', "",
              f"#define TV_GUID {c_string(guid)}",
              f"#define TV_N_VARS {len(rows)}",
              f"#define TV_VR_KIND 0             /* kind[i] at TV_VR_KIND + i - 1 */",
              f"#define TV_VR_NUMBERS {vr_numbers}          /* number j of channel i at TV_VR_NUMBERS + 3 j + i - 1 */",
              f"#define TV_VR_TABLE {vr_table}", f"#define TV_VR_TAU {vr_tau}", "",
-             f"static const int TV_KIND_START[3] = {{{kind_start}}};",
-             f"static const char *const TV_TABLE_START[3] = {{{table_start}}};",
-             f"static const double TV_NUMBER_START[TP_N_NUMBERS][3] = {{\n    {number_start}}};", "",
              _variable_table("TV_VARIABLES", rows), "", "#endif", ""]
     return "\n".join(lines)

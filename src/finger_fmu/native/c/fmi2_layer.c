@@ -478,8 +478,8 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2R
     char a[FL_NUM];
     fmi2Status status;
     if (!isfinite(currentCommunicationPoint)) {
-        fl_log(fi, fmi2Error, "doStep refused: communication point %s must be a finite number",
-               fl_repr(currentCommunicationPoint, a));
+        fl_log(fi, fmi2Error, "doStep refused: the communication point %s is not a finite number; the outputs are "
+               "kept", fl_repr(currentCommunicationPoint, a));
         status = fmi2Discard;
     } else if (!(isfinite(communicationStepSize) && communicationStepSize > 0.0)) {
         fl_log(fi, fmi2Error, "doStep refused: communication step size %s must be a finite number > 0",

@@ -156,6 +156,26 @@ size_t fl_chars(const char *s, size_t n)
     return k;
 }
 
+int fl_utf8_valid(const char *s, size_t n)
+{
+    const unsigned char *b = (const unsigned char *)s;
+    for (size_t i = 0; i < n;) {
+        const unsigned c = b[i];
+        size_t len;
+        unsigned lo = 0x80, hi = 0xBF; /* the range of the second byte */
+        if (c < 0x80) len = 1;
+        else if (c >= 0xC2 && c <= 0xDF) len = 2;
+        else if (c >= 0xE0 && c <= 0xEF) len = 3, lo = c == 0xE0 ? 0xA0 : 0x80, hi = c == 0xED ? 0x9F : 0xBF;
+        else if (c >= 0xF0 && c <= 0xF4) len = 4, lo = c == 0xF0 ? 0x90 : 0x80, hi = c == 0xF4 ? 0x8F : 0xBF;
+        else return 0;
+        if (len > n - i) return 0;
+        for (size_t k = 1; k < len; k++)
+            if (b[i + k] < (k == 1 ? lo : 0x80) || b[i + k] > (k == 1 ? hi : 0xBF)) return 0;
+        i += len;
+    }
+    return 1;
+}
+
 char *fl_shown(const char *s, size_t n, size_t limit, char *buf, size_t size)
 {
     const size_t chars = fl_chars(s, n);

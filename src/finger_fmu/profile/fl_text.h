@@ -1,6 +1,7 @@
-/* Numbers and strings as text the way the Python side of finger-fmu writes and reads them, so that
- * the native FMUs log the same messages as the pythonfmu ones.  Independent of the C locale the host
- * may have set (the decimal point is always '.').  No FMI here. */
+/* Numbers and strings as text the way Python writes and reads them (repr of a float, float() of a string),
+ * for the messages of the TorqueProfile model and of the native FMI layer, which the pythonfmu FMUs log in
+ * the same words.  Independent of the C locale the host may have set (the decimal point is always '.').
+ * No FMI here. */
 #ifndef FL_TEXT_H
 #define FL_TEXT_H
 
@@ -26,6 +27,10 @@ int fl_parse_float(const char *s, size_t n, double *v);
 
 /* Characters (UTF-8 code points) of the n bytes at s, as Python's len(str). */
 size_t fl_chars(const char *s, size_t n);
+
+/* 1 when the n bytes at s are UTF-8 that Python decodes (no overlong forms, surrogates or code points
+ * beyond U+10FFFF), else 0. */
+int fl_utf8_valid(const char *s, size_t n);
 
 /* torque_profile.shown(text, limit): the n bytes at s if they hold at most limit characters, else the
  * first limit characters and "... (N characters)"; into buf (size >= 4 limit + 32 bytes). */

@@ -1,5 +1,5 @@
-/* The torque profile of one channel (see torque_profile.h): the same arithmetic as
- * finger_fmu.torque_profile.Profile.value, numpy.interp for tables, and the same refusals. */
+/* The torque profile of one channel (see torque_profile.h); tables are interpolated as numpy.interp does,
+ * the same operations in the same order. */
 #include "fl_text.h" /* first: it selects mingw's C99 stdio */
 #include "torque_profile.h"
 
@@ -12,6 +12,10 @@
 #define M_PI 3.14159265358979323846
 #endif
 
+const char *const TP_KIND_NAMES[TP_N_KINDS] = {"sine", "step", "ramp", "table"};
+const char *const TP_NUMBER_NAMES[TP_N_NUMBERS] = {"amplitude", "frequency", "phase", "offset", "height", "t_start",
+                                                   "duration"};
+
 #define REFUSE(...) (snprintf(why, why_size, __VA_ARGS__), tp_clear(p), -1)
 
 /* The row r (n bytes) with Python's str.strip(). */
@@ -21,7 +25,8 @@ static void strip(const char **r, size_t *n)
     while (*n && fl_isspace((*r)[*n - 1])) (*n)--;
 }
 
-/* One table row "t,v" (n bytes, not yet stripped) into *t, *v, as parse_table does; 0 or -1 with why. */
+/* One table row "t,v" (n bytes, not yet stripped) into *t, *v: spaces removed, then float() of each
+ * side (Python's syntax, fl_parse_float); 0 or -1 with why. */
 static int parse_point(const char *r, size_t n, double *t, double *v, char *why, size_t why_size)
 {
     char *packed = malloc(n + 1), shown[4 * TP_SHOWN + 32];
@@ -49,7 +54,7 @@ static int parse_point(const char *r, size_t n, double *t, double *v, char *why,
     return status;
 }
 
-/* parse_table: rows split at ';' and newlines, blank rows skipped. */
+/* The table: rows split at ';' and newlines, blank rows skipped, times strictly increasing. */
 static int parse_table(tp_profile *p, const char *text, char *why, size_t why_size)
 {
     long rows = 1;
@@ -138,7 +143,7 @@ static double value(const tp_profile *p, double t)
     case TP_STEP:
         return c[TP_OFFSET] + (t >= c[TP_T_START] ? c[TP_HEIGHT] : 0.0);
     case TP_RAMP: {
-        double s = (t - c[TP_T_START]) / c[TP_DURATION]; /* min(max(s, 0.0), 1.0) as Python's builtins */
+        double s = (t - c[TP_T_START]) / c[TP_DURATION]; /* clamped to [0, 1]; NaN stays NaN */
         if (0.0 > s) s = 0.0;
         if (1.0 < s) s = 1.0;
         return c[TP_OFFSET] + c[TP_HEIGHT] * s;
