@@ -1,15 +1,15 @@
 """What the communication step costs, with and without input derivatives: the paper scenario co-simulated at
 steps from 2e-2 to 1e-3 s against a 1e-4 s run.
 
-    python examples/co_sim/step_study.py [--fmus build/native] [--out results/step_study] [--stop 5] [--rtol 1e-8]
+    python examples/co_sim/step_study.py [--fmus build/native] [--out results/step_study] [--stop 5] [--atol 1e-10]
 
 Each run couples TorqueProfile.fmu to Finger.fmu with finger_fmu.cosim.  Held
 torques (zero-order hold) delay the input by half a step: first order in the
 step.  With the first derivatives passed (the native FMUs: TorqueProfile gives
 them, Finger interpolates its inputs) the torques are linear over each step:
 second order.  The reference is the 1e-4 s run with derivatives.  The finger's
-integrator runs at --rtol (default 1e-8) so that the coupling error is what is
-measured.  Prints the maximum joint-angle deviation, the observed order and
+integrator runs at --atol (default 1e-10, a hundredth of the FMU's default) so that
+the coupling error is what is measured.  Prints the maximum joint-angle deviation, the observed order and
 the wall time per mode and step, and plots them.
 """
 import argparse
@@ -37,10 +37,10 @@ def main(argv=None):
     ap.add_argument("--fmus", type=Path, default=Path("build/native"))
     ap.add_argument("--out", type=Path, default=Path("results/step_study"))
     ap.add_argument("--stop", type=float, default=5.0)
-    ap.add_argument("--rtol", type=float, default=1e-8, help="the finger's integrator tolerance (default 1e-8)")
+    ap.add_argument("--atol", type=float, default=1e-10, help="the finger's integrator tolerance (default 1e-10)")
     a = ap.parse_args(argv)
     fmus = {name: a.fmus / f"{name}.fmu" for name in ("TorqueProfile", "Finger")}
-    start = {"Finger": {"rtol": a.rtol}}
+    start = {"Finger": {"atol": a.atol}}
     errors = {mode: {} for mode in MODES}
     with cosim.Session(fmus) as session:
         ref = session.run(a.stop, REFERENCE_STEP, start, derivatives=True)
@@ -67,7 +67,7 @@ def main(argv=None):
         ax.loglog(h, scale * h ** order, ":", color="grey")
         ax.annotate(f"slope {order}", (h[-2], scale * h[-2] ** order), xytext=(4, dy), textcoords="offset points",
                     color="grey")
-    ax.set(title=f"Coupling error of the paper scenario (0-{a.stop:g} s, rtol {a.rtol:g})",
+    ax.set(title=f"Coupling error of the paper scenario (0-{a.stop:g} s, atol {a.atol:g})",
            xlabel="communication step (s)", ylabel="max joint-angle deviation from a 1e-4 s run (rad)")
     ax.legend(loc="upper left")
     ax.grid(alpha=0.3, which="both")
