@@ -35,10 +35,12 @@
 #undef SCALAR
 #undef FN
 
+#ifndef EXPORT /* a binding that compiles the core into its own binary defines it empty */
 #if defined(_WIN32)
 #define EXPORT __declspec(dllexport)
 #else
 #define EXPORT __attribute__((visibility("default")))
+#endif
 #endif
 
 #include "sdirk4.h"

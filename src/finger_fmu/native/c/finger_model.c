@@ -11,6 +11,7 @@
  */
 #include "fl_text.h" /* first: it selects mingw's C99 stdio */
 
+#define EXPORT           /* the core's functions stay inside: the binary exports the fmi2 functions only */
 #include "core/finger_core.c"
 
 #include <math.h>
@@ -36,6 +37,7 @@ typedef struct {
     double out[N_OUT];
     int out_stale;           /* out is not fp_outputs of the current x, quad, u */
     double largest;          /* longest communication step, fp_max_steps() h_max (s) */
+    double host_tolerance;   /* the tolerance of fmi2SetupExperiment, 0 if none */
     fp_work w;
 } fn_model;
 
@@ -197,11 +199,10 @@ static fmi2Status fn_setup(fl_instance *fi, void *model, int tolerance_defined, 
                fl_repr(start_time, a), fl_fmt_g(fp_time_limit(), 6, b));
         return fmi2Error;
     }
+    m->host_tolerance = 0.0;
     if (tolerance_defined) {
-        if (isfinite(tolerance) && tolerance > 0.0) { /* the host's tolerance is the integrator's rtol */
-            m->par[FV_rtol] = tolerance;
-            m->par_dirty = m->out_stale = 1;
-            fl_log(fi, fmi2OK, "rtol = %s from fmi2SetupExperiment", fl_repr(tolerance, a));
+        if (isfinite(tolerance) && tolerance > 0.0) { /* it can tighten rtol at initialization, never loosen it */
+            m->host_tolerance = tolerance;
         } else {
             fl_log(fi, fmi2Warning, "the tolerance %s of fmi2SetupExperiment is not a number > 0; rtol stays %s",
                    fl_repr(tolerance, a), fl_repr(m->par[FV_rtol], b));
@@ -220,6 +221,14 @@ static fmi2Status fn_exit_init(fl_instance *fi, void *model)
         return fmi2Error;
     }
     const int warned = fn_warnings(fi, m->par);
+    /* the integrator runs at the tighter of the parameter rtol and the host's tolerance (within rtol's range) */
+    const double tight = fmax(m->host_tolerance, FV_PARAMETERS[FV_rtol].low);
+    if (m->host_tolerance > 0.0 && tight < m->par[FV_rtol]) {
+        char a[FL_NUM], b[FL_NUM];
+        fl_log(fi, fmi2OK, "rtol = %s: the tolerance of fmi2SetupExperiment, tighter than the parameter's %s",
+               fl_repr(tight, a), fl_repr(m->par[FV_rtol], b));
+        m->par[FV_rtol] = tight;
+    }
     fn_restart(m);
     fn_update_outputs(m);
     m->largest = fp_max_steps() * m->p.h_max;
