@@ -1,6 +1,7 @@
 """The paper scenario (sec. 3.1): TorqueProfile.fmu drives Finger.fmu for 5 s, co-simulated with fmpy.
 
     python examples/co_sim/paper_scenario.py [--step 1e-3] [--stop 5] [--fmus build] [--out results/paper]
+                                             [--no-figures]
 
 Connects TorqueProfile.tau[i] -> Finger.tau_A[i] (eqs 7-9 are the profile's
 defaults), steps both FMUs at a fixed communication step, writes every input
@@ -12,7 +13,7 @@ viewer` first, for the HTML viewer).
 import argparse
 from pathlib import Path
 
-from finger_fmu import animation, cosim, plots
+from finger_fmu import cosim
 
 
 def main(argv=None):
@@ -21,6 +22,7 @@ def main(argv=None):
     ap.add_argument("--stop", type=float, default=5.0, help="stop time, s (default 5)")
     ap.add_argument("--fmus", type=Path, default=Path("build"), help="folder with Finger.fmu, TorqueProfile.fmu")
     ap.add_argument("--out", type=Path, default=Path("results/paper"), help="folder for the CSV and figures")
+    ap.add_argument("--no-figures", action="store_true", help="the CSV only: no figures, no animation")
     a = ap.parse_args(argv)
     fmus = {name: a.fmus / f"{name}.fmu" for name in ("TorqueProfile", "Finger")}
     missing = [str(p) for p in fmus.values() if not p.exists()]
@@ -29,8 +31,12 @@ def main(argv=None):
     result = cosim.run(fmus, stop_time=a.stop, step_size=a.step)
     a.out.mkdir(parents=True, exist_ok=True)
     cosim.write_csv(result, a.out / "result.csv")
-    figures = plots.plot_all(result, a.out)
-    animations = animation.export_all(result, a.out)
+    figures, animations = [], []
+    if not a.no_figures:
+        from finger_fmu import animation, plots
+
+        figures = plots.plot_all(result, a.out)
+        animations = animation.export_all(result, a.out)
     th = [result[f"theta_{s}[1]"][-1] for s in "AP"]
     print(f"co-simulated {a.stop:g} s at a communication step of {a.step:g} s "
           f"({len(result) - 1} steps); final theta_A[1] = {th[0]:.6f} rad, theta_P[1] = {th[1]:.6f} rad")
