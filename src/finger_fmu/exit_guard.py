@@ -15,6 +15,8 @@ import os
 import struct
 from pathlib import Path
 
+from .clib import load
+
 GUARD_FILE = "exit_guard.json"
 TARGET = "_ZN12_GLOBAL__N_17pyStateE"  # (anonymous namespace)::pyState
 ANCHOR = "fmi2Instantiate"
@@ -22,11 +24,7 @@ _installed: set = set()
 
 
 def _load() -> ctypes.CDLL:
-    here = Path(__file__).parent
-    candidates = sorted(p for ext in ("so", "pyd", "dylib") for p in here.glob(f"_exit_guard*.{ext}"))
-    if not candidates:
-        raise ImportError(f"the compiled exit guard (_exit_guard.*) is missing in {here}; reinstall finger-fmu")
-    lib = ctypes.CDLL(str(candidates[0]))
+    lib = load(Path(__file__).parent, "_exit_guard", "the compiled exit guard")
     lib.fp_guard_at_exit.argtypes = [ctypes.c_void_p]
     lib.fp_guard_at_exit.restype = ctypes.c_int
     return lib

@@ -10,6 +10,8 @@ from pathlib import Path
 
 import numpy as np
 
+from ..clib import load
+
 NB, NJ, NPAIR = 6, 6, 3
 NQ = NB * 12 + NJ
 NV = NB * 6
@@ -58,11 +60,7 @@ class FpParams(ctypes.Structure):
 
 
 def _load() -> ctypes.CDLL:
-    here = Path(__file__).parent
-    candidates = sorted(here.glob("_core*.so")) + sorted(here.glob("_core*.pyd")) + sorted(here.glob("_core*.dylib"))
-    if not candidates:
-        raise ImportError(f"the compiled finger core (_core.*) is missing in {here}; reinstall finger-fmu")
-    lib = ctypes.CDLL(str(candidates[0]))
+    lib = load(Path(__file__).parent, "_core", "the compiled finger core")
     P = ctypes.c_void_p
     lib.fp_sizes.argtypes = [P]
     lib.fp_initial_state.argtypes = [P, P]

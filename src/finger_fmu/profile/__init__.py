@@ -9,17 +9,15 @@ from __future__ import annotations
 import ctypes
 from pathlib import Path
 
+from ..clib import load
+
 OK, WARNING, DISCARD, ERROR = 0, 1, 2, 3  # statuses, numbered as fmi2Status
 INITIALIZED, REFUSED = 1, 2  # flags of a serialized state
 LOGGER = ctypes.CFUNCTYPE(None, ctypes.c_void_p, ctypes.c_int, ctypes.c_char_p)  # tq_logger(env, status, text)
 
 
 def _load() -> ctypes.CDLL:
-    here = Path(__file__).parent
-    candidates = sorted(p for ext in ("so", "pyd", "dylib") for p in here.glob(f"_profile*.{ext}"))
-    if not candidates:
-        raise ImportError(f"the compiled TorqueProfile model (_profile.*) is missing in {here}; reinstall finger-fmu")
-    lib = ctypes.CDLL(str(candidates[0]))
+    lib = load(Path(__file__).parent, "_profile", "the compiled TorqueProfile model")
     P, I, D, L, S = ctypes.c_void_p, ctypes.c_int, ctypes.c_double, ctypes.c_long, ctypes.c_size_t
     signatures = {
         "tq_spec": (None, [P]),
