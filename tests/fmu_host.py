@@ -1,5 +1,6 @@
 """A small fmpy host for the tests: an FMU2Slave whose log messages are kept (its own, also when several
 instances are alive: finger_fmu.cosim.logging_callbacks tells them apart)."""
+import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave
@@ -65,3 +66,20 @@ class Host:
         self.status(self.slave.terminate)  # fmi2Error in the native build's error state: free it all the same
         self.slave.freeInstance()
         release_callbacks(self._callbacks)
+
+
+def outputs(host) -> list:
+    """The value references of every output of the host's FMU."""
+    return [v.valueReference for v in host.md.modelVariables if v.causality == "output"]
+
+
+def step_paper(host, k0, n, h=1e-3) -> list:
+    """n communication steps of the paper scenario (eqs 7-9 held over each step) from k0 h; the outputs after."""
+    from conftest import paper_torques
+
+    tau = paper_torques((k0 + np.arange(n)) * h)
+    vrs = [host.vr[f"tau_A[{i}]"] for i in (1, 2, 3)]
+    for j in range(n):
+        host.slave.setReal(vrs, list(tau[j]))
+        host.slave.doStep(currentCommunicationPoint=(k0 + j) * h, communicationStepSize=h)
+    return host.slave.getReal(outputs(host))

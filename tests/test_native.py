@@ -15,7 +15,7 @@ from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
 
 from conftest import paper_torques, run
-from fmu_host import Host
+from fmu_host import Host, outputs, step_paper
 from finger_fmu.core import FpParams
 from finger_fmu.finger import OUTPUTS, FingerPair, to_struct
 from finger_fmu.native.build import CFLAGS, MODELS
@@ -144,19 +144,6 @@ def test_simulate_fmu_gives_the_model_and_the_pythonfmu_result(fmus, native):
     for name in names:
         np.testing.assert_allclose(nat[name], model[:, order.index(name)], rtol=0, atol=1e-12)
         np.testing.assert_allclose(nat[name], py[name], rtol=0, atol=1e-12)
-
-
-def step_paper(host, k0, n, h=1e-3):
-    tau = paper_torques((k0 + np.arange(n)) * h)
-    vrs = [host.vr[f"tau_A[{i}]"] for i in (1, 2, 3)]
-    for j in range(n):
-        host.slave.setReal(vrs, list(tau[j]))
-        host.slave.doStep(currentCommunicationPoint=(k0 + j) * h, communicationStepSize=h)
-    return host.slave.getReal(outputs(host))
-
-
-def outputs(host):
-    return [v.valueReference for v in host.md.modelVariables if v.causality == "output"]
 
 
 def test_an_fmu2slave_loop_is_the_model_bit_for_bit(native):

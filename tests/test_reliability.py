@@ -6,23 +6,9 @@ import numpy as np
 import pytest
 from fmpy.fmi1 import FMICallException
 
-from conftest import paper_torques
-from fmu_host import Host
+from fmu_host import Host, outputs, step_paper
 
 DISCARD, ERROR, FATAL = 2, 3, 4
-
-
-def finger_outputs(host):
-    return [v.valueReference for v in host.md.modelVariables if v.causality == "output"]
-
-
-def step_paper(host, k0, n, h=1e-3):
-    tau = paper_torques((k0 + np.arange(n)) * h)
-    vrs = [host.vr[f"tau_A[{i}]"] for i in (1, 2, 3)]
-    for j in range(n):
-        host.slave.setReal(vrs, list(tau[j]))
-        host.slave.doStep(currentCommunicationPoint=(k0 + j) * h, communicationStepSize=h)
-    return host.slave.getReal(finger_outputs(host))
 
 
 def test_finger_state_restores_bitwise(fmus):
@@ -66,7 +52,7 @@ def test_damaged_state_is_refused_and_the_instance_goes_on(fmus):
     for _ in range(100):
         assert not host.restore(b"not a state" * 3)
     assert "not a serialized Finger state" in host.text()
-    assert host.slave.getReal(finger_outputs(host)) == before
+    assert host.slave.getReal(outputs(host)) == before
     host.close()
 
 
@@ -94,7 +80,7 @@ def test_instances_are_independent(fmus):
         profile.slave.doStep(currentCommunicationPoint=k * 1e-3, communicationStepSize=1e-3)
         for h in hosts:
             step_paper(h, k, 1)
-    interleaved = [h.slave.getReal(finger_outputs(h)) for h in hosts]
+    interleaved = [h.slave.getReal(outputs(h)) for h in hosts]
     for h in hosts + [profile]:
         h.close()
     for i in range(3):
@@ -123,7 +109,7 @@ def test_repeated_bad_calls_do_not_harm_the_instance(fmus):
     host = Host(fmus["Finger"])
     host.initialize()
     step_paper(host, 0, 20)
-    good = host.slave.getReal(finger_outputs(host))
+    good = host.slave.getReal(outputs(host))
     inputs = [f"tau_A[{i}]" for i in (1, 2, 3)] + [f"F_tip[{i}]" for i in (1, 2, 3)]
     held = dict(zip(inputs, host.get(inputs)))
     t = 20e-3
@@ -145,7 +131,7 @@ def test_repeated_bad_calls_do_not_harm_the_instance(fmus):
             host.set_named({"M_A[1]": -1.0})  # a fixed parameter after initialization: ignored, warned
             assert host.messages[-1][0] == 1 and "fixed parameter" in host.messages[-1][1]
         host.set_named(held)  # the bad values replaced by the ones held before
-        assert host.slave.getReal(finger_outputs(host)) == good  # nothing lost
+        assert host.slave.getReal(outputs(host)) == good  # nothing lost
     assert step_paper(host, 20, 20) == expected
     host.close()
 
@@ -171,17 +157,17 @@ def test_a_torque_too_large_for_the_integrator_is_refused_and_the_state_kept(fmu
     host.initialize()
     step_paper(host, 0, 10)
     held = host.get(["tau_A[1]"])[0]
-    good = host.slave.getReal(finger_outputs(host))
+    good = host.slave.getReal(outputs(host))
     host.set_named({"tau_A[1]": 1e6})
     t0 = time.perf_counter()
     with pytest.raises(FMICallException) as e:
         for k in range(10, 1000):
             host.slave.doStep(currentCommunicationPoint=k * 1e-3, communicationStepSize=1e-3)
-            good = host.slave.getReal(finger_outputs(host))
+            good = host.slave.getReal(outputs(host))
     assert time.perf_counter() - t0 < 60  # refused, not ground on for ever
     assert e.value.status == DISCARD and "doStep refused" in host.text()
     print(host.messages[-1][1])
     host.set_named({"tau_A[1]": held})
-    assert host.slave.getReal(finger_outputs(host)) == good  # the last good state
+    assert host.slave.getReal(outputs(host)) == good  # the last good state
     assert all(math.isfinite(v) for v in good)
     host.close()

@@ -113,14 +113,7 @@ class Instance:
         self.start(start_time, **start)
         return self.status(self.slave.exitInitializationMode)
 
-    @staticmethod
-    def status(call, *args, **kwargs) -> int:
-        """The fmi2Status of a call: OK, or the status fmpy raised for."""
-        try:
-            call(*args, **kwargs)
-            return OK
-        except FMICallException as e:
-            return e.status
+    status = staticmethod(Host.status)  # the fmi2Status of a call: OK, or the status fmpy raised for
 
     def refusal(self, status, native=ERROR) -> bool:
         """Whether status is how this build answers a call it refuses: `native` (fmi2Error) in the native build;

@@ -9,7 +9,7 @@ import pytest
 from fmpy.fmi1 import FMICallException
 
 from conftest import paper_torques
-from fmu_host import Host
+from fmu_host import Host, outputs as output_references
 from finger_fmu.params import N_PAR
 
 OK, WARNING, DISCARD, ERROR, FATAL = 0, 1, 2, 3, 4
@@ -18,7 +18,7 @@ NX, NQUAD, NU = 114, 2, 6
 
 
 def outputs(host):
-    return host.slave.getReal([v.valueReference for v in host.md.modelVariables if v.causality == "output"])
+    return host.slave.getReal(output_references(host))
 
 
 def step_paper(host, k0, n, h=1e-3):
