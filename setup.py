@@ -20,7 +20,8 @@ setup(
         Extension(  # the TorqueProfile model, the same files and FP flags as the native TorqueProfile.fmu
             "finger_fmu.profile._profile",
             sources=[str(PROFILE / n) for n in ("fl_text.c", "torque_profile.c", "tq_model.c", "tq_library.c")],
-            depends=sorted(str(h) for h in PROFILE.glob("*.h")),
+            depends=sorted(str(h) for h in PROFILE.glob("*.h")) + [str(CORE / "state_codec.h")],
+            include_dirs=[str(CORE)],  # state_codec.h, the byte codec of every model's state
             define_macros=[("TQ_LIBRARY", "1")],
             extra_compile_args=["-O2", "-std=c99", "-ffp-contract=off"],
             libraries=["m"],

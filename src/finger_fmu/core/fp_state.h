@@ -1,6 +1,7 @@
 /* The serialized state of a Finger FMU instance, one format for both bindings (pythonfmu and native).
  *
- * Needs: finger_types.h, sdirk4.h (sd_carried, sd_rebuild), <math.h>, <string.h>, EXPORT.
+ * Needs: finger_types.h, sdirk4.h (sd_carried, sd_rebuild), <math.h>, <string.h>, EXPORT; the byte codec is
+ * state_codec.h, shared with the other models.
  *
  * Plain bytes, little-endian, every field at a fixed offset:
  *   "FINGERST"  magic (8)              u32 version            u32 n_par (parameter values)
@@ -22,6 +23,8 @@
  */
 #include <stdint.h>
 
+#include "state_codec.h" /* sc_crc32, sc_put_*, sc_u32, sc_u64 */
+
 #define FP_STATE_VERSION 2u
 #define FP_STATE_HEADER 48
 #define FP_STATE_N_SCALARS 4
@@ -29,52 +32,6 @@
 #define FP_STATE_BODY (8 * (NX + NQUAD + NU + FP_STATE_N_SCALARS + NX + NU + 5 * NX) + 8 * FP_STATE_N_COUNTERS)
 
 enum { FP_STATE_OK = 0, FP_STATE_BAD_FORMAT = -1, FP_STATE_BAD_VALUE = -2, FP_STATE_SINGULAR = -3 };
-
-static uint32_t fs_crc32(const unsigned char *b, long n)
-{
-    uint32_t c = 0xFFFFFFFFu;
-    for (long i = 0; i < n; i++) {
-        c ^= b[i];
-        for (int k = 0; k < 8; k++) c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1u)));
-    }
-    return ~c;
-}
-
-static unsigned char *fs_put_u32(unsigned char *b, uint32_t v)
-{
-    for (int i = 0; i < 4; i++) b[i] = (unsigned char)(v >> (8 * i));
-    return b + 4;
-}
-
-static unsigned char *fs_put_u64(unsigned char *b, uint64_t v)
-{
-    for (int i = 0; i < 8; i++) b[i] = (unsigned char)(v >> (8 * i));
-    return b + 8;
-}
-
-static unsigned char *fs_put_f64(unsigned char *b, const double *v, int n)
-{
-    for (int k = 0; k < n; k++) {
-        uint64_t bits;
-        memcpy(&bits, v + k, 8);
-        b = fs_put_u64(b, bits);
-    }
-    return b;
-}
-
-static uint32_t fs_u32(const unsigned char *b)
-{
-    uint32_t v = 0;
-    for (int i = 0; i < 4; i++) v |= (uint32_t)b[i] << (8 * i);
-    return v;
-}
-
-static uint64_t fs_u64(const unsigned char *b)
-{
-    uint64_t v = 0;
-    for (int i = 0; i < 8; i++) v |= (uint64_t)b[i] << (8 * i);
-    return v;
-}
 
 /* Largest magnitude of a stored model or integrator value: far beyond any state of the model, small
  * enough that the energies (squares) stay finite. */
@@ -85,7 +42,7 @@ static int fs_f64(const unsigned char **b, double *v, int n, int any_value)
 {
     int ok = 1;
     for (int k = 0; k < n; k++, *b += 8) {
-        uint64_t bits = fs_u64(*b);
+        uint64_t bits = sc_u64(*b);
         memcpy(v + k, &bits, 8);
         ok &= any_value || fabs(v[k]) <= FS_MAX; /* false for NaN too */
     }
@@ -107,27 +64,27 @@ EXPORT long fp_state_write(const fp_work *w, double t, const double *x, const do
     unsigned char *b = buf;
     memcpy(b, "FINGERST", 8);
     b += 8;
-    b = fs_put_u32(b, FP_STATE_VERSION);
-    b = fs_put_u32(b, (uint32_t)n_par);
-    b = fs_put_u32(b, NX);
-    b = fs_put_u32(b, NU);
-    b = fs_put_u32(b, (uint32_t)flags & 3u);
-    b = fs_put_u32(b, (uint32_t)((w->have_jac != 0) | (w->jac_stale != 0) << 1 | (w->have_k != 0) << 2));
-    b = fs_put_f64(b, &start_time, 1);
-    b = fs_put_f64(b, &t, 1);
-    b = fs_put_f64(b, par, n_par);
-    b = fs_put_f64(b, x, NX);
-    b = fs_put_f64(b, quad, NQUAD);
-    b = fs_put_f64(b, u, NU);
+    b = sc_put_u32(b, FP_STATE_VERSION);
+    b = sc_put_u32(b, (uint32_t)n_par);
+    b = sc_put_u32(b, NX);
+    b = sc_put_u32(b, NU);
+    b = sc_put_u32(b, (uint32_t)flags & 3u);
+    b = sc_put_u32(b, (uint32_t)((w->have_jac != 0) | (w->jac_stale != 0) << 1 | (w->have_k != 0) << 2));
+    b = sc_put_f64(b, &start_time, 1);
+    b = sc_put_f64(b, &t, 1);
+    b = sc_put_f64(b, par, n_par);
+    b = sc_put_f64(b, x, NX);
+    b = sc_put_f64(b, quad, NQUAD);
+    b = sc_put_f64(b, u, NU);
     double scalars[FP_STATE_N_SCALARS] = {w->h, w->h_lu, w->eta, w->h_k};
-    b = fs_put_f64(b, scalars, FP_STATE_N_SCALARS);
-    b = fs_put_f64(b, w->x_jac, NX);
-    b = fs_put_f64(b, w->u_jac, NU);
-    b = fs_put_f64(b, &w->k_prev[0][0], 5 * NX);
+    b = sc_put_f64(b, scalars, FP_STATE_N_SCALARS);
+    b = sc_put_f64(b, w->x_jac, NX);
+    b = sc_put_f64(b, w->u_jac, NU);
+    b = sc_put_f64(b, &w->k_prev[0][0], 5 * NX);
     const long counters[FP_STATE_N_COUNTERS] = {w->n_steps, w->n_reject, w->n_newton_fail, w->n_jac, w->n_lu,
                                                 w->n_rhs, w->n_newton};
-    for (int k = 0; k < FP_STATE_N_COUNTERS; k++) b = fs_put_u64(b, (uint64_t)counters[k]);
-    b = fs_put_u32(b, fs_crc32(buf, (long)(b - buf)));
+    for (int k = 0; k < FP_STATE_N_COUNTERS; k++) b = sc_put_u64(b, (uint64_t)counters[k]);
+    b = sc_put_u32(b, sc_crc32(buf, (long)(b - buf)));
     return (long)(b - buf);
 }
 
@@ -156,16 +113,16 @@ EXPORT int fp_state_read(const unsigned char *buf, long len, int n_par, double *
     const long n = fp_state_size(n_par);
     if (buf == NULL || len < FP_STATE_HEADER + 4 || memcmp(buf, "FINGERST", 8) != 0)
         FS_REFUSE(FP_STATE_BAD_FORMAT, "the bytes are not a serialized Finger state");
-    if (fs_u32(buf + 8) != FP_STATE_VERSION)
+    if (sc_u32(buf + 8) != FP_STATE_VERSION)
         FS_REFUSE(FP_STATE_BAD_FORMAT, "the Finger state has format version %u, this FMU reads version %u",
-                  (unsigned)fs_u32(buf + 8), FP_STATE_VERSION);
-    if (fs_u32(buf + 12) != (uint32_t)n_par || fs_u32(buf + 16) != NX || fs_u32(buf + 20) != NU || len != n)
+                  (unsigned)sc_u32(buf + 8), FP_STATE_VERSION);
+    if (sc_u32(buf + 12) != (uint32_t)n_par || sc_u32(buf + 16) != NX || sc_u32(buf + 20) != NU || len != n)
         FS_REFUSE(FP_STATE_BAD_FORMAT, "the Finger state has the wrong size or layout (%ld bytes, %u parameters; "
                   "this FMU expects %ld bytes, %d parameters): it comes from another model", len,
-                  (unsigned)fs_u32(buf + 12), n, n_par);
-    if (fs_u32(buf + n - 4) != fs_crc32(buf, n - 4))
+                  (unsigned)sc_u32(buf + 12), n, n_par);
+    if (sc_u32(buf + n - 4) != sc_crc32(buf, n - 4))
         FS_REFUSE(FP_STATE_BAD_FORMAT, "the Finger state is damaged (its CRC-32 does not match)");
-    const uint32_t fl = fs_u32(buf + 24), wf = fs_u32(buf + 28);
+    const uint32_t fl = sc_u32(buf + 24), wf = sc_u32(buf + 28);
     if (fl > 3u || wf > 7u) FS_REFUSE(FP_STATE_BAD_VALUE, "the Finger state has unknown flags");
     const unsigned char *b = buf + 32;
     double scalars[FP_STATE_N_SCALARS];
@@ -180,7 +137,7 @@ EXPORT int fp_state_read(const unsigned char *buf, long len, int n_par, double *
         fs_f64(&b, &w->k_prev[0][0], 5 * NX, 0))
         FS_REFUSE(FP_STATE_BAD_VALUE, "the Finger state's integrator data is not finite or out of range");
     for (int k = 0; k < FP_STATE_N_COUNTERS; k++, b += 8) {
-        uint64_t c = fs_u64(b);
+        uint64_t c = sc_u64(b);
         if (c > (uint64_t)INT32_MAX * 1024) FS_REFUSE(FP_STATE_BAD_VALUE, "the Finger state has a bad counter");
         counters[k] = (long)c;
     }

@@ -27,6 +27,7 @@ C_DIR = Path(__file__).parent / "c"
 CORE_DIR = Path(__file__).parents[1] / "core"
 PROFILE_DIR = Path(__file__).parents[1] / "profile"  # the TorqueProfile model, shared with the pythonfmu build
 PROFILE_FILES = ("fl_text.c", "fl_text.h", "torque_profile.c", "torque_profile.h", "tq_model.c", "tq_model.h")
+CODEC = "state_codec.h"  # core/'s byte codec of the serialized states: flat in sources/ for the models without the core
 VERSION = "0.1.0"
 # the core's flags of setup.py (-O3 vectorises its solves; no fast-math and no FMA contraction, so both builds
 # compute the same IEEE results bit for bit)
@@ -75,7 +76,7 @@ MODELS = (
                 {"canInterpolateInputs": "true"}),
     NativeModel("TorqueProfile", ("fmi2_layer.c", "fl_text.c", "torque_profile.c", "tq_model.c",
                                   "torque_profile_model.c"),
-                ("fmi2_layer.h", "fl_text.h", "torque_profile.h", "tq_model.h"), False,
+                ("fmi2_layer.h", "fl_text.h", "torque_profile.h", "tq_model.h", CODEC), False,
                 {"maxOutputDerivativeOrder": "1"}),
 )
 
@@ -115,8 +116,10 @@ def guid_of(model_description: bytes) -> str:
 
 def write_sources(model: NativeModel, model_description: bytes, dest: Path) -> list:
     """Write everything the model's binary is compiled from into dest; returns the relative paths."""
-    files = {name: ((PROFILE_DIR if name in PROFILE_FILES else C_DIR) / name).read_bytes()
-             for name in model.sources + model.headers}
+    def folder(name):
+        return PROFILE_DIR if name in PROFILE_FILES else CORE_DIR if name == CODEC else C_DIR
+
+    files = {name: (folder(name) / name).read_bytes() for name in model.sources + model.headers}
     for name in FMI_HEADERS:
         files[name] = (fmi_headers_dir() / name).read_bytes()
     files.update({n: t.encode() for n, t in model.generated(model_description, guid_of(model_description)).items()})

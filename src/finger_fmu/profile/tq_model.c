@@ -2,6 +2,8 @@
 #include "fl_text.h" /* first: it selects mingw's C99 stdio */
 #include "tq_model.h"
 
+#include "state_codec.h" /* core/: the byte codec of every model's state */
+
 #include <math.h>
 #include <stdarg.h>
 #include <stdint.h>
@@ -282,46 +284,6 @@ int tq_do_step(tq_model *m, double t, double h)
 #define MAGIC "TQPROFST"
 #define FIXED (8 + 4 * 3 + 4 * NC + 8 * TP_N_NUMBERS * NC + 8 * (1 + NC) + 4 * NC) /* bytes before the tables */
 
-static uint32_t crc32(const unsigned char *b, long n)
-{
-    uint32_t c = 0xFFFFFFFFu;
-    for (long i = 0; i < n; i++) {
-        c ^= b[i];
-        for (int k = 0; k < 8; k++) c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1u)));
-    }
-    return ~c;
-}
-
-static unsigned char *put_u32(unsigned char *b, uint32_t v)
-{
-    for (int i = 0; i < 4; i++) b[i] = (unsigned char)(v >> (8 * i));
-    return b + 4;
-}
-
-static uint32_t get_u32(const unsigned char *b)
-{
-    uint32_t v = 0;
-    for (int i = 0; i < 4; i++) v |= (uint32_t)b[i] << (8 * i);
-    return v;
-}
-
-static unsigned char *put_f64(unsigned char *b, double v)
-{
-    uint64_t bits;
-    memcpy(&bits, &v, 8);
-    for (int i = 0; i < 8; i++) b[i] = (unsigned char)(bits >> (8 * i));
-    return b + 8;
-}
-
-static double get_f64(const unsigned char *b)
-{
-    uint64_t bits = 0;
-    for (int i = 0; i < 8; i++) bits |= (uint64_t)b[i] << (8 * i);
-    double v;
-    memcpy(&v, &bits, 8);
-    return v;
-}
-
 long tq_state_size(const tq_model *m)
 {
     long n = FIXED + 4;
@@ -335,21 +297,20 @@ long tq_state_write(const tq_model *m, int flags, unsigned char *buf, long cap)
     if (cap < n) return -1;
     unsigned char *b = buf;
     memcpy(b, MAGIC, 8);
-    b = put_u32(b + 8, TQ_STATE_VERSION);
-    b = put_u32(b, (uint32_t)n);
-    b = put_u32(b, (uint32_t)flags);
-    for (int i = 0; i < NC; i++) b = put_u32(b, (uint32_t)m->kind[i]);
-    for (int j = 0; j < TP_N_NUMBERS; j++)
-        for (int i = 0; i < NC; i++) b = put_f64(b, m->num[j][i]);
-    b = put_f64(b, m->time);
-    for (int i = 0; i < NC; i++) b = put_f64(b, m->tau[i]);
-    for (int i = 0; i < NC; i++) b = put_u32(b, (uint32_t)strlen(m->table[i]));
+    b = sc_put_u32(b + 8, TQ_STATE_VERSION);
+    b = sc_put_u32(b, (uint32_t)n);
+    b = sc_put_u32(b, (uint32_t)flags);
+    for (int i = 0; i < NC; i++) b = sc_put_u32(b, (uint32_t)m->kind[i]);
+    for (int j = 0; j < TP_N_NUMBERS; j++) b = sc_put_f64(b, m->num[j], NC);
+    b = sc_put_f64(b, &m->time, 1);
+    b = sc_put_f64(b, m->tau, NC);
+    for (int i = 0; i < NC; i++) b = sc_put_u32(b, (uint32_t)strlen(m->table[i]));
     for (int i = 0; i < NC; i++) {
         const size_t len = strlen(m->table[i]);
         memcpy(b, m->table[i], len);
         b += len;
     }
-    b = put_u32(b, crc32(buf, (long)(b - buf)));
+    b = sc_put_u32(b, sc_crc32(buf, (long)(b - buf)));
     return (long)(b - buf);
 }
 
@@ -366,24 +327,24 @@ int tq_state_read(tq_model *m, const unsigned char *buf, long len, int commit)
     char why_build[3 * 700], why[sizeof why_build + 100];
     memset(&t, 0, sizeof t);
     if (!buf || len < 8 || memcmp(buf, MAGIC, 8) != 0) REFUSED("the bytes are not a serialized TorqueProfile state");
-    if (len >= 12 && get_u32(buf + 8) != TQ_STATE_VERSION)
-        REFUSED("state format version %u, this TorqueProfile reads version %u", (unsigned)get_u32(buf + 8),
+    if (len >= 12 && sc_u32(buf + 8) != TQ_STATE_VERSION)
+        REFUSED("state format version %u, this TorqueProfile reads version %u", (unsigned)sc_u32(buf + 8),
                 TQ_STATE_VERSION);
     if (len < FIXED + 4) REFUSED("the serialized state is truncated (%ld bytes, at least %d)", len, FIXED + 4);
-    if (get_u32(buf + 12) != (uint64_t)len)
-        REFUSED("the state has %ld bytes, its header says %u", len, (unsigned)get_u32(buf + 12));
-    if (get_u32(buf + len - 4) != crc32(buf, len - 4)) REFUSED("the checksum does not match: the state is damaged");
-    const uint32_t flags = get_u32(buf + 16);
+    if (sc_u32(buf + 12) != (uint64_t)len)
+        REFUSED("the state has %ld bytes, its header says %u", len, (unsigned)sc_u32(buf + 12));
+    if (sc_u32(buf + len - 4) != sc_crc32(buf, len - 4)) REFUSED("the checksum does not match: the state is damaged");
+    const uint32_t flags = sc_u32(buf + 16);
     if (flags > TQ_REFUSED) REFUSED("the state has unknown flags %u", (unsigned)flags);
     const unsigned char *b = buf + 20;
-    for (int i = 0; i < NC; i++, b += 4) t.kind[i] = (int)(int32_t)get_u32(b);
+    for (int i = 0; i < NC; i++, b += 4) t.kind[i] = (int)(int32_t)sc_u32(b);
     for (int j = 0; j < TP_N_NUMBERS; j++)
-        for (int i = 0; i < NC; i++, b += 8) t.num[j][i] = get_f64(b);
-    t.time = get_f64(b), b += 8;
-    for (int i = 0; i < NC; i++, b += 8) t.tau[i] = get_f64(b);
+        for (int i = 0; i < NC; i++, b += 8) t.num[j][i] = sc_f64(b);
+    t.time = sc_f64(b), b += 8;
+    for (int i = 0; i < NC; i++, b += 8) t.tau[i] = sc_f64(b);
     uint64_t text = 0;
     uint32_t lengths[NC];
-    for (int i = 0; i < NC; i++, b += 4) text += lengths[i] = get_u32(b);
+    for (int i = 0; i < NC; i++, b += 4) text += lengths[i] = sc_u32(b);
     if (text != (uint64_t)(len - 4 - FIXED)) REFUSED("the lengths of its tables do not add up");
     char a[FL_NUM];
     if (!isfinite(t.time)) REFUSED("time = %s is not a finite number", fl_repr(t.time, a));

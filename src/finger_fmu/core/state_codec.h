@@ -1,0 +1,70 @@
+/* The byte codec of the serialized FMU states, one for every model (the Finger's core/fp_state.h,
+ * TorqueProfile's profile/tq_model.c, Object's object/ob_model.c): little-endian integers and IEEE
+ * doubles at any byte offset, whatever the host's byte order, and the CRC-32 that closes each state.
+ * Header-only, static inline (a model uses what it needs); C99, <stdint.h> and <string.h> only.
+ * The native FMUs carry it in sources/ (beside core/ for the Finger, flat for the others). */
+#ifndef STATE_CODEC_H
+#define STATE_CODEC_H
+
+#include <stdint.h>
+#include <string.h>
+
+/* CRC-32 of IEEE 802.3 (as zlib.crc32) of the n bytes at b */
+static inline uint32_t sc_crc32(const unsigned char *b, long n)
+{
+    uint32_t c = 0xFFFFFFFFu;
+    for (long i = 0; i < n; i++) {
+        c ^= b[i];
+        for (int k = 0; k < 8; k++) c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1u)));
+    }
+    return ~c;
+}
+
+/* writers: put the value at b, return the byte after it */
+static inline unsigned char *sc_put_u32(unsigned char *b, uint32_t v)
+{
+    for (int i = 0; i < 4; i++) b[i] = (unsigned char)(v >> (8 * i));
+    return b + 4;
+}
+
+static inline unsigned char *sc_put_u64(unsigned char *b, uint64_t v)
+{
+    for (int i = 0; i < 8; i++) b[i] = (unsigned char)(v >> (8 * i));
+    return b + 8;
+}
+
+/* n doubles, each as the 64 bits of its IEEE representation */
+static inline unsigned char *sc_put_f64(unsigned char *b, const double *v, int n)
+{
+    for (int k = 0; k < n; k++) {
+        uint64_t bits;
+        memcpy(&bits, v + k, 8);
+        b = sc_put_u64(b, bits);
+    }
+    return b;
+}
+
+/* readers: the value at b */
+static inline uint32_t sc_u32(const unsigned char *b)
+{
+    uint32_t v = 0;
+    for (int i = 0; i < 4; i++) v |= (uint32_t)b[i] << (8 * i);
+    return v;
+}
+
+static inline uint64_t sc_u64(const unsigned char *b)
+{
+    uint64_t v = 0;
+    for (int i = 0; i < 8; i++) v |= (uint64_t)b[i] << (8 * i);
+    return v;
+}
+
+static inline double sc_f64(const unsigned char *b)
+{
+    const uint64_t bits = sc_u64(b);
+    double v;
+    memcpy(&v, &bits, 8);
+    return v;
+}
+
+#endif
