@@ -40,6 +40,19 @@ def run(params=None, T=5.0, H=1e-3, torques=paper_torques, F_tip=(0.0, 0.0, 0.0)
     return times, out
 
 
+def as_result(times, out, blocks=None, rows=slice(None)):
+    """A run (run above) as a result: a structured array with the FMU's variable names (blocks: the output
+    blocks to keep, default every output and tau_A)."""
+    columns = {"time": times}
+    for block in blocks or [b.name for b in OUTPUTS] + ["tau_A"]:
+        for idx in np.ndindex(out[block].shape[1:]):
+            columns[f"{block}[{','.join(str(i + 1) for i in idx)}]" if idx else block] = out[block][(slice(None),) + idx]
+    result = np.zeros(len(times), dtype=[(n, float) for n in columns])
+    for name, values in columns.items():
+        result[name] = values
+    return result[rows]
+
+
 BUILDS = ("pythonfmu", "native")  # the two bindings of every FMU: pythonfmu (the default) and native C
 
 

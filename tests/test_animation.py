@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import run
+from conftest import as_result, run
 from PIL import Image
 from scipy.spatial.transform import Rotation
 
@@ -25,22 +25,10 @@ CHROMIUM = Path("/usr/bin/chromium")
 POSE_BLOCKS = ("r_A", "r_P", "rot_A", "rot_P")
 
 
-def as_result(times, out, rows=slice(None)):
-    """The model's run (conftest.run) as a result: a structured array with the FMU's variable names."""
-    columns = {"time": times}
-    for block in POSE_BLOCKS:
-        for idx in np.ndindex(out[block].shape[1:]):
-            columns[f"{block}[{','.join(str(i + 1) for i in idx)}]"] = out[block][(slice(None),) + idx]
-    result = np.zeros(len(times), dtype=[(n, float) for n in columns])
-    for name, values in columns.items():
-        result[name] = values
-    return result[rows]
-
-
 @pytest.fixture(scope="module")
 def paper():
     """The paper scenario, 5 s: rot_A[1] passes pi after 3.7 s, so the FMU's axis of link 1 flips."""
-    return as_result(*run(T=5.0))
+    return as_result(*run(T=5.0), blocks=POSE_BLOCKS)
 
 
 @pytest.fixture(scope="module")

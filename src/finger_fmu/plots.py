@@ -2,6 +2,10 @@
 
 A result is a structured array with the finger's variable names (as written by
 cosim.write_csv or `fmpy simulate`).  Needs the 'plot' extra (matplotlib).
+
+Every figure is laid out by matplotlib's constrained layout, keeps its legends outside the
+axes, and draws the active (natural) and the passive (prosthetic) finger in panels of their own
+wherever their curves would lie on top of each other.
 """
 from __future__ import annotations
 
@@ -9,7 +13,8 @@ from pathlib import Path
 
 import numpy as np
 
-SIDES = (("A", "active (natural)", "-"), ("P", "passive (prosthetic)", "--"))
+SIDES = (("A", "active (natural)"), ("P", "passive (prosthetic)"))
+PREFIXES = ((1e-12, "p"), (1e-9, "n"), (1e-6, "µ"), (1e-3, "m"), (1.0, ""))
 
 
 def pyplot():
@@ -26,103 +31,169 @@ def _col(res, name):
     return np.asarray(res[name], dtype=float)
 
 
-def _save(fig, path: Path) -> Path:
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    pyplot().close(fig)
-    return path
+def _figure(width: float, height: float):
+    return pyplot().figure(figsize=(width, height), layout="constrained")
 
 
-def fig9_centres_of_mass(res, path: Path) -> Path:
-    plt = pyplot()
+def _prefix(values: np.ndarray, unit: str):
+    """The largest SI prefix (p .. none) that keeps the peak of values at or above 1: (scale, 'µJ')."""
+    finite = np.abs(values[np.isfinite(values)])
+    peak = float(finite.max()) if finite.size else 0.0
+    return next(((s, f"{p}{unit}") for s, p in reversed(PREFIXES) if peak >= s), (PREFIXES[0][0], f"p{unit}"))
+
+
+def _key(fig, handles):
+    """One legend for the whole figure, right of every panel."""
+    fig.legend(handles=handles, loc="outside right upper", fontsize=8)
+
+
+def _colour_key(what: str, n=3):
+    """Legend handles: colour Ci is `what` i+1 (link or joint)."""
+    from matplotlib.lines import Line2D
+
+    return [Line2D([], [], color=f"C{i}", label=f"{what} {i + 1}") for i in range(n)]
+
+
+def fig9_centres_of_mass(res):
+    """Left: both fingers' centre-of-mass paths in the x-y plane; right: x and y over time, one row per finger."""
+    from matplotlib.lines import Line2D
+
     t = _col(res, "time")
-    fig, ax = plt.subplots(1, 3, figsize=(15, 4.5))
-    for side, label, ls in SIDES:
+    fig = _figure(14, 6.2)
+    grid = fig.add_gridspec(2, 3, width_ratios=(1.0, 1.2, 1.2))
+    path_ax = fig.add_subplot(grid[:, 0])
+    time_ax = {}
+    for row, (side, label) in enumerate(SIDES):
+        for col, k in ((1, "x"), (2, "y")):
+            ax = fig.add_subplot(grid[row, col], sharex=time_ax.get(("A", "x")))
+            ax.set(title=f"{label}: {k} of the centre of mass", ylabel=f"{k} (mm)")
+            ax.grid(alpha=0.3)
+            time_ax[side, k] = ax
+    for (side, label), ls in zip(SIDES, ("-", "--")):
         for i in range(3):
-            x, y = _col(res, f"r_{side}[{i + 1},1]"), _col(res, f"r_{side}[{i + 1},2]")
-            c = f"C{i}"
-            ax[0].plot(1e3 * x, 1e3 * y, ls, color=c)
-            ax[0].plot(1e3 * x[:1], 1e3 * y[:1], "o", color=c)
-            ax[1].plot(t, 1e3 * x, ls, color=c, label=f"{label} link {i + 1}")
-            ax[2].plot(t, 1e3 * y, ls, color=c, label=f"{label} link {i + 1}")
-    ax[0].set(title="Centre-of-mass paths (o: start; solid active, dashed passive)", xlabel="x (mm)", ylabel="y (mm)", aspect="equal")
-    ax[1].set(title="Centre of mass, x", xlabel="time (s)", ylabel="x (mm)")
-    ax[2].set(title="Centre of mass, y", xlabel="time (s)", ylabel="y (mm)")
-    ax[2].legend(fontsize=7, ncol=2)
-    fig.suptitle("Fig. 9: position of the centre of mass of the three links, active and passive side")
-    return _save(fig, path)
+            x, y = (1e3 * _col(res, f"r_{side}[{i + 1},{k}]") for k in (1, 2))
+            path_ax.plot(x, y, ls, color=f"C{i}")
+            path_ax.plot(x[:1], y[:1], "o", color=f"C{i}")
+            time_ax[side, "x"].plot(t, x, color=f"C{i}")
+            time_ax[side, "y"].plot(t, y, color=f"C{i}")
+    low = min(time_ax[s, "x"].get_ylim()[0] for s, _ in SIDES)  # x of both fingers on one scale
+    high = max(time_ax[s, "x"].get_ylim()[1] for s, _ in SIDES)
+    for s, _ in SIDES:
+        time_ax[s, "x"].set_ylim(low, high)
+    for k in ("x", "y"):
+        time_ax["P", k].set_xlabel("time (s)")
+    path_ax.set(title="paths in the x-y plane", xlabel="x (mm)", ylabel="y (mm)", aspect="equal")
+    path_ax.grid(alpha=0.3)
+    _key(fig, _colour_key("link") + [Line2D([], [], color="k", ls="-", label="active (path)"),
+                                     Line2D([], [], color="k", ls="--", label="passive (path)"),
+                                     Line2D([], [], color="k", ls="", marker="o", label="start")])
+    fig.suptitle("Fig. 9: centre of mass of the three links, active and passive finger")
+    return fig
 
 
-def _time_plot(res, path: Path, series, title: str, ylabel: str, ncol=2) -> Path:
-    """One panel over time; series: (column, scale, line style, colour index, label)."""
-    plt = pyplot()
+def _time_panels(res, rows, title: str, key, width=10.0, height_per_row=2.6):
+    """Panels stacked over one time axis; rows: (panel title, ylabel, series), series: (column, scale, style, Ci)."""
     t = _col(res, "time")
-    fig, ax = plt.subplots(figsize=(8, 4.5))
-    for column, scale, ls, c, label in series:
-        ax.plot(t, scale(_col(res, column)), ls, color=f"C{c}", label=label)
-    ax.set(title=title, xlabel="time (s)", ylabel=ylabel)
-    ax.legend(fontsize=8, ncol=ncol)
-    ax.grid(alpha=0.3)
-    return _save(fig, path)
+    fig = _figure(width, 1.2 + height_per_row * len(rows))
+    axes = fig.subplots(len(rows), 1, sharex=True, sharey=True, squeeze=False)[:, 0]
+    for ax, (panel, ylabel, series) in zip(axes, rows):
+        for column, scale, ls, c in series:
+            ax.plot(t, scale(_col(res, column)), ls, color=f"C{c}")
+        ax.set(title=panel, ylabel=ylabel)
+        ax.grid(alpha=0.3)
+    axes[-1].set_xlabel("time (s)")
+    _key(fig, key)
+    fig.suptitle(title)
+    return fig
 
 
-def fig10_string_extensions(res, path: Path) -> Path:
+def fig10_string_extensions(res):
+    """e_S of both strings of each joint pair over time (string 2 mirrors string 1 for equal radii)."""
+    from matplotlib.lines import Line2D
+
     micro = lambda v: 1e6 * v  # noqa: E731
-    series = [(f"e_S[{i + 1},{j}]", micro, ls, i, f"joint pair {i + 1}, string {j}")
-              for i in range(3) for j, ls in ((1, "-"), (2, "--"))]
-    return _time_plot(res, path, series, "Fig. 10: extension in the string-tubes", "extension e_S (µm)", ncol=3)
+    series = [(f"e_S[{i + 1},{j}]", micro, ls, i) for i in range(3) for j, ls in ((1, "-"), (2, "--"))]
+    key = _colour_key("joint pair") + [Line2D([], [], color="k", ls=ls, label=f"string {j}")
+                                       for j, ls in ((1, "-"), (2, "--"))]
+    return _time_panels(res, [("", "extension e_S (µm)", series)], "Fig. 10: extension in the string-tubes",
+                        key, height_per_row=3.6)
 
 
-def fig11_joint_angles(res, path: Path) -> Path:
-    series = [(f"theta_{side}[{i + 1}]", np.degrees, ls, i, f"{label} joint {i + 1}")
-              for side, label, ls in SIDES for i in range(3)]
-    return _time_plot(res, path, series, "Fig. 11: angular trajectories of the active and passive joints",
-                      "joint angle theta (deg)")
+def fig11_joint_angles(res):
+    """The joint angles over time, one panel per finger (unlike pairs mirror each other)."""
+    rows = [(f"{label} joints", f"theta_{side} (deg)", [(f"theta_{side}[{i + 1}]", np.degrees, "-", i) for i in range(3)])
+            for side, label in SIDES]
+    return _time_panels(res, rows, "Fig. 11: angular trajectories of the active and passive joints",
+                        _colour_key("joint"))
 
 
-def input_torques(res, path: Path) -> Path:
+def input_torques(res):
+    """tau_A over time (eqs 7-9 in the paper scenario)."""
+    from matplotlib.lines import Line2D
+
     milli = lambda v: 1e3 * v  # noqa: E731
-    series = [(f"tau_A[{i + 1}]", milli, "-", i, f"tau_A[{i + 1}] (eq. {7 + i})") for i in range(3)]
-    return _time_plot(res, path, series, "Torques applied at the active joints", "torque (mN m)", ncol=1)
+    series = [(f"tau_A[{i + 1}]", milli, "-", i) for i in range(3)]
+    key = [Line2D([], [], color=f"C{i}", label=f"tau_A[{i + 1}] (eq. {7 + i})") for i in range(3)]
+    return _time_panels(res, [("", "torque (mN m)", series)], "Torques applied at the active joints", key,
+                        height_per_row=3.6)
 
 
-def joint_reactions(res, path: Path) -> Path:
-    plt = pyplot()
+def joint_reactions(res):
+    """Joint reaction force and string-tube torque per joint; one row per finger (they nearly coincide)."""
     t = _col(res, "time")
-    fig, ax = plt.subplots(1, 2, figsize=(13, 4.5))
-    for side, label, ls in SIDES:
+    fig = _figure(13, 6.2)
+    axes = fig.subplots(2, 2, sharex=True, sharey="col")
+    for row, (side, label) in enumerate(SIDES):
         for i in range(3):
             F = np.linalg.norm([_col(res, f"F_J_{side}[{i + 1},{k}]") for k in (1, 2, 3)], axis=0)
-            ax[0].plot(t, 1e3 * F, ls, color=f"C{i}", label=f"{label} joint {i + 1}")
-            ax[1].plot(t, 1e3 * _col(res, f"tau_S_{side}[{i + 1}]"), ls, color=f"C{i}",
-                       label=f"{label} joint {i + 1}")
-    ax[0].set(title="Joint reaction force |F_J| (translational coupling)", xlabel="time (s)", ylabel="force (mN)")
-    ax[1].set(title="String-tube torque about each joint", xlabel="time (s)", ylabel="torque (mN m)")
-    for a in ax:
-        a.legend(fontsize=7, ncol=2)
-        a.grid(alpha=0.3)
-    return _save(fig, path)
+            axes[row, 0].plot(t, 1e3 * F, color=f"C{i}")
+            axes[row, 1].plot(t, 1e3 * _col(res, f"tau_S_{side}[{i + 1}]"), color=f"C{i}")
+        axes[row, 0].set(title=f"{label}: joint reaction |F_J_{side}|", ylabel="force (mN)")
+        axes[row, 1].set(title=f"{label}: string-tube torque tau_S_{side}", ylabel="torque (mN m)")
+    for ax in axes.flat:
+        ax.grid(alpha=0.3)
+    for ax in axes[1]:
+        ax.set_xlabel("time (s)")
+    _key(fig, _colour_key("joint"))
+    fig.suptitle("Joint reactions (translational couplings) and string-tube torques")
+    return fig
 
 
-def power_bookkeeping(res, path: Path) -> Path:
-    plt = pyplot()
+def power_bookkeeping(res):
+    """The bond graph's power and energy: what goes in, where it goes, and the balance residual on its own axis."""
     t = _col(res, "time")
     W, K, S, D = (_col(res, n) for n in ("W_in", "E_kin", "E_stored", "E_diss"))
-    fig, ax = plt.subplots(1, 2, figsize=(13, 4.5))
-    ax[0].plot(t, 1e3 * _col(res, "P_in"), label="input power P_in")
-    ax[0].plot(t, 1e3 * _col(res, "P_diss"), label="dissipated power P_diss")
-    ax[0].plot(t[1:], 1e3 * np.diff(K + S) / np.diff(t), label="d(E_kin + E_stored)/dt")
-    ax[0].set(title="Power of the bond graph", xlabel="time (s)", ylabel="power (mW)")
-    ax[1].plot(t, 1e6 * W, label="work in W_in")
-    ax[1].plot(t, 1e6 * K, label="kinetic E_kin")
-    ax[1].plot(t, 1e6 * (S - S[0]), label="stored E_stored")
-    ax[1].plot(t, 1e6 * D, label="dissipated E_diss")
-    ax[1].plot(t, 1e6 * (W - K - (S - S[0]) - D), "k:", label="balance W_in - E_kin - E_stored - E_diss")
-    ax[1].set(title="Energy", xlabel="time (s)", ylabel="energy (µJ)")
-    for a in ax:
-        a.legend(fontsize=8)
+    dS = S - S[0]
+    residual = W - K - dS - D
+    fig = _figure(15, 6.2)
+    grid = fig.add_gridspec(2, 3)
+    ax = {name: fig.add_subplot(grid[cell]) for name, cell in
+          (("P_in", (0, 0)), ("P_diss", (0, 1)), ("W", (1, 0)), ("small", (1, 1)), ("residual", (slice(None), 2)))}
+    for name, values, title, c in (("P_in", _col(res, "P_in"), "input power P_in", "C0"),
+                                   ("P_diss", _col(res, "P_diss"), "dissipated power P_diss", "C3")):
+        scale, unit = _prefix(values, "W")
+        ax[name].plot(t, values / scale, color=c)
+        ax[name].set(title=title, ylabel=f"power ({unit})")
+    scale, unit = _prefix(W, "J")
+    ax["W"].plot(t, W / scale, color="0.75", lw=5, label="work in W_in")
+    ax["W"].plot(t, K / scale, color="C1", label="kinetic E_kin")
+    ax["W"].set(title="work in, and the kinetic energy it became", ylabel=f"energy ({unit})")
+    scale, unit = _prefix(np.concatenate([dS, D]), "J")
+    ax["small"].plot(t, dS / scale, color="C2", label="stored E_stored - E_stored(0)")
+    ax["small"].plot(t, D / scale, color="C3", label="dissipated E_diss")
+    ax["small"].set(title="stored and dissipated energy", ylabel=f"energy ({unit})")
+    scale, unit = _prefix(residual, "J")
+    ax["residual"].plot(t, residual / scale, color="k")
+    relative = np.nanmax(np.abs(residual)) / max(abs(D[-1]), 1e-300)
+    ax["residual"].set(title=f"balance residual W_in - E_kin - ΔE_stored - E_diss\n(largest: {relative:.1e} of the "
+                             f"final E_diss)", ylabel=f"energy ({unit})")
+    for name in ("W", "small"):
+        ax[name].legend(loc="upper left", bbox_to_anchor=(0.0, -0.22), ncol=2, fontsize=8, borderaxespad=0.0)
+    for name, a in ax.items():
         a.grid(alpha=0.3)
-    return _save(fig, path)
+        a.set_xlabel("time (s)")
+    fig.suptitle("Power and energy bookkeeping of the bond graph")
+    return fig
 
 
 ALL = (("fig09_centres_of_mass.png", fig9_centres_of_mass), ("fig10_string_extensions.png", fig10_string_extensions),
@@ -131,7 +202,13 @@ ALL = (("fig09_centres_of_mass.png", fig9_centres_of_mass), ("fig10_string_exten
 
 
 def plot_all(res, folder: Path) -> list:
-    """Write every figure into folder; returns the paths."""
+    """Write every figure of ALL into folder as PNG (120 dpi); returns the paths."""
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
-    return [fn(res, folder / name) for name, fn in ALL]
+    paths = []
+    for name, draw in ALL:
+        fig = draw(res)
+        fig.savefig(folder / name, dpi=120)
+        pyplot().close(fig)
+        paths.append(folder / name)
+    return paths
