@@ -1,27 +1,68 @@
-"""The README's tables say what the code does: the parameter table's units and ranges are the code's."""
+"""The documentation says what the code does: every variable and parameter table in docs/ is generated from the
+code's own tables (finger_fmu.doc_tables) and up to date, and the generated parameter table has every parameter
+with its unit and range; the README's two fresh-machine commands are those .ci/run runs."""
 import math
 import re
 from pathlib import Path
 
+from finger_fmu import doc_tables
 from finger_fmu.params import PARAMETERS
 
 ROOT = Path(__file__).resolve().parents[1]
+DOCS = ROOT / "docs"
+FIX = f"run `{doc_tables.COMMAND}` in the repository's root and commit the docs/ it rewrites"
 
 
-def table(text: str, header: str) -> list:
-    """The rows (lists of cell texts) of the Markdown table that starts with header."""
-    start = text.index(header)
-    lines = text[start:].split("\n\n", 1)[0].splitlines()[2:]
-    return [[c.strip() for c in line.strip("|").split("|")] for line in lines]
+def tables(text: str) -> list:
+    """(first line number, header cells) of every Markdown table in text."""
+    out, previous = [], ""
+    for n, line in enumerate(text.splitlines(), 1):
+        if line.startswith("|") and not previous.startswith("|"):
+            out.append((n, [c.strip() for c in line.strip().strip("|").split("|")]))
+        previous = line
+    return out
+
+
+def test_every_generated_table_in_docs_is_up_to_date():
+    assert doc_tables.stale(DOCS) == [], FIX
+
+
+def test_every_table_of_variables_or_parameters_in_docs_is_a_generated_one():
+    for path in DOCS.glob("*.md"):
+        text = path.read_text(encoding="utf-8")
+        generated = [(text[:m.start()].count("\n") + 1, text[:m.end()].count("\n") + 1)
+                     for m in doc_tables.BLOCK.finditer(text)]
+        for line, header in tables(text):
+            if header[0] == "name":  # a table of variables or parameters
+                assert any(a < line < b for a, b in generated), \
+                    f"{path.name}:{line}: a table of names written by hand; generate it ({FIX})"
+
+
+def test_each_of_the_code_tables_is_in_docs():
+    found = {m["name"] for path in DOCS.glob("*.md") for m in doc_tables.BLOCK.finditer(path.read_text("utf-8"))}
+    assert found == set(doc_tables.TABLES)
+
+
+def test_a_stale_block_is_found_and_rewritten(tmp_path):
+    good = doc_tables.block("finger-outputs")
+    (tmp_path / "x.md").write_text(f"# x\n\n{good.replace('| `P_in` | W |', '| `P_in` | kW |')}\n")
+    assert doc_tables.stale(tmp_path) == [f"{tmp_path / 'x.md'}: finger-outputs"]
+    assert doc_tables.main(["--check", str(tmp_path)]) == 1
+    assert doc_tables.main([str(tmp_path)]) == 0
+    assert doc_tables.stale(tmp_path) == [] and (tmp_path / "x.md").read_text() == f"# x\n\n{good}\n"
 
 
 def number(text: str) -> float:
     """'1e-06', '-2π' -> float."""
+    text = re.sub(r"(?<![\d.])π", "1π", text)
     return float(eval(text.replace("π", "*math.pi"), {"math": math}))
 
 
-def test_the_readme_parameter_table_has_every_parameter_with_its_unit_and_range():
-    rows = table((ROOT / "README.md").read_text(), "| name | unit | default | range | meaning |")
+def test_the_parameter_table_has_every_parameter_with_its_unit_and_range():
+    text = (DOCS / "model.md").read_text(encoding="utf-8")
+    start = text.index("| name | unit | default | range | meaning |")
+    rows = [[c.strip() for c in re.split(r"(?<!\\)\|", line.strip("|"))]  # '\|' is a '|' in a cell
+            for line in text[start:].split("\n\n")[0].splitlines()[2:] if line.startswith("|")]
     listed = {}
     for name_cell, unit, _default, rng, _meaning in rows:
         for name in re.findall(r"`([^`\[]+)`", name_cell):
@@ -35,3 +76,10 @@ def test_the_readme_parameter_table_has_every_parameter_with_its_unit_and_range(
             continue
         low, high = (number(v) for v in rng.strip("[]").split(","))
         assert math.isclose(low, spec.low) and math.isclose(high, spec.high), spec.name
+
+
+def test_the_readme_commands_are_the_ones_ci_runs():
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    commands = re.findall(r"```sh\n(npm ci --prefix viewer && .*)\n```", readme)
+    ci = (ROOT / ".ci" / "run").read_text(encoding="utf-8").splitlines()
+    assert len(commands) == 2 and all(c in ci for c in commands)

@@ -33,7 +33,8 @@ from .fmi_variables import Fmi2Slave, UnitReal
 from .profile import (INITIALIZED, KINDS, LIB, LOGGER, MAX_TABLE_CHARS, N_NUMBERS, NUMBER_NAMES, OK, REFUSED,
                       START_NUMBERS, STATE_MAGIC, text)
 
-__all__ = ["KINDS", "MAX_TABLE_CHARS", "STATE_MAGIC", "CHANNEL_PARAMETERS", "Profile", "parse_table", "TorqueProfile"]
+__all__ = ["KINDS", "MAX_TABLE_CHARS", "STATE_MAGIC", "CHANNEL_PARAMETERS", "VARIABLE_TEXT", "Profile", "parse_table",
+           "TorqueProfile"]
 
 # name -> unit, description of the FMI variables; the names, their order and the start values are the C model's
 _UNITS = {
@@ -50,6 +51,12 @@ if set(_UNITS) != set(NUMBER_NAMES):
 # name, unit, start value per channel, description
 CHANNEL_PARAMETERS = tuple((n, _UNITS[n][0], START_NUMBERS[n], _UNITS[n][1]) for n in NUMBER_NAMES)
 VALUE_NAMES = NUMBER_NAMES
+# description of the other variables (every channel i = 1..3)
+VARIABLE_TEXT = {
+    "kind": "profile of channel i: " + ", ".join(f"{k} = {v}" for k, v in KINDS.items()),
+    "table": "piecewise-linear points 't1,v1; t2,v2; ...' (s, N m) of channel i",
+    "tau": "torque of channel i at the current communication point",
+}
 
 
 # -- single profiles (the tests, plots): thin wrappers over the C functions ------------------------------------
@@ -127,10 +134,9 @@ class TorqueProfile(Fmi2Slave):
         self._free = weakref.finalize(self, LIB.tq_free, self._m)
         m = self._m
         fixed = dict(causality=Fmi2Causality.parameter, variability=Fmi2Variability.fixed)
-        kinds = ", ".join(f"{k} = {v}" for k, v in KINDS.items())
         for i in range(3):
             self.register_variable(Integer(
-                f"kind[{i + 1}]", description=f"profile of channel i: {kinds}",
+                f"kind[{i + 1}]", description=VARIABLE_TEXT["kind"],
                 getter=lambda i=i: LIB.tq_kind(m, i),
                 setter=lambda v, i=i: LIB.tq_set_kind(m, i, int(v), self.initialized), **fixed))
         for j, (name, unit, _, description) in enumerate(CHANNEL_PARAMETERS):
@@ -141,12 +147,12 @@ class TorqueProfile(Fmi2Slave):
                     setter=lambda v, j=j, i=i: LIB.tq_set_number(m, j, i, float(v), self.initialized), **fixed))
         for i in range(3):
             self.register_variable(String(
-                f"table[{i + 1}]", description="piecewise-linear points 't1,v1; t2,v2; ...' (s, N m) of channel i",
+                f"table[{i + 1}]", description=VARIABLE_TEXT["table"],
                 getter=lambda i=i: text(LIB.tq_table(m, i)), setter=lambda v, i=i: self._set_table(i, v), **fixed))
         for i in range(3):
             self.register_variable(UnitReal(
                 f"tau[{i + 1}]", unit="N.m", causality=Fmi2Causality.output, variability=Fmi2Variability.continuous,
-                description="torque of channel i at the current communication point",
+                description=VARIABLE_TEXT["tau"],
                 getter=lambda i=i: LIB.tq_tau(m, i)))
 
     def _set_table(self, i, value):
