@@ -13,8 +13,8 @@ from scipy.spatial.transform import Rotation
 
 from finger_fmu import cosim
 from finger_fmu.animation import X3domMissing, export_all, find_x3dom, sample
-from finger_fmu.animation.keys import LINKS, joint_points, link_sizes, rotation_matrix
-from finger_fmu.animation.scene import COLOURS, FIELD_OF_VIEW, build
+from finger_fmu.animation.keys import LINKS, base_plate, joint_points, link_sizes, rotation_matrix
+from finger_fmu.animation.scene import BASE_COLOUR, COLOURS, FIELD_OF_VIEW, build
 from finger_fmu.animation.vrml import vrml
 from finger_fmu.animation.x3d import x3d
 from finger_fmu.cli import main
@@ -145,6 +145,7 @@ def test_vrml97_reads_back_in_an_independent_parser(scene, keys):
     defs = {n.DEF: n for n in world.children if n.DEF}
     clock = defs["CLOCK"]
     assert clock.loop and clock.cycleInterval == pytest.approx(keys.duration / 2.0)
+    np.testing.assert_allclose(defs["BASES"].translation, base_plate()[0], rtol=1e-7)  # fixed: no ROUTE to it
     sizes, colours = link_sizes(), {}
     for j, link in enumerate(LINKS):
         transform, pos, rot = defs[link], defs[f"{link}_POS"], defs[f"{link}_ROT"]
@@ -259,6 +260,8 @@ def test_export_all_writes_every_file(exported):
     assert gif.n_frames == 51 and gif.info["duration"] == 40  # 2 s at 25 frames per second, real time
     frame = np.asarray(gif.convert("RGB"), dtype=int)
     assert all(colour_mask(frame, side).sum() > 200 for side in "AP")
+    plate = np.all(np.abs(frame - 255 * np.array(BASE_COLOUR)) < 10, axis=-1)
+    assert plate.sum() > 50  # the base plate
 
 
 def test_without_x3dom_the_rest_is_written_and_the_warning_says_how_to_get_it(paper, tmp_path):
@@ -302,16 +305,30 @@ def colour_mask(image: np.ndarray, side: str) -> np.ndarray:
     return sign * (image[..., 0] - image[..., 2]) > 80
 
 
-def screenshot(page: Path, t: float, tmp_path: Path) -> np.ndarray:
-    png, profile = tmp_path / f"t{t:g}.png", tmp_path / f"profile{t:g}"
+def chromium(page: str, output: str, tmp_path: Path, budget_ms: int = 4000) -> subprocess.CompletedProcess:
+    """Headless Chromium, offline, on the page URL (file:// with its query); output: --screenshot=PNG or --dump-dom."""
+    profile = tmp_path / f"profile{len(list(tmp_path.glob('profile*')))}"
     command = [str(CHROMIUM), "--headless", "--no-sandbox", "--disable-gpu", "--use-angle=swiftshader",
                "--enable-unsafe-swiftshader", "--disable-quic", "--no-first-run", "--disable-background-networking",
                "--disable-component-update", "--disable-sync", "--host-resolver-rules=MAP * ~NOTFOUND",
-               f"--user-data-dir={profile}", f"--screenshot={png}", "--window-size=800,600",
-               "--virtual-time-budget=4000", f"{page.as_uri()}?t={t:g}"]
-    done = subprocess.run(command, capture_output=True, text=True, timeout=60)
+               f"--user-data-dir={profile}", output, "--window-size=800,600", f"--virtual-time-budget={budget_ms}",
+               page]
+    return subprocess.run(command, capture_output=True, text=True, timeout=60)
+
+
+def screenshot(page: Path, t: float, tmp_path: Path) -> np.ndarray:
+    png = tmp_path / f"t{t:g}.png"
+    done = chromium(f"{page.as_uri()}?t={t:g}", f"--screenshot={png}", tmp_path)
     assert png.is_file(), done.stderr[-2000:]
     return np.asarray(Image.open(png).convert("RGB"), dtype=int)
+
+
+def clock(page: str, tmp_path: Path, budget_ms: int) -> float:
+    """The simulated time the page's clock shows after budget_ms of (virtual) time, s."""
+    done = chromium(page, "--dump-dom", tmp_path, budget_ms)
+    shown = re.search(r'<span id="clock">t = ([0-9.]+) s</span>', done.stdout)
+    assert shown, done.stdout[:2000] + done.stderr[-2000:]
+    return float(shown.group(1))
 
 
 def pixel_of(points: np.ndarray, viewpoint: np.ndarray, size=(800, 600)) -> np.ndarray:
@@ -343,8 +360,23 @@ def test_the_page_renders_both_fingers_offline_and_pauses_at_t(exported, tmp_pat
             assert mask.sum() > 1000, f"the {side} finger is not visible at t = {t} s"
             seen[side, t] = np.argwhere(mask)[:, ::-1].mean(axis=0)  # (x, y) px
     assert np.mean(np.any(images[0.5] != images[1.5], axis=-1)) > 0.005  # the two times differ
+    centre, _, _ = base_plate()  # the base plate, fixed, between the fingers' joints 1: grey at its centre
+    for t in (0.5, 1.5):
+        x, y = np.round(pixel_of(centre, viewpoint)).astype(int)
+        r, g, b = images[t][y, x]
+        assert abs(r - g) < 12 and abs(g - b) < 12 and 60 < r < 235, (t, (r, g, b))
     for side in "AP":  # each finger is where the result has it at that time, not at the other time
         for t, other in ((0.5, 1.5), (1.5, 0.5)):
             error = np.linalg.norm(seen[side, t] - expected_centre(side, t))
             assert error < 12 and error < 0.5 * np.linalg.norm(seen[side, t] - expected_centre(side, other)), \
                 (side, t, error)
+
+
+@pytest.mark.skipif(not CHROMIUM.exists(), reason="needs Debian's chromium at /usr/bin/chromium "
+                                                   "(apt-get install -y chromium)")
+def test_the_page_shows_the_simulated_time_playing_and_paused(exported, tmp_path):
+    _, out, _ = exported
+    page = (out / "finger.html").as_uri()
+    assert clock(page + "?t=1.25", tmp_path, 2000) == pytest.approx(1.25, abs=0.005)
+    shown = [clock(page, tmp_path, budget) for budget in (1500, 3000)]
+    assert 0.0 < shown[0] <= 2.0 and 0.0 < shown[1] <= 2.0 and shown[0] != shown[1], shown  # running, in the clip

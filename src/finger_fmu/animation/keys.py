@@ -118,3 +118,20 @@ def joint_points(keys: Keys, params: FingerParams | None = None) -> np.ndarray:
     """Proximal and distal joint of each link in the inertial frame, (6, n, 2, 3) m: body (-+l_x/2, 0, 0)."""
     half = 0.5 * link_sizes(params)[:, 0]
     return to_inertial(keys, np.stack([np.outer(half, (-1.0, 0.0, 0.0)), np.outer(half, (1.0, 0.0, 0.0))], axis=1))
+
+
+def base_plate(params: FingerParams | None = None) -> tuple:
+    """A landmark, not part of the model: the fixed plate through joint 1 (the base) of both fingers, behind them.
+
+    Returns its centre (3,) m and size (3,) m, both in the inertial frame, and its length axis (3,), the unit
+    vector from the passive base to the active one (+y when they coincide): the plate is the bases' segment
+    plus one link thickness at each end, 0.8 link thickness wide and half a link deep, its front face one link
+    depth behind the links' mid-plane.
+    """
+    p = params or FingerParams()
+    a, b = np.asarray(p["r_base_A"], dtype=float), np.asarray(p["r_base_P"], dtype=float)
+    t_y, t_z = link_sizes(p)[:, 1].max(), link_sizes(p)[:, 2].max()
+    gap = np.linalg.norm(a - b)
+    axis = (a - b) / gap if gap > 0.0 else np.array([0.0, 1.0, 0.0])
+    centre = 0.5 * (a + b) - np.array([0.0, 0.0, 1.25 * t_z])
+    return centre, np.array([gap + 2.0 * t_y, 0.8 * t_y, 0.5 * t_z]), axis

@@ -2,7 +2,8 @@
 
 Per link a Transform (DEF A1..P3) whose translation is the centre of mass and whose rotation is
 the body frame's axis-angle, holding a Box of the link's size (l_x, t_y, t_z) and a cylinder
-marking its proximal joint; one TimeSensor (DEF CLOCK) drives per link a PositionInterpolator
+marking its proximal joint; a fixed grey plate (DEF BASES) through both fingers' joint 1, behind them, as a
+landmark (it is not part of the model); one TimeSensor (DEF CLOCK) drives per link a PositionInterpolator
 (DEF A1_POS) and an OrientationInterpolator (DEF A1_ROT).  Lengths in m, inertial frame.
 """
 from __future__ import annotations
@@ -13,12 +14,13 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..params import FingerParams
-from .keys import LINKS, Keys, joint_points, link_sizes
+from .keys import LINKS, Keys, base_plate, joint_points, link_sizes
 
 COLOURS = {"A": (0.9, 0.45, 0.1), "P": (0.1, 0.35, 0.85)}  # diffuse RGB: active orange, passive blue
 COLOUR_NAMES = {"A": "orange", "P": "blue"}
 SIDE_NAMES = {"A": "active (natural)", "P": "passive (prosthetic)"}
 JOINT_COLOUR = (0.25, 0.25, 0.25)
+BASE_COLOUR = (0.6, 0.6, 0.6)
 FIELD_OF_VIEW = math.pi / 4  # rad, the VRML/X3D default
 TITLE = "finger-fmu: the finger pair"
 
@@ -77,14 +79,26 @@ def _shape(geometry: Node, material: Node) -> Node:
 
 
 def _viewpoint(keys: Keys, params: FingerParams | None) -> Node:
-    """Looking along -z at the middle of all joint points, far enough to see them all (with a margin)."""
+    """Looking along -z at the middle of all joint points of the whole motion, far enough to see them all with
+    a margin of a quarter of the view (the page's caption covers the top of it)."""
     points = joint_points(keys, params).reshape(-1, 3)
     lo, hi = points.min(axis=0), points.max(axis=0)
     centre = 0.5 * (lo + hi)
     half = 0.5 * max(hi[0] - lo[0], hi[1] - lo[1]) + link_sizes(params)[:, 1].max()
-    distance = 1.1 * half / math.tan(FIELD_OF_VIEW / 2) + hi[2]
+    distance = 1.3 * half / math.tan(FIELD_OF_VIEW / 2) + hi[2]
     return Node("Viewpoint", {"position": np.array([centre[0], centre[1], distance]), "fieldOfView": FIELD_OF_VIEW,
                               "description": "both fingers"})
+
+
+def _bases(params: FingerParams | None, used: set) -> Node:
+    """The base plate of keys.base_plate: a Box turned from its x axis onto the bases' line."""
+    centre, size, axis = base_plate(params)
+    turn = np.cross([1.0, 0.0, 0.0], axis)
+    angle = math.atan2(np.linalg.norm(turn), axis[0])
+    turn = turn / np.linalg.norm(turn) if np.linalg.norm(turn) > 0.0 else np.array([0.0, 0.0, 1.0])
+    return Node("Transform", {"translation": centre, "rotation": np.append(turn, angle)},
+                {"children": [_shape(Node("Box", {"size": size}), _material("MAT_BASE", BASE_COLOUR, used))]},
+                DEF="BASES")
 
 
 def build(keys: Keys, params: FingerParams | None = None, speed: float = 1.0) -> Scene:
@@ -93,12 +107,12 @@ def build(keys: Keys, params: FingerParams | None = None, speed: float = 1.0) ->
         raise ValueError(f"speed = {speed} must be > 0")
     sizes = link_sizes(params)
     used = set()
-    info = (f"{legend()}; joints grey", f"simulated {keys.time[0]:g} to {keys.time[-1]:g} s, {len(keys.time)} keys, "
+    info = (f"{legend()}; joints dark grey; the bases (joint 1) on a light grey plate", f"simulated {keys.time[0]:g} to {keys.time[-1]:g} s, {len(keys.time)} keys, "
             f"played at {speed:g} x real time")
     nodes = [Node("WorldInfo", {"title": TITLE, "info": MF(info)}),
              Node("NavigationInfo", {"type": MF(("EXAMINE", "ANY"))}),
              Node("Background", {"skyColor": MF(np.ones((1, 3)))}),
-             _viewpoint(keys, params)]
+             _viewpoint(keys, params), _bases(params, used)]
     routes = []
     fraction = keys.fraction
     for j, link in enumerate(LINKS):
