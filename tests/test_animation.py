@@ -11,10 +11,11 @@ from conftest import as_result, run
 from PIL import Image
 from scipy.spatial.transform import Rotation
 
-from finger_fmu import cosim
+from finger_fmu import cosim, plots
 from finger_fmu.animation import X3domMissing, export_all, find_x3dom, sample
 from finger_fmu.animation.keys import LINKS, base_plate, joint_points, link_sizes, rotation_matrix
 from finger_fmu.animation.scene import BASE_COLOUR, COLOURS, FIELD_OF_VIEW, build
+from finger_fmu.animation.video import gif_frames
 from finger_fmu.animation.vrml import vrml
 from finger_fmu.animation.x3d import x3d
 from finger_fmu.cli import main
@@ -262,6 +263,22 @@ def test_export_all_writes_every_file(exported):
     assert all(colour_mask(frame, side).sum() > 200 for side in "AP")
     plate = np.all(np.abs(frame - 255 * np.array(BASE_COLOUR)) < 10, axis=-1)
     assert plate.sum() > 50  # the base plate
+
+
+def test_the_gif_is_mostly_plot_its_legend_off_it_and_every_frame_inside_it(keys):
+    fig, draw = gif_frames(keys)
+    ax, (legend,) = fig.axes[0], fig.legends
+    fig.canvas.draw()
+    area, key, page = ax.get_window_extent(), legend.get_window_extent(), fig.bbox
+    assert not key.overlaps(area) and key.width * key.height < 0.05 * page.width * page.height
+    assert area.width * area.height > 0.45 * page.width * page.height, (area, page)
+    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+    for n in range(len(keys.time)):
+        draw(n)
+        for patch in ax.patches:
+            x, y = np.asarray(patch.get_xy()).T
+            assert x0 <= x.min() and x.max() <= x1 and y0 <= y.min() and y.max() <= y1, (n, patch.get_label())
+    plots.pyplot().close(fig)
 
 
 def test_without_x3dom_the_rest_is_written_and_the_warning_says_how_to_get_it(paper, tmp_path):

@@ -14,15 +14,11 @@ from .keys import LINKS, base_plate, joint_points, link_sizes, sample, to_inerti
 from .scene import BASE_COLOUR, COLOURS, JOINT_COLOUR, SIDE_NAMES
 
 
-def write_gif(result, path: Path, params: FingerParams | None = None, fps: float = 25.0, speed: float = 1.0) -> Path:
-    """GIF of result at fps frames per second of play, speed simulated seconds per second of play."""
-    from matplotlib.animation import PillowWriter
-
+def gif_frames(keys, params: FingerParams | None = None):
+    """The GIF's figure at keys' first frame and a function draw(n) that moves it to frame n: (fig, draw)."""
     from ..plots import pyplot
 
     plt = pyplot()
-
-    keys = sample(result, rate=fps / speed)
     half = 0.5 * link_sizes(params)
     signs = np.array([(-1, -1), (1, -1), (1, 1), (-1, 1)])
     corners = to_inertial(keys, np.stack([np.column_stack([signs * h[:2], np.zeros(4)]) for h in half]))[..., :2]
@@ -48,14 +44,28 @@ def write_gif(result, path: Path, params: FingerParams | None = None, fps: float
     fig.legend(loc="outside lower center", ncol=4, fontsize=7, frameon=False, handlelength=1.0, columnspacing=1.0)
     title = ax.set_title(f"t = {keys.time[0]:.2f} s", loc="left", fontsize=11)
 
+    def draw(n: int) -> None:
+        for j, patch in enumerate(links):
+            patch.set_xy(1e3 * corners[j, n])
+        joints.set_data(proximal[:, n, 0], proximal[:, n, 1])
+        title.set_text(f"t = {keys.time[n]:.2f} s")
+
+    return fig, draw
+
+
+def write_gif(result, path: Path, params: FingerParams | None = None, fps: float = 25.0, speed: float = 1.0) -> Path:
+    """GIF of result at fps frames per second of play, speed simulated seconds per second of play."""
+    from matplotlib.animation import PillowWriter
+
+    from ..plots import pyplot
+
+    keys = sample(result, rate=fps / speed)
+    fig, draw = gif_frames(keys, params)
     path = Path(path)
     writer = PillowWriter(fps=fps)
     with writer.saving(fig, path, dpi=fig.dpi):
         for n in range(len(keys.time)):
-            for j, patch in enumerate(links):
-                patch.set_xy(1e3 * corners[j, n])
-            joints.set_data(proximal[:, n, 0], proximal[:, n, 1])
-            title.set_text(f"t = {keys.time[n]:.2f} s")
+            draw(n)
             writer.grab_frame()
-    plt.close(fig)
+    pyplot().close(fig)
     return path
