@@ -51,7 +51,7 @@ DISPLAY_UNITS = {"rad": ("deg", 57.29577951308232), "rad/s": ("deg/s", 57.295779
 
 # what an FMU does not need of the package: the build tooling, the command line, the FMU scripts
 NOT_VENDORED = {"__pycache__", "build.py", "cli.py", "ssp.py", "cosim.py", "plots.py", "slave.py", "torque_profile.py",
-                "animation", "sweep", "native", "exit_guard.c"}
+                "animation", "sweep", "native", "exit_guard.c", "fmu_docs.py", "simulate.py", "LICENSE.txt"}
 # the files of each FMU's model in the package: an FMU leaves out those of the other models
 MODEL_FILES = {"Finger": {"core", "finger.py", "params.py"}, "TorqueProfile": {"profile"}}
 
@@ -188,6 +188,9 @@ def build_fmu(slave_module: str, fmu_name: str, dest: Path, description_dir: Pat
         other = tuple(sorted({n.rsplit("/", 1)[0] + "/" for n in z.namelist()
                               if n.startswith("binaries/") and not n.startswith(f"binaries/{get_platform()}/")}))
     _rewrite_fmu(Path(fmu), {"modelDescription.xml": xml, **_exit_guard(fmu_name)}, drop=other)
+    from . import fmu_docs
+
+    _rewrite_fmu(Path(fmu), fmu_docs.members(fmu_name, "pythonfmu", Path(fmu)))
     if description_dir is not None:
         description_dir.mkdir(parents=True, exist_ok=True)
         (description_dir / f"{fmu_name}.xml").write_bytes(xml)

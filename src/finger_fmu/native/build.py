@@ -181,6 +181,9 @@ def build_model(model: NativeModel, pythonfmu_xml: bytes, dest: Path, descriptio
         dest.mkdir(parents=True, exist_ok=True)
         fmu = dest / f"{model.name}.fmu"
         _zip(fmu, members)
+        from .. import fmu_docs
+
+        _zip(fmu, {**members, **fmu_docs.members(model.name, "native", fmu)})  # run on the FMU just written
     if description_dir is not None:
         description_dir.mkdir(parents=True, exist_ok=True)
         (description_dir / f"{model.name}.xml").write_bytes(xml)

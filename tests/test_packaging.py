@@ -1,0 +1,87 @@
+"""What each FMU carries besides its model (FMI 2.0.4 sec. 2.3, as the Modelica Reference-FMUs do): icon,
+documentation generated from the code's tables, licenses, the host requirements of the pythonfmu build and the
+reference result of the default experiment; in both builds."""
+import re
+import xml.etree.ElementTree as ET
+import zipfile
+
+import numpy as np
+import pytest
+from fmpy import simulate_fmu
+
+from finger_fmu.fmu_docs import EXTRA_DIR, reference_names
+
+NAMES = ("Finger", "TorqueProfile")
+
+
+def read(fmu, member):
+    with zipfile.ZipFile(fmu) as z:
+        return z.read(member)
+
+
+def members(fmu):
+    with zipfile.ZipFile(fmu) as z:
+        return set(z.namelist())
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_every_fmu_carries_icon_documentation_licenses_and_reference(fmus, name):
+    fmu = fmus[name]
+    names = members(fmu)
+    expected = {"model.png", "documentation/index.html", "documentation/result.svg", f"{EXTRA_DIR}/{name}_ref.csv",
+                "documentation/licenses/license.txt", "documentation/licenses/finger-fmu.txt"}
+    assert expected <= names
+    png = read(fmu, "model.png")
+    assert png.startswith(b"\x89PNG\r\n\x1a\n") and png[12:16] == b"IHDR"
+    assert b"MIT License" in read(fmu, "documentation/licenses/finger-fmu.txt")
+    entry = read(fmu, "documentation/licenses/license.txt").decode()
+    cs = ET.fromstring(read(fmu, "modelDescription.xml")).find("CoSimulation")
+    if fmus["build"] == "pythonfmu":
+        # the wrapper binary is pythonfmu's: its license travels with it, and the host's needs are documented
+        assert cs.get("needsExecutionTool") == "true"
+        assert "pythonfmu.txt" in entry and b"MIT License" in read(fmu, "documentation/licenses/pythonfmu.txt")
+        needs = read(fmu, "documentation/externalDependencies.html").decode()
+        assert "numpy" in needs and "host-env" in needs
+    else:
+        assert cs.get("needsExecutionTool") == "false"
+        assert "documentation/externalDependencies.html" not in names
+        assert "fmi2Functions.h" in entry  # the FMI headers in sources/ keep their BSD text
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_documentation_tables_list_every_variable_with_its_value_references(fmus, name):
+    page = read(fmus[name], "documentation/index.html").decode()
+    root = ET.fromstring(read(fmus[name], "modelDescription.xml"))
+    by_base = {}
+    for sv in root.iter("ScalarVariable"):
+        by_base.setdefault(sv.get("name").split("[")[0], []).append(int(sv.get("valueReference")))
+    rows = {m.group(1): m.group(2) for m in re.finditer(r"<tr><td><code>(\w+)</code></td>(.*?)</tr>", page)}
+    for base, vrs in by_base.items():
+        assert base in rows, f"{base} is not in the documentation of {name}"
+        if "calculated parameter" not in rows[base]:
+            shown = f"{vrs[0]}..{vrs[-1]}" if len(vrs) > 1 else str(vrs[0])
+            assert f"<td>{shown}</td>" in rows[base], (base, rows[base])
+    assert 'src="result.svg"' in page and "../model.png" in page
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_reference_result_is_the_default_experiment_of_this_fmu(fmus, name):
+    """The CSV is the FMU's own default experiment at its 1 ms step, to the last bit."""
+    fmu = fmus[name]
+    text = read(fmu, f"{EXTRA_DIR}/{name}_ref.csv").decode().splitlines()
+    header = text[0].split(",") if name == "TorqueProfile" else None
+    table = np.array([[float(v) for v in line.split(",")] for line in text[1:]])
+    columns = reference_names(name, read(fmu, "modelDescription.xml"))
+    fresh = simulate_fmu(str(fmu), output_interval=1e-3, output=columns)
+    assert len(table) == 5001 and table[-1, 0] == 5.0
+    for j, column in enumerate(["time", *columns]):
+        assert np.array_equal(table[:, j], fresh[column]), column
+    if header is not None:
+        assert header == ["time", "tau[1]", "tau[2]", "tau[3]"]
+        assert table[:, 1].max() == pytest.approx(1e-3, rel=1e-6)  # eq 7's amplitude
+
+
+def test_both_builds_carry_the_same_reference_result(builds):
+    for name in NAMES:
+        a, b = (read(builds[kind][name], f"{EXTRA_DIR}/{name}_ref.csv") for kind in ("pythonfmu", "native"))
+        assert a == b, name
