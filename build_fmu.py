@@ -4,11 +4,15 @@
 
 Also writes the shipped modelDescription of each FMU into modeldescription/
 (tests/test_model_description.py fails when the committed one differs).
-Same as `finger-fmu build`.
+Same as `finger-fmu build --model-description <this folder>/modeldescription` (without the option `finger-fmu
+build` writes no modelDescription files).
 """
 import sys
+from pathlib import Path
 
 from finger_fmu.cli import main
 
 if __name__ == "__main__":
-    main(["build", *sys.argv[1:]])
+    # the shipped modelDescriptions go beside this script, wherever it is run from
+    default = [] if "--model-description" in sys.argv else ["--model-description", str(Path(__file__).parent / "modeldescription")]
+    raise SystemExit(main(["build", *default, *sys.argv[1:]]))

@@ -197,7 +197,7 @@ def build_fmu(slave_module: str, fmu_name: str, dest: Path, description_dir: Pat
     return Path(fmu)
 
 
-def build_all(dest="build", description_dir="modeldescription") -> list:
+def build_all(dest="build", description_dir=None) -> list:
     """Build every FMU of the project and the SSP of the paper scenario; returns their paths."""
     from .ssp import build_ssp
 

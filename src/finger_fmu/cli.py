@@ -1,16 +1,34 @@
-"""`finger-fmu`: build the FMUs, animate a result, set up a host without Python, run a design study (a thin
-command line)."""
+"""`finger-fmu`: build the FMUs, simulate one, animate a result, set up a host without Python, run a design study
+(a thin command line; the work is in the modules it imports when a command needs them).  A mistake is one line on
+stderr and exit code 2, a failed run exit code 1 (errors.py; docs/cli.md)."""
 import argparse
 from pathlib import Path
 
+from .errors import UsageError, existing, one_line, step_size
 
+
+@one_line("finger-fmu")
 def main(argv=None):
     ap = argparse.ArgumentParser(prog="finger-fmu", description="Three-joint prosthetic finger FMU tools")
     sub = ap.add_subparsers(dest="command", required=True)
     b = sub.add_parser("build", help="build Finger.fmu and TorqueProfile.fmu")
     b.add_argument("--dest", default="build", help="folder for the FMUs (default: build)")
-    b.add_argument("--model-description", default="modeldescription",
-                   help="folder for the shipped modelDescription files (default: modeldescription)")
+    b.add_argument("--model-description", type=Path,
+                   help="also write the modelDescription files into this folder (build_fmu.py: the repository's "
+                        "modeldescription/; default: none)")
+    si = sub.add_parser("simulate", help="simulate one FMU with fmpy: names checked, output at every communication "
+                                         "step, the FMU's errors shown, exit code 1 when it fails")
+    si.add_argument("fmu", type=Path, help="the FMU, e.g. build/Finger.fmu")
+    si.add_argument("--start-values", nargs="+", metavar="NAME VALUE",
+                    help="start values of parameters and inputs, pairs: M_A[1] 0.06 like[1] true")
+    si.add_argument("--step", type=step_size, default=1e-3,
+                    help="communication step and output interval, s (default 1e-3)")
+    si.add_argument("--start-time", type=float, help="default: the FMU's default experiment (0 s)")
+    si.add_argument("--stop-time", type=float, help="default: the FMU's default experiment (5 s)")
+    si.add_argument("--input-file", type=Path, help="CSV of inputs over time, as for fmpy (columns time, tau_A[1], ...)")
+    si.add_argument("--output-variables", nargs="+", metavar="NAME", help="variables to record (default: the outputs)")
+    si.add_argument("--output-file", type=Path, help="result CSV (default: results/simulate/<FMU name>.csv)")
+    si.add_argument("--no-progress", action="store_true", help="no progress bar")
     an = sub.add_parser("animate", help="VRML97, X3D, offline HTML viewer (X3DOM) and GIF of a result CSV")
     an.add_argument("result", type=Path, help="result CSV (finger_fmu.cosim.write_csv or `fmpy simulate`)")
     an.add_argument("--out", type=Path, help="folder for the files (default: the CSV's folder)")
@@ -31,8 +49,8 @@ def main(argv=None):
                        help="address of a running Dask scheduler, e.g. tcp://10.0.0.5:8786 (default: a local cluster)")
     where.add_argument("--workers", type=int, metavar="N",
                        help="worker processes of the local cluster (default: one per core)")
-    sw.add_argument("--out", type=Path, help="results folder of Parquet parts (default: the study file's name with "
-                                             ".parquet)")
+    sw.add_argument("--out", type=Path, help="results folder of Parquet parts (default: results/sweep/<study "
+                                             "name>.parquet)")
     sw.add_argument("--fmus", type=Path, default=Path("build"),
                     help="folder with Finger.fmu and TorqueProfile.fmu (default: build)")
     sw.add_argument("--resume", action="store_true", help="continue the results in --out, skipping the cases it holds")
@@ -48,26 +66,35 @@ def main(argv=None):
 
         for path in build_all(a.dest, a.model_description):
             print(path)
+    elif a.command == "simulate":
+        from .simulate import main as simulate
+
+        return simulate(a)
     elif a.command == "animate":
         from .animation import export_all
         from .cosim import read_csv
 
+        existing(a.result)
         out = a.out or a.result.parent
         for path in export_all(read_csv(a.result), out, rate=a.rate, speed=a.speed, viewer_dir=a.viewer_dir):
             print(path)
     elif a.command == "sweep":
+        existing(a.study)
+        folder = existing(a.fmus, "folder")
+        fmus = {name: folder / f"{name}.fmu" for name in ("Finger", "TorqueProfile")}
+        for path in fmus.values():
+            existing(path)
         from .sweep import load_study, run_study
 
-        fmus = {name: a.fmus / f"{name}.fmu" for name in ("Finger", "TorqueProfile")}
-        out = a.out or a.study.with_suffix(".parquet")
+        out = a.out or Path("results") / "sweep" / a.study.with_suffix(".parquet").name
         try:
             counts = run_study(load_study(a.study, fmus), fmus, out, scheduler=a.scheduler, workers=a.workers,
                                resume=a.resume)
         except (ValueError, FileExistsError) as e:
-            sw.error(str(e))
+            raise UsageError(str(e)) from None
         print(f"{out}: {counts['cases']} cases: {counts['skipped']} finished before, {counts['ran']} ran, "
               f"{counts['failed']} of them failed")
 
 
 if __name__ == "__main__":
-    main()
+    raise SystemExit(main())

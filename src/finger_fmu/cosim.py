@@ -13,6 +13,7 @@ runs); `run` is one session of one run.  Needs the 'fmu' extra (fmpy).
 from __future__ import annotations
 
 import itertools
+import os
 import shutil
 from ctypes import POINTER, byref, c_void_p
 from pathlib import Path
@@ -53,6 +54,9 @@ class Instance:
         self.slave = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzip_dir,
                                modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
         self._callbacks = logging_callbacks(lambda status, _category, message: log.append((name, status, message)))
+        # this master reads every message through the logger: the pythonfmu slaves' copy of their errors on
+        # stderr (fmi_variables.Fmi2Slave.log) would only repeat them
+        os.environ.setdefault("FINGER_FMU_STDERR", "0")
         try:
             self.slave.instantiate(callbacks=self._callbacks, loggingOn=True)
         except BaseException:

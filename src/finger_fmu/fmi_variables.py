@@ -7,6 +7,8 @@ answers a bad one with a logged error, and wraps every FMI entry point of a slav
 reaches pythonfmu: one is logged as an error and the call answers as refused.
 """
 import functools
+import os
+import sys
 
 from pythonfmu import Boolean, Integer, Real, String
 from pythonfmu import Fmi2Slave as _PythonFmuSlave
@@ -94,8 +96,19 @@ class Fmi2Slave(_PythonFmuSlave):
                 setattr(cls, name, _never_raising(method, what, refused))
 
     def log(self, msg, status=Fmi2Status.ok, category=None, debug=None):
-        """Log msg through the FMI logger; '%' is doubled, as the logger reads the message as a format."""
+        """Log msg through the FMI logger; '%' is doubled, as the logger reads the message as a format.
+
+        pythonfmu 0.7.0's binary drops every message while the host's debug logging is off, and cannot return
+        fmi2Error: an error or fatal message is therefore also written, one line, to the standard error of the
+        host process (where `fmpy simulate` and a C host's terminal show it), unless the environment has
+        FINGER_FMU_STDERR=0 (a host that reads the logger with logging on, such as finger_fmu.cosim)."""
         super().log(str(msg).replace("%", "%%"), status, category)
+        if status.value >= Fmi2Status.error.value and os.environ.get("FINGER_FMU_STDERR", "1") != "0":
+            try:
+                print(f"{self.instance_name} [{status.name}] {' '.join(str(msg).split())}", file=sys.stderr,
+                      flush=True)
+            except Exception:  # noqa: BLE001 - a closed or broken stderr must not make the call raise
+                pass
 
     def bad_references(self, vrs, kind) -> list:
         """The value references in vrs that name no variable of type kind; each one is logged as an error."""

@@ -1,0 +1,90 @@
+"""The command line's errors: one line on stderr, no traceback; exit code 2 for a usage error (the command line
+or its files are wrong, e.g. a missing file, a step <= 0, an unknown variable name), 1 for a run that failed
+(an FMU refused a call, a missing optional package)."""
+from __future__ import annotations
+
+import functools
+import math
+import sys
+from pathlib import Path
+
+USAGE, FAILED = 2, 1  # exit codes
+
+# optional packages -> the extra that installs them
+EXTRAS = {"fmpy": "fmu", "pyarrow": "fmu", "matplotlib": "plot", "dask": "sweep", "distributed": "sweep",
+          "tomli": "sweep", "libcosimpy": "ssp", "ecospy": "ssp", "vrml": "test", "x3d": "test"}
+
+
+class UsageError(Exception):
+    """The command line or a file it names is wrong: exit code 2."""
+
+
+class RunError(Exception):
+    """The run itself failed (an FMU refused it): exit code 1."""
+
+
+def missing_extra(e: ModuleNotFoundError) -> str | None:
+    """'needs pyarrow: pip install 'finger-fmu[fmu]'' for an optional package, None for anything else."""
+    top = (e.name or "").split(".")[0]
+    if top not in EXTRAS:
+        return None
+    return f"needs the optional package {top}: pip install 'finger-fmu[{EXTRAS[top]}]'"
+
+
+def existing(path, what: str = "file") -> Path:
+    """path as a Path if it exists; UsageError naming it otherwise."""
+    path = Path(path)
+    if what == "folder" and not path.is_dir():
+        raise UsageError(f"{path}: no such folder")
+    if what != "folder" and not path.is_file():
+        raise UsageError(f"{path}: no such file" + (" (a folder)" if path.is_dir() else ""))
+    return path
+
+
+def step_size(text) -> float:
+    """argparse type of a communication step (s): a finite number > 0."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise UsageError(f"--step {text}: not a number") from None
+    if not math.isfinite(value) or value <= 0:
+        raise UsageError(f"--step {text}: the communication step must be a finite number > 0 s")
+    return value
+
+
+COARSE_STEP = 1e-2  # s: above it the held torques move the paper scenario's joint angles by over 1e-2 rad
+
+
+def warn_coarse(step: float, stream=None) -> None:
+    """A warning on stderr for a communication step over COARSE_STEP (the step study's numbers)."""
+    if step > COARSE_STEP:
+        print(f"warning: a communication step of {step:g} s is coarse: the inputs are held over each step; in the "
+              f"paper scenario the joint angles deviate by 1.5e-2 rad at 1e-2 s and by 1.4e-3 rad at the default "
+              f"1e-3 s (docs/cli.md)", file=stream or sys.stderr)
+
+
+def one_line(prog: str):
+    """Decorate a main(argv) -> exit code: UsageError, RunError and a missing optional package become one line
+    '<prog>: error: ...' on stderr and exit code 2 or 1."""
+    def decorate(main):
+        @functools.wraps(main)
+        def wrapped(*args, **kwargs):
+            try:
+                return main(*args, **kwargs) or 0
+            except UsageError as e:
+                print(f"{prog}: error: {e}", file=sys.stderr)
+                return USAGE
+            except RunError as e:
+                print(f"{prog}: error: {e}", file=sys.stderr)
+                return FAILED
+            except ModuleNotFoundError as e:
+                why = missing_extra(e)
+                if why is None:
+                    raise
+                print(f"{prog}: error: {why}", file=sys.stderr)
+                return FAILED
+            except KeyboardInterrupt:
+                print(f"{prog}: interrupted", file=sys.stderr)
+                return 130
+        return wrapped
+    return decorate
