@@ -5,6 +5,7 @@ import re
 import signal
 import threading
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -255,16 +256,20 @@ def test_an_interrupted_study_keeps_what_it_finished(client, pair, tmp_path):
     assert sweep.read_results(tmp_path / "out").num_rows == 6
 
 
-def test_the_command_line_runs_a_study_and_refuses_to_overwrite(pair, tmp_path, capsys):
+def test_the_command_line_runs_a_study_and_refuses_to_overwrite(pair, tmp_path, capsys, monkeypatch):
     from finger_fmu.cli import main
 
-    study = write_study(tmp_path / "s.toml", [0.05, 0.04], [1e4, 1e4], [0.005, 0.005])
+    monkeypatch.chdir(tmp_path)  # the results go to ./results/sweep/, not beside the study file
+    (tmp_path / "studies").mkdir()
+    study = write_study(tmp_path / "studies" / "s.toml", [0.05, 0.04], [1e4, 1e4], [0.005, 0.005])
     args = ["sweep", str(study), "--fmus", str(pair["Finger"].parent), "--workers", "1"]
-    main(args)
-    assert f"{tmp_path / 's.parquet'}: 2 cases: 0 finished before, 2 ran, 0 of them failed" in capsys.readouterr().out
-    with pytest.raises(SystemExit) as e:
-        main(args)
-    assert e.value.code == 2 and "--resume" in capsys.readouterr().err
+    assert main(args) == 0
+    out = Path("results") / "sweep" / "s.parquet"
+    assert f"{out}: 2 cases: 0 finished before, 2 ran, 0 of them failed" in capsys.readouterr().out
+    assert sorted(p.name for p in study.parent.iterdir()) == ["s.toml"]
+    assert main(args) == 2
+    err = capsys.readouterr().err
+    assert "--resume" in err and len(err.strip().splitlines()) == 1
     main(args + ["--resume"])
     assert "2 finished before, 0 ran" in capsys.readouterr().out
 

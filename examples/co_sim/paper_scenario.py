@@ -10,25 +10,41 @@ torques, joint reactions and the power bookkeeping as PNG, and the animation
 (finger.wrl, finger.x3d, finger.html with X3DOM, finger.gif; `npm ci --prefix
 viewer` first, for the HTML viewer).
 """
-import argparse
 from pathlib import Path
 
-from finger_fmu import cosim
+from finger_fmu.errors import Parser, RunError, UsageError, existing, one_line, step_size, warn_coarse
 
 
+@one_line("paper_scenario.py")
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--step", type=float, default=1e-3, help="communication step, s (default 1e-3)")
+    ap = Parser(description=__doc__.splitlines()[0])
+    ap.add_argument("--step", type=step_size, default=1e-3, help="communication step, s (default 1e-3; when it "
+                    "does not divide the stop time the last step is shortened)")
     ap.add_argument("--stop", type=float, default=5.0, help="stop time, s (default 5)")
     ap.add_argument("--fmus", type=Path, default=Path("build"), help="folder with Finger.fmu, TorqueProfile.fmu")
     ap.add_argument("--out", type=Path, default=Path("results/paper"), help="folder for the CSV and figures")
     ap.add_argument("--no-figures", action="store_true", help="the CSV only: no figures, no animation")
     a = ap.parse_args(argv)
-    fmus = {name: a.fmus / f"{name}.fmu" for name in ("TorqueProfile", "Finger")}
+    folder = existing(a.fmus, "folder")
+    fmus = {name: folder / f"{name}.fmu" for name in ("TorqueProfile", "Finger")}
     missing = [str(p) for p in fmus.values() if not p.exists()]
     if missing:
-        raise SystemExit(f"missing {', '.join(missing)}: run `python build_fmu.py` first")
-    result = cosim.run(fmus, stop_time=a.stop, step_size=a.step)
+        raise UsageError(f"missing {', '.join(missing)}: run `python build_fmu.py` first")
+    if not a.stop > 0:
+        raise UsageError(f"--stop {a.stop:g}: the stop time must be > 0 s")
+    if a.step > a.stop:
+        raise UsageError(f"--step {a.step:g}: larger than the run (--stop {a.stop:g})")
+    warn_coarse(a.step)
+    from finger_fmu import cosim
+    from finger_fmu.progress import Progress
+
+    bar = Progress("co-simulation", a.stop, " s")
+    try:
+        result = cosim.run(fmus, stop_time=a.stop, step_size=a.step, progress=bar)
+    except cosim.CoSimulationError as e:
+        raise RunError(str(e)) from None
+    finally:
+        bar.done()
     a.out.mkdir(parents=True, exist_ok=True)
     cosim.write_csv(result, a.out / "result.csv")
     figures, animations = [], []
@@ -38,7 +54,7 @@ def main(argv=None):
         figures = plots.plot_all(result, a.out)
         animations = animation.export_all(result, a.out)
     th = [result[f"theta_{s}[1]"][-1] for s in "AP"]
-    print(f"co-simulated {a.stop:g} s at a communication step of {a.step:g} s "
+    print(f"co-simulated {result['time'][-1]:g} s at a communication step of {a.step:g} s "
           f"({len(result) - 1} steps); final theta_A[1] = {th[0]:.6f} rad, theta_P[1] = {th[1]:.6f} rad")
     print(f"results: {a.out / 'result.csv'}")
     for f in figures:
@@ -48,4 +64,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    main()
+    raise SystemExit(main())

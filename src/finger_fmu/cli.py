@@ -4,12 +4,12 @@ stderr and exit code 2, a failed run exit code 1 (errors.py; docs/cli.md)."""
 import argparse
 from pathlib import Path
 
-from .errors import UsageError, existing, one_line, step_size
+from .errors import Parser, UsageError, existing, one_line, step_size
 
 
 @one_line("finger-fmu")
 def main(argv=None):
-    ap = argparse.ArgumentParser(prog="finger-fmu", description="Three-joint prosthetic finger FMU tools")
+    ap = Parser(prog="finger-fmu", description="Three-joint prosthetic finger FMU tools")
     sub = ap.add_subparsers(dest="command", required=True)
     b = sub.add_parser("build", help="build Finger.fmu and TorqueProfile.fmu")
     b.add_argument("--dest", default="build", help="folder for the FMUs (default: build)")
@@ -40,6 +40,7 @@ def main(argv=None):
                          "(default: $FINGER_FMU_X3DOM, else ./viewer after `npm ci --prefix viewer`)")
     he = sub.add_parser("host-env", help="the environment a C/C++ FMI host needs for these pythonfmu FMUs: "
                                          "print it as shell exports, or run COMMAND with it")
+    he.merge_numbers = False
     he.add_argument("host_command", nargs=argparse.REMAINDER, metavar="COMMAND",
                     help="host program and its arguments (optional)")
     sw = sub.add_parser("sweep", help="run a design study (a parameter sweep of the co-simulation) on Dask")

@@ -186,13 +186,19 @@ class Session:
             raise
 
     def run(self, stop_time=5.0, step_size=1e-3, start_values=None, start_time=0.0,
-            derivatives: bool = True) -> np.ndarray:
+            derivatives: bool = True, progress=None) -> np.ndarray:
         """Co-simulate; a structured array: time, then the inputs and outputs of the recorded instance.
 
         start_values: {instance name: {variable: value}}; derivatives: pass first derivatives over the
-        connections whose two ends support it (False: hold every input).  A refused FMI call raises
-        CoSimulationError.
+        connections whose two ends support it (False: hold every input); progress: called with the time
+        reached after every step.  The steps are step_size s; when it does not divide the run, the last one
+        is shortened to end at stop_time exactly.  A refused FMI call raises CoSimulationError; a step that
+        is not a finite number > 0, or a stop time before the start, ValueError.
         """
+        times = communication_points(start_time, stop_time, step_size)
+        # the last step: step_size itself when it divides the run, else what is left to stop_time
+        last_step = step_size if np.isclose(times[-1] - times[-2], step_size, rtol=1e-9, atol=0) \
+            else times[-1] - times[-2]
         self.log.clear()
         _install_dispatcher()
         start_values = start_values or {}
@@ -207,19 +213,22 @@ class Session:
             names = rec.inputs() + rec.outputs()
             recorded = _Values(rec.slave, [rec.vr(n) for n in names])
             steppers = [(name, i.slave.fmi2DoStep, i.slave.component) for name, i in inst.items()]
-            n_steps = int(round((stop_time - start_time) / step_size))
+            n_steps = len(times) - 1
             rows = np.empty((n_steps + 1, len(names) + 1))
             for k in range(n_steps + 1):
-                t = start_time + k * step_size
+                t = times[k]
                 for transfer in transfers:
                     transfer()
                 rows[k, 0] = t
                 rows[k, 1:] = recorded.get()
                 if k == n_steps:
                     break
+                h = last_step if k == n_steps - 1 else step_size
                 for current, do_step, component in steppers:
-                    do_step(component, t, step_size, fmi2True)
+                    do_step(component, t, h, fmi2True)
                 current = None
+                if progress is not None:
+                    progress(times[k + 1])
         except FMICallException as e:
             raise CoSimulationError(current or "connection", t, e, self.log) from e
         result = np.zeros(n_steps + 1, dtype=[("time", float)] + [(n, float) for n in names])
@@ -298,15 +307,30 @@ def _transfers(instances: dict, connections, derivatives: bool) -> list:
     return out
 
 
+def communication_points(start_time: float, stop_time: float, step_size: float) -> np.ndarray:
+    """start_time + k step_size up to stop_time; when the step does not divide the run (beyond 1e-9 of a step),
+    one more point, stop_time itself, so that the run ends there and its last step is shorter."""
+    if not (np.isfinite(step_size) and step_size > 0):
+        raise ValueError(f"the communication step {step_size} s must be a finite number > 0")
+    if not stop_time > start_time:
+        raise ValueError(f"the stop time {stop_time} s must come after the start time {start_time} s")
+    steps = (stop_time - start_time) / step_size
+    n = int(round(steps))
+    if abs(steps - n) > 1e-9 * max(1.0, steps):
+        n = int(np.ceil(steps))
+        return np.append(start_time + np.arange(n) * step_size, stop_time)
+    return start_time + np.arange(n + 1) * step_size
+
+
 def run(fmus: dict, connections=PAPER_CONNECTIONS, stop_time=5.0, step_size=1e-3, start_values=None,
-        record: str = "Finger", start_time=0.0, derivatives: bool = True) -> np.ndarray:
+        record: str = "Finger", start_time=0.0, derivatives: bool = True, progress=None) -> np.ndarray:
     """Co-simulate once; returns a structured array: time, then the inputs and outputs of FMU `record`.
 
     fmus: {instance name: path to .fmu}; connections: (source, output, destination, input) tuples;
-    start_values: {instance name: {variable: value}}; derivatives: see Session.run.
+    start_values: {instance name: {variable: value}}; derivatives, progress: see Session.run.
     """
     with Session(fmus, connections, record) as session:
-        return session.run(stop_time, step_size, start_values, start_time, derivatives)
+        return session.run(stop_time, step_size, start_values, start_time, derivatives, progress)
 
 
 def write_csv(result: np.ndarray, path: Path) -> None:

@@ -3,6 +3,7 @@ or its files are wrong, e.g. a missing file, a step <= 0, an unknown variable na
 (an FMU refused a call, a missing optional package)."""
 from __future__ import annotations
 
+import argparse
 import functools
 import math
 import sys
@@ -21,6 +22,43 @@ class UsageError(Exception):
 
 class RunError(Exception):
     """The run itself failed (an FMU refused it): exit code 1."""
+
+
+NUMERIC_OPTIONS = ("--step", "--stop", "--start-time", "--stop-time", "--rate", "--speed")
+
+
+class Parser(argparse.ArgumentParser):
+    """argparse with a mistake as one line ('prog: error: ...', exit code 2, the usage left to --help), and a
+    negative number after an option taken as its value (--step -1e-3 is refused as a step, not as an option)."""
+
+    def error(self, message):
+        self.exit(USAGE, f"{self.prog}: error: {message} (see --help)\n")
+
+    merge_numbers = True  # False for a parser whose arguments are another program's command line
+
+    def parse_known_args(self, args=None, namespace=None):
+        args = list(sys.argv[1:] if args is None else args)
+        if not self.merge_numbers:
+            return super().parse_known_args(args, namespace)
+        merged, i = [], 0
+        while i < len(args):
+            if args[i] in ("--", "host-env"):  # what follows is another program's command line
+                merged += args[i:]
+                break
+            if args[i] in NUMERIC_OPTIONS and i + 1 < len(args) and _negative_number(args[i + 1]):
+                merged.append(f"{args[i]}={args[i + 1]}")
+                i += 2
+            else:
+                merged.append(args[i])
+                i += 1
+        return super().parse_known_args(merged, namespace)
+
+
+def _negative_number(text: str) -> bool:
+    try:
+        return text.startswith("-") and math.isfinite(float(text)) or text in ("-inf", "-nan")
+    except ValueError:
+        return False
 
 
 def missing_extra(e: ModuleNotFoundError) -> str | None:

@@ -143,7 +143,7 @@ def _logged(messages) -> str:
 
 def main(a) -> int:
     """The `simulate` subcommand of finger-fmu (cli.py parses a)."""
-    from fmpy.util import write_csv
+    from .cosim import write_csv  # quoted names ("K_S[1,1]"), numbers that read back exactly; fmpy's does neither
 
     pairs = a.start_values or []
     if len(pairs) % 2:
@@ -151,7 +151,6 @@ def main(a) -> int:
     result, _ = simulate(a.fmu, list(zip(pairs[::2], pairs[1::2])), a.step, a.start_time, a.stop_time,
                          a.input_file, a.output_variables, progress=not a.no_progress)
     out = a.output_file or Path("results") / "simulate" / f"{Path(a.fmu).stem}.csv"
-    out.parent.mkdir(parents=True, exist_ok=True)
-    write_csv(str(out), result)
+    write_csv(result, out)
     print(f"{out}: {len(result)} rows, {result['time'][0]:g} to {result['time'][-1]:g} s at {a.step:g} s")
     return 0

@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from ..params import FingerParams
+from ..progress import Progress
 from .keys import LINKS, base_plate, joint_points, link_sizes, sample, to_inertial
 from .scene import BASE_COLOUR, COLOURS, JOINT_COLOUR, SIDE_NAMES
 
@@ -63,9 +64,12 @@ def write_gif(result, path: Path, params: FingerParams | None = None, fps: float
     fig, draw = gif_frames(keys, params)
     path = Path(path)
     writer = PillowWriter(fps=fps)
+    bar = Progress(path.name, len(keys.time), " frames")  # about 10 s for the paper scenario's 5 s
     with writer.saving(fig, path, dpi=fig.dpi):
         for n in range(len(keys.time)):
             draw(n)
             writer.grab_frame()
+            bar(n + 1)
+    bar.done()
     pyplot().close(fig)
     return path
