@@ -55,7 +55,7 @@ def test_documentation_tables_list_every_variable_with_its_value_references(fmus
     by_base = {}
     for sv in root.iter("ScalarVariable"):
         by_base.setdefault(sv.get("name").split("[")[0], []).append(int(sv.get("valueReference")))
-    rows = {m.group(1): m.group(2) for m in re.finditer(r"<tr><td><code>(\w+)</code></td>(.*?)</tr>", page)}
+    rows = {m.group(1): m.group(2) for m in re.finditer(r"<tr><td><code>(\w+)</code>[^<]*</td>(.*?)</tr>", page)}
     for base, vrs in by_base.items():
         assert base in rows, f"{base} is not in the documentation of {name}"
         if "calculated parameter" not in rows[base]:
@@ -85,3 +85,18 @@ def test_both_builds_carry_the_same_reference_result(builds):
     for name in NAMES:
         a, b = (read(builds[kind][name], f"{EXTRA_DIR}/{name}_ref.csv") for kind in ("pythonfmu", "native"))
         assert a == b, name
+
+
+def test_without_matplotlib_at_build_time_the_page_says_so(native_fmus, monkeypatch):
+    """The plot is made only where the FMU is built, and only if matplotlib is there; the rest is unchanged."""
+    import sys
+
+    from finger_fmu import fmu_docs
+
+    with_plot = fmu_docs.members("TorqueProfile", "native", native_fmus["TorqueProfile"])
+    monkeypatch.setitem(sys.modules, "matplotlib", None)  # import matplotlib raises ImportError
+    files = fmu_docs.members("TorqueProfile", "native", native_fmus["TorqueProfile"])
+    assert "documentation/result.svg" in with_plot and "documentation/result.svg" not in files
+    page = files["documentation/index.html"].decode()
+    assert "matplotlib was not installed when this FMU was built" in page and "result.svg" not in page
+    assert files[f"{EXTRA_DIR}/TorqueProfile_ref.csv"] == with_plot[f"{EXTRA_DIR}/TorqueProfile_ref.csv"]

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import html
 import io
+import re
 import struct
 import xml.etree.ElementTree as ET
 import zipfile
@@ -156,77 +157,44 @@ def _variables(model_description: bytes) -> dict:
             for sv in root.iter("ScalarVariable")}
 
 
-def _vrs(names: list, variables: dict) -> str:
-    vrs = [variables[n][0] for n in names if n in variables]
-    return vrs[0] if len(vrs) == 1 else f"{vrs[0]}..{vrs[-1]}" if vrs else "-"
+def _cell(text: str) -> str:
+    """A cell of doc_tables (Markdown: `name`) as HTML."""
+    return re.sub(r"`([^`]*)`", r"<code>\1</code>", html.escape(str(text), quote=False))
 
 
-def _table(header: tuple, rows: list) -> str:
-    head = "".join(f"<th>{html.escape(h)}</th>" for h in header)
-    body = "\n".join("<tr>" + "".join(f"<td>{c}</td>" for c in row) + "</tr>" for row in rows)
-    return f"<table>\n<tr>{head}</tr>\n{body}\n</table>"
+def _table(name: str, variables: dict) -> str:
+    """doc_tables.TABLES[name] (the docs' table from the code's own tables) as HTML, with a column of the
+    value references of each row's elements (from the modelDescription)."""
+    from .doc_tables import TABLES
+
+    header, rows = TABLES[name]()
+    lines = ["<table>", "<tr>" + "".join(f"<th>{html.escape(h)}</th>" for h in (header[0], "value references",
+                                                                              *header[1:])) + "</tr>"]
+    for row in rows:
+        base = re.match(r"`(\w+)`", row[0]).group(1)
+        vrs = [int(vr) for n, (vr, _, _) in variables.items() if n.split("[")[0] == base]
+        shown = "-" if not vrs else str(vrs[0]) if len(vrs) == 1 else f"{min(vrs)}..{max(vrs)}"
+        cells = (row[0], shown, *row[1:])
+        lines.append("<tr>" + "".join(f"<td>{_cell(c)}</td>" for c in cells) + "</tr>")
+    return "\n".join(lines + ["</table>"])
 
 
-def _shape(shape: tuple) -> str:
-    return "scalar" if shape == () else "[" + ",".join(str(n) for n in shape) + "]"
-
-
-def _finger_tables(variables: dict) -> list:
-    """(title, html table) of the Finger's inputs, parameters and outputs, from slave.INPUTS, params.PARAMETERS
-    and finger.OUTPUTS."""
-    from .finger import OUTPUTS
-    from .params import PARAMETERS, element_names
-    from .slave import INPUTS
-
-    inputs = [(f"<code>{n}</code>", "[3]", html.escape(unit), _vrs([f"{n}[{i}]" for i in (1, 2, 3)], variables),
-               html.escape(text)) for n, unit, text in INPUTS]
-    params = []
-    for spec in PARAMETERS:
-        default = spec.default_array()
-        values = [str(bool(v)).lower() if spec.check == "boolean" else f"{float(v):.6g}" for v in default.ravel()]
-        values = values[:1] if len(set(values)) == 1 else values  # one number when every element has it
-        limits = "false, true" if spec.check == "boolean" else f"{spec.low:g} .. {spec.high:g}"
-        params.append((f"<code>{spec.name}</code>", _shape(spec.shape), html.escape(spec.unit or "-"),
-                       _vrs(element_names(spec), variables), ", ".join(values), limits, html.escape(spec.description)))
-    outputs = []
-    for block in OUTPUTS:
-        names = [block.name] if block.shape == () else \
-            [f"{block.name}[{','.join(str(i + 1) for i in idx)}]" for idx in np.ndindex(*block.shape)]
-        units = sorted(set(block.units()))
-        outputs.append((f"<code>{block.name}</code>", _shape(block.shape), html.escape(", ".join(units)),
-                        _vrs(names, variables), html.escape(block.description)))
-    shown = {n for n in variables}
-    derived = sorted({n.split("[")[0] for n, (_, causality, _) in variables.items()
-                      if causality == "calculatedParameter"})
-    other = [(f"<code>{n}</code>", "calculated parameter (from the parameters at initialisation)") for n in derived]
-    assert shown  # the description has variables
-    return [("Inputs", _table(("name", "shape", "unit", "value references", "description"), inputs)),
-            ("Parameters (fixed; checked at fmi2ExitInitializationMode)",
-             _table(("name", "shape", "unit", "value references", "default", "accepted range", "description"), params)),
-            ("Outputs", _table(("name", "shape", "unit", "value references", "description"), outputs)),
-            ("Calculated parameters", _table(("name", "what"), other))]
-
-
-def _torque_profile_tables(variables: dict) -> list:
-    """(title, html table) of the TorqueProfile's parameters and outputs, from torque_profile.CHANNEL_PARAMETERS
-    and the C model's kinds."""
-    from .torque_profile import CHANNEL_PARAMETERS, KINDS
-
-    kinds = ", ".join(f"{k} = {v}" for k, v in KINDS.items())
-    rows = [("<code>kind</code>", "[3]", "-", _vrs([f"kind[{i}]" for i in (1, 2, 3)], variables),
-             ", ".join(sorted({variables[f"kind[{i}]"][2] for i in (1, 2, 3)})), html.escape(f"profile of channel i: {kinds}"))]
-    for name, unit, start, text in CHANNEL_PARAMETERS:
-        starts = ", ".join(f"{float(v):.6g}" for v in np.atleast_1d(start))
-        rows.append((f"<code>{name}</code>", "[3]", html.escape(unit), _vrs([f"{name}[{i}]" for i in (1, 2, 3)],
-                     variables), starts, html.escape(text)))
-    rows.append(("<code>table</code>", "[3]", "s, N.m", _vrs([f"table[{i}]" for i in (1, 2, 3)], variables),
-                 html.escape(variables["table[1]"][2] or ""),
-                 html.escape("piecewise-linear points 't1,v1; t2,v2; ...' of channel i (kind 4), held outside")))
-    outputs = [("<code>tau</code>", "[3]", "N.m", _vrs([f"tau[{i}]" for i in (1, 2, 3)], variables),
-                "torque of channel i at the communication point reached")]
-    return [("Parameters (fixed; checked at fmi2ExitInitializationMode)",
-             _table(("name", "shape", "unit", "value references", "start", "description"), rows)),
-            ("Outputs", _table(("name", "shape", "unit", "value references", "description"), outputs))]
+def _tables(name: str, variables: dict) -> list:
+    """(title, html table) of FMU name: its inputs, parameters and outputs, and the calculated parameters."""
+    if name == "Finger":
+        tables = [("Inputs", _table("finger-inputs", variables)),
+                  ("Parameters (fixed; checked at fmi2ExitInitializationMode)", _table("finger-parameters", variables)),
+                  ("Outputs", _table("finger-outputs", variables))]
+    else:
+        tables = [("Parameters (fixed; checked at fmi2ExitInitializationMode)",
+                   _table("torque-profile-parameters", variables)),
+                  ("Outputs", _table("torque-profile-outputs", variables))]
+    derived = sorted({n.split("[")[0] for n, (_, causality, _) in variables.items() if causality == "calculatedParameter"})
+    if derived:
+        rows = "\n".join(f"<tr><td><code>{n}</code></td><td>calculated parameter (from the parameters at "
+                         "initialisation; see the modelDescription)</td></tr>" for n in derived)
+        tables.append(("Calculated parameters", f"<table>\n<tr><th>name</th><th>what</th></tr>\n{rows}\n</table>"))
+    return tables
 
 
 FINGER_TEXT = f"""
@@ -294,7 +262,7 @@ def index_html(name: str, build: str, model_description: bytes, plotted: bool, r
     root = ET.fromstring(model_description)
     variables = _variables(model_description)
     experiment = root.find("DefaultExperiment")
-    tables = _finger_tables(variables) if name == "Finger" else _torque_profile_tables(variables)
+    tables = _tables(name, variables)
     text = FINGER_TEXT if name == "Finger" else TORQUE_PROFILE_TEXT
     if build == "pythonfmu":
         build_text = ("<p>This is the <b>pythonfmu build</b> (<code>needsExecutionTool=\"true\"</code>): the binary "
