@@ -53,7 +53,7 @@ def _setup(name, atol=None, perturb=0.0):
     if perturb:
         p["theta0_P"] = p["theta0_P"] + np.array([0.0, 0.0, perturb])
     f = FingerPair(p)
-    f.u[3:] = tip
+    f.u[3:6] = tip
     return f, scale
 
 

@@ -24,7 +24,7 @@ def run(params=None, T=5.0, H=1e-3, torques=paper_torques, F_tip=(0.0, 0.0, 0.0)
     times = np.arange(n + 1) * H
     tau = torques(times[:-1])
     rows = [f.out.copy()]
-    f.u[3:] = F_tip
+    f.u[3:6] = F_tip
     for k in range(n):
         f.u[:3] = tau[k]
         f.advance(H)

@@ -552,12 +552,15 @@ def test_wrong_calls_are_errors_with_a_message_never_a_crash(native):
     assert "not allowed in state instantiated" in host.messages[-1][1]
     assert lib.fmi2ExitInitializationMode(c) == ERROR
     slave.enterInitializationMode()
-    for vr in (283, 2**31, 2**32 - 1):  # 283: one past the last output
+    past_last = max(host.vr.values()) + 1  # one past the last output
+    for vr in (past_last, 2**31, 2**32 - 1):
         assert lib.fmi2GetReal(c, (ctypes.c_uint * 1)(vr), 1, (ctypes.c_double * 1)()) == ERROR
         assert f"value reference {vr} is not a variable of Finger" in host.messages[-1][1]
-    assert lib.fmi2GetReal(c, (ctypes.c_uint * 1)(84), 1, (ctypes.c_double * 1)()) == ERROR  # like[1]: Boolean
+    like_1 = host.vr["like[1]"]  # a Boolean
+    assert lib.fmi2GetReal(c, (ctypes.c_uint * 1)(like_1), 1, (ctypes.c_double * 1)()) == ERROR
     assert lib.fmi2GetReal(c, None, 1, (ctypes.c_double * 1)()) == ERROR and "NULL" in host.messages[-1][1]
-    assert lib.fmi2SetReal(c, (ctypes.c_uint * 1)(129), 1, (ctypes.c_double * 1)(1.0)) == ERROR  # an output
+    theta_A_1 = host.vr["theta_A[1]"]  # an output
+    assert lib.fmi2SetReal(c, (ctypes.c_uint * 1)(theta_A_1), 1, (ctypes.c_double * 1)(1.0)) == ERROR
     slave.exitInitializationMode()
     lib.fmi2GetDirectionalDerivative.argtypes = [ctypes.c_void_p] * 7
     assert lib.fmi2GetDirectionalDerivative(c, None, 0, None, 0, None, None) == ERROR

@@ -163,7 +163,7 @@ def test_compiled_jacobian_matches_finite_differences():
     rng = np.random.default_rng(1)
     x = f.x.copy()
     x[NQ:] = 0.1 * rng.normal(size=NX - NQ)
-    f.u[:] = [1e-3, 2e-4, 5e-5, 0.01, -0.02, 0.03]
+    f.u[:6] = [1e-3, 2e-4, 5e-5, 0.01, -0.02, 0.03]
     J = f.jacobian(x)
     J_fd = np.zeros_like(J)
     for k in range(NX):

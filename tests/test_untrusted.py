@@ -14,7 +14,7 @@ from finger_fmu.params import N_PAR
 
 OK, WARNING, DISCARD, ERROR, FATAL = 0, 1, 2, 3, 4
 HEADER = 48  # core/fp_state.h: magic, version, n_par, NX, NU, flags, integrator flags, start time, time
-NX, NQUAD, NU = 114, 2, 6
+NX, NQUAD, NU = 114, 3, 12
 
 
 def outputs(host):
@@ -83,7 +83,7 @@ def try_state(host, blob):
 
 def test_the_state_format_is_the_documented_one(saved):
     host, blob = saved
-    assert blob[:8] == b"FINGERST" and struct.unpack_from("<II", blob, 8) == (2, N_PAR)
+    assert blob[:8] == b"FINGERST" and struct.unpack_from("<II", blob, 8) == (3, N_PAR)
     assert struct.unpack_from("<II", blob, 16) == (NX, NU)
     assert len(blob) == HEADER + 8 * (N_PAR + NX + NQUAD + NU + 4 + NX + NU + 5 * NX) + 8 * 7 + 4
     assert struct.unpack("<I", blob[-4:])[0] == zlib.crc32(blob[:-4])

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Finger" guid="{73886f0c-fbaf-5b64-9593-7f0cf45546b4}" generationTool="finger-fmu 0.1.0 (native C)" variableNamingConvention="structured" description="Three-joint prosthetic finger actuated by the remaining natural finger through string-tube (Bowden cable) mechanisms: multibond graph of two 3-link chains with compliant joints" author="finger-fmu" license="MIT" version="0.1.0">
+<fmiModelDescription fmiVersion="2.0" modelName="Finger" guid="{6e4ac891-79f7-5a98-80e3-34a4629ea560}" generationTool="finger-fmu 0.1.0 (native C)" variableNamingConvention="structured" description="Three-joint prosthetic finger actuated by the remaining natural finger through string-tube (Bowden cable) mechanisms: multibond graph of two 3-link chains with compliant joints" author="finger-fmu" license="MIT" version="0.1.0">
   <CoSimulation needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="Finger" canNotUseMemoryManagementFunctions="true">
     <SourceFiles>
       <File name="fmi2_layer.c" />
@@ -179,826 +179,1149 @@
     <ScalarVariable name="r_pulley_A[3,2]" valueReference="35" description="radius of the pulley of string j on active joint i (sec. 3.1.1)" causality="parameter" variability="fixed">
       <Real start="0.005" unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="M_P[1]" valueReference="36" description="mass of passive link i (Table 1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="stop_A[1]" valueReference="36" description="end stops of active joint i on (also on with anatomical_limits)" causality="parameter" variability="fixed">
+      <Boolean start="false" />
+    </ScalarVariable>
+    <ScalarVariable name="stop_A[2]" valueReference="37" description="end stops of active joint i on (also on with anatomical_limits)" causality="parameter" variability="fixed">
+      <Boolean start="false" />
+    </ScalarVariable>
+    <ScalarVariable name="stop_A[3]" valueReference="38" description="end stops of active joint i on (also on with anatomical_limits)" causality="parameter" variability="fixed">
+      <Boolean start="false" />
+    </ScalarVariable>
+    <ScalarVariable name="theta_min_A[1]" valueReference="39" description="lower end stop of active joint i (default: MCP -45 deg, PIP 0, DIP 0 (AAOS 1965))" causality="parameter" variability="fixed">
+      <Real start="-0.7853981633974483" unit="rad" />
+    </ScalarVariable>
+    <ScalarVariable name="theta_min_A[2]" valueReference="40" description="lower end stop of active joint i (default: MCP -45 deg, PIP 0, DIP 0 (AAOS 1965))" causality="parameter" variability="fixed">
+      <Real start="0" unit="rad" />
+    </ScalarVariable>
+    <ScalarVariable name="theta_min_A[3]" valueReference="41" description="lower end stop of active joint i (default: MCP -45 deg, PIP 0, DIP 0 (AAOS 1965))" causality="parameter" variability="fixed">
+      <Real start="0" unit="rad" />
+    </ScalarVariable>
+    <ScalarVariable name="theta_max_A[1]" valueReference="42" description="upper end stop of active joint i (default: MCP 90 deg, PIP 100 deg, DIP 90 deg (AAOS 1965))" causality="parameter" variability="fixed">
+      <Real start="1.5707963267948966" unit="rad" />
+    </ScalarVariable>
+    <ScalarVariable name="theta_max_A[2]" valueReference="43" description="upper end stop of active joint i (default: MCP 90 deg, PIP 100 deg, DIP 90 deg (AAOS 1965))" causality="parameter" variability="fixed">
+      <Real start="1.7453292519943295" unit="rad" />
+    </ScalarVariable>
+    <ScalarVariable name="theta_max_A[3]" valueReference="44" description="upper end stop of active joint i (default: MCP 90 deg, PIP 100 deg, DIP 90 deg (AAOS 1965))" causality="parameter" variability="fixed">
+      <Real start="1.5707963267948966" unit="rad" />
+    </ScalarVariable>
+    <ScalarVariable name="k_stop_A[1]" valueReference="45" description="stiffness of the end stops of active joint i (C:k_stop)" causality="parameter" variability="fixed">
+      <Real start="10" unit="N.m/rad" />
+    </ScalarVariable>
+    <ScalarVariable name="k_stop_A[2]" valueReference="46" description="stiffness of the end stops of active joint i (C:k_stop)" causality="parameter" variability="fixed">
+      <Real start="10" unit="N.m/rad" />
+    </ScalarVariable>
+    <ScalarVariable name="k_stop_A[3]" valueReference="47" description="stiffness of the end stops of active joint i (C:k_stop)" causality="parameter" variability="fixed">
+      <Real start="10" unit="N.m/rad" />
+    </ScalarVariable>
+    <ScalarVariable name="R_stop_A[1]" valueReference="48" description="damping of the end stops of active joint i (R:R_stop)" causality="parameter" variability="fixed">
+      <Real start="0.01" unit="N.m.s/rad" />
+    </ScalarVariable>
+    <ScalarVariable name="R_stop_A[2]" valueReference="49" description="damping of the end stops of active joint i (R:R_stop)" causality="parameter" variability="fixed">
+      <Real start="0.01" unit="N.m.s/rad" />
+    </ScalarVariable>
+    <ScalarVariable name="R_stop_A[3]" valueReference="50" description="damping of the end stops of active joint i (R:R_stop)" causality="parameter" variability="fixed">
+      <Real start="0.01" unit="N.m.s/rad" />
+    </ScalarVariable>
+    <ScalarVariable name="M_P[1]" valueReference="51" description="mass of passive link i (Table 1)" causality="parameter" variability="fixed">
       <Real start="0.05" unit="kg" />
     </ScalarVariable>
-    <ScalarVariable name="M_P[2]" valueReference="37" description="mass of passive link i (Table 1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="M_P[2]" valueReference="52" description="mass of passive link i (Table 1)" causality="parameter" variability="fixed">
       <Real start="0.0375" unit="kg" />
     </ScalarVariable>
-    <ScalarVariable name="M_P[3]" valueReference="38" description="mass of passive link i (Table 1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="M_P[3]" valueReference="53" description="mass of passive link i (Table 1)" causality="parameter" variability="fixed">
       <Real start="0.0281" unit="kg" />
     </ScalarVariable>
-    <ScalarVariable name="l_x_P[1]" valueReference="39" description="length of passive link i along its x axis, proximal to distal joint (Table 1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="l_x_P[1]" valueReference="54" description="length of passive link i along its x axis, proximal to distal joint (Table 1)" causality="parameter" variability="fixed">
       <Real start="0.05" unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="l_x_P[2]" valueReference="40" description="length of passive link i along its x axis, proximal to distal joint (Table 1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="l_x_P[2]" valueReference="55" description="length of passive link i along its x axis, proximal to distal joint (Table 1)" causality="parameter" variability="fixed">
       <Real start="0.0375" unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="l_x_P[3]" valueReference="41" description="length of passive link i along its x axis, proximal to distal joint (Table 1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="l_x_P[3]" valueReference="56" description="length of passive link i along its x axis, proximal to distal joint (Table 1)" causality="parameter" variability="fixed">
       <Real start="0.0375" unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="t_y_P[1]" valueReference="42" description="thickness of passive link i along y (Table 1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="t_y_P[1]" valueReference="57" description="thickness of passive link i along y (Table 1)" causality="parameter" variability="fixed">
       <Real start="0.01" unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="t_y_P[2]" valueReference="43" description="thickness of passive link i along y (Table 1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="t_y_P[2]" valueReference="58" description="thickness of passive link i along y (Table 1)" causality="parameter" variability="fixed">
       <Real start="0.01" unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="t_y_P[3]" valueReference="44" description="thickness of passive link i along y (Table 1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="t_y_P[3]" valueReference="59" description="thickness of passive link i along y (Table 1)" causality="parameter" variability="fixed">
       <Real start="0.01" unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="t_z_P[1]" valueReference="45" description="thickness of passive link i along z (Table 1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="t_z_P[1]" valueReference="60" description="thickness of passive link i along z (Table 1)" causality="parameter" variability="fixed">
       <Real start="0.01" unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="t_z_P[2]" valueReference="46" description="thickness of passive link i along z (Table 1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="t_z_P[2]" valueReference="61" description="thickness of passive link i along z (Table 1)" causality="parameter" variability="fixed">
       <Real start="0.01" unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="t_z_P[3]" valueReference="47" description="thickness of passive link i along z (Table 1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="t_z_P[3]" valueReference="62" description="thickness of passive link i along z (Table 1)" causality="parameter" variability="fixed">
       <Real start="0.01" unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="K_t_P[1]" valueReference="48" description="translational coupling stiffness of passive joint i, each inertial axis (Table 2)" causality="parameter" variability="fixed">
+    <ScalarVariable name="K_t_P[1]" valueReference="63" description="translational coupling stiffness of passive joint i, each inertial axis (Table 2)" causality="parameter" variability="fixed">
       <Real start="10000" unit="N/m" />
     </ScalarVariable>
-    <ScalarVariable name="K_t_P[2]" valueReference="49" description="translational coupling stiffness of passive joint i, each inertial axis (Table 2)" causality="parameter" variability="fixed">
+    <ScalarVariable name="K_t_P[2]" valueReference="64" description="translational coupling stiffness of passive joint i, each inertial axis (Table 2)" causality="parameter" variability="fixed">
       <Real start="10000" unit="N/m" />
     </ScalarVariable>
-    <ScalarVariable name="K_t_P[3]" valueReference="50" description="translational coupling stiffness of passive joint i, each inertial axis (Table 2)" causality="parameter" variability="fixed">
+    <ScalarVariable name="K_t_P[3]" valueReference="65" description="translational coupling stiffness of passive joint i, each inertial axis (Table 2)" causality="parameter" variability="fixed">
       <Real start="10000" unit="N/m" />
     </ScalarVariable>
-    <ScalarVariable name="R_t_P[1]" valueReference="51" description="translational coupling damping of passive joint i, each inertial axis (Table 2)" causality="parameter" variability="fixed">
+    <ScalarVariable name="R_t_P[1]" valueReference="66" description="translational coupling damping of passive joint i, each inertial axis (Table 2)" causality="parameter" variability="fixed">
       <Real start="20" unit="N.s/m" />
     </ScalarVariable>
-    <ScalarVariable name="R_t_P[2]" valueReference="52" description="translational coupling damping of passive joint i, each inertial axis (Table 2)" causality="parameter" variability="fixed">
+    <ScalarVariable name="R_t_P[2]" valueReference="67" description="translational coupling damping of passive joint i, each inertial axis (Table 2)" causality="parameter" variability="fixed">
       <Real start="20" unit="N.s/m" />
     </ScalarVariable>
-    <ScalarVariable name="R_t_P[3]" valueReference="53" description="translational coupling damping of passive joint i, each inertial axis (Table 2)" causality="parameter" variability="fixed">
+    <ScalarVariable name="R_t_P[3]" valueReference="68" description="translational coupling damping of passive joint i, each inertial axis (Table 2)" causality="parameter" variability="fixed">
       <Real start="20" unit="N.s/m" />
     </ScalarVariable>
-    <ScalarVariable name="k_r_P[1,1]" valueReference="54" description="rotational coupling stiffness of passive joint i about its x (k=1), y (k=2) axis (Table 3)" causality="parameter" variability="fixed">
+    <ScalarVariable name="k_r_P[1,1]" valueReference="69" description="rotational coupling stiffness of passive joint i about its x (k=1), y (k=2) axis (Table 3)" causality="parameter" variability="fixed">
       <Real start="100" unit="N.m/rad" />
     </ScalarVariable>
-    <ScalarVariable name="k_r_P[1,2]" valueReference="55" description="rotational coupling stiffness of passive joint i about its x (k=1), y (k=2) axis (Table 3)" causality="parameter" variability="fixed">
+    <ScalarVariable name="k_r_P[1,2]" valueReference="70" description="rotational coupling stiffness of passive joint i about its x (k=1), y (k=2) axis (Table 3)" causality="parameter" variability="fixed">
       <Real start="100" unit="N.m/rad" />
     </ScalarVariable>
-    <ScalarVariable name="k_r_P[2,1]" valueReference="56" description="rotational coupling stiffness of passive joint i about its x (k=1), y (k=2) axis (Table 3)" causality="parameter" variability="fixed">
+    <ScalarVariable name="k_r_P[2,1]" valueReference="71" description="rotational coupling stiffness of passive joint i about its x (k=1), y (k=2) axis (Table 3)" causality="parameter" variability="fixed">
       <Real start="100" unit="N.m/rad" />
     </ScalarVariable>
-    <ScalarVariable name="k_r_P[2,2]" valueReference="57" description="rotational coupling stiffness of passive joint i about its x (k=1), y (k=2) axis (Table 3)" causality="parameter" variability="fixed">
+    <ScalarVariable name="k_r_P[2,2]" valueReference="72" description="rotational coupling stiffness of passive joint i about its x (k=1), y (k=2) axis (Table 3)" causality="parameter" variability="fixed">
       <Real start="100" unit="N.m/rad" />
     </ScalarVariable>
-    <ScalarVariable name="k_r_P[3,1]" valueReference="58" description="rotational coupling stiffness of passive joint i about its x (k=1), y (k=2) axis (Table 3)" causality="parameter" variability="fixed">
+    <ScalarVariable name="k_r_P[3,1]" valueReference="73" description="rotational coupling stiffness of passive joint i about its x (k=1), y (k=2) axis (Table 3)" causality="parameter" variability="fixed">
       <Real start="100" unit="N.m/rad" />
     </ScalarVariable>
-    <ScalarVariable name="k_r_P[3,2]" valueReference="59" description="rotational coupling stiffness of passive joint i about its x (k=1), y (k=2) axis (Table 3)" causality="parameter" variability="fixed">
+    <ScalarVariable name="k_r_P[3,2]" valueReference="74" description="rotational coupling stiffness of passive joint i about its x (k=1), y (k=2) axis (Table 3)" causality="parameter" variability="fixed">
       <Real start="100" unit="N.m/rad" />
     </ScalarVariable>
-    <ScalarVariable name="R_r_P[1,1]" valueReference="60" description="rotational coupling damping of passive joint i about its x (k=1), y (k=2) axis (Table 3)" causality="parameter" variability="fixed">
+    <ScalarVariable name="R_r_P[1,1]" valueReference="75" description="rotational coupling damping of passive joint i about its x (k=1), y (k=2) axis (Table 3)" causality="parameter" variability="fixed">
       <Real start="20" unit="N.m.s/rad" />
     </ScalarVariable>
-    <ScalarVariable name="R_r_P[1,2]" valueReference="61" description="rotational coupling damping of passive joint i about its x (k=1), y (k=2) axis (Table 3)" causality="parameter" variability="fixed">
+    <ScalarVariable name="R_r_P[1,2]" valueReference="76" description="rotational coupling damping of passive joint i about its x (k=1), y (k=2) axis (Table 3)" causality="parameter" variability="fixed">
       <Real start="20" unit="N.m.s/rad" />
     </ScalarVariable>
-    <ScalarVariable name="R_r_P[2,1]" valueReference="62" description="rotational coupling damping of passive joint i about its x (k=1), y (k=2) axis (Table 3)" causality="parameter" variability="fixed">
+    <ScalarVariable name="R_r_P[2,1]" valueReference="77" description="rotational coupling damping of passive joint i about its x (k=1), y (k=2) axis (Table 3)" causality="parameter" variability="fixed">
       <Real start="20" unit="N.m.s/rad" />
     </ScalarVariable>
-    <ScalarVariable name="R_r_P[2,2]" valueReference="63" description="rotational coupling damping of passive joint i about its x (k=1), y (k=2) axis (Table 3)" causality="parameter" variability="fixed">
+    <ScalarVariable name="R_r_P[2,2]" valueReference="78" description="rotational coupling damping of passive joint i about its x (k=1), y (k=2) axis (Table 3)" causality="parameter" variability="fixed">
       <Real start="20" unit="N.m.s/rad" />
     </ScalarVariable>
-    <ScalarVariable name="R_r_P[3,1]" valueReference="64" description="rotational coupling damping of passive joint i about its x (k=1), y (k=2) axis (Table 3)" causality="parameter" variability="fixed">
+    <ScalarVariable name="R_r_P[3,1]" valueReference="79" description="rotational coupling damping of passive joint i about its x (k=1), y (k=2) axis (Table 3)" causality="parameter" variability="fixed">
       <Real start="20" unit="N.m.s/rad" />
     </ScalarVariable>
-    <ScalarVariable name="R_r_P[3,2]" valueReference="65" description="rotational coupling damping of passive joint i about its x (k=1), y (k=2) axis (Table 3)" causality="parameter" variability="fixed">
+    <ScalarVariable name="R_r_P[3,2]" valueReference="80" description="rotational coupling damping of passive joint i about its x (k=1), y (k=2) axis (Table 3)" causality="parameter" variability="fixed">
       <Real start="20" unit="N.m.s/rad" />
     </ScalarVariable>
-    <ScalarVariable name="r_pulley_P[1,1]" valueReference="66" description="radius of the pulley of string j on passive joint i (sec. 3.1.1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="r_pulley_P[1,1]" valueReference="81" description="radius of the pulley of string j on passive joint i (sec. 3.1.1)" causality="parameter" variability="fixed">
       <Real start="0.005" unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="r_pulley_P[1,2]" valueReference="67" description="radius of the pulley of string j on passive joint i (sec. 3.1.1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="r_pulley_P[1,2]" valueReference="82" description="radius of the pulley of string j on passive joint i (sec. 3.1.1)" causality="parameter" variability="fixed">
       <Real start="0.005" unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="r_pulley_P[2,1]" valueReference="68" description="radius of the pulley of string j on passive joint i (sec. 3.1.1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="r_pulley_P[2,1]" valueReference="83" description="radius of the pulley of string j on passive joint i (sec. 3.1.1)" causality="parameter" variability="fixed">
       <Real start="0.005" unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="r_pulley_P[2,2]" valueReference="69" description="radius of the pulley of string j on passive joint i (sec. 3.1.1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="r_pulley_P[2,2]" valueReference="84" description="radius of the pulley of string j on passive joint i (sec. 3.1.1)" causality="parameter" variability="fixed">
       <Real start="0.005" unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="r_pulley_P[3,1]" valueReference="70" description="radius of the pulley of string j on passive joint i (sec. 3.1.1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="r_pulley_P[3,1]" valueReference="85" description="radius of the pulley of string j on passive joint i (sec. 3.1.1)" causality="parameter" variability="fixed">
       <Real start="0.005" unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="r_pulley_P[3,2]" valueReference="71" description="radius of the pulley of string j on passive joint i (sec. 3.1.1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="r_pulley_P[3,2]" valueReference="86" description="radius of the pulley of string j on passive joint i (sec. 3.1.1)" causality="parameter" variability="fixed">
       <Real start="0.005" unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="K_S[1,1]" valueReference="72" description="stiffness of string j of joint pair i (C:K_S)" causality="parameter" variability="fixed">
-      <Real start="10000" unit="N/m" />
-    </ScalarVariable>
-    <ScalarVariable name="K_S[1,2]" valueReference="73" description="stiffness of string j of joint pair i (C:K_S)" causality="parameter" variability="fixed">
-      <Real start="10000" unit="N/m" />
-    </ScalarVariable>
-    <ScalarVariable name="K_S[2,1]" valueReference="74" description="stiffness of string j of joint pair i (C:K_S)" causality="parameter" variability="fixed">
-      <Real start="10000" unit="N/m" />
-    </ScalarVariable>
-    <ScalarVariable name="K_S[2,2]" valueReference="75" description="stiffness of string j of joint pair i (C:K_S)" causality="parameter" variability="fixed">
-      <Real start="10000" unit="N/m" />
-    </ScalarVariable>
-    <ScalarVariable name="K_S[3,1]" valueReference="76" description="stiffness of string j of joint pair i (C:K_S)" causality="parameter" variability="fixed">
-      <Real start="10000" unit="N/m" />
-    </ScalarVariable>
-    <ScalarVariable name="K_S[3,2]" valueReference="77" description="stiffness of string j of joint pair i (C:K_S)" causality="parameter" variability="fixed">
-      <Real start="10000" unit="N/m" />
-    </ScalarVariable>
-    <ScalarVariable name="R_S[1,1]" valueReference="78" description="damping of string j of joint pair i (R:R_S)" causality="parameter" variability="fixed">
-      <Real start="20" unit="N.s/m" />
-    </ScalarVariable>
-    <ScalarVariable name="R_S[1,2]" valueReference="79" description="damping of string j of joint pair i (R:R_S)" causality="parameter" variability="fixed">
-      <Real start="20" unit="N.s/m" />
-    </ScalarVariable>
-    <ScalarVariable name="R_S[2,1]" valueReference="80" description="damping of string j of joint pair i (R:R_S)" causality="parameter" variability="fixed">
-      <Real start="20" unit="N.s/m" />
-    </ScalarVariable>
-    <ScalarVariable name="R_S[2,2]" valueReference="81" description="damping of string j of joint pair i (R:R_S)" causality="parameter" variability="fixed">
-      <Real start="20" unit="N.s/m" />
-    </ScalarVariable>
-    <ScalarVariable name="R_S[3,1]" valueReference="82" description="damping of string j of joint pair i (R:R_S)" causality="parameter" variability="fixed">
-      <Real start="20" unit="N.s/m" />
-    </ScalarVariable>
-    <ScalarVariable name="R_S[3,2]" valueReference="83" description="damping of string j of joint pair i (R:R_S)" causality="parameter" variability="fixed">
-      <Real start="20" unit="N.s/m" />
-    </ScalarVariable>
-    <ScalarVariable name="like[1]" valueReference="84" description="configuration of joint pair i: true = like (same sense), false = unlike (opposite sense)" causality="parameter" variability="fixed">
+    <ScalarVariable name="stop_P[1]" valueReference="87" description="end stops of passive joint i on (also on with anatomical_limits)" causality="parameter" variability="fixed">
       <Boolean start="false" />
     </ScalarVariable>
-    <ScalarVariable name="like[2]" valueReference="85" description="configuration of joint pair i: true = like (same sense), false = unlike (opposite sense)" causality="parameter" variability="fixed">
+    <ScalarVariable name="stop_P[2]" valueReference="88" description="end stops of passive joint i on (also on with anatomical_limits)" causality="parameter" variability="fixed">
       <Boolean start="false" />
     </ScalarVariable>
-    <ScalarVariable name="like[3]" valueReference="86" description="configuration of joint pair i: true = like (same sense), false = unlike (opposite sense)" causality="parameter" variability="fixed">
+    <ScalarVariable name="stop_P[3]" valueReference="89" description="end stops of passive joint i on (also on with anatomical_limits)" causality="parameter" variability="fixed">
       <Boolean start="false" />
     </ScalarVariable>
-    <ScalarVariable name="theta0_A[1]" valueReference="87" description="initial angle of active joint i, relative to the previous link (joint 1: to the base x axis); the strings are at rest length here" causality="parameter" variability="fixed">
+    <ScalarVariable name="theta_min_P[1]" valueReference="90" description="lower end stop of passive joint i (default: MCP 90 deg, PIP 100 deg, DIP 90 deg (AAOS 1965))" causality="parameter" variability="fixed">
+      <Real start="-1.5707963267948966" unit="rad" />
+    </ScalarVariable>
+    <ScalarVariable name="theta_min_P[2]" valueReference="91" description="lower end stop of passive joint i (default: MCP 90 deg, PIP 100 deg, DIP 90 deg (AAOS 1965))" causality="parameter" variability="fixed">
+      <Real start="-1.7453292519943295" unit="rad" />
+    </ScalarVariable>
+    <ScalarVariable name="theta_min_P[3]" valueReference="92" description="lower end stop of passive joint i (default: MCP 90 deg, PIP 100 deg, DIP 90 deg (AAOS 1965))" causality="parameter" variability="fixed">
+      <Real start="-1.5707963267948966" unit="rad" />
+    </ScalarVariable>
+    <ScalarVariable name="theta_max_P[1]" valueReference="93" description="upper end stop of passive joint i (default: MCP -45 deg, PIP 0, DIP 0 (AAOS 1965))" causality="parameter" variability="fixed">
+      <Real start="0.7853981633974483" unit="rad" />
+    </ScalarVariable>
+    <ScalarVariable name="theta_max_P[2]" valueReference="94" description="upper end stop of passive joint i (default: MCP -45 deg, PIP 0, DIP 0 (AAOS 1965))" causality="parameter" variability="fixed">
+      <Real start="0" unit="rad" />
+    </ScalarVariable>
+    <ScalarVariable name="theta_max_P[3]" valueReference="95" description="upper end stop of passive joint i (default: MCP -45 deg, PIP 0, DIP 0 (AAOS 1965))" causality="parameter" variability="fixed">
+      <Real start="0" unit="rad" />
+    </ScalarVariable>
+    <ScalarVariable name="k_stop_P[1]" valueReference="96" description="stiffness of the end stops of passive joint i (C:k_stop)" causality="parameter" variability="fixed">
+      <Real start="10" unit="N.m/rad" />
+    </ScalarVariable>
+    <ScalarVariable name="k_stop_P[2]" valueReference="97" description="stiffness of the end stops of passive joint i (C:k_stop)" causality="parameter" variability="fixed">
+      <Real start="10" unit="N.m/rad" />
+    </ScalarVariable>
+    <ScalarVariable name="k_stop_P[3]" valueReference="98" description="stiffness of the end stops of passive joint i (C:k_stop)" causality="parameter" variability="fixed">
+      <Real start="10" unit="N.m/rad" />
+    </ScalarVariable>
+    <ScalarVariable name="R_stop_P[1]" valueReference="99" description="damping of the end stops of passive joint i (R:R_stop)" causality="parameter" variability="fixed">
+      <Real start="0.01" unit="N.m.s/rad" />
+    </ScalarVariable>
+    <ScalarVariable name="R_stop_P[2]" valueReference="100" description="damping of the end stops of passive joint i (R:R_stop)" causality="parameter" variability="fixed">
+      <Real start="0.01" unit="N.m.s/rad" />
+    </ScalarVariable>
+    <ScalarVariable name="R_stop_P[3]" valueReference="101" description="damping of the end stops of passive joint i (R:R_stop)" causality="parameter" variability="fixed">
+      <Real start="0.01" unit="N.m.s/rad" />
+    </ScalarVariable>
+    <ScalarVariable name="K_S[1,1]" valueReference="102" description="stiffness of string j of joint pair i (C:K_S)" causality="parameter" variability="fixed">
+      <Real start="10000" unit="N/m" />
+    </ScalarVariable>
+    <ScalarVariable name="K_S[1,2]" valueReference="103" description="stiffness of string j of joint pair i (C:K_S)" causality="parameter" variability="fixed">
+      <Real start="10000" unit="N/m" />
+    </ScalarVariable>
+    <ScalarVariable name="K_S[2,1]" valueReference="104" description="stiffness of string j of joint pair i (C:K_S)" causality="parameter" variability="fixed">
+      <Real start="10000" unit="N/m" />
+    </ScalarVariable>
+    <ScalarVariable name="K_S[2,2]" valueReference="105" description="stiffness of string j of joint pair i (C:K_S)" causality="parameter" variability="fixed">
+      <Real start="10000" unit="N/m" />
+    </ScalarVariable>
+    <ScalarVariable name="K_S[3,1]" valueReference="106" description="stiffness of string j of joint pair i (C:K_S)" causality="parameter" variability="fixed">
+      <Real start="10000" unit="N/m" />
+    </ScalarVariable>
+    <ScalarVariable name="K_S[3,2]" valueReference="107" description="stiffness of string j of joint pair i (C:K_S)" causality="parameter" variability="fixed">
+      <Real start="10000" unit="N/m" />
+    </ScalarVariable>
+    <ScalarVariable name="R_S[1,1]" valueReference="108" description="damping of string j of joint pair i (R:R_S)" causality="parameter" variability="fixed">
+      <Real start="20" unit="N.s/m" />
+    </ScalarVariable>
+    <ScalarVariable name="R_S[1,2]" valueReference="109" description="damping of string j of joint pair i (R:R_S)" causality="parameter" variability="fixed">
+      <Real start="20" unit="N.s/m" />
+    </ScalarVariable>
+    <ScalarVariable name="R_S[2,1]" valueReference="110" description="damping of string j of joint pair i (R:R_S)" causality="parameter" variability="fixed">
+      <Real start="20" unit="N.s/m" />
+    </ScalarVariable>
+    <ScalarVariable name="R_S[2,2]" valueReference="111" description="damping of string j of joint pair i (R:R_S)" causality="parameter" variability="fixed">
+      <Real start="20" unit="N.s/m" />
+    </ScalarVariable>
+    <ScalarVariable name="R_S[3,1]" valueReference="112" description="damping of string j of joint pair i (R:R_S)" causality="parameter" variability="fixed">
+      <Real start="20" unit="N.s/m" />
+    </ScalarVariable>
+    <ScalarVariable name="R_S[3,2]" valueReference="113" description="damping of string j of joint pair i (R:R_S)" causality="parameter" variability="fixed">
+      <Real start="20" unit="N.s/m" />
+    </ScalarVariable>
+    <ScalarVariable name="T0_S[1,1]" valueReference="114" description="pretension of string j of joint pair i (its tension at the initial angles)" causality="parameter" variability="fixed">
+      <Real start="0" unit="N" />
+    </ScalarVariable>
+    <ScalarVariable name="T0_S[1,2]" valueReference="115" description="pretension of string j of joint pair i (its tension at the initial angles)" causality="parameter" variability="fixed">
+      <Real start="0" unit="N" />
+    </ScalarVariable>
+    <ScalarVariable name="T0_S[2,1]" valueReference="116" description="pretension of string j of joint pair i (its tension at the initial angles)" causality="parameter" variability="fixed">
+      <Real start="0" unit="N" />
+    </ScalarVariable>
+    <ScalarVariable name="T0_S[2,2]" valueReference="117" description="pretension of string j of joint pair i (its tension at the initial angles)" causality="parameter" variability="fixed">
+      <Real start="0" unit="N" />
+    </ScalarVariable>
+    <ScalarVariable name="T0_S[3,1]" valueReference="118" description="pretension of string j of joint pair i (its tension at the initial angles)" causality="parameter" variability="fixed">
+      <Real start="0" unit="N" />
+    </ScalarVariable>
+    <ScalarVariable name="T0_S[3,2]" valueReference="119" description="pretension of string j of joint pair i (its tension at the initial angles)" causality="parameter" variability="fixed">
+      <Real start="0" unit="N" />
+    </ScalarVariable>
+    <ScalarVariable name="one_way[1,1]" valueReference="120" description="string j of joint pair i only pulls: its tension is max(0, T0_S + K_S e + R_S de/dt) and it goes slack (false: it also pushes, the paper's ideal string)" causality="parameter" variability="fixed">
+      <Boolean start="false" />
+    </ScalarVariable>
+    <ScalarVariable name="one_way[1,2]" valueReference="121" description="string j of joint pair i only pulls: its tension is max(0, T0_S + K_S e + R_S de/dt) and it goes slack (false: it also pushes, the paper's ideal string)" causality="parameter" variability="fixed">
+      <Boolean start="false" />
+    </ScalarVariable>
+    <ScalarVariable name="one_way[2,1]" valueReference="122" description="string j of joint pair i only pulls: its tension is max(0, T0_S + K_S e + R_S de/dt) and it goes slack (false: it also pushes, the paper's ideal string)" causality="parameter" variability="fixed">
+      <Boolean start="false" />
+    </ScalarVariable>
+    <ScalarVariable name="one_way[2,2]" valueReference="123" description="string j of joint pair i only pulls: its tension is max(0, T0_S + K_S e + R_S de/dt) and it goes slack (false: it also pushes, the paper's ideal string)" causality="parameter" variability="fixed">
+      <Boolean start="false" />
+    </ScalarVariable>
+    <ScalarVariable name="one_way[3,1]" valueReference="124" description="string j of joint pair i only pulls: its tension is max(0, T0_S + K_S e + R_S de/dt) and it goes slack (false: it also pushes, the paper's ideal string)" causality="parameter" variability="fixed">
+      <Boolean start="false" />
+    </ScalarVariable>
+    <ScalarVariable name="one_way[3,2]" valueReference="125" description="string j of joint pair i only pulls: its tension is max(0, T0_S + K_S e + R_S de/dt) and it goes slack (false: it also pushes, the paper's ideal string)" causality="parameter" variability="fixed">
+      <Boolean start="false" />
+    </ScalarVariable>
+    <ScalarVariable name="mu_S[1,1]" valueReference="126" description="friction coefficient of string j of joint pair i in its tube: the tension falls along the tube by exp(-mu_S theta_wrap) (capstan law)" causality="parameter" variability="fixed">
+      <Real start="0" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable name="mu_S[1,2]" valueReference="127" description="friction coefficient of string j of joint pair i in its tube: the tension falls along the tube by exp(-mu_S theta_wrap) (capstan law)" causality="parameter" variability="fixed">
+      <Real start="0" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable name="mu_S[2,1]" valueReference="128" description="friction coefficient of string j of joint pair i in its tube: the tension falls along the tube by exp(-mu_S theta_wrap) (capstan law)" causality="parameter" variability="fixed">
+      <Real start="0" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable name="mu_S[2,2]" valueReference="129" description="friction coefficient of string j of joint pair i in its tube: the tension falls along the tube by exp(-mu_S theta_wrap) (capstan law)" causality="parameter" variability="fixed">
+      <Real start="0" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable name="mu_S[3,1]" valueReference="130" description="friction coefficient of string j of joint pair i in its tube: the tension falls along the tube by exp(-mu_S theta_wrap) (capstan law)" causality="parameter" variability="fixed">
+      <Real start="0" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable name="mu_S[3,2]" valueReference="131" description="friction coefficient of string j of joint pair i in its tube: the tension falls along the tube by exp(-mu_S theta_wrap) (capstan law)" causality="parameter" variability="fixed">
+      <Real start="0" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable name="wrap_S[1,1]" valueReference="132" description="wrap angle theta_wrap of string j of joint pair i in its tube (the tube's bends and the pulley wrap) at the initial angles" causality="parameter" variability="fixed">
+      <Real start="1.5707963267948966" unit="rad" />
+    </ScalarVariable>
+    <ScalarVariable name="wrap_S[1,2]" valueReference="133" description="wrap angle theta_wrap of string j of joint pair i in its tube (the tube's bends and the pulley wrap) at the initial angles" causality="parameter" variability="fixed">
+      <Real start="1.5707963267948966" unit="rad" />
+    </ScalarVariable>
+    <ScalarVariable name="wrap_S[2,1]" valueReference="134" description="wrap angle theta_wrap of string j of joint pair i in its tube (the tube's bends and the pulley wrap) at the initial angles" causality="parameter" variability="fixed">
+      <Real start="1.5707963267948966" unit="rad" />
+    </ScalarVariable>
+    <ScalarVariable name="wrap_S[2,2]" valueReference="135" description="wrap angle theta_wrap of string j of joint pair i in its tube (the tube's bends and the pulley wrap) at the initial angles" causality="parameter" variability="fixed">
+      <Real start="1.5707963267948966" unit="rad" />
+    </ScalarVariable>
+    <ScalarVariable name="wrap_S[3,1]" valueReference="136" description="wrap angle theta_wrap of string j of joint pair i in its tube (the tube's bends and the pulley wrap) at the initial angles" causality="parameter" variability="fixed">
+      <Real start="1.5707963267948966" unit="rad" />
+    </ScalarVariable>
+    <ScalarVariable name="wrap_S[3,2]" valueReference="137" description="wrap angle theta_wrap of string j of joint pair i in its tube (the tube's bends and the pulley wrap) at the initial angles" causality="parameter" variability="fixed">
+      <Real start="1.5707963267948966" unit="rad" />
+    </ScalarVariable>
+    <ScalarVariable name="dwrap_S[1,1]" valueReference="138" description="growth of theta_wrap of string j of joint pair i with the excursion |theta_A - theta0_A| of its active joint (rad per rad)" causality="parameter" variability="fixed">
+      <Real start="0" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable name="dwrap_S[1,2]" valueReference="139" description="growth of theta_wrap of string j of joint pair i with the excursion |theta_A - theta0_A| of its active joint (rad per rad)" causality="parameter" variability="fixed">
+      <Real start="0" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable name="dwrap_S[2,1]" valueReference="140" description="growth of theta_wrap of string j of joint pair i with the excursion |theta_A - theta0_A| of its active joint (rad per rad)" causality="parameter" variability="fixed">
+      <Real start="0" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable name="dwrap_S[2,2]" valueReference="141" description="growth of theta_wrap of string j of joint pair i with the excursion |theta_A - theta0_A| of its active joint (rad per rad)" causality="parameter" variability="fixed">
+      <Real start="0" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable name="dwrap_S[3,1]" valueReference="142" description="growth of theta_wrap of string j of joint pair i with the excursion |theta_A - theta0_A| of its active joint (rad per rad)" causality="parameter" variability="fixed">
+      <Real start="0" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable name="dwrap_S[3,2]" valueReference="143" description="growth of theta_wrap of string j of joint pair i with the excursion |theta_A - theta0_A| of its active joint (rad per rad)" causality="parameter" variability="fixed">
+      <Real start="0" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable name="eps_F_S" valueReference="144" description="regularisation: width of the rounded corner of a one-way string's tension at 0, and the tension below which tube friction fades" causality="parameter" variability="fixed">
+      <Real start="0.001" unit="N" />
+    </ScalarVariable>
+    <ScalarVariable name="v_eps_S" valueReference="145" description="regularisation: slip speed of a string in its tube over which the friction builds up (tanh(v / v_eps_S))" causality="parameter" variability="fixed">
+      <Real start="0.0001" unit="m/s" />
+    </ScalarVariable>
+    <ScalarVariable name="anatomical_limits" valueReference="146" description="end stops of all six joints on (their ranges theta_min, theta_max default to the anatomical ones)" causality="parameter" variability="fixed">
+      <Boolean start="false" />
+    </ScalarVariable>
+    <ScalarVariable name="object" valueReference="147" description="the object the passive links touch (docs/grasping.md): 0 none, 1 cylinder (axis along z through the input r_O), 2 sphere (centre r_O), 3 flat plate through r_O with normal (cos phi_O, sin phi_O, 0)" causality="parameter" variability="fixed">
+      <Real start="0" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable name="R_O" valueReference="148" description="radius of the cylinder or sphere" causality="parameter" variability="fixed">
+      <Real start="0.02" unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="phi_O" valueReference="149" description="direction of the plate's normal in the x-y plane, from the x axis (the plate faces the finger)" causality="parameter" variability="fixed">
+      <Real start="1.5707963267948966" unit="rad" />
+    </ScalarVariable>
+    <ScalarVariable name="k_c" valueReference="150" description="contact stiffness of the passive links' pads (C:k_c, normal)" causality="parameter" variability="fixed">
+      <Real start="5000" unit="N/m" />
+    </ScalarVariable>
+    <ScalarVariable name="R_c" valueReference="151" description="contact damping of the pads (R:R_c, normal)" causality="parameter" variability="fixed">
+      <Real start="5" unit="N.s/m" />
+    </ScalarVariable>
+    <ScalarVariable name="mu_c" valueReference="152" description="friction coefficient between the pads and the object (regularised Coulomb)" causality="parameter" variability="fixed">
+      <Real start="0.5" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable name="v_eps_c" valueReference="153" description="regularisation: sliding speed over which contact friction builds up" causality="parameter" variability="fixed">
+      <Real start="0.001" unit="m/s" />
+    </ScalarVariable>
+    <ScalarVariable name="like[1]" valueReference="154" description="configuration of joint pair i: true = like (same sense), false = unlike (opposite sense)" causality="parameter" variability="fixed">
+      <Boolean start="false" />
+    </ScalarVariable>
+    <ScalarVariable name="like[2]" valueReference="155" description="configuration of joint pair i: true = like (same sense), false = unlike (opposite sense)" causality="parameter" variability="fixed">
+      <Boolean start="false" />
+    </ScalarVariable>
+    <ScalarVariable name="like[3]" valueReference="156" description="configuration of joint pair i: true = like (same sense), false = unlike (opposite sense)" causality="parameter" variability="fixed">
+      <Boolean start="false" />
+    </ScalarVariable>
+    <ScalarVariable name="theta0_A[1]" valueReference="157" description="initial angle of active joint i, relative to the previous link (joint 1: to the base x axis); the strings are at rest length here" causality="parameter" variability="fixed">
       <Real start="1.0471975511965976" unit="rad" />
     </ScalarVariable>
-    <ScalarVariable name="theta0_A[2]" valueReference="88" description="initial angle of active joint i, relative to the previous link (joint 1: to the base x axis); the strings are at rest length here" causality="parameter" variability="fixed">
+    <ScalarVariable name="theta0_A[2]" valueReference="158" description="initial angle of active joint i, relative to the previous link (joint 1: to the base x axis); the strings are at rest length here" causality="parameter" variability="fixed">
       <Real start="0.5235987755982988" unit="rad" />
     </ScalarVariable>
-    <ScalarVariable name="theta0_A[3]" valueReference="89" description="initial angle of active joint i, relative to the previous link (joint 1: to the base x axis); the strings are at rest length here" causality="parameter" variability="fixed">
+    <ScalarVariable name="theta0_A[3]" valueReference="159" description="initial angle of active joint i, relative to the previous link (joint 1: to the base x axis); the strings are at rest length here" causality="parameter" variability="fixed">
       <Real start="0.5235987755982988" unit="rad" />
     </ScalarVariable>
-    <ScalarVariable name="theta0_P[1]" valueReference="90" description="initial angle of passive joint i, relative to the previous link (joint 1: to the base x axis); the strings are at rest length here" causality="parameter" variability="fixed">
+    <ScalarVariable name="theta0_P[1]" valueReference="160" description="initial angle of passive joint i, relative to the previous link (joint 1: to the base x axis); the strings are at rest length here" causality="parameter" variability="fixed">
       <Real start="-1.0471975511965976" unit="rad" />
     </ScalarVariable>
-    <ScalarVariable name="theta0_P[2]" valueReference="91" description="initial angle of passive joint i, relative to the previous link (joint 1: to the base x axis); the strings are at rest length here" causality="parameter" variability="fixed">
+    <ScalarVariable name="theta0_P[2]" valueReference="161" description="initial angle of passive joint i, relative to the previous link (joint 1: to the base x axis); the strings are at rest length here" causality="parameter" variability="fixed">
       <Real start="-0.5235987755982988" unit="rad" />
     </ScalarVariable>
-    <ScalarVariable name="theta0_P[3]" valueReference="92" description="initial angle of passive joint i, relative to the previous link (joint 1: to the base x axis); the strings are at rest length here" causality="parameter" variability="fixed">
+    <ScalarVariable name="theta0_P[3]" valueReference="162" description="initial angle of passive joint i, relative to the previous link (joint 1: to the base x axis); the strings are at rest length here" causality="parameter" variability="fixed">
       <Real start="-0.5235987755982988" unit="rad" />
     </ScalarVariable>
-    <ScalarVariable name="r_base_A[1]" valueReference="93" description="position of active joint 1 (the base), inertial frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="r_base_A[1]" valueReference="163" description="position of active joint 1 (the base), inertial frame" causality="parameter" variability="fixed">
       <Real start="0" unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="r_base_A[2]" valueReference="94" description="position of active joint 1 (the base), inertial frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="r_base_A[2]" valueReference="164" description="position of active joint 1 (the base), inertial frame" causality="parameter" variability="fixed">
       <Real start="0.01" unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="r_base_A[3]" valueReference="95" description="position of active joint 1 (the base), inertial frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="r_base_A[3]" valueReference="165" description="position of active joint 1 (the base), inertial frame" causality="parameter" variability="fixed">
       <Real start="0" unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="r_base_P[1]" valueReference="96" description="position of passive joint 1 (the base), inertial frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="r_base_P[1]" valueReference="166" description="position of passive joint 1 (the base), inertial frame" causality="parameter" variability="fixed">
       <Real start="0" unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="r_base_P[2]" valueReference="97" description="position of passive joint 1 (the base), inertial frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="r_base_P[2]" valueReference="167" description="position of passive joint 1 (the base), inertial frame" causality="parameter" variability="fixed">
       <Real start="-0.01" unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="r_base_P[3]" valueReference="98" description="position of passive joint 1 (the base), inertial frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="r_base_P[3]" valueReference="168" description="position of passive joint 1 (the base), inertial frame" causality="parameter" variability="fixed">
       <Real start="0" unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="g[1]" valueReference="99" description="gravitational acceleration, inertial frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="g[1]" valueReference="169" description="gravitational acceleration, inertial frame" causality="parameter" variability="fixed">
       <Real start="0" unit="m/s2" />
     </ScalarVariable>
-    <ScalarVariable name="g[2]" valueReference="100" description="gravitational acceleration, inertial frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="g[2]" valueReference="170" description="gravitational acceleration, inertial frame" causality="parameter" variability="fixed">
       <Real start="0" unit="m/s2" />
     </ScalarVariable>
-    <ScalarVariable name="g[3]" valueReference="101" description="gravitational acceleration, inertial frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="g[3]" valueReference="171" description="gravitational acceleration, inertial frame" causality="parameter" variability="fixed">
       <Real start="0" unit="m/s2" />
     </ScalarVariable>
-    <ScalarVariable name="rtol" valueReference="102" description="relative tolerance of the integrator: adds rtol |v| to the tolerance of every velocity and angular velocity (angles and positions have none: their zero is arbitrary)" causality="parameter" variability="fixed">
+    <ScalarVariable name="rtol" valueReference="172" description="relative tolerance of the integrator: adds rtol |v| to the tolerance of every velocity and angular velocity (angles and positions have none: their zero is arbitrary)" causality="parameter" variability="fixed">
       <Real start="1e-06" unit="1" />
     </ScalarVariable>
-    <ScalarVariable name="atol" valueReference="103" description="absolute tolerance of one integrator step, per kind of state: atol rad in the joint angles and link orientations, atol x 0.01 m in positions, atol / 1 ms in angular velocities (rad/s), atol x 0.01 m / 1 ms in velocities; Newton iterations stop at 3 % of it, with 10 s in place of 1 ms" causality="parameter" variability="fixed">
+    <ScalarVariable name="atol" valueReference="173" description="absolute tolerance of one integrator step, per kind of state: atol rad in the joint angles and link orientations, atol x 0.01 m in positions, atol / 1 ms in angular velocities (rad/s), atol x 0.01 m / 1 ms in velocities; Newton iterations stop at 3 % of it, with 10 s in place of 1 ms" causality="parameter" variability="fixed">
       <Real start="1e-08" unit="1" />
     </ScalarVariable>
-    <ScalarVariable name="h_max" valueReference="104" description="largest internal integrator step" causality="parameter" variability="fixed">
+    <ScalarVariable name="h_max" valueReference="174" description="largest internal integrator step" causality="parameter" variability="fixed">
       <Real start="0.01" unit="s" />
     </ScalarVariable>
-    <ScalarVariable name="I_A[1,1]" valueReference="105" description="principal moment of inertia of active link i about its body axis k through the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="I_A[1,1]" valueReference="175" description="principal moment of inertia of active link i about its body axis k through the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed">
       <Real unit="kg.m2" />
     </ScalarVariable>
-    <ScalarVariable name="I_A[1,2]" valueReference="106" description="principal moment of inertia of active link i about its body axis k through the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="I_A[1,2]" valueReference="176" description="principal moment of inertia of active link i about its body axis k through the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed">
       <Real unit="kg.m2" />
     </ScalarVariable>
-    <ScalarVariable name="I_A[1,3]" valueReference="107" description="principal moment of inertia of active link i about its body axis k through the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="I_A[1,3]" valueReference="177" description="principal moment of inertia of active link i about its body axis k through the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed">
       <Real unit="kg.m2" />
     </ScalarVariable>
-    <ScalarVariable name="I_A[2,1]" valueReference="108" description="principal moment of inertia of active link i about its body axis k through the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="I_A[2,1]" valueReference="178" description="principal moment of inertia of active link i about its body axis k through the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed">
       <Real unit="kg.m2" />
     </ScalarVariable>
-    <ScalarVariable name="I_A[2,2]" valueReference="109" description="principal moment of inertia of active link i about its body axis k through the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="I_A[2,2]" valueReference="179" description="principal moment of inertia of active link i about its body axis k through the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed">
       <Real unit="kg.m2" />
     </ScalarVariable>
-    <ScalarVariable name="I_A[2,3]" valueReference="110" description="principal moment of inertia of active link i about its body axis k through the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="I_A[2,3]" valueReference="180" description="principal moment of inertia of active link i about its body axis k through the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed">
       <Real unit="kg.m2" />
     </ScalarVariable>
-    <ScalarVariable name="I_A[3,1]" valueReference="111" description="principal moment of inertia of active link i about its body axis k through the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="I_A[3,1]" valueReference="181" description="principal moment of inertia of active link i about its body axis k through the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed">
       <Real unit="kg.m2" />
     </ScalarVariable>
-    <ScalarVariable name="I_A[3,2]" valueReference="112" description="principal moment of inertia of active link i about its body axis k through the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="I_A[3,2]" valueReference="182" description="principal moment of inertia of active link i about its body axis k through the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed">
       <Real unit="kg.m2" />
     </ScalarVariable>
-    <ScalarVariable name="I_A[3,3]" valueReference="113" description="principal moment of inertia of active link i about its body axis k through the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="I_A[3,3]" valueReference="183" description="principal moment of inertia of active link i about its body axis k through the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed">
       <Real unit="kg.m2" />
     </ScalarVariable>
-    <ScalarVariable name="I_P[1,1]" valueReference="114" description="principal moment of inertia of passive link i about its body axis k through the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="I_P[1,1]" valueReference="184" description="principal moment of inertia of passive link i about its body axis k through the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed">
       <Real unit="kg.m2" />
     </ScalarVariable>
-    <ScalarVariable name="I_P[1,2]" valueReference="115" description="principal moment of inertia of passive link i about its body axis k through the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="I_P[1,2]" valueReference="185" description="principal moment of inertia of passive link i about its body axis k through the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed">
       <Real unit="kg.m2" />
     </ScalarVariable>
-    <ScalarVariable name="I_P[1,3]" valueReference="116" description="principal moment of inertia of passive link i about its body axis k through the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="I_P[1,3]" valueReference="186" description="principal moment of inertia of passive link i about its body axis k through the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed">
       <Real unit="kg.m2" />
     </ScalarVariable>
-    <ScalarVariable name="I_P[2,1]" valueReference="117" description="principal moment of inertia of passive link i about its body axis k through the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="I_P[2,1]" valueReference="187" description="principal moment of inertia of passive link i about its body axis k through the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed">
       <Real unit="kg.m2" />
     </ScalarVariable>
-    <ScalarVariable name="I_P[2,2]" valueReference="118" description="principal moment of inertia of passive link i about its body axis k through the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="I_P[2,2]" valueReference="188" description="principal moment of inertia of passive link i about its body axis k through the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed">
       <Real unit="kg.m2" />
     </ScalarVariable>
-    <ScalarVariable name="I_P[2,3]" valueReference="119" description="principal moment of inertia of passive link i about its body axis k through the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="I_P[2,3]" valueReference="189" description="principal moment of inertia of passive link i about its body axis k through the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed">
       <Real unit="kg.m2" />
     </ScalarVariable>
-    <ScalarVariable name="I_P[3,1]" valueReference="120" description="principal moment of inertia of passive link i about its body axis k through the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="I_P[3,1]" valueReference="190" description="principal moment of inertia of passive link i about its body axis k through the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed">
       <Real unit="kg.m2" />
     </ScalarVariable>
-    <ScalarVariable name="I_P[3,2]" valueReference="121" description="principal moment of inertia of passive link i about its body axis k through the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="I_P[3,2]" valueReference="191" description="principal moment of inertia of passive link i about its body axis k through the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed">
       <Real unit="kg.m2" />
     </ScalarVariable>
-    <ScalarVariable name="I_P[3,3]" valueReference="122" description="principal moment of inertia of passive link i about its body axis k through the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="I_P[3,3]" valueReference="192" description="principal moment of inertia of passive link i about its body axis k through the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed">
       <Real unit="kg.m2" />
     </ScalarVariable>
-    <ScalarVariable name="tau_A[1]" valueReference="123" description="torque applied by the natural finger about active joint i (+z: flexes the joint)" causality="input" variability="continuous">
+    <ScalarVariable name="tau_A[1]" valueReference="193" description="torque applied by the natural finger about active joint i (+z: flexes the joint)" causality="input" variability="continuous">
       <Real start="0" unit="N.m" />
     </ScalarVariable>
-    <ScalarVariable name="tau_A[2]" valueReference="124" description="torque applied by the natural finger about active joint i (+z: flexes the joint)" causality="input" variability="continuous">
+    <ScalarVariable name="tau_A[2]" valueReference="194" description="torque applied by the natural finger about active joint i (+z: flexes the joint)" causality="input" variability="continuous">
       <Real start="0" unit="N.m" />
     </ScalarVariable>
-    <ScalarVariable name="tau_A[3]" valueReference="125" description="torque applied by the natural finger about active joint i (+z: flexes the joint)" causality="input" variability="continuous">
+    <ScalarVariable name="tau_A[3]" valueReference="195" description="torque applied by the natural finger about active joint i (+z: flexes the joint)" causality="input" variability="continuous">
       <Real start="0" unit="N.m" />
     </ScalarVariable>
-    <ScalarVariable name="F_tip[1]" valueReference="126" description="external force on the distal end of passive link 3 (grasp load), component k, inertial frame" causality="input" variability="continuous">
+    <ScalarVariable name="F_tip[1]" valueReference="196" description="external force on the distal end of passive link 3 (grasp load), component k, inertial frame" causality="input" variability="continuous">
       <Real start="0" unit="N" />
     </ScalarVariable>
-    <ScalarVariable name="F_tip[2]" valueReference="127" description="external force on the distal end of passive link 3 (grasp load), component k, inertial frame" causality="input" variability="continuous">
+    <ScalarVariable name="F_tip[2]" valueReference="197" description="external force on the distal end of passive link 3 (grasp load), component k, inertial frame" causality="input" variability="continuous">
       <Real start="0" unit="N" />
     </ScalarVariable>
-    <ScalarVariable name="F_tip[3]" valueReference="128" description="external force on the distal end of passive link 3 (grasp load), component k, inertial frame" causality="input" variability="continuous">
+    <ScalarVariable name="F_tip[3]" valueReference="198" description="external force on the distal end of passive link 3 (grasp load), component k, inertial frame" causality="input" variability="continuous">
       <Real start="0" unit="N" />
     </ScalarVariable>
-    <ScalarVariable name="theta_A[1]" valueReference="129" description="angle of active joint i (Denavit-Hartenberg, relative to the previous link; joint 1 to the base x axis), continuous" causality="output" variability="continuous">
+    <ScalarVariable name="r_O[1]" valueReference="199" description="centre of the object (a point of the cylinder's axis, the sphere's centre, a point of the plate), inertial frame; the start is in the palm of the passive finger, 10 mm from it at rest" causality="input" variability="continuous">
+      <Real start="-0.01" unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="r_O[2]" valueReference="200" description="centre of the object (a point of the cylinder's axis, the sphere's centre, a point of the plate), inertial frame; the start is in the palm of the passive finger, 10 mm from it at rest" causality="input" variability="continuous">
+      <Real start="-0.075" unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="r_O[3]" valueReference="201" description="centre of the object (a point of the cylinder's axis, the sphere's centre, a point of the plate), inertial frame; the start is in the palm of the passive finger, 10 mm from it at rest" causality="input" variability="continuous">
+      <Real start="0" unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="v_O[1]" valueReference="202" description="velocity of the object, inertial frame (0: a fixed object)" causality="input" variability="continuous">
+      <Real start="0" unit="m/s" />
+    </ScalarVariable>
+    <ScalarVariable name="v_O[2]" valueReference="203" description="velocity of the object, inertial frame (0: a fixed object)" causality="input" variability="continuous">
+      <Real start="0" unit="m/s" />
+    </ScalarVariable>
+    <ScalarVariable name="v_O[3]" valueReference="204" description="velocity of the object, inertial frame (0: a fixed object)" causality="input" variability="continuous">
+      <Real start="0" unit="m/s" />
+    </ScalarVariable>
+    <ScalarVariable name="theta_A[1]" valueReference="205" description="angle of active joint i (Denavit-Hartenberg, relative to the previous link; joint 1 to the base x axis), continuous" causality="output" variability="continuous">
       <Real unit="rad" />
     </ScalarVariable>
-    <ScalarVariable name="theta_A[2]" valueReference="130" description="angle of active joint i (Denavit-Hartenberg, relative to the previous link; joint 1 to the base x axis), continuous" causality="output" variability="continuous">
+    <ScalarVariable name="theta_A[2]" valueReference="206" description="angle of active joint i (Denavit-Hartenberg, relative to the previous link; joint 1 to the base x axis), continuous" causality="output" variability="continuous">
       <Real unit="rad" />
     </ScalarVariable>
-    <ScalarVariable name="theta_A[3]" valueReference="131" description="angle of active joint i (Denavit-Hartenberg, relative to the previous link; joint 1 to the base x axis), continuous" causality="output" variability="continuous">
+    <ScalarVariable name="theta_A[3]" valueReference="207" description="angle of active joint i (Denavit-Hartenberg, relative to the previous link; joint 1 to the base x axis), continuous" causality="output" variability="continuous">
       <Real unit="rad" />
     </ScalarVariable>
-    <ScalarVariable name="theta_P[1]" valueReference="132" description="angle of passive joint i, as theta_A" causality="output" variability="continuous">
+    <ScalarVariable name="theta_P[1]" valueReference="208" description="angle of passive joint i, as theta_A" causality="output" variability="continuous">
       <Real unit="rad" />
     </ScalarVariable>
-    <ScalarVariable name="theta_P[2]" valueReference="133" description="angle of passive joint i, as theta_A" causality="output" variability="continuous">
+    <ScalarVariable name="theta_P[2]" valueReference="209" description="angle of passive joint i, as theta_A" causality="output" variability="continuous">
       <Real unit="rad" />
     </ScalarVariable>
-    <ScalarVariable name="theta_P[3]" valueReference="134" description="angle of passive joint i, as theta_A" causality="output" variability="continuous">
+    <ScalarVariable name="theta_P[3]" valueReference="210" description="angle of passive joint i, as theta_A" causality="output" variability="continuous">
       <Real unit="rad" />
     </ScalarVariable>
-    <ScalarVariable name="dtheta_A[1]" valueReference="135" description="rate of active joint i" causality="output" variability="continuous">
+    <ScalarVariable name="dtheta_A[1]" valueReference="211" description="rate of active joint i" causality="output" variability="continuous">
       <Real unit="rad/s" />
     </ScalarVariable>
-    <ScalarVariable name="dtheta_A[2]" valueReference="136" description="rate of active joint i" causality="output" variability="continuous">
+    <ScalarVariable name="dtheta_A[2]" valueReference="212" description="rate of active joint i" causality="output" variability="continuous">
       <Real unit="rad/s" />
     </ScalarVariable>
-    <ScalarVariable name="dtheta_A[3]" valueReference="137" description="rate of active joint i" causality="output" variability="continuous">
+    <ScalarVariable name="dtheta_A[3]" valueReference="213" description="rate of active joint i" causality="output" variability="continuous">
       <Real unit="rad/s" />
     </ScalarVariable>
-    <ScalarVariable name="dtheta_P[1]" valueReference="138" description="rate of passive joint i" causality="output" variability="continuous">
+    <ScalarVariable name="dtheta_P[1]" valueReference="214" description="rate of passive joint i" causality="output" variability="continuous">
       <Real unit="rad/s" />
     </ScalarVariable>
-    <ScalarVariable name="dtheta_P[2]" valueReference="139" description="rate of passive joint i" causality="output" variability="continuous">
+    <ScalarVariable name="dtheta_P[2]" valueReference="215" description="rate of passive joint i" causality="output" variability="continuous">
       <Real unit="rad/s" />
     </ScalarVariable>
-    <ScalarVariable name="dtheta_P[3]" valueReference="140" description="rate of passive joint i" causality="output" variability="continuous">
+    <ScalarVariable name="dtheta_P[3]" valueReference="216" description="rate of passive joint i" causality="output" variability="continuous">
       <Real unit="rad/s" />
     </ScalarVariable>
-    <ScalarVariable name="r_A[1,1]" valueReference="141" description="centre of mass of active link i (1 = proximal), component k, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="r_A[1,1]" valueReference="217" description="centre of mass of active link i (1 = proximal), component k, inertial frame" causality="output" variability="continuous">
       <Real unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="r_A[1,2]" valueReference="142" description="centre of mass of active link i (1 = proximal), component k, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="r_A[1,2]" valueReference="218" description="centre of mass of active link i (1 = proximal), component k, inertial frame" causality="output" variability="continuous">
       <Real unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="r_A[1,3]" valueReference="143" description="centre of mass of active link i (1 = proximal), component k, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="r_A[1,3]" valueReference="219" description="centre of mass of active link i (1 = proximal), component k, inertial frame" causality="output" variability="continuous">
       <Real unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="r_A[2,1]" valueReference="144" description="centre of mass of active link i (1 = proximal), component k, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="r_A[2,1]" valueReference="220" description="centre of mass of active link i (1 = proximal), component k, inertial frame" causality="output" variability="continuous">
       <Real unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="r_A[2,2]" valueReference="145" description="centre of mass of active link i (1 = proximal), component k, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="r_A[2,2]" valueReference="221" description="centre of mass of active link i (1 = proximal), component k, inertial frame" causality="output" variability="continuous">
       <Real unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="r_A[2,3]" valueReference="146" description="centre of mass of active link i (1 = proximal), component k, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="r_A[2,3]" valueReference="222" description="centre of mass of active link i (1 = proximal), component k, inertial frame" causality="output" variability="continuous">
       <Real unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="r_A[3,1]" valueReference="147" description="centre of mass of active link i (1 = proximal), component k, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="r_A[3,1]" valueReference="223" description="centre of mass of active link i (1 = proximal), component k, inertial frame" causality="output" variability="continuous">
       <Real unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="r_A[3,2]" valueReference="148" description="centre of mass of active link i (1 = proximal), component k, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="r_A[3,2]" valueReference="224" description="centre of mass of active link i (1 = proximal), component k, inertial frame" causality="output" variability="continuous">
       <Real unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="r_A[3,3]" valueReference="149" description="centre of mass of active link i (1 = proximal), component k, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="r_A[3,3]" valueReference="225" description="centre of mass of active link i (1 = proximal), component k, inertial frame" causality="output" variability="continuous">
       <Real unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="r_P[1,1]" valueReference="150" description="centre of mass of passive link i (1 = proximal), component k, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="r_P[1,1]" valueReference="226" description="centre of mass of passive link i (1 = proximal), component k, inertial frame" causality="output" variability="continuous">
       <Real unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="r_P[1,2]" valueReference="151" description="centre of mass of passive link i (1 = proximal), component k, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="r_P[1,2]" valueReference="227" description="centre of mass of passive link i (1 = proximal), component k, inertial frame" causality="output" variability="continuous">
       <Real unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="r_P[1,3]" valueReference="152" description="centre of mass of passive link i (1 = proximal), component k, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="r_P[1,3]" valueReference="228" description="centre of mass of passive link i (1 = proximal), component k, inertial frame" causality="output" variability="continuous">
       <Real unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="r_P[2,1]" valueReference="153" description="centre of mass of passive link i (1 = proximal), component k, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="r_P[2,1]" valueReference="229" description="centre of mass of passive link i (1 = proximal), component k, inertial frame" causality="output" variability="continuous">
       <Real unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="r_P[2,2]" valueReference="154" description="centre of mass of passive link i (1 = proximal), component k, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="r_P[2,2]" valueReference="230" description="centre of mass of passive link i (1 = proximal), component k, inertial frame" causality="output" variability="continuous">
       <Real unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="r_P[2,3]" valueReference="155" description="centre of mass of passive link i (1 = proximal), component k, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="r_P[2,3]" valueReference="231" description="centre of mass of passive link i (1 = proximal), component k, inertial frame" causality="output" variability="continuous">
       <Real unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="r_P[3,1]" valueReference="156" description="centre of mass of passive link i (1 = proximal), component k, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="r_P[3,1]" valueReference="232" description="centre of mass of passive link i (1 = proximal), component k, inertial frame" causality="output" variability="continuous">
       <Real unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="r_P[3,2]" valueReference="157" description="centre of mass of passive link i (1 = proximal), component k, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="r_P[3,2]" valueReference="233" description="centre of mass of passive link i (1 = proximal), component k, inertial frame" causality="output" variability="continuous">
       <Real unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="r_P[3,3]" valueReference="158" description="centre of mass of passive link i (1 = proximal), component k, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="r_P[3,3]" valueReference="234" description="centre of mass of passive link i (1 = proximal), component k, inertial frame" causality="output" variability="continuous">
       <Real unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="rot_A[1,1]" valueReference="159" description="orientation of active link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
+    <ScalarVariable name="rot_A[1,1]" valueReference="235" description="orientation of active link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
       <Real unit="1" />
     </ScalarVariable>
-    <ScalarVariable name="rot_A[1,2]" valueReference="160" description="orientation of active link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
+    <ScalarVariable name="rot_A[1,2]" valueReference="236" description="orientation of active link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
       <Real unit="1" />
     </ScalarVariable>
-    <ScalarVariable name="rot_A[1,3]" valueReference="161" description="orientation of active link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
+    <ScalarVariable name="rot_A[1,3]" valueReference="237" description="orientation of active link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
       <Real unit="1" />
     </ScalarVariable>
-    <ScalarVariable name="rot_A[1,4]" valueReference="162" description="orientation of active link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
+    <ScalarVariable name="rot_A[1,4]" valueReference="238" description="orientation of active link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
       <Real unit="rad" />
     </ScalarVariable>
-    <ScalarVariable name="rot_A[2,1]" valueReference="163" description="orientation of active link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
+    <ScalarVariable name="rot_A[2,1]" valueReference="239" description="orientation of active link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
       <Real unit="1" />
     </ScalarVariable>
-    <ScalarVariable name="rot_A[2,2]" valueReference="164" description="orientation of active link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
+    <ScalarVariable name="rot_A[2,2]" valueReference="240" description="orientation of active link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
       <Real unit="1" />
     </ScalarVariable>
-    <ScalarVariable name="rot_A[2,3]" valueReference="165" description="orientation of active link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
+    <ScalarVariable name="rot_A[2,3]" valueReference="241" description="orientation of active link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
       <Real unit="1" />
     </ScalarVariable>
-    <ScalarVariable name="rot_A[2,4]" valueReference="166" description="orientation of active link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
+    <ScalarVariable name="rot_A[2,4]" valueReference="242" description="orientation of active link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
       <Real unit="rad" />
     </ScalarVariable>
-    <ScalarVariable name="rot_A[3,1]" valueReference="167" description="orientation of active link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
+    <ScalarVariable name="rot_A[3,1]" valueReference="243" description="orientation of active link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
       <Real unit="1" />
     </ScalarVariable>
-    <ScalarVariable name="rot_A[3,2]" valueReference="168" description="orientation of active link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
+    <ScalarVariable name="rot_A[3,2]" valueReference="244" description="orientation of active link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
       <Real unit="1" />
     </ScalarVariable>
-    <ScalarVariable name="rot_A[3,3]" valueReference="169" description="orientation of active link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
+    <ScalarVariable name="rot_A[3,3]" valueReference="245" description="orientation of active link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
       <Real unit="1" />
     </ScalarVariable>
-    <ScalarVariable name="rot_A[3,4]" valueReference="170" description="orientation of active link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
+    <ScalarVariable name="rot_A[3,4]" valueReference="246" description="orientation of active link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
       <Real unit="rad" />
     </ScalarVariable>
-    <ScalarVariable name="rot_P[1,1]" valueReference="171" description="orientation of passive link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
+    <ScalarVariable name="rot_P[1,1]" valueReference="247" description="orientation of passive link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
       <Real unit="1" />
     </ScalarVariable>
-    <ScalarVariable name="rot_P[1,2]" valueReference="172" description="orientation of passive link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
+    <ScalarVariable name="rot_P[1,2]" valueReference="248" description="orientation of passive link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
       <Real unit="1" />
     </ScalarVariable>
-    <ScalarVariable name="rot_P[1,3]" valueReference="173" description="orientation of passive link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
+    <ScalarVariable name="rot_P[1,3]" valueReference="249" description="orientation of passive link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
       <Real unit="1" />
     </ScalarVariable>
-    <ScalarVariable name="rot_P[1,4]" valueReference="174" description="orientation of passive link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
+    <ScalarVariable name="rot_P[1,4]" valueReference="250" description="orientation of passive link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
       <Real unit="rad" />
     </ScalarVariable>
-    <ScalarVariable name="rot_P[2,1]" valueReference="175" description="orientation of passive link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
+    <ScalarVariable name="rot_P[2,1]" valueReference="251" description="orientation of passive link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
       <Real unit="1" />
     </ScalarVariable>
-    <ScalarVariable name="rot_P[2,2]" valueReference="176" description="orientation of passive link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
+    <ScalarVariable name="rot_P[2,2]" valueReference="252" description="orientation of passive link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
       <Real unit="1" />
     </ScalarVariable>
-    <ScalarVariable name="rot_P[2,3]" valueReference="177" description="orientation of passive link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
+    <ScalarVariable name="rot_P[2,3]" valueReference="253" description="orientation of passive link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
       <Real unit="1" />
     </ScalarVariable>
-    <ScalarVariable name="rot_P[2,4]" valueReference="178" description="orientation of passive link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
+    <ScalarVariable name="rot_P[2,4]" valueReference="254" description="orientation of passive link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
       <Real unit="rad" />
     </ScalarVariable>
-    <ScalarVariable name="rot_P[3,1]" valueReference="179" description="orientation of passive link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
+    <ScalarVariable name="rot_P[3,1]" valueReference="255" description="orientation of passive link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
       <Real unit="1" />
     </ScalarVariable>
-    <ScalarVariable name="rot_P[3,2]" valueReference="180" description="orientation of passive link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
+    <ScalarVariable name="rot_P[3,2]" valueReference="256" description="orientation of passive link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
       <Real unit="1" />
     </ScalarVariable>
-    <ScalarVariable name="rot_P[3,3]" valueReference="181" description="orientation of passive link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
+    <ScalarVariable name="rot_P[3,3]" valueReference="257" description="orientation of passive link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
       <Real unit="1" />
     </ScalarVariable>
-    <ScalarVariable name="rot_P[3,4]" valueReference="182" description="orientation of passive link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
+    <ScalarVariable name="rot_P[3,4]" valueReference="258" description="orientation of passive link i (1 = proximal) as VRML/X3D rotation: unit axis (k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])" causality="output" variability="continuous">
       <Real unit="rad" />
     </ScalarVariable>
-    <ScalarVariable name="v_A[1,1]" valueReference="183" description="velocity of the centre of mass of active link i (1 = proximal), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="v_A[1,1]" valueReference="259" description="velocity of the centre of mass of active link i (1 = proximal), inertial frame" causality="output" variability="continuous">
       <Real unit="m/s" />
     </ScalarVariable>
-    <ScalarVariable name="v_A[1,2]" valueReference="184" description="velocity of the centre of mass of active link i (1 = proximal), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="v_A[1,2]" valueReference="260" description="velocity of the centre of mass of active link i (1 = proximal), inertial frame" causality="output" variability="continuous">
       <Real unit="m/s" />
     </ScalarVariable>
-    <ScalarVariable name="v_A[1,3]" valueReference="185" description="velocity of the centre of mass of active link i (1 = proximal), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="v_A[1,3]" valueReference="261" description="velocity of the centre of mass of active link i (1 = proximal), inertial frame" causality="output" variability="continuous">
       <Real unit="m/s" />
     </ScalarVariable>
-    <ScalarVariable name="v_A[2,1]" valueReference="186" description="velocity of the centre of mass of active link i (1 = proximal), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="v_A[2,1]" valueReference="262" description="velocity of the centre of mass of active link i (1 = proximal), inertial frame" causality="output" variability="continuous">
       <Real unit="m/s" />
     </ScalarVariable>
-    <ScalarVariable name="v_A[2,2]" valueReference="187" description="velocity of the centre of mass of active link i (1 = proximal), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="v_A[2,2]" valueReference="263" description="velocity of the centre of mass of active link i (1 = proximal), inertial frame" causality="output" variability="continuous">
       <Real unit="m/s" />
     </ScalarVariable>
-    <ScalarVariable name="v_A[2,3]" valueReference="188" description="velocity of the centre of mass of active link i (1 = proximal), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="v_A[2,3]" valueReference="264" description="velocity of the centre of mass of active link i (1 = proximal), inertial frame" causality="output" variability="continuous">
       <Real unit="m/s" />
     </ScalarVariable>
-    <ScalarVariable name="v_A[3,1]" valueReference="189" description="velocity of the centre of mass of active link i (1 = proximal), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="v_A[3,1]" valueReference="265" description="velocity of the centre of mass of active link i (1 = proximal), inertial frame" causality="output" variability="continuous">
       <Real unit="m/s" />
     </ScalarVariable>
-    <ScalarVariable name="v_A[3,2]" valueReference="190" description="velocity of the centre of mass of active link i (1 = proximal), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="v_A[3,2]" valueReference="266" description="velocity of the centre of mass of active link i (1 = proximal), inertial frame" causality="output" variability="continuous">
       <Real unit="m/s" />
     </ScalarVariable>
-    <ScalarVariable name="v_A[3,3]" valueReference="191" description="velocity of the centre of mass of active link i (1 = proximal), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="v_A[3,3]" valueReference="267" description="velocity of the centre of mass of active link i (1 = proximal), inertial frame" causality="output" variability="continuous">
       <Real unit="m/s" />
     </ScalarVariable>
-    <ScalarVariable name="v_P[1,1]" valueReference="192" description="velocity of the centre of mass of passive link i (1 = proximal), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="v_P[1,1]" valueReference="268" description="velocity of the centre of mass of passive link i (1 = proximal), inertial frame" causality="output" variability="continuous">
       <Real unit="m/s" />
     </ScalarVariable>
-    <ScalarVariable name="v_P[1,2]" valueReference="193" description="velocity of the centre of mass of passive link i (1 = proximal), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="v_P[1,2]" valueReference="269" description="velocity of the centre of mass of passive link i (1 = proximal), inertial frame" causality="output" variability="continuous">
       <Real unit="m/s" />
     </ScalarVariable>
-    <ScalarVariable name="v_P[1,3]" valueReference="194" description="velocity of the centre of mass of passive link i (1 = proximal), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="v_P[1,3]" valueReference="270" description="velocity of the centre of mass of passive link i (1 = proximal), inertial frame" causality="output" variability="continuous">
       <Real unit="m/s" />
     </ScalarVariable>
-    <ScalarVariable name="v_P[2,1]" valueReference="195" description="velocity of the centre of mass of passive link i (1 = proximal), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="v_P[2,1]" valueReference="271" description="velocity of the centre of mass of passive link i (1 = proximal), inertial frame" causality="output" variability="continuous">
       <Real unit="m/s" />
     </ScalarVariable>
-    <ScalarVariable name="v_P[2,2]" valueReference="196" description="velocity of the centre of mass of passive link i (1 = proximal), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="v_P[2,2]" valueReference="272" description="velocity of the centre of mass of passive link i (1 = proximal), inertial frame" causality="output" variability="continuous">
       <Real unit="m/s" />
     </ScalarVariable>
-    <ScalarVariable name="v_P[2,3]" valueReference="197" description="velocity of the centre of mass of passive link i (1 = proximal), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="v_P[2,3]" valueReference="273" description="velocity of the centre of mass of passive link i (1 = proximal), inertial frame" causality="output" variability="continuous">
       <Real unit="m/s" />
     </ScalarVariable>
-    <ScalarVariable name="v_P[3,1]" valueReference="198" description="velocity of the centre of mass of passive link i (1 = proximal), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="v_P[3,1]" valueReference="274" description="velocity of the centre of mass of passive link i (1 = proximal), inertial frame" causality="output" variability="continuous">
       <Real unit="m/s" />
     </ScalarVariable>
-    <ScalarVariable name="v_P[3,2]" valueReference="199" description="velocity of the centre of mass of passive link i (1 = proximal), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="v_P[3,2]" valueReference="275" description="velocity of the centre of mass of passive link i (1 = proximal), inertial frame" causality="output" variability="continuous">
       <Real unit="m/s" />
     </ScalarVariable>
-    <ScalarVariable name="v_P[3,3]" valueReference="200" description="velocity of the centre of mass of passive link i (1 = proximal), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="v_P[3,3]" valueReference="276" description="velocity of the centre of mass of passive link i (1 = proximal), inertial frame" causality="output" variability="continuous">
       <Real unit="m/s" />
     </ScalarVariable>
-    <ScalarVariable name="omega_A[1,1]" valueReference="201" description="angular velocity of active link i (1 = proximal), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="omega_A[1,1]" valueReference="277" description="angular velocity of active link i (1 = proximal), inertial frame" causality="output" variability="continuous">
       <Real unit="rad/s" />
     </ScalarVariable>
-    <ScalarVariable name="omega_A[1,2]" valueReference="202" description="angular velocity of active link i (1 = proximal), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="omega_A[1,2]" valueReference="278" description="angular velocity of active link i (1 = proximal), inertial frame" causality="output" variability="continuous">
       <Real unit="rad/s" />
     </ScalarVariable>
-    <ScalarVariable name="omega_A[1,3]" valueReference="203" description="angular velocity of active link i (1 = proximal), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="omega_A[1,3]" valueReference="279" description="angular velocity of active link i (1 = proximal), inertial frame" causality="output" variability="continuous">
       <Real unit="rad/s" />
     </ScalarVariable>
-    <ScalarVariable name="omega_A[2,1]" valueReference="204" description="angular velocity of active link i (1 = proximal), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="omega_A[2,1]" valueReference="280" description="angular velocity of active link i (1 = proximal), inertial frame" causality="output" variability="continuous">
       <Real unit="rad/s" />
     </ScalarVariable>
-    <ScalarVariable name="omega_A[2,2]" valueReference="205" description="angular velocity of active link i (1 = proximal), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="omega_A[2,2]" valueReference="281" description="angular velocity of active link i (1 = proximal), inertial frame" causality="output" variability="continuous">
       <Real unit="rad/s" />
     </ScalarVariable>
-    <ScalarVariable name="omega_A[2,3]" valueReference="206" description="angular velocity of active link i (1 = proximal), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="omega_A[2,3]" valueReference="282" description="angular velocity of active link i (1 = proximal), inertial frame" causality="output" variability="continuous">
       <Real unit="rad/s" />
     </ScalarVariable>
-    <ScalarVariable name="omega_A[3,1]" valueReference="207" description="angular velocity of active link i (1 = proximal), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="omega_A[3,1]" valueReference="283" description="angular velocity of active link i (1 = proximal), inertial frame" causality="output" variability="continuous">
       <Real unit="rad/s" />
     </ScalarVariable>
-    <ScalarVariable name="omega_A[3,2]" valueReference="208" description="angular velocity of active link i (1 = proximal), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="omega_A[3,2]" valueReference="284" description="angular velocity of active link i (1 = proximal), inertial frame" causality="output" variability="continuous">
       <Real unit="rad/s" />
     </ScalarVariable>
-    <ScalarVariable name="omega_A[3,3]" valueReference="209" description="angular velocity of active link i (1 = proximal), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="omega_A[3,3]" valueReference="285" description="angular velocity of active link i (1 = proximal), inertial frame" causality="output" variability="continuous">
       <Real unit="rad/s" />
     </ScalarVariable>
-    <ScalarVariable name="omega_P[1,1]" valueReference="210" description="angular velocity of passive link i (1 = proximal), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="omega_P[1,1]" valueReference="286" description="angular velocity of passive link i (1 = proximal), inertial frame" causality="output" variability="continuous">
       <Real unit="rad/s" />
     </ScalarVariable>
-    <ScalarVariable name="omega_P[1,2]" valueReference="211" description="angular velocity of passive link i (1 = proximal), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="omega_P[1,2]" valueReference="287" description="angular velocity of passive link i (1 = proximal), inertial frame" causality="output" variability="continuous">
       <Real unit="rad/s" />
     </ScalarVariable>
-    <ScalarVariable name="omega_P[1,3]" valueReference="212" description="angular velocity of passive link i (1 = proximal), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="omega_P[1,3]" valueReference="288" description="angular velocity of passive link i (1 = proximal), inertial frame" causality="output" variability="continuous">
       <Real unit="rad/s" />
     </ScalarVariable>
-    <ScalarVariable name="omega_P[2,1]" valueReference="213" description="angular velocity of passive link i (1 = proximal), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="omega_P[2,1]" valueReference="289" description="angular velocity of passive link i (1 = proximal), inertial frame" causality="output" variability="continuous">
       <Real unit="rad/s" />
     </ScalarVariable>
-    <ScalarVariable name="omega_P[2,2]" valueReference="214" description="angular velocity of passive link i (1 = proximal), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="omega_P[2,2]" valueReference="290" description="angular velocity of passive link i (1 = proximal), inertial frame" causality="output" variability="continuous">
       <Real unit="rad/s" />
     </ScalarVariable>
-    <ScalarVariable name="omega_P[2,3]" valueReference="215" description="angular velocity of passive link i (1 = proximal), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="omega_P[2,3]" valueReference="291" description="angular velocity of passive link i (1 = proximal), inertial frame" causality="output" variability="continuous">
       <Real unit="rad/s" />
     </ScalarVariable>
-    <ScalarVariable name="omega_P[3,1]" valueReference="216" description="angular velocity of passive link i (1 = proximal), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="omega_P[3,1]" valueReference="292" description="angular velocity of passive link i (1 = proximal), inertial frame" causality="output" variability="continuous">
       <Real unit="rad/s" />
     </ScalarVariable>
-    <ScalarVariable name="omega_P[3,2]" valueReference="217" description="angular velocity of passive link i (1 = proximal), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="omega_P[3,2]" valueReference="293" description="angular velocity of passive link i (1 = proximal), inertial frame" causality="output" variability="continuous">
       <Real unit="rad/s" />
     </ScalarVariable>
-    <ScalarVariable name="omega_P[3,3]" valueReference="218" description="angular velocity of passive link i (1 = proximal), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="omega_P[3,3]" valueReference="294" description="angular velocity of passive link i (1 = proximal), inertial frame" causality="output" variability="continuous">
       <Real unit="rad/s" />
     </ScalarVariable>
-    <ScalarVariable name="e_S[1,1]" valueReference="219" description="extension of string j of joint pair i (0 at the initial angles)" causality="output" variability="continuous">
+    <ScalarVariable name="e_S[1,1]" valueReference="295" description="extension of string j of joint pair i (0 at the initial angles)" causality="output" variability="continuous">
       <Real unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="e_S[1,2]" valueReference="220" description="extension of string j of joint pair i (0 at the initial angles)" causality="output" variability="continuous">
+    <ScalarVariable name="e_S[1,2]" valueReference="296" description="extension of string j of joint pair i (0 at the initial angles)" causality="output" variability="continuous">
       <Real unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="e_S[2,1]" valueReference="221" description="extension of string j of joint pair i (0 at the initial angles)" causality="output" variability="continuous">
+    <ScalarVariable name="e_S[2,1]" valueReference="297" description="extension of string j of joint pair i (0 at the initial angles)" causality="output" variability="continuous">
       <Real unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="e_S[2,2]" valueReference="222" description="extension of string j of joint pair i (0 at the initial angles)" causality="output" variability="continuous">
+    <ScalarVariable name="e_S[2,2]" valueReference="298" description="extension of string j of joint pair i (0 at the initial angles)" causality="output" variability="continuous">
       <Real unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="e_S[3,1]" valueReference="223" description="extension of string j of joint pair i (0 at the initial angles)" causality="output" variability="continuous">
+    <ScalarVariable name="e_S[3,1]" valueReference="299" description="extension of string j of joint pair i (0 at the initial angles)" causality="output" variability="continuous">
       <Real unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="e_S[3,2]" valueReference="224" description="extension of string j of joint pair i (0 at the initial angles)" causality="output" variability="continuous">
+    <ScalarVariable name="e_S[3,2]" valueReference="300" description="extension of string j of joint pair i (0 at the initial angles)" causality="output" variability="continuous">
       <Real unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="F_S[1,1]" valueReference="225" description="tension of string j of joint pair i, K_S e + R_S de/dt" causality="output" variability="continuous">
+    <ScalarVariable name="F_S[1,1]" valueReference="301" description="tension of string j of joint pair i at the active end: T0_S + K_S e + R_S de/dt (one-way strings: never below 0)" causality="output" variability="continuous">
       <Real unit="N" />
     </ScalarVariable>
-    <ScalarVariable name="F_S[1,2]" valueReference="226" description="tension of string j of joint pair i, K_S e + R_S de/dt" causality="output" variability="continuous">
+    <ScalarVariable name="F_S[1,2]" valueReference="302" description="tension of string j of joint pair i at the active end: T0_S + K_S e + R_S de/dt (one-way strings: never below 0)" causality="output" variability="continuous">
       <Real unit="N" />
     </ScalarVariable>
-    <ScalarVariable name="F_S[2,1]" valueReference="227" description="tension of string j of joint pair i, K_S e + R_S de/dt" causality="output" variability="continuous">
+    <ScalarVariable name="F_S[2,1]" valueReference="303" description="tension of string j of joint pair i at the active end: T0_S + K_S e + R_S de/dt (one-way strings: never below 0)" causality="output" variability="continuous">
       <Real unit="N" />
     </ScalarVariable>
-    <ScalarVariable name="F_S[2,2]" valueReference="228" description="tension of string j of joint pair i, K_S e + R_S de/dt" causality="output" variability="continuous">
+    <ScalarVariable name="F_S[2,2]" valueReference="304" description="tension of string j of joint pair i at the active end: T0_S + K_S e + R_S de/dt (one-way strings: never below 0)" causality="output" variability="continuous">
       <Real unit="N" />
     </ScalarVariable>
-    <ScalarVariable name="F_S[3,1]" valueReference="229" description="tension of string j of joint pair i, K_S e + R_S de/dt" causality="output" variability="continuous">
+    <ScalarVariable name="F_S[3,1]" valueReference="305" description="tension of string j of joint pair i at the active end: T0_S + K_S e + R_S de/dt (one-way strings: never below 0)" causality="output" variability="continuous">
       <Real unit="N" />
     </ScalarVariable>
-    <ScalarVariable name="F_S[3,2]" valueReference="230" description="tension of string j of joint pair i, K_S e + R_S de/dt" causality="output" variability="continuous">
+    <ScalarVariable name="F_S[3,2]" valueReference="306" description="tension of string j of joint pair i at the active end: T0_S + K_S e + R_S de/dt (one-way strings: never below 0)" causality="output" variability="continuous">
       <Real unit="N" />
     </ScalarVariable>
-    <ScalarVariable name="F_J_A[1,1]" valueReference="231" description="force of the translational coupling of active joint i on link i (reaction from the previous link or the base), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="F_S_P[1,1]" valueReference="307" description="tension of string j of joint pair i at the passive end, after the tube's capstan friction (= F_S when mu_S = 0)" causality="output" variability="continuous">
       <Real unit="N" />
     </ScalarVariable>
-    <ScalarVariable name="F_J_A[1,2]" valueReference="232" description="force of the translational coupling of active joint i on link i (reaction from the previous link or the base), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="F_S_P[1,2]" valueReference="308" description="tension of string j of joint pair i at the passive end, after the tube's capstan friction (= F_S when mu_S = 0)" causality="output" variability="continuous">
       <Real unit="N" />
     </ScalarVariable>
-    <ScalarVariable name="F_J_A[1,3]" valueReference="233" description="force of the translational coupling of active joint i on link i (reaction from the previous link or the base), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="F_S_P[2,1]" valueReference="309" description="tension of string j of joint pair i at the passive end, after the tube's capstan friction (= F_S when mu_S = 0)" causality="output" variability="continuous">
       <Real unit="N" />
     </ScalarVariable>
-    <ScalarVariable name="F_J_A[2,1]" valueReference="234" description="force of the translational coupling of active joint i on link i (reaction from the previous link or the base), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="F_S_P[2,2]" valueReference="310" description="tension of string j of joint pair i at the passive end, after the tube's capstan friction (= F_S when mu_S = 0)" causality="output" variability="continuous">
       <Real unit="N" />
     </ScalarVariable>
-    <ScalarVariable name="F_J_A[2,2]" valueReference="235" description="force of the translational coupling of active joint i on link i (reaction from the previous link or the base), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="F_S_P[3,1]" valueReference="311" description="tension of string j of joint pair i at the passive end, after the tube's capstan friction (= F_S when mu_S = 0)" causality="output" variability="continuous">
       <Real unit="N" />
     </ScalarVariable>
-    <ScalarVariable name="F_J_A[2,3]" valueReference="236" description="force of the translational coupling of active joint i on link i (reaction from the previous link or the base), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="F_S_P[3,2]" valueReference="312" description="tension of string j of joint pair i at the passive end, after the tube's capstan friction (= F_S when mu_S = 0)" causality="output" variability="continuous">
       <Real unit="N" />
     </ScalarVariable>
-    <ScalarVariable name="F_J_A[3,1]" valueReference="237" description="force of the translational coupling of active joint i on link i (reaction from the previous link or the base), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="taut_S[1,1]" valueReference="313" description="1 while string j of joint pair i carries tension (always for a two-way string), 0 while a one-way string is slack" causality="output" variability="continuous">
+      <Real unit="1" />
+    </ScalarVariable>
+    <ScalarVariable name="taut_S[1,2]" valueReference="314" description="1 while string j of joint pair i carries tension (always for a two-way string), 0 while a one-way string is slack" causality="output" variability="continuous">
+      <Real unit="1" />
+    </ScalarVariable>
+    <ScalarVariable name="taut_S[2,1]" valueReference="315" description="1 while string j of joint pair i carries tension (always for a two-way string), 0 while a one-way string is slack" causality="output" variability="continuous">
+      <Real unit="1" />
+    </ScalarVariable>
+    <ScalarVariable name="taut_S[2,2]" valueReference="316" description="1 while string j of joint pair i carries tension (always for a two-way string), 0 while a one-way string is slack" causality="output" variability="continuous">
+      <Real unit="1" />
+    </ScalarVariable>
+    <ScalarVariable name="taut_S[3,1]" valueReference="317" description="1 while string j of joint pair i carries tension (always for a two-way string), 0 while a one-way string is slack" causality="output" variability="continuous">
+      <Real unit="1" />
+    </ScalarVariable>
+    <ScalarVariable name="taut_S[3,2]" valueReference="318" description="1 while string j of joint pair i carries tension (always for a two-way string), 0 while a one-way string is slack" causality="output" variability="continuous">
+      <Real unit="1" />
+    </ScalarVariable>
+    <ScalarVariable name="eta_S[1]" valueReference="319" description="transmission efficiency of joint pair i: the tension ratio along the tube of its tauter string, in the direction it transmits (1 without friction)" causality="output" variability="continuous">
+      <Real unit="1" />
+    </ScalarVariable>
+    <ScalarVariable name="eta_S[2]" valueReference="320" description="transmission efficiency of joint pair i: the tension ratio along the tube of its tauter string, in the direction it transmits (1 without friction)" causality="output" variability="continuous">
+      <Real unit="1" />
+    </ScalarVariable>
+    <ScalarVariable name="eta_S[3]" valueReference="321" description="transmission efficiency of joint pair i: the tension ratio along the tube of its tauter string, in the direction it transmits (1 without friction)" causality="output" variability="continuous">
+      <Real unit="1" />
+    </ScalarVariable>
+    <ScalarVariable name="F_J_A[1,1]" valueReference="322" description="force of the translational coupling of active joint i on link i (reaction from the previous link or the base), inertial frame" causality="output" variability="continuous">
       <Real unit="N" />
     </ScalarVariable>
-    <ScalarVariable name="F_J_A[3,2]" valueReference="238" description="force of the translational coupling of active joint i on link i (reaction from the previous link or the base), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="F_J_A[1,2]" valueReference="323" description="force of the translational coupling of active joint i on link i (reaction from the previous link or the base), inertial frame" causality="output" variability="continuous">
       <Real unit="N" />
     </ScalarVariable>
-    <ScalarVariable name="F_J_A[3,3]" valueReference="239" description="force of the translational coupling of active joint i on link i (reaction from the previous link or the base), inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="F_J_A[1,3]" valueReference="324" description="force of the translational coupling of active joint i on link i (reaction from the previous link or the base), inertial frame" causality="output" variability="continuous">
       <Real unit="N" />
     </ScalarVariable>
-    <ScalarVariable name="F_J_P[1,1]" valueReference="240" description="force of the translational coupling of passive joint i on link i, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="F_J_A[2,1]" valueReference="325" description="force of the translational coupling of active joint i on link i (reaction from the previous link or the base), inertial frame" causality="output" variability="continuous">
       <Real unit="N" />
     </ScalarVariable>
-    <ScalarVariable name="F_J_P[1,2]" valueReference="241" description="force of the translational coupling of passive joint i on link i, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="F_J_A[2,2]" valueReference="326" description="force of the translational coupling of active joint i on link i (reaction from the previous link or the base), inertial frame" causality="output" variability="continuous">
       <Real unit="N" />
     </ScalarVariable>
-    <ScalarVariable name="F_J_P[1,3]" valueReference="242" description="force of the translational coupling of passive joint i on link i, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="F_J_A[2,3]" valueReference="327" description="force of the translational coupling of active joint i on link i (reaction from the previous link or the base), inertial frame" causality="output" variability="continuous">
       <Real unit="N" />
     </ScalarVariable>
-    <ScalarVariable name="F_J_P[2,1]" valueReference="243" description="force of the translational coupling of passive joint i on link i, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="F_J_A[3,1]" valueReference="328" description="force of the translational coupling of active joint i on link i (reaction from the previous link or the base), inertial frame" causality="output" variability="continuous">
       <Real unit="N" />
     </ScalarVariable>
-    <ScalarVariable name="F_J_P[2,2]" valueReference="244" description="force of the translational coupling of passive joint i on link i, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="F_J_A[3,2]" valueReference="329" description="force of the translational coupling of active joint i on link i (reaction from the previous link or the base), inertial frame" causality="output" variability="continuous">
       <Real unit="N" />
     </ScalarVariable>
-    <ScalarVariable name="F_J_P[2,3]" valueReference="245" description="force of the translational coupling of passive joint i on link i, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="F_J_A[3,3]" valueReference="330" description="force of the translational coupling of active joint i on link i (reaction from the previous link or the base), inertial frame" causality="output" variability="continuous">
       <Real unit="N" />
     </ScalarVariable>
-    <ScalarVariable name="F_J_P[3,1]" valueReference="246" description="force of the translational coupling of passive joint i on link i, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="F_J_P[1,1]" valueReference="331" description="force of the translational coupling of passive joint i on link i, inertial frame" causality="output" variability="continuous">
       <Real unit="N" />
     </ScalarVariable>
-    <ScalarVariable name="F_J_P[3,2]" valueReference="247" description="force of the translational coupling of passive joint i on link i, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="F_J_P[1,2]" valueReference="332" description="force of the translational coupling of passive joint i on link i, inertial frame" causality="output" variability="continuous">
       <Real unit="N" />
     </ScalarVariable>
-    <ScalarVariable name="F_J_P[3,3]" valueReference="248" description="force of the translational coupling of passive joint i on link i, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="F_J_P[1,3]" valueReference="333" description="force of the translational coupling of passive joint i on link i, inertial frame" causality="output" variability="continuous">
       <Real unit="N" />
     </ScalarVariable>
-    <ScalarVariable name="T_J_A[1,1]" valueReference="249" description="torque of the rotational coupling of active joint i on link i, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="F_J_P[2,1]" valueReference="334" description="force of the translational coupling of passive joint i on link i, inertial frame" causality="output" variability="continuous">
+      <Real unit="N" />
+    </ScalarVariable>
+    <ScalarVariable name="F_J_P[2,2]" valueReference="335" description="force of the translational coupling of passive joint i on link i, inertial frame" causality="output" variability="continuous">
+      <Real unit="N" />
+    </ScalarVariable>
+    <ScalarVariable name="F_J_P[2,3]" valueReference="336" description="force of the translational coupling of passive joint i on link i, inertial frame" causality="output" variability="continuous">
+      <Real unit="N" />
+    </ScalarVariable>
+    <ScalarVariable name="F_J_P[3,1]" valueReference="337" description="force of the translational coupling of passive joint i on link i, inertial frame" causality="output" variability="continuous">
+      <Real unit="N" />
+    </ScalarVariable>
+    <ScalarVariable name="F_J_P[3,2]" valueReference="338" description="force of the translational coupling of passive joint i on link i, inertial frame" causality="output" variability="continuous">
+      <Real unit="N" />
+    </ScalarVariable>
+    <ScalarVariable name="F_J_P[3,3]" valueReference="339" description="force of the translational coupling of passive joint i on link i, inertial frame" causality="output" variability="continuous">
+      <Real unit="N" />
+    </ScalarVariable>
+    <ScalarVariable name="T_J_A[1,1]" valueReference="340" description="torque of the rotational coupling of active joint i on link i, inertial frame" causality="output" variability="continuous">
       <Real unit="N.m" />
     </ScalarVariable>
-    <ScalarVariable name="T_J_A[1,2]" valueReference="250" description="torque of the rotational coupling of active joint i on link i, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="T_J_A[1,2]" valueReference="341" description="torque of the rotational coupling of active joint i on link i, inertial frame" causality="output" variability="continuous">
       <Real unit="N.m" />
     </ScalarVariable>
-    <ScalarVariable name="T_J_A[1,3]" valueReference="251" description="torque of the rotational coupling of active joint i on link i, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="T_J_A[1,3]" valueReference="342" description="torque of the rotational coupling of active joint i on link i, inertial frame" causality="output" variability="continuous">
       <Real unit="N.m" />
     </ScalarVariable>
-    <ScalarVariable name="T_J_A[2,1]" valueReference="252" description="torque of the rotational coupling of active joint i on link i, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="T_J_A[2,1]" valueReference="343" description="torque of the rotational coupling of active joint i on link i, inertial frame" causality="output" variability="continuous">
       <Real unit="N.m" />
     </ScalarVariable>
-    <ScalarVariable name="T_J_A[2,2]" valueReference="253" description="torque of the rotational coupling of active joint i on link i, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="T_J_A[2,2]" valueReference="344" description="torque of the rotational coupling of active joint i on link i, inertial frame" causality="output" variability="continuous">
       <Real unit="N.m" />
     </ScalarVariable>
-    <ScalarVariable name="T_J_A[2,3]" valueReference="254" description="torque of the rotational coupling of active joint i on link i, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="T_J_A[2,3]" valueReference="345" description="torque of the rotational coupling of active joint i on link i, inertial frame" causality="output" variability="continuous">
       <Real unit="N.m" />
     </ScalarVariable>
-    <ScalarVariable name="T_J_A[3,1]" valueReference="255" description="torque of the rotational coupling of active joint i on link i, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="T_J_A[3,1]" valueReference="346" description="torque of the rotational coupling of active joint i on link i, inertial frame" causality="output" variability="continuous">
       <Real unit="N.m" />
     </ScalarVariable>
-    <ScalarVariable name="T_J_A[3,2]" valueReference="256" description="torque of the rotational coupling of active joint i on link i, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="T_J_A[3,2]" valueReference="347" description="torque of the rotational coupling of active joint i on link i, inertial frame" causality="output" variability="continuous">
       <Real unit="N.m" />
     </ScalarVariable>
-    <ScalarVariable name="T_J_A[3,3]" valueReference="257" description="torque of the rotational coupling of active joint i on link i, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="T_J_A[3,3]" valueReference="348" description="torque of the rotational coupling of active joint i on link i, inertial frame" causality="output" variability="continuous">
       <Real unit="N.m" />
     </ScalarVariable>
-    <ScalarVariable name="T_J_P[1,1]" valueReference="258" description="torque of the rotational coupling of passive joint i on link i, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="T_J_P[1,1]" valueReference="349" description="torque of the rotational coupling of passive joint i on link i, inertial frame" causality="output" variability="continuous">
       <Real unit="N.m" />
     </ScalarVariable>
-    <ScalarVariable name="T_J_P[1,2]" valueReference="259" description="torque of the rotational coupling of passive joint i on link i, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="T_J_P[1,2]" valueReference="350" description="torque of the rotational coupling of passive joint i on link i, inertial frame" causality="output" variability="continuous">
       <Real unit="N.m" />
     </ScalarVariable>
-    <ScalarVariable name="T_J_P[1,3]" valueReference="260" description="torque of the rotational coupling of passive joint i on link i, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="T_J_P[1,3]" valueReference="351" description="torque of the rotational coupling of passive joint i on link i, inertial frame" causality="output" variability="continuous">
       <Real unit="N.m" />
     </ScalarVariable>
-    <ScalarVariable name="T_J_P[2,1]" valueReference="261" description="torque of the rotational coupling of passive joint i on link i, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="T_J_P[2,1]" valueReference="352" description="torque of the rotational coupling of passive joint i on link i, inertial frame" causality="output" variability="continuous">
       <Real unit="N.m" />
     </ScalarVariable>
-    <ScalarVariable name="T_J_P[2,2]" valueReference="262" description="torque of the rotational coupling of passive joint i on link i, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="T_J_P[2,2]" valueReference="353" description="torque of the rotational coupling of passive joint i on link i, inertial frame" causality="output" variability="continuous">
       <Real unit="N.m" />
     </ScalarVariable>
-    <ScalarVariable name="T_J_P[2,3]" valueReference="263" description="torque of the rotational coupling of passive joint i on link i, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="T_J_P[2,3]" valueReference="354" description="torque of the rotational coupling of passive joint i on link i, inertial frame" causality="output" variability="continuous">
       <Real unit="N.m" />
     </ScalarVariable>
-    <ScalarVariable name="T_J_P[3,1]" valueReference="264" description="torque of the rotational coupling of passive joint i on link i, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="T_J_P[3,1]" valueReference="355" description="torque of the rotational coupling of passive joint i on link i, inertial frame" causality="output" variability="continuous">
       <Real unit="N.m" />
     </ScalarVariable>
-    <ScalarVariable name="T_J_P[3,2]" valueReference="265" description="torque of the rotational coupling of passive joint i on link i, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="T_J_P[3,2]" valueReference="356" description="torque of the rotational coupling of passive joint i on link i, inertial frame" causality="output" variability="continuous">
       <Real unit="N.m" />
     </ScalarVariable>
-    <ScalarVariable name="T_J_P[3,3]" valueReference="266" description="torque of the rotational coupling of passive joint i on link i, inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="T_J_P[3,3]" valueReference="357" description="torque of the rotational coupling of passive joint i on link i, inertial frame" causality="output" variability="continuous">
       <Real unit="N.m" />
     </ScalarVariable>
-    <ScalarVariable name="tau_S_A[1]" valueReference="267" description="torque of the string-tubes about active joint i on link i" causality="output" variability="continuous">
+    <ScalarVariable name="tau_S_A[1]" valueReference="358" description="torque of the string-tubes about active joint i on link i" causality="output" variability="continuous">
       <Real unit="N.m" />
     </ScalarVariable>
-    <ScalarVariable name="tau_S_A[2]" valueReference="268" description="torque of the string-tubes about active joint i on link i" causality="output" variability="continuous">
+    <ScalarVariable name="tau_S_A[2]" valueReference="359" description="torque of the string-tubes about active joint i on link i" causality="output" variability="continuous">
       <Real unit="N.m" />
     </ScalarVariable>
-    <ScalarVariable name="tau_S_A[3]" valueReference="269" description="torque of the string-tubes about active joint i on link i" causality="output" variability="continuous">
+    <ScalarVariable name="tau_S_A[3]" valueReference="360" description="torque of the string-tubes about active joint i on link i" causality="output" variability="continuous">
       <Real unit="N.m" />
     </ScalarVariable>
-    <ScalarVariable name="tau_S_P[1]" valueReference="270" description="torque of the string-tubes about passive joint i on link i" causality="output" variability="continuous">
+    <ScalarVariable name="tau_S_P[1]" valueReference="361" description="torque of the string-tubes about passive joint i on link i" causality="output" variability="continuous">
       <Real unit="N.m" />
     </ScalarVariable>
-    <ScalarVariable name="tau_S_P[2]" valueReference="271" description="torque of the string-tubes about passive joint i on link i" causality="output" variability="continuous">
+    <ScalarVariable name="tau_S_P[2]" valueReference="362" description="torque of the string-tubes about passive joint i on link i" causality="output" variability="continuous">
       <Real unit="N.m" />
     </ScalarVariable>
-    <ScalarVariable name="tau_S_P[3]" valueReference="272" description="torque of the string-tubes about passive joint i on link i" causality="output" variability="continuous">
+    <ScalarVariable name="tau_S_P[3]" valueReference="363" description="torque of the string-tubes about passive joint i on link i" causality="output" variability="continuous">
       <Real unit="N.m" />
     </ScalarVariable>
-    <ScalarVariable name="P_in" valueReference="273" description="power put in by tau_A and F_tip" causality="output" variability="continuous">
+    <ScalarVariable name="tau_stop_A[1]" valueReference="364" description="torque of the end stops about active joint i on link i (0 within its range or with its stops off)" causality="output" variability="continuous">
+      <Real unit="N.m" />
+    </ScalarVariable>
+    <ScalarVariable name="tau_stop_A[2]" valueReference="365" description="torque of the end stops about active joint i on link i (0 within its range or with its stops off)" causality="output" variability="continuous">
+      <Real unit="N.m" />
+    </ScalarVariable>
+    <ScalarVariable name="tau_stop_A[3]" valueReference="366" description="torque of the end stops about active joint i on link i (0 within its range or with its stops off)" causality="output" variability="continuous">
+      <Real unit="N.m" />
+    </ScalarVariable>
+    <ScalarVariable name="tau_stop_P[1]" valueReference="367" description="torque of the end stops about passive joint i on link i" causality="output" variability="continuous">
+      <Real unit="N.m" />
+    </ScalarVariable>
+    <ScalarVariable name="tau_stop_P[2]" valueReference="368" description="torque of the end stops about passive joint i on link i" causality="output" variability="continuous">
+      <Real unit="N.m" />
+    </ScalarVariable>
+    <ScalarVariable name="tau_stop_P[3]" valueReference="369" description="torque of the end stops about passive joint i on link i" causality="output" variability="continuous">
+      <Real unit="N.m" />
+    </ScalarVariable>
+    <ScalarVariable name="F_cn_P[1,1]" valueReference="370" description="normal contact force of the object on passive link i, component k, inertial frame (docs/grasping.md)" causality="output" variability="continuous">
+      <Real unit="N" />
+    </ScalarVariable>
+    <ScalarVariable name="F_cn_P[1,2]" valueReference="371" description="normal contact force of the object on passive link i, component k, inertial frame (docs/grasping.md)" causality="output" variability="continuous">
+      <Real unit="N" />
+    </ScalarVariable>
+    <ScalarVariable name="F_cn_P[1,3]" valueReference="372" description="normal contact force of the object on passive link i, component k, inertial frame (docs/grasping.md)" causality="output" variability="continuous">
+      <Real unit="N" />
+    </ScalarVariable>
+    <ScalarVariable name="F_cn_P[2,1]" valueReference="373" description="normal contact force of the object on passive link i, component k, inertial frame (docs/grasping.md)" causality="output" variability="continuous">
+      <Real unit="N" />
+    </ScalarVariable>
+    <ScalarVariable name="F_cn_P[2,2]" valueReference="374" description="normal contact force of the object on passive link i, component k, inertial frame (docs/grasping.md)" causality="output" variability="continuous">
+      <Real unit="N" />
+    </ScalarVariable>
+    <ScalarVariable name="F_cn_P[2,3]" valueReference="375" description="normal contact force of the object on passive link i, component k, inertial frame (docs/grasping.md)" causality="output" variability="continuous">
+      <Real unit="N" />
+    </ScalarVariable>
+    <ScalarVariable name="F_cn_P[3,1]" valueReference="376" description="normal contact force of the object on passive link i, component k, inertial frame (docs/grasping.md)" causality="output" variability="continuous">
+      <Real unit="N" />
+    </ScalarVariable>
+    <ScalarVariable name="F_cn_P[3,2]" valueReference="377" description="normal contact force of the object on passive link i, component k, inertial frame (docs/grasping.md)" causality="output" variability="continuous">
+      <Real unit="N" />
+    </ScalarVariable>
+    <ScalarVariable name="F_cn_P[3,3]" valueReference="378" description="normal contact force of the object on passive link i, component k, inertial frame (docs/grasping.md)" causality="output" variability="continuous">
+      <Real unit="N" />
+    </ScalarVariable>
+    <ScalarVariable name="F_ct_P[1,1]" valueReference="379" description="tangential (friction) contact force of the object on passive link i, inertial frame" causality="output" variability="continuous">
+      <Real unit="N" />
+    </ScalarVariable>
+    <ScalarVariable name="F_ct_P[1,2]" valueReference="380" description="tangential (friction) contact force of the object on passive link i, inertial frame" causality="output" variability="continuous">
+      <Real unit="N" />
+    </ScalarVariable>
+    <ScalarVariable name="F_ct_P[1,3]" valueReference="381" description="tangential (friction) contact force of the object on passive link i, inertial frame" causality="output" variability="continuous">
+      <Real unit="N" />
+    </ScalarVariable>
+    <ScalarVariable name="F_ct_P[2,1]" valueReference="382" description="tangential (friction) contact force of the object on passive link i, inertial frame" causality="output" variability="continuous">
+      <Real unit="N" />
+    </ScalarVariable>
+    <ScalarVariable name="F_ct_P[2,2]" valueReference="383" description="tangential (friction) contact force of the object on passive link i, inertial frame" causality="output" variability="continuous">
+      <Real unit="N" />
+    </ScalarVariable>
+    <ScalarVariable name="F_ct_P[2,3]" valueReference="384" description="tangential (friction) contact force of the object on passive link i, inertial frame" causality="output" variability="continuous">
+      <Real unit="N" />
+    </ScalarVariable>
+    <ScalarVariable name="F_ct_P[3,1]" valueReference="385" description="tangential (friction) contact force of the object on passive link i, inertial frame" causality="output" variability="continuous">
+      <Real unit="N" />
+    </ScalarVariable>
+    <ScalarVariable name="F_ct_P[3,2]" valueReference="386" description="tangential (friction) contact force of the object on passive link i, inertial frame" causality="output" variability="continuous">
+      <Real unit="N" />
+    </ScalarVariable>
+    <ScalarVariable name="F_ct_P[3,3]" valueReference="387" description="tangential (friction) contact force of the object on passive link i, inertial frame" causality="output" variability="continuous">
+      <Real unit="N" />
+    </ScalarVariable>
+    <ScalarVariable name="r_c_P[1,1]" valueReference="388" description="contact point of passive link i: its surface point closest to the object (force-weighted over the two ends on a plate), inertial frame; 0 without an object" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="r_c_P[1,2]" valueReference="389" description="contact point of passive link i: its surface point closest to the object (force-weighted over the two ends on a plate), inertial frame; 0 without an object" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="r_c_P[1,3]" valueReference="390" description="contact point of passive link i: its surface point closest to the object (force-weighted over the two ends on a plate), inertial frame; 0 without an object" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="r_c_P[2,1]" valueReference="391" description="contact point of passive link i: its surface point closest to the object (force-weighted over the two ends on a plate), inertial frame; 0 without an object" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="r_c_P[2,2]" valueReference="392" description="contact point of passive link i: its surface point closest to the object (force-weighted over the two ends on a plate), inertial frame; 0 without an object" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="r_c_P[2,3]" valueReference="393" description="contact point of passive link i: its surface point closest to the object (force-weighted over the two ends on a plate), inertial frame; 0 without an object" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="r_c_P[3,1]" valueReference="394" description="contact point of passive link i: its surface point closest to the object (force-weighted over the two ends on a plate), inertial frame; 0 without an object" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="r_c_P[3,2]" valueReference="395" description="contact point of passive link i: its surface point closest to the object (force-weighted over the two ends on a plate), inertial frame; 0 without an object" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="r_c_P[3,3]" valueReference="396" description="contact point of passive link i: its surface point closest to the object (force-weighted over the two ends on a plate), inertial frame; 0 without an object" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="contact_P[1]" valueReference="397" description="1 while passive link i touches the object, else 0" causality="output" variability="continuous">
+      <Real unit="1" />
+    </ScalarVariable>
+    <ScalarVariable name="contact_P[2]" valueReference="398" description="1 while passive link i touches the object, else 0" causality="output" variability="continuous">
+      <Real unit="1" />
+    </ScalarVariable>
+    <ScalarVariable name="contact_P[3]" valueReference="399" description="1 while passive link i touches the object, else 0" causality="output" variability="continuous">
+      <Real unit="1" />
+    </ScalarVariable>
+    <ScalarVariable name="F_O[1]" valueReference="400" description="total force of the finger on the object, inertial frame (for an object model)" causality="output" variability="continuous">
+      <Real unit="N" />
+    </ScalarVariable>
+    <ScalarVariable name="F_O[2]" valueReference="401" description="total force of the finger on the object, inertial frame (for an object model)" causality="output" variability="continuous">
+      <Real unit="N" />
+    </ScalarVariable>
+    <ScalarVariable name="F_O[3]" valueReference="402" description="total force of the finger on the object, inertial frame (for an object model)" causality="output" variability="continuous">
+      <Real unit="N" />
+    </ScalarVariable>
+    <ScalarVariable name="F_grip" valueReference="403" description="grip force: the sum of the magnitudes of the normal contact forces" causality="output" variability="continuous">
+      <Real unit="N" />
+    </ScalarVariable>
+    <ScalarVariable name="P_in" valueReference="404" description="power put in by tau_A, F_tip and a moving object (-F_O . v_O)" causality="output" variability="continuous">
       <Real unit="W" />
     </ScalarVariable>
-    <ScalarVariable name="P_diss" valueReference="274" description="power dissipated in all R elements (couplings and strings)" causality="output" variability="continuous">
+    <ScalarVariable name="P_diss" valueReference="405" description="power dissipated in all R elements (couplings, strings, tube friction, end stops)" causality="output" variability="continuous">
       <Real unit="W" />
     </ScalarVariable>
-    <ScalarVariable name="E_kin" valueReference="275" description="kinetic energy of the six links" causality="output" variability="continuous">
+    <ScalarVariable name="P_fric" valueReference="406" description="power dissipated by the capstan friction of the tubes (part of P_diss)" causality="output" variability="continuous">
+      <Real unit="W" />
+    </ScalarVariable>
+    <ScalarVariable name="E_kin" valueReference="407" description="kinetic energy of the six links" causality="output" variability="continuous">
       <Real unit="J" />
     </ScalarVariable>
-    <ScalarVariable name="E_stored" valueReference="276" description="energy stored in all C elements (couplings, strings) plus the gravitational potential -sum m g.r_C" causality="output" variability="continuous">
+    <ScalarVariable name="E_stored" valueReference="408" description="energy stored in all C elements (couplings, strings, end stops) plus the gravitational potential -sum m g.r_C" causality="output" variability="continuous">
       <Real unit="J" />
     </ScalarVariable>
-    <ScalarVariable name="W_in" valueReference="277" description="work put in since the start, integral of P_in" causality="output" variability="continuous">
+    <ScalarVariable name="W_in" valueReference="409" description="work put in since the start, integral of P_in" causality="output" variability="continuous">
       <Real unit="J" />
     </ScalarVariable>
-    <ScalarVariable name="E_diss" valueReference="278" description="energy dissipated since the start, integral of P_diss" causality="output" variability="continuous">
+    <ScalarVariable name="E_diss" valueReference="410" description="energy dissipated since the start, integral of P_diss" causality="output" variability="continuous">
       <Real unit="J" />
     </ScalarVariable>
-    <ScalarVariable name="n_steps" valueReference="279" description="integrator: internal steps accepted since the start (what a setting costs)" causality="output" variability="continuous">
+    <ScalarVariable name="E_fric" valueReference="411" description="energy dissipated by tube friction since the start, integral of P_fric" causality="output" variability="continuous">
+      <Real unit="J" />
+    </ScalarVariable>
+    <ScalarVariable name="n_steps" valueReference="412" description="integrator: internal steps accepted since the start (what a setting costs)" causality="output" variability="continuous">
       <Real unit="1" />
     </ScalarVariable>
-    <ScalarVariable name="n_rejected" valueReference="280" description="integrator: internal steps rejected by its error control since the start" causality="output" variability="continuous">
+    <ScalarVariable name="n_rejected" valueReference="413" description="integrator: internal steps rejected by its error control since the start" causality="output" variability="continuous">
       <Real unit="1" />
     </ScalarVariable>
-    <ScalarVariable name="n_newton" valueReference="281" description="integrator: Newton iterations since the start (one right-hand side evaluation and one linear solve each)" causality="output" variability="continuous">
+    <ScalarVariable name="n_newton" valueReference="414" description="integrator: Newton iterations since the start (one right-hand side evaluation and one linear solve each)" causality="output" variability="continuous">
       <Real unit="1" />
     </ScalarVariable>
-    <ScalarVariable name="n_jacobians" valueReference="282" description="integrator: Jacobian evaluations since the start (114 complex-step right-hand sides each)" causality="output" variability="continuous">
+    <ScalarVariable name="n_jacobians" valueReference="415" description="integrator: Jacobian evaluations since the start (114 complex-step right-hand sides each)" causality="output" variability="continuous">
       <Real unit="1" />
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="130" />
-      <Unknown index="131" />
-      <Unknown index="132" />
-      <Unknown index="133" />
-      <Unknown index="134" />
-      <Unknown index="135" />
-      <Unknown index="136" />
-      <Unknown index="137" />
-      <Unknown index="138" />
-      <Unknown index="139" />
-      <Unknown index="140" />
-      <Unknown index="141" />
-      <Unknown index="142" />
-      <Unknown index="143" />
-      <Unknown index="144" />
-      <Unknown index="145" />
-      <Unknown index="146" />
-      <Unknown index="147" />
-      <Unknown index="148" />
-      <Unknown index="149" />
-      <Unknown index="150" />
-      <Unknown index="151" />
-      <Unknown index="152" />
-      <Unknown index="153" />
-      <Unknown index="154" />
-      <Unknown index="155" />
-      <Unknown index="156" />
-      <Unknown index="157" />
-      <Unknown index="158" />
-      <Unknown index="159" />
-      <Unknown index="160" />
-      <Unknown index="161" />
-      <Unknown index="162" />
-      <Unknown index="163" />
-      <Unknown index="164" />
-      <Unknown index="165" />
-      <Unknown index="166" />
-      <Unknown index="167" />
-      <Unknown index="168" />
-      <Unknown index="169" />
-      <Unknown index="170" />
-      <Unknown index="171" />
-      <Unknown index="172" />
-      <Unknown index="173" />
-      <Unknown index="174" />
-      <Unknown index="175" />
-      <Unknown index="176" />
-      <Unknown index="177" />
-      <Unknown index="178" />
-      <Unknown index="179" />
-      <Unknown index="180" />
-      <Unknown index="181" />
-      <Unknown index="182" />
-      <Unknown index="183" />
-      <Unknown index="184" />
-      <Unknown index="185" />
-      <Unknown index="186" />
-      <Unknown index="187" />
-      <Unknown index="188" />
-      <Unknown index="189" />
-      <Unknown index="190" />
-      <Unknown index="191" />
-      <Unknown index="192" />
-      <Unknown index="193" />
-      <Unknown index="194" />
-      <Unknown index="195" />
-      <Unknown index="196" />
-      <Unknown index="197" />
-      <Unknown index="198" />
-      <Unknown index="199" />
-      <Unknown index="200" />
-      <Unknown index="201" />
-      <Unknown index="202" />
-      <Unknown index="203" />
-      <Unknown index="204" />
-      <Unknown index="205" />
       <Unknown index="206" />
       <Unknown index="207" />
       <Unknown index="208" />
@@ -1077,72 +1400,141 @@
       <Unknown index="281" />
       <Unknown index="282" />
       <Unknown index="283" />
+      <Unknown index="284" />
+      <Unknown index="285" />
+      <Unknown index="286" />
+      <Unknown index="287" />
+      <Unknown index="288" />
+      <Unknown index="289" />
+      <Unknown index="290" />
+      <Unknown index="291" />
+      <Unknown index="292" />
+      <Unknown index="293" />
+      <Unknown index="294" />
+      <Unknown index="295" />
+      <Unknown index="296" />
+      <Unknown index="297" />
+      <Unknown index="298" />
+      <Unknown index="299" />
+      <Unknown index="300" />
+      <Unknown index="301" />
+      <Unknown index="302" />
+      <Unknown index="303" />
+      <Unknown index="304" />
+      <Unknown index="305" />
+      <Unknown index="306" />
+      <Unknown index="307" />
+      <Unknown index="308" />
+      <Unknown index="309" />
+      <Unknown index="310" />
+      <Unknown index="311" />
+      <Unknown index="312" />
+      <Unknown index="313" />
+      <Unknown index="314" />
+      <Unknown index="315" />
+      <Unknown index="316" />
+      <Unknown index="317" />
+      <Unknown index="318" />
+      <Unknown index="319" />
+      <Unknown index="320" />
+      <Unknown index="321" />
+      <Unknown index="322" />
+      <Unknown index="323" />
+      <Unknown index="324" />
+      <Unknown index="325" />
+      <Unknown index="326" />
+      <Unknown index="327" />
+      <Unknown index="328" />
+      <Unknown index="329" />
+      <Unknown index="330" />
+      <Unknown index="331" />
+      <Unknown index="332" />
+      <Unknown index="333" />
+      <Unknown index="334" />
+      <Unknown index="335" />
+      <Unknown index="336" />
+      <Unknown index="337" />
+      <Unknown index="338" />
+      <Unknown index="339" />
+      <Unknown index="340" />
+      <Unknown index="341" />
+      <Unknown index="342" />
+      <Unknown index="343" />
+      <Unknown index="344" />
+      <Unknown index="345" />
+      <Unknown index="346" />
+      <Unknown index="347" />
+      <Unknown index="348" />
+      <Unknown index="349" />
+      <Unknown index="350" />
+      <Unknown index="351" />
+      <Unknown index="352" />
+      <Unknown index="353" />
+      <Unknown index="354" />
+      <Unknown index="355" />
+      <Unknown index="356" />
+      <Unknown index="357" />
+      <Unknown index="358" />
+      <Unknown index="359" />
+      <Unknown index="360" />
+      <Unknown index="361" />
+      <Unknown index="362" />
+      <Unknown index="363" />
+      <Unknown index="364" />
+      <Unknown index="365" />
+      <Unknown index="366" />
+      <Unknown index="367" />
+      <Unknown index="368" />
+      <Unknown index="369" />
+      <Unknown index="370" />
+      <Unknown index="371" />
+      <Unknown index="372" />
+      <Unknown index="373" />
+      <Unknown index="374" />
+      <Unknown index="375" />
+      <Unknown index="376" />
+      <Unknown index="377" />
+      <Unknown index="378" />
+      <Unknown index="379" />
+      <Unknown index="380" />
+      <Unknown index="381" />
+      <Unknown index="382" />
+      <Unknown index="383" />
+      <Unknown index="384" />
+      <Unknown index="385" />
+      <Unknown index="386" />
+      <Unknown index="387" />
+      <Unknown index="388" />
+      <Unknown index="389" />
+      <Unknown index="390" />
+      <Unknown index="391" />
+      <Unknown index="392" />
+      <Unknown index="393" />
+      <Unknown index="394" />
+      <Unknown index="395" />
+      <Unknown index="396" />
+      <Unknown index="397" />
+      <Unknown index="398" />
+      <Unknown index="399" />
+      <Unknown index="400" />
+      <Unknown index="401" />
+      <Unknown index="402" />
+      <Unknown index="403" />
+      <Unknown index="404" />
+      <Unknown index="405" />
+      <Unknown index="406" />
+      <Unknown index="407" />
+      <Unknown index="408" />
+      <Unknown index="409" />
+      <Unknown index="410" />
+      <Unknown index="411" />
+      <Unknown index="412" />
+      <Unknown index="413" />
+      <Unknown index="414" />
+      <Unknown index="415" />
+      <Unknown index="416" />
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="106" />
-      <Unknown index="107" />
-      <Unknown index="108" />
-      <Unknown index="109" />
-      <Unknown index="110" />
-      <Unknown index="111" />
-      <Unknown index="112" />
-      <Unknown index="113" />
-      <Unknown index="114" />
-      <Unknown index="115" />
-      <Unknown index="116" />
-      <Unknown index="117" />
-      <Unknown index="118" />
-      <Unknown index="119" />
-      <Unknown index="120" />
-      <Unknown index="121" />
-      <Unknown index="122" />
-      <Unknown index="123" />
-      <Unknown index="130" />
-      <Unknown index="131" />
-      <Unknown index="132" />
-      <Unknown index="133" />
-      <Unknown index="134" />
-      <Unknown index="135" />
-      <Unknown index="136" />
-      <Unknown index="137" />
-      <Unknown index="138" />
-      <Unknown index="139" />
-      <Unknown index="140" />
-      <Unknown index="141" />
-      <Unknown index="142" />
-      <Unknown index="143" />
-      <Unknown index="144" />
-      <Unknown index="145" />
-      <Unknown index="146" />
-      <Unknown index="147" />
-      <Unknown index="148" />
-      <Unknown index="149" />
-      <Unknown index="150" />
-      <Unknown index="151" />
-      <Unknown index="152" />
-      <Unknown index="153" />
-      <Unknown index="154" />
-      <Unknown index="155" />
-      <Unknown index="156" />
-      <Unknown index="157" />
-      <Unknown index="158" />
-      <Unknown index="159" />
-      <Unknown index="160" />
-      <Unknown index="161" />
-      <Unknown index="162" />
-      <Unknown index="163" />
-      <Unknown index="164" />
-      <Unknown index="165" />
-      <Unknown index="166" />
-      <Unknown index="167" />
-      <Unknown index="168" />
-      <Unknown index="169" />
-      <Unknown index="170" />
-      <Unknown index="171" />
-      <Unknown index="172" />
-      <Unknown index="173" />
-      <Unknown index="174" />
-      <Unknown index="175" />
       <Unknown index="176" />
       <Unknown index="177" />
       <Unknown index="178" />
@@ -1161,18 +1553,6 @@
       <Unknown index="191" />
       <Unknown index="192" />
       <Unknown index="193" />
-      <Unknown index="194" />
-      <Unknown index="195" />
-      <Unknown index="196" />
-      <Unknown index="197" />
-      <Unknown index="198" />
-      <Unknown index="199" />
-      <Unknown index="200" />
-      <Unknown index="201" />
-      <Unknown index="202" />
-      <Unknown index="203" />
-      <Unknown index="204" />
-      <Unknown index="205" />
       <Unknown index="206" />
       <Unknown index="207" />
       <Unknown index="208" />
@@ -1251,6 +1631,139 @@
       <Unknown index="281" />
       <Unknown index="282" />
       <Unknown index="283" />
+      <Unknown index="284" />
+      <Unknown index="285" />
+      <Unknown index="286" />
+      <Unknown index="287" />
+      <Unknown index="288" />
+      <Unknown index="289" />
+      <Unknown index="290" />
+      <Unknown index="291" />
+      <Unknown index="292" />
+      <Unknown index="293" />
+      <Unknown index="294" />
+      <Unknown index="295" />
+      <Unknown index="296" />
+      <Unknown index="297" />
+      <Unknown index="298" />
+      <Unknown index="299" />
+      <Unknown index="300" />
+      <Unknown index="301" />
+      <Unknown index="302" />
+      <Unknown index="303" />
+      <Unknown index="304" />
+      <Unknown index="305" />
+      <Unknown index="306" />
+      <Unknown index="307" />
+      <Unknown index="308" />
+      <Unknown index="309" />
+      <Unknown index="310" />
+      <Unknown index="311" />
+      <Unknown index="312" />
+      <Unknown index="313" />
+      <Unknown index="314" />
+      <Unknown index="315" />
+      <Unknown index="316" />
+      <Unknown index="317" />
+      <Unknown index="318" />
+      <Unknown index="319" />
+      <Unknown index="320" />
+      <Unknown index="321" />
+      <Unknown index="322" />
+      <Unknown index="323" />
+      <Unknown index="324" />
+      <Unknown index="325" />
+      <Unknown index="326" />
+      <Unknown index="327" />
+      <Unknown index="328" />
+      <Unknown index="329" />
+      <Unknown index="330" />
+      <Unknown index="331" />
+      <Unknown index="332" />
+      <Unknown index="333" />
+      <Unknown index="334" />
+      <Unknown index="335" />
+      <Unknown index="336" />
+      <Unknown index="337" />
+      <Unknown index="338" />
+      <Unknown index="339" />
+      <Unknown index="340" />
+      <Unknown index="341" />
+      <Unknown index="342" />
+      <Unknown index="343" />
+      <Unknown index="344" />
+      <Unknown index="345" />
+      <Unknown index="346" />
+      <Unknown index="347" />
+      <Unknown index="348" />
+      <Unknown index="349" />
+      <Unknown index="350" />
+      <Unknown index="351" />
+      <Unknown index="352" />
+      <Unknown index="353" />
+      <Unknown index="354" />
+      <Unknown index="355" />
+      <Unknown index="356" />
+      <Unknown index="357" />
+      <Unknown index="358" />
+      <Unknown index="359" />
+      <Unknown index="360" />
+      <Unknown index="361" />
+      <Unknown index="362" />
+      <Unknown index="363" />
+      <Unknown index="364" />
+      <Unknown index="365" />
+      <Unknown index="366" />
+      <Unknown index="367" />
+      <Unknown index="368" />
+      <Unknown index="369" />
+      <Unknown index="370" />
+      <Unknown index="371" />
+      <Unknown index="372" />
+      <Unknown index="373" />
+      <Unknown index="374" />
+      <Unknown index="375" />
+      <Unknown index="376" />
+      <Unknown index="377" />
+      <Unknown index="378" />
+      <Unknown index="379" />
+      <Unknown index="380" />
+      <Unknown index="381" />
+      <Unknown index="382" />
+      <Unknown index="383" />
+      <Unknown index="384" />
+      <Unknown index="385" />
+      <Unknown index="386" />
+      <Unknown index="387" />
+      <Unknown index="388" />
+      <Unknown index="389" />
+      <Unknown index="390" />
+      <Unknown index="391" />
+      <Unknown index="392" />
+      <Unknown index="393" />
+      <Unknown index="394" />
+      <Unknown index="395" />
+      <Unknown index="396" />
+      <Unknown index="397" />
+      <Unknown index="398" />
+      <Unknown index="399" />
+      <Unknown index="400" />
+      <Unknown index="401" />
+      <Unknown index="402" />
+      <Unknown index="403" />
+      <Unknown index="404" />
+      <Unknown index="405" />
+      <Unknown index="406" />
+      <Unknown index="407" />
+      <Unknown index="408" />
+      <Unknown index="409" />
+      <Unknown index="410" />
+      <Unknown index="411" />
+      <Unknown index="412" />
+      <Unknown index="413" />
+      <Unknown index="414" />
+      <Unknown index="415" />
+      <Unknown index="416" />
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -8,7 +8,7 @@ A generated block in a Markdown file is everything between the two lines
     <!-- BEGIN GENERATED TABLE finger-parameters: python -m finger_fmu.doc_tables -->
     <!-- END GENERATED TABLE finger-parameters -->
 
-and TABLES names what goes in it: params.PARAMETERS, slave.INPUTS, finger.OUTPUTS and TorqueProfile's
+and TABLES names what goes in it: params.PARAMETERS, finger.INPUTS, finger.OUTPUTS and TorqueProfile's
 tables (torque_profile.CHANNEL_PARAMETERS and VARIABLE_TEXT).  Add a parameter or an output there, run the
 command, and commit the .md files with the code (tests/test_docs.py fails until they agree).
 """
@@ -76,10 +76,11 @@ def finger_parameters() -> tuple:
 
 
 def finger_inputs() -> tuple:
-    """(header, rows) of the Finger's inputs: slave.INPUTS (start 0)."""
-    from .slave import INPUTS
+    """(header, rows) of the Finger's inputs: finger.INPUTS."""
+    from .finger import INPUTS
 
-    return ("name", "unit", "meaning"), [(f"`{name}`[1..3]", unit, text) for name, unit, text in INPUTS]
+    return ("name", "unit", "start", "meaning"), [(f"`{name}`[1..3]", unit, _values(np.asarray(start), unit), text)
+                                                 for name, unit, text, start in INPUTS]
 
 
 def finger_outputs() -> tuple:

@@ -35,6 +35,17 @@ class OutputBlock:
 
 _LINK = "link i (1 = proximal)"
 # The order and shapes are those fp_outputs (finger_core.c) writes.
+INPUTS: tuple = (  # name, unit, description, start: 3-vectors, in the order of the core's u
+    ("tau_A", "N.m", "torque applied by the natural finger about active joint i (+z: flexes the joint)", (0.0,) * 3),
+    ("F_tip", "N", "external force on the distal end of passive link 3 (grasp load), component k, inertial frame",
+     (0.0,) * 3),
+    ("r_O", "m", "centre of the object (a point of the cylinder's axis, the sphere's centre, a point of the plate), "
+     "inertial frame; the start is in the palm of the passive finger, 10 mm from it at rest", (-0.01, -0.075, 0.0)),
+    ("v_O", "m/s", "velocity of the object, inertial frame (0: a fixed object)", (0.0,) * 3),
+)
+U_START = np.concatenate([start for *_, start in INPUTS])
+assert len(U_START) == NU
+
 OUTPUTS: tuple = (
     OutputBlock("theta_A", (3,), "rad", "angle of active joint i (Denavit-Hartenberg, relative to the previous "
                 "link; joint 1 to the base x axis), continuous"),
@@ -52,7 +63,14 @@ OUTPUTS: tuple = (
     OutputBlock("omega_A", (3, 3), "rad/s", f"angular velocity of active {_LINK}, inertial frame"),
     OutputBlock("omega_P", (3, 3), "rad/s", f"angular velocity of passive {_LINK}, inertial frame"),
     OutputBlock("e_S", (3, 2), "m", "extension of string j of joint pair i (0 at the initial angles)"),
-    OutputBlock("F_S", (3, 2), "N", "tension of string j of joint pair i, K_S e + R_S de/dt"),
+    OutputBlock("F_S", (3, 2), "N", "tension of string j of joint pair i at the active end: T0_S + K_S e + "
+                "R_S de/dt (one-way strings: never below 0)"),
+    OutputBlock("F_S_P", (3, 2), "N", "tension of string j of joint pair i at the passive end, after the tube's "
+                "capstan friction (= F_S when mu_S = 0)"),
+    OutputBlock("taut_S", (3, 2), "1", "1 while string j of joint pair i carries tension (always for a two-way "
+                "string), 0 while a one-way string is slack"),
+    OutputBlock("eta_S", (3,), "1", "transmission efficiency of joint pair i: the tension ratio along the tube of "
+                "its tauter string, in the direction it transmits (1 without friction)"),
     OutputBlock("F_J_A", (3, 3), "N", "force of the translational coupling of active joint i on link i "
                 "(reaction from the previous link or the base), inertial frame"),
     OutputBlock("F_J_P", (3, 3), "N", "force of the translational coupling of passive joint i on link i, "
@@ -63,13 +81,28 @@ OUTPUTS: tuple = (
                 "inertial frame"),
     OutputBlock("tau_S_A", (3,), "N.m", "torque of the string-tubes about active joint i on link i"),
     OutputBlock("tau_S_P", (3,), "N.m", "torque of the string-tubes about passive joint i on link i"),
-    OutputBlock("P_in", (), "W", "power put in by tau_A and F_tip"),
-    OutputBlock("P_diss", (), "W", "power dissipated in all R elements (couplings and strings)"),
+    OutputBlock("tau_stop_A", (3,), "N.m", "torque of the end stops about active joint i on link i (0 within "
+                "its range or with its stops off)"),
+    OutputBlock("tau_stop_P", (3,), "N.m", "torque of the end stops about passive joint i on link i"),
+    OutputBlock("F_cn_P", (3, 3), "N", "normal contact force of the object on passive link i, component k, "
+                "inertial frame (docs/grasping.md)"),
+    OutputBlock("F_ct_P", (3, 3), "N", "tangential (friction) contact force of the object on passive link i, "
+                "inertial frame"),
+    OutputBlock("r_c_P", (3, 3), "m", "contact point of passive link i: its surface point closest to the object "
+                "(force-weighted over the two ends on a plate), inertial frame; 0 without an object"),
+    OutputBlock("contact_P", (3,), "1", "1 while passive link i touches the object, else 0"),
+    OutputBlock("F_O", (3,), "N", "total force of the finger on the object, inertial frame (for an object model)"),
+    OutputBlock("F_grip", (), "N", "grip force: the sum of the magnitudes of the normal contact forces"),
+    OutputBlock("P_in", (), "W", "power put in by tau_A, F_tip and a moving object (-F_O . v_O)"),
+    OutputBlock("P_diss", (), "W", "power dissipated in all R elements (couplings, strings, tube friction, "
+                "end stops)"),
+    OutputBlock("P_fric", (), "W", "power dissipated by the capstan friction of the tubes (part of P_diss)"),
     OutputBlock("E_kin", (), "J", "kinetic energy of the six links"),
-    OutputBlock("E_stored", (), "J", "energy stored in all C elements (couplings, strings) plus the "
+    OutputBlock("E_stored", (), "J", "energy stored in all C elements (couplings, strings, end stops) plus the "
                 "gravitational potential -sum m g.r_C"),
     OutputBlock("W_in", (), "J", "work put in since the start, integral of P_in"),
     OutputBlock("E_diss", (), "J", "energy dissipated since the start, integral of P_diss"),
+    OutputBlock("E_fric", (), "J", "energy dissipated by tube friction since the start, integral of P_fric"),
     OutputBlock("n_steps", (), "1", "integrator: internal steps accepted since the start (what a setting costs)"),
     OutputBlock("n_rejected", (), "1", "integrator: internal steps rejected by its error control since the start"),
     OutputBlock("n_newton", (), "1", "integrator: Newton iterations since the start (one right-hand side "
@@ -112,6 +145,18 @@ def to_struct(p: FingerParams) -> FpParams:
         s.r_A[i][:] = p["r_pulley_A"][i]
         s.r_P[i][:] = p["r_pulley_P"][i]
         s.c[i] = 1.0 if p["like"][i] else -1.0
+        for name in ("T0_S", "one_way", "mu_S", "wrap_S", "dwrap_S"):
+            getattr(s, name)[i][:] = p[name][i]
+    s.eps_F, s.v_eps = float(p["eps_F_S"]), float(p["v_eps_S"])
+    s.stop[:] = both("stop") | bool(p["anatomical_limits"])
+    s.object = int(p["object"]) if float(p["object"]) in (0.0, 1.0, 2.0, 3.0) else 0  # refused by problems()
+    s.R_O, s.phi_O = float(p["R_O"]), float(p["phi_O"])
+    s.k_c, s.R_c, s.mu_c, s.v_eps_c = (float(p[n]) for n in ("k_c", "R_c", "mu_c", "v_eps_c"))
+    s.rho[:] = 0.5 * np.minimum(both("t_y"), both("t_z"))
+    s.theta_min[:] = both("theta_min")
+    s.theta_max[:] = both("theta_max")
+    s.k_stop[:] = both("k_stop")
+    s.R_stop[:] = both("R_stop")
     s.theta0[:] = both("theta0")
     s.base[0][:] = p["r_base_A"]
     s.base[1][:] = p["r_base_P"]
@@ -135,8 +180,9 @@ STATE_INITIALIZED, STATE_PARAMETERS_REFUSED = 1, 2
 class FingerPair:
     """The active and passive finger coupled by string-tubes, integrated in time.
 
-    ``u`` holds the inputs: tau_A[1..3] (N m, about the active joints) and
-    F_tip[1..3] (N, on the passive fingertip, inertial frame); ``advance(H)``
+    ``u`` holds the inputs (INPUTS): tau_A[1..3] (N m, about the active joints),
+    F_tip[1..3] (N, on the passive fingertip, inertial frame), the object's centre r_O[1..3] (m) and
+    velocity v_O[1..3] (m/s); ``advance(H)``
     integrates over H seconds with them held (or, given ``du``, linear in time).
     The whole integrator state is kept between calls.
     """
@@ -158,7 +204,7 @@ class FingerPair:
         """Back to the initial configuration (sec. 3.1.1) at t = 0, at rest."""
         LIB.fp_initial_state(self._p, self._ptr[0])
         self.quad[:] = 0.0
-        self.u[:] = 0.0
+        self.u[:] = U_START
         LIB.fp_reset_work(self._ptr[3])
         self.time = 0.0
         self.update_outputs()

@@ -17,7 +17,8 @@ DEG = math.pi / 180.0
 class ParamSpec:
     """One (array) parameter: FMI name, shape, default, unit, description, check and range.
 
-    check: "positive" (> 0), "nonnegative" (>= 0), "finite" or "boolean"; every real value must also
+    check: "positive" (> 0), "nonnegative" (>= 0), "finite", "integer" (a whole number) or "boolean"; every
+    real value must also
     lie in [low, high], the range in which the integrator represents the model faithfully.
     """
 
@@ -35,8 +36,17 @@ class ParamSpec:
         return np.broadcast_to(np.asarray(self.default, dtype=dtype), self.shape).copy()
 
 
+# Anatomical ranges of motion of a finger (American Academy of Orthopaedic Surgeons, "Joint Motion: Method of
+# Measuring and Recording", 1965): MCP 45 deg hyperextension to 90 deg flexion, PIP 0-100 deg, DIP 0-90 deg.
+# The active finger flexes with positive angles (joint 1 from the base x axis, the metacarpal's); the passive
+# finger is its mirror image (theta0_P = -theta0_A), so its ranges are mirrored.
+ANATOMICAL = ((-45 * DEG, 0.0, 0.0), (90 * DEG, 100 * DEG, 90 * DEG))  # (lower, upper) of joints 1-3, active
+ANATOMICAL_WORDS = ("MCP -45 deg, PIP 0, DIP 0 (AAOS 1965)", "MCP 90 deg, PIP 100 deg, DIP 90 deg (AAOS 1965)")
+
+
 def _side(side: str, word: str) -> list:
-    """The per-finger parameters of Tables 1-3 for side 'A' (active) or 'P' (passive)."""
+    """The per-finger parameters of Tables 1-3 for side 'A' (active) or 'P' (passive), and its end stops."""
+    sign, lo, hi = (1.0, 0, 1) if side == "A" else (-1.0, 1, 0)
     return [
         ParamSpec(f"M_{side}", (3,), (0.05, 0.0375, 0.0281), "kg", f"mass of {word} link i (Table 1)", "positive",
                   1e-6, 10.0),
@@ -62,6 +72,18 @@ def _side(side: str, word: str) -> list:
         ParamSpec(f"r_pulley_{side}", (3, 2), 0.005, "m",
                   f"radius of the pulley of string j on {word} joint i (sec. 3.1.1)", "positive",
                   1e-4, 0.1),
+        ParamSpec(f"stop_{side}", (3,), False, "", f"end stops of {word} joint i on (also on with "
+                  "anatomical_limits)", "boolean"),
+        ParamSpec(f"theta_min_{side}", (3,), tuple(sign * a + 0.0 for a in ANATOMICAL[lo]), "rad",
+                  f"lower end stop of {word} joint i (default: {ANATOMICAL_WORDS[lo]})", "finite",
+                  -2 * math.pi, 2 * math.pi),
+        ParamSpec(f"theta_max_{side}", (3,), tuple(sign * a + 0.0 for a in ANATOMICAL[hi]), "rad",
+                  f"upper end stop of {word} joint i (default: {ANATOMICAL_WORDS[hi]})", "finite",
+                  -2 * math.pi, 2 * math.pi),
+        ParamSpec(f"k_stop_{side}", (3,), 10.0, "N.m/rad", f"stiffness of the end stops of {word} joint i (C:k_stop)",
+                  "positive", 1e-3, 1e4),
+        ParamSpec(f"R_stop_{side}", (3,), 0.01, "N.m.s/rad", f"damping of the end stops of {word} joint i (R:R_stop)",
+                  "nonnegative", 0.0, 1e2),
     ]
 
 
@@ -71,6 +93,35 @@ PARAMETERS: tuple = tuple(
                   0.0, 1e9),
         ParamSpec("R_S", (3, 2), 20.0, "N.s/m", "damping of string j of joint pair i (R:R_S)", "nonnegative",
                   0.0, 1e6),
+        ParamSpec("T0_S", (3, 2), 0.0, "N", "pretension of string j of joint pair i (its tension at the initial "
+                  "angles)", "nonnegative", 0.0, 1e3),
+        ParamSpec("one_way", (3, 2), False, "", "string j of joint pair i only pulls: its tension is max(0, T0_S + "
+                  "K_S e + R_S de/dt) and it goes slack (false: it also pushes, the paper's ideal string)", "boolean"),
+        ParamSpec("mu_S", (3, 2), 0.0, "1", "friction coefficient of string j of joint pair i in its tube: the "
+                  "tension falls along the tube by exp(-mu_S theta_wrap) (capstan law)", "nonnegative", 0.0, 2.0),
+        ParamSpec("wrap_S", (3, 2), math.pi / 2, "rad", "wrap angle theta_wrap of string j of joint pair i in its "
+                  "tube (the tube's bends and the pulley wrap) at the initial angles", "nonnegative", 0.0, 8 * math.pi),
+        ParamSpec("dwrap_S", (3, 2), 0.0, "1", "growth of theta_wrap of string j of joint pair i with the "
+                  "excursion |theta_A - theta0_A| of its active joint (rad per rad)", "nonnegative", 0.0, 10.0),
+        ParamSpec("eps_F_S", (), 1e-3, "N", "regularisation: width of the rounded corner of a one-way string's "
+                  "tension at 0, and the tension below which tube friction fades", "positive", 1e-9, 10.0),
+        ParamSpec("v_eps_S", (), 1e-4, "m/s", "regularisation: slip speed of a string in its tube over which the "
+                  "friction builds up (tanh(v / v_eps_S))", "positive", 1e-9, 1.0),
+        ParamSpec("anatomical_limits", (), False, "", "end stops of all six joints on (their ranges theta_min, "
+                  "theta_max default to the anatomical ones)", "boolean"),
+        ParamSpec("object", (), 0.0, "1", "the object the passive links touch (docs/grasping.md): 0 none, 1 cylinder "
+                  "(axis along z through the input r_O), 2 sphere (centre r_O), 3 flat plate through r_O with normal "
+                  "(cos phi_O, sin phi_O, 0)", "integer", 0.0, 3.0),
+        ParamSpec("R_O", (), 0.02, "m", "radius of the cylinder or sphere", "positive", 1e-4, 1.0),
+        ParamSpec("phi_O", (), math.pi / 2, "rad", "direction of the plate's normal in the x-y plane, from the x axis "
+                  "(the plate faces the finger)", "finite", -2 * math.pi, 2 * math.pi),
+        ParamSpec("k_c", (), 5e3, "N/m", "contact stiffness of the passive links' pads (C:k_c, normal)", "positive",
+                  1.0, 1e7),
+        ParamSpec("R_c", (), 5.0, "N.s/m", "contact damping of the pads (R:R_c, normal)", "nonnegative", 0.0, 1e4),
+        ParamSpec("mu_c", (), 0.5, "1", "friction coefficient between the pads and the object (regularised Coulomb)",
+                  "nonnegative", 0.0, 3.0),
+        ParamSpec("v_eps_c", (), 1e-3, "m/s", "regularisation: sliding speed over which contact friction builds up",
+                  "positive", 1e-9, 1.0),
         ParamSpec("like", (3,), False, "",
                   "configuration of joint pair i: true = like (same sense), false = unlike (opposite sense)",
                   "boolean"),
@@ -171,6 +222,8 @@ class FingerParams:
                 elif not spec.low <= v <= spec.high:
                     out.append(f"{label} = {v} {spec.unit} is outside [{spec.low:g}, {spec.high:g}] {spec.unit}, "
                                f"the range the integrator is made for ({spec.description})")
+                elif spec.check == "integer" and v != math.floor(v):
+                    out.append(f"{label} = {v} must be a whole number ({spec.description})")
         return out
 
     def warnings(self) -> list:

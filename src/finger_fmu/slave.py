@@ -15,15 +15,9 @@ from pythonfmu.enums import Fmi2Status
 
 from .core import LIB
 from .exit_guard import install as guard_exit
-from .finger import OUTPUTS, STATE_INITIALIZED, STATE_PARAMETERS_REFUSED, FingerPair, StateError, StepError
+from .finger import INPUTS, OUTPUTS, STATE_INITIALIZED, STATE_PARAMETERS_REFUSED, FingerPair, StateError, StepError
 from .fmi_variables import Fmi2Slave, UnitReal
 from .params import PARAMETERS, FingerParams, element_names
-
-INPUTS = (
-    ("tau_A", "N.m", "torque applied by the natural finger about active joint i (+z: flexes the joint)"),
-    ("F_tip", "N", "external force on the distal end of passive link 3 (grasp load), component k, inertial frame"),
-)
-
 
 class Finger(Fmi2Slave):
     """Three-joint prosthetic finger driven by a natural finger through string-tubes."""
@@ -77,7 +71,7 @@ class Finger(Fmi2Slave):
                         getter=lambda s=side, i=i, k=k: self.params.inertia(s)[i, k]))
                     self._calculated.append(len(self.vars) - 1)
         k = 0
-        for name, unit, description in INPUTS:
+        for name, unit, description, _start in INPUTS:
             for i in range(3):
                 self.register_variable(UnitReal(
                     f"{name}[{i + 1}]", unit=unit, causality=Fmi2Causality.input,
@@ -227,7 +221,7 @@ class Finger(Fmi2Slave):
         self.params, self.model = params, model
         self.initialized, self.failed = bool(flags & STATE_INITIALIZED), bool(flags & STATE_PARAMETERS_REFUSED)
         self.start_time = start_time
-        names = [f"{name}[{i + 1}]" for name, _, _ in INPUTS for i in range(3)]
+        names = [f"{name}[{i + 1}]" for name, *_ in INPUTS for i in range(3)]
         self.bad_inputs = {n: float(v) for n, v in zip(names, model.u) if not math.isfinite(v)}
         self._set_largest_step()
         for vr, var in self.vars.items():

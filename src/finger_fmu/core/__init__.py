@@ -16,9 +16,9 @@ NB, NJ, NPAIR = 6, 6, 3
 NQ = NB * 12 + NJ
 NV = NB * 6
 NX = NQ + NV
-NQUAD = 2
-NU = 6
-N_OUT = 154
+NQUAD = 3
+NU = 12
+N_OUT = 211
 
 # finger_types.h layout of the state vector
 X_R = [12 * b for b in range(NB)]
@@ -50,6 +50,26 @@ class FpParams(ctypes.Structure):
         ("r_A", (_d * 2) * NPAIR),
         ("r_P", (_d * 2) * NPAIR),
         ("c", _d * NPAIR),
+        ("T0_S", (_d * 2) * NPAIR),
+        ("one_way", (_d * 2) * NPAIR),
+        ("mu_S", (_d * 2) * NPAIR),
+        ("wrap_S", (_d * 2) * NPAIR),
+        ("dwrap_S", (_d * 2) * NPAIR),
+        ("eps_F", _d),
+        ("v_eps", _d),
+        ("object", ctypes.c_int),
+        ("R_O", _d),
+        ("phi_O", _d),
+        ("k_c", _d),
+        ("R_c", _d),
+        ("mu_c", _d),
+        ("v_eps_c", _d),
+        ("rho", _d * NB),
+        ("stop", _d * NJ),
+        ("theta_min", _d * NJ),
+        ("theta_max", _d * NJ),
+        ("k_stop", _d * NJ),
+        ("R_stop", _d * NJ),
         ("theta0", _d * NJ),
         ("base", (_d * 3) * 2),
         ("gravity", _d * 3),

@@ -15,25 +15,43 @@
 
 #define SCALAR double
 #define FN(name) name##_r
+#define SMATH(f) f    /* the libm function of SCALAR */
+#define RE(x) (x)     /* the real part, on which the modules branch */
 #include "bondgraph/vec3.h"
 #include "bondgraph/rigid_body.h"
 #include "bondgraph/translational_coupling.h"
 #include "bondgraph/rotational_coupling.h"
+#include "bondgraph/string_element.h"
+#include "bondgraph/capstan_tube.h"
 #include "bondgraph/string_tube.h"
+#include "bondgraph/unilateral_cr.h"
+#include "bondgraph/end_stop.h"
+#include "bondgraph/contact.h"
 #include "bondgraph/finger_pair.h"
 #undef SCALAR
 #undef FN
+#undef SMATH
+#undef RE
 
 #define SCALAR double complex
 #define FN(name) name##_c
+#define SMATH(f) c##f
+#define RE(x) creal(x)
 #include "bondgraph/vec3.h"
 #include "bondgraph/rigid_body.h"
 #include "bondgraph/translational_coupling.h"
 #include "bondgraph/rotational_coupling.h"
+#include "bondgraph/string_element.h"
+#include "bondgraph/capstan_tube.h"
 #include "bondgraph/string_tube.h"
+#include "bondgraph/unilateral_cr.h"
+#include "bondgraph/end_stop.h"
+#include "bondgraph/contact.h"
 #include "bondgraph/finger_pair.h"
 #undef SCALAR
 #undef FN
+#undef SMATH
+#undef RE
 
 #ifndef EXPORT /* a binding that compiles the core into its own binary defines it empty */
 #if defined(_WIN32)
@@ -46,7 +64,7 @@
 #include "sdirk4.h"
 #include "fp_state.h"
 
-#define N_OUT 154
+#define N_OUT 211
 
 EXPORT int fp_sizes(int *out)
 {
@@ -149,11 +167,37 @@ EXPORT void fp_outputs(const fp_params *p, const fp_work *w, const double *x, co
         for (int s = 0; s < 2; s++) *o++ = aux.e_S[i][s];
     for (int i = 0; i < NPAIR; i++)
         for (int s = 0; s < 2; s++) *o++ = aux.F_S[i][s];
+    for (int i = 0; i < NPAIR; i++)
+        for (int s = 0; s < 2; s++) *o++ = aux.F_SP[i][s];
+    for (int i = 0; i < NPAIR; i++)
+        for (int s = 0; s < 2; s++) *o++ = (p->one_way[i][s] == 0.0 || aux.F_S[i][s] > 0.0) ? 1.0 : 0.0;
+    for (int i = 0; i < NPAIR; i++) /* the tauter string's tension ratio in the direction it transmits */
+    {
+        const int s = fabs(aux.F_S[i][1]) > fabs(aux.F_S[i][0]);
+        const double ratio = aux.F_S[i][s] != 0.0 ? aux.F_SP[i][s] / aux.F_S[i][s] : 1.0;
+        *o++ = ratio <= 1.0 ? ratio : 1.0 / ratio;
+    }
     for (int j = 0; j < NJ; j++)
         for (int i = 0; i < 3; i++) *o++ = aux.F_J[j][i];
     for (int j = 0; j < NJ; j++)
         for (int i = 0; i < 3; i++) *o++ = aux.T_J[j][i];
     for (int j = 0; j < NJ; j++) *o++ = aux.tau_S[j];
+    for (int j = 0; j < NJ; j++) *o++ = aux.tau_stop[j];
+    double F_O[3] = {0.0, 0.0, 0.0}, F_grip = 0.0;
+    for (int k = 0; k < 3; k++)
+        for (int i = 0; i < 3; i++) *o++ = aux.F_cn[k][i];
+    for (int k = 0; k < 3; k++)
+        for (int i = 0; i < 3; i++) *o++ = aux.F_ct[k][i];
+    for (int k = 0; k < 3; k++)
+        for (int i = 0; i < 3; i++) *o++ = aux.r_c[k][i];
+    for (int k = 0; k < 3; k++) {
+        const double f_n = sqrt(dot_r(aux.F_cn[k], aux.F_cn[k]));
+        *o++ = f_n > 0.0;
+        F_grip += f_n;
+        for (int i = 0; i < 3; i++) F_O[i] -= aux.F_cn[k][i] + aux.F_ct[k][i];
+    }
+    for (int i = 0; i < 3; i++) *o++ = F_O[i];
+    *o++ = F_grip;
     double E_kin = 0.0;
     for (int b = 0; b < NB; b++) {
         const double *v = x + X_V(b), *w = x + X_W(b), *I3 = p->inertia[b];
@@ -162,10 +206,12 @@ EXPORT void fp_outputs(const fp_params *p, const fp_work *w, const double *x, co
     }
     *o++ = aux.P_in;
     *o++ = aux.P_diss;
+    *o++ = aux.P_fric;
     *o++ = E_kin;
     *o++ = aux.E_stored;
     *o++ = quad[0];
     *o++ = quad[1];
+    *o++ = quad[2];
     *o++ = w ? (double)w->n_steps : 0.0;
     *o++ = w ? (double)w->n_reject : 0.0;
     *o++ = w ? (double)w->n_newton : 0.0;

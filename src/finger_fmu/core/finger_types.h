@@ -11,7 +11,7 @@
  *     theta (6, rad), the displacements of the 1-junctions of the string-tubes;
  *   v-part (velocity-like, NV = 36): per link v (3, inertial frame, m/s) and
  *     w (3, body frame angular velocity, rad/s).
- * Quadratures (integrated alongside, do not feed back): W_in, E_diss (J).
+ * Quadratures (integrated alongside, do not feed back): W_in, E_diss, E_fric (J).
  */
 #ifndef FINGER_TYPES_H
 #define FINGER_TYPES_H
@@ -22,8 +22,12 @@
 #define NQ (NB * 12 + NJ)
 #define NV (NB * 6)
 #define NX (NQ + NV)
-#define NQUAD 2
-#define NU 6 /* tau_A[3] (N m), F_tip[3] (N, inertial frame) */
+#define NQUAD 3
+#define NU 12 /* tau_A[3] (N m), F_tip[3] (N, inertial frame), r_O[3] (m), v_O[3] (m/s): the object's centre */
+#define U_R_O 6
+#define U_V_O 9
+
+enum { FP_NO_OBJECT = 0, FP_CYLINDER = 1, FP_SPHERE = 2, FP_PLATE = 3 }; /* fp_params.object */
 #define FP_T_MAX 1e6 /* s: the largest |time| (the integrator's smallest step is 1e-12 |t|) */
 
 #define X_R(b) ((b) * 12)          /* r of link b */
@@ -44,6 +48,22 @@ typedef struct {
     double r_A[NPAIR][2];     /* pulley radius of string s on the active joint, m */
     double r_P[NPAIR][2];     /* pulley radius of string s on the passive joint, m */
     double c[NPAIR];          /* configuration: +1 like, -1 unlike */
+    double T0_S[NPAIR][2];    /* string pretension, N */
+    double one_way[NPAIR][2]; /* 1: the string only pulls (goes slack), 0: it also pushes (the paper's) */
+    double mu_S[NPAIR][2];    /* friction coefficient of the string in its tube (capstan law) */
+    double wrap_S[NPAIR][2];  /* wrap angle of the string in its tube at theta_A0, rad */
+    double dwrap_S[NPAIR][2]; /* growth of the wrap angle with |theta_A - theta_A0|, rad/rad */
+    double eps_F;             /* width of the rounded corner of a one-way string's tension, N */
+    double v_eps;             /* slip velocity over which tube friction builds up, m/s */
+    int object;               /* the object the passive links touch: FP_NO_OBJECT, FP_CYLINDER, ... (contact.h) */
+    double R_O;               /* radius of the cylinder or sphere, m */
+    double phi_O;             /* plate normal (cos phi_O, sin phi_O, 0), rad */
+    double k_c, R_c;          /* contact stiffness N/m, damping N s/m (the fingertip pad) */
+    double mu_c, v_eps_c;     /* contact friction coefficient, regularisation speed m/s */
+    double rho[NB];           /* capsule radius of link b, m */
+    double stop[NJ];          /* 1: end stops of joint j on */
+    double theta_min[NJ], theta_max[NJ]; /* range of joint j between its stops, rad */
+    double k_stop[NJ], R_stop[NJ];       /* stop stiffness N m/rad, stop damping N m s/rad */
     double theta0[NJ];        /* joint angles at which the strings are at rest length, rad */
     double base[2][3];        /* joint point of joint 1 of the active, passive finger, m */
     double gravity[3];        /* m/s^2, inertial frame */
@@ -84,8 +104,14 @@ typedef struct {
         T tau_S[NJ];      /* string torque about the joint axis on the child, N m */  \
         T theta_dot[NJ];  /* joint rate, rad/s */                                 \
         T e_S[NPAIR][2];  /* string extension, m */                               \
-        T F_S[NPAIR][2];  /* string tension, N */                                 \
-        T P_in, P_diss;   /* input power, dissipated power, W */                  \
+        T F_S[NPAIR][2];  /* string tension at the active end, N */               \
+        T F_SP[NPAIR][2]; /* string tension at the passive end (after the tube), N */ \
+        T tau_stop[NJ];   /* end stop torque about the joint axis on the child, N m */ \
+        T F_cn[3][3];     /* normal contact force on passive link k, inertial, N */ \
+        T F_ct[3][3];     /* tangential (friction) contact force on passive link k, N */ \
+        T r_c[3][3];      /* contact point of passive link k (closest surface point), m */ \
+        T P_in, P_diss;   /* input power, dissipated power (all R elements), W */ \
+        T P_fric;         /* power dissipated by tube friction (part of P_diss), W */ \
         T E_stored;       /* energy in the C elements and gravity, J */           \
     } NAME;
 

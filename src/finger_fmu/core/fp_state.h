@@ -25,7 +25,7 @@
 
 #include "state_codec.h" /* sc_crc32, sc_put_*, sc_u32, sc_u64 */
 
-#define FP_STATE_VERSION 2u
+#define FP_STATE_VERSION 3u
 #define FP_STATE_HEADER 48
 #define FP_STATE_N_SCALARS 4
 #define FP_STATE_N_COUNTERS 7

@@ -1,7 +1,7 @@
 """C headers for the native FMUs, generated from the Python tables: the one source of truth for variables.
 
 The variable table (name, type, causality by value reference) is read from the pythonfmu modelDescription,
-which pythonfmu writes from the same tables (params.PARAMETERS, slave.INPUTS, finger.OUTPUTS,
+which pythonfmu writes from the same tables (params.PARAMETERS, finger.INPUTS, finger.OUTPUTS,
 torque_profile.CHANNEL_PARAMETERS), so the two builds cannot disagree on a value reference; what the Finger's C
 needs beyond it (checks, ranges, exact start values, messages) comes from the tables themselves.  The
 TorqueProfile model is C in both builds (profile/): its header here only maps value references.  Every layout
@@ -17,14 +17,15 @@ import xml.etree.ElementTree as ET
 import numpy as np
 
 from ..core import FP_ERRORS
-from ..finger import OUTPUTS
+from ..finger import INPUTS, OUTPUTS, U_START
 from ..params import PARAMETERS, element_names
 from ..torque_profile import CHANNEL_PARAMETERS
 
 CAUSALITY = {"parameter": "FL_PARAMETER", "calculatedParameter": "FL_CALCULATED", "input": "FL_INPUT",
              "output": "FL_OUTPUT"}
 TYPE = {"Real": "FL_REAL", "Integer": "FL_INTEGER", "Boolean": "FL_BOOLEAN", "String": "FL_STRING"}
-CHECK = {"positive": "FV_POSITIVE", "nonnegative": "FV_NONNEGATIVE", "finite": "FV_FINITE", "boolean": "FV_BOOLEAN"}
+CHECK = {"positive": "FV_POSITIVE", "nonnegative": "FV_NONNEGATIVE", "finite": "FV_FINITE", "integer": "FV_INTEGER",
+         "boolean": "FV_BOOLEAN"}
 
 
 def c_string(text: str) -> str:
@@ -98,28 +99,29 @@ def finger_header(model_description: bytes, guid: str) -> str:
     vr_calc = vr
     vr = _expect(rows, vr, calculated, "calculatedParameter", "calculated parameters")
     vr_input = vr
-    vr = _expect(rows, vr, [f"{n}[{i}]" for n in ("tau_A", "F_tip") for i in (1, 2, 3)], "input", "inputs")
+    vr = _expect(rows, vr, [f"{n}[{i}]" for n, *_ in INPUTS for i in (1, 2, 3)], "input", "inputs")
     vr_output = vr
     outputs = [n for b in OUTPUTS for n in element_names(b)]
     vr = _expect(rows, vr, outputs, "output", "outputs")
     if vr != len(rows):
         raise ValueError(f"the modelDescription has {len(rows) - vr} variables the Python tables do not know")
-    lines = [HEADER.format(sources="params.PARAMETERS, finger.OUTPUTS, slave.INPUTS, core.FP_ERRORS"),
+    lines = [HEADER.format(sources="params.PARAMETERS, finger.OUTPUTS, finger.INPUTS, core.FP_ERRORS"),
              "#ifndef FINGER_VARS_H", "#define FINGER_VARS_H", "", '#include "fmi2_layer.h" /* fl_variable */', "",
              f"#define FV_GUID {c_string(guid)}",
              f"#define FV_N_VARS {len(rows)}",
              f"#define FV_N_PAR {n_par}          /* parameters: value references 0 .. FV_N_PAR-1 */",
              f"#define FV_VR_CALCULATED {vr_calc} /* I_A[i,k], then I_P[i,k] (kg m^2), i, k = 1..3 */",
-             f"#define FV_VR_INPUT {vr_input}      /* tau_A[1..3] (N m), F_tip[1..3] (N): the core's u */",
-             f"#define FV_N_INPUT 6",
+             f"#define FV_VR_INPUT {vr_input}      /* {', '.join(n for n, *_ in INPUTS)}: the core's u */",
+             f"#define FV_N_INPUT {len(U_START)}",
+             f"static const double FV_INPUT_START[FV_N_INPUT] = {{{', '.join(c_double(v) for v in U_START)}}};",
              f"#define FV_VR_OUTPUT {vr_output}     /* in the order fp_outputs writes them */",
              f"#define FV_N_OUTPUT {len(outputs)}", "",
              "/* value reference of the first element of each parameter (row-major, 1-based names) */"]
     lines += [f"#define FV_{name} {first}" for name, first in par_first.items()]
-    lines += ["", "enum { FV_POSITIVE, FV_NONNEGATIVE, FV_FINITE, FV_BOOLEAN };", "",
+    lines += ["", "enum { FV_POSITIVE, FV_NONNEGATIVE, FV_FINITE, FV_INTEGER, FV_BOOLEAN };", "",
               "typedef struct {",
               "    const char *unit, *description;",
-              "    int check;         /* FV_*: > 0, >= 0, finite, or a Boolean (0 or 1, not checked) */",
+              "    int check;         /* FV_*: > 0, >= 0, finite, a whole number, or a Boolean (0 or 1, not checked) */",
               "    double low, high;  /* the range the integrator is made for (not for Booleans) */",
               "    double start;",
               "} fv_parameter;", "",

@@ -5,7 +5,8 @@
  * (active joints) and to the string-tubes of its pair.  Joint torques tau act
  * about the parent's joint axis: U^T e_z tau on the child, -e_z tau on the
  * parent (body frames).  The tip force F_tip acts at the distal joint point
- * of link 3P.  Summed efforts drive the rigid bodies.
+ * of link 3P; the passive links touch the object (contact.h), if there is one.  Summed efforts drive
+ * the rigid bodies.
  */
 DECLARE_AUX(SCALAR, FN(aux))
 
@@ -59,18 +60,30 @@ static void FN(finger_rhs)(const fp_params *p, const SCALAR *x, const double *u,
         }
     }
 
+    SCALAR P_fric = 0.0;
     for (int i = 0; i < NPAIR; i++) {
-        SCALAR Pd, V;
+        SCALAR Pd, Pf, V;
         FN(string_tube)(p, i, x[X_THETA(i)], x[X_THETA(NPAIR + i)], aux->theta_dot[i],
-                        aux->theta_dot[NPAIR + i], aux->e_S[i], aux->F_S[i], &aux->tau_S[i],
-                        &aux->tau_S[NPAIR + i], &Pd, &V);
+                        aux->theta_dot[NPAIR + i], aux->e_S[i], aux->F_S[i], aux->F_SP[i], &aux->tau_S[i],
+                        &aux->tau_S[NPAIR + i], &Pd, &Pf, &V);
+        P_diss += Pd;
+        P_fric += Pf;
+        E_stored += V;
+    }
+
+    for (int j = 0; j < NJ; j++) {
+        aux->tau_stop[j] = 0.0;
+        if (p->stop[j] == 0.0) continue;
+        SCALAR Pd, V;
+        FN(end_stop)(p->theta_min[j], p->theta_max[j], p->k_stop[j], p->R_stop[j], x[X_THETA(j)], aux->theta_dot[j],
+                     &aux->tau_stop[j], &V, &Pd);
         P_diss += Pd;
         E_stored += V;
     }
 
     for (int j = 0; j < NJ; j++) {
         int c = j, par = (j % 3 == 0) ? -1 : j - 1;
-        SCALAR tau = aux->tau_S[j];
+        SCALAR tau = p->stop[j] != 0.0 ? aux->tau_S[j] + aux->tau_stop[j] : aux->tau_S[j];
         if (j < NPAIR) {
             tau += u[j];
             P_in += u[j] * aux->theta_dot[j];
@@ -95,6 +108,19 @@ static void FN(finger_rhs)(const fp_params *p, const SCALAR *x, const double *u,
         }
     }
 
+    for (int k = 0; k < 3; k++) /* contact of the passive links with the object */
+        for (int i = 0; i < 3; i++) aux->F_cn[k][i] = 0.0, aux->F_ct[k][i] = 0.0, aux->r_c[k][i] = 0.0;
+    if (p->object != FP_NO_OBJECT)
+        for (int k = 0; k < 3; k++) {
+            const int b = NPAIR + k;
+            SCALAR V = 0.0, Pd = 0.0, Pi = 0.0;
+            FN(contact)(p, b, x, u + U_R_O, u + U_V_O, F[b], T[b], aux->F_cn[k], aux->F_ct[k], aux->r_c[k], &V, &Pd,
+                        &Pi);
+            E_stored += V;
+            P_diss += Pd;
+            P_in += Pi;
+        }
+
     for (int b = 0; b < NB; b++) {
         FN(rigid_body)(x + X_ROT(b), x + X_V(b), x + X_W(b), p->mass[b], p->inertia[b], p->gravity,
                        F[b], T[b], xd + X_R(b), xd + X_ROT(b), xd + X_V(b), xd + X_W(b));
@@ -103,7 +129,9 @@ static void FN(finger_rhs)(const fp_params *p, const SCALAR *x, const double *u,
     for (int j = 0; j < NJ; j++) xd[X_THETA(j)] = aux->theta_dot[j];
     aux->P_in = P_in;
     aux->P_diss = P_diss;
+    aux->P_fric = P_fric;
     aux->E_stored = E_stored;
     quad_dot[0] = P_in;
     quad_dot[1] = P_diss;
+    quad_dot[2] = P_fric;
 }

@@ -3,7 +3,8 @@
  *   parameters (value references 0 .. FV_N_PAR-1, finger_vars.h): fixed, checked at
  *     fmi2ExitInitializationMode with the rules and words of params.FingerParams.problems();
  *   I_A, I_P: the cuboid inertias of Table 1 from the current parameters (kg m^2, body axes);
- *   tau_A[1..3] (N m about the active joints), F_tip[1..3] (N, inertial frame): inputs; a non-finite one
+ *   tau_A[1..3] (N m about the active joints), F_tip[1..3] (N, inertial frame), r_O[1..3] (m), v_O[1..3]
+ *     (m/s), the object's centre and velocity: inputs (start values finger.INPUTS); a non-finite one
  *     is kept and refuses the next fmi2DoStep; with fmi2SetRealInputDerivatives (order 1) the inputs are
  *     u + du (tau - t) over the next step, and u + du h after it;
  *   outputs: fp_outputs, recomputed when an input or (before initialization) a parameter changed.
@@ -65,11 +66,17 @@ static void fn_make_params(const double *par, fp_params *p)
             p->K_t[b] = par[(A ? FV_K_t_A : FV_K_t_P) + i];
             p->R_t[b] = par[(A ? FV_R_t_A : FV_R_t_P) + i];
             fn_inertia(par, side, i, p->inertia[b]);
+            p->rho[b] = 0.5 * fmin(par[(A ? FV_t_y_A : FV_t_y_P) + i], par[(A ? FV_t_z_A : FV_t_z_P) + i]);
             for (int k = 0; k < 2; k++) {
                 p->k_r[b][k] = par[(A ? FV_k_r_A : FV_k_r_P) + 2 * i + k];
                 p->R_r[b][k] = par[(A ? FV_R_r_A : FV_R_r_P) + 2 * i + k];
             }
             p->theta0[b] = par[(A ? FV_theta0_A : FV_theta0_P) + i];
+            p->stop[b] = par[(A ? FV_stop_A : FV_stop_P) + i] != 0.0 || par[FV_anatomical_limits] != 0.0;
+            p->theta_min[b] = par[(A ? FV_theta_min_A : FV_theta_min_P) + i];
+            p->theta_max[b] = par[(A ? FV_theta_max_A : FV_theta_max_P) + i];
+            p->k_stop[b] = par[(A ? FV_k_stop_A : FV_k_stop_P) + i];
+            p->R_stop[b] = par[(A ? FV_R_stop_A : FV_R_stop_P) + i];
             p->base[side][i] = par[(A ? FV_r_base_A : FV_r_base_P) + i];
         }
     }
@@ -79,9 +86,18 @@ static void fn_make_params(const double *par, fp_params *p)
             p->R_S[i][s] = par[FV_R_S + 2 * i + s];
             p->r_A[i][s] = par[FV_r_pulley_A + 2 * i + s];
             p->r_P[i][s] = par[FV_r_pulley_P + 2 * i + s];
+            p->T0_S[i][s] = par[FV_T0_S + 2 * i + s];
+            p->one_way[i][s] = par[FV_one_way + 2 * i + s] != 0.0;
+            p->mu_S[i][s] = par[FV_mu_S + 2 * i + s];
+            p->wrap_S[i][s] = par[FV_wrap_S + 2 * i + s];
+            p->dwrap_S[i][s] = par[FV_dwrap_S + 2 * i + s];
         }
         p->c[i] = par[FV_like + i] != 0.0 ? 1.0 : -1.0;
     }
+    p->eps_F = par[FV_eps_F_S], p->v_eps = par[FV_v_eps_S];
+    p->object = (int)par[FV_object];
+    p->R_O = par[FV_R_O], p->phi_O = par[FV_phi_O];
+    p->k_c = par[FV_k_c], p->R_c = par[FV_R_c], p->mu_c = par[FV_mu_c], p->v_eps_c = par[FV_v_eps_c];
     for (int k = 0; k < 3; k++) p->gravity[k] = par[FV_g + k];
     p->rtol = par[FV_rtol], p->atol = par[FV_atol], p->h_max = par[FV_h_max];
 }
@@ -103,6 +119,8 @@ static int fn_problem(unsigned vr, double v, char *msg, size_t size)
     else if (!(s->low <= v && v <= s->high))
         snprintf(msg, size, "%s = %s %s is outside [%s, %s] %s, the range the integrator is made for (%s)", name, a,
                  s->unit, fl_fmt_g(s->low, 6, lo), fl_fmt_g(s->high, 6, hi), s->unit, s->description);
+    else if (s->check == FV_INTEGER && v != floor(v))
+        snprintf(msg, size, "%s = %s must be a whole number (%s)", name, a, s->description);
     else
         return 0;
     return 1;
@@ -183,6 +201,7 @@ static void *fn_create(fl_instance *fi)
         return NULL;
     }
     for (unsigned vr = 0; vr < FV_N_PAR; vr++) m->par[vr] = FV_PARAMETERS[vr].start;
+    memcpy(m->u, FV_INPUT_START, sizeof m->u);
     fn_restart(m);
     fn_update_outputs(m);
     return m;
