@@ -49,6 +49,8 @@ def test_command_line_mistakes_are_one_line_with_exit_code_2(pythonfmu_fmus, tmp
         ([sys.executable, EXAMPLES / "paper_scenario.py", "--fmus", tmp_path / "nowhere"], ["no such folder"]),
         ([sys.executable, EXAMPLES / "paper_scenario.py", "--step", "0"], ["--step 0"]),
         ([sys.executable, EXAMPLES / "ssp_engines.py", "--ssp", tmp_path / "missing.ssp"], ["missing.ssp: no such file"]),
+        ([sys.executable, EXAMPLES / "ssp_engines.py", "--ssp", pythonfmu_fmus["FingerPaper"], "--step", "0.003"],
+         ["--step 0.003 does not divide --stop 5"]),
     ]
     for args, words in cases:
         one_line_error(run(args, tmp_path), 2, *words)

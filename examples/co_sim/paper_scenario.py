@@ -10,6 +10,7 @@ torques, joint reactions and the power bookkeeping as PNG, and the animation
 (finger.wrl, finger.x3d, finger.html with X3DOM, finger.gif; `npm ci --prefix
 viewer` first, for the HTML viewer).
 """
+import sys
 from pathlib import Path
 
 from finger_fmu.errors import Parser, RunError, UsageError, existing, one_line, step_size, warn_coarse
@@ -51,6 +52,7 @@ def main(argv=None):
     if not a.no_figures:
         from finger_fmu import animation, plots
 
+        print(f"writing the figures and the animation into {a.out} ...", file=sys.stderr, flush=True)
         figures = plots.plot_all(result, a.out)
         animations = animation.export_all(result, a.out)
     th = [result[f"theta_{s}[1]"][-1] for s in "AP"]

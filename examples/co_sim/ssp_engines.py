@@ -34,6 +34,11 @@ def main(argv=None):
     ap.add_argument("--stop", type=float, default=5.0)
     a = ap.parse_args(argv)
     existing(a.ssp)
+    if not a.stop > 0:
+        raise UsageError(f"--stop {a.stop:g}: the stop time must be > 0 s")
+    if cosim.whole_steps(a.stop, a.step) is None:  # libcosim and Ecos step at one fixed size to the end
+        raise UsageError(f"--step {a.step:g} does not divide --stop {a.stop:g}: the SSP engines take fixed steps "
+                         "only; choose a step that divides the stop time (e.g. 1e-3)")
     with tempfile.TemporaryDirectory(prefix="finger_fmu_ssp_") as tmp:
         # the master co-simulates the FMUs the SSP carries (resources/), wherever the SSP lies
         try:

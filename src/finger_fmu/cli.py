@@ -2,9 +2,10 @@
 (a thin command line; the work is in the modules it imports when a command needs them).  A mistake is one line on
 stderr and exit code 2, a failed run exit code 1 (errors.py; docs/cli.md)."""
 import argparse
+import sys
 from pathlib import Path
 
-from .errors import Parser, UsageError, existing, one_line, step_size
+from .errors import Parser, RunError, UsageError, existing, one_line, step_size
 
 
 @one_line("finger-fmu")
@@ -65,7 +66,13 @@ def main(argv=None):
     elif a.command == "build":
         from .build import build_all
 
-        for path in build_all(a.dest, a.model_description):
+        print(f"building Finger.fmu and TorqueProfile.fmu, pythonfmu and native C, into {a.dest} (about 10 s) ...",
+              file=sys.stderr, flush=True)
+        try:
+            paths = build_all(a.dest, a.model_description)
+        except RuntimeError as e:  # no C compiler, no fmpy for the FMI headers, a compiler error
+            raise RunError(str(e)) from None
+        for path in paths:
             print(path)
     elif a.command == "simulate":
         from .simulate import main as simulate

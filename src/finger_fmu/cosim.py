@@ -314,12 +314,18 @@ def communication_points(start_time: float, stop_time: float, step_size: float) 
         raise ValueError(f"the communication step {step_size} s must be a finite number > 0")
     if not stop_time > start_time:
         raise ValueError(f"the stop time {stop_time} s must come after the start time {start_time} s")
-    steps = (stop_time - start_time) / step_size
-    n = int(round(steps))
-    if abs(steps - n) > 1e-9 * max(1.0, steps):
-        n = int(np.ceil(steps))
+    n = whole_steps(stop_time - start_time, step_size)
+    if n is None:
+        n = int(np.ceil((stop_time - start_time) / step_size))
         return np.append(start_time + np.arange(n) * step_size, stop_time)
     return start_time + np.arange(n + 1) * step_size
+
+
+def whole_steps(duration: float, step_size: float) -> int | None:
+    """The number of steps of step_size in duration when they fill it (to 1e-9 of a step), else None."""
+    steps = duration / step_size
+    n = int(round(steps))
+    return n if abs(steps - n) <= 1e-9 * max(1.0, steps) else None
 
 
 def run(fmus: dict, connections=PAPER_CONNECTIONS, stop_time=5.0, step_size=1e-3, start_values=None,
