@@ -226,9 +226,10 @@ sin(&pi; t)</code></td></tr>
 Denavit-Hartenberg angles relative to the previous link (joint 1 to the base x axis), positive about +z, continuous.
 114 states (per link position, orientation, velocity, angular velocity; the six joint angles), integrated by an
 implicit integrator with error control inside each communication step (parameters <code>rtol</code>,
-<code>atol</code>, <code>h_max</code>). Not modelled: contact between the links or with objects, slack strings
-(the strings are linear and also push, a pretensioned pair), friction in the tubes, gravity by default
-(<code>g = 0</code>).</p>
+<code>atol</code>, <code>h_max</code>). Optional and off by default: string pretension, one-way (slack) strings
+and capstan friction in the tubes, joint end stops, contact of the passive links with one object (a cylinder, a
+sphere or a plate), gravity (<code>g = 0</code>). Not modelled: contact between the links, friction about the
+joint axes, rigid joints (the joints are the compliant couplings above).</p>
 <p>The inputs are held over each communication step (zero-order hold); the native build also accepts first
 derivatives (<code>fmi2SetRealInputDerivatives</code>). The communication step is free; 1 ms is the default
 experiment's and the one the paper's figures use.</p>
