@@ -41,11 +41,13 @@ def test_every_fmu_carries_icon_documentation_licenses_and_reference(fmus, name)
         assert cs.get("needsExecutionTool") == "true"
         assert "pythonfmu.txt" in entry and b"MIT License" in read(fmu, "documentation/licenses/pythonfmu.txt")
         needs = read(fmu, "documentation/externalDependencies.html").decode()
-        assert "numpy" in needs and "host-env" in needs
+        assert "numpy" in needs and "host-env" in needs and "runtime licence" in needs
     else:
         assert cs.get("needsExecutionTool") == "false"
         assert "documentation/externalDependencies.html" not in names
         assert "fmi2Functions.h" in entry  # the FMI headers in sources/ keep their BSD text
+        page = read(fmu, "documentation/index.html").decode()  # the compilers and flags of the binaries
+        assert f"<code>binaries/linux64/{name}.so</code>: <code>gcc " in page and "-ffp-contract=off" in page
 
 
 @pytest.mark.parametrize("name", NAMES)

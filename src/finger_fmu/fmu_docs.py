@@ -258,8 +258,10 @@ STYLE = ("body{font-family:sans-serif;max-width:60em;margin:1em auto;padding:0 1
          "vertical-align:top;font-size:90%}th{background:#eee;text-align:left}code{font-size:95%}")
 
 
-def index_html(name: str, build: str, model_description: bytes, plotted: bool, reference: str | None) -> bytes:
-    """documentation/index.html of FMU name of build ("pythonfmu" or "native")."""
+def index_html(name: str, build: str, model_description: bytes, plotted: bool, reference: str | None,
+               compiled: dict | None = None) -> bytes:
+    """documentation/index.html of FMU name of build ("pythonfmu" or "native"); compiled: {platform: compiler
+    and flags} of the native binaries (the implementers' guide asks a binary FMU to document them)."""
     root = ET.fromstring(model_description)
     variables = _variables(model_description)
     experiment = root.find("DefaultExperiment")
@@ -278,6 +280,11 @@ def index_html(name: str, build: str, model_description: bytes, plotted: bool, r
                       "<code>sources/</code> (C99, libm only) to compile for any other. A refused parameter makes "
                       "<code>fmi2ExitInitializationMode</code> return fmi2Error, with its message logged also while "
                       "debug logging is off.</p>")
+        if compiled:
+            build_text += ("<p>How the binaries were compiled (the same flags build <code>sources/</code> for another "
+                           "platform; <code>-ffp-contract=off</code> keeps every build's results the same bits):</p>"
+                           "<ul>" + "".join(f"<li><code>binaries/{html.escape(p)}</code>: <code>{html.escape(c)}</code>"
+                                            "</li>" for p, c in sorted(compiled.items())) + "</ul>")
     start, stop, step = (experiment.get(k) for k in ("startTime", "stopTime", "stepSize"))
     if reference is None:
         result = "<p>fmpy was not installed when this FMU was built: there is no reference result.</p>"
@@ -331,6 +338,8 @@ project's package (vendored under a name unique to this FMU), pythonfmu's slave 
 with its sources).</li>
 <li><b>Python 3 with numpy</b> (numpy &ge; 1.22; built with Python {sys.version_info.major}.{sys.version_info.minor}).
 pythonfmu itself need not be installed: it travels inside the FMU.</li>
+<li>No licence: nothing of it needs a runtime licence (its parts are under the MIT License, see
+<a href="licenses/license.txt">licenses/</a>).</li>
 <li><b>A Python host</b> (fmpy, the project's co-simulation master, Dask sweeps) already has the interpreter: the FMU
 runs in it. <b>A C or C++ host</b> (OMSimulator, libcosim, the FMU compliance checker) must make libpython loadable
 and tell the embedded interpreter where its packages are: run it in the environment <code>finger-fmu
@@ -367,9 +376,9 @@ def licenses(build: str) -> dict:
     return files
 
 
-def members(name: str, build: str, fmu: Path) -> dict:
+def members(name: str, build: str, fmu: Path, compiled: dict | None = None) -> dict:
     """{archive name: bytes} of everything above for the built FMU at fmu (its modelDescription is read from it,
-    its default experiment run on it)."""
+    its default experiment run on it); compiled: see index_html."""
     with zipfile.ZipFile(fmu) as z:
         model_description = z.read("modelDescription.xml")
     files = {"model.png": icon_png(name), **licenses(build)}
@@ -385,7 +394,8 @@ def members(name: str, build: str, fmu: Path) -> dict:
         plot = result_svg(name, result)
         if plot is not None:
             files["documentation/result.svg"] = plot
-    files["documentation/index.html"] = index_html(name, build, model_description, plot is not None, reference)
+    files["documentation/index.html"] = index_html(name, build, model_description, plot is not None, reference,
+                                                   compiled)
     if build == "pythonfmu":
         files["documentation/externalDependencies.html"] = external_dependencies_html(name)
     return files

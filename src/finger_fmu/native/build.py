@@ -48,6 +48,12 @@ class Toolchain:
     def available(self) -> bool:
         return shutil.which(self.cc) is not None
 
+    def describe(self, model) -> str:
+        """The compiler, its version and the command line of compile_binary (for the FMU's documentation)."""
+        r = subprocess.run([self.cc, "-dumpfullversion", "-dumpversion"], capture_output=True, text=True)
+        version = r.stdout.strip() or "version unknown"
+        return f"{self.cc} {version}: {' '.join([*CFLAGS, '-shared', *self.flags, *model.sources, '-lm'])}"
+
 
 LINUX64 = Toolchain("linux64", "gcc", "so", ("-fPIC", "-Wl,--no-undefined"))
 WIN64 = Toolchain("win64", "x86_64-w64-mingw32-gcc", "dll", ("-static-libgcc",))
@@ -183,7 +189,8 @@ def build_model(model: NativeModel, pythonfmu_xml: bytes, dest: Path, descriptio
         _zip(fmu, members)
         from .. import fmu_docs
 
-        _zip(fmu, {**members, **fmu_docs.members(model.name, "native", fmu)})  # run on the FMU just written
+        compiled = {f"{t.platform}/{model.name}.{t.ext}": t.describe(model) for t in usable}
+        _zip(fmu, {**members, **fmu_docs.members(model.name, "native", fmu, compiled)})  # run on the FMU just written
     if description_dir is not None:
         description_dir.mkdir(parents=True, exist_ok=True)
         (description_dir / f"{model.name}.xml").write_bytes(xml)
