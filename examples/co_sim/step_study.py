@@ -12,13 +12,14 @@ integrator runs at --atol (default 1e-10, a hundredth of the FMU's default) so t
 the coupling error is what is measured.  Prints the maximum joint-angle deviation, the observed order and
 the wall time per mode and step, and plots them.
 """
-import argparse
 import time
 from pathlib import Path
 
 import numpy as np
 
 from finger_fmu import cosim
+from finger_fmu.errors import Parser, existing, one_line
+from finger_fmu.progress import Progress
 
 STEPS = (2e-2, 1e-2, 5e-3, 2e-3, 1e-3)
 REFERENCE_STEP = 1e-4
@@ -32,18 +33,21 @@ def deviation(res, ref) -> float:
     return max(np.abs(res[n] - ref[n][idx]).max() for n in ANGLES)
 
 
+@one_line("step_study.py")
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = Parser(description=__doc__.splitlines()[0])
     ap.add_argument("--fmus", type=Path, default=Path("build/native"))
     ap.add_argument("--out", type=Path, default=Path("results/step_study"))
     ap.add_argument("--stop", type=float, default=5.0)
     ap.add_argument("--atol", type=float, default=1e-10, help="the finger's integrator tolerance (default 1e-10)")
     a = ap.parse_args(argv)
-    fmus = {name: a.fmus / f"{name}.fmu" for name in ("TorqueProfile", "Finger")}
+    fmus = {name: existing(existing(a.fmus, "folder") / f"{name}.fmu") for name in ("TorqueProfile", "Finger")}
     start = {"Finger": {"atol": a.atol}}
     errors = {mode: {} for mode in MODES}
     with cosim.Session(fmus) as session:
-        ref = session.run(a.stop, REFERENCE_STEP, start, derivatives=True)
+        bar = Progress(f"reference run at {REFERENCE_STEP:g} s", a.stop, " s")
+        ref = session.run(a.stop, REFERENCE_STEP, start, derivatives=True, progress=bar)
+        bar.done()
         print(f"{'mode':>24} {'step (s)':>9} {'max |theta - theta_ref| (rad)':>30} {'order':>6} {'wall (s)':>9}")
         for mode, derivatives in MODES.items():
             for h in STEPS:
@@ -78,4 +82,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    main()
+    raise SystemExit(main())
