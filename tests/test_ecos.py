@@ -86,7 +86,7 @@ def test_the_ecos_command_runs_the_ssp_with_no_python_in_its_process(native_fmus
     env = {k: v for k, v in os.environ.items() if not k.startswith("PYTHON") and k != "LD_PRELOAD"}
     env["TMPDIR"] = str(tmp_path)  # where it unpacks the SSP (and leaves it)
     cmd = [str(exe), "simulate", "--path", str(native_fmus["FingerPaper"]), "--stepSize", repr(H), "--stopTime",
-           repr(T), "--parameterSet", "Finger_paper", "--rtf", "20", "-l", "warn"]
+           repr(T), "--parameterSet", "Finger_bindings", "--rtf", "20", "-l", "warn"]
     log = tmp_path / "ecos.log"
     with open(log, "w") as f:
         proc = subprocess.Popen(cmd, cwd=tmp_path, env=env, stdin=subprocess.DEVNULL, stdout=f, stderr=f)

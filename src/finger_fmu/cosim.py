@@ -25,8 +25,7 @@ from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFr
                        fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2Integer, fmi2Real, fmi2True,
                        fmi2ValueReference)
 
-# the paper scenario: TorqueProfile.tau[i] drives Finger.tau_A[i]
-PAPER_CONNECTIONS = tuple(("TorqueProfile", f"tau[{i}]", "Finger", f"tau_A[{i}]") for i in (1, 2, 3))
+from .scenarios import PAPER
 STATUS = ("ok", "warning", "discard", "error", "fatal", "pending")  # fmi2Status by value
 
 
@@ -174,7 +173,7 @@ class Session:
     message) the FMUs logged during the last run.  A context manager: leaving it frees the instances.
     """
 
-    def __init__(self, fmus: dict, connections=PAPER_CONNECTIONS, record: str = "Finger"):
+    def __init__(self, fmus: dict, connections=PAPER.connections, record: str = "Finger"):
         self.log = []
         self.instances = {}
         self.connections, self.record = tuple(connections), record
@@ -328,7 +327,7 @@ def whole_steps(duration: float, step_size: float) -> int | None:
     return n if abs(steps - n) <= 1e-9 * max(1.0, steps) else None
 
 
-def run(fmus: dict, connections=PAPER_CONNECTIONS, stop_time=5.0, step_size=1e-3, start_values=None,
+def run(fmus: dict, connections=PAPER.connections, stop_time=5.0, step_size=1e-3, start_values=None,
         record: str = "Finger", start_time=0.0, derivatives: bool = True, progress=None) -> np.ndarray:
     """Co-simulate once; returns a structured array: time, then the inputs and outputs of FMU `record`.
 

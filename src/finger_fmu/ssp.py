@@ -1,11 +1,10 @@
-"""The paper scenario as an SSP 1.0 package (System Structure and Parameterization).
+"""A scenario (scenarios.py) as an SSP 1.0 package (System Structure and Parameterization).
 
-FingerPaper.ssp holds both FMUs, their connections TorqueProfile.tau[i] ->
-Finger.tau_A[i], every output of the finger as a connector (so that an SSP
-engine records it), the paper's parameter values bound to each component
-(inline ssv:ParameterSet) and the default experiment (0-5 s).  It runs in
-fmpy's SSP support (simulate_fmpy), in libcosim (simulate_libcosim) and in
-Ecos (simulate_ecos).
+FingerPaper.ssp holds both FMUs of the paper scenario, their connections TorqueProfile.tau[i] ->
+Finger.tau_A[i], every output as a connector (so that an SSP engine records it), the parameter values
+bound to each component (inline ssv:ParameterSet) and the default experiment (0-5 s); FingerGrasp.ssp
+adds Object.fmu, with the force and pose connections of a grasp.  They run in fmpy's SSP support
+(simulate_fmpy), in libcosim (simulate_libcosim) and in Ecos (simulate_ecos).
 """
 from __future__ import annotations
 
@@ -15,13 +14,14 @@ from pathlib import Path
 
 import numpy as np
 
+from .scenarios import PAPER, Scenario
+
 SSD = "http://ssp-standard.org/SSP1/SystemStructureDescription"
 SSC = "http://ssp-standard.org/SSP1/SystemStructureCommon"
 SSV = "http://ssp-standard.org/SSP1/SystemStructureParameterValues"
 for prefix, uri in (("ssd", SSD), ("ssc", SSC), ("ssv", SSV)):
     ET.register_namespace(prefix, uri)
 
-CONNECTIONS = tuple(("TorqueProfile", f"tau[{i}]", "Finger", f"tau_A[{i}]") for i in (1, 2, 3))
 TYPES = {"Real": "Real", "Integer": "Integer", "Boolean": "Boolean", "String": "String"}
 
 
@@ -38,12 +38,12 @@ def _variables(fmu: Path):
         yield sv.get("name"), typ.tag, sv.get("causality", "local"), typ.get("start"), typ.get("unit")
 
 
-def _component(system_elements, name: str, fmu: Path, overrides: dict):
+def _component(system_elements, name: str, fmu: Path, overrides: dict, connections: tuple):
     comp = ET.SubElement(system_elements, _q(SSD, "Component"), name=name, type="application/x-fmu-sharedlibrary",
                          source=f"resources/{fmu.name}")
     connectors = ET.SubElement(comp, _q(SSD, "Connectors"))
     params = []
-    connected = {vb for _a, _va, b, vb in CONNECTIONS if b == name}
+    connected = {vb for _a, _va, b, vb in connections if b == name}
     for vname, typ, causality, start, unit in _variables(fmu):
         # only connected inputs: fmpy 0.3's SSP reader wires an unconnected input to the source of the
         # connection it looked at last (F_tip would follow tau[3]); unconnected inputs keep their start value
@@ -57,7 +57,7 @@ def _component(system_elements, name: str, fmu: Path, overrides: dict):
     bindings = ET.SubElement(comp, _q(SSD, "ParameterBindings"))
     binding = ET.SubElement(bindings, _q(SSD, "ParameterBinding"))
     values = ET.SubElement(binding, _q(SSD, "ParameterValues"))
-    pset = ET.SubElement(values, _q(SSV, "ParameterSet"), version="1.0", name=f"{name}_paper")
+    pset = ET.SubElement(values, _q(SSV, "ParameterSet"), version="1.0", name=f"{name}_bindings")
     plist = ET.SubElement(pset, _q(SSV, "Parameters"))
     unknown = set(overrides) - {p[0] for p in params}
     if unknown:
@@ -73,34 +73,33 @@ def _component(system_elements, name: str, fmu: Path, overrides: dict):
     return comp
 
 
-def system_structure(fmus: dict, parameters: dict | None = None) -> bytes:
-    """SystemStructure.ssd for {'TorqueProfile': path, 'Finger': path}.
+def system_structure(fmus: dict, parameters: dict | None = None, scenario: Scenario = PAPER) -> bytes:
+    """SystemStructure.ssd of the scenario over {component: FMU path}.
 
-    parameters: {component: {parameter: value}} to bind instead of the FMU's start values.
+    parameters: {component: {parameter: value}} to bind over the scenario's own and the FMUs' start values.
     """
-    parameters = parameters or {}
-    root = ET.Element(_q(SSD, "SystemStructureDescription"), version="1.0", name="FingerPaper")
-    system = ET.SubElement(root, _q(SSD, "System"), name="FingerPaper",
-                           description="The paper scenario: TorqueProfile (eqs 7-9) drives the finger pair")
+    root = ET.Element(_q(SSD, "SystemStructureDescription"), version="1.0", name=scenario.name)
+    system = ET.SubElement(root, _q(SSD, "System"), name=scenario.name, description=scenario.description)
     elements = ET.SubElement(system, _q(SSD, "Elements"))
-    for name in ("TorqueProfile", "Finger"):
-        _component(elements, name, Path(fmus[name]), parameters.get(name, {}))
+    for name in scenario.components:
+        bound = {**scenario.parameters.get(name, {}), **(parameters or {}).get(name, {})}
+        _component(elements, name, Path(fmus[name]), bound, scenario.connections)
     connections = ET.SubElement(system, _q(SSD, "Connections"))
-    for a, va, b, vb in CONNECTIONS:
+    for a, va, b, vb in scenario.connections:
         ET.SubElement(connections, _q(SSD, "Connection"), startElement=a, startConnector=va, endElement=b,
                       endConnector=vb)
-    ET.SubElement(root, _q(SSD, "DefaultExperiment"), startTime="0.0", stopTime="5.0")
+    ET.SubElement(root, _q(SSD, "DefaultExperiment"), startTime="0.0", stopTime=repr(float(scenario.stop_time)))
     ET.indent(root)
     return b'<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="utf-8", xml_declaration=False)
 
 
-def build_ssp(fmus: dict, path: Path, parameters: dict | None = None) -> Path:
-    """Write the .ssp archive (SystemStructure.ssd and resources/*.fmu)."""
+def build_ssp(fmus: dict, path: Path, parameters: dict | None = None, scenario: Scenario = PAPER) -> Path:
+    """Write the .ssp archive (SystemStructure.ssd and resources/*.fmu) of the scenario's components."""
     path = Path(path)
     with zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as z:
-        z.writestr("SystemStructure.ssd", system_structure(fmus, parameters))
-        for fmu in fmus.values():
-            z.write(fmu, f"resources/{Path(fmu).name}")
+        z.writestr("SystemStructure.ssd", system_structure(fmus, parameters, scenario))
+        for name in scenario.components:
+            z.write(fmus[name], f"resources/{Path(fmus[name]).name}")
     return path
 
 

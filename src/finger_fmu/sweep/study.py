@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..cosim import PAPER_CONNECTIONS
+from ..scenarios import PAPER
 
 INSTANCES = ("TorqueProfile", "Finger")  # the paper scenario: TorqueProfile.tau[i] -> Finger.tau_A[i]
 RECORD = "Finger"
@@ -258,7 +258,7 @@ def _lookup(name: str, variables: dict) -> dict:
 def _elements(name: str, variables: dict) -> dict:
     """_lookup of a name that may be set: parameters and unconnected inputs."""
     found = _lookup(name, variables)
-    connected = {(b, vb) for _, _, b, vb in PAPER_CONNECTIONS}
+    connected = {(b, vb) for _, _, b, vb in PAPER.connections}
     for inst, n in found:
         v = variables[inst][n]
         if v.causality not in SETTABLE or v.variability == "constant" or (inst, n) in connected:
