@@ -83,18 +83,21 @@ def test_a_missing_optional_package_is_named_with_its_extra(pythonfmu_fmus, tmp_
     assert "largest deviation from the master, fmpy SSP support" in proc.stdout
 
 
-def test_a_refused_parameter_is_visible_through_plain_fmpy_simulate(fmus, tmp_path):
+@pytest.mark.parametrize("name, start, message", [
+    ("Finger", ("M_A[1]", "-1"), "invalid parameter: M_A[1] = -1.0 kg must be > 0"),
+    ("TorqueProfile", ("kind[1]", "9"), "invalid parameter: channel 1: kind = 9 is not one of 1 (sine)")])
+def test_a_refused_parameter_is_visible_through_plain_fmpy_simulate(fmus, tmp_path, name, start, message):
     """`fmpy simulate` without --debug-logging: the message reaches the user in both builds; the native build
     also fails the run (fmi2Error from fmi2ExitInitializationMode), pythonfmu 0.7.0 cannot return fmi2Error:
     its run ends early (fmi2Discard) with exit code 0 (docs/cli.md)."""
-    proc = run([BIN / "fmpy", "simulate", fmus["Finger"], "--start-values", "M_A[1]", "-1", "--output-file",
+    proc = run([BIN / "fmpy", "simulate", fmus[name], "--start-values", *start, "--output-file",
                 tmp_path / "out.csv"], tmp_path)
     shown = proc.stdout + proc.stderr
-    assert "invalid parameter: M_A[1] = -1.0 kg must be > 0" in shown, shown
+    assert message in shown, shown
     if fmus["build"] == "native":
         assert proc.returncode != 0 and "fmi2ExitInitializationMode failed with status 3 (error)" in shown
     else:
-        assert proc.returncode == 0 and "Finger [error]" in proc.stderr
+        assert proc.returncode == 0 and f"{name} [error] {message}" in proc.stderr
 
 
 def test_finger_fmu_simulate_fails_a_refused_run_and_records_every_step(fmus, tmp_path):
