@@ -17,6 +17,10 @@ METRICS = tuple(
        ("F_J_peak", "N", "largest joint reaction |F_J| over time and all six joints"),
        ("W_in_end", "J", "work put in by the torques at the end"),
        ("E_diss_end", "J", "energy dissipated at the end")]
+    + [(f"eta_tube[{i}]", "1", "work efficiency of the string-tubes of joint pair i: the work that leaves them over "
+                               "the work that enters them (tube_efficiency; NaN if they carried none)") for i in JOINTS]
+    + [(f"rom_P[{i}]", "rad", "range of motion of passive joint i: largest minus smallest angle") for i in JOINTS]
+    + [(f"slack_S[{i}]", "1", "fraction of the run during which a string of joint pair i is slack") for i in JOINTS]
 )
 
 
@@ -37,4 +41,58 @@ def metrics(result: np.ndarray) -> dict:
     out["F_J_peak"] = max(out["F_J_A_peak"], out["F_J_P_peak"])
     out["W_in_end"] = float(result["W_in"][-1])
     out["E_diss_end"] = float(result["E_diss"][-1])
+    out.update(string_tube_metrics(result))
+    return out
+
+
+# -- the real string-tubes (docs/string_tubes.md): efficiency, range of motion, slack -------------------------
+
+def _weights(time) -> np.ndarray:
+    """Trapezoidal quadrature weights (s) of the rows of a result."""
+    dt = np.diff(np.asarray(time, dtype=float))
+    return np.concatenate([dt, [0.0]]) / 2 + np.concatenate([[0.0], dt]) / 2
+
+
+def tube_efficiency(result, i: int) -> float:
+    """Work efficiency of the two string-tubes of joint pair i over a result: work out of the tubes / work in.
+
+    The tubes take power c r_P θ̇_P ΔF at their active ends and give c r_P θ̇_P ΔF_P at their passive ends
+    (ΔF = F_S[i,1] - F_S[i,2], ΔF_P the same of F_S_P; string_tube.h), the difference being the friction
+    power, >= 0.  Power enters where the active end pulls in (or the passive end drives back) and leaves at
+    the other end; where both ends feed power in (friction of pretensioned strings) nothing leaves.  The
+    common factor r_P cancels in the ratio, and the sign of c is the one that makes the friction power
+    positive, so only outputs are needed.  1 without friction; e^(-mu θ_wrap) for a pull through a tube at
+    a slip speed well above v_eps_S; NaN if the tubes carried no power.
+    """
+    w = _weights(result["time"])
+    rate = np.asarray(result[f"dtheta_P[{i}]"], dtype=float)
+    a = rate * (result[f"F_S[{i},1]"] - result[f"F_S[{i},2]"])  # the active end's power / (c r_P)
+    b = rate * (result[f"F_S_P[{i},1]"] - result[f"F_S_P[{i},2]"])  # the passive end's
+    if np.dot(w, a - b) < 0.0:  # c r_P < 0 (the unlike configuration)
+        a, b = -a, -b
+    power_in = np.dot(w, np.maximum(a, 0.0) + np.maximum(-b, 0.0))
+    power_out = np.dot(w, np.maximum(b, 0.0) + np.maximum(-a, 0.0))
+    return float(power_out / power_in) if power_in > 0.0 else float("nan")
+
+
+def range_of_motion(result, side: str, i: int) -> float:
+    """Range of motion of joint i of finger side 'A' or 'P' over a result, rad: largest minus smallest angle."""
+    theta = np.asarray(result[f"theta_{side}[{i}]"], dtype=float)
+    return float(theta.max() - theta.min())
+
+
+def slack_fraction(result, i: int) -> float:
+    """Fraction of the run (by time) during which at least one string of joint pair i is slack (taut_S = 0)."""
+    w = _weights(result["time"])
+    slack = (np.asarray(result[f"taut_S[{i},1]"]) == 0.0) | (np.asarray(result[f"taut_S[{i},2]"]) == 0.0)
+    return float(np.dot(w, slack) / w.sum())
+
+
+def string_tube_metrics(result) -> dict:
+    """The columns eta_tube[i], rom_P[i], slack_S[i] of METRICS."""
+    out = {}
+    for i in JOINTS:
+        out[f"eta_tube[{i}]"] = tube_efficiency(result, i)
+        out[f"rom_P[{i}]"] = range_of_motion(result, "P", i)
+        out[f"slack_S[{i}]"] = slack_fraction(result, i)
     return out
