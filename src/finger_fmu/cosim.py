@@ -52,6 +52,7 @@ class Instance:
         self.unzip_dir = extract(str(fmu))
         self.slave = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzip_dir,
                                modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
+        self.dll = self.slave.dll  # its functions as fmpy typed them, called without fmpy's wrapper in run()
         self._callbacks = logging_callbacks(lambda status, _category, message: log.append((name, status, message)))
         # this master reads every message through the logger: the pythonfmu slaves' copy of their errors on
         # stderr (fmi_variables.Fmi2Slave.log) would only repeat them
@@ -206,34 +207,38 @@ class Session:
         try:
             for current, i in inst.items():
                 i.initialize(start_time, start_values.get(current))
-            current = None
-            transfers = _transfers(inst, self.connections, derivatives)
             rec = inst[self.record]
             names = rec.inputs() + rec.outputs()
-            recorded = _Values(rec.slave, [rec.vr(n) for n in names])
-            steppers = [(name, i.slave.fmi2DoStep, i.slave.component) for name, i in inst.items()]
             n_steps = len(times) - 1
+            # each row: time, then the recorded values, written in place; the result is a view of these rows
             rows = np.empty((n_steps + 1, len(names) + 1))
+            recorded = _Values(rec, [rec.vr(n) for n in names])
+            # one sequence of FMI calls per communication point: the transfers, then the record
+            calls = [c for transfer in _transfers(inst, self.connections, derivatives) for c in transfer]
+            calls.append(recorded.get_call())
+            steppers = [(name, i.dll.fmi2DoStep, i.slave.component) for name, i in inst.items()]
+            buffer, points = recorded.buffer, times.tolist()
             for k in range(n_steps + 1):
-                t = times[k]
-                for transfer in transfers:
-                    transfer()
-                rows[k, 0] = t
-                rows[k, 1:] = recorded.get()
+                t = points[k]
+                for current, function, args in calls:
+                    status = function(*args)
+                    if status > 1:  # fmi2Discard or worse; warnings are in the log
+                        raise FMICallException(function.__name__, status)
+                row = rows[k]
+                row[0] = t
+                row[1:] = buffer
                 if k == n_steps:
                     break
                 h = last_step if k == n_steps - 1 else step_size
                 for current, do_step, component in steppers:
-                    do_step(component, t, h, fmi2True)
-                current = None
+                    status = do_step(component, t, h, fmi2True)
+                    if status > 1:
+                        raise FMICallException("fmi2DoStep", status)
                 if progress is not None:
-                    progress(times[k + 1])
+                    progress(points[k + 1])
         except FMICallException as e:
-            raise CoSimulationError(current or "connection", t, e, self.log) from e
-        result = np.zeros(n_steps + 1, dtype=[("time", float)] + [(n, float) for n in names])
-        for j, n in enumerate(["time"] + names):
-            result[n] = rows[:, j]
-        return result
+            raise CoSimulationError(current, t, e, self.log) from e
+        return rows.view([("time", float)] + [(n, float) for n in names])[:, 0]
 
     def close(self) -> None:
         for i in self.instances.values():
@@ -248,61 +253,48 @@ class Session:
 
 
 class _Values:
-    """Real values of one instance read or written in one call, through arrays made once."""
+    """Real values of one instance read or written in one FMI call each, through arrays made once."""
 
-    def __init__(self, slave: FMU2Slave, vrs: list, order: int = 0):
-        self.n, self.component = len(vrs), slave.component
+    def __init__(self, instance: Instance, vrs: list, order: int = 0, buffer: np.ndarray | None = None):
+        self.name, self.dll, self.component, self.n = instance.name, instance.dll, instance.slave.component, len(vrs)
         self.vrs = (fmi2ValueReference * self.n)(*vrs)
-        self.buffer = np.zeros(self.n)
+        self.buffer = np.zeros(self.n) if buffer is None else buffer  # a destination shares its source's
         self.values = self.buffer.ctypes.data_as(POINTER(fmi2Real))
         self.order = (fmi2Integer * self.n)(*[order] * self.n)
-        self.slave = slave
 
-    def get(self) -> np.ndarray:
-        self.slave.fmi2GetReal(self.component, self.vrs, self.n, self.values)
-        return self.buffer
+    def get_call(self) -> tuple:
+        """(instance name, function, arguments) of the fmi2GetReal of the values into the buffer."""
+        return self.name, self.dll.fmi2GetReal, (self.component, self.vrs, self.n, self.values)
 
-    def set(self) -> None:
-        self.slave.fmi2SetReal(self.component, self.vrs, self.n, self.values)
+    def set_call(self) -> tuple:
+        return self.name, self.dll.fmi2SetReal, (self.component, self.vrs, self.n, self.values)
 
-    def get_derivatives(self) -> np.ndarray:
-        self.slave.fmi2GetRealOutputDerivatives(self.component, self.vrs, self.n, self.order, self.values)
-        return self.buffer
+    def get_derivatives_call(self) -> tuple:
+        return (self.name, self.dll.fmi2GetRealOutputDerivatives,
+                (self.component, self.vrs, self.n, self.order, self.values))
 
-    def set_derivatives(self) -> None:
-        self.slave.fmi2SetRealInputDerivatives(self.component, self.vrs, self.n, self.order, self.values)
+    def set_derivatives_call(self) -> tuple:
+        return (self.name, self.dll.fmi2SetRealInputDerivatives,
+                (self.component, self.vrs, self.n, self.order, self.values))
 
 
 def _transfers(instances: dict, connections, derivatives: bool) -> list:
-    """One function per (source, destination) pair of instances that copies all its connections: one
+    """Per (source, destination) pair of instances the FMI calls that copy all its connections: one
     fmi2GetReal and one fmi2SetReal (and, where both ends support it and derivatives is true, one
-    fmi2GetRealOutputDerivatives and one fmi2SetRealInputDerivatives)."""
+    fmi2GetRealOutputDerivatives and one fmi2SetRealInputDerivatives), each (instance, function, arguments)."""
     pairs = {}
     for a, va, b, vb in connections:
         pairs.setdefault((a, b), []).append((instances[a].vr(va), instances[b].vr(vb)))
     out = []
     for (a, b), links in pairs.items():
         src, dst = instances[a], instances[b]
-        get, put = _Values(src.slave, [v for v, _ in links]), _Values(dst.slave, [v for _, v in links])
-        put.buffer = get.buffer  # the destination sends what the source wrote
-        put.values = get.values
-
-        def values(get=get, put=put):
-            get.get()
-            put.set()
-
-        out.append(values)
+        get = _Values(src, [v for v, _ in links])
+        out.append((get.get_call(), _Values(dst, [v for _, v in links], buffer=get.buffer).set_call()))
         if derivatives and dst.md.coSimulation.canInterpolateInputs and \
                 (src.md.coSimulation.maxOutputDerivativeOrder or 0) >= 1:
-            dget = _Values(src.slave, [v for v, _ in links], order=1)
-            dput = _Values(dst.slave, [v for _, v in links], order=1)
-            dput.buffer, dput.values = dget.buffer, dget.values
-
-            def slopes(get=dget, put=dput):
-                get.get_derivatives()
-                put.set_derivatives()
-
-            out.append(slopes)
+            dget = _Values(src, [v for v, _ in links], order=1)
+            dput = _Values(dst, [v for _, v in links], order=1, buffer=dget.buffer)
+            out.append((dget.get_derivatives_call(), dput.set_derivatives_call()))
     return out
 
 

@@ -110,10 +110,23 @@ class Fmi2Slave(_PythonFmuSlave):
             except Exception:  # noqa: BLE001 - a closed or broken stderr must not make the call raise
                 pass
 
+    def references(self, kind) -> frozenset:
+        """The value references of the variables of type kind (pythonfmu only ever adds variables: the sets
+        are made again when their number changed)."""
+        cached = self.__dict__.get("_references_by_kind")
+        if cached is None or cached[0] != len(self.vars):
+            cached = (len(self.vars), {k: frozenset(vr for vr, v in self.vars.items() if isinstance(v, k))
+                                       for k in _PLACEHOLDER})
+            self._references_by_kind = cached
+        return cached[1][kind]
+
     def bad_references(self, vrs, kind) -> list:
         """The value references in vrs that name no variable of type kind; each one is logged as an error."""
+        valid = self.references(kind)
+        if valid.issuperset(vrs):
+            return []
         n = len(self.vars)
-        bad = [vr for vr in vrs if not (0 <= vr < n and isinstance(self.vars[vr], kind))]
+        bad = [vr for vr in vrs if vr not in valid]
         for vr in bad:
             unsigned = vr % 2**32
             what = f"is not of type {kind.__name__}" if 0 <= vr < n else f"is outside 0..{n - 1}"
@@ -123,14 +136,15 @@ class Fmi2Slave(_PythonFmuSlave):
 
     def _get(self, vrs, kind, getter):
         if self.bad_references(vrs, kind):
-            return [getter(vr) if 0 <= vr < len(self.vars) and isinstance(self.vars[vr], kind)
-                    else _PLACEHOLDER[kind] for vr in vrs]
+            valid = self.references(kind)
+            return [getter(vr) if vr in valid else _PLACEHOLDER[kind] for vr in vrs]
         return [getter(vr) for vr in vrs]
 
     def _set(self, vrs, values, kind, convert):
-        self.bad_references(vrs, kind)
+        valid = self.references(kind)
+        checked = not self.bad_references(vrs, kind)
         for vr, value in zip(vrs, values):
-            if 0 <= vr < len(self.vars) and isinstance(self.vars[vr], kind):
+            if checked or vr in valid:
                 var = self.vars[vr]
                 if var.setter is None:
                     self.log(f"{var.name} (value reference {vr}) is a {var.causality.name} and cannot be set; the "

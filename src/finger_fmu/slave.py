@@ -8,6 +8,7 @@ logged through the FMI logger and the step is refused (fmi2Discard).
 from __future__ import annotations
 
 import math
+import operator
 
 import numpy as np
 from pythonfmu import Boolean, DefaultExperiment, Fmi2Causality, Fmi2Variability, Real
@@ -40,7 +41,9 @@ class Finger(Fmi2Slave):
         self.bad_start = False  # fmi2SetupExperiment was given a start time out of range
         self.bad_inputs = {}  # input name -> non-finite value, until replaced
         self._params_changed = False
-        self._outputs_stale = False
+        self._outputs_stale = False  # model.out must be recomputed (inputs or parameters changed)
+        self._copy_pending = False  # model.out is current (a step wrote it), self._values not yet
+        self._read_vrs, self._read = None, None  # the last getReal request and how to answer it (_reader)
         self._declare()
         # value of every Real by value reference (None for Booleans): getReal reads this list
         self._values = [float(v.getter()) if isinstance(v, Real) and vr < self._first_output else None
@@ -108,11 +111,18 @@ class Finger(Fmi2Slave):
             self.bad_inputs[name] = value
         self._outputs_stale = True
 
-    def _outputs(self) -> list:
-        """Current output values (python floats), recomputed only when something changed."""
+    def _current(self) -> list:
+        """The value of every Real by value reference, outputs up to date (recomputed only when something
+        changed, copied from the model only when read)."""
         if self._outputs_stale:
             self._refresh()
-        return self._values[self._first_output:]
+        elif self._copy_pending:
+            self._store_outputs()
+        return self._values
+
+    def _outputs(self) -> list:
+        """Current output values (python floats)."""
+        return self._current()[self._first_output:]
 
     def _refresh(self):
         if self._params_changed and not self.initialized:
@@ -125,18 +135,28 @@ class Finger(Fmi2Slave):
 
     def _store_outputs(self):
         self._values[self._first_output:] = self.model.out.tolist()
-        self._outputs_stale = False
+        self._outputs_stale = self._copy_pending = False
 
     def get_real(self, vrs):
-        # one refresh and one list look-up for the whole request instead of a getter per variable
-        if self._outputs_stale:
-            self._refresh()
-        values = self._values
-        if vrs and min(vrs) >= 0 and max(vrs) < len(values):
-            out = [values[vr] for vr in vrs]
-            if None not in out:
-                return out
-        return super().get_real(vrs)  # Booleans asked for as Reals, or references outside the model
+        # one refresh for the whole request, and the values taken by a reader made once for the references a
+        # host asks for every step (pythonfmu passes a new list each call), instead of a getter per variable
+        values = self._current()
+        if vrs != self._read_vrs:
+            self._read_vrs, self._read = list(vrs), self._reader(vrs)
+        if self._read is None:
+            return super().get_real(vrs)  # Booleans asked for as Reals, or references outside the model
+        return self._read(values)
+
+    def _reader(self, vrs):
+        """A function values -> [values[vr] for vr in vrs], a slice where vrs are consecutive; None unless every
+        vr is a Real of the model."""
+        if not vrs or not self.references(Real).issuperset(vrs):
+            return None
+        first, end = vrs[0], vrs[0] + len(vrs)
+        if vrs == list(range(first, end)):
+            return lambda values: values[first:end]
+        pick = operator.itemgetter(*vrs)
+        return (lambda values: [pick(values)]) if len(vrs) == 1 else (lambda values: list(pick(values)))
 
     def _rebuild(self):
         u = self.model.u.copy()
@@ -203,7 +223,7 @@ class Finger(Fmi2Slave):
             self.log(f"doStep refused at t = {current_time} over {step_size} s: {e}; the state is kept. "
                      "Reduce the inputs or the communication step, or loosen rtol/atol", Fmi2Status.error)
             return False
-        self._store_outputs()
+        self._copy_pending = True  # the step wrote model.out; self._values takes it when read
         return True
 
     # -- FMU state: the bytes of core/fp_state.h, the same as the native Finger.fmu's ------------------
