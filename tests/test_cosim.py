@@ -111,3 +111,53 @@ def test_input_derivatives_make_the_coupling_second_order(fmus):
 
     ratio = deviation(1e-2) / deviation(1e-3)
     assert (60.0 < ratio < 140.0) if supported else (5.0 < ratio < 20.0), ratio
+
+
+def plain_master(fmus, stop_time, h):
+    """The paper scenario co-simulated the plain way, as a reference for the lean cosim.Session: fmpy's
+    FMU2Slave methods, one variable per getReal and setReal (and per derivative call, where the builds pass
+    them), every recorded value read on its own; the rows of Session.run (time, Finger's inputs, outputs)."""
+    from fmu_host import Host
+
+    tp, finger = Host(str(fmus["TorqueProfile"]), "TorqueProfile"), Host(str(fmus["Finger"]), "Finger")
+    try:
+        for host in (tp, finger):
+            host.slave.setupExperiment(startTime=0.0)
+            host.slave.enterInitializationMode()
+            host.slave.exitInitializationMode()
+        slopes = finger.md.coSimulation.canInterpolateInputs and \
+            (tp.md.coSimulation.maxOutputDerivativeOrder or 0) >= 1
+        reals = [v for v in finger.md.modelVariables if v.type == "Real"]
+        names = [v.name for v in reals if v.causality == "input"] + [v.name for v in reals if v.causality == "output"]
+        rows = []
+        n = int(round(stop_time / h))
+        for k in range(n + 1):
+            t = k * h
+            for i in (1, 2, 3):
+                src, dst = [tp.vr[f"tau[{i}]"]], [finger.vr[f"tau_A[{i}]"]]
+                finger.slave.setReal(dst, tp.slave.getReal(src))
+                if slopes:
+                    finger.slave.setRealInputDerivatives(dst, [1], tp.slave.getRealOutputDerivatives(src, [1]))
+            rows.append([t] + [finger.slave.getReal([finger.vr[name]])[0] for name in names])
+            if k < n:
+                tp.slave.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+                finger.slave.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        return names, np.array(rows)
+    finally:
+        tp.close()
+        finger.close()
+
+
+def test_lean_master_equals_a_plain_master(fmus):
+    """The Session's one call per FMU and step, through arrays made once, changes nothing: the joint angles
+    within 1e-12 rad of the plain master's (issue 10), and in fact every recorded value the same double."""
+    pair = {"TorqueProfile": fmus["TorqueProfile"], "Finger": fmus["Finger"]}
+    names, reference = plain_master(pair, 1.0, 1e-3)
+    lean = cosim.run(pair, stop_time=1.0, step_size=1e-3)
+    assert lean.dtype.names == ("time", *names)
+    angles = [n for n in names if n.startswith(("theta_A[", "theta_P["))]
+    assert len(angles) == 6
+    for name in angles:
+        assert np.abs(lean[name] - reference[:, names.index(name) + 1]).max() <= 1e-12
+    got = np.column_stack([lean[n] for n in lean.dtype.names])
+    np.testing.assert_array_equal(got.view(np.uint64), reference.view(np.uint64))
