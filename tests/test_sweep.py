@@ -109,6 +109,37 @@ def test_the_case_id_is_a_hash_of_what_the_run_depends_on():
     assert not {c.id for c in changed.cases} & {c.id for c in base.cases} and changed.fingerprint != base.fingerprint
 
 
+def test_every_case_passes_the_study_tolerance_by_default_the_fmus():
+    """[scenario] rtol/atol set Finger's integrator tolerances of every case; without them every case passes
+    the FMU's own start values (its accurate default), so a study's results say what they ran at."""
+    default = study_of({"Finger.K_S": [1e4, 2e4]})
+    start = {n: float(VARIABLES["Finger"][n].start) for n in ("rtol", "atol")}
+    assert start == {"rtol": 1e-6, "atol": 1e-8} and default.tolerances == start
+    assert all({k: c.start_values["Finger"][k] for k in start} == start for c in default.cases)
+    doc = {"scenario": {"stop_time": 0.3, "rtol": 1e-8, "atol": 1e-10}, "vary": {"parameters": {"Finger.K_S": [1e4]}}}
+    tight = parse_study(doc, VARIABLES)
+    assert tight.tolerances == {"rtol": 1e-8, "atol": 1e-10}
+    assert tight.cases[0].start_values["Finger"]["atol"] == 1e-10 and tight.cases[0].start_values["Finger"]["rtol"] == 1e-8
+    assert tight.fingerprint != default.fingerprint and tight.cases[0].id not in {c.id for c in default.cases}
+    fixed = study_of({"Finger.K_S": [1e4]}, fixed={"Finger.atol": 1e-9})  # an entry of [fixed] is honoured
+    assert fixed.tolerances == {"rtol": 1e-6, "atol": 1e-9}
+    varied = study_of({"Finger.atol": [1e-9, 1e-10]})
+    assert varied.tolerances == {"rtol": 1e-6, "atol": None}
+    assert [c.start_values["Finger"]["atol"] for c in varied.cases] == [1e-9, 1e-10]
+
+
+@pytest.mark.parametrize("scenario, fixed, vary, message", [
+    ({"rtol": 1e-8}, {"Finger.rtol": 1e-7}, {}, r"\[scenario\] rtol and an entry of \[fixed\] both set Finger.rtol"),
+    ({"atol": 1e-9}, {}, {"Finger.atol": [1e-9]}, r"\[scenario\] atol and an entry of \[vary\] both set"),
+    ({"rtol": 0.0}, {}, {}, "must be a number > 0"),
+    ({"atol": "1e-9"}, {}, {}, "must be a number > 0"),
+    ({"tolerance": 1e-6}, {}, {}, r"unknown \[scenario\] keys \['tolerance'\]"),
+])
+def test_bad_tolerances_are_named(scenario, fixed, vary, message):
+    with pytest.raises(ValueError, match=message):
+        parse_study({"scenario": scenario, "fixed": fixed, "vary": {"parameters": vary}}, VARIABLES)
+
+
 # -- studies on a LocalCluster of two worker processes ---------------------------------------------------
 
 STUDY = """
@@ -193,6 +224,21 @@ def test_metrics_equal_those_of_single_runs_and_a_bad_case_is_reported(client, p
     ratio = {rows[c.id]["Finger.r_pulley_P"]: rows[c.id]["ratio_P_A[1]"] for c in study.cases
              if rows[c.id]["status"] == "ok"}
     assert ratio[0.004] < ratio[0.005] < ratio[0.006] < 0.0
+
+
+def test_the_study_tolerance_reaches_the_fmu(client, pair, tmp_path):
+    """A case of a study with [scenario] atol ends where a single run at that atol does, and not where one at the
+    FMU's default does."""
+    text = STUDY.format(m=[0.05], k=[1e4], r=[0.005], stop=0.3).replace("step_size = 1e-3", "step_size = 1e-3\natol = 1e-6")
+    (tmp_path / "loose.toml").write_text(text)
+    study = sweep.load_study(tmp_path / "loose.toml", pair)
+    assert sweep.run_study(study, pair, tmp_path / "out", client=client, progress=None)["ran"] == 1
+    row = sweep.read_results(tmp_path / "out").to_pylist()[0]
+    start = {inst: {k: v for k, v in values.items() if k not in ("rtol", "atol")}
+             for inst, values in study.cases[0].start_values.items()}
+    loose = cosim.run(pair, stop_time=0.3, start_values={**start, "Finger": {**start["Finger"], "atol": 1e-6}})
+    default = cosim.run(pair, stop_time=0.3, start_values=start)
+    assert row["theta_P_end[1]"] == loose["theta_P[1]"][-1] != default["theta_P[1]"][-1]
 
 
 def test_resume_skips_finished_cases(client, pair, tmp_path):

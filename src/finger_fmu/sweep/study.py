@@ -4,7 +4,9 @@ A parameter is named "Instance.variable": an FMI scalar ("Finger.K_S[1,2]", "Tor
 a whole array, all its elements ("Finger.K_S" = the six K_S[i,j]).  A fixed array takes a scalar (every
 element) or nested lists broadcast to its shape; a varied one a scalar per case, set on every element.
 A varied entry overrides a fixed one on the elements both name; two fixed or two varied entries may not
-share an element.  The case id is a hash of everything a case's run depends on.
+share an element.  [scenario] rtol and atol are the integrator's tolerances of every case (Finger.rtol,
+Finger.atol), by default the FMU's own (the accurate ones); every case passes them.  The case id is a hash
+of everything a case's run depends on.
 """
 from __future__ import annotations
 
@@ -25,6 +27,7 @@ INSTANCES = ("TorqueProfile", "Finger")  # the paper scenario: TorqueProfile.tau
 RECORD = "Finger"
 METHODS = ("grid", "list", "random", "lhs")
 SETTABLE = ("parameter", "input")
+TOLERANCES = ("rtol", "atol")  # [scenario] keys: Finger's integrator tolerances for every case
 _COERCE = {"Real": float, "Integer": int, "Boolean": bool, "String": str}
 
 
@@ -44,6 +47,7 @@ class Study:
     text: str
     stop_time: float
     step_size: float
+    tolerances: dict  # Finger's integrator tolerance -> the value every case passes, None where [vary] sets it
     columns: dict
     series: tuple  # Finger variables kept as time series
     series_every: int
@@ -96,8 +100,9 @@ def parse_study(doc: dict, variables: dict, text: str = "", fmu_builds: dict | N
     scenario = dict(doc.get("scenario", {}))
     stop_time = float(scenario.pop("stop_time", 5.0))
     step_size = float(scenario.pop("step_size", 1e-3))
+    given = {key: scenario.pop(key) for key in TOLERANCES if key in scenario}
     if scenario:
-        raise ValueError(f"unknown [scenario] keys {sorted(scenario)}: it has stop_time and step_size")
+        raise ValueError(f"unknown [scenario] keys {sorted(scenario)}: it has stop_time, step_size, rtol and atol")
     if not (stop_time > 0.0 and step_size > 0.0 and math.isfinite(stop_time / step_size)):
         raise ValueError(f"stop_time = {stop_time} s and step_size = {step_size} s must be finite and > 0")
 
@@ -113,6 +118,7 @@ def parse_study(doc: dict, variables: dict, text: str = "", fmu_builds: dict | N
     if vary:
         raise ValueError(f"unknown [vary] keys {sorted(vary)}: it has method, samples, seed and [vary.parameters]")
     targets = _varied(specs, variables)
+    tolerances = _tolerances(given, fixed, targets, variables)
     columns = {name: variables[keys[0][0]][keys[0][1]].type for name, keys in targets.items()}
     rows = sample(method, specs, samples, seed)
     series, series_every = _series(dict(doc.get("results", {})), variables)
@@ -133,7 +139,32 @@ def parse_study(doc: dict, variables: dict, text: str = "", fmu_builds: dict | N
         if case_id not in ids:  # the same values twice are one case
             ids.add(case_id)
             cases.append(Case(case_id, values, start_values))
-    return Study(text, stop_time, step_size, columns, series, series_every, tuple(cases), _hash(shared))
+    return Study(text, stop_time, step_size, tolerances, columns, series, series_every, tuple(cases), _hash(shared))
+
+
+def _tolerances(given: dict, fixed: dict, targets: dict, variables: dict) -> dict:
+    """{tolerance: value} every case passes: [scenario]'s, else a [fixed] entry's, else the FMU's start value;
+    None where [vary] sets it.  The values go into fixed; ValueError if [scenario] and an entry both set one."""
+    varied = {key for keys in targets.values() for key in keys}
+    out = {}
+    for name in TOLERANCES:
+        key = (RECORD, name)
+        if name not in variables[RECORD]:
+            if name in given:
+                raise ValueError(f"[scenario] {name}: {RECORD} has no parameter {name!r}")
+            continue
+        if name in given:
+            if key in fixed or key in varied:
+                raise ValueError(f"[scenario] {name} and an entry of [{'vary' if key in varied else 'fixed'}] both "
+                                 f"set {RECORD}.{name}: give one")
+            value = given[name]
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0.0 < value < math.inf:
+                raise ValueError(f"[scenario] {name} = {value!r} must be a number > 0")
+            fixed[key] = float(value)
+        elif key not in fixed and key not in varied:
+            fixed[key] = float(variables[RECORD][name].start)  # the FMU's accurate default, passed explicitly
+        out[name] = None if key in varied else fixed[key]
+    return out
 
 
 def _fixed(entries: dict, variables: dict) -> dict:
