@@ -45,11 +45,52 @@ def test_communication_steps_converge(fmus):
     assert 5.0 < deviation(1e-2) / deviation(1e-3) < 20.0  # first order: the zero-order hold of the torques
 
 
-def test_result_csv_round_trip(paper_cosim, tmp_path):
-    cosim.write_csv(paper_cosim, tmp_path / "r.csv")
+def _with_special_values(result):
+    """result and columns of the doubles a writer could get wrong: NaN, infinities, -0.0 (constant, and mixed
+    with 0.0), the smallest subnormal, the largest double, 17-digit values, a constant column."""
+    n = len(result)
+    special = np.array([np.nan, np.inf, -np.inf, -0.0, 0.0, 5e-324, 1.7976931348623157e308, 0.1, 1 / 3,
+                        -2.2250738585072014e-308, 123456789.12345679, 1e22, 2.0 ** -1074 * 3])
+    extra = {"special": np.resize(special, n), "minus_zero": np.full(n, -0.0), "constant": np.full(n, np.pi),
+             "zeros": np.where(np.arange(n) % 2, 0.0, -0.0)}
+    out = np.zeros(n, dtype=result.dtype.descr + [(k, float) for k in extra])
+    for name in result.dtype.names:
+        out[name] = result[name]
+    for name, values in extra.items():
+        out[name] = values
+    return out
+
+
+def _bits(result):
+    return np.column_stack([result[n] for n in result.dtype.names]).view(np.uint64)
+
+
+@pytest.mark.parametrize("threads", [1, 2, 3])
+def test_result_csv_round_trips_bit_for_bit(paper_cosim, tmp_path, threads):
+    """write_csv in parts at once writes what pyarrow's CSV writer makes of the whole table in one, and read_csv
+    gives back every double bit for bit."""
+    import pyarrow as pa
+    import pyarrow.csv as pacsv
+
+    result = _with_special_values(paper_cosim)
+    cosim.write_csv(result, tmp_path / "r.csv", threads=threads)
+    pacsv.write_csv(pa.table({n: np.ascontiguousarray(result[n]) for n in result.dtype.names}),
+                    str(tmp_path / "writer.csv"))
+    assert (tmp_path / "r.csv").read_bytes() == (tmp_path / "writer.csv").read_bytes()
+    assert (tmp_path / "r.csv").read_bytes().startswith(b'"time","tau_A[1]"')
     back = cosim.read_csv(tmp_path / "r.csv")
-    assert back.dtype.names == paper_cosim.dtype.names
-    np.testing.assert_array_equal(back["theta_P[3]"], paper_cosim["theta_P[3]"])
+    assert back.dtype.names == result.dtype.names
+    np.testing.assert_array_equal(_bits(back), _bits(result))
+
+
+def test_result_parquet_round_trips_bit_for_bit(paper_cosim, tmp_path):
+    result = _with_special_values(paper_cosim)
+    cosim.write_result(result, tmp_path / "r.parquet")
+    back = cosim.read_result(tmp_path / "r.parquet")
+    assert back.dtype.names == result.dtype.names
+    np.testing.assert_array_equal(_bits(back), _bits(result))
+    cosim.write_result(result[:0], tmp_path / "empty.csv")  # the header only
+    assert cosim.read_result(tmp_path / "empty.csv").dtype.names == result.dtype.names
 
 
 def test_paper_scenario_script_writes_csv_and_figures(fmus, tmp_path):

@@ -1,11 +1,11 @@
 """The paper scenario (sec. 3.1): TorqueProfile.fmu drives Finger.fmu for 5 s, co-simulated with fmpy.
 
     python examples/co_sim/paper_scenario.py [--step 1e-3] [--stop 5] [--fmus build] [--out results/paper]
-                                             [--no-figures]
+                                             [--format csv|parquet] [--no-figures]
 
 Connects TorqueProfile.tau[i] -> Finger.tau_A[i] (eqs 7-9 are the profile's
 defaults), steps both FMUs at a fixed communication step, writes every input
-and output of the finger to result.csv and the paper's figures (9-11) plus
+and output of the finger to result.csv (or result.parquet) and the paper's figures (9-11) plus
 torques, joint reactions and the power bookkeeping as PNG, and the animation
 (finger.wrl, finger.x3d, finger.html with X3DOM, finger.gif; `npm ci --prefix
 viewer` first, for the HTML viewer).
@@ -24,7 +24,9 @@ def main(argv=None):
     ap.add_argument("--stop", type=float, default=5.0, help="stop time, s (default 5)")
     ap.add_argument("--fmus", type=Path, default=Path("build"), help="folder with Finger.fmu, TorqueProfile.fmu")
     ap.add_argument("--out", type=Path, default=Path("results/paper"), help="folder for the CSV and figures")
-    ap.add_argument("--no-figures", action="store_true", help="the CSV only: no figures, no animation")
+    ap.add_argument("--format", choices=("csv", "parquet"), default="csv",
+                    help="of the result file: csv (fmpy's, the default) or parquet")
+    ap.add_argument("--no-figures", action="store_true", help="the result only: no figures, no animation")
     a = ap.parse_args(argv)
     folder = existing(a.fmus, "folder")
     fmus = {name: folder / f"{name}.fmu" for name in ("TorqueProfile", "Finger")}
@@ -47,7 +49,8 @@ def main(argv=None):
     finally:
         bar.done()
     a.out.mkdir(parents=True, exist_ok=True)
-    cosim.write_csv(result, a.out / "result.csv")
+    path = a.out / f"result.{a.format}"
+    cosim.write_result(result, path)
     figures, animations = [], []
     if not a.no_figures:
         from finger_fmu import animation, plots
@@ -58,7 +61,7 @@ def main(argv=None):
     th = [result[f"theta_{s}[1]"][-1] for s in "AP"]
     print(f"co-simulated {result['time'][-1]:g} s at a communication step of {a.step:g} s "
           f"({len(result) - 1} steps); final theta_A[1] = {th[0]:.6f} rad, theta_P[1] = {th[1]:.6f} rad")
-    print(f"results: {a.out / 'result.csv'}")
+    print(f"results: {path}")
     for f in figures:
         print(f"figure:  {f}")
     for f in animations:

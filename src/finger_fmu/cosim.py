@@ -330,22 +330,82 @@ def run(fmus: dict, connections=PAPER.connections, stop_time=5.0, step_size=1e-3
         return session.run(stop_time, step_size, start_values, start_time, derivatives, progress)
 
 
-def write_csv(result: np.ndarray, path: Path) -> None:
-    """The result as CSV with a header of the quoted variable names, as fmpy writes it; every number in its
-    shortest form that reads back as the same double (pyarrow's writer: 0.08 s for the paper scenario's
-    5001 x 161 values, against 0.27 s for numpy's savetxt)."""
+def write_csv(result: np.ndarray, path: Path, threads: int | None = None) -> None:
+    """The result as CSV with a header of the quoted variable names, as fmpy writes it, by pyarrow's CSV writer:
+    every number in its shortest form that reads back as the same double.  The rows are written in `threads`
+    parts at once (default: one per core, at most 4; the writer releases the GIL), the same bytes as one
+    write (benchmarks/bench_results.py: 0.04 s for the paper scenario's 5001 x 161 values on 2 free cores,
+    0.06 s in one part, 0.27 s by numpy's savetxt)."""
     import pyarrow as pa
     import pyarrow.csv as pacsv
 
+    table = pa.table({n: np.ascontiguousarray(result[n]) for n in result.dtype.names})
+    parts = max(1, min(threads or os.cpu_count() or 1, 4, table.num_rows // 500))
+    cuts = [table.num_rows * j // parts for j in range(parts + 1)]
+
+    def text(j):
+        sink = pa.BufferOutputStream()
+        pacsv.write_csv(table.slice(cuts[j], cuts[j + 1] - cuts[j]), sink, pacsv.WriteOptions(include_header=j == 0))
+        return sink.getvalue()
+
+    if parts > 1:
+        from concurrent.futures import ThreadPoolExecutor
+
+        with ThreadPoolExecutor(parts) as pool:
+            chunks = list(pool.map(text, range(parts)))
+    else:
+        chunks = [text(0)]
     path.parent.mkdir(parents=True, exist_ok=True)
-    pacsv.write_csv(pa.table({n: np.ascontiguousarray(result[n]) for n in result.dtype.names}), str(path))
+    with open(path, "wb") as f:
+        for chunk in chunks:
+            f.write(chunk)
 
 
 def read_csv(path: Path) -> np.ndarray:
-    """A result CSV of write_csv or of `fmpy simulate` as a structured array (names may contain commas)."""
+    """A result CSV of write_csv or of `fmpy simulate` as a structured array (names may contain commas).  Every
+    column is read as doubles (a column of "0" and "-0" left to pyarrow's inference would become integers
+    and lose the sign of zero)."""
+    import csv
+
+    import pyarrow as pa
     import pyarrow.csv as pacsv
 
-    table = pacsv.read_csv(str(path))
+    with open(path, newline="") as f:
+        names = next(csv.reader(f), [])
+    doubles = pacsv.ConvertOptions(column_types={n: pa.float64() for n in names})
+    return _structured(pacsv.read_csv(str(path), convert_options=doubles))
+
+
+def write_parquet(result: np.ndarray, path: Path) -> None:
+    """The result as a Parquet file, one double column per variable, exact (snappy, no dictionary: 0.01-0.02 s and
+    3.7 MB for the paper scenario)."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    path.parent.mkdir(parents=True, exist_ok=True)
+    pq.write_table(pa.table({n: np.ascontiguousarray(result[n], dtype=float) for n in result.dtype.names}),
+                   str(path), use_dictionary=False)
+
+
+def read_parquet(path: Path) -> np.ndarray:
+    """A result of write_parquet as a structured array."""
+    import pyarrow.parquet as pq
+
+    return _structured(pq.read_table(str(path)))
+
+
+def write_result(result: np.ndarray, path: Path) -> None:
+    """write_parquet for a path ending in .parquet, write_csv otherwise."""
+    (write_parquet if Path(path).suffix == ".parquet" else write_csv)(result, Path(path))
+
+
+def read_result(path: Path) -> np.ndarray:
+    """read_parquet for a path ending in .parquet, read_csv otherwise."""
+    return (read_parquet if Path(path).suffix == ".parquet" else read_csv)(Path(path))
+
+
+def _structured(table) -> np.ndarray:
+    """A pyarrow table of numbers as a structured array of doubles, one field per column."""
     result = np.zeros(table.num_rows, dtype=[(n, float) for n in table.column_names])
     for n in table.column_names:
         result[n] = table.column(n).to_numpy().astype(float)
