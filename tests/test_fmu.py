@@ -1,4 +1,6 @@
 """Finger.fmu through fmpy: validation, simulate_fmu, an FMU2Slave loop, the command line, errors."""
+import os
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -183,3 +185,35 @@ def test_the_fmu_offers_only_the_platforms_it_runs_on(fmus, name):
     else:  # C: this platform's, and Windows' where the cross compiler was there at build time
         assert platforms == {"linux64"} | ({"win64"} if shutil.which("x86_64-w64-mingw32-gcc") else set())
         assert not libraries
+
+
+@pytest.mark.parametrize("name", ["Finger", "TorqueProfile"])
+def test_every_python_file_of_the_fmu_comes_with_its_checked_bytecode(pythonfmu_fmus, name, tmp_path):
+    """A fresh extraction imports the FMU's Python without compiling or writing anything: every .py of the
+    resources has a hash-checked .pyc of this interpreter (PEP 552: flags 3) of exactly its source."""
+    import importlib.util
+    import zipfile
+
+    with zipfile.ZipFile(pythonfmu_fmus[name]) as z:
+        names = set(z.namelist())
+        sources = sorted(n for n in names if n.startswith("resources/") and n.endswith(".py"))
+        assert any(n.endswith("/slave.py" if name == "Finger" else "/torque_profile.py") for n in sources)
+        for source in sources:
+            folder, module = source.rsplit("/", 1)
+            pyc = z.read(f"{folder}/__pycache__/{module[:-3]}.{sys.implementation.cache_tag}.pyc")
+            assert pyc[:4] == importlib.util.MAGIC_NUMBER and int.from_bytes(pyc[4:8], "little") == 3
+            assert pyc[8:16] == importlib.util.source_hash(z.read(source)), source
+        z.extractall(tmp_path)
+    before = {p: p.stat().st_mtime_ns for p in tmp_path.rglob("*")}
+    fresh = ("import sys; from fmpy import read_model_description; from fmpy.fmi2 import FMU2Slave\n"
+             "md = read_model_description(sys.argv[1])\n"
+             "s = FMU2Slave(guid=md.guid, unzipDirectory=sys.argv[1], modelIdentifier=md.coSimulation.modelIdentifier,"
+             " instanceName='fresh')\n"
+             "s.instantiate(); s.setupExperiment(startTime=0.0); s.enterInitializationMode(); s.exitInitializationMode()\n"
+             "s.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-3); s.terminate(); s.freeInstance()\n")
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}  # it would write what it compiled
+    res = subprocess.run([sys.executable, "-v", "-c", fresh, str(tmp_path)], check=True, capture_output=True, text=True,
+                         timeout=120, env=env)
+    loaded = re.findall(rf"^# code object from '?{re.escape(str(tmp_path))}/(\S+?)'?$", res.stderr, re.M)
+    assert loaded and all(n.endswith(".pyc") for n in loaded), loaded  # none compiled from its source
+    assert {p: p.stat().st_mtime_ns for p in tmp_path.rglob("*")} == before  # nor anything written

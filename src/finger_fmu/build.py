@@ -7,7 +7,10 @@ package into the FMU's resources under a name unique to the FMU and its
 contents, so that different FMUs and builds, and the host's own finger_fmu,
 never share a module.  Each FMU carries only its own model (MODEL_FILES):
 Finger the compiled finger core, TorqueProfile the compiled profile model;
-both carry the exit guard of the pythonfmu binary (_exit_guard).
+both carry the exit guard of the pythonfmu binary (_exit_guard).  Every Python
+file of the resources comes with its bytecode for this interpreter, checked
+against the source's hash (PEP 552), so that a fresh extraction imports
+without compiling (or writing) anything.
 """
 from __future__ import annotations
 
@@ -145,6 +148,23 @@ def _rewrite_fmu(fmu: Path, files: dict, drop: tuple = ()) -> None:
     tmp.replace(fmu)
 
 
+def _bytecode(fmu: Path) -> dict:
+    """{archive name: bytes} of a hash-checked .pyc (this interpreter's) for every .py in the FMU's resources."""
+    import py_compile
+
+    out = {}
+    with zipfile.ZipFile(fmu) as z, tempfile.TemporaryDirectory(prefix="finger_fmu_pyc_") as tmp:
+        for name in z.namelist():
+            if name.startswith("resources/") and name.endswith(".py"):
+                source, pyc = Path(tmp) / "module.py", Path(tmp) / "module.pyc"
+                source.write_bytes(z.read(name))
+                py_compile.compile(str(source), cfile=str(pyc), dfile=name, doraise=True,
+                                   invalidation_mode=py_compile.PycInvalidationMode.CHECKED_HASH)
+                folder, module = name.rsplit("/", 1)
+                out[f"{folder}/__pycache__/{module[:-3]}.{sys.implementation.cache_tag}.pyc"] = pyc.read_bytes()
+    return out
+
+
 def _exit_guard(model_identifier: str) -> dict:
     """resources/exit_guard.json for the pythonfmu binary of this platform (empty if it has no symbols)."""
     import json
@@ -187,7 +207,7 @@ def build_fmu(slave_module: str, fmu_name: str, dest: Path, description_dir: Pat
     with zipfile.ZipFile(fmu) as z:
         other = tuple(sorted({n.rsplit("/", 1)[0] + "/" for n in z.namelist()
                               if n.startswith("binaries/") and not n.startswith(f"binaries/{get_platform()}/")}))
-    _rewrite_fmu(Path(fmu), {"modelDescription.xml": xml, **_exit_guard(fmu_name)}, drop=other)
+    _rewrite_fmu(Path(fmu), {"modelDescription.xml": xml, **_exit_guard(fmu_name), **_bytecode(Path(fmu))}, drop=other)
     from . import fmu_docs
 
     _rewrite_fmu(Path(fmu), fmu_docs.members(fmu_name, "pythonfmu", Path(fmu)))
