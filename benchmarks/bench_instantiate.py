@@ -14,6 +14,7 @@ import argparse
 import gc
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -35,7 +36,8 @@ def child(fmu: Path, cycles: int) -> None:
 
     md = read_model_description(str(fmu))
     name = md.coSimulation.modelIdentifier
-    slave = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(fmu)), modelIdentifier=name, instanceName="bench")
+    unzipped = extract(str(fmu))
+    slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=name, instanceName="bench")
     rss = []
     for k in range(10 + BLOCKS * cycles):
         if k >= 10 and (k - 10) % cycles == 0:
@@ -45,7 +47,8 @@ def child(fmu: Path, cycles: int) -> None:
     gc.collect()
     rss.append(rss_mib())
     classes = sum(1 for o in gc.get_objects() if isinstance(o, type) and o.__name__ == name)
-    print(json.dumps({"rss": rss, "classes": classes}))
+    print(json.dumps({"rss": rss, "classes": classes}), flush=True)
+    shutil.rmtree(unzipped, ignore_errors=True)  # os._exit runs no clean-up
     os._exit(0)
 
 

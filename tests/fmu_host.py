@@ -1,11 +1,28 @@
 """A small fmpy host for the tests: an FMU2Slave whose log messages are kept (its own, also when several
-instances are alive: finger_fmu.cosim.logging_callbacks tells them apart)."""
+instances are alive: finger_fmu.cosim.logging_callbacks tells them apart); extract_fmu for the tests'
+own hosts, so that no extracted folder outlives the test process."""
+import atexit
+import shutil
+import tempfile
+
 import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave
 
 from finger_fmu.cosim import logging_callbacks, release_callbacks
+
+
+_SCRATCH = []  # the folder this process extracts FMUs into, made on first use
+
+
+def extract_fmu(fmu) -> str:
+    """fmpy's extract(fmu) into a new folder of this process's scratch folder, which is removed when the
+    process ends (a loaded FMU binary may still be in use until then; forked children leave it to the parent)."""
+    if not _SCRATCH:
+        _SCRATCH.append(tempfile.mkdtemp(prefix="finger_fmu_tests_"))
+        atexit.register(shutil.rmtree, _SCRATCH[0], True)
+    return extract(str(fmu), tempfile.mkdtemp(dir=_SCRATCH[0]))
 
 
 class Host:
@@ -15,7 +32,8 @@ class Host:
         self.md = read_model_description(fmu)
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
         self.messages = []
-        self.slave = FMU2Slave(guid=self.md.guid, unzipDirectory=unzip_dir or extract(fmu),
+        self.extracted = None if unzip_dir else extract_fmu(fmu)  # removed by close()
+        self.slave = FMU2Slave(guid=self.md.guid, unzipDirectory=unzip_dir or self.extracted,
                                modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=instance_name)
         self._callbacks = logging_callbacks(lambda status, _category, text: self.messages.append((status, text)))
         self.slave.instantiate(callbacks=self._callbacks, loggingOn=True)
@@ -66,6 +84,8 @@ class Host:
         self.status(self.slave.terminate)  # fmi2Error in the native build's error state: free it all the same
         self.slave.freeInstance()
         release_callbacks(self._callbacks)
+        if self.extracted:
+            shutil.rmtree(self.extracted, ignore_errors=True)
 
 
 def outputs(host) -> list:

@@ -34,11 +34,12 @@ from ctypes import byref, c_char_p, c_double, c_int, c_size_t, c_uint
 from pathlib import Path
 
 import pytest
-from fmpy import extract, read_model_description
+from fmpy import read_model_description
 from fmpy.fmi1 import calloc, free
 from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
                        fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2CoSimulation, fmi2FMUstate)
 from fmpy.logging import addLoggerProxy
+from fmu_host import extract_fmu
 
 pytestmark = pytest.mark.skipif(not hasattr(os, "fork"), reason="needs os.fork")
 
@@ -71,7 +72,7 @@ class Loaded:
 
     def __init__(self, fmu):
         self.md = read_model_description(str(fmu))
-        self.dir = extract(str(fmu))
+        self.dir = extract_fmu(fmu)
         self.lib = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir,
                              modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName="sequence")
         self.resources = Path(self.dir, "resources").as_uri()

@@ -79,10 +79,11 @@ class Recorder:
     def __init__(self, fmu: Path):
         from ctypes import byref
 
-        from fmpy import extract, read_model_description
+        from fmpy import read_model_description
         from fmpy.fmi1 import calloc, free
         from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
                                fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
+        from fmu_host import extract_fmu
         from fmpy.logging import addLoggerProxy
 
         self.md = read_model_description(str(fmu))
@@ -99,7 +100,7 @@ class Recorder:
         self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
         self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
         addLoggerProxy(byref(self.callbacks))  # the proxy formats every message as printf does
-        self.slave = FMU2Slave(guid=self.md.guid, unzipDirectory=extract(str(fmu)),
+        self.slave = FMU2Slave(guid=self.md.guid, unzipDirectory=extract_fmu(fmu),
                                modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName="host")
         self.instantiate("host")
 

@@ -7,7 +7,7 @@ from fmpy import simulate_fmu
 from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
 
-from fmu_host import Host
+from fmu_host import Host, extract_fmu
 from finger_fmu.torque_profile import Profile, parse_table
 
 
@@ -70,7 +70,7 @@ import json  # noqa: E402
 import random  # noqa: E402
 import struct  # noqa: E402
 
-from fmpy import extract, read_model_description  # noqa: E402
+from fmpy import read_model_description  # noqa: E402
 from fmpy.fmi2 import FMU2Slave  # noqa: E402
 
 import tq_state  # noqa: E402
@@ -91,7 +91,7 @@ class Instance:
         self.native = md.coSimulation.needsExecutionTool is False  # C in the host; else pythonfmu
         self.messages = []
         self.callbacks = cosim.logging_callbacks(lambda status, _c, text: self.messages.append((status, text)))
-        self.slave = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(fmu)),
+        self.slave = FMU2Slave(guid=md.guid, unzipDirectory=extract_fmu(fmu),
                                modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
         self.slave.instantiate(callbacks=self.callbacks, loggingOn=True)
 
