@@ -14,7 +14,9 @@ setup(
             sources=["src/finger_fmu/core/finger_core.c"],
             depends=sorted(str(h) for h in CORE.rglob("*.h")),  # every header: an edited module recompiles
             define_macros=[("FINGER_CORE_PYINIT", "1")],
-            extra_compile_args=["-O3", "-std=c99"],  # -O3: vectorised solves; no fast-math, results stay IEEE
+            # -O3: vectorised solves; no fast-math, results stay IEEE.  -Werror=conversion: the complex-step
+            # instantiation of the bond graph (finger_core.c) must never drop an imaginary part silently
+            extra_compile_args=["-O3", "-std=c99", "-Werror=conversion"],
             libraries=["m"],
         ),
         Extension(  # the TorqueProfile model, the same files and FP flags as the native TorqueProfile.fmu

@@ -692,3 +692,26 @@ def test_a_c_host_without_python_runs_the_paper_scenario(native, tmp_path):
     _, out = run(T=1.0)
     expected = np.concatenate([out["theta_A"][-1], out["theta_P"][-1]])
     np.testing.assert_allclose([float(v) for v in r.stdout.split()], expected, rtol=0, atol=1e-12)
+
+
+@pytest.mark.skipif(GCC is None, reason="needs gcc")
+def test_the_complex_step_instantiation_cannot_drop_an_imaginary_part(tmp_path):
+    """The core is compiled (here and by setup.py) with -Werror=conversion: a bond graph module that assigned a
+    SCALAR to a double, harmless for the model, would silently zero its part of the complex-step Jacobian;
+    the build refuses it."""
+    core = Path(__file__).resolve().parents[1] / "src" / "finger_fmu" / "core"
+    module = tmp_path / "bondgraph" / "dropping.h"
+    module.parent.mkdir()
+    module.write_text("static double FN(dropping)(SCALAR e) { double kept = e; return kept; }\n")
+    for scalar, fails in (("double", False), ("double complex", True)):
+        unit = tmp_path / "unit.c"
+        unit.write_text(f'#include <complex.h>\n#include "finger_types.h"\n#define SCALAR {scalar}\n'
+                        f'#define FN(name) name##_x\n#include "bondgraph/dropping.h"\n'
+                        f'double use(void) {{ return dropping_x(1.0); }}\n')
+        r = subprocess.run([GCC, *CFLAGS, f"-I{core}", f"-I{tmp_path}", "-c", str(unit), "-o", str(tmp_path / "u.o")],
+                           capture_output=True, text=True)
+        assert (r.returncode != 0) == fails, r.stderr
+        assert ("discards imaginary component" in r.stderr) == fails
+    r = subprocess.run([GCC, *CFLAGS, "-c", str(core / "finger_core.c"), "-o", str(tmp_path / "core.o")],
+                       capture_output=True, text=True)
+    assert r.returncode == 0 and "conversion" not in r.stderr, r.stderr  # the core itself is clean

@@ -23,14 +23,8 @@ ANCHOR = "fmi2Instantiate"
 _installed: set = set()
 
 
-def _load() -> ctypes.CDLL:
-    lib = load(Path(__file__).parent, "_exit_guard", "the compiled exit guard")
-    lib.fp_guard_at_exit.argtypes = [ctypes.c_void_p]
-    lib.fp_guard_at_exit.restype = ctypes.c_int
-    return lib
-
-
-LIB = _load()
+LIB = load(Path(__file__).parent, "_exit_guard", "the compiled exit guard",
+           {"fp_guard_at_exit": (ctypes.c_int, [ctypes.c_void_p])})  # the address of the binary's static
 
 
 def elf_symbols(path: Path, names) -> dict:

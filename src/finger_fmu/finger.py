@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .core import LIB, FP_ERRORS, FpParams, N_OUT, NQUAD, NU, NX
+from .core import DOUBLES, LIB, FP_ERRORS, WORK, FpParams, N_OUT, NQUAD, NU, NX
 from .params import N_PAR, FingerParams
 
 
@@ -165,6 +165,14 @@ def to_struct(p: FingerParams) -> FpParams:
     return s
 
 
+def _state(x) -> np.ndarray:
+    """x as a contiguous array of the NX doubles of a state; ValueError for another shape."""
+    x = np.ascontiguousarray(x, dtype=float)
+    if x.shape != (NX,):
+        raise ValueError(f"a state holds {NX} values; got shape {x.shape}")
+    return x
+
+
 class StepError(RuntimeError):
     """The integrator could not complete a communication step; the state is unchanged."""
 
@@ -177,6 +185,35 @@ class StateError(ValueError):
 STATE_INITIALIZED, STATE_PARAMETERS_REFUSED = 1, 2
 
 
+class _Buffer:
+    """An array attribute of FingerPair that the C core reads or writes through a pointer taken once: the array
+    is never replaced.  Assigning copies into it (`pair.u = values`, the shape checked), or, for a buffer only
+    the model writes, raises AttributeError."""
+
+    def __init__(self, shape: tuple, dtype=float, writable: bool = True):
+        self.shape, self.dtype, self.writable = shape, dtype, writable
+
+    def __set_name__(self, owner, name):
+        self.name = name
+
+    def __get__(self, pair, owner=None):
+        return self if pair is None else pair.__dict__[self.name]
+
+    def allocate(self, pair) -> np.ndarray:
+        """The pair's array, zero (FingerPair.__init__, once)."""
+        array = pair.__dict__[self.name] = np.zeros(self.shape, self.dtype)
+        return array
+
+    def __set__(self, pair, values):
+        if not self.writable:
+            raise AttributeError(f"FingerPair.{self.name} is written by the model only; it cannot be assigned")
+        values = np.asarray(values, dtype=float)
+        if values.shape != self.shape:
+            raise ValueError(f"FingerPair.{self.name} holds {self.shape[0]} values in place (the C core reads them "
+                             f"there); got shape {values.shape}: assign {self.shape[0]} values or set elements")
+        pair.__dict__[self.name][:] = values
+
+
 class FingerPair:
     """The active and passive finger coupled by string-tubes, integrated in time.
 
@@ -184,20 +221,24 @@ class FingerPair:
     F_tip[1..3] (N, on the passive fingertip, inertial frame), the object's centre r_O[1..3] (m) and
     velocity v_O[1..3] (m/s); ``advance(H)``
     integrates over H seconds with them held (or, given ``du``, linear in time).
-    The whole integrator state is kept between calls.
+    The whole integrator state is kept between calls.  ``x``, ``quad``, ``u`` and
+    ``out`` are the arrays the C core works on: set their elements or assign whole
+    arrays of the same shape (copied in); ``out`` is the model's to write.
     """
+
+    x = _Buffer((NX,))
+    quad = _Buffer((NQUAD,))
+    u = _Buffer((NU,))
+    out = _Buffer((N_OUT,), writable=False)
+    work = _Buffer((LIB.work_size,), np.uint8)  # fp_work, the integrator's carried state
 
     def __init__(self, params: FingerParams | None = None):
         self.params = params if params is not None else FingerParams()
         self._struct = to_struct(self.params)
-        self._p = ctypes.addressof(self._struct)
-        self.x = np.zeros(NX)
-        self.quad = np.zeros(NQUAD)
-        self.u = np.zeros(NU)
-        self.work = np.zeros(LIB.work_size, dtype=np.uint8)
-        self.out = np.zeros(N_OUT)
-        self._ptr = (self.x.ctypes.data, self.quad.ctypes.data, self.u.ctypes.data, self.work.ctypes.data,
-                     self.out.ctypes.data)
+        self._p = ctypes.pointer(self._struct)
+        x, quad, u, work, out = (getattr(FingerPair, n).allocate(self) for n in ("x", "quad", "u", "work", "out"))
+        self._ptr = (x.ctypes.data_as(DOUBLES), quad.ctypes.data_as(DOUBLES), u.ctypes.data_as(DOUBLES),
+                     work.ctypes.data_as(WORK), out.ctypes.data_as(DOUBLES))
         self.reset()
 
     def reset(self) -> None:
@@ -215,7 +256,9 @@ class FingerPair:
         du_ptr = None
         if du is not None:
             du = np.ascontiguousarray(du, dtype=float)
-            du_ptr = du.ctypes.data
+            if du.shape != (NU,):
+                raise ValueError(f"du holds the {NU} inputs' derivatives; got shape {du.shape}")
+            du_ptr = du.ctypes.data_as(DOUBLES)
         status = LIB.fp_advance(self._p, self._ptr[3], self._ptr[0], self._ptr[1], self.time, H, self._ptr[2],
                                 du_ptr, self._ptr[4])
         if status != 0:
@@ -233,35 +276,36 @@ class FingerPair:
 
     def rhs(self, x=None) -> tuple:
         """(dx/dt, d quad/dt) at state x (default: the current state) and the current inputs."""
-        x = np.ascontiguousarray(self.x if x is None else x, dtype=float)
+        x = _state(self.x if x is None else x)
         xd, qd = np.zeros(NX), np.zeros(NQUAD)
-        LIB.fp_rhs(self._p, x.ctypes.data, self._ptr[2], xd.ctypes.data, qd.ctypes.data)
+        LIB.fp_rhs(self._p, x.ctypes.data_as(DOUBLES), self._ptr[2], xd.ctypes.data_as(DOUBLES),
+                   qd.ctypes.data_as(DOUBLES))
         return xd, qd
 
     def jacobian(self, x=None) -> np.ndarray:
         """d(dx/dt)/dx by complex-step differentiation, NX x NX."""
-        x = np.ascontiguousarray(self.x if x is None else x, dtype=float)
+        x = _state(self.x if x is None else x)
         J = np.zeros((NX, NX))
-        LIB.fp_jacobian(self._p, x.ctypes.data, self._ptr[2], J.ctypes.data)
+        LIB.fp_jacobian(self._p, x.ctypes.data_as(DOUBLES), self._ptr[2], J.ctypes.data_as(DOUBLES))
         return J
 
     def stats(self) -> dict:
         """Integrator counters since reset."""
-        v = np.zeros(7, dtype=np.int64)
-        LIB.fp_stats(self._ptr[3], v.ctypes.data)
+        v = (ctypes.c_long * 7)()
+        LIB.fp_stats(self._ptr[3], v)
         return dict(zip(("steps", "rejected", "newton_failures", "jacobians", "factorisations", "rhs",
-                         "newton_iterations"), v.tolist()))
+                         "newton_iterations"), list(v)))
 
     # -- the serialized state (core/fp_state.h), the same bytes as the native Finger.fmu's ----------
     def get_state(self, params: FingerParams | None = None, flags: int = 0, start_time: float = 0.0) -> bytes:
         """Everything needed to continue bit-identically: params (default: the model's; an FMU passes the
         values its host set), the flags STATE_*, the start time, time, state, quadratures, inputs and the
         integrator's carried state."""
-        par = (params or self.params).vector()
-        buf = ctypes.create_string_buffer(LIB.fp_state_size(N_PAR))
-        n = LIB.fp_state_write(self._ptr[3], self.time, self._ptr[0], self._ptr[1], self._ptr[2], par.ctypes.data,
-                               N_PAR, flags, start_time, buf, len(buf))
-        return buf.raw[:n]
+        par = np.ascontiguousarray((params or self.params).vector(), dtype=float)
+        buf = (ctypes.c_ubyte * LIB.fp_state_size(N_PAR))()
+        n = LIB.fp_state_write(self._ptr[3], self.time, self._ptr[0], self._ptr[1], self._ptr[2],
+                               par.ctypes.data_as(DOUBLES), N_PAR, flags, start_time, buf, len(buf))
+        return bytes(buf)[:n]
 
     @classmethod
     def from_state(cls, blob: bytes) -> tuple:
@@ -269,20 +313,21 @@ class FingerPair:
         bytes that are damaged, of another format, with non-finite or out-of-range values, or with
         parameters the model refuses in a state that says it was initialized."""
         blob = bytes(blob)
+        data = (ctypes.c_ubyte * len(blob)).from_buffer_copy(blob)
         par, x, quad, u = np.zeros(N_PAR), np.zeros(NX), np.zeros(NQUAD), np.zeros(NU)
         flags, start_time, t = ctypes.c_int(), ctypes.c_double(), ctypes.c_double()
         work = np.zeros(LIB.work_size, dtype=np.uint8)
         why = ctypes.create_string_buffer(512)
-        if LIB.fp_state_read(blob, len(blob), N_PAR, par.ctypes.data, ctypes.byref(flags), ctypes.byref(start_time),
-                             ctypes.byref(t), x.ctypes.data, quad.ctypes.data, u.ctypes.data, work.ctypes.data,
-                             why, len(why)) != 0:
+        doubles = [a.ctypes.data_as(DOUBLES) for a in (par, x, quad, u)]
+        if LIB.fp_state_read(data, len(blob), N_PAR, doubles[0], ctypes.byref(flags), ctypes.byref(start_time),
+                             ctypes.byref(t), *doubles[1:], work.ctypes.data_as(WORK), why, len(why)) != 0:
             raise StateError(why.value.decode())
         params = FingerParams.from_vector(par)
         problems = params.problems()
         if flags.value & STATE_INITIALIZED and problems:
             raise StateError(f"the Finger state holds invalid parameters: {'; '.join(problems)}")
         model = cls(params)
-        if not problems and LIB.fp_work_rebuild(model._p, work.ctypes.data, why, len(why)) != 0:
+        if not problems and LIB.fp_work_rebuild(model._p, work.ctypes.data_as(WORK), why, len(why)) != 0:
             raise StateError(why.value.decode())
         model.x[:], model.quad[:], model.u[:], model.work[:] = x, quad, u, work
         model.time = t.value

@@ -92,7 +92,8 @@ class Profile:
         if n == 0:
             return None
         t, v = np.zeros(n), np.zeros(n)
-        LIB.tp_points(self._p, t.ctypes.data, v.ctypes.data)
+        doubles = ctypes.POINTER(ctypes.c_double)
+        LIB.tp_points(self._p, t.ctypes.data_as(doubles), v.ctypes.data_as(doubles))
         return np.column_stack([t, v])
 
 

@@ -8,8 +8,6 @@ from __future__ import annotations
 import ctypes
 from pathlib import Path
 
-import numpy as np
-
 from ..clib import load
 
 NB, NJ, NPAIR = 6, 6, 3
@@ -35,7 +33,8 @@ _d = ctypes.c_double
 
 
 class FpParams(ctypes.Structure):
-    """Mirror of fp_params in finger_types.h (checked against the library's size)."""
+    """Mirror of fp_params in finger_types.h, checked at import field by field (name, offset, size) against
+    the library's fp_param_field table and its sizeof."""
 
     _fields_ = [
         ("mass", _d * NB),
@@ -79,33 +78,76 @@ class FpParams(ctypes.Structure):
     ]
 
 
+class FpWork(ctypes.Structure):
+    """fp_work, opaque here: a buffer of the library's size (fp_sizes) that only the library reads."""
+
+
+PARAMS = ctypes.POINTER(FpParams)
+WORK = ctypes.POINTER(FpWork)
+DOUBLES = ctypes.POINTER(_d)
+_I, _L, _S = ctypes.c_int, ctypes.c_long, ctypes.c_char_p
+BYTES = ctypes.POINTER(ctypes.c_ubyte)
+SIGNATURES = {  # the C prototypes (finger_core.c, sdirk4.h, fp_state.h)
+    "fp_sizes": (_I, [ctypes.POINTER(_I)]),
+    "fp_param_field": (_I, [_I, ctypes.POINTER(_S), ctypes.POINTER(_L), ctypes.POINTER(_L)]),
+    "fp_state_block": (_I, [_I, ctypes.POINTER(_S), ctypes.POINTER(_I), ctypes.POINTER(_I), ctypes.POINTER(_I)]),
+    "fp_initial_state": (None, [PARAMS, DOUBLES]),
+    "fp_rhs": (None, [PARAMS, DOUBLES, DOUBLES, DOUBLES, DOUBLES]),
+    "fp_jacobian": (None, [PARAMS, DOUBLES, DOUBLES, DOUBLES]),
+    "fp_outputs": (None, [PARAMS, WORK, DOUBLES, DOUBLES, DOUBLES, DOUBLES]),
+    "fp_reset_work": (None, [WORK]),
+    "fp_advance": (_I, [PARAMS, WORK, DOUBLES, DOUBLES, _d, _d, DOUBLES, DOUBLES, DOUBLES]),
+    "fp_state_size": (_L, [_I]),
+    "fp_state_write": (_L, [WORK, _d, DOUBLES, DOUBLES, DOUBLES, DOUBLES, _I, _I, _d, BYTES, _L]),
+    "fp_state_read": (_I, [BYTES, _L, _I, DOUBLES, ctypes.POINTER(_I), DOUBLES, DOUBLES, DOUBLES, DOUBLES, DOUBLES,
+                           WORK, ctypes.c_char_p, _I]),
+    "fp_work_rebuild": (_I, [PARAMS, WORK, ctypes.c_char_p, _I]),
+    "fp_stats": (None, [WORK, ctypes.POINTER(_L)]),
+    "fp_max_steps": (_I, []),
+    "fp_time_limit": (_d, []),
+}
+
+
+def contract_problems(lib: ctypes.CDLL, params=None, blocks=None) -> list:
+    """Where a binding and the library disagree: the sizes, every field of fp_params (name, offset and size,
+    in order) and the state vector's index blocks, each as the library exports them.  params: the binding's
+    mirror of fp_params (default FpParams); blocks: {name: indices} of the state (default X_R ... X_W)."""
+    params = params or FpParams
+    blocks = blocks or {"X_R": X_R, "X_ROT": X_ROT, "X_THETA": X_THETA, "X_V": X_V, "X_W": X_W}
+    problems = []
+    sizes = (_I * 6)()
+    lib.fp_sizes(sizes)
+    for what, got, want in (("NX", sizes[0], NX), ("NQUAD", sizes[1], NQUAD), ("NU", sizes[2], NU),
+                            ("sizeof(fp_params)", sizes[3], ctypes.sizeof(params)), ("N_OUT", sizes[5], N_OUT)):
+        if got != want:
+            problems.append(f"{what}: library {got}, binding {want}")
+    name, offset, size = _S(), _L(), _L()
+    exported = []
+    while lib.fp_param_field(len(exported), ctypes.byref(name), ctypes.byref(offset), ctypes.byref(size)):
+        exported.append((name.value.decode(), offset.value, size.value))
+    mirrored = [(n, getattr(params, n).offset, getattr(params, n).size) for n, *_ in params._fields_]
+    for k in range(max(len(exported), len(mirrored))):
+        got, want = (exported[k] if k < len(exported) else None), (mirrored[k] if k < len(mirrored) else None)
+        if got != want:
+            problems.append(f"fp_params field {k} (name, offset, size): library {got}, binding {want}")
+    first, stride, count = _I(), _I(), _I()
+    exported = {}
+    while lib.fp_state_block(len(exported), ctypes.byref(name), ctypes.byref(first), ctypes.byref(stride),
+                             ctypes.byref(count)):
+        exported[name.value.decode()] = [first.value + stride.value * i for i in range(count.value)]
+    for block in sorted(set(exported) | set(blocks)):
+        if exported.get(block) != blocks.get(block):
+            problems.append(f"state block {block}: library {exported.get(block)}, binding {blocks.get(block)}")
+    return problems
+
+
 def _load() -> ctypes.CDLL:
-    lib = load(Path(__file__).parent, "_core", "the compiled finger core")
-    P = ctypes.c_void_p
-    lib.fp_sizes.argtypes = [P]
-    lib.fp_initial_state.argtypes = [P, P]
-    lib.fp_rhs.argtypes = [P, P, P, P, P]
-    lib.fp_jacobian.argtypes = [P, P, P, P]
-    lib.fp_outputs.argtypes = [P, P, P, P, P, P]
-    lib.fp_reset_work.argtypes = [P]
-    lib.fp_advance.argtypes = [P, P, P, P, _d, _d, P, P, P]
-    lib.fp_advance.restype = ctypes.c_int
-    lib.fp_state_size.argtypes = [ctypes.c_int]
-    lib.fp_state_size.restype = ctypes.c_long
-    lib.fp_state_write.argtypes = [P, _d, P, P, P, P, ctypes.c_int, ctypes.c_int, _d, P, ctypes.c_long]
-    lib.fp_state_write.restype = ctypes.c_long
-    lib.fp_state_read.argtypes = [P, ctypes.c_long, ctypes.c_int, P, P, P, P, P, P, P, P, P, ctypes.c_int]
-    lib.fp_state_read.restype = ctypes.c_int
-    lib.fp_work_rebuild.argtypes = [P, P, P, ctypes.c_int]
-    lib.fp_work_rebuild.restype = ctypes.c_int
-    lib.fp_stats.argtypes = [P, P]
-    lib.fp_time_limit.restype = _d
-    sizes = np.zeros(6, dtype=np.intc)
-    lib.fp_sizes(sizes.ctypes.data)
-    expected = (NX, NQUAD, NU, ctypes.sizeof(FpParams), None, N_OUT)
-    for got, want in zip(sizes, expected):
-        if want is not None and got != want:
-            raise ImportError(f"finger core layout mismatch: library {list(sizes)}, binding {expected}")
+    lib = load(Path(__file__).parent, "_core", "the compiled finger core", SIGNATURES)
+    problems = contract_problems(lib)
+    if problems:
+        raise ImportError("the finger core and its binding disagree (reinstall finger-fmu): " + "; ".join(problems))
+    sizes = (_I * 6)()
+    lib.fp_sizes(sizes)
     lib.work_size = int(sizes[4])
     lib.max_steps = int(lib.fp_max_steps())
     lib.time_limit = float(lib.fp_time_limit())

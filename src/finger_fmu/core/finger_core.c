@@ -8,6 +8,7 @@
  */
 #include <complex.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -75,6 +76,48 @@ EXPORT int fp_sizes(int *out)
     out[4] = (int)sizeof(fp_work);
     out[5] = N_OUT;
     return 6;
+}
+
+/* The contract of a binding's mirror of fp_params (finger_fmu.core.FpParams), field by field: the name,
+ * byte offset and byte size of field k; 0 for k past the last field.  With sizeof(fp_params) (fp_sizes) it
+ * catches a field added, removed, reordered, resized or renamed on one side only. */
+#define FP_FIELD(f) {#f, offsetof(fp_params, f), sizeof(((fp_params *)0)->f)}
+static const struct {
+    const char *name;
+    size_t offset, size;
+} FP_PARAMS_FIELDS[] = {
+    FP_FIELD(mass), FP_FIELD(inertia), FP_FIELD(length), FP_FIELD(K_t), FP_FIELD(R_t), FP_FIELD(k_r),
+    FP_FIELD(R_r), FP_FIELD(K_S), FP_FIELD(R_S), FP_FIELD(r_A), FP_FIELD(r_P), FP_FIELD(c), FP_FIELD(T0_S),
+    FP_FIELD(one_way), FP_FIELD(mu_S), FP_FIELD(wrap_S), FP_FIELD(dwrap_S), FP_FIELD(eps_F), FP_FIELD(v_eps),
+    FP_FIELD(object), FP_FIELD(R_O), FP_FIELD(phi_O), FP_FIELD(k_c), FP_FIELD(R_c), FP_FIELD(mu_c),
+    FP_FIELD(v_eps_c), FP_FIELD(rho), FP_FIELD(stop), FP_FIELD(theta_min), FP_FIELD(theta_max),
+    FP_FIELD(k_stop), FP_FIELD(R_stop), FP_FIELD(theta0), FP_FIELD(base), FP_FIELD(gravity), FP_FIELD(rtol),
+    FP_FIELD(atol), FP_FIELD(h_max),
+};
+#undef FP_FIELD
+
+EXPORT int fp_param_field(int k, const char **name, long *offset, long *size)
+{
+    if (k < 0 || k >= (int)(sizeof FP_PARAMS_FIELDS / sizeof FP_PARAMS_FIELDS[0])) return 0;
+    *name = FP_PARAMS_FIELDS[k].name;
+    *offset = (long)FP_PARAMS_FIELDS[k].offset;
+    *size = (long)FP_PARAMS_FIELDS[k].size;
+    return 1;
+}
+
+/* The layout of the state vector (finger_types.h) for a binding's index tables: block k's name (the
+ * macro's), the index of its first element, the stride from one link or joint to the next, and the count
+ * of links or joints; 0 for k past the last block. */
+EXPORT int fp_state_block(int k, const char **name, int *first, int *stride, int *count)
+{
+    static const char *names[] = {"X_R", "X_ROT", "X_THETA", "X_V", "X_W"};
+    const int firsts[] = {X_R(0), X_ROT(0), X_THETA(0), X_V(0), X_W(0)};
+    const int strides[] = {X_R(1) - X_R(0), X_ROT(1) - X_ROT(0), X_THETA(1) - X_THETA(0), X_V(1) - X_V(0),
+                           X_W(1) - X_W(0)};
+    const int counts[] = {NB, NB, NJ, NB, NB};
+    if (k < 0 || k >= 5) return 0;
+    *name = names[k], *first = firsts[k], *stride = strides[k], *count = counts[k];
+    return 1;
 }
 
 /* The rest configuration of the paper (sec. 3.1.1): planar chains in the x-y
@@ -220,8 +263,12 @@ EXPORT void fp_outputs(const fp_params *p, const fp_work *w, const double *x, co
 
 #ifdef FINGER_CORE_PYINIT
 /* Only so that setuptools can build and link this as an extension module on
- * every platform; the library is used through ctypes. */
+ * every platform; the library is used through ctypes.  Python's headers are not
+ * held to the core's -Werror=conversion. */
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wconversion"
 #include <Python.h>
+#pragma GCC diagnostic pop
 static struct PyModuleDef core_module = {PyModuleDef_HEAD_INIT, "_core", "finger_core (use via ctypes)", -1, NULL};
 PyMODINIT_FUNC PyInit__core(void) { return PyModule_Create(&core_module); }
 #endif

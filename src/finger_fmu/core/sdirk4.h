@@ -30,6 +30,9 @@
  * chains (their rotation about the joint axes, which no spring holds) is never
  * damped and turns into an angle error for the rest of the run, so the
  * iteration error of the velocities must stay below a / 10 s.
+ *
+ * Needs: finger_types.h, the double instantiation of the bond graph (finger_rhs_r, aux_r,
+ * mtm_r), fp_jacobian (finger_core.c, the complex-step one), <math.h>, <string.h>, EXPORT.
  */
 static const double SD_G = 0.25;
 static const double SD_A[5][5] = {

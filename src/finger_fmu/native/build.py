@@ -30,8 +30,9 @@ PROFILE_FILES = ("fl_text.c", "fl_text.h", "torque_profile.c", "torque_profile.h
 CODEC = "state_codec.h"  # core/'s byte codec of the serialized states: flat in sources/ for the models without the core
 VERSION = "0.1.0"
 # the core's flags of setup.py (-O3 vectorises its solves; no fast-math and no FMA contraction, so both builds
-# compute the same IEEE results bit for bit)
-CFLAGS = ("-O3", "-std=c99", "-Wall", "-Wextra", "-ffp-contract=off", "-fvisibility=hidden")
+# compute the same IEEE results bit for bit; -Werror=conversion: the core's complex-step instantiation never
+# drops an imaginary part silently, nor does any file a value's range)
+CFLAGS = ("-O3", "-std=c99", "-Wall", "-Wextra", "-Werror=conversion", "-ffp-contract=off", "-fvisibility=hidden")
 FMI_HEADERS = ("fmi2Functions.h", "fmi2FunctionTypes.h", "fmi2TypesPlatform.h")
 EXPORTS = "{ global: fmi2*; local: *; };\n"  # ELF: the library exports the FMI functions only
 
@@ -56,7 +57,9 @@ class Toolchain:
 
 
 LINUX64 = Toolchain("linux64", "gcc", "so", ("-fPIC", "-Wl,--no-undefined"))
-WIN64 = Toolchain("win64", "x86_64-w64-mingw32-gcc", "dll", ("-static-libgcc",))
+# mingw-w64's C99 isfinite/isnan/isinf macros convert their argument to float: -Wfloat-conversion there is
+# its headers', not ours (complex-to-real and integer conversions stay errors)
+WIN64 = Toolchain("win64", "x86_64-w64-mingw32-gcc", "dll", ("-static-libgcc", "-Wno-float-conversion"))
 TOOLCHAINS = (LINUX64, WIN64)
 
 

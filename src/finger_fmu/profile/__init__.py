@@ -17,10 +17,9 @@ LOGGER = ctypes.CFUNCTYPE(None, ctypes.c_void_p, ctypes.c_int, ctypes.c_char_p) 
 
 
 def _load() -> ctypes.CDLL:
-    lib = load(Path(__file__).parent, "_profile", "the compiled TorqueProfile model")
     P, I, D, L, S = ctypes.c_void_p, ctypes.c_int, ctypes.c_double, ctypes.c_long, ctypes.c_size_t
     signatures = {
-        "tq_spec": (None, [P]),
+        "tq_spec": (None, [ctypes.POINTER(L)]),
         "tq_kind_name": (ctypes.c_char_p, [I]),
         "tq_number_name": (ctypes.c_char_p, [I]),
         "tq_new": (P, [ctypes.c_char_p, LOGGER, P]),
@@ -38,18 +37,15 @@ def _load() -> ctypes.CDLL:
         "tq_exit_init": (I, [P]),
         "tq_do_step": (I, [P, D, D]),
         "tq_state_size": (L, [P]),
-        "tq_state_write": (L, [P, I, P, L]),
+        "tq_state_write": (L, [P, I, ctypes.c_char_p, L]),
         "tq_state_read": (I, [P, ctypes.c_char_p, L, I]),
-        "tp_new": (P, [I, P, ctypes.c_char_p, P, S]),
+        "tp_new": (P, [I, ctypes.POINTER(D), ctypes.c_char_p, ctypes.c_char_p, S]),
         "tp_free": (None, [P]),
-        "tp_eval": (I, [P, D, P, P, S]),
+        "tp_eval": (I, [P, D, ctypes.POINTER(D), ctypes.c_char_p, S]),
         "tp_derivative": (D, [P, D]),
-        "tp_points": (L, [P, P, P]),
+        "tp_points": (L, [P, ctypes.POINTER(D), ctypes.POINTER(D)]),
     }
-    for name, (restype, argtypes) in signatures.items():
-        f = getattr(lib, name)
-        f.restype, f.argtypes = restype, argtypes
-    return lib
+    return load(Path(__file__).parent, "_profile", "the compiled TorqueProfile model", signatures)
 
 
 LIB = _load()

@@ -9,6 +9,8 @@
  * through the tube also loses force).  Both tanh factors have the signs of v and F, so P_fric >= 0.
  * The wrap angle is the tube's bend plus the pulley wrap, growing with the active joint's excursion d:
  *   theta_w = wrap + dwrap (sqrt(d^2 + 1e-6) - 1e-3)     (|d| rounded over 1 mrad).
+ *
+ * Needs: SCALAR, FN(name) and SMATH(f) (finger_core.c).
  */
 static void FN(capstan_tube)(double mu, double wrap, double dwrap, double v_eps, double eps_F, SCALAR d, SCALAR F,
                              SCALAR v, SCALAR *F_P, SCALAR *P_fric)

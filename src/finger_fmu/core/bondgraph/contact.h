@@ -12,6 +12,9 @@
  * Power: the contact takes -F_L.v_rel = d(k_c d^2/2)/dt + P_R + mu_c f_n |v_t|^2 / sqrt(...) (all >= 0
  * but the first), of which F_L.v_O comes from the moving object (an input of the finger pair).
  * A plate touches each end of the capsule (two points, summed; p the force-weighted point).
+ *
+ * Needs: SCALAR, FN(name), SMATH(f) and RE(x) (finger_core.c), finger_types.h (fp_params,
+ * FP_CYLINDER, FP_PLATE, X_*), vec3.h (mv, mtv, cross, dot), unilateral_cr.h.
  */
 #define CONTACT_DAMPING_ONSET 1e-4 /* m */
 

@@ -2,6 +2,8 @@
  * joint rate, engaged beyond theta_max (penetration d = theta - theta_max) or theta_min
  * (d = theta_min - theta), with the damping faded in over the first milliradian.  Its torque about the
  * joint axis on the child is -f (upper stop) or +f (lower stop).
+ *
+ * Needs: SCALAR and FN(name) (finger_core.c), unilateral_cr.h.
  */
 static void FN(end_stop)(double theta_min, double theta_max, double k, double R, SCALAR theta, SCALAR theta_dot,
                          SCALAR *tau, SCALAR *V, SCALAR *P_diss)

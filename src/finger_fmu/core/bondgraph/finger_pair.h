@@ -7,6 +7,9 @@
  * parent (body frames).  The tip force F_tip acts at the distal joint point
  * of link 3P; the passive links touch the object (contact.h), if there is one.  Summed efforts drive
  * the rigid bodies.
+ *
+ * Needs: SCALAR and FN(name) (finger_core.c), finger_types.h (fp_params, NB, NJ, NPAIR, X_*,
+ * DECLARE_AUX, FP_NO_OBJECT) and, instantiated for the same SCALAR, every other module of bondgraph/.
  */
 DECLARE_AUX(SCALAR, FN(aux))
 

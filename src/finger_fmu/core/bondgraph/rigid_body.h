@@ -6,6 +6,8 @@
  * Kinematics:  dr/dt = v,  dR/dt = R [w]x.
  * F (inertial frame) and tau_B (body frame) are the sums of the efforts of
  * all couplings bonded to the link.
+ *
+ * Needs: SCALAR and FN(name) (finger_core.c), vec3.h (cross).
  */
 static void FN(rigid_body)(const SCALAR *R, const SCALAR *v, const SCALAR *w,
                            double mass, const double *inertia, const double *gravity,

@@ -12,6 +12,8 @@
  * angular velocity in the parent frame  w_r = U w_c - w_p:
  *   d = -(r_x w_rx, r_y w_ry, 0),  torque U^T d on the child, -d on the parent.
  * The joint rate is the free flow  theta_dot = w_rz.
+ *
+ * Needs: SCALAR and FN(name) (finger_core.c), vec3.h (mv, mtv, mtm, cross).
  */
 static void FN(rotational_coupling)(const double *k, const double *r,
                                     const SCALAR *R_p, const SCALAR *w_p,

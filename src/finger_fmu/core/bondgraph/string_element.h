@@ -8,6 +8,8 @@
  * string carries exactly no tension) and G its integral (dV/de = ramp(f_C)).  P_R >= 0 because ramp
  * is non-decreasing; with K_S = 0 the C element is the constant force ramp(T0): V = ramp(T0) e.
  * RE(x) is the real part (the complex-step instance branches on it).
+ *
+ * Needs: SCALAR, FN(name) and RE(x) (finger_core.c).
  */
 static inline SCALAR FN(ramp)(SCALAR f, double eps)
 {

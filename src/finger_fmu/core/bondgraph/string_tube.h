@@ -7,6 +7,9 @@
  * With inextensible, taut strings and no friction theta_P_dot / theta_A_dot = c r_A / r_P (eq. 3).
  * Power: -tau_A theta_A_dot - tau_P theta_P_dot = F de/dt + (F - F_P) v, the string's C and R plus the
  * tube's friction, with v = sigma c r_P theta_P_dot the string's speed in the tube towards the active end.
+ *
+ * Needs: SCALAR and FN(name) (finger_core.c), finger_types.h (fp_params, NPAIR), string_element.h,
+ * capstan_tube.h.
  */
 static void FN(string_tube)(const fp_params *p, int i,
                             SCALAR theta_A, SCALAR theta_P, SCALAR theta_dot_A, SCALAR theta_dot_P,

@@ -9,6 +9,8 @@
  * child and -a x (R_p^T F) on the parent.  The parent may be the fixed base
  * (R_p = I, v_p = w_p = 0, a = 0).  Dissipated power R_t |Delta_dot|^2, stored energy
  * K_t |Delta|^2 / 2.
+ *
+ * Needs: SCALAR and FN(name) (finger_core.c), vec3.h (mv, mtv, cross, dot).
  */
 static void FN(translational_coupling)(double K_t, double R_t,
                                        const SCALAR *r_p, const SCALAR *R_p, const SCALAR *v_p,

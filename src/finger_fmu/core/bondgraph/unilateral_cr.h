@@ -4,6 +4,8 @@
  * where w(d) = 3 s^2 - 2 s^3, s = min(d / d_w, 1), fades the damping in over the first d_w of
  * penetration so that f is continuous at contact, and the max() lets it release without pulling.
  * f pushes the two sides apart.
+ *
+ * Needs: SCALAR, FN(name) and RE(x) (finger_core.c).
  */
 static void FN(unilateral_cr)(double k, double R, double d_w, SCALAR d, SCALAR d_dot, SCALAR *f, SCALAR *V,
                               SCALAR *P_diss)

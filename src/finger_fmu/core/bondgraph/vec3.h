@@ -1,4 +1,7 @@
-/* 3-vector and 3x3 (row-major) helpers, instantiated for SCALAR (see finger_core.c). */
+/* 3-vector and 3x3 (row-major) helpers, instantiated for SCALAR (see finger_core.c).
+ *
+ * Needs: SCALAR and FN(name) (finger_core.c).
+ */
 static inline void FN(mv)(const SCALAR *R, const SCALAR *x, SCALAR *y)   /* y = R x */
 {
     for (int i = 0; i < 3; i++) y[i] = R[3 * i] * x[0] + R[3 * i + 1] * x[1] + R[3 * i + 2] * x[2];

@@ -1,0 +1,86 @@
+"""The contract between the compiled finger core and its ctypes binding: the layout the library exports,
+typed calls, and the arrays the core works on, which are never replaced."""
+import ctypes
+
+import numpy as np
+import pytest
+
+from finger_fmu import core
+from finger_fmu.core import LIB, FpParams, contract_problems
+from finger_fmu.finger import FingerPair
+
+
+def mirror(fields):
+    """A ctypes mirror of fp_params with the given (name, type) fields."""
+    return type("Mirror", (ctypes.Structure,), {"_fields_": fields})
+
+
+def test_the_binding_matches_the_library_field_by_field():
+    assert contract_problems(LIB) == []
+    name, offset, size = ctypes.c_char_p(), ctypes.c_long(), ctypes.c_long()
+    names = []
+    while LIB.fp_param_field(len(names), ctypes.byref(name), ctypes.byref(offset), ctypes.byref(size)):
+        names.append(name.value.decode())
+        assert (offset.value, size.value) == (getattr(FpParams, names[-1]).offset, getattr(FpParams, names[-1]).size)
+    assert names == [n for n, _ in FpParams._fields_] and len(names) > 30
+
+
+def test_a_mirror_that_differs_only_in_order_or_name_is_caught():
+    """Same size, so a check of sizeof alone passes: the fields' names and offsets do not."""
+    fields = list(FpParams._fields_)
+    swapped = fields[:]
+    swapped[3], swapped[4] = swapped[4], swapped[3]  # K_t and R_t: the same type, so the same size and offsets
+    assert ctypes.sizeof(mirror(swapped)) == ctypes.sizeof(FpParams)
+    problems = contract_problems(LIB, params=mirror(swapped))
+    assert problems and all("fp_params field 3" in p or "fp_params field 4" in p for p in problems)
+    assert "('K_t', " in problems[0] and "('R_t', " in problems[0]
+    renamed = [("tolerance" if n == "rtol" else n, t) for n, t in fields]
+    assert any("'rtol'" in p and "'tolerance'" in p for p in contract_problems(LIB, params=mirror(renamed)))
+    assert fields[-1][0] == "h_max"
+    shorter = fields[:-1] + [("h_max", ctypes.c_float), ("pad", ctypes.c_float)]  # the size kept
+    assert ctypes.sizeof(mirror(shorter)) == ctypes.sizeof(FpParams)
+    problems = contract_problems(LIB, params=mirror(shorter))
+    assert any(f"field {len(fields) - 1} " in p and "'h_max'" in p for p in problems)
+    assert any(f"field {len(fields)} " in p and "library None" in p for p in problems)
+    blocks = {"X_R": core.X_R, "X_ROT": core.X_ROT, "X_THETA": core.X_THETA, "X_V": core.X_V,
+              "X_W": [i + 1 for i in core.X_W]}
+    assert contract_problems(LIB, blocks=blocks) == [
+        f"state block X_W: library {core.X_W}, binding {blocks['X_W']}"]
+
+
+def test_calls_are_typed():
+    """A wrong argument is refused by ctypes before the core could read it as something else."""
+    f = FingerPair()
+    with pytest.raises(ctypes.ArgumentError):
+        LIB.fp_rhs(ctypes.addressof(f._struct), 0, 0, 0, 0)  # addresses as plain integers
+    with pytest.raises(ctypes.ArgumentError):
+        LIB.fp_initial_state(f._p, np.zeros(core.NX))  # an array, not a pointer to its doubles
+    with pytest.raises(ctypes.ArgumentError):
+        LIB.fp_reset_work(f._ptr[0])  # doubles where fp_work is
+    with pytest.raises(ValueError, match=f"a state holds {core.NX} values"):
+        f.rhs(np.zeros(10))
+
+
+def test_the_input_arrays_cannot_be_rebound():
+    """`pair.u = values` copies into the buffer the core reads (a rebinding would leave the core reading the old
+    array: the new inputs silently ignored); a wrong shape and the model's own outputs are refused."""
+    direct, assigned = FingerPair(), FingerPair()
+    u, x = assigned.u, assigned.x
+    tau = [1e-3, 2.5e-4, 5e-5] + [0.0] * (core.NU - 3)  # tau_A, the rest of the inputs zero
+    direct.u[:] = tau
+    assigned.u = tau
+    assert assigned.u is u and list(u) == tau
+    for _ in range(20):
+        direct.advance(1e-3)
+        assigned.advance(1e-3)
+    assert np.array_equal(assigned.out, direct.out) and assigned.out[0] != FingerPair().out[0]
+    with pytest.raises(ValueError, match=rf"FingerPair.u holds {core.NU} values in place .* got shape \(3,\)"):
+        assigned.u = np.zeros(3)
+    with pytest.raises(ValueError, match=f"FingerPair.x holds {core.NX} values"):
+        assigned.x = 0.0
+    with pytest.raises(AttributeError, match="FingerPair.out is written by the model only"):
+        assigned.out = np.zeros(core.N_OUT)
+    assigned.x = direct.x  # copied in: the core's pointer stays valid
+    assert assigned.x is x and np.array_equal(x, direct.x) and x is not direct.x
+    with pytest.raises(ValueError, match=f"du holds the {core.NU} inputs' derivatives"):
+        assigned.advance(1e-3, du=np.zeros(3))
