@@ -16,7 +16,7 @@ from fmpy.validation import validate_fmu
 
 from conftest import paper_torques, run
 from fmu_host import Host, outputs, step_paper
-from finger_fmu.core import FpParams
+from finger_fmu.core import NU, FpParams
 from finger_fmu.finger import OUTPUTS, FingerPair, to_struct
 from finger_fmu.native.build import CFLAGS, MODELS
 from finger_fmu.params import PARAMETERS, FingerParams, element_names
@@ -519,7 +519,7 @@ def test_input_derivatives_make_a_linear_input_exact(native):
     ref = FingerPair()
     for k in range(200):  # the continuous-input reference: the linear input over fine steps
         ref.u[0] = slope * k * 5e-3
-        ref.advance(5e-3, du=[slope, 0, 0, 0, 0, 0])
+        ref.advance(5e-3, du=[slope] + [0.0] * (NU - 1))  # one derivative per input
     results = {}
     for derivatives in (False, True):
         host = Host(native["Finger"], instance_name=f"du{derivatives}")
