@@ -137,10 +137,61 @@ def test_the_example_figures_keep_their_words_inside_and_off_the_data(example_fi
         test_plots.test_legends_and_titles_are_outside_every_plot_area(fig)
 
 
-def test_the_example_names_missing_fmus_in_one_line(tmp_path):
+@pytest.mark.parametrize("script", ["co_sim/string_tubes.py", "sweep/tube_friction.py", "sweep/pulley_stiffness.py"])
+def test_the_examples_name_missing_fmus_in_one_line(script, tmp_path):
     (tmp_path / "empty").mkdir()
-    proc = subprocess.run([sys.executable, str(EXAMPLE), "--fmus", str(tmp_path / "empty")], cwd=tmp_path,
+    proc = subprocess.run([sys.executable, str(ROOT / "examples" / script), "--fmus", str(tmp_path / "empty")],
+                          cwd=tmp_path,
                           capture_output=True, text=True, timeout=120)
     assert proc.returncode == 2 and "Traceback" not in proc.stderr and len(proc.stderr.strip().splitlines()) == 1
     assert "missing" in proc.stderr and "Finger.fmu" in proc.stderr and "build_fmu.py" in proc.stderr
     assert sorted(p.name for p in tmp_path.iterdir()) == ["empty"]
+
+
+# -- the design study examples/sweep/tube_friction.* ---------------------------------------------------------
+
+STUDY = ROOT / "examples" / "sweep" / "tube_friction.toml"
+
+
+def load_sweep_example():
+    spec = importlib.util.spec_from_file_location("tube_friction_example", STUDY.with_suffix(".py"))
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_the_tube_friction_study_maps_friction_and_pretension_to_efficiency_and_motion(fmus, tmp_path):
+    """The study file as shipped (48 cases, one-way strings and anatomical limits in every case), and a smaller
+    grid of it run on Dask: the metrics where the answer is known, and its figure readable."""
+    from finger_fmu import sweep
+    from finger_fmu.sweep.study import builds, model_variables, parse_study
+
+    tomllib = pytest.importorskip("tomllib")
+    pair = {"Finger": fmus["Finger"], "TorqueProfile": fmus["TorqueProfile"]}
+    text = STUDY.read_text()
+    doc = tomllib.loads(text)
+    study = parse_study(doc, model_variables(pair), text, builds(pair))
+    assert len(study.cases) == 48
+    assert all(c.start_values["Finger"][f"one_way[{i},{j}]"] is True and c.start_values["Finger"]["anatomical_limits"]
+               is True for c in study.cases for i in (1, 2, 3) for j in (1, 2))
+    doc["scenario"]["stop_time"] = 1.0
+    doc["vary"]["parameters"] = {"Finger.mu_S": [0.0, 0.3], "Finger.wrap_S": [math.pi / 2], "Finger.T0_S": [0.0, 0.05]}
+    small = parse_study(doc, model_variables(pair), text, builds(pair))
+    with sweep.client_for(workers=1) as client:
+        counts = sweep.run_study(small, pair, tmp_path / "out", client=client, progress=None)
+    assert counts["failed"] == 0 and counts["ran"] == 4
+    table = sweep.read_results(tmp_path / "out")
+    rows = {(r["Finger.mu_S"], r["Finger.T0_S"]): r for r in table.to_pylist()}
+    assert rows[0.0, 0.0]["eta_tube[1]"] == rows[0.0, 0.05]["eta_tube[1]"] == 1.0
+    capstan = math.exp(-0.3 * math.pi / 2)
+    assert rows[0.3, 0.0]["eta_tube[1]"] == pytest.approx(capstan, rel=0.05)  # one string pulls at a time
+    assert rows[0.3, 0.05]["eta_tube[1]"] < rows[0.3, 0.0]["eta_tube[1]"]  # pretension rubs both strings
+    assert rows[0.3, 0.05]["rom_P[3]"] < rows[0.0, 0.05]["rom_P[3]"]  # friction holds the passive finger back
+    assert rows[0.0, 0.0]["slack_S[1]"] > rows[0.0, 0.05]["slack_S[1]"]  # pretension keeps strings taut
+    fig = load_sweep_example().figure(table)
+    fig.canvas.draw()
+    test_plots.test_every_text_is_inside_the_figure(fig)
+    test_plots.test_legends_and_titles_are_outside_every_plot_area(fig)
+    from finger_fmu.plots import pyplot
+
+    pyplot().close(fig)

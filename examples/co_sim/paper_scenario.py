@@ -13,7 +13,7 @@ viewer` first, for the HTML viewer).
 import sys
 from pathlib import Path
 
-from finger_fmu.errors import Parser, RunError, UsageError, existing, one_line, step_size, warn_coarse
+from finger_fmu.errors import Parser, RunError, UsageError, built_fmus, one_line, step_size, warn_coarse
 
 
 @one_line("paper_scenario.py")
@@ -28,11 +28,7 @@ def main(argv=None):
                     help="of the result file: csv (fmpy's, the default) or parquet")
     ap.add_argument("--no-figures", action="store_true", help="the result only: no figures, no animation")
     a = ap.parse_args(argv)
-    folder = existing(a.fmus, "folder")
-    fmus = {name: folder / f"{name}.fmu" for name in ("TorqueProfile", "Finger")}
-    missing = [str(p) for p in fmus.values() if not p.exists()]
-    if missing:
-        raise UsageError(f"missing {', '.join(missing)}: run `python build_fmu.py` first")
+    fmus = built_fmus(a.fmus)
     if not a.stop > 0:
         raise UsageError(f"--stop {a.stop:g}: the stop time must be > 0 s")
     if a.step > a.stop:

@@ -29,7 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
-from finger_fmu.errors import Parser, RunError, UsageError, existing, one_line, step_size, warn_coarse
+from finger_fmu.errors import Parser, RunError, UsageError, built_fmus, one_line, step_size, warn_coarse
 
 AMPLITUDES = (0.001, 0.00025, 0.00005)  # N m, eqs 7-9 (TorqueProfile's defaults)
 JOINTS = (1, 2, 3)
@@ -203,11 +203,7 @@ def main(argv=None):
     ap.add_argument("--wrap", type=float, default=math.pi / 2, help="wrap angle wrap_S, rad (default pi/2)")
     ap.add_argument("--no-figures", action="store_true", help="the CSVs only: no figures, no animation")
     a = ap.parse_args(argv)
-    folder = existing(a.fmus, "folder")
-    fmus = {name: folder / f"{name}.fmu" for name in ("TorqueProfile", "Finger")}
-    missing = [str(p) for p in fmus.values() if not p.exists()]
-    if missing:
-        raise UsageError(f"missing {', '.join(missing)}: run `python build_fmu.py` first")
+    fmus = built_fmus(a.fmus)
     if not a.stop > 0:
         raise UsageError(f"--stop {a.stop:g}: the stop time must be > 0 s")
     if a.step > a.stop:

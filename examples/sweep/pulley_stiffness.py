@@ -7,18 +7,18 @@ earlier run finished, and plots OUT/pulley_stiffness.png: per string stiffness, 
 Δθ_P/Δθ_A (with -r_A/r_P, the ratio of inextensible strings, eq. 3) and the peak string tension, over
 the pulley ratio r_P/r_A.
 """
-import argparse
 from pathlib import Path
 
 import numpy as np
 
-from finger_fmu import sweep
+from finger_fmu.errors import one_line
 
 STUDY = Path(__file__).with_name("pulley_stiffness.toml")
 R_A = 0.005  # m, "Finger.r_pulley_A" of the study
 
 
-def plot(table, path: Path) -> Path:
+def figure(table):
+    """The study's figure from its results table (finger_fmu.sweep.read_results)."""
     from finger_fmu.plots import pyplot
 
     plt = pyplot()
@@ -39,30 +39,15 @@ def plot(table, path: Path) -> Path:
     for ax in (ax_ratio, ax_tension):
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return path
+    return fig
 
 
+@one_line("pulley_stiffness.py")
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--fmus", type=Path, default=Path("build"), help="folder with Finger.fmu, TorqueProfile.fmu")
-    ap.add_argument("--out", type=Path, default=Path("results/sweep"), help="folder for the results and the plot")
-    where = ap.add_mutually_exclusive_group()
-    where.add_argument("--scheduler", help="address of a running Dask scheduler (default: a local cluster)")
-    where.add_argument("--workers", type=int, help="worker processes of the local cluster (default: one per core)")
-    a = ap.parse_args(argv)
-    fmus = {name: a.fmus / f"{name}.fmu" for name in ("Finger", "TorqueProfile")}
-    missing = [str(p) for p in fmus.values() if not p.exists()]
-    if missing:
-        raise SystemExit(f"missing {', '.join(missing)}: run `python build_fmu.py` first")
-    results = a.out / "pulley_stiffness.parquet"
-    counts = sweep.run_study(sweep.load_study(STUDY, fmus), fmus, results, scheduler=a.scheduler, workers=a.workers,
-                             resume=True)
-    print(f"{counts['cases']} cases: {counts['skipped']} finished before, {counts['ran']} ran, {counts['failed']} failed")
-    print(f"results: {results}")
-    print(f"figure:  {plot(sweep.read_results(results), a.out / 'pulley_stiffness.png')}")
+    from finger_fmu.sweep.example import study_main
+
+    return study_main("pulley_stiffness.py", STUDY, figure, __doc__.splitlines()[0], argv)
 
 
 if __name__ == "__main__":  # the local cluster's worker processes are spawned: they import this file
-    main()
+    raise SystemExit(main())

@@ -79,6 +79,16 @@ def existing(path, what: str = "file") -> Path:
     return path
 
 
+def built_fmus(folder, names=("TorqueProfile", "Finger")) -> dict:
+    """{name: folder/name.fmu} of FMUs that build_fmu.py made; UsageError naming the missing folder or FMUs."""
+    folder = existing(folder, "folder")
+    fmus = {name: folder / f"{name}.fmu" for name in names}
+    missing = [str(p) for p in fmus.values() if not p.is_file()]
+    if missing:
+        raise UsageError(f"missing {', '.join(missing)}: run `python build_fmu.py` first")
+    return fmus
+
+
 def step_size(text) -> float:
     """argparse type of a communication step (s): a finite number > 0."""
     try:

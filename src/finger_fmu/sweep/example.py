@@ -1,0 +1,44 @@
+"""The command line of a study script (examples/sweep/*.py): run its TOML on Dask, resuming, then plot it.
+
+    @one_line("pulley_stiffness.py")          # errors.one_line: mistakes and missing extras as one line
+    def main(argv=None):
+        from finger_fmu.sweep.example import study_main
+
+        return study_main("pulley_stiffness.py", STUDY, figure, description, argv)
+
+Options --fmus (default build), --out (default results/sweep), --scheduler ADDRESS | --workers N; the results
+go to OUT/<study name>.parquet and the figure to OUT/<study name>.png; mistakes raise errors.UsageError.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+from ..errors import Parser, built_fmus
+from ..plots import pyplot
+from .run import run_study
+from .store import read_results
+from .study import load_study
+
+
+def study_main(prog: str, study: Path, figure, description: str, argv=None) -> None:
+    """Parse argv, run `study` (a TOML file) with resume, print the counts and save figure(results table)."""
+    ap = Parser(prog=prog, description=description)
+    ap.add_argument("--fmus", type=Path, default=Path("build"), help="folder with Finger.fmu, TorqueProfile.fmu")
+    ap.add_argument("--out", type=Path, default=Path("results/sweep"), help="folder for the results and the plot")
+    where = ap.add_mutually_exclusive_group()
+    where.add_argument("--scheduler", help="address of a running Dask scheduler (default: a local cluster)")
+    where.add_argument("--workers", type=int, help="worker processes of the local cluster (default: one per core)")
+    a = ap.parse_args(argv)
+    fmus = built_fmus(a.fmus, ("Finger", "TorqueProfile"))
+    results = a.out / Path(study).with_suffix(".parquet").name
+    counts = run_study(load_study(study, fmus), fmus, results, scheduler=a.scheduler, workers=a.workers,
+                       resume=True)
+    print(f"{counts['cases']} cases: {counts['skipped']} finished before, {counts['ran']} ran, "
+          f"{counts['failed']} failed")
+    print(f"results: {results}")
+    fig = figure(read_results(results))
+    png = a.out / Path(study).with_suffix(".png").name
+    fig.savefig(png, dpi=120)
+    pyplot().close(fig)
+    print(f"figure:  {png}")
+
