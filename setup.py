@@ -1,4 +1,4 @@
-"""Builds the compiled libraries (the finger core, the TorqueProfile model, the pythonfmu exit guard), each
+"""Builds the compiled libraries (the finger core, the TorqueProfile and Object models, the pythonfmu exit guard), each
 an extension module loaded with ctypes; all metadata is in pyproject.toml."""
 from pathlib import Path
 
@@ -6,6 +6,7 @@ from setuptools import Extension, setup
 
 CORE = Path("src/finger_fmu/core")
 PROFILE = Path("src/finger_fmu/profile")
+OBJECT = Path("src/finger_fmu/object")
 
 setup(
     ext_modules=[
@@ -25,6 +26,15 @@ setup(
             depends=sorted(str(h) for h in PROFILE.glob("*.h")) + [str(CORE / "state_codec.h")],
             include_dirs=[str(CORE)],  # state_codec.h, the byte codec of every model's state
             define_macros=[("TQ_LIBRARY", "1")],
+            extra_compile_args=["-O2", "-std=c99", "-ffp-contract=off"],
+            libraries=["m"],
+        ),
+        Extension(  # the Object model, the same files and FP flags as the native Object.fmu
+            "finger_fmu.object._object",
+            sources=[str(PROFILE / "fl_text.c")] + [str(OBJECT / n) for n in ("ob_model.c", "ob_library.c")],
+            depends=sorted(str(h) for h in OBJECT.glob("*.h")) + [str(PROFILE / "fl_text.h"), str(CORE / "state_codec.h")],
+            include_dirs=[str(PROFILE), str(CORE)],  # fl_text.h, state_codec.h
+            define_macros=[("OB_LIBRARY", "1")],
             extra_compile_args=["-O2", "-std=c99", "-ffp-contract=off"],
             libraries=["m"],
         ),

@@ -6,11 +6,12 @@ hash of the description so that a build is reproducible, and vendors the
 package into the FMU's resources under a name unique to the FMU and its
 contents, so that different FMUs and builds, and the host's own finger_fmu,
 never share a module.  Each FMU carries only its own model (MODEL_FILES):
-Finger the compiled finger core, TorqueProfile the compiled profile model;
-both carry the exit guard of the pythonfmu binary (_exit_guard).  Every Python
-file of the resources comes with its bytecode for this interpreter, checked
-against the source's hash (PEP 552), so that a fresh extraction imports
-without compiling (or writing) anything.
+Finger the compiled finger core, TorqueProfile the compiled profile model,
+Object the compiled object model; all carry the exit guard of the pythonfmu
+binary (_exit_guard) and params.py (ParamSpec, the Finger's and Object's
+tables).  Every Python file of the resources comes with its bytecode for this
+interpreter, checked against the source's hash (PEP 552), so that a fresh
+extraction imports without compiling (or writing) anything.
 """
 from __future__ import annotations
 
@@ -54,9 +55,10 @@ DISPLAY_UNITS = {"rad": ("deg", 57.29577951308232), "rad/s": ("deg/s", 57.295779
 
 # what an FMU does not need of the package: the build tooling, the command line, the FMU scripts
 NOT_VENDORED = {"__pycache__", "build.py", "cli.py", "ssp.py", "cosim.py", "plots.py", "slave.py", "torque_profile.py",
+                "grasp_object.py",
                 "animation", "sweep", "native", "exit_guard.c", "fmu_docs.py", "simulate.py", "LICENSE.txt"}
 # the files of each FMU's model in the package: an FMU leaves out those of the other models
-MODEL_FILES = {"Finger": {"core", "finger.py", "params.py"}, "TorqueProfile": {"profile"}}
+MODEL_FILES = {"Finger": {"core", "finger.py"}, "TorqueProfile": {"profile"}, "Object": {"object"}}
 
 
 def not_vendored(fmu_name: str) -> set:
@@ -217,16 +219,20 @@ def build_fmu(slave_module: str, fmu_name: str, dest: Path, description_dir: Pat
     return Path(fmu)
 
 
+SLAVES = {"Finger": "slave", "TorqueProfile": "torque_profile", "Object": "grasp_object"}  # FMU: slave module
+PAPER_FMUS = ("Finger", "TorqueProfile")  # the components of FingerPaper.ssp
+
+
 def build_all(dest="build", description_dir=None) -> list:
     """Build every FMU of the project and the SSP of the paper scenario; returns their paths."""
     from .ssp import build_ssp
 
     dest = Path(dest)
     desc = Path(description_dir) if description_dir is not None else None
-    fmus = {"Finger": build_fmu("slave", "Finger", dest, desc),
-            "TorqueProfile": build_fmu("torque_profile", "TorqueProfile", dest, desc)}
+    fmus = {name: build_fmu(module, name, dest, desc) for name, module in SLAVES.items()}
     from .native import build_native
 
     native = build_native(dest / "native", fmus, desc / "native" if desc is not None else None)
     # the native build first, so that a {stem: path} of the list keeps the pythonfmu FMUs, the default build
-    return [*native.values(), *fmus.values(), build_ssp(fmus, dest / "FingerPaper.ssp")]
+    paper = {name: fmus[name] for name in PAPER_FMUS}
+    return [*native.values(), *fmus.values(), build_ssp(paper, dest / "FingerPaper.ssp")]

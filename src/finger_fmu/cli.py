@@ -12,7 +12,7 @@ from .errors import Parser, RunError, UsageError, existing, one_line, step_size
 def main(argv=None):
     ap = Parser(prog="finger-fmu", description="Three-joint prosthetic finger FMU tools")
     sub = ap.add_subparsers(dest="command", required=True)
-    b = sub.add_parser("build", help="build Finger.fmu and TorqueProfile.fmu")
+    b = sub.add_parser("build", help="build Finger.fmu, TorqueProfile.fmu and Object.fmu (both builds)")
     b.add_argument("--dest", default="build", help="folder for the FMUs (default: build)")
     b.add_argument("--model-description", type=Path,
                    help="also write the modelDescription files into this folder (build_fmu.py: the repository's "

@@ -4,11 +4,14 @@ pythonfmu 0.7.0 turns every Python exception into fmi2Fatal, passes each message
 as its printf format, and hands value references over as signed C ints (2**32 - 1 arrives as -1).
 The base class escapes every message, checks every value reference against the model's variables,
 answers a bad one with a logged error, and wraps every FMI entry point of a slave so that no exception
-reaches pythonfmu: one is logged as an error and the call answers as refused.
+reaches pythonfmu: one is logged as an error and the call answers as refused.  CModelSlave is that base
+over a model in C (TorqueProfile, Object): the life cycle and the FMU state are the model's.
 """
+import ctypes
 import functools
 import os
 import sys
+import weakref
 
 from pythonfmu import Boolean, Integer, Real, String
 from pythonfmu import Fmi2Slave as _PythonFmuSlave
@@ -175,3 +178,84 @@ class Fmi2Slave(_PythonFmuSlave):
 
     def set_string(self, vrs, values):
         self._set(vrs, values, String, str)
+
+
+def _forward(ref, status: int, message: bytes) -> None:
+    """A C model's logger: its message into the slave's FMI log (never raises into C)."""
+    slave = ref()
+    if slave is None:
+        return
+    try:
+        slave.log(message.decode("utf-8", errors="replace") if message is not None else "", Fmi2Status(status))
+    except Exception:  # noqa: BLE001 - a ctypes callback must not raise
+        pass
+
+
+class CModelSlave(Fmi2Slave):
+    """A slave over one of the project's C models, which share one interface under a prefix p (profile/tq_model.h,
+    object/ob_model.h): p_new(instance name, logger, env), p_free, p_setup(start time), p_exit_init,
+    p_do_step(t, h), p_state_size, p_state_write(flags, buf, cap), p_state_read(buf, len, commit); statuses
+    numbered as fmi2Status, state flags 1 (initialised) and 2 (refused).  The model checks every value, step and
+    restored state and logs its refusals; this class keeps pythonfmu's side of the state machine and the FMU
+    state as the model's bytes, the same as the native FMU's.  A subclass sets `binding` (the ctypes module: LIB,
+    LOGGER) and `prefix`, and declares its variables over the model self._m."""
+
+    binding = None
+    prefix = ""
+
+    def __init__(self, **kwargs):
+        from .exit_guard import install as guard_exit
+
+        super().__init__(**kwargs)
+        guard_exit(self.resources)
+        self.initialized = False  # fmi2ExitInitializationMode accepted the parameters
+        self.refused = False  # ... refused them
+        lib = self.binding.LIB
+        self._c = {name: getattr(lib, f"{self.prefix}_{name}") for name in
+                   ("new", "free", "setup", "exit_init", "do_step", "state_size", "state_write", "state_read")}
+        self._logger = self.binding.LOGGER(lambda _env, status, message, ref=weakref.ref(self):
+                                           _forward(ref, status, message))
+        self._m = self._c["new"](str(self.instance_name).encode("utf-8", "surrogatepass"), self._logger, None)
+        if not self._m:
+            raise MemoryError(f"{type(self).__name__}: out of memory")
+        self._free = weakref.finalize(self, self._c["free"], self._m)
+
+    def setup_experiment(self, start_time, stop_time=None, tolerance=None):
+        self._c["setup"](self._m, float(start_time))  # a refused start time makes exitInitializationMode refuse
+
+    def exit_initialization_mode(self):
+        self.initialized = self._c["exit_init"](self._m) == 0
+        self.refused = not self.initialized
+
+    def do_step(self, current_time, step_size):
+        if not self.initialized:  # the words of the native FMI layer
+            if self.refused:
+                self.log("doStep refused: its parameters were refused (see the errors logged at "
+                         "fmi2ExitInitializationMode); correct them after fmi2Reset", Fmi2Status.error)
+            else:
+                self.log("doStep refused: it has not been initialised (call fmi2ExitInitializationMode first)",
+                         Fmi2Status.error)
+            return False
+        return self._c["do_step"](self._m, float(current_time), float(step_size)) == 0
+
+    def _get_fmu_state(self) -> bytes:
+        flags = 1 * self.initialized | 2 * self.refused
+        n = self._c["state_size"](self._m)
+        buf = ctypes.create_string_buffer(n)
+        if self._c["state_write"](self._m, flags, buf, n) != n:
+            raise RuntimeError("the state could not be written")
+        return buf.raw
+
+    def _set_fmu_state(self, state):
+        data = state if isinstance(state, bytes) else b""  # anything else: refused as not a state
+        flags = self._c["state_read"](self._m, data, len(data), 1)  # checked completely, refusals logged
+        if flags >= 0:
+            self.initialized, self.refused = bool(flags & 1), bool(flags & 2)
+
+    @staticmethod
+    def _fmu_state_to_bytes(state) -> bytes:
+        return state if isinstance(state, bytes) else b""  # never raise: that would be fmi2Fatal
+
+    @staticmethod
+    def _fmu_state_from_bytes(data) -> bytes:
+        return bytes(data)  # checked, completely, by _set_fmu_state: garbage is refused there

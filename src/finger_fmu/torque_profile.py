@@ -13,9 +13,9 @@ A thin adapter, as slave.py is over the finger: the variables are declared once 
 the profiles, the checks of parameters, steps and restored states, their messages and the serialized state
 are the C model of profile/ (tq_model.h), the same code as the native TorqueProfile.fmu's, so that the two
 builds give the same outputs bit for bit, the same messages and the same state bytes.  The C model's
-messages are logged through the shared base class (fmi_variables.Fmi2Slave: '%' escaped, every entry point
-guarded).  pythonfmu cannot return fmi2Error: a refusal here is fmi2OK with an error message (fmi2Discard
-for doStep), where the native build returns fmi2Error.
+messages, life cycle and FMU state go through the shared base class (fmi_variables.CModelSlave: '%'
+escaped, every entry point guarded).  pythonfmu cannot return fmi2Error: a refusal here is fmi2OK with an
+error message (fmi2Discard for doStep), where the native build returns fmi2Error.
 
 Knows nothing of the finger: the two FMUs meet only through their variables.
 """
@@ -26,12 +26,10 @@ import weakref
 
 import numpy as np
 from pythonfmu import DefaultExperiment, Fmi2Causality, Fmi2Variability, Integer, String
-from pythonfmu.enums import Fmi2Status
 
-from .exit_guard import install as guard_exit
-from .fmi_variables import Fmi2Slave, UnitReal
-from .profile import (INITIALIZED, KINDS, LIB, LOGGER, MAX_TABLE_CHARS, N_NUMBERS, NUMBER_NAMES, OK, REFUSED,
-                      START_NUMBERS, STATE_MAGIC, text)
+from . import profile
+from .fmi_variables import CModelSlave, UnitReal
+from .profile import KINDS, LIB, MAX_TABLE_CHARS, N_NUMBERS, NUMBER_NAMES, START_NUMBERS, STATE_MAGIC, text
 
 __all__ = ["KINDS", "MAX_TABLE_CHARS", "STATE_MAGIC", "CHANNEL_PARAMETERS", "VARIABLE_TEXT", "Profile", "parse_table",
            "TorqueProfile"]
@@ -103,18 +101,7 @@ def parse_table(text: str) -> np.ndarray:
 
 
 # -- the FMU -----------------------------------------------------------------------------------------------
-def _forward(ref, status: int, message: bytes) -> None:
-    """The C model's logger: its messages into the slave's FMI log (never raises into C)."""
-    slave = ref()
-    if slave is None:
-        return
-    try:
-        slave.log(text(message), Fmi2Status(status))
-    except Exception:  # noqa: BLE001 - a ctypes callback must not raise
-        pass
-
-
-class TorqueProfile(Fmi2Slave):
+class TorqueProfile(CModelSlave):
     """Prescribed active-joint torques for the finger: sine (the paper's eqs 7-9), step, ramp or table."""
 
     author = "finger-fmu"
@@ -123,16 +110,10 @@ class TorqueProfile(Fmi2Slave):
     license = "MIT"
     default_experiment = DefaultExperiment(start_time=0.0, stop_time=5.0, step_size=1e-3)
 
+    binding, prefix = profile, "tq"  # the C model: life cycle, checks, messages and FMU state
+
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
-        guard_exit(self.resources)
-        self.initialized = False  # fmi2ExitInitializationMode accepted the parameters
-        self.refused = False  # ... refused them
-        self._logger = LOGGER(lambda _env, status, message, ref=weakref.ref(self): _forward(ref, status, message))
-        self._m = LIB.tq_new(str(self.instance_name).encode("utf-8", "surrogatepass"), self._logger, None)
-        if not self._m:
-            raise MemoryError("TorqueProfile: out of memory")
-        self._free = weakref.finalize(self, LIB.tq_free, self._m)
         m = self._m
         fixed = dict(causality=Fmi2Causality.parameter, variability=Fmi2Variability.fixed)
         for i in range(3):
@@ -159,45 +140,3 @@ class TorqueProfile(Fmi2Slave):
     def _set_table(self, i, value):
         data = str(value).encode("utf-8", "surrogatepass")  # not UTF-8: the model refuses it with a message
         LIB.tq_set_table(self._m, i, data, len(data), self.initialized)
-
-    # -- life cycle: the model's checks; only the state machine is pythonfmu's (it has none) ---------------------
-    def setup_experiment(self, start_time, stop_time=None, tolerance=None):
-        LIB.tq_setup(self._m, float(start_time))  # a refused start time makes exitInitializationMode refuse
-
-    def exit_initialization_mode(self):
-        self.initialized = LIB.tq_exit_init(self._m) == OK
-        self.refused = not self.initialized
-
-    def do_step(self, current_time, step_size):
-        if not self.initialized:  # the words of the native FMI layer
-            if self.refused:
-                self.log("doStep refused: its parameters were refused (see the errors logged at "
-                         "fmi2ExitInitializationMode); correct them after fmi2Reset", Fmi2Status.error)
-            else:
-                self.log("doStep refused: it has not been initialised (call fmi2ExitInitializationMode first)",
-                         Fmi2Status.error)
-            return False
-        return LIB.tq_do_step(self._m, float(current_time), float(step_size)) == OK
-
-    # -- FMU state: the C model's bytes (profile/tq_model.c), the same as the native TorqueProfile.fmu's ----------
-    def _get_fmu_state(self) -> bytes:
-        flags = INITIALIZED * self.initialized | REFUSED * self.refused
-        n = LIB.tq_state_size(self._m)
-        buf = ctypes.create_string_buffer(n)
-        if LIB.tq_state_write(self._m, flags, buf, n) != n:
-            raise RuntimeError("the state could not be written")
-        return buf.raw
-
-    def _set_fmu_state(self, state):
-        data = state if isinstance(state, bytes) else b""  # anything else: refused as not a state
-        flags = LIB.tq_state_read(self._m, data, len(data), 1)  # checked completely, refusals logged
-        if flags >= 0:
-            self.initialized, self.refused = bool(flags & INITIALIZED), bool(flags & REFUSED)
-
-    @staticmethod
-    def _fmu_state_to_bytes(state) -> bytes:
-        return state if isinstance(state, bytes) else b""  # never raise: that would be fmi2Fatal
-
-    @staticmethod
-    def _fmu_state_from_bytes(data) -> bytes:
-        return bytes(data)  # checked, completely, by _set_fmu_state: garbage is refused there

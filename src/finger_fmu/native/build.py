@@ -1,10 +1,11 @@
-"""Build the native FMUs: Finger.fmu and TorqueProfile.fmu whose binaries are plain C, no Python in the host.
+"""Build the native FMUs: Finger.fmu, TorqueProfile.fmu and Object.fmu, whose binaries are plain C, no Python
+in the host.
 
 Each FMU is made from its pythonfmu twin's modelDescription (the same variables, value references,
 units, start values, descriptions and default experiment; its own GUID, generation tool, the capabilities
 the C layer adds and the SourceFiles) and from the C sources: the FMI layer and the model files of
-native/c/, the TorqueProfile model and the text helpers of profile/ (the same files the pythonfmu
-TorqueProfile's library is compiled from), the finger core (core/), the headers generated from the
+native/c/, the TorqueProfile model and the text helpers of profile/ and the Object model of object/ (the
+same files the pythonfmu TorqueProfile's and Object's libraries are compiled from), the finger core (core/), the headers generated from the
 Python tables (codegen.py) and the FMI 2.0 headers of fmpy.  All of them travel in sources/, so a host
 can compile the FMU for its own platform; binaries/<platform>/ holds one library per toolchain found.
 """
@@ -27,6 +28,8 @@ C_DIR = Path(__file__).parent / "c"
 CORE_DIR = Path(__file__).parents[1] / "core"
 PROFILE_DIR = Path(__file__).parents[1] / "profile"  # the TorqueProfile model, shared with the pythonfmu build
 PROFILE_FILES = ("fl_text.c", "fl_text.h", "torque_profile.c", "torque_profile.h", "tq_model.c", "tq_model.h")
+OBJECT_DIR = Path(__file__).parents[1] / "object"  # the Object model, shared with the pythonfmu build
+OBJECT_FILES = ("ob_model.c", "ob_model.h")
 CODEC = "state_codec.h"  # core/'s byte codec of the serialized states: flat in sources/ for the models without the core
 VERSION = "0.1.0"
 # the core's flags of setup.py (-O3 vectorises its solves; no fast-math and no FMA contraction, so both builds
@@ -75,9 +78,13 @@ class NativeModel:
     capabilities: dict = field(default_factory=dict)
 
     def generated(self, model_description: bytes, guid: str) -> dict:
-        if self.name == "Finger":
-            return {"finger_vars.h": codegen.finger_header(model_description, guid)}
-        return {"torque_profile_vars.h": codegen.torque_profile_header(model_description, guid)}
+        header, make = GENERATED[self.name]
+        return {header: make(model_description, guid)}
+
+
+GENERATED = {"Finger": ("finger_vars.h", codegen.finger_header),
+             "TorqueProfile": ("torque_profile_vars.h", codegen.torque_profile_header),
+             "Object": ("object_vars.h", codegen.object_header)}
 
 
 MODELS = (
@@ -87,6 +94,8 @@ MODELS = (
                                   "torque_profile_model.c"),
                 ("fmi2_layer.h", "fl_text.h", "torque_profile.h", "tq_model.h", CODEC), False,
                 {"maxOutputDerivativeOrder": "1"}),
+    NativeModel("Object", ("fmi2_layer.c", "fl_text.c", "ob_model.c", "object_model.c"),
+                ("fmi2_layer.h", "fl_text.h", "ob_model.h", CODEC), False, {"canInterpolateInputs": "true"}),
 )
 
 
@@ -126,7 +135,8 @@ def guid_of(model_description: bytes) -> str:
 def write_sources(model: NativeModel, model_description: bytes, dest: Path) -> list:
     """Write everything the model's binary is compiled from into dest; returns the relative paths."""
     def folder(name):
-        return PROFILE_DIR if name in PROFILE_FILES else CORE_DIR if name == CODEC else C_DIR
+        return (PROFILE_DIR if name in PROFILE_FILES else OBJECT_DIR if name in OBJECT_FILES
+                else CORE_DIR if name == CODEC else C_DIR)
 
     files = {name: (folder(name) / name).read_bytes() for name in model.sources + model.headers}
     for name in FMI_HEADERS:
@@ -202,10 +212,10 @@ def build_model(model: NativeModel, pythonfmu_xml: bytes, dest: Path, descriptio
 
 def build_native(dest="build/native", pythonfmu_fmus: dict | None = None, description_dir=None,
                  toolchains=TOOLCHAINS) -> dict:
-    """Build the native Finger.fmu, TorqueProfile.fmu and FingerPaper.ssp (the paper scenario over them)
-    into dest; returns {name: path}.
+    """Build the native Finger.fmu, TorqueProfile.fmu, Object.fmu and FingerPaper.ssp (the paper scenario over
+    the first two) into dest; returns {name: path}.
 
-    pythonfmu_fmus: {"Finger": path, "TorqueProfile": path} of the pythonfmu build to take the
+    pythonfmu_fmus: {"Finger": path, "TorqueProfile": path, "Object": path} of the pythonfmu build to take the
     descriptions from (default: build them in a temporary folder).  description_dir: where to write the
     native modelDescriptions (default: nowhere).  toolchains: the compilers to try; a platform whose
     compiler is missing is left out of the FMU.
@@ -216,14 +226,15 @@ def build_native(dest="build/native", pythonfmu_fmus: dict | None = None, descri
     desc = Path(description_dir) if description_dir is not None else None
     with tempfile.TemporaryDirectory(prefix="finger_fmu_pythonfmu_") as tmp:
         if pythonfmu_fmus is None:
-            from ..build import build_fmu
+            from ..build import SLAVES, build_fmu
 
-            pythonfmu_fmus = {"Finger": build_fmu("slave", "Finger", Path(tmp), None),
-                              "TorqueProfile": build_fmu("torque_profile", "TorqueProfile", Path(tmp), None)}
+            pythonfmu_fmus = {name: build_fmu(module, name, Path(tmp), None) for name, module in SLAVES.items()}
         descriptions = {}
         for name, path in pythonfmu_fmus.items():
             with zipfile.ZipFile(path) as z:
                 descriptions[name] = z.read("modelDescription.xml")
     fmus = {m.name: build_model(m, descriptions[m.name], dest, desc, toolchains) for m in MODELS}
-    return {**fmus, "FingerPaper": build_ssp(fmus, dest / "FingerPaper.ssp")}
+    from ..build import PAPER_FMUS
+
+    return {**fmus, "FingerPaper": build_ssp({n: fmus[n] for n in PAPER_FMUS}, dest / "FingerPaper.ssp")}
 

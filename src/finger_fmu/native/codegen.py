@@ -4,7 +4,8 @@ The variable table (name, type, causality by value reference) is read from the p
 which pythonfmu writes from the same tables (params.PARAMETERS, finger.INPUTS, finger.OUTPUTS,
 torque_profile.CHANNEL_PARAMETERS), so the two builds cannot disagree on a value reference; what the Finger's C
 needs beyond it (checks, ranges, exact start values, messages) comes from the tables themselves.  The
-TorqueProfile model is C in both builds (profile/): its header here only maps value references.  Every layout
+TorqueProfile and Object models are C in both builds (profile/, object/): their headers here only map value
+references.  Every layout
 the C code relies on is checked here against both, so a change of a table either regenerates consistent
 headers or stops the build with the reason.
 
@@ -19,6 +20,9 @@ import numpy as np
 from ..core import FP_ERRORS
 from ..finger import INPUTS, OUTPUTS, U_START
 from ..params import PARAMETERS, element_names
+from ..object import INPUTS as OBJECT_INPUTS
+from ..object import OUTPUTS as OBJECT_OUTPUTS
+from ..object import PARAMETERS as OBJECT_PARAMETERS
 from ..torque_profile import CHANNEL_PARAMETERS
 
 CAUSALITY = {"parameter": "FL_PARAMETER", "calculatedParameter": "FL_CALCULATED", "input": "FL_INPUT",
@@ -166,4 +170,31 @@ def torque_profile_header(model_description: bytes, guid: str) -> str:
              f"#define TV_VR_NUMBERS {vr_numbers}          /* number j of channel i at TV_VR_NUMBERS + 3 j + i - 1 */",
              f"#define TV_VR_TABLE {vr_table}", f"#define TV_VR_TAU {vr_tau}", "",
              _variable_table("TV_VARIABLES", rows), "", "#endif", ""]
+    return "\n".join(lines)
+
+
+def object_header(model_description: bytes, guid: str) -> str:
+    """object_vars.h: Object's variables by value reference (the model's parameters, the input F_O, the outputs,
+    in the order of the C model's tables; the start values, checks and messages are the C model's)."""
+    rows = variables(model_description)
+    vr = 0
+    for spec in OBJECT_PARAMETERS:
+        vr = _expect(rows, vr, element_names(spec), "parameter", f"parameter {spec.name}")
+    vr_input = vr
+    for block in OBJECT_INPUTS:
+        vr = _expect(rows, vr, element_names(block), "input", f"input {block.name}")
+    vr_output = vr
+    for block in OBJECT_OUTPUTS:
+        vr = _expect(rows, vr, element_names(block), "output", f"output {block.name}")
+    if vr != len(rows) or {r[2] for r in rows} != {"Real"}:
+        raise ValueError("the modelDescription has variables the Object's tables do not know")
+    lines = [HEADER.format(sources="object.PARAMETERS, INPUTS, OUTPUTS (the C model's tables)"),
+             "#ifndef OBJECT_VARS_H", "#define OBJECT_VARS_H", "",
+             '#include "fmi2_layer.h" /* fl_variable */', "",
+             f"#define OV_GUID {c_string(guid)}",
+             f"#define OV_N_VARS {len(rows)}",
+             f"#define OV_N_PAR {vr_input}    /* parameters: value references 0 .. OV_N_PAR-1, the model's values */",
+             f"#define OV_VR_INPUT {vr_input} /* F_O[1..3] (N) */",
+             f"#define OV_VR_OUTPUT {vr_output} /* the model's outputs 0 .. OV_N_VARS - OV_VR_OUTPUT - 1 */", "",
+             _variable_table("OV_VARIABLES", rows), "", "#endif", ""]
     return "\n".join(lines)

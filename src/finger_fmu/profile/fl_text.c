@@ -2,6 +2,7 @@
 #include "fl_text.h" /* first: it selects mingw's C99 stdio */
 
 #include <locale.h>
+#include <stdarg.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -190,4 +191,18 @@ char *fl_shown(const char *s, size_t n, size_t limit, char *buf, size_t size)
     if (chars > limit) snprintf(buf + end, size - end, "... (%zu characters)", chars);
     else buf[end] = '\0';
     return buf;
+}
+
+void fl_vsay(fl_sink sink, void *env, int status, const char *fmt, va_list ap)
+{
+    char small[1024], *text = small;
+    va_list again;
+    va_copy(again, ap);
+    const int n = vsnprintf(small, sizeof small, fmt, ap);
+    if (n >= 0 && sink) {
+        if ((size_t)n >= sizeof small && (text = malloc((size_t)n + 1)) != NULL) vsnprintf(text, (size_t)n + 1, fmt, again);
+        sink(env, status, text ? text : small);
+        if (text != small) free(text);
+    }
+    va_end(again);
 }

@@ -11,6 +11,7 @@
 #define __USE_MINGW_ANSI_STDIO 1
 #endif
 
+#include <stdarg.h>
 #include <stddef.h>
 
 #define FL_NUM 32 /* room for any number written by fl_repr or fl_fmt_g */
@@ -35,6 +36,11 @@ int fl_utf8_valid(const char *s, size_t n);
 /* torque_profile.shown(text, limit): the n bytes at s if they hold at most limit characters, else the
  * first limit characters and "... (N characters)"; into buf (size >= 4 limit + 32 bytes). */
 char *fl_shown(const char *s, size_t n, size_t limit, char *buf, size_t size);
+
+/* The text of printf's fmt and ap, however long, handed to sink(env, status, text) (a model's logger);
+ * nothing when sink is NULL or the format fails.  The models' messages (tq_model.c, ob_model.c). */
+typedef void (*fl_sink)(void *env, int status, const char *text);
+void fl_vsay(fl_sink sink, void *env, int status, const char *fmt, va_list ap);
 
 /* Python str.isspace() for one ASCII byte. */
 int fl_isspace(char c);

@@ -48,19 +48,10 @@ __attribute__((format(printf, 3, 4)))
 #endif
 static void say(const tq_model *m, int status, const char *fmt, ...)
 {
-    char small[1024], *text = small;
     va_list ap;
     va_start(ap, fmt);
-    const int n = vsnprintf(small, sizeof small, fmt, ap);
+    fl_vsay(m->log, m->env, status, fmt, ap);
     va_end(ap);
-    if (n < 0 || !m->log) return;
-    if ((size_t)n >= sizeof small && (text = malloc((size_t)n + 1)) != NULL) {
-        va_start(ap, fmt);
-        vsnprintf(text, (size_t)n + 1, fmt, ap);
-        va_end(ap);
-    }
-    m->log(m->env, status, text ? text : small);
-    if (text != small) free(text);
 }
 
 static char *copy_text(const char *s, size_t n)

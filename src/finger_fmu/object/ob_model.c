@@ -1,0 +1,550 @@
+/* Object: the translating rigid object, its exact step, checks, messages and serialized state (ob_model.h). */
+#include "fl_text.h" /* first: it selects mingw's C99 stdio */
+#include "ob_model.h"
+
+#include "state_codec.h" /* core/: the byte codec of every model's state */
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ---- the tables ------------------------------------------------------------------------------------ */
+
+const ob_param OB_PARAMS[OB_N_PARAMS] = {
+    {"m_O", 1, "kg", "mass of the object", OB_POSITIVE, 1e-4, 100.0, {0.1}},
+    {"r0_O", 3, "m", "initial position of the object's centre, component k, inertial frame (the default is near "
+     "the passive fingertip)", OB_FINITE, -10.0, 10.0, {0.06, 0.03, 0.0}},
+    {"v0_O", 3, "m/s", "initial velocity of the object, component k, inertial frame", OB_FINITE, -100.0, 100.0,
+     {0.0, 0.0, 0.0}},
+    {"k_mount", 3, "N/m", "stiffness of the mount spring along inertial axis k, pulling the centre towards "
+     "r_anchor (0: free along k)", OB_NONNEGATIVE, 0.0, 1e8, {1000.0, 1000.0, 1000.0}},
+    {"d_mount", 3, "N.s/m", "damping of the mount along inertial axis k, on the object's velocity (0: none)",
+     OB_NONNEGATIVE, 0.0, 1e5, {2.0, 2.0, 2.0}},
+    {"r_anchor", 3, "m", "rest position of the mount spring, component k, inertial frame (start value: r0_O's)",
+     OB_FINITE, -10.0, 10.0, {0.06, 0.03, 0.0}},
+    {"g", 3, "m/s2", "gravitational acceleration on the object, inertial frame", OB_FINITE, -1e3, 1e3,
+     {0.0, 0.0, 0.0}},
+};
+
+const ob_output_info OB_OUTPUTS[OB_N_OUTPUTS] = {
+    {"r_O", 3, "m", "position of the object's centre, component k, inertial frame"},
+    {"v_O", 3, "m/s", "velocity of the object, component k, inertial frame"},
+    {"E_kin_O", 1, "J", "kinetic energy of the object, m_O |v_O|^2 / 2"},
+    {"E_mount_O", 1, "J", "energy stored in the mount spring, sum over k of k_mount,k (r_O,k - r_anchor,k)^2 / 2"},
+    {"E_diss_O", 1, "J", "energy dissipated in the mount damper since the start, integral of sum d_mount,k v_O,k^2"},
+    {"W_F_O", 1, "J", "work of F_O on the object since the start, integral of F_O . v_O"},
+    {"W_g_O", 1, "J", "work of gravity on the object since the start, m_O g . (r_O - r0_O)"},
+};
+
+#define NPAR OB_N_PAR
+#define P_M 0     /* value index of m_O */
+#define P_R0 1    /* r0_O[1..3] */
+#define P_V0 4
+#define P_K 7
+#define P_D 10
+#define P_ANCHOR 13
+#define P_G 16
+#define OB_MAX 1e100 /* largest |r_O|, |v_O| a state may hold */
+#define SHOWN_SIZE (4 * OB_SHOWN + 32)
+
+/* index of the parameter row and element of value k */
+static void locate(int k, int *row, int *element)
+{
+    int j = 0, first = 0;
+    while (j < OB_N_PARAMS - 1 && k >= first + OB_PARAMS[j].size) first += OB_PARAMS[j++].size;
+    *row = j, *element = k - first;
+}
+
+/* ---- the exact step of one axis ---------------------------------------------------------------------
+ * Over the step the axis is linear: with e = r - r_anchor, e' = v, v' = -kappa e - delta v + c0 + c1 tau.
+ * Augmented by X = integral of e, the constant c0, phi = c1 tau and the constant c1 it is homogeneous,
+ * w' = M w with w = (e, v, X, c0, phi, c1), and w(h) = exp(M h) w(0).  The square integral of v comes with
+ * it: integral of v^2 = w0' G w0, G = integral over the step of exp(M' s) c c' exp(M s), c the unit vector
+ * of v.  Both by Van Loan's block exponential of [[-M'h, c c' h], [0, M h]] (1978): computed for h / 2^j
+ * by its Taylor series (norm <= 1) and doubled j times, G(2s) = G(s) + E(s)' G(s) E(s), E(2s) = E(s)^2,
+ * so that nothing grows like exp(+M' h).  In the balanced variables e ws, v, X ws^2, c0 / ws, phi / ws,
+ * c1 / ws^2 with ws = max(sqrt(kappa), 1/h) every entry of M h is h ws, h kappa / ws or h delta: a stiff or
+ * fast axis is scaled as well as a free one. */
+#define AX 6
+
+typedef struct {
+    int valid;
+    double kappa, delta, h; /* what E, G were made for */
+    double ws;              /* 1/s: the balancing scale */
+    double E[AX][AX], G[AX][AX]; /* balanced, G over the step in units of h */
+} ob_axis;
+
+static void mat_mul(int n, const double *a, const double *b, double *c) /* c = a b, n x n row-major */
+{
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < n; j++) {
+            double s = 0.0;
+            for (int k = 0; k < n; k++) s += a[i * n + k] * b[k * n + j];
+            c[i * n + j] = s;
+        }
+}
+
+static void axis_make(ob_axis *ax, double kappa, double delta, double h)
+{
+    const double ws = fmax(sqrt(kappa), 1.0 / h);
+    double M[AX][AX] = {{0.0}};
+    M[0][1] = h * ws;
+    M[1][0] = -h * kappa / ws, M[1][1] = -h * delta, M[1][3] = h * ws, M[1][4] = h * ws;
+    M[2][0] = h * ws;
+    M[4][5] = h * ws;
+    double norm = 0.0; /* 1-norm */
+    for (int j = 0; j < AX; j++) {
+        double s = 0.0;
+        for (int i = 0; i < AX; i++) s += fabs(M[i][j]);
+        norm = fmax(norm, s);
+    }
+    int j = 1; /* h / 2^j: |M h| / 2^j <= 1/2 and the weight 2^-j of c c' <= 1/2 */
+    while (norm > 0.5 * ldexp(1.0, j) && j < 2000) j++;
+    const double s = ldexp(1.0, -j);
+    enum { N = 2 * AX };
+    double C[N * N] = {0.0}, S[N * N] = {0.0}, T[N * N] = {0.0}, U[N * N];
+    for (int a = 0; a < AX; a++)
+        for (int b = 0; b < AX; b++) {
+            C[a * N + b] = -M[b][a] * s;
+            C[(AX + a) * N + AX + b] = M[a][b] * s;
+        }
+    C[1 * N + AX + 1] = s; /* c c' with c = e_v */
+    for (int a = 0; a < N; a++) S[a * N + a] = T[a * N + a] = 1.0;
+    for (int n = 1; n <= 30; n++) { /* T = C^n / n!, norm <= 1/n!: 1/23! < 1e-22 */
+        mat_mul(N, T, C, U);
+        double largest = 0.0;
+        for (int a = 0; a < N * N; a++) T[a] = U[a] / n, S[a] += T[a], largest = fmax(largest, fabs(T[a]));
+        if (largest < 1e-20) break;
+    }
+    double E[AX * AX], G[AX * AX], W[AX * AX], V[AX * AX];
+    for (int a = 0; a < AX; a++)
+        for (int b = 0; b < AX; b++) E[a * AX + b] = S[(AX + a) * N + AX + b];
+    for (int a = 0; a < AX; a++) /* G = E' F12 */
+        for (int b = 0; b < AX; b++) {
+            double g = 0.0;
+            for (int k = 0; k < AX; k++) g += E[k * AX + a] * S[k * N + AX + b];
+            G[a * AX + b] = g;
+        }
+    for (int d = 0; d < j; d++) {
+        mat_mul(AX, G, E, W); /* W = G E, V = E' W */
+        for (int a = 0; a < AX; a++)
+            for (int b = 0; b < AX; b++) {
+                double v = 0.0;
+                for (int k = 0; k < AX; k++) v += E[k * AX + a] * W[k * AX + b];
+                V[a * AX + b] = v;
+            }
+        for (int a = 0; a < AX * AX; a++) G[a] += V[a];
+        mat_mul(AX, E, E, W);
+        memcpy(E, W, sizeof E);
+    }
+    ax->valid = 1, ax->kappa = kappa, ax->delta = delta, ax->h = h, ax->ws = ws;
+    memcpy(ax->E, E, sizeof E);
+    memcpy(ax->G, G, sizeof G);
+}
+
+/* the step of one axis with ax made for (kappa, delta, h); out: e, v, integral of e, integral of v^2 */
+static void axis_apply(const ob_axis *ax, double e, double v, double c0, double c1, double out[4])
+{
+    const double ws = ax->ws, h = ax->h;
+    const double w[AX] = {e * ws, v, 0.0, c0 / ws, 0.0, c1 / (ws * ws)};
+    double w1[AX], vv = 0.0;
+    for (int a = 0; a < AX; a++) {
+        double s = 0.0, q = 0.0;
+        for (int b = 0; b < AX; b++) s += ax->E[a][b] * w[b], q += ax->G[a][b] * w[b];
+        w1[a] = s, vv += w[a] * q;
+    }
+    out[0] = w1[0] / ws, out[1] = w1[1], out[2] = w1[2] / (ws * ws);
+    out[3] = h * fmax(vv, 0.0); /* G is positive semidefinite: a negative vv is rounding of a v that is 0 */
+}
+
+static int all_finite(const double *v, int n)
+{
+    for (int i = 0; i < n; i++)
+        if (!isfinite(v[i])) return 0;
+    return 1;
+}
+
+int ob_axis_step(double kappa, double delta, double h, double e, double v, double c0, double c1, double out[4])
+{
+    const double in[7] = {kappa, delta, h, e, v, c0, c1};
+    if (!all_finite(in, 7) || !(kappa >= 0.0 && delta >= 0.0 && h > 0.0)) return -1;
+    ob_axis ax;
+    axis_make(&ax, kappa, delta, h);
+    axis_apply(&ax, e, v, c0, c1, out);
+    return all_finite(out, 4) ? 0 : -1;
+}
+
+/* ---- the model -------------------------------------------------------------------------------------- */
+
+struct ob_model {
+    double par[NPAR];
+    double start, time;       /* s */
+    double r[3], v[3];        /* m, m/s */
+    double E_diss, W_F, W_g;  /* J, since the start */
+    double F[3], dF[3];       /* N, N/s: the input and its derivative over the next step */
+    int bad_start;            /* the last start time was refused (it was start) */
+    ob_axis axis[3];          /* the exponentials of the last step, per axis */
+    char *name;
+    ob_logger log;
+    void *env;
+};
+
+#if defined(__MINGW32__)
+__attribute__((format(gnu_printf, 3, 4))) /* mingw's C99 printf (fl_text.h) */
+#elif defined(__GNUC__)
+__attribute__((format(printf, 3, 4)))
+#endif
+static void say(const ob_model *m, int status, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    fl_vsay(m->log, m->env, status, fmt, ap);
+    va_end(ap);
+}
+
+static const char *instance(const ob_model *m, char shown[SHOWN_SIZE])
+{
+    return fl_shown(m->name, strlen(m->name), OB_SHOWN, shown, SHOWN_SIZE);
+}
+
+/* "k_mount[2]" of value k */
+static char *label(int k, char buf[40])
+{
+    int row, element;
+    locate(k, &row, &element);
+    if (OB_PARAMS[row].size == 1) snprintf(buf, 40, "%s", OB_PARAMS[row].name);
+    else snprintf(buf, 40, "%s[%d]", OB_PARAMS[row].name, element + 1);
+    return buf;
+}
+
+/* The problem with value k = v in the words of params.FingerParams.problems(): 1 and msg, or 0. */
+static int problem(int k, double v, char *msg, size_t size)
+{
+    int row, element;
+    locate(k, &row, &element);
+    const ob_param *s = &OB_PARAMS[row];
+    char name[40], a[FL_NUM], lo[FL_NUM], hi[FL_NUM];
+    label(k, name);
+    fl_repr(v, a);
+    if (!isfinite(v))
+        snprintf(msg, size, "%s = %s is not a finite number", name, a);
+    else if (s->check == OB_POSITIVE && v <= 0.0)
+        snprintf(msg, size, "%s = %s %s must be > 0 (%s)", name, a, s->unit, s->description);
+    else if (s->check == OB_NONNEGATIVE && v < 0.0)
+        snprintf(msg, size, "%s = %s %s must be >= 0 (%s)", name, a, s->unit, s->description);
+    else if (!(s->low <= v && v <= s->high))
+        snprintf(msg, size, "%s = %s %s is outside [%s, %s] %s, the range the model is made for (%s)", name, a,
+                 s->unit, fl_fmt_g(s->low, 6, lo), fl_fmt_g(s->high, 6, hi), s->unit, s->description);
+    else
+        return 0;
+    return 1;
+}
+
+/* Number of refused values of par; each logged as "invalid parameter: ..." if m is given, the first ones
+ * joined by "; " into text if it is given. */
+static int problems(const ob_model *m, const double *par, char *text, size_t size)
+{
+    char msg[600];
+    int n = 0;
+    if (text) text[0] = '\0';
+    for (int k = 0; k < NPAR; k++)
+        if (problem(k, par[k], msg, sizeof msg)) {
+            if (m) say(m, OB_ERROR, "invalid parameter: %s", msg);
+            if (text) {
+                const size_t used = strlen(text);
+                snprintf(text + used, size - used, "%s%s", n ? "; " : "", msg);
+            }
+            n++;
+        }
+    return n;
+}
+
+/* the state of a model that has not stepped: at r0_O, v0_O, nothing done */
+static void restart(ob_model *m)
+{
+    memcpy(m->r, m->par + P_R0, sizeof m->r);
+    memcpy(m->v, m->par + P_V0, sizeof m->v);
+    m->E_diss = m->W_F = m->W_g = 0.0;
+    m->time = m->start;
+}
+
+ob_model *ob_new(const char *instance_name, ob_logger log, void *env)
+{
+    ob_model *m = calloc(1, sizeof *m);
+    const char *name = instance_name ? instance_name : "";
+    if (!m || !(m->name = malloc(strlen(name) + 1))) {
+        free(m);
+        return NULL;
+    }
+    strcpy(m->name, name);
+    m->log = log, m->env = env;
+    for (int k = 0; k < NPAR; k++) {
+        int row, element;
+        locate(k, &row, &element);
+        m->par[k] = OB_PARAMS[row].start[element];
+    }
+    restart(m);
+    return m;
+}
+
+void ob_free(ob_model *m)
+{
+    if (!m) return;
+    free(m->name);
+    free(m);
+}
+
+double ob_par(const ob_model *m, int k) { return k >= 0 && k < NPAR ? m->par[k] : NAN; }
+double ob_input(const ob_model *m, int i) { return i >= 0 && i < 3 ? m->F[i] : NAN; }
+double ob_time(const ob_model *m) { return m->time; }
+
+double ob_output(const ob_model *m, int j)
+{
+    if (j >= 0 && j < 3) return m->r[j];
+    if (j >= 3 && j < 6) return m->v[j - 3];
+    double kin = 0.0, mount = 0.0;
+    for (int k = 0; k < 3; k++) {
+        const double e = m->r[k] - m->par[P_ANCHOR + k];
+        kin += m->v[k] * m->v[k], mount += m->par[P_K + k] * e * e;
+    }
+    switch (j) {
+    case 6: return 0.5 * m->par[P_M] * kin;
+    case 7: return 0.5 * mount;
+    case 8: return m->E_diss;
+    case 9: return m->W_F;
+    case 10: return m->W_g;
+    default: return NAN;
+    }
+}
+
+int ob_set_par(ob_model *m, int k, double v, int fixed)
+{
+    char name[40], a[FL_NUM];
+    if (k < 0 || k >= NPAR) return OB_ERROR;
+    if (fixed) {
+        say(m, OB_WARNING, "%s is a fixed parameter: set it before initialization; the value %s is ignored",
+            label(k, name), fl_repr(v, a));
+        return OB_WARNING;
+    }
+    m->par[k] = v;
+    if (!problems(NULL, m->par, NULL, 0)) restart(m);
+    return OB_OK;
+}
+
+int ob_set_input(ob_model *m, int i, double v)
+{
+    if (i < 0 || i >= 3) return OB_ERROR;
+    m->F[i] = v;
+    return OB_OK;
+}
+
+int ob_set_input_derivative(ob_model *m, int i, double v)
+{
+    if (i < 0 || i >= 3 || !isfinite(v)) return OB_ERROR;
+    m->dF[i] = v;
+    return OB_OK;
+}
+
+int ob_setup(ob_model *m, double start_time)
+{
+    char a[FL_NUM];
+    if (!isfinite(start_time)) {
+        m->bad_start = 1;
+        say(m, OB_ERROR, "fmi2SetupExperiment refused: the start time %s must be a finite number",
+            fl_repr(start_time, a));
+        return OB_ERROR;
+    }
+    m->bad_start = 0;
+    m->start = m->time = start_time;
+    return OB_OK;
+}
+
+int ob_exit_init(ob_model *m)
+{
+    char name[SHOWN_SIZE];
+    const int n = problems(m, m->par, NULL, 0);
+    if (m->bad_start)
+        say(m, OB_ERROR, "invalid parameter: the start time of fmi2SetupExperiment is not a finite number");
+    if (n || m->bad_start) {
+        say(m, OB_ERROR, "Object instance '%s' refuses to initialise: correct the parameters above after "
+            "fmi2Reset (or in a new instance)", instance(m, name));
+        return OB_ERROR;
+    }
+    restart(m);
+    return OB_OK;
+}
+
+int ob_do_step(ob_model *m, double t, double h)
+{
+    char a[FL_NUM], b[FL_NUM];
+    if (!isfinite(t)) {
+        say(m, OB_ERROR, "doStep refused: the communication point %s is not a finite number; the outputs are kept",
+            fl_repr(t, a));
+        return OB_DISCARD;
+    }
+    if (!(isfinite(h) && h > 0.0)) {
+        say(m, OB_ERROR, "doStep refused: communication step size %s must be a finite number > 0", fl_repr(h, a));
+        return OB_DISCARD;
+    }
+    if (!isfinite(m->time + h)) {
+        say(m, OB_ERROR, "doStep refused at t = %s over %s s: the communication point reached is not finite; the "
+            "outputs are kept", fl_repr(t, a), fl_repr(h, b));
+        return OB_DISCARD;
+    }
+    char list[3 * (16 + FL_NUM)] = "";
+    for (int k = 0; k < 3; k++)
+        if (!isfinite(m->F[k]))
+            snprintf(list + strlen(list), sizeof list - strlen(list), "%sF_O[%d] = %s", list[0] ? ", " : "", k + 1,
+                     fl_repr(m->F[k], a));
+    if (list[0]) {
+        say(m, OB_ERROR, "doStep refused: non-finite input %s; set finite values and step again", list);
+        return OB_DISCARD;
+    }
+    const double mass = m->par[P_M];
+    double r[3], v[3], diss = m->E_diss, work = m->W_F, grav = m->W_g;
+    for (int k = 0; k < 3; k++) {
+        const double kappa = m->par[P_K + k] / mass, delta = m->par[P_D + k] / mass, anchor = m->par[P_ANCHOR + k];
+        ob_axis *ax = &m->axis[k];
+        if (!(ax->valid && ax->kappa == kappa && ax->delta == delta && ax->h == h)) axis_make(ax, kappa, delta, h);
+        const double e0 = m->r[k] - anchor, g = m->par[P_G + k];
+        double out[4]; /* e, v, integral of e, integral of v^2 */
+        axis_apply(ax, e0, m->v[k], m->F[k] / mass + g, m->dF[k] / mass, out);
+        r[k] = anchor + out[0], v[k] = out[1];
+        diss += m->par[P_D + k] * out[3];
+        work += m->F[k] * (out[0] - e0) + m->dF[k] * (h * out[0] - out[2]);
+        grav += mass * g * (out[0] - e0);
+    }
+    int ok = isfinite(diss) && isfinite(work) && isfinite(grav);
+    for (int k = 0; k < 3; k++) ok &= fabs(r[k]) <= OB_MAX && fabs(v[k]) <= OB_MAX; /* false for NaN */
+    if (!ok) {
+        say(m, OB_ERROR, "doStep refused at t = %s over %s s: the object would leave the representable state (|r_O|, "
+            "|v_O| <= 1e+100, finite energies); the state is kept. Reduce F_O or the communication step",
+            fl_repr(t, a), fl_repr(h, b));
+        return OB_DISCARD;
+    }
+    memcpy(m->r, r, sizeof r);
+    memcpy(m->v, v, sizeof v);
+    m->E_diss = diss, m->W_F = work, m->W_g = grav;
+    for (int k = 0; k < 3; k++) m->F[k] += m->dF[k] * h, m->dF[k] = 0.0; /* the input reached; slopes are per step */
+    m->time += h;
+    return OB_OK;
+}
+
+/* ---- the serialized state ------------------------------------------------------------------------
+ * Plain bytes, little-endian, the same in both bindings, every field at a fixed offset:
+ *   "OBJECTST" magic (8)   u32 version (OB_STATE_VERSION)   u32 length of the whole state (bytes)
+ *   u32 flags (OB_INITIALIZED, OB_REFUSED: at most one)
+ *   f64 par[19] (m_O, r0_O, v0_O, k_mount, d_mount, r_anchor, g)
+ *   f64 start time, time (s)   f64 r_O[3] (m), v_O[3] (m/s)   f64 E_diss_O, W_F_O, W_g_O (J)
+ *   f64 F_O[3] (N)
+ *   u32 CRC-32 (IEEE 802.3, as zlib.crc32) of all bytes before it
+ * The input derivatives are not kept (they hold for one step; a restore clears them, as fmi2DoStep does).
+ * Everything is checked before any of it is used, in this order: the layout, the checksum, the flags; finite
+ * times, the time not before the start (equal to it before initialization); a finite state within 1e100,
+ * finite energies with E_diss_O >= 0 (all 0 before initialization); the parameters through initialization's
+ * checks: an initialised state must pass them, a refused one must not, and an uninitialised one whose
+ * parameters pass must be at r0_O, v0_O bit for bit.  F_O may be anything the setter takes (a non-finite
+ * input refuses the next step, as when set). */
+#define MAGIC "OBJECTST"
+#define STATE_BYTES (8 + 4 * 3 + 8 * (NPAR + 2 + 6 + 3 + 3) + 4)
+
+long ob_state_size(const ob_model *m)
+{
+    (void)m;
+    return STATE_BYTES;
+}
+
+long ob_state_write(const ob_model *m, int flags, unsigned char *buf, long cap)
+{
+    if (cap < STATE_BYTES) return -1;
+    unsigned char *b = buf;
+    memcpy(b, MAGIC, 8);
+    b = sc_put_u32(b + 8, OB_STATE_VERSION);
+    b = sc_put_u32(b, (uint32_t)STATE_BYTES);
+    b = sc_put_u32(b, (uint32_t)flags);
+    b = sc_put_f64(b, m->par, NPAR);
+    b = sc_put_f64(b, &m->start, 1);
+    b = sc_put_f64(b, &m->time, 1);
+    b = sc_put_f64(b, m->r, 3);
+    b = sc_put_f64(b, m->v, 3);
+    const double energies[3] = {m->E_diss, m->W_F, m->W_g};
+    b = sc_put_f64(b, energies, 3);
+    b = sc_put_f64(b, m->F, 3);
+    b = sc_put_u32(b, sc_crc32(buf, (long)(b - buf)));
+    return (long)(b - buf);
+}
+
+#define REFUSED(...)                                                                               \
+    do {                                                                                           \
+        snprintf(why, sizeof why, __VA_ARGS__);                                                    \
+        goto done;                                                                                 \
+    } while (0)
+
+static const unsigned char *get_f64s(const unsigned char *b, double *v, int n)
+{
+    for (int i = 0; i < n; i++, b += 8) v[i] = sc_f64(b);
+    return b;
+}
+
+int ob_state_read(ob_model *m, const unsigned char *buf, long len, int commit)
+{
+    ob_model t; /* the state's values, checked before anything of m changes */
+    double energies[3];
+    char why[2400], text[2048], a[FL_NUM], c[FL_NUM];
+    int result = -1;
+    memset(&t, 0, sizeof t);
+    if (!buf || len < 8 || memcmp(buf, MAGIC, 8) != 0) REFUSED("the bytes are not a serialized Object state");
+    if (len >= 12 && sc_u32(buf + 8) != OB_STATE_VERSION)
+        REFUSED("state format version %u, this Object reads version %u", (unsigned)sc_u32(buf + 8), OB_STATE_VERSION);
+    if (len != STATE_BYTES) REFUSED("the serialized state has %ld bytes, an Object state has %d", len, STATE_BYTES);
+    if (sc_u32(buf + 12) != (uint32_t)len) REFUSED("the state has %ld bytes, its header says %u", len,
+                                                   (unsigned)sc_u32(buf + 12));
+    if (sc_u32(buf + len - 4) != sc_crc32(buf, len - 4)) REFUSED("the checksum does not match: the state is damaged");
+    const uint32_t flags = sc_u32(buf + 16);
+    if (flags > OB_REFUSED) REFUSED("the state has unknown flags %u", (unsigned)flags);
+    const unsigned char *b = get_f64s(buf + 20, t.par, NPAR);
+    b = get_f64s(b, &t.start, 1);
+    b = get_f64s(b, &t.time, 1);
+    b = get_f64s(b, t.r, 3);
+    b = get_f64s(b, t.v, 3);
+    b = get_f64s(b, energies, 3);
+    get_f64s(b, t.F, 3);
+    if (!isfinite(t.start) || !isfinite(t.time)) REFUSED("its start time or time is not a finite number");
+    if (flags == OB_INITIALIZED ? !(t.time >= t.start) : t.time != t.start)
+        REFUSED("its time %s s is %s its start time %s s", fl_repr(t.time, a),
+                flags == OB_INITIALIZED ? "before" : "not", fl_repr(t.start, c));
+    for (int k = 0; k < 3; k++)
+        if (!(fabs(t.r[k]) <= OB_MAX && fabs(t.v[k]) <= OB_MAX))
+            REFUSED("its r_O[%d] = %s m or v_O[%d] = %s m/s is not a finite number within 1e+100", k + 1,
+                    fl_repr(t.r[k], a), k + 1, fl_repr(t.v[k], c));
+    if (!all_finite(energies, 3) || !(energies[0] >= 0.0))
+        REFUSED("its energies are not finite numbers (E_diss_O >= 0)");
+    if (flags != OB_INITIALIZED && (energies[0] != 0.0 || energies[1] != 0.0 || energies[2] != 0.0))
+        REFUSED("a state from before initialization has energies that are not 0");
+    const int n = problems(NULL, t.par, text, sizeof text);
+    if (n && flags == OB_INITIALIZED) REFUSED("an initialised state with parameters that do not initialise: %s", text);
+    if (!n && flags == OB_REFUSED) REFUSED("a state whose parameters were refused holds parameters that pass");
+    if (!n && flags != OB_INITIALIZED && (memcmp(t.r, t.par + P_R0, sizeof t.r) || memcmp(t.v, t.par + P_V0, sizeof t.v)))
+        REFUSED("a state from before initialization is not at r0_O, v0_O");
+    result = (int)flags;
+    if (commit) {
+        memcpy(m->par, t.par, sizeof t.par);
+        m->start = t.start, m->time = t.time;
+        memcpy(m->r, t.r, sizeof t.r);
+        memcpy(m->v, t.v, sizeof t.v);
+        m->E_diss = energies[0], m->W_F = energies[1], m->W_g = energies[2];
+        memcpy(m->F, t.F, sizeof t.F);
+        memset(m->dF, 0, sizeof m->dF);
+        m->bad_start = 0;
+    }
+done:
+    if (result < 0) {
+        char name[SHOWN_SIZE];
+        say(m, OB_ERROR, "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: %s; Object instance '%s' keeps its state",
+            why, instance(m, name));
+    }
+    return result;
+}
