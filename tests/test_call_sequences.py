@@ -682,7 +682,7 @@ def fatal_key(name, what):
 _CAMPAIGNS = {}
 
 
-@pytest.fixture(params=["Finger", "TorqueProfile"])
+@pytest.fixture(params=["Finger", "TorqueProfile", "Object"])
 def results(request, fmus, capsys):
     path = fmus[request.param]
     key = str(path)
@@ -860,7 +860,7 @@ def null_campaign(fmu_path):
     return out
 
 
-@pytest.mark.parametrize("name", ["Finger", "TorqueProfile"])
+@pytest.mark.parametrize("name", ["Finger", "TorqueProfile", "Object"])
 def test_null_arguments_are_refused_never_crash(fmus, name):
     # issue 9: "Calls in the wrong state, unknown value references, NULL arrays and non-finite values return
     # fmi2Error or fmi2Discard with a message. Nothing aborts the host."

@@ -37,7 +37,8 @@ PRINTF = [
     "%",
 ]
 OK, WARNING, DISCARD, ERROR, FATAL = 0, 1, 2, 3, 4
-GROUPS = {"TorqueProfile": ["table", "instance_name", "state"], "Finger": ["instance_name", "state"]}
+GROUPS = {"TorqueProfile": ["table", "instance_name", "state"], "Finger": ["instance_name", "state"],
+          "Object": ["instance_name", "state"]}
 
 
 # -- the parent: pytest ----------------------------------------------------------------------------------------
@@ -196,6 +197,9 @@ def _instance_name_checks(name):
         if name == "TorqueProfile":
             host.slave.setInteger([host.vr["kind[1]"]], [9])
             expect = f"TorqueProfile instance '{s}' refuses to initialise"
+        elif name == "Object":
+            host.slave.setReal([host.vr["m_O"]], [-1.0])
+            expect = f"Object instance '{s}' refuses to initialise"
         else:
             host.slave.setReal([host.vr["M_A[1]"]], [-1.0])
             expect = "invalid parameter: M_A[1] = -1.0 kg must be > 0"
@@ -209,8 +213,8 @@ def _instance_name_checks(name):
 
 
 def _state_checks(name):
-    """Both FMUs' states are binary and CRC-checked, one format per FMU for both builds (the Finger's
-    core/fp_state.h, TorqueProfile's profile/tq_model.c)."""
+    """Every FMU's state is binary and CRC-checked, one format per FMU for both builds (the Finger's
+    core/fp_state.h, TorqueProfile's profile/tq_model.c, Object's object/ob_model.c)."""
     def crc(blob):
         return blob[:-4] + struct.pack("<I", zlib.crc32(blob[:-4]))
 

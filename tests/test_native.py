@@ -45,16 +45,17 @@ def model_description(path) -> ET.Element:
 
 # -- the description ---------------------------------------------------------------------------------------
 
-@pytest.mark.parametrize("name", ["Finger", "TorqueProfile"])
+@pytest.mark.parametrize("name", ["Finger", "TorqueProfile", "Object"])
 def test_fmpy_validate_finds_no_problems(native, name):
     assert validate_fmu(str(native[name])) == []
 
 
 ADDED = {"Finger": {"needsExecutionTool": "false", "canInterpolateInputs": "true"},
-         "TorqueProfile": {"needsExecutionTool": "false", "maxOutputDerivativeOrder": "1"}}
+         "TorqueProfile": {"needsExecutionTool": "false", "maxOutputDerivativeOrder": "1"},
+         "Object": {"needsExecutionTool": "false", "canInterpolateInputs": "true"}}
 
 
-@pytest.mark.parametrize("name", ["Finger", "TorqueProfile"])
+@pytest.mark.parametrize("name", ["Finger", "TorqueProfile", "Object"])
 def test_the_description_is_the_pythonfmu_one_but_for_guid_tool_and_added_capabilities(fmus, native, name):
     py, nat = model_description(fmus[name]), model_description(native[name])
     assert nat.get("guid") != py.get("guid") and "native" in nat.get("generationTool")
@@ -72,7 +73,7 @@ def test_the_description_is_the_pythonfmu_one_but_for_guid_tool_and_added_capabi
     assert ET.tostring(nat) == ET.tostring(py)  # variables, units, starts, descriptions, structure, experiment
 
 
-@pytest.mark.parametrize("name", ["Finger", "TorqueProfile"])
+@pytest.mark.parametrize("name", ["Finger", "TorqueProfile", "Object"])
 def test_committed_native_description_is_the_built_one(native, name):
     built = (native["modeldescription"] / f"{name}.xml").read_bytes()
     committed = (ROOT / "modeldescription" / "native" / f"{name}.xml").read_bytes()
@@ -81,7 +82,7 @@ def test_committed_native_description_is_the_built_one(native, name):
         assert z.read("modelDescription.xml") == committed
 
 
-@pytest.mark.parametrize("name", ["Finger", "TorqueProfile"])
+@pytest.mark.parametrize("name", ["Finger", "TorqueProfile", "Object"])
 def test_binaries_are_plain_c_and_export_only_the_fmi_functions(native, tmp_path, name):
     with zipfile.ZipFile(native[name]) as z:
         z.extractall(tmp_path)
@@ -156,7 +157,7 @@ def test_an_fmu2slave_loop_is_the_model_bit_for_bit(native):
 
 
 @pytest.mark.skipif(GCC is None, reason="no gcc")
-@pytest.mark.parametrize("name", ["Finger", "TorqueProfile"])
+@pytest.mark.parametrize("name", ["Finger", "TorqueProfile", "Object"])
 def test_a_binary_from_exactly_the_shipped_sources_gives_the_same_result(native, tmp_path, name):
     shipped, rebuilt = tmp_path / "shipped", tmp_path / "rebuilt"
     for d in (shipped, rebuilt):
@@ -174,7 +175,9 @@ def test_a_binary_from_exactly_the_shipped_sources_gives_the_same_result(native,
         host.initialize()
         if name == "Finger":
             results.append(step_paper(host, 0, 500))
-        else:
+        else:  # TorqueProfile by itself; Object pushed along x and y
+            if name == "Object":
+                host.slave.setReal([host.vr["F_O[1]"], host.vr["F_O[2]"]], [1.5, -0.5])
             for k in range(500):
                 host.slave.doStep(currentCommunicationPoint=k * 1e-3, communicationStepSize=1e-3)
             results.append(host.slave.getReal(outputs(host)))
@@ -330,7 +333,7 @@ def damaged(blob: bytes):
                   ("not a state", b"not a state" * 3)]
 
 
-@pytest.mark.parametrize("name", ["Finger", "TorqueProfile"])
+@pytest.mark.parametrize("name", ["Finger", "TorqueProfile", "Object"])
 def test_damaged_states_are_refused_with_an_error_and_the_instance_goes_on(native, name):
     host = Host(native[name])
     host.initialize()

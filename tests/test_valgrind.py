@@ -89,7 +89,7 @@ def test_control_valgrind_catches_a_leak_and_an_invalid_read(host, tmp_path):
     assert report["errors"] > CYCLES
 
 
-@pytest.mark.parametrize("name", ["Finger", "TorqueProfile"])
+@pytest.mark.parametrize("name", ["Finger", "TorqueProfile", "Object"])
 def test_100_cycles_in_a_c_host_under_valgrind_are_clean(host, fmus, name, tmp_path):
     fmu = fmus[name]
     why = needs_python(fmu)

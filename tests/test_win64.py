@@ -103,10 +103,10 @@ def hosts(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def unzipped(native_fmus, tmp_path_factory):
-    """{name: (unzipped dir, GUID, {variable: value reference})} of the native Finger and TorqueProfile."""
+    """{name: (unzipped dir, GUID, {variable: value reference})} of the native Finger, TorqueProfile, Object."""
     d = tmp_path_factory.mktemp("native_unzipped")
     out = {}
-    for name in ("Finger", "TorqueProfile"):
+    for name in ("Finger", "TorqueProfile", "Object"):
         with zipfile.ZipFile(native_fmus[name]) as z:
             if f"binaries/win64/{name}.dll" not in z.namelist():
                 pytest.skip(f"the native {name}.fmu has no binaries/win64 (mingw-w64 missing when it was built)")
@@ -123,6 +123,12 @@ def model():
     return t, out
 
 
+def host_env(env):
+    """env, or this process's without PYTHON* variables and LD_PRELOAD."""
+    return env if env is not None else {k: v for k, v in os.environ.items()
+                                        if not k.startswith("PYTHON") and k != "LD_PRELOAD"}
+
+
 def run_host(platform, hosts, unzipped, out_csv, env=None, torques_csv=None):
     """The paper scenario in the host: torques from torques_csv, else from TorqueProfile; returns
     (times, torques fed to the finger, {recorded output: values})."""
@@ -137,10 +143,8 @@ def run_host(platform, hosts, unzipped, out_csv, env=None, torques_csv=None):
     args = [*source, path(fdir), guid, path(out_csv), str(STEPS), repr(H),
             *(str(vr[f"tau_A[{i}]"]) for i in (1, 2, 3)), *(str(vr[n]) for n in RECORD)]
     cmd = [WINE, str(hosts["win64"]), *args] if win else [str(hosts["linux64"]), *args]
-    if env is None:
-        env = {k: v for k, v in os.environ.items() if not k.startswith("PYTHON") and k != "LD_PRELOAD"}
     log = Path(out_csv).with_suffix(".log")
-    res = run_logged(cmd, env, log, timeout=300)
+    res = run_logged(cmd, host_env(env), log, timeout=300)
     assert res.returncode == 0, f"{platform} host exited {res.returncode}: {log.read_text()[-2000:]}"
     rows = np.loadtxt(out_csv, delimiter=",")
     return rows[:, 0], rows[:, 1:4], {n: rows[:, 4 + i] for i, n in enumerate(RECORD)}
@@ -218,3 +222,47 @@ def test_one_ulp_of_torque_moves_the_model_by_less_than_the_tolerance(model):
     dev = deviation(angles(out), angles(model[1]))
     print(f"\none ulp more torque: joint angles move by {dev:.2e} rad over {T:g} s")
     assert 0 < dev < ULP_TOL / 2
+
+
+OBJECT_OUT = ["r_O[1]", "r_O[2]", "r_O[3]", "v_O[1]", "v_O[2]", "v_O[3]", "E_kin_O", "E_mount_O", "E_diss_O", "W_F_O",
+              "W_g_O"]
+
+
+def object_in_host(platform, hosts, unzipped, forces_csv, out_csv, env, steps, h):
+    """Object driven by the forces of forces_csv (held over each step) in the host: rows of time, F_O, OBJECT_OUT."""
+    path = windows_path if platform == "win64" else str
+    d, guid, vr = unzipped["Object"]
+    args = ["-id", "Object", "-tau", path(forces_csv), path(d), guid, path(out_csv), str(steps), repr(h),
+            *(str(vr[f"F_O[{k}]"]) for k in (1, 2, 3)), *(str(vr[n]) for n in OBJECT_OUT)]
+    cmd = [WINE, str(hosts["win64"]), *args] if platform == "win64" else [str(hosts["linux64"]), *args]
+    log = Path(out_csv).with_suffix(".log")
+    res = run_logged(cmd, host_env(env), log, timeout=300)
+    assert res.returncode == 0, f"{platform} host exited {res.returncode}: {log.read_text()[-2000:]}"
+    return np.loadtxt(out_csv, delimiter=",")
+
+
+def test_object_dll_under_wine_gives_the_linux64_bits(hosts, unzipped, wine_env, tmp_path):
+    """Object's exact steps use arithmetic and sqrt only (correctly rounded on both platforms): Object.dll gives
+    the linux64 binary's outputs and the compiled model's (the pythonfmu build's library) bit for bit."""
+    from finger_fmu.object import LIB, LOGGER
+
+    steps, h = 2000, 1e-3
+    forces = np.random.default_rng(11).normal(0.0, 2.0, (steps + 1, 3))
+    forces_csv = tmp_path / "forces.csv"
+    np.savetxt(forces_csv, forces, fmt="%.17g", delimiter=",")
+    win = object_in_host("win64", hosts, unzipped, forces_csv, tmp_path / "win64.csv", wine_env, steps, h)
+    linux = object_in_host("linux64", hosts, unzipped, forces_csv, tmp_path / "linux64.csv", None, steps, h)
+    np.testing.assert_array_equal(win, linux)
+    np.testing.assert_array_equal(win[:, 1:4], forces)
+    m = LIB.ob_new(b"model", LOGGER(), None)
+    assert LIB.ob_exit_init(m) == 0
+    model = []
+    for k in range(steps + 1):
+        for i in range(3):
+            LIB.ob_set_input(m, i, forces[k, i])
+        model.append([LIB.ob_output(m, j) for j in range(len(OBJECT_OUT))])
+        if k < steps:
+            assert LIB.ob_do_step(m, k * h, h) == 0
+    LIB.ob_free(m)
+    np.testing.assert_array_equal(win[:, 4:], np.array(model))
+    assert np.ptp(win[:, 4]) > 1e-4  # the object moved

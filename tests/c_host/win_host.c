@@ -1,9 +1,11 @@
-/* A portable FMI 2.0 co-simulation host in C for the native Finger.fmu (and TorqueProfile.fmu), built by
+/* A portable FMI 2.0 co-simulation host in C for the native Finger.fmu (and TorqueProfile.fmu, Object.fmu), built by
  * tests/test_win64.py twice from this one file: with mingw-w64 for win64 (LoadLibrary, run under wine on
  * binaries/win64/<id>.dll) and with cc for linux64 (dlopen on binaries/linux64/<id>.so), the reference.
  *
- *   win_host (-tau <torques.csv> | -tp <TorqueProfile dir> <TP GUID> <vr tau[1..3]>)
+ *   win_host [-id <identifier>] (-tau <torques.csv> | -tp <TorqueProfile dir> <TP GUID> <vr tau[1..3]>)
  *            <Finger dir> <Finger GUID> <out.csv> <steps> <h> <vr tau_A[1..3]> <vr of each Finger output...>
+ *
+ * With -id the driven FMU is another one with three Real inputs (Object: F_O[1..3] from the csv).
  *
  * The dirs are unzipped FMUs (on Windows: Windows paths, e.g. Z:\tmp\...).  The torques tau_A, held over
  * each step, are read from torques.csv (three per line, one line per communication point: the paper's
@@ -125,17 +127,19 @@ int main(int argc, char **argv)
     fmi2ValueReference tp_vr[3];
     const char *tp_dir = NULL, *tp_guid = NULL, *tau_csv = NULL;
     FILE *torques = NULL;
-    int a = 0, rc;
-    if (argc > 2 && strcmp(argv[1], "-tau") == 0) {
-        tau_csv = argv[2];
-        a = 3;
-    } else if (argc > 6 && strcmp(argv[1], "-tp") == 0) {
-        tp_dir = argv[2], tp_guid = argv[3];
-        for (int i = 0; i < 3; i++) tp_vr[i] = (fmi2ValueReference)atoi(argv[4 + i]);
-        a = 7;
+    const char *id = "Finger";
+    int a = 0, o = 1, rc;
+    if (argc > 3 && strcmp(argv[1], "-id") == 0) id = argv[2], o = 3;
+    if (argc > o + 1 && strcmp(argv[o], "-tau") == 0) {
+        tau_csv = argv[o + 1];
+        a = o + 2;
+    } else if (argc > o + 5 && strcmp(argv[o], "-tp") == 0) {
+        tp_dir = argv[o + 1], tp_guid = argv[o + 2];
+        for (int i = 0; i < 3; i++) tp_vr[i] = (fmi2ValueReference)atoi(argv[o + 3 + i]);
+        a = o + 6;
     }
     if (!a || argc - a < 9) {
-        fprintf(stderr, "usage: %s (-tau torques.csv | -tp dir guid vr_tau1 vr_tau2 vr_tau3) dir guid out.csv steps h "
+        fprintf(stderr, "usage: %s [-id identifier] (-tau torques.csv | -tp dir guid vr_tau1 vr_tau2 vr_tau3) dir guid out.csv steps h "
                         "vr_tau_A1 vr_tau_A2 vr_tau_A3 vr_out...\n", argv[0]);
         return 1;
     }
@@ -151,7 +155,7 @@ int main(int argc, char **argv)
     for (int i = 0; i < n_out; i++) out_vr[i] = (fmi2ValueReference)atoi(argv[a + 8 + i]);
 
     if (tp_dir && (rc = open_fmu(&tp, tp_dir, "TorqueProfile", tp_guid))) return rc;
-    if ((rc = open_fmu(&finger, dir, "Finger", guid))) return rc;
+    if ((rc = open_fmu(&finger, dir, id, guid))) return rc;
     FILE *f = fopen(csv, "w");
     if (!f) { fprintf(stderr, "cannot write %s\n", csv); return 4; }
     for (int k = 0; k <= steps; k++) {
