@@ -8,8 +8,8 @@ A generated block in a Markdown file is everything between the two lines
     <!-- BEGIN GENERATED TABLE finger-parameters: python -m finger_fmu.doc_tables -->
     <!-- END GENERATED TABLE finger-parameters -->
 
-and TABLES names what goes in it: params.PARAMETERS, finger.INPUTS, finger.OUTPUTS and TorqueProfile's
-tables (torque_profile.CHANNEL_PARAMETERS and VARIABLE_TEXT).  Add a parameter or an output there, run the
+and TABLES names what goes in it: params.PARAMETERS, finger.INPUTS, finger.OUTPUTS, TorqueProfile's
+tables (torque_profile.CHANNEL_PARAMETERS and VARIABLE_TEXT) and Object's (object.PARAMETERS, INPUTS, OUTPUTS).  Add a parameter or an output there, run the
 command, and commit the .md files with the code (tests/test_docs.py fails until they agree).
 """
 from __future__ import annotations
@@ -64,8 +64,13 @@ def finger_parameters() -> tuple:
     """(header, rows) of the Finger's parameters: params.PARAMETERS."""
     from .params import PARAMETERS
 
+    return _parameter_table(PARAMETERS)
+
+
+def _parameter_table(specs) -> tuple:
+    """(header, rows) of params.ParamSpec rows: name, unit, default, range, meaning."""
     rows = []
-    for spec in PARAMETERS:
+    for spec in specs:
         if spec.check == "boolean":
             default, limits = _values_text("true" if v else "false" for v in spec.default_array().ravel()), ""
         else:
@@ -111,8 +116,25 @@ def torque_profile_outputs() -> tuple:
     return ("name", "unit", "meaning"), [("`tau`[1..3]", "N.m", VARIABLE_TEXT["tau"])]
 
 
+def object_parameters() -> tuple:
+    """(header, rows) of Object's parameters: object.PARAMETERS (the C model's table)."""
+    from .object import PARAMETERS
+
+    return _parameter_table(PARAMETERS)
+
+
+def object_variables() -> tuple:
+    """(header, rows) of Object's input and outputs: object.INPUTS, OUTPUTS (the C model's table)."""
+    from .object import INPUTS, OUTPUTS
+
+    return ("name", "causality", "unit", "meaning"), [
+        (f"`{b.name}`{_index(b.shape)}", causality, b.unit, b.description)
+        for causality, blocks in (("input (start 0)", INPUTS), ("output", OUTPUTS)) for b in blocks]
+
+
 TABLES = {"finger-inputs": finger_inputs, "finger-parameters": finger_parameters, "finger-outputs": finger_outputs,
-          "torque-profile-parameters": torque_profile_parameters, "torque-profile-outputs": torque_profile_outputs}
+          "torque-profile-parameters": torque_profile_parameters, "torque-profile-outputs": torque_profile_outputs,
+          "object-parameters": object_parameters, "object-variables": object_variables}
 
 
 def markdown(name: str) -> str:
