@@ -144,6 +144,13 @@ def finger_header(model_description: bytes, guid: str) -> str:
     return "\n".join(lines)
 
 
+def _preamble(sources: str, guard: str, prefix: str, guid: str, n_vars: int) -> list:
+    """The first lines of a model's header: what it is made from, the include guard, the GUID, the count."""
+    return [HEADER.format(sources=sources), f"#ifndef {guard}", f"#define {guard}", "",
+            '#include "fmi2_layer.h" /* fl_variable */', "", f"#define {prefix}_GUID {c_string(guid)}",
+            f"#define {prefix}_N_VARS {n_vars}"]
+
+
 def torque_profile_header(model_description: bytes, guid: str) -> str:
     """torque_profile_vars.h: TorqueProfile's variables by value reference (the start values are the C model's)."""
     rows = variables(model_description)
@@ -161,11 +168,7 @@ def torque_profile_header(model_description: bytes, guid: str) -> str:
     types = [r[2] for r in rows]
     if set(types[:3]) != {"Integer"} or set(types[vr_table:vr_tau]) != {"String"}:
         raise ValueError("kind must be Integer and table String variables")
-    lines = [HEADER.format(sources="torque_profile.CHANNEL_PARAMETERS"),
-             "#ifndef TORQUE_PROFILE_VARS_H", "#define TORQUE_PROFILE_VARS_H", "",
-             '#include "fmi2_layer.h" /* fl_variable */', "",
-             f"#define TV_GUID {c_string(guid)}",
-             f"#define TV_N_VARS {len(rows)}",
+    lines = [*_preamble("torque_profile.CHANNEL_PARAMETERS", "TORQUE_PROFILE_VARS_H", "TV", guid, len(rows)),
              f"#define TV_VR_KIND 0             /* kind[i] at TV_VR_KIND + i - 1 */",
              f"#define TV_VR_NUMBERS {vr_numbers}          /* number j of channel i at TV_VR_NUMBERS + 3 j + i - 1 */",
              f"#define TV_VR_TABLE {vr_table}", f"#define TV_VR_TAU {vr_tau}", "",
@@ -188,11 +191,8 @@ def object_header(model_description: bytes, guid: str) -> str:
         vr = _expect(rows, vr, element_names(block), "output", f"output {block.name}")
     if vr != len(rows) or {r[2] for r in rows} != {"Real"}:
         raise ValueError("the modelDescription has variables the Object's tables do not know")
-    lines = [HEADER.format(sources="object.PARAMETERS, INPUTS, OUTPUTS (the C model's tables)"),
-             "#ifndef OBJECT_VARS_H", "#define OBJECT_VARS_H", "",
-             '#include "fmi2_layer.h" /* fl_variable */', "",
-             f"#define OV_GUID {c_string(guid)}",
-             f"#define OV_N_VARS {len(rows)}",
+    lines = [*_preamble("object.PARAMETERS, INPUTS, OUTPUTS (the C model's tables)", "OBJECT_VARS_H", "OV", guid,
+                        len(rows)),
              f"#define OV_N_PAR {vr_input}    /* parameters: value references 0 .. OV_N_PAR-1, the model's values */",
              f"#define OV_VR_INPUT {vr_input} /* F_O[1..3] (N) */",
              f"#define OV_VR_OUTPUT {vr_output} /* the model's outputs 0 .. OV_N_VARS - OV_VR_OUTPUT - 1 */", "",

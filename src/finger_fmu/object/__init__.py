@@ -32,7 +32,6 @@ class _Output(ctypes.Structure):  # ob_output_info
 
 
 def _load() -> ctypes.CDLL:
-    lib = load(Path(__file__).parent, "_object", "the compiled Object model")
     P, I, D, L = ctypes.c_void_p, ctypes.c_int, ctypes.c_double, ctypes.c_long
     signatures = {
         "ob_spec": (None, [P]),
@@ -55,10 +54,7 @@ def _load() -> ctypes.CDLL:
         "ob_state_read": (I, [P, ctypes.c_char_p, L, I]),
         "ob_axis_step": (I, [D, D, D, D, D, D, D, P]),
     }
-    for name, (restype, argtypes) in signatures.items():
-        f = getattr(lib, name)
-        f.restype, f.argtypes = restype, argtypes
-    return lib
+    return load(Path(__file__).parent, "_object", "the compiled Object model", signatures)
 
 
 LIB = _load()

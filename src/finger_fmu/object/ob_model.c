@@ -5,7 +5,6 @@
 #include "state_codec.h" /* core/: the byte codec of every model's state */
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -192,18 +191,7 @@ struct ob_model {
     void *env;
 };
 
-#if defined(__MINGW32__)
-__attribute__((format(gnu_printf, 3, 4))) /* mingw's C99 printf (fl_text.h) */
-#elif defined(__GNUC__)
-__attribute__((format(printf, 3, 4)))
-#endif
-static void say(const ob_model *m, int status, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    fl_vsay(m->log, m->env, status, fmt, ap);
-    va_end(ap);
-}
+#define say(m, status, ...) fl_say((m)->log, (m)->env, status, __VA_ARGS__) /* m: an ob_model */
 
 static const char *instance(const ob_model *m, char shown[SHOWN_SIZE])
 {
@@ -220,27 +208,18 @@ static char *label(int k, char buf[40])
     return buf;
 }
 
+/* the checks are fl_text's (fl_problem), in the same order */
+typedef char ob_checks_agree[(int)OB_POSITIVE == (int)FL_CHECK_POSITIVE && (int)OB_NONNEGATIVE ==
+                             (int)FL_CHECK_NONNEGATIVE && (int)OB_FINITE == (int)FL_CHECK_FINITE ? 1 : -1];
+
 /* The problem with value k = v in the words of params.FingerParams.problems(): 1 and msg, or 0. */
 static int problem(int k, double v, char *msg, size_t size)
 {
     int row, element;
     locate(k, &row, &element);
     const ob_param *s = &OB_PARAMS[row];
-    char name[40], a[FL_NUM], lo[FL_NUM], hi[FL_NUM];
-    label(k, name);
-    fl_repr(v, a);
-    if (!isfinite(v))
-        snprintf(msg, size, "%s = %s is not a finite number", name, a);
-    else if (s->check == OB_POSITIVE && v <= 0.0)
-        snprintf(msg, size, "%s = %s %s must be > 0 (%s)", name, a, s->unit, s->description);
-    else if (s->check == OB_NONNEGATIVE && v < 0.0)
-        snprintf(msg, size, "%s = %s %s must be >= 0 (%s)", name, a, s->unit, s->description);
-    else if (!(s->low <= v && v <= s->high))
-        snprintf(msg, size, "%s = %s %s is outside [%s, %s] %s, the range the model is made for (%s)", name, a,
-                 s->unit, fl_fmt_g(s->low, 6, lo), fl_fmt_g(s->high, 6, hi), s->unit, s->description);
-    else
-        return 0;
-    return 1;
+    char name[40];
+    return fl_problem(label(k, name), v, s->check, s->low, s->high, s->unit, s->description, "the model", msg, size);
 }
 
 /* Number of refused values of par; each logged as "invalid parameter: ..." if m is given, the first ones

@@ -193,16 +193,41 @@ char *fl_shown(const char *s, size_t n, size_t limit, char *buf, size_t size)
     return buf;
 }
 
-void fl_vsay(fl_sink sink, void *env, int status, const char *fmt, va_list ap)
+void fl_say(fl_sink sink, void *env, int status, const char *fmt, ...)
 {
     char small[1024], *text = small;
-    va_list again;
-    va_copy(again, ap);
+    va_list ap;
+    va_start(ap, fmt);
     const int n = vsnprintf(small, sizeof small, fmt, ap);
-    if (n >= 0 && sink) {
-        if ((size_t)n >= sizeof small && (text = malloc((size_t)n + 1)) != NULL) vsnprintf(text, (size_t)n + 1, fmt, again);
-        sink(env, status, text ? text : small);
-        if (text != small) free(text);
+    va_end(ap);
+    if (n < 0 || !sink) return;
+    if ((size_t)n >= sizeof small && (text = malloc((size_t)n + 1)) != NULL) {
+        va_start(ap, fmt);
+        vsnprintf(text, (size_t)n + 1, fmt, ap);
+        va_end(ap);
     }
-    va_end(again);
+    sink(env, status, text ? text : small);
+    if (text != small) free(text);
+}
+
+int fl_problem(const char *name, double v, int check, double low, double high, const char *unit,
+               const char *description, const char *made_for, char *msg, size_t size)
+{
+    char a[FL_NUM], lo[FL_NUM], hi[FL_NUM];
+    if (check == FL_CHECK_BOOLEAN) return 0;
+    fl_repr(v, a);
+    if (!isfinite(v))
+        snprintf(msg, size, "%s = %s is not a finite number", name, a);
+    else if (check == FL_CHECK_POSITIVE && v <= 0.0)
+        snprintf(msg, size, "%s = %s %s must be > 0 (%s)", name, a, unit, description);
+    else if (check == FL_CHECK_NONNEGATIVE && v < 0.0)
+        snprintf(msg, size, "%s = %s %s must be >= 0 (%s)", name, a, unit, description);
+    else if (!(low <= v && v <= high))
+        snprintf(msg, size, "%s = %s %s is outside [%s, %s] %s, the range %s is made for (%s)", name, a, unit,
+                 fl_fmt_g(low, 6, lo), fl_fmt_g(high, 6, hi), unit, made_for, description);
+    else if (check == FL_CHECK_INTEGER && v != floor(v))
+        snprintf(msg, size, "%s = %s must be a whole number (%s)", name, a, description);
+    else
+        return 0;
+    return 1;
 }

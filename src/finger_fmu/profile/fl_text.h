@@ -11,7 +11,6 @@
 #define __USE_MINGW_ANSI_STDIO 1
 #endif
 
-#include <stdarg.h>
 #include <stddef.h>
 
 #define FL_NUM 32 /* room for any number written by fl_repr or fl_fmt_g */
@@ -37,10 +36,29 @@ int fl_utf8_valid(const char *s, size_t n);
  * first limit characters and "... (N characters)"; into buf (size >= 4 limit + 32 bytes). */
 char *fl_shown(const char *s, size_t n, size_t limit, char *buf, size_t size);
 
-/* The text of printf's fmt and ap, however long, handed to sink(env, status, text) (a model's logger);
- * nothing when sink is NULL or the format fails.  The models' messages (tq_model.c, ob_model.c). */
+/* printf's format attribute (mingw: its C99 printf) for functions whose argument f is a format, v its values */
+#if defined(__MINGW32__)
+#define FL_PRINTF(f, v) __attribute__((format(gnu_printf, f, v)))
+#elif defined(__GNUC__)
+#define FL_PRINTF(f, v) __attribute__((format(printf, f, v)))
+#else
+#define FL_PRINTF(f, v)
+#endif
+
+/* The text of printf's fmt and its arguments, however long, handed to sink(env, status, text) (a model's
+ * logger); nothing when sink is NULL or the format fails.  The models' messages (tq_model.c, ob_model.c). */
 typedef void (*fl_sink)(void *env, int status, const char *text);
-void fl_vsay(fl_sink sink, void *env, int status, const char *fmt, va_list ap);
+FL_PRINTF(4, 5) void fl_say(fl_sink sink, void *env, int status, const char *fmt, ...);
+
+/* The checks of a parameter value, in the order of the generated FV_* and of OB_POSITIVE ..: > 0, >= 0,
+ * finite, a whole number; a Boolean is not checked.  Every other value must also lie in [low, high]. */
+enum { FL_CHECK_POSITIVE, FL_CHECK_NONNEGATIVE, FL_CHECK_FINITE, FL_CHECK_INTEGER, FL_CHECK_BOOLEAN };
+
+/* The problem with the parameter name = v in the words of params.FingerParams.problems() ("m_O = -1.0 kg must
+ * be > 0 (mass of the object)"; a range: "... is outside [0, 1e+08] N/m, the range <made_for> is made for
+ * (...)"): 1 with the text in msg, or 0. */
+int fl_problem(const char *name, double v, int check, double low, double high, const char *unit,
+               const char *description, const char *made_for, char *msg, size_t size);
 
 /* Python str.isspace() for one ASCII byte. */
 int fl_isspace(char c);

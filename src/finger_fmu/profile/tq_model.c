@@ -5,7 +5,6 @@
 #include "state_codec.h" /* core/: the byte codec of every model's state */
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -41,18 +40,7 @@ struct tq_model {
     void *env;
 };
 
-#if defined(__MINGW32__)
-__attribute__((format(gnu_printf, 3, 4))) /* mingw's C99 printf (fl_text.h) */
-#elif defined(__GNUC__)
-__attribute__((format(printf, 3, 4)))
-#endif
-static void say(const tq_model *m, int status, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    fl_vsay(m->log, m->env, status, fmt, ap);
-    va_end(ap);
-}
+#define say(m, status, ...) fl_say((m)->log, (m)->env, status, __VA_ARGS__) /* m: a tq_model */
 
 static char *copy_text(const char *s, size_t n)
 {

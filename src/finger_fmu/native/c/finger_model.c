@@ -102,28 +102,18 @@ static void fn_make_params(const double *par, fp_params *p)
     p->rtol = par[FV_rtol], p->atol = par[FV_atol], p->h_max = par[FV_h_max];
 }
 
+/* the generated checks are fl_text's (fl_problem), in the same order */
+typedef char fn_checks_agree[(int)FV_POSITIVE == (int)FL_CHECK_POSITIVE && (int)FV_NONNEGATIVE ==
+                             (int)FL_CHECK_NONNEGATIVE && (int)FV_FINITE == (int)FL_CHECK_FINITE &&
+                             (int)FV_INTEGER == (int)FL_CHECK_INTEGER && (int)FV_BOOLEAN == (int)FL_CHECK_BOOLEAN
+                             ? 1 : -1];
+
 /* The problem with parameter vr = v, in the words of FingerParams.problems(): 1 and msg, or 0. */
 static int fn_problem(unsigned vr, double v, char *msg, size_t size)
 {
     const fv_parameter *s = &FV_PARAMETERS[vr];
-    const char *name = FV_VARIABLES[vr].name;
-    char a[FL_NUM], lo[FL_NUM], hi[FL_NUM];
-    if (s->check == FV_BOOLEAN) return 0;
-    fl_repr(v, a);
-    if (!isfinite(v))
-        snprintf(msg, size, "%s = %s is not a finite number", name, a);
-    else if (s->check == FV_POSITIVE && v <= 0.0)
-        snprintf(msg, size, "%s = %s %s must be > 0 (%s)", name, a, s->unit, s->description);
-    else if (s->check == FV_NONNEGATIVE && v < 0.0)
-        snprintf(msg, size, "%s = %s %s must be >= 0 (%s)", name, a, s->unit, s->description);
-    else if (!(s->low <= v && v <= s->high))
-        snprintf(msg, size, "%s = %s %s is outside [%s, %s] %s, the range the integrator is made for (%s)", name, a,
-                 s->unit, fl_fmt_g(s->low, 6, lo), fl_fmt_g(s->high, 6, hi), s->unit, s->description);
-    else if (s->check == FV_INTEGER && v != floor(v))
-        snprintf(msg, size, "%s = %s must be a whole number (%s)", name, a, s->description);
-    else
-        return 0;
-    return 1;
+    return fl_problem(FV_VARIABLES[vr].name, v, s->check, s->low, s->high, s->unit, s->description, "the integrator",
+                      msg, size);
 }
 
 /* Number of refused parameters; each logged as "invalid parameter: ..." if fi is given, and the first

@@ -80,6 +80,13 @@ void fl_log(const fl_instance *fi, fmi2Status status, const char *fmt, ...)
 
 const char *fl_instance_name(const fl_instance *fi) { return fi->name; }
 
+fmi2Status fl_status(int model_status)
+{
+    return model_status >= fmi2OK && model_status <= fmi2Error ? (fmi2Status)model_status : fmi2Error;
+}
+
+void fl_model_log(void *fi, int model_status, const char *text) { fl_log(fi, fl_status(model_status), "%s", text); }
+
 static const char *state_name(int state)
 {
     switch (state) {

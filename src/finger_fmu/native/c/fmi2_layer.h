@@ -35,6 +35,12 @@ void fl_log(const fl_instance *fi, fmi2Status status, const char *fmt, ...);
 
 const char *fl_instance_name(const fl_instance *fi);
 
+/* For the models in C with statuses numbered as fmi2Status (profile/tq_model.h, object/ob_model.h): a model's
+ * status as fmi2Status (0 .. 3; anything else fmi2Error), and a model logger (fl_text's fl_sink) whose env
+ * is the instance. */
+fmi2Status fl_status(int model_status);
+void fl_model_log(void *fi, int model_status, const char *text);
+
 typedef struct {
     const char *name; /* modelIdentifier */
     const char *guid;

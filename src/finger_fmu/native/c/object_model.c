@@ -20,21 +20,13 @@ typedef char ov_layout_matches_the_model[OV_N_PAR == OB_N_PAR && OV_VR_INPUT + 3
 typedef char ov_flags_agree[(int)FL_FLAG_INITIALIZED == (int)OB_INITIALIZED && (int)FL_FLAG_REFUSED == (int)OB_REFUSED
                             ? 1 : -1];
 
-static fmi2Status status_of(int ob)
-{
-    switch (ob) {
-    case OB_OK: return fmi2OK;
-    case OB_WARNING: return fmi2Warning;
-    case OB_DISCARD: return fmi2Discard;
-    default: return fmi2Error;
-    }
-}
-
-static void to_host(void *env, int status, const char *text) { fl_log(env, status_of(status), "%s", text); }
+/* the model's statuses are fmi2's (fl_status) */
+typedef char statuses_agree[(int)OB_OK == (int)fmi2OK && (int)OB_WARNING == (int)fmi2Warning &&
+                            (int)OB_DISCARD == (int)fmi2Discard && (int)OB_ERROR == (int)fmi2Error ? 1 : -1];
 
 static void *ov_create(fl_instance *fi)
 {
-    ob_model *m = ob_new(fl_instance_name(fi), to_host, fi);
+    ob_model *m = ob_new(fl_instance_name(fi), fl_model_log, fi);
     if (!m) fl_log(fi, fmi2Error, "Object: out of memory");
     return m;
 }
@@ -44,19 +36,19 @@ static void ov_destroy(void *m) { ob_free(m); }
 static fmi2Status ov_setup(fl_instance *fi, void *m, int tolerance_defined, double tolerance, double start_time)
 {
     (void)fi, (void)tolerance_defined, (void)tolerance; /* the steps are exact */
-    return status_of(ob_setup(m, start_time));
+    return fl_status(ob_setup(m, start_time));
 }
 
 static fmi2Status ov_exit_init(fl_instance *fi, void *m)
 {
     (void)fi;
-    return status_of(ob_exit_init(m));
+    return fl_status(ob_exit_init(m));
 }
 
 static fmi2Status ov_do_step(fl_instance *fi, void *m, double t, double h)
 {
     (void)fi;
-    return status_of(ob_do_step(m, t, h));
+    return fl_status(ob_do_step(m, t, h));
 }
 
 static double ov_time(const void *m) { return ob_time(m); }
@@ -71,8 +63,8 @@ static double ov_get_real(const void *m, unsigned vr)
 static fmi2Status ov_set_real(fl_instance *fi, void *m, unsigned vr, double v, int flags)
 {
     (void)fi;
-    if (vr < OV_VR_INPUT) return status_of(ob_set_par(m, (int)vr, v, flags & FL_FLAG_INITIALIZED));
-    return status_of(ob_set_input(m, (int)(vr - OV_VR_INPUT), v));
+    if (vr < OV_VR_INPUT) return fl_status(ob_set_par(m, (int)vr, v, flags & FL_FLAG_INITIALIZED));
+    return fl_status(ob_set_input(m, (int)(vr - OV_VR_INPUT), v));
 }
 
 static void ov_set_input_derivative(void *m, unsigned vr, double v) { ob_set_input_derivative(m, (int)(vr - OV_VR_INPUT), v); }

@@ -15,17 +15,9 @@
 
 #define NC TQ_NC
 
-static fmi2Status status_of(int tq)
-{
-    switch (tq) {
-    case TQ_OK: return fmi2OK;
-    case TQ_WARNING: return fmi2Warning;
-    case TQ_DISCARD: return fmi2Discard;
-    default: return fmi2Error;
-    }
-}
-
-static void to_host(void *env, int status, const char *text) { fl_log(env, status_of(status), "%s", text); }
+/* the model's statuses are fmi2's (fl_status) */
+typedef char statuses_agree[(int)TQ_OK == (int)fmi2OK && (int)TQ_WARNING == (int)fmi2Warning &&
+                            (int)TQ_DISCARD == (int)fmi2Discard && (int)TQ_ERROR == (int)fmi2Error ? 1 : -1];
 
 /* the layer's FL_FLAG_* are the model's TQ_* (checked at compile time below) */
 typedef char flags_agree[(int)FL_FLAG_INITIALIZED == (int)TQ_INITIALIZED && (int)FL_FLAG_REFUSED == (int)TQ_REFUSED
@@ -33,7 +25,7 @@ typedef char flags_agree[(int)FL_FLAG_INITIALIZED == (int)TQ_INITIALIZED && (int
 
 static void *tp_create(fl_instance *fi)
 {
-    tq_model *m = tq_new(fl_instance_name(fi), to_host, fi);
+    tq_model *m = tq_new(fl_instance_name(fi), fl_model_log, fi);
     if (!m) fl_log(fi, fmi2Error, "TorqueProfile: out of memory");
     return m;
 }
@@ -43,19 +35,19 @@ static void tp_destroy(void *m) { tq_free(m); }
 static fmi2Status tp_setup(fl_instance *fi, void *m, int tolerance_defined, double tolerance, double start_time)
 {
     (void)fi, (void)tolerance_defined, (void)tolerance; /* the profiles are exact */
-    return status_of(tq_setup(m, start_time));
+    return fl_status(tq_setup(m, start_time));
 }
 
 static fmi2Status tp_exit_init(fl_instance *fi, void *m)
 {
     (void)fi;
-    return status_of(tq_exit_init(m));
+    return fl_status(tq_exit_init(m));
 }
 
 static fmi2Status tp_do_step(fl_instance *fi, void *m, double t, double h)
 {
     (void)fi;
-    return status_of(tq_do_step(m, t, h));
+    return fl_status(tq_do_step(m, t, h));
 }
 
 static double tp_time(const void *m) { return tq_time(m); }
@@ -69,7 +61,7 @@ static double tp_get_real(const void *m, unsigned vr)
 static fmi2Status tp_set_real(fl_instance *fi, void *m, unsigned vr, double v, int flags)
 {
     (void)fi;
-    return status_of(tq_set_number(m, (int)(vr - TV_VR_NUMBERS) / NC, (int)(vr - TV_VR_NUMBERS) % NC, v,
+    return fl_status(tq_set_number(m, (int)(vr - TV_VR_NUMBERS) / NC, (int)(vr - TV_VR_NUMBERS) % NC, v,
                                    flags & FL_FLAG_INITIALIZED));
 }
 
@@ -78,7 +70,7 @@ static int tp_get_integer(const void *m, unsigned vr) { return tq_kind(m, (int)(
 static fmi2Status tp_set_integer(fl_instance *fi, void *m, unsigned vr, int v, int flags)
 {
     (void)fi;
-    return status_of(tq_set_kind(m, (int)(vr - TV_VR_KIND), v, flags & FL_FLAG_INITIALIZED));
+    return fl_status(tq_set_kind(m, (int)(vr - TV_VR_KIND), v, flags & FL_FLAG_INITIALIZED));
 }
 
 static const char *tp_get_string(const void *m, unsigned vr) { return tq_table(m, (int)(vr - TV_VR_TABLE)); }
@@ -86,7 +78,7 @@ static const char *tp_get_string(const void *m, unsigned vr) { return tq_table(m
 static fmi2Status tp_set_string(fl_instance *fi, void *m, unsigned vr, const char *v, int flags)
 {
     (void)fi;
-    return status_of(tq_set_table(m, (int)(vr - TV_VR_TABLE), v, strlen(v), flags & FL_FLAG_INITIALIZED));
+    return fl_status(tq_set_table(m, (int)(vr - TV_VR_TABLE), v, strlen(v), flags & FL_FLAG_INITIALIZED));
 }
 
 static double tp_get_output_derivative(const void *m, unsigned vr) { return tq_slope(m, (int)(vr - TV_VR_TAU)); }
