@@ -11,7 +11,7 @@ from fmpy import simulate_fmu
 
 from finger_fmu.fmu_docs import EXTRA_DIR, reference_names
 
-NAMES = ("Finger", "TorqueProfile")
+NAMES = ("Finger", "TorqueProfile", "Object")
 
 
 def read(fmu, member):

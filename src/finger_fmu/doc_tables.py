@@ -8,9 +8,10 @@ A generated block in a Markdown file is everything between the two lines
     <!-- BEGIN GENERATED TABLE finger-parameters: python -m finger_fmu.doc_tables -->
     <!-- END GENERATED TABLE finger-parameters -->
 
-and TABLES names what goes in it: params.PARAMETERS, finger.INPUTS, finger.OUTPUTS, TorqueProfile's
-tables (torque_profile.CHANNEL_PARAMETERS and VARIABLE_TEXT) and Object's (object.PARAMETERS, INPUTS, OUTPUTS).  Add a parameter or an output there, run the
-command, and commit the .md files with the code (tests/test_docs.py fails until they agree).
+and TABLES names what goes in it: params.PARAMETERS, finger.INPUTS, finger.OUTPUTS, TorqueProfile's tables
+(torque_profile.CHANNEL_PARAMETERS and VARIABLE_TEXT) and Object's (object.PARAMETERS, INPUTS, OUTPUTS). Add a
+parameter or an output there, run the command, and commit the .md files with the code (tests/test_docs.py fails
+until they agree).
 """
 from __future__ import annotations
 

@@ -33,7 +33,7 @@ PAPER = ("<i>Modeling and Simulation of a Three-Joint Prosthetic Finger Actuated
 
 # -- the reference result ----------------------------------------------------------------------------------
 def reference_names(name: str, model_description: bytes) -> list:
-    """The variables the reference result of FMU name records: Finger a selection, TorqueProfile every output."""
+    """The variables the reference result of FMU name records: Finger a selection, the others every output."""
     root = ET.fromstring(model_description)
     outputs = [sv.get("name") for sv in root.iter("ScalarVariable") if sv.get("causality") == "output"]
     if name != "Finger":
@@ -76,6 +76,13 @@ def result_svg(name: str, result: np.ndarray) -> bytes | None:
                     ax.plot(t, np.degrees(result[f"theta_{side}[{i}]"]), style, label=f"joint {i}")
                 ax.set(title=f"{word} joint angles", xlabel="t (s)", ylabel=f"theta_{side} (deg)")
                 ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize=8, frameon=False)
+        elif name == "Object":
+            fig, ax = plt.subplots(figsize=(6, 3), layout="constrained")
+            for i, style in zip(range(1, 4), ("-", "--", ":")):  # dashed: equal curves stay visible
+                ax.plot(t, 1e3 * (result[f"r_O[{i}]"] - result[f"r_O[{i}]"][0]), style, label=f"r_O[{i}]")
+            ax.set(title="the default experiment: F_O = 0, the object rests on its anchor", xlabel="t (s)",
+                   ylabel="r_O - r0_O (mm)")
+            ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize=8, frameon=False)
         else:
             fig, ax = plt.subplots(figsize=(6, 3), layout="constrained")
             for i in range(1, 4):
@@ -113,7 +120,8 @@ def _joints(base, lengths, angles) -> np.ndarray:
 
 def icon_png(name: str, size: int = 128) -> bytes:
     """model.png: the two fingers at their initial angles (the paper's defaults) for Finger, the default
-    torque curves for TorqueProfile; drawn here, so that the build needs no image library."""
+    torque curves for TorqueProfile, a disc on a zigzag spring to a wall for Object; drawn here, so that the build
+    needs no image library."""
     from .params import FingerParams
 
     y, x = np.mgrid[0:size, 0:size] + 0.5
@@ -138,6 +146,14 @@ def icon_png(name: str, size: int = 128) -> bytes:
             stroke(pixels, size / 24, colour)
             for q in pixels:  # the joints
                 stroke(np.array([q, q]), size / 60, (255, 255, 255, 255))
+    elif name == "Object":
+        wall = 0.15 * size
+        stroke(np.array([[wall, 0.2 * size], [wall, 0.8 * size]]), size / 40, (40, 40, 40, 255))
+        zig = np.linspace(wall, 0.5 * size, 9)
+        spring = np.column_stack([zig, size / 2 + 0.07 * size * np.array([0, 1, -1, 1, -1, 1, -1, 1, 0])])
+        stroke(spring, size / 60, (90, 90, 90, 255))
+        centre = np.array([0.68 * size, size / 2])
+        image[(x - centre[0]) ** 2 + (y - centre[1]) ** 2 <= (0.2 * size) ** 2] = (60, 120, 170, 255)
     else:
         t = np.linspace(0.0, 2.0, 200)
         for k, (amplitude, colour) in enumerate(zip((1.0, 0.6, 0.3), ((200, 60, 60, 255), (60, 150, 60, 255),
@@ -185,6 +201,9 @@ def _tables(name: str, variables: dict) -> list:
         tables = [("Inputs", _table("finger-inputs", variables)),
                   ("Parameters (fixed; checked at fmi2ExitInitializationMode)", _table("finger-parameters", variables)),
                   ("Outputs", _table("finger-outputs", variables))]
+    elif name == "Object":
+        tables = [("Parameters (fixed; checked at fmi2ExitInitializationMode)", _table("object-parameters", variables)),
+                  ("Input and outputs", _table("object-variables", variables))]
     else:
         tables = [("Parameters (fixed; checked at fmi2ExitInitializationMode)",
                    _table("torque-profile-parameters", variables)),
@@ -196,6 +215,20 @@ def _tables(name: str, variables: dict) -> list:
         tables.append(("Calculated parameters", f"<table>\n<tr><th>name</th><th>what</th></tr>\n{rows}\n</table>"))
     return tables
 
+
+OBJECT_TEXT = """
+<p>A rigid object that the finger grasps (a cylinder, sphere or plate), translating in 3D without rotation, free
+or held by a spring-damper mount per inertial axis k: <code>m_O dv_O/dt = F_O + m_O g &minus; k_mount (r_O &minus;
+r_anchor) &minus; d_mount v_O</code>, <code>dr_O/dt = v_O</code>; <code>k_mount,k = d_mount,k = 0</code>: free along k.
+The input <code>F_O</code> is the force the finger exerts on the object (inertial frame), the outputs its centre
+<code>r_O</code>, velocity <code>v_O</code> and the energy bookkeeping: <code>E_kin_O + E_mount_O + E_diss_O = W_F_O +
+W_g_O</code> + the energy at the start.</p>
+<p>Each axis is linear: a communication step is its exact solution, the matrix exponential of the axis with
+<code>F_O</code> held over the step, or linear in time where the host passes its first derivative
+(<code>fmi2SetRealInputDerivatives</code>, native build); the energies are integrated exactly with it (Van Loan's
+integral). The object adds no integration error to a co-simulation. No output depends directly on the input.
+A non-finite <code>F_O</code> refuses the step (fmi2Discard, the outputs kept).</p>
+"""
 
 FINGER_TEXT = f"""
 <p>An active (natural) finger of three links drives a passive (prosthetic) finger of three links through
@@ -266,7 +299,7 @@ def index_html(name: str, build: str, model_description: bytes, plotted: bool, r
     variables = _variables(model_description)
     experiment = root.find("DefaultExperiment")
     tables = _tables(name, variables)
-    text = FINGER_TEXT if name == "Finger" else TORQUE_PROFILE_TEXT
+    text = {"Finger": FINGER_TEXT, "TorqueProfile": TORQUE_PROFILE_TEXT, "Object": OBJECT_TEXT}[name]
     if build == "pythonfmu":
         build_text = ("<p>This is the <b>pythonfmu build</b> (<code>needsExecutionTool=\"true\"</code>): the binary "
                       "runs the model in a Python interpreter of the host process. What the host must provide is in "
@@ -294,7 +327,9 @@ def index_html(name: str, build: str, model_description: bytes, plotted: bool, r
                   f"its result is <code>{reference}</code>"
                   + (" (the joint angles, string extensions and energies; the other outputs are left out to keep "
                      "the FMU small). With zero torques and no tip force the fingers stay at their initial angles: "
-                     "connect TorqueProfile.fmu for the paper scenario." if name == "Finger" else ".") + "</p>")
+                     "connect TorqueProfile.fmu for the paper scenario." if name == "Finger" else
+                     ": with F_O = 0 the object rests on its anchor; connect the Finger's force on it."
+                     if name == "Object" else ".") + "</p>")
         result += ('<p><img src="result.svg" alt="plot of the default experiment"></p>' if plotted else
                    "<p>matplotlib was not installed when this FMU was built: no plot (plot the CSV above).</p>")
     sections = "\n".join(f"<h3>{html.escape(title)}</h3>\n{table}" for title, table in tables)

@@ -10,11 +10,11 @@ over each communication step it is held (this build) and the step is the exact s
 and the energy bookkeeping: E_kin_O + E_mount_O + E_diss_O = W_F_O + W_g_O + the energy at the start.
 
 A thin adapter, as torque_profile.py is: the variables are declared from the C model's tables
-(finger_fmu.object.PARAMETERS, OUTPUTS, as params.ParamSpec rows); the checks of parameters, steps and
-restored states, their messages and the serialized state are the C model's (through fmi_variables.CModelSlave),
-the same code as the native Object.fmu's, so the two builds give the same outputs bit for bit, the same
-messages and the same state bytes.  pythonfmu cannot return fmi2Error: a refusal here is fmi2OK with an error message (fmi2Discard for
-doStep), where the native build returns fmi2Error.
+(finger_fmu.object.PARAMETERS, OUTPUTS, as params.ParamSpec rows); the checks of parameters, steps and restored
+states, their messages and the serialized state are the C model's (through fmi_variables.CModelSlave), the same
+code as the native Object.fmu's, so the two builds give the same outputs bit for bit, the same messages and the
+same state bytes. pythonfmu cannot return fmi2Error: a refusal here is fmi2OK with an error message (fmi2Discard
+for doStep), where the native build returns fmi2Error.
 """
 from __future__ import annotations
 

@@ -1,13 +1,13 @@
 """Build the native FMUs: Finger.fmu, TorqueProfile.fmu and Object.fmu, whose binaries are plain C, no Python
 in the host.
 
-Each FMU is made from its pythonfmu twin's modelDescription (the same variables, value references,
-units, start values, descriptions and default experiment; its own GUID, generation tool, the capabilities
-the C layer adds and the SourceFiles) and from the C sources: the FMI layer and the model files of
-native/c/, the TorqueProfile model and the text helpers of profile/ and the Object model of object/ (the
-same files the pythonfmu TorqueProfile's and Object's libraries are compiled from), the finger core (core/), the headers generated from the
-Python tables (codegen.py) and the FMI 2.0 headers of fmpy.  All of them travel in sources/, so a host
-can compile the FMU for its own platform; binaries/<platform>/ holds one library per toolchain found.
+Each FMU is made from its pythonfmu twin's modelDescription (the same variables, value references, units, start
+values, descriptions and default experiment; its own GUID, generation tool, the capabilities the C layer adds
+and the SourceFiles) and from the C sources: the FMI layer and the model files of native/c/, the TorqueProfile
+model and the text helpers of profile/ and the Object model of object/ (the same files the pythonfmu
+TorqueProfile's and Object's libraries are compiled from), the finger core (core/), the headers generated from
+the Python tables (codegen.py) and the FMI 2.0 headers of fmpy. All of them travel in sources/, so a host can
+compile the FMU for its own platform; binaries/<platform>/ holds one library per toolchain found.
 """
 from __future__ import annotations
 

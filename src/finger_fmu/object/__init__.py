@@ -66,7 +66,8 @@ STATE_MAGIC = b"OBJECTST"
 
 
 class Variable(NamedTuple):
-    """An input or output block: FMI name, shape (() or (3,)), unit, description (element names: params.element_names)."""
+    """An input or output block: FMI name, shape (() or (3,)), unit, description (its element names:
+    params.element_names)."""
 
     name: str
     shape: tuple

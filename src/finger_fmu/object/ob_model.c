@@ -506,7 +506,8 @@ int ob_state_read(ob_model *m, const unsigned char *buf, long len, int commit)
     const int n = problems(NULL, t.par, text, sizeof text);
     if (n && flags == OB_INITIALIZED) REFUSED("an initialised state with parameters that do not initialise: %s", text);
     if (!n && flags == OB_REFUSED) REFUSED("a state whose parameters were refused holds parameters that pass");
-    if (!n && flags != OB_INITIALIZED && (memcmp(t.r, t.par + P_R0, sizeof t.r) || memcmp(t.v, t.par + P_V0, sizeof t.v)))
+    if (!n && flags != OB_INITIALIZED &&
+        (memcmp(t.r, t.par + P_R0, sizeof t.r) || memcmp(t.v, t.par + P_V0, sizeof t.v)))
         REFUSED("a state from before initialization is not at r0_O, v0_O");
     result = (int)flags;
     if (commit) {

@@ -67,7 +67,10 @@ static fmi2Status ov_set_real(fl_instance *fi, void *m, unsigned vr, double v, i
     return fl_status(ob_set_input(m, (int)(vr - OV_VR_INPUT), v));
 }
 
-static void ov_set_input_derivative(void *m, unsigned vr, double v) { ob_set_input_derivative(m, (int)(vr - OV_VR_INPUT), v); }
+static void ov_set_input_derivative(void *m, unsigned vr, double v)
+{
+    ob_set_input_derivative(m, (int)(vr - OV_VR_INPUT), v);
+}
 
 static long ov_state_size(const void *m) { return ob_state_size(m); }
 
