@@ -84,8 +84,7 @@ EXPORT long fp_state_write(const fp_work *w, double t, const double *x, const do
     const long counters[FP_STATE_N_COUNTERS] = {w->n_steps, w->n_reject, w->n_newton_fail, w->n_jac, w->n_lu,
                                                 w->n_rhs, w->n_newton};
     for (int k = 0; k < FP_STATE_N_COUNTERS; k++) b = sc_put_u64(b, (uint64_t)counters[k]);
-    b = sc_put_u32(b, sc_crc32(buf, (long)(b - buf)));
-    return (long)(b - buf);
+    return sc_close(buf, b);
 }
 
 #define FS_REFUSE(code, ...) do { if (why && why_size > 0) snprintf(why, (size_t)why_size, __VA_ARGS__); \

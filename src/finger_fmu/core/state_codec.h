@@ -67,4 +67,25 @@ static inline double sc_f64(const unsigned char *b)
     return v;
 }
 
+/* n doubles from b into v; returns the byte after them */
+static inline const unsigned char *sc_get_f64(const unsigned char *b, double *v, int n)
+{
+    for (int i = 0; i < n; i++, b += 8) v[i] = sc_f64(b);
+    return b;
+}
+
+/* The end of a state written from buf up to b: its CRC-32 appended; returns the state's length in bytes. */
+static inline long sc_close(unsigned char *buf, unsigned char *b)
+{
+    b = sc_put_u32(b, sc_crc32(buf, (long)(b - buf)));
+    return (long)(b - buf);
+}
+
+/* In a restore: the reason into the char array why, then to the function's label done (needs <stdio.h>). */
+#define SC_REFUSED(why, ...)                                                                       \
+    do {                                                                                           \
+        snprintf(why, sizeof why, __VA_ARGS__);                                                    \
+        goto done;                                                                                 \
+    } while (0)
+
 #endif

@@ -226,19 +226,7 @@ static int problem(int k, double v, char *msg, size_t size)
  * joined by "; " into text if it is given. */
 static int problems(const ob_model *m, const double *par, char *text, size_t size)
 {
-    char msg[600];
-    int n = 0;
-    if (text) text[0] = '\0';
-    for (int k = 0; k < NPAR; k++)
-        if (problem(k, par[k], msg, sizeof msg)) {
-            if (m) say(m, OB_ERROR, "invalid parameter: %s", msg);
-            if (text) {
-                const size_t used = strlen(text);
-                snprintf(text + used, size - used, "%s%s", n ? "; " : "", msg);
-            }
-            n++;
-        }
-    return n;
+    return fl_problems(NPAR, par, problem, m ? m->log : NULL, m ? m->env : NULL, OB_ERROR, text, size);
 }
 
 /* the state of a model that has not stepped: at r0_O, v0_O, nothing done */
@@ -452,21 +440,10 @@ long ob_state_write(const ob_model *m, int flags, unsigned char *buf, long cap)
     const double energies[3] = {m->E_diss, m->W_F, m->W_g};
     b = sc_put_f64(b, energies, 3);
     b = sc_put_f64(b, m->F, 3);
-    b = sc_put_u32(b, sc_crc32(buf, (long)(b - buf)));
-    return (long)(b - buf);
+    return sc_close(buf, b);
 }
 
-#define REFUSED(...)                                                                               \
-    do {                                                                                           \
-        snprintf(why, sizeof why, __VA_ARGS__);                                                    \
-        goto done;                                                                                 \
-    } while (0)
-
-static const unsigned char *get_f64s(const unsigned char *b, double *v, int n)
-{
-    for (int i = 0; i < n; i++, b += 8) v[i] = sc_f64(b);
-    return b;
-}
+#define REFUSED(...) SC_REFUSED(why, __VA_ARGS__)
 
 int ob_state_read(ob_model *m, const unsigned char *buf, long len, int commit)
 {
@@ -484,13 +461,13 @@ int ob_state_read(ob_model *m, const unsigned char *buf, long len, int commit)
     if (sc_u32(buf + len - 4) != sc_crc32(buf, len - 4)) REFUSED("the checksum does not match: the state is damaged");
     const uint32_t flags = sc_u32(buf + 16);
     if (flags > OB_REFUSED) REFUSED("the state has unknown flags %u", (unsigned)flags);
-    const unsigned char *b = get_f64s(buf + 20, t.par, NPAR);
-    b = get_f64s(b, &t.start, 1);
-    b = get_f64s(b, &t.time, 1);
-    b = get_f64s(b, t.r, 3);
-    b = get_f64s(b, t.v, 3);
-    b = get_f64s(b, energies, 3);
-    get_f64s(b, t.F, 3);
+    const unsigned char *b = sc_get_f64(buf + 20, t.par, NPAR);
+    b = sc_get_f64(b, &t.start, 1);
+    b = sc_get_f64(b, &t.time, 1);
+    b = sc_get_f64(b, t.r, 3);
+    b = sc_get_f64(b, t.v, 3);
+    b = sc_get_f64(b, energies, 3);
+    sc_get_f64(b, t.F, 3);
     if (!isfinite(t.start) || !isfinite(t.time)) REFUSED("its start time or time is not a finite number");
     if (flags == OB_INITIALIZED ? !(t.time >= t.start) : t.time != t.start)
         REFUSED("its time %s s is %s its start time %s s", fl_repr(t.time, a),

@@ -231,3 +231,21 @@ int fl_problem(const char *name, double v, int check, double low, double high, c
         return 0;
     return 1;
 }
+
+int fl_problems(int n, const double *par, fl_problem_of problem, fl_sink sink, void *env, int status, char *text,
+                size_t size)
+{
+    char msg[800];
+    int count = 0;
+    if (text) text[0] = '\0';
+    for (int k = 0; k < n; k++)
+        if (problem(k, par[k], msg, sizeof msg)) {
+            if (sink) fl_say(sink, env, status, "invalid parameter: %s", msg);
+            if (text) {
+                const size_t used = strlen(text);
+                snprintf(text + used, size - used, "%s%s", count ? "; " : "", msg);
+            }
+            count++;
+        }
+    return count;
+}

@@ -60,6 +60,13 @@ enum { FL_CHECK_POSITIVE, FL_CHECK_NONNEGATIVE, FL_CHECK_FINITE, FL_CHECK_INTEGE
 int fl_problem(const char *name, double v, int check, double low, double high, const char *unit,
                const char *description, const char *made_for, char *msg, size_t size);
 
+/* The problems of the n values par[0..n-1], problem(k, par[k], msg, size) saying each (1 and msg, or 0): their
+ * number; each sent as "invalid parameter: <msg>" with status to sink(env, ...) if sink is given, and joined by
+ * "; " into text (of size bytes) if text is given. */
+typedef int (*fl_problem_of)(int k, double v, char *msg, size_t size);
+int fl_problems(int n, const double *par, fl_problem_of problem, fl_sink sink, void *env, int status, char *text,
+                size_t size);
+
 /* Python str.isspace() for one ASCII byte. */
 int fl_isspace(char c);
 

@@ -289,15 +289,10 @@ long tq_state_write(const tq_model *m, int flags, unsigned char *buf, long cap)
         memcpy(b, m->table[i], len);
         b += len;
     }
-    b = sc_put_u32(b, sc_crc32(buf, (long)(b - buf)));
-    return (long)(b - buf);
+    return sc_close(buf, b);
 }
 
-#define REFUSED(...)                                                                               \
-    do {                                                                                           \
-        snprintf(why, sizeof why, __VA_ARGS__);                                                    \
-        goto done;                                                                                 \
-    } while (0)
+#define REFUSED(...) SC_REFUSED(why, __VA_ARGS__)
 
 int tq_state_read(tq_model *m, const unsigned char *buf, long len, int commit)
 {

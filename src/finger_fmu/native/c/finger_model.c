@@ -109,7 +109,7 @@ typedef char fn_checks_agree[(int)FV_POSITIVE == (int)FL_CHECK_POSITIVE && (int)
                              ? 1 : -1];
 
 /* The problem with parameter vr = v, in the words of FingerParams.problems(): 1 and msg, or 0. */
-static int fn_problem(unsigned vr, double v, char *msg, size_t size)
+static int fn_problem(int vr, double v, char *msg, size_t size)
 {
     const fv_parameter *s = &FV_PARAMETERS[vr];
     return fl_problem(FV_VARIABLES[vr].name, v, s->check, s->low, s->high, s->unit, s->description, "the integrator",
@@ -120,19 +120,7 @@ static int fn_problem(unsigned vr, double v, char *msg, size_t size)
  * ones written into text, joined by "; ", if it is given. */
 static int fn_problems(const fl_instance *fi, const double *par, char *text, size_t size)
 {
-    char msg[512];
-    int n = 0;
-    if (text) text[0] = '\0';
-    for (unsigned vr = 0; vr < FV_N_PAR; vr++)
-        if (fn_problem(vr, par[vr], msg, sizeof msg)) {
-            if (fi) fl_log(fi, fmi2Error, "invalid parameter: %s", msg);
-            if (text) {
-                const size_t k = strlen(text);
-                snprintf(text + k, size - k, "%s%s", n ? "; " : "", msg);
-            }
-            n++;
-        }
-    return n;
+    return fl_problems(FV_N_PAR, par, fn_problem, fi ? fl_model_log : NULL, (void *)fi, fmi2Error, text, size);
 }
 
 /* params.FingerParams.warnings(): strings of a joint pair with different pulley ratios. */
