@@ -34,7 +34,7 @@ class _Output(ctypes.Structure):  # ob_output_info
 def _load() -> ctypes.CDLL:
     P, I, D, L = ctypes.c_void_p, ctypes.c_int, ctypes.c_double, ctypes.c_long
     signatures = {
-        "ob_spec": (None, [P]),
+        "ob_spec": (None, [ctypes.POINTER(L)]),
         "ob_param_row": (ctypes.POINTER(_Param), [I]),
         "ob_output_row": (ctypes.POINTER(_Output), [I]),
         "ob_new": (P, [ctypes.c_char_p, LOGGER, P]),
@@ -50,9 +50,9 @@ def _load() -> ctypes.CDLL:
         "ob_exit_init": (I, [P]),
         "ob_do_step": (I, [P, D, D]),
         "ob_state_size": (L, [P]),
-        "ob_state_write": (L, [P, I, P, L]),
+        "ob_state_write": (L, [P, I, ctypes.c_char_p, L]),
         "ob_state_read": (I, [P, ctypes.c_char_p, L, I]),
-        "ob_axis_step": (I, [D, D, D, D, D, D, D, P]),
+        "ob_axis_step": (I, [D, D, D, D, D, D, D, ctypes.POINTER(D)]),
     }
     return load(Path(__file__).parent, "_object", "the compiled Object model", signatures)
 
