@@ -109,18 +109,20 @@ typedef char fn_checks_agree[(int)FV_POSITIVE == (int)FL_CHECK_POSITIVE && (int)
                              ? 1 : -1];
 
 /* The problem with parameter vr = v, in the words of FingerParams.problems(): 1 and msg, or 0. */
-static int fn_problem(int vr, double v, char *msg, size_t size)
+static int fn_problem(unsigned vr, double v, char *msg, size_t size)
 {
     const fv_parameter *s = &FV_PARAMETERS[vr];
     return fl_problem(FV_VARIABLES[vr].name, v, s->check, s->low, s->high, s->unit, s->description, "the integrator",
                       msg, size);
 }
 
+static int fn_problem_of(int vr, double v, char *msg, size_t size) { return fn_problem((unsigned)vr, v, msg, size); }
+
 /* Number of refused parameters; each logged as "invalid parameter: ..." if fi is given, and the first
  * ones written into text, joined by "; ", if it is given. */
 static int fn_problems(const fl_instance *fi, const double *par, char *text, size_t size)
 {
-    return fl_problems(FV_N_PAR, par, fn_problem, fi ? fl_model_log : NULL, (void *)fi, fmi2Error, text, size);
+    return fl_problems(FV_N_PAR, par, fn_problem_of, fi ? fl_model_log : NULL, (void *)fi, fmi2Error, text, size);
 }
 
 /* params.FingerParams.warnings(): strings of a joint pair with different pulley ratios. */
