@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Object" guid="{7aa4cfe4-8431-5638-8753-0a865641632d}" generationTool="finger-fmu 0.1.0 (PythonFMU)" variableNamingConvention="structured" description="Rigid object for grasping: translates in 3D (no rotation) under the force F_O of the finger, free or on a spring-damper mount per axis; exact steps" author="finger-fmu" license="MIT" version="0.1.0">
+<fmiModelDescription fmiVersion="2.0" modelName="Object" guid="{cf9b22c7-13bc-5bd2-8fb8-baaa85765a39}" generationTool="finger-fmu 0.1.0 (PythonFMU)" variableNamingConvention="structured" description="Rigid object for grasping: translates in 3D (no rotation) under the force F_O of the finger, free or on a spring-damper mount per axis; exact steps" author="finger-fmu" license="MIT" version="0.1.0">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="Object" canNotUseMemoryManagementFunctions="true" />
   <UnitDefinitions>
     <Unit name="J">
@@ -39,13 +39,13 @@
     <ScalarVariable name="m_O" valueReference="0" description="mass of the object" causality="parameter" variability="fixed">
       <Real start="0.1" unit="kg" />
     </ScalarVariable>
-    <ScalarVariable name="r0_O[1]" valueReference="1" description="initial position of the object's centre, component k, inertial frame (the default is near the passive fingertip)" causality="parameter" variability="fixed">
-      <Real start="0.06" unit="m" />
+    <ScalarVariable name="r0_O[1]" valueReference="1" description="initial position of the object's centre, component k, inertial frame (the default is the Finger's start of its input r_O: in the palm of the passive finger)" causality="parameter" variability="fixed">
+      <Real start="-0.01" unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="r0_O[2]" valueReference="2" description="initial position of the object's centre, component k, inertial frame (the default is near the passive fingertip)" causality="parameter" variability="fixed">
-      <Real start="0.03" unit="m" />
+    <ScalarVariable name="r0_O[2]" valueReference="2" description="initial position of the object's centre, component k, inertial frame (the default is the Finger's start of its input r_O: in the palm of the passive finger)" causality="parameter" variability="fixed">
+      <Real start="-0.075" unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="r0_O[3]" valueReference="3" description="initial position of the object's centre, component k, inertial frame (the default is near the passive fingertip)" causality="parameter" variability="fixed">
+    <ScalarVariable name="r0_O[3]" valueReference="3" description="initial position of the object's centre, component k, inertial frame (the default is the Finger's start of its input r_O: in the palm of the passive finger)" causality="parameter" variability="fixed">
       <Real start="0" unit="m" />
     </ScalarVariable>
     <ScalarVariable name="v0_O[1]" valueReference="4" description="initial velocity of the object, component k, inertial frame" causality="parameter" variability="fixed">
@@ -76,10 +76,10 @@
       <Real start="2" unit="N.s/m" />
     </ScalarVariable>
     <ScalarVariable name="r_anchor[1]" valueReference="13" description="rest position of the mount spring, component k, inertial frame (start value: r0_O's)" causality="parameter" variability="fixed">
-      <Real start="0.06" unit="m" />
+      <Real start="-0.01" unit="m" />
     </ScalarVariable>
     <ScalarVariable name="r_anchor[2]" valueReference="14" description="rest position of the mount spring, component k, inertial frame (start value: r0_O's)" causality="parameter" variability="fixed">
-      <Real start="0.03" unit="m" />
+      <Real start="-0.075" unit="m" />
     </ScalarVariable>
     <ScalarVariable name="r_anchor[3]" valueReference="15" description="rest position of the mount spring, component k, inertial frame (start value: r0_O's)" causality="parameter" variability="fixed">
       <Real start="0" unit="m" />

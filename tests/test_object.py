@@ -146,6 +146,16 @@ def test_a_free_object_without_force_moves_uniformly_and_a_held_one_stays(fmus):
     assert np.all(rows[:, :3] == rows[0, :3]) and np.all(rows[:, 3:] == 0.0)  # at rest on its anchor: exactly
 
 
+def test_the_object_starts_where_the_finger_expects_it():
+    """Object's r0_O and r_anchor start at the Finger's start of its input r_O: wired together (Object.r_O ->
+    Finger.r_O, Finger.F_O -> Object.F_O) the two start as each does alone, the object at rest on its anchor."""
+    from finger_fmu.finger import INPUTS
+
+    finger_start = next(start for name, _, _, start in INPUTS if name == "r_O")
+    for name in ("r0_O", "r_anchor"):
+        assert tuple(START[f"{name}[{k}]"] for k in (1, 2, 3)) == tuple(finger_start), name
+
+
 @pytest.mark.parametrize("name,value,words", [
     ("m_O", -1.0, "invalid parameter: m_O = -1.0 kg must be > 0 (mass of the object)"),
     ("k_mount[2]", -5.0, "invalid parameter: k_mount[2] = -5.0 N/m must be >= 0"),

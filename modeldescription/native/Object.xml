@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Object" guid="{f4696e43-28f3-57ff-97a0-ecdc1780a6d5}" generationTool="finger-fmu 0.1.0 (native C)" variableNamingConvention="structured" description="Rigid object for grasping: translates in 3D (no rotation) under the force F_O of the finger, free or on a spring-damper mount per axis; exact steps" author="finger-fmu" license="MIT" version="0.1.0">
+<fmiModelDescription fmiVersion="2.0" modelName="Object" guid="{3f462e18-78a0-59c4-afdc-ce9ef357b74a}" generationTool="finger-fmu 0.1.0 (native C)" variableNamingConvention="structured" description="Rigid object for grasping: translates in 3D (no rotation) under the force F_O of the finger, free or on a spring-damper mount per axis; exact steps" author="finger-fmu" license="MIT" version="0.1.0">
   <CoSimulation needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="Object" canNotUseMemoryManagementFunctions="true">
     <SourceFiles>
       <File name="fmi2_layer.c" />
@@ -46,13 +46,13 @@
     <ScalarVariable name="m_O" valueReference="0" description="mass of the object" causality="parameter" variability="fixed">
       <Real start="0.1" unit="kg" />
     </ScalarVariable>
-    <ScalarVariable name="r0_O[1]" valueReference="1" description="initial position of the object's centre, component k, inertial frame (the default is near the passive fingertip)" causality="parameter" variability="fixed">
-      <Real start="0.06" unit="m" />
+    <ScalarVariable name="r0_O[1]" valueReference="1" description="initial position of the object's centre, component k, inertial frame (the default is the Finger's start of its input r_O: in the palm of the passive finger)" causality="parameter" variability="fixed">
+      <Real start="-0.01" unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="r0_O[2]" valueReference="2" description="initial position of the object's centre, component k, inertial frame (the default is near the passive fingertip)" causality="parameter" variability="fixed">
-      <Real start="0.03" unit="m" />
+    <ScalarVariable name="r0_O[2]" valueReference="2" description="initial position of the object's centre, component k, inertial frame (the default is the Finger's start of its input r_O: in the palm of the passive finger)" causality="parameter" variability="fixed">
+      <Real start="-0.075" unit="m" />
     </ScalarVariable>
-    <ScalarVariable name="r0_O[3]" valueReference="3" description="initial position of the object's centre, component k, inertial frame (the default is near the passive fingertip)" causality="parameter" variability="fixed">
+    <ScalarVariable name="r0_O[3]" valueReference="3" description="initial position of the object's centre, component k, inertial frame (the default is the Finger's start of its input r_O: in the palm of the passive finger)" causality="parameter" variability="fixed">
       <Real start="0" unit="m" />
     </ScalarVariable>
     <ScalarVariable name="v0_O[1]" valueReference="4" description="initial velocity of the object, component k, inertial frame" causality="parameter" variability="fixed">
@@ -83,10 +83,10 @@
       <Real start="2" unit="N.s/m" />
     </ScalarVariable>
     <ScalarVariable name="r_anchor[1]" valueReference="13" description="rest position of the mount spring, component k, inertial frame (start value: r0_O's)" causality="parameter" variability="fixed">
-      <Real start="0.06" unit="m" />
+      <Real start="-0.01" unit="m" />
     </ScalarVariable>
     <ScalarVariable name="r_anchor[2]" valueReference="14" description="rest position of the mount spring, component k, inertial frame (start value: r0_O's)" causality="parameter" variability="fixed">
-      <Real start="0.03" unit="m" />
+      <Real start="-0.075" unit="m" />
     </ScalarVariable>
     <ScalarVariable name="r_anchor[3]" valueReference="15" description="rest position of the mount spring, component k, inertial frame (start value: r0_O's)" causality="parameter" variability="fixed">
       <Real start="0" unit="m" />

@@ -14,8 +14,9 @@
 
 const ob_param OB_PARAMS[OB_N_PARAMS] = {
     {"m_O", 1, "kg", "mass of the object", OB_POSITIVE, 1e-4, 100.0, {0.1}},
-    {"r0_O", 3, "m", "initial position of the object's centre, component k, inertial frame (the default is near "
-     "the passive fingertip)", OB_FINITE, -10.0, 10.0, {0.06, 0.03, 0.0}},
+    {"r0_O", 3, "m", "initial position of the object's centre, component k, inertial frame (the default is the "
+     "Finger's start of its input r_O: in the palm of the passive finger)", OB_FINITE, -10.0, 10.0,
+     {-0.01, -0.075, 0.0}},
     {"v0_O", 3, "m/s", "initial velocity of the object, component k, inertial frame", OB_FINITE, -100.0, 100.0,
      {0.0, 0.0, 0.0}},
     {"k_mount", 3, "N/m", "stiffness of the mount spring along inertial axis k, pulling the centre towards "
@@ -23,7 +24,7 @@ const ob_param OB_PARAMS[OB_N_PARAMS] = {
     {"d_mount", 3, "N.s/m", "damping of the mount along inertial axis k, on the object's velocity (0: none)",
      OB_NONNEGATIVE, 0.0, 1e5, {2.0, 2.0, 2.0}},
     {"r_anchor", 3, "m", "rest position of the mount spring, component k, inertial frame (start value: r0_O's)",
-     OB_FINITE, -10.0, 10.0, {0.06, 0.03, 0.0}},
+     OB_FINITE, -10.0, 10.0, {-0.01, -0.075, 0.0}},
     {"g", 3, "m/s2", "gravitational acceleration on the object, inertial frame", OB_FINITE, -1e3, 1e3,
      {0.0, 0.0, 0.0}},
 };
