@@ -42,6 +42,7 @@ def metrics(result: np.ndarray) -> dict:
     out["W_in_end"] = float(result["W_in"][-1])
     out["E_diss_end"] = float(result["E_diss"][-1])
     out.update(string_tube_metrics(result))
+    out.update(grasp_metrics(result))
     return out
 
 
@@ -96,3 +97,56 @@ def string_tube_metrics(result) -> dict:
         out[f"rom_P[{i}]"] = range_of_motion(result, "P", i)
         out[f"slack_S[{i}]"] = slack_fraction(result, i)
     return out
+
+
+# -- grasping (docs/grasping.md): pinch force per input torque, closing of the fingers on an object --------------
+GRASP_METRICS = (
+    ("F_grip_end", "N", "grip force F_grip (the sum of the normal contact forces) at the end"),
+    ("pinch_per_tau", "N/(N.m)", "F_grip over the input torque tau_A[1] at the end: in a pinch (one contact) the "
+                                 "fingertip force per unit torque of the natural finger's joint 1 (NaN if tau_A[1] "
+                                 "is 0)"),
+    ("t_contact", "s", "first communication point at which a passive link touches the object (NaN: never)"),
+    ("closing_A_contact", "rad", "flexion of the natural finger at first contact, sum over its joints of "
+                                 "theta_A - theta_A(start): its travel to close the prosthesis on the object (NaN: "
+                                 "never)"),
+    ("closing_A_end", "rad", "flexion of the natural finger at the end, sum over its joints of theta_A - "
+                             "theta_A(start)"),
+    ("closing_P_end", "rad", "closing of the passive finger at the end, -(sum over its joints of theta_P - "
+                             "theta_P(start)) (the passive finger flexes with negative angles): the rotation of "
+                             "its distal link"),
+)
+METRICS = METRICS + GRASP_METRICS
+
+
+def pinch_per_tau(result: np.ndarray) -> float:
+    """F_grip / tau_A[1] at the end of the result (N per N m); NaN if tau_A[1] is 0 there."""
+    tau = float(result["tau_A[1]"][-1])
+    return float(result["F_grip"][-1]) / tau if tau != 0.0 else float("nan")
+
+
+def flexion(result: np.ndarray, side: str) -> np.ndarray:
+    """Sum over the joints of theta - theta(start) of side 'A' or 'P' at every row (rad): the rotation of the
+    distal link from its start."""
+    return sum(result[f"theta_{side}[{i}]"] - result[f"theta_{side}[{i}]"][0] for i in JOINTS)
+
+
+def first_contact(result: np.ndarray) -> int | None:
+    """Index of the first row at which a passive link touches the object, None if none does."""
+    touching = np.flatnonzero(sum(result[f"contact_P[{i}]"] for i in JOINTS) > 0)
+    return int(touching[0]) if touching.size else None
+
+
+def closing_angles(result: np.ndarray) -> dict:
+    """t_contact, closing_A_contact, closing_A_end, closing_P_end (GRASP_METRICS) of one result."""
+    k = first_contact(result)
+    active = flexion(result, "A")
+    return {"t_contact": float(result["time"][k]) if k is not None else float("nan"),
+            "closing_A_contact": float(active[k]) if k is not None else float("nan"),
+            "closing_A_end": float(active[-1]),
+            "closing_P_end": float(-flexion(result, "P")[-1])}
+
+
+def grasp_metrics(result: np.ndarray) -> dict:
+    """{column of GRASP_METRICS: value} of one result."""
+    return {"F_grip_end": float(result["F_grip"][-1]), "pinch_per_tau": pinch_per_tau(result),
+            **closing_angles(result)}
