@@ -109,10 +109,11 @@ GRASP_METRICS = (
     ("closing_A_contact", "rad", "flexion of the natural finger at first contact, sum over its joints of "
                                  "theta_A - theta_A(start): its travel to close the prosthesis on the object (NaN: "
                                  "never)"),
+    ("closing_P_contact", "rad", "closing of the passive finger at first contact, -(sum over its joints of "
+                                 "theta_P - theta_P(start)) (it flexes with negative angles; NaN: never)"),
     ("closing_A_end", "rad", "flexion of the natural finger at the end, sum over its joints of theta_A - "
                              "theta_A(start)"),
-    ("closing_P_end", "rad", "closing of the passive finger at the end, -(sum over its joints of theta_P - "
-                             "theta_P(start)) (the passive finger flexes with negative angles): the rotation of "
+    ("closing_P_end", "rad", "closing of the passive finger at the end, as closing_P_contact: the rotation of "
                              "its distal link"),
 )
 METRICS = METRICS + GRASP_METRICS
@@ -137,13 +138,13 @@ def first_contact(result: np.ndarray) -> int | None:
 
 
 def closing_angles(result: np.ndarray) -> dict:
-    """t_contact, closing_A_contact, closing_A_end, closing_P_end (GRASP_METRICS) of one result."""
+    """t_contact and the closing angles of GRASP_METRICS of one result."""
     k = first_contact(result)
-    active = flexion(result, "A")
-    return {"t_contact": float(result["time"][k]) if k is not None else float("nan"),
-            "closing_A_contact": float(active[k]) if k is not None else float("nan"),
-            "closing_A_end": float(active[-1]),
-            "closing_P_end": float(-flexion(result, "P")[-1])}
+    active, passive = flexion(result, "A"), -flexion(result, "P")
+    at_contact = (lambda v: float(v[k])) if k is not None else (lambda v: float("nan"))
+    return {"t_contact": at_contact(result["time"]), "closing_A_contact": at_contact(active),
+            "closing_P_contact": at_contact(passive), "closing_A_end": float(active[-1]),
+            "closing_P_end": float(passive[-1])}
 
 
 def grasp_metrics(result: np.ndarray) -> dict:
