@@ -2,7 +2,7 @@
 
     python examples/co_sim/grasp.py [--fmus build] [--out results/grasp] [--step 1e-3] [--tau 1.0 0.6 0.3]
                                     [--ramp 2] [--hold 1] [--ratios 0.5 1 2] [--pinch-ramp 3] [--pinch-tau 2.2]
-                                    [--no-figures]
+                                    [--K_S 1e4] [--no-figures]
 
 Two scenarios, each a fixed-step fmpy co-simulation (finger_fmu.cosim) of TorqueProfile.tau[i] ->
 Finger.tau_A[i], with the torques as ramps (TorqueProfile kind 3):
@@ -117,7 +117,7 @@ def write_table(rows: list, path: Path) -> None:
         w.writerows({k: f"{v:.6g}" for k, v in r.items()} for r in rows)
 
 
-def cylinder_summary(res) -> list:
+def cylinder_summary(res, K_S: float) -> list:
     """Lines: when and which links touch, the grip force and its ratio to tau_A[1], the natural finger's travel,
     the string stretch and the work."""
     t, F, tau1 = col(res, "time"), col(res, "F_grip"), col(res, "tau_A[1]")
@@ -141,7 +141,7 @@ def cylinder_summary(res) -> list:
         f"cylinder: the passive finger closed by {math.degrees(closing_P):.1f} deg; the natural finger's joint 1 "
         f"turned to {math.degrees(theta_A1.max()):.0f} deg"
         + (f", past its anatomical 90 deg at tau_A[1] = {tau1[beyond[0]]:.3f} N m" if beyond.size else ""),
-        f"cylinder: largest string extension {1e3 * stretch:.1f} mm (K_S = {DEFAULTS['K_S'][0, 0]:.0f} N/m); "
+        f"cylinder: largest string extension {1e3 * stretch:.1f} mm (K_S = {K_S:g} N/m); "
         f"W_in = {col(res, 'W_in')[-1]:.3f} J, of it stored {col(res, 'E_stored')[-1] - col(res, 'E_stored')[0]:.3f} J, "
         f"dissipated {col(res, 'E_diss')[-1]:.3f} J",
     ]
@@ -181,7 +181,7 @@ def snapshot_rows(res, ramp: float) -> list:
     return sorted(set(rows + [len(res) - 1]))
 
 
-def plot_wrap(res, ramp: float, path: Path, plt):
+def plot_wrap(res, ramp: float, K_S: float, path: Path, plt):
     from matplotlib.lines import Line2D
     from matplotlib.patches import Circle, Polygon
 
@@ -225,8 +225,9 @@ def plot_wrap(res, ramp: float, path: Path, plt):
             Line2D([], [], marker="s", color="k", ls="", label="joint 1 (base)"),
             Line2D([], [], color="0.4", ls="--", lw=1, label=f"natural MCP's anatomical limit, {math.degrees(mcp):.0f} deg")]
     fig.legend(handles=key, loc="outside lower center", ncol=3, fontsize=8)
+    top = math.degrees(col(res, "theta_A[1]").max())
     fig.suptitle("The natural finger's torque ramp closes the prosthetic finger around a fixed cylinder (x-y plane);\n"
-                 "with K_S = 1e4 N/m the strings stretch and the natural finger turns far past its range")
+                 f"the strings (K_S = {K_S:g} N/m) stretch: the natural finger's joint 1 turns to {top:.0f} deg")
     fig.savefig(path, dpi=120)
     plt.close(fig)
     return path
@@ -342,6 +343,8 @@ def main(argv=None):
                     help="pinch: ramp duration, s (default 3)")
     ap.add_argument("--pinch-tau", type=positive("--pinch-tau"), default=2.2,
                     help="pinch: tau_A[1] at the end of the ramp times r_P/r_A, N m (default 2.2: about 19 N)")
+    ap.add_argument("--K_S", type=positive("--K_S"), default=None,
+                    help="string stiffness of all six strings, N/m (default: the paper's 1e4)")
     ap.add_argument("--no-figures", action="store_true", help="the CSVs only")
     a = ap.parse_args(argv)
     folder = existing(a.fmus, "folder")
@@ -362,20 +365,27 @@ def main(argv=None):
     from finger_fmu import cosim
 
     a.out.mkdir(parents=True, exist_ok=True)
+    strings = {} if a.K_S is None else {f"K_S[{i},{j}]": a.K_S for i in (1, 2, 3) for j in (1, 2)}
+    runs = [("cylinder", a.ramp + a.hold, cylinder_start_values(a.tau, a.ramp))]
+    runs += [(r, a.pinch_ramp, pinch_start_values(r, a.pinch_tau / r, a.pinch_ramp)) for r in a.ratios]
+    results = {}
     try:
         with cosim.Session(fmus) as session:
-            cylinder = session.run(a.ramp + a.hold, a.step, cylinder_start_values(a.tau, a.ramp))
-            pinches = {r: session.run(a.pinch_ramp, a.step, pinch_start_values(r, a.pinch_tau / r, a.pinch_ramp))
-                       for r in a.ratios}
+            for key, stop, start in runs:
+                start["Finger"].update(strings)
+                results[key] = session.run(stop, a.step, start)
     except cosim.CoSimulationError as e:
         raise RunError(str(e)) from None
+    cylinder = results.pop("cylinder")
+    pinches = results
     cosim.write_csv(cylinder, a.out / "cylinder.csv")
     table = []
     for ratio, res in pinches.items():
         cosim.write_csv(res, a.out / f"pinch_{ratio:g}.csv")
         table += pinch_torques(res, ratio)
     write_table(table, a.out / "pinch_torques.csv")
-    lines = cylinder_summary(cylinder)
+    K_S = a.K_S or float(DEFAULTS["K_S"][0, 0])
+    lines = cylinder_summary(cylinder, K_S)
     lines.append(f"pinch: the torque tau_A[1] for a fingertip force F (r_A = {1e3 * R_A:g} mm; lever statics: "
                  "F lever / (r_P/r_A)):")
     lines.append(f"{'r_P/r_A':>8} {'F (N)':>6} {'tau (N m)':>10} {'statics':>8} {'dev.':>7} {'lever (mm)':>10} "
@@ -388,7 +398,7 @@ def main(argv=None):
     print("\n".join(lines))
     print(f"results: {a.out / 'cylinder.csv'}, {a.out / 'pinch_torques.csv'}, {a.out / 'summary.txt'}")
     if not a.no_figures:
-        for f in (plot_wrap(cylinder, a.ramp, a.out / "grasp_wrap.png", plt),
+        for f in (plot_wrap(cylinder, a.ramp, K_S, a.out / "grasp_wrap.png", plt),
                   plot_forces(cylinder, a.out / "grasp_forces.png", plt),
                   plot_advantage(cylinder, pinches, table, a.out / "grasp_advantage.png", plt),
                   plot_work(cylinder, a.out / "grasp_work.png", plt)):
