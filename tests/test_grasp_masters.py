@@ -124,3 +124,16 @@ def test_without_an_object_the_grasp_metrics_say_no_contact(fmus):
     assert set(m) == {name for name, _, _ in GRASP_METRICS}
     assert m["F_grip_end"] == 0.0 and m["pinch_per_tau"] == 0.0
     assert all(math.isnan(m[k]) for k in ("t_contact", "closing_A_contact", "closing_P_contact"))
+
+
+@pytest.mark.parametrize("name", ["grasp_pinch", "grasp_cylinder"])
+def test_the_design_study_files_are_studies_of_the_built_fmus(pythonfmu_fmus, name):
+    """45 cases each, over the pulley ratio, the pretension and the tube friction, with one-way strings."""
+    from finger_fmu.sweep import load_study
+
+    study = load_study(ROOT / "examples" / "sweep" / f"{name}.toml", fmu_set(pythonfmu_fmus))
+    assert len(study.cases) == 45
+    assert set(study.columns) == {"Finger.r_pulley_P", "Finger.T0_S", "Finger.mu_S"}
+    case = study.cases[0].start_values
+    assert case["Finger"]["one_way[1,1]"] is True and case["Finger"]["object"] in (1, 3)
+    assert {case["TorqueProfile"][f"kind[{i}]"] for i in (1, 2, 3)} == {3}

@@ -29,7 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
-from finger_fmu.errors import Parser, RunError, UsageError, existing, one_line, step_size, warn_coarse
+from finger_fmu.errors import Parser, RunError, UsageError, built_fmus, one_line, step_size, warn_coarse
 from finger_fmu.params import FingerParams
 
 PINCH_FORCES = (10.0, 15.0)  # N, the fingertip forces asked for
@@ -305,26 +305,17 @@ def plot_work(res, path: Path, plt):
 
 
 # -- the master -------------------------------------------------------------------------------------------------
-def positive(what: str):
+def number(what: str, strict: bool = True):
+    """argparse type of a finite number > 0 (strict) or >= 0 for the option `what`; UsageError otherwise."""
     def parse(text):
         try:
             value = float(text)
         except ValueError:
             raise UsageError(f"{what} {text}: not a number") from None
-        if not (math.isfinite(value) and value > 0):
-            raise UsageError(f"{what} {text}: must be a finite number > 0")
+        if not (math.isfinite(value) and (value > 0 if strict else value >= 0)):
+            raise UsageError(f"{what} {text}: must be a finite number {'>' if strict else '>='} 0")
         return value
     return parse
-
-
-def nonnegative_torque(text):
-    try:
-        value = float(text)
-    except ValueError:
-        raise UsageError(f"--tau {text}: not a number") from None
-    if not (math.isfinite(value) and value >= 0):
-        raise UsageError(f"--tau {text}: a flexing torque is a finite number >= 0 N m")
-    return value
 
 
 @one_line("grasp.py")
@@ -333,27 +324,21 @@ def main(argv=None):
     ap.add_argument("--fmus", type=Path, default=Path("build"), help="folder with Finger.fmu, TorqueProfile.fmu")
     ap.add_argument("--out", type=Path, default=Path("results/grasp"), help="folder for the CSVs and figures")
     ap.add_argument("--step", type=step_size, default=1e-3, help="communication step, s (default 1e-3)")
-    ap.add_argument("--tau", type=nonnegative_torque, nargs=3, default=[1.0, 0.6, 0.3], metavar="N_M",
+    ap.add_argument("--tau", type=number("--tau", strict=False), nargs=3, default=[1.0, 0.6, 0.3], metavar="N_M",
                     help="cylinder: the torques the ramps reach at joints 1, 2, 3, N m (default 1.0 0.6 0.3)")
-    ap.add_argument("--ramp", type=positive("--ramp"), default=2.0, help="cylinder: ramp duration, s (default 2)")
-    ap.add_argument("--hold", type=float, default=1.0, help="cylinder: then held for, s (default 1)")
-    ap.add_argument("--ratios", type=positive("--ratios"), nargs="+", default=[0.5, 1.0, 2.0],
+    ap.add_argument("--ramp", type=number("--ramp"), default=2.0, help="cylinder: ramp duration, s (default 2)")
+    ap.add_argument("--hold", type=number("--hold", strict=False), default=1.0, help="cylinder: then held for, s (default 1)")
+    ap.add_argument("--ratios", type=number("--ratios"), nargs="+", default=[0.5, 1.0, 2.0],
                     help="pinch: the pulley ratios r_P/r_A (default 0.5 1 2; the paper's is 1)")
-    ap.add_argument("--pinch-ramp", type=positive("--pinch-ramp"), default=3.0,
+    ap.add_argument("--pinch-ramp", type=number("--pinch-ramp"), default=3.0,
                     help="pinch: ramp duration, s (default 3)")
-    ap.add_argument("--pinch-tau", type=positive("--pinch-tau"), default=2.2,
+    ap.add_argument("--pinch-tau", type=number("--pinch-tau"), default=2.2,
                     help="pinch: tau_A[1] at the end of the ramp times r_P/r_A, N m (default 2.2: about 19 N)")
-    ap.add_argument("--K_S", type=positive("--K_S"), default=None,
+    ap.add_argument("--K_S", type=number("--K_S"), default=None,
                     help="string stiffness of all six strings, N/m (default: the paper's 1e4)")
     ap.add_argument("--no-figures", action="store_true", help="the CSVs only")
     a = ap.parse_args(argv)
-    folder = existing(a.fmus, "folder")
-    fmus = {name: folder / f"{name}.fmu" for name in ("TorqueProfile", "Finger")}
-    missing = [str(p) for p in fmus.values() if not p.exists()]
-    if missing:
-        raise UsageError(f"missing {', '.join(missing)}: run `python build_fmu.py` first")
-    if not (math.isfinite(a.hold) and a.hold >= 0):
-        raise UsageError(f"--hold {a.hold:g}: must be a finite number >= 0 s")
+    fmus = built_fmus(a.fmus)
     for name, duration in (("--ramp", a.ramp + a.hold), ("--pinch-ramp", a.pinch_ramp)):
         if a.step > duration:
             raise UsageError(f"--step {a.step:g}: longer than the run ({name})")

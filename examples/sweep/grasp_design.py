@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-from finger_fmu.errors import Parser, UsageError, existing, one_line
+from finger_fmu.errors import Parser, UsageError, built_fmus, one_line
 from finger_fmu.params import FingerParams
 
 HERE = Path(__file__).parent
@@ -101,11 +101,7 @@ def main(argv=None):
     where.add_argument("--scheduler", help="address of a running Dask scheduler (default: a local cluster)")
     where.add_argument("--workers", type=int, help="worker processes of the local cluster (default: one per core)")
     a = ap.parse_args(argv)
-    folder = existing(a.fmus, "folder")
-    fmus = {name: folder / f"{name}.fmu" for name in ("Finger", "TorqueProfile")}
-    missing = [str(p) for p in fmus.values() if not p.exists()]
-    if missing:
-        raise UsageError(f"missing {', '.join(missing)}: run `python build_fmu.py` first")
+    fmus = built_fmus(a.fmus)
     if a.workers is not None and a.workers < 1:
         raise UsageError(f"--workers {a.workers}: must be >= 1")
     from finger_fmu import sweep
