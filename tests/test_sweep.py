@@ -183,6 +183,12 @@ def by_id(table):
     return {r["case_id"]: r for r in table.to_pylist()}
 
 
+def same_row(a: dict, b: dict) -> bool:
+    """The rows are equal, a NaN (a metric of no contact, say) equal to a NaN."""
+    nan = lambda v: isinstance(v, float) and math.isnan(v)  # noqa: E731
+    return a.keys() == b.keys() and all(a[k] == b[k] or nan(a[k]) and nan(b[k]) for k in a)
+
+
 def test_metrics_equal_those_of_single_runs_and_a_bad_case_is_reported(client, pair, tmp_path):
     study = sweep.load_study(write_study(tmp_path / "s.toml", [0.05, -1.0, 0.04, 0.05], [5e3, 1e4, 1e4, 2e4],
                                          [0.005, 0.005, 0.006, 0.004]), pair)
@@ -254,7 +260,7 @@ def test_resume_skips_finished_cases(client, pair, tmp_path):
     after = sweep.read_results(tmp_path / "out")
     assert sorted(after["case_id"].to_pylist()) == sorted(c.id for c in more.cases)  # each case once
     for case_id, row in before.items():
-        assert by_id(after)[case_id] == row  # kept as it was, not run again (wall_s included)
+        assert same_row(by_id(after)[case_id], row)  # kept as it was, not run again (wall_s included)
     fewer = sweep.load_study(write_study(tmp_path / "c.toml", [0.05], [5e3], [0.005]), pair)
     assert sweep.run_study(fewer, pair, tmp_path / "out", client=client, resume=True, progress=None)["ran"] == 0
     longer = sweep.load_study(write_study(tmp_path / "d.toml", [0.05], [5e3], [0.005], stop=0.2), pair)
