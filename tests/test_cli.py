@@ -1,6 +1,7 @@
 """The command line as a person meets it (issue 13): every mistake is one line on stderr without a traceback and
 exit code 2 (usage) or 1 (failed run); an FMU's refusal is visible, also through plain `fmpy simulate`; the
 runs end at the stop time; nothing is written where it was not asked for."""
+import os
 import shutil
 import subprocess
 import sys
@@ -17,6 +18,9 @@ EXAMPLES = ROOT / "examples" / "co_sim"
 
 
 def run(args, cwd, env=None, timeout=300):
+    """args run as a person would: without FINGER_FMU_STDERR, which finger_fmu.cosim sets in a process that
+    co-simulates (an earlier test in this one)."""
+    env = {k: v for k, v in (os.environ if env is None else env).items() if k != "FINGER_FMU_STDERR"}
     return subprocess.run([str(a) for a in args], cwd=cwd, capture_output=True, text=True, timeout=timeout, env=env)
 
 

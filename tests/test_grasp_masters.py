@@ -3,7 +3,6 @@ the grip is positive in contact, and the pinch torques and metrics follow the le
 import csv
 import importlib.util
 import math
-import os
 import subprocess
 import sys
 from pathlib import Path
@@ -19,18 +18,6 @@ ROOT = Path(__file__).resolve().parents[1]
 GRASP = ROOT / "examples" / "co_sim" / "grasp.py"
 FIGURES = ("grasp_wrap.png", "grasp_forces.png", "grasp_advantage.png", "grasp_work.png")
 J1 = FingerParams()["r_base_P"]  # m, passive joint 1
-
-
-@pytest.fixture(autouse=True)
-def _stderr_setting_restored():
-    """cosim sets FINGER_FMU_STDERR=0 in this process (it reads the FMUs' messages through the logger); restore it
-    after each test, so that the later tests' subprocesses (plain fmpy simulate) still see the slaves' stderr."""
-    before = os.environ.get("FINGER_FMU_STDERR")
-    yield
-    if before is None:
-        os.environ.pop("FINGER_FMU_STDERR", None)
-    else:
-        os.environ["FINGER_FMU_STDERR"] = before
 
 
 def load_grasp():

@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-from finger_fmu.errors import Parser, UsageError, built_fmus, one_line
+from finger_fmu.errors import one_line
 from finger_fmu.params import FingerParams
 
 HERE = Path(__file__).parent
@@ -38,7 +38,8 @@ def by_design(table) -> dict:
     return {k: sorted(v, key=lambda r: r["Finger.r_pulley_P"]) for k, v in out.items()}
 
 
-def plot(pinch, cylinder, path: Path) -> Path:
+def figure(pinch, cylinder):
+    """The figure of the two studies' results tables."""
     from matplotlib.lines import Line2D
 
     from finger_fmu.plots import pyplot
@@ -87,35 +88,15 @@ def plot(pinch, cylinder, path: Path) -> Path:
     fig.suptitle("Grasp design: force against the natural finger's range of motion (one-way strings, wrap pi/2 "
                  "per tube, K_S = 1e4 N/m)\npinch: tau_A[1] ramped to 1 N m, joints 2, 3 held; cylinder: tau_A ramped to "
                  "1, 0.6, 0.3 N m; values at the end (2.5 s)")
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return path
+    return fig
 
 
 @one_line("grasp_design.py")
 def main(argv=None):
-    ap = Parser(description=__doc__.splitlines()[0])
-    ap.add_argument("--fmus", type=Path, default=Path("build"), help="folder with Finger.fmu, TorqueProfile.fmu")
-    ap.add_argument("--out", type=Path, default=Path("results/sweep"), help="folder for the results and the plot")
-    where = ap.add_mutually_exclusive_group()
-    where.add_argument("--scheduler", help="address of a running Dask scheduler (default: a local cluster)")
-    where.add_argument("--workers", type=int, help="worker processes of the local cluster (default: one per core)")
-    a = ap.parse_args(argv)
-    fmus = built_fmus(a.fmus)
-    if a.workers is not None and a.workers < 1:
-        raise UsageError(f"--workers {a.workers}: must be >= 1")
-    from finger_fmu import sweep
+    from finger_fmu.sweep.example import study_main
 
-    tables = []
-    with sweep.client_for(a.scheduler, a.workers) as client:
-        for name in STUDIES:
-            results = a.out / f"{name}.parquet"
-            counts = sweep.run_study(sweep.load_study(HERE / f"{name}.toml", fmus), fmus, results, client=client,
-                                     resume=True)
-            print(f"{name}: {counts['cases']} cases: {counts['skipped']} finished before, {counts['ran']} ran, "
-                  f"{counts['failed']} failed; results: {results}")
-            tables.append(sweep.read_results(results))
-    print(f"figure:  {plot(*tables, a.out / 'grasp_design.png')}")
+    return study_main("grasp_design.py", [HERE / f"{name}.toml" for name in STUDIES], figure,
+                      __doc__.splitlines()[0], argv)
 
 
 if __name__ == "__main__":  # the local cluster's worker processes are spawned: they import this file

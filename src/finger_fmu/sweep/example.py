@@ -7,7 +7,8 @@
         return study_main("pulley_stiffness.py", STUDY, figure, description, argv)
 
 Options --fmus (default build), --out (default results/sweep), --scheduler ADDRESS | --workers N; the results
-go to OUT/<study name>.parquet and the figure to OUT/<study name>.png; mistakes raise errors.UsageError.
+go to OUT/<study name>.parquet and the figure to OUT/<script name>.png (one figure of one or more studies);
+mistakes raise errors.UsageError.
 """
 from __future__ import annotations
 
@@ -15,13 +16,15 @@ from pathlib import Path
 
 from ..errors import Parser, built_fmus
 from ..plots import pyplot
-from .run import run_study
+from .run import client_for, run_study
 from .store import read_results
 from .study import load_study
 
 
-def study_main(prog: str, study: Path, figure, description: str, argv=None) -> None:
-    """Parse argv, run `study` (a TOML file) with resume, print the counts and save figure(results table)."""
+def study_main(prog: str, study, figure, description: str, argv=None) -> None:
+    """Parse argv, run `study` (a TOML file, or a sequence of them on one cluster) with resume, print the counts
+    and save figure(results table, ...), one table per study, as OUT/<the script's name>.png."""
+    studies = [Path(study)] if isinstance(study, (str, Path)) else [Path(s) for s in study]
     ap = Parser(prog=prog, description=description)
     ap.add_argument("--fmus", type=Path, default=Path("build"), help="folder with Finger.fmu, TorqueProfile.fmu")
     ap.add_argument("--out", type=Path, default=Path("results/sweep"), help="folder for the results and the plot")
@@ -30,15 +33,17 @@ def study_main(prog: str, study: Path, figure, description: str, argv=None) -> N
     where.add_argument("--workers", type=int, help="worker processes of the local cluster (default: one per core)")
     a = ap.parse_args(argv)
     fmus = built_fmus(a.fmus, ("Finger", "TorqueProfile"))
-    results = a.out / Path(study).with_suffix(".parquet").name
-    counts = run_study(load_study(study, fmus), fmus, results, scheduler=a.scheduler, workers=a.workers,
-                       resume=True)
-    print(f"{counts['cases']} cases: {counts['skipped']} finished before, {counts['ran']} ran, "
-          f"{counts['failed']} failed")
-    print(f"results: {results}")
-    fig = figure(read_results(results))
-    png = a.out / Path(study).with_suffix(".png").name
+    tables = []
+    with client_for(a.scheduler, a.workers) as client:
+        for path in studies:
+            results = a.out / path.with_suffix(".parquet").name
+            counts = run_study(load_study(path, fmus), fmus, results, client=client, resume=True)
+            print(f"{counts['cases']} cases: {counts['skipped']} finished before, {counts['ran']} ran, "
+                  f"{counts['failed']} failed")
+            print(f"results: {results}")
+            tables.append(read_results(results))
+    fig = figure(*tables)
+    png = a.out / Path(prog).with_suffix(".png").name
     fig.savefig(png, dpi=120)
     pyplot().close(fig)
     print(f"figure:  {png}")
-
