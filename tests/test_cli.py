@@ -66,8 +66,6 @@ def blocked(tmp_path, module: str) -> dict:
     folder = tmp_path / f"no_{module}"
     folder.mkdir()
     (folder / f"{module}.py").write_text(f"raise ModuleNotFoundError(\"No module named '{module}'\", name='{module}')\n")
-    import os
-
     return {**os.environ, "PYTHONPATH": str(folder)}
 
 
