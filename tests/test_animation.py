@@ -7,14 +7,16 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import as_result, run
+from conftest import as_result, paper_torques, run
 from PIL import Image
 from scipy.spatial.transform import Rotation
 
 from finger_fmu import cosim, plots
 from finger_fmu.animation import X3domMissing, export_all, find_x3dom, sample
-from finger_fmu.animation.keys import LINKS, base_plate, joint_points, link_sizes, rotation_matrix
-from finger_fmu.animation.scene import BASE_COLOUR, COLOURS, FIELD_OF_VIEW, build
+from finger_fmu.animation.keys import (CONTACT_LENGTH, LINKS, base_plate, joint_points, link_sizes, rotation_matrix,
+                                      shows, string_ends)
+from finger_fmu.animation.scene import (BASE_COLOUR, COLOURS, CONTACT_COLOUR, FIELD_OF_VIEW, OBJECT_COLOUR,
+                                       SLACK_COLOUR, STOP_COLOUR, TAUT_COLOUR, build)
 from finger_fmu.animation.video import gif_frames
 from finger_fmu.animation.vrml import vrml
 from finger_fmu.animation.x3d import x3d
@@ -397,3 +399,157 @@ def test_the_page_shows_the_simulated_time_playing_and_paused(exported, tmp_path
     assert clock(page + "?t=1.25", tmp_path, 2000) == pytest.approx(1.25, abs=0.005)
     shown = [clock(page, tmp_path, budget) for budget in (1500, 3000)]
     assert 0.0 < shown[0] <= 2.0 and 0.0 < shown[1] <= 2.0 and shown[0] != shown[1], shown  # running, in the clip
+
+
+# (f) what the real string-tubes, end stops and an object add (issues 11 and 12)
+
+REAL = FingerParams(anatomical_limits=True, one_way=True, T0_S=0.05, mu_S=0.15)
+GRASP = FingerParams(object=1, R_O=0.02, one_way=True, T0_S=0.02)
+
+
+@pytest.fixture(scope="module")
+def real():
+    """Ten times the paper's torques with pretensioned one-way strings, tube friction and anatomical limits:
+    strings go slack and joints reach their stops within 2 s."""
+    return as_result(*run(REAL, T=2.0, torques=lambda t: 10 * paper_torques(t)))
+
+
+@pytest.fixture(scope="module")
+def grasp():
+    """The passive finger closes on a 40 mm cylinder (torques ramped to 10, 20, 40 times eqs 7-9 in 1 s)."""
+    return as_result(*run(GRASP, T=2.0, torques=lambda t: np.outer(np.minimum(t, 1.0), [0.01, 0.005, 0.002])))
+
+
+def test_the_paper_scenario_shows_nothing_more(paper):
+    """A result with every output (taut strings, no stop torque) and the default parameters: the same scene
+    as from the poses alone, without strings, stop colours or an object."""
+    full = as_result(*run(T=1.0))
+    assert shows(full) == {"strings": False, "stops": False, "object": 0}
+    poses_only = sample(paper[:1001])
+    assert not sample(full).extras
+    assert vrml(build(sample(full))) == vrml(build(poses_only))
+    assert x3d(build(sample(full))) == x3d(build(poses_only))
+
+
+def defs_of(text: str) -> dict:
+    from vrml.vrml97 import parser  # pyvrml97
+
+    ok, (_, world, _), consumed = parser.buildParser().parse(text)
+    assert ok and consumed == len(text)
+    found = {}
+
+    def walk(node):
+        if getattr(node, "DEF", None):
+            found[node.DEF] = node
+        for name in ("children", "appearance", "material", "geometry"):
+            child = getattr(node, name, None)
+            for c in child if isinstance(child, list) else [child] if child is not None else []:
+                walk(c)
+
+    for n in world.children:
+        walk(n)
+    return found
+
+
+def rod_ends(defs, name, n):
+    """The two ends of rod `name` (a unit-height cylinder along y) at key n, from its interpolators."""
+    centre = np.array(defs[f"{name}_POS"].keyValue[n])
+    rotation = np.array(defs[f"{name}_ROT"].keyValue[n], dtype=float)
+    half = 0.5 * np.array(defs[f"{name}_SCALE"].keyValue[n])[1] * rotation_matrix(rotation) @ [0.0, 1.0, 0.0]
+    return np.stack([centre - half, centre + half])
+
+
+def test_slack_strings_are_grey_and_joints_at_a_stop_red(real):
+    keys = sample(real, params=REAL)
+    extras = keys.extras
+    assert extras.strings is not None and extras.at_stop is not None and not extras.object
+    assert 0 < np.count_nonzero(extras.taut == 0.0) < extras.taut.size and extras.at_stop.any()
+    defs = defs_of(vrml(build(keys, REAL)))
+    ends = string_ends(keys, REAL)
+    for i in range(3):
+        for j in range(2):
+            name = f"S{i + 1}{j + 1}"
+            colours = np.array(defs[f"{name}_COL"].keyValue)
+            expected = np.where(extras.taut[i, j][:, None] != 0.0, TAUT_COLOUR, SLACK_COLOUR)
+            np.testing.assert_allclose(colours, expected, atol=1e-6)
+            for n in (0, len(keys.time) // 2, len(keys.time) - 1):  # the rod lies on the string (float32 reader)
+                np.testing.assert_allclose(rod_ends(defs, name, n), ends[i, j, n], atol=2e-6)
+    for j, link in enumerate(LINKS):
+        colours = np.array(defs[f"{link}_STOP"].keyValue)
+        expected = np.where(extras.at_stop[j][:, None], STOP_COLOUR, (0.25, 0.25, 0.25))  # else the joints' grey
+        np.testing.assert_allclose(colours, expected, atol=1e-6)
+    # the strings run from joint i of the active finger to joint i of the passive one, the pulleys apart
+    joints = joint_points(keys, REAL)[:, :, 0]
+    for i in range(3):
+        for side, end in (("A", 0), ("P", 1)):
+            gap = np.linalg.norm(ends[i, :, :, end, :2] - joints[LINKS.index(f"{side}{i + 1}"), None, :, :2], axis=-1)
+            np.testing.assert_allclose(gap, 0.005, rtol=1e-9)  # r_pulley
+
+
+def test_the_object_and_the_contact_forces(grasp):
+    keys = sample(grasp, params=GRASP)
+    extras = keys.extras
+    assert extras.object == 1 and extras.touching.any() and extras.contact is not None
+    start = np.array([-0.01, -0.075, 0.0])  # Finger.r_O's start: the result holds no r_O, the default is used
+    np.testing.assert_allclose(extras.centre, np.broadcast_to(start, extras.centre.shape))
+    scene = build(keys, GRASP)
+    defs = defs_of(vrml(scene))
+    assert defs["OBJECT"].children[0].children[0].geometry.radius == pytest.approx(0.02)
+    assert "OBJECT_POS" not in defs  # a fixed object
+    rows = np.searchsorted(grasp["time"], keys.time)
+    for k in range(3):
+        touching = extras.touching[k]
+        scale = np.array(defs[f"F{k + 1}_SCALE"].keyValue)
+        assert np.all(scale[~touching] == 0.0) and np.all(scale[touching, 0] == 1.0)
+        for n in np.nonzero(touching)[0][::10]:
+            tail, head = rod_ends(defs, f"F{k + 1}", n)
+            point = [grasp[f"r_c_P[{k + 1},{c}]"][rows[n]] for c in (1, 2)]
+            force = [grasp[f"F_cn_P[{k + 1},{c}]"][rows[n]] + grasp[f"F_ct_P[{k + 1},{c}]"][rows[n]] for c in (1, 2)]
+            np.testing.assert_allclose(head[:2], point, atol=2e-6)  # the arrow ends at the contact point ...
+            np.testing.assert_allclose(head[:2] - tail[:2], extras.contact_scale * np.array(force), atol=2e-6)  # F
+    size = np.linalg.norm(extras.contact[..., 1, :] - extras.contact[..., 0, :], axis=-1)
+    assert np.percentile(size[size > 0], 95) <= CONTACT_LENGTH * (1 + 1e-9)
+    assert "cylinder sand; contact forces magenta" in scene.caption
+
+
+def test_the_extras_are_valid_x3d_and_vrml97(grasp, real):
+    from x3d import x3d as X
+
+    for result, p in ((grasp, GRASP), (real, REAL)):
+        scene = build(sample(result, params=p), p)
+        check_with_the_x3d_object_model(ET.fromstring(x3d(scene)).find("Scene"), X)
+        routes = re.findall(r"^ROUTE (\w+)\.(\w+) TO (\w+)\.(\w+)$", vrml(scene), re.M)
+        defs = defs_of(vrml(scene))
+        assert all(r[0] in defs or r[0] == "CLOCK" for r in routes) and all(r[2] in defs for r in routes)
+    plate = FingerParams(object=3, phi_O=np.pi / 2)
+    scene = build(sample(grasp, params=plate), plate)
+    assert "Box" in x3d(scene) and "the plate sand" in scene.caption
+
+
+def test_the_gif_shows_strings_stops_the_object_and_the_forces(real, grasp):
+    for result, p, colours in ((real, REAL, (TAUT_COLOUR, SLACK_COLOUR, STOP_COLOUR)),
+                               (grasp, GRASP, (OBJECT_COLOUR, CONTACT_COLOUR))):
+        keys = sample(result, rate=5.0, params=p)
+        fig, draw = gif_frames(keys, p)
+        seen = {c: 0 for c in colours}
+        for n in range(len(keys.time)):
+            draw(n)
+            fig.canvas.draw()
+            image = np.asarray(fig.canvas.buffer_rgba())[..., :3].astype(int)
+            for c in colours:
+                seen[c] += np.count_nonzero(np.all(np.abs(image - 255 * np.array(c)) < 10, axis=-1))  # not the plate
+        assert all(v > 20 for v in seen.values()), seen
+        ax, (legend,) = fig.axes[0], fig.legends
+        assert not legend.get_window_extent().overlaps(ax.get_window_extent())
+        plots.pyplot().close(fig)
+
+
+@pytest.mark.skipif(not CHROMIUM.exists(), reason="needs Debian's chromium at /usr/bin/chromium "
+                                                   "(apt-get install -y chromium)")
+def test_the_page_shows_the_object_and_the_contact_forces(grasp, viewer, tmp_path):
+    out = tmp_path / "grasp"
+    export_all(grasp, out, params=GRASP, viewer_dir=viewer)
+    image = screenshot(out / "finger.html", 1.8, tmp_path)
+    sand = np.all(np.abs(image - np.array([236, 224, 196])) < 40, axis=-1)  # OBJECT_COLOUR, lit
+    magenta = (image[..., 0] > 150) & (image[..., 1] < 80) & (image[..., 2] > 120)
+    assert sand.sum() > 1000 and magenta.sum() > 30, (sand.sum(), magenta.sum())

@@ -47,7 +47,7 @@ def export_all(result, out_dir, params: FingerParams | None = None, rate: float 
     """
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    scene = build(sample(result, rate), params, speed)
+    scene = build(sample(result, rate, params), params, speed)
     paths = []
     for name, text in (("finger.wrl", vrml), ("finger.x3d", x3d), ("finger.html", html)):
         paths.append(out / name)

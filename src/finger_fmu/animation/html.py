@@ -57,7 +57,7 @@ $scene
     var fraction = Math.min(Math.max((t - clip.start) / clip.duration, 0), 1);
     document.querySelector("TimeSensor").setAttribute("enabled", "false");
     x3dom.runtime.ready = function () {
-      document.querySelectorAll("PositionInterpolator, OrientationInterpolator").forEach(function (n) {
+      document.querySelectorAll("$interpolators").forEach(function (n) {
         n.setAttribute("set_fraction", String(fraction));
       });
     };
@@ -74,5 +74,8 @@ $scene
 def html(scene: Scene) -> str:
     """The page's text."""
     clip = {"start": scene.start, "duration": scene.duration, "speed": scene.speed, "missing": MISSING_X3DOM}
-    return PAGE.substitute(title=TITLE, legend=legend(), clip=json.dumps(clip), start=f"{scene.start:.2f}",
+    kinds = ["PositionInterpolator", "OrientationInterpolator"]  # those that every scene has, then the others
+    kinds += sorted({n.type for n in scene.nodes if n.type.endswith("Interpolator")} - set(kinds))
+    return PAGE.substitute(title=TITLE, legend=scene.caption or legend(), clip=json.dumps(clip),
+                           start=f"{scene.start:.2f}", interpolators=", ".join(kinds),
                            scene=ET.tostring(scene_element(scene), encoding="unicode", method="html"))

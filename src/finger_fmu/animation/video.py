@@ -1,5 +1,7 @@
 """A quick-look GIF: the links as rectangles l_x by t_y in the x-y plane, the base plate behind them, and the
-simulated time, with matplotlib's PillowWriter; the frame holds the whole motion.
+simulated time, with matplotlib's PillowWriter; the frame holds the whole motion.  Where the result has them
+(keys.Extras): the strings as lines (green, grey while slack), joints at a stop red, the object and the contact
+forces as magenta arrows ending at the contact points.
 
 Needs the 'plot' extra (matplotlib, which brings Pillow).
 """
@@ -12,7 +14,8 @@ import numpy as np
 from ..params import FingerParams
 from ..progress import Progress
 from .keys import LINKS, base_plate, joint_points, link_sizes, sample, to_inertial
-from .scene import BASE_COLOUR, COLOURS, JOINT_COLOUR, SIDE_NAMES
+from .scene import (BASE_COLOUR, COLOURS, CONTACT_COLOUR, JOINT_COLOUR, OBJECT_COLOUR, OBJECT_NAMES, SIDE_NAMES,
+                    SLACK_COLOUR, STOP_COLOUR, TAUT_COLOUR, object_points)
 
 
 def gif_frames(keys, params: FingerParams | None = None):
@@ -26,7 +29,8 @@ def gif_frames(keys, params: FingerParams | None = None):
     centre, size, axis = base_plate(params)
     across = np.array([-axis[1], axis[0]])  # in the x-y plane
     plate = centre[:2] + 0.5 * (signs[:, :1] * size[0] * axis[:2] + signs[:, 1:] * size[1] * across)
-    every = np.vstack([corners.reshape(-1, 2), plate])
+    extras = keys.extras
+    every = np.vstack([corners.reshape(-1, 2), plate, object_points(extras)[:, :2]])
     lo, hi = every.min(axis=0), every.max(axis=0)
     margin = 0.05 * (hi - lo).max()
     lo, hi = 1e3 * (lo - margin), 1e3 * (hi + margin)  # mm
@@ -42,16 +46,76 @@ def gif_frames(keys, params: FingerParams | None = None):
              for j, link in enumerate(LINKS)]
     proximal = 1e3 * joint_points(keys, params)[:, :, 0, :2]  # (6, n, 2) mm
     joints, = ax.plot(proximal[:, 0, 0], proximal[:, 0, 1], "o", color=JOINT_COLOUR, markersize=3, label="joints")
-    fig.legend(loc="outside lower center", ncol=4, fontsize=7, frameon=False, handlelength=1.0, columnspacing=1.0)
+    moves = _extras(ax, extras, proximal, (lo, hi), plt) if extras else []
+    fig.legend(loc="outside lower center", ncol=4 if not extras else 3, fontsize=7, frameon=False, handlelength=1.0,
+               columnspacing=1.0)
     title = ax.set_title(f"t = {keys.time[0]:.2f} s", loc="left", fontsize=11)
 
     def draw(n: int) -> None:
         for j, patch in enumerate(links):
             patch.set_xy(1e3 * corners[j, n])
         joints.set_data(proximal[:, n, 0], proximal[:, n, 1])
+        for move in moves:
+            move(n)
         title.set_text(f"t = {keys.time[n]:.2f} s")
 
     return fig, draw
+
+
+def _extras(ax, extras, proximal, frame, plt) -> list:
+    """Draw extras (keys.Extras) on ax at frame 0; the functions move(n) that move them to frame n."""
+    moves = []
+    if extras.object:
+        centre = 1e3 * extras.centre[:, :2]  # mm
+        if extras.object == 3:  # the plate's face through the centre, across the whole frame
+            normal = np.array([np.cos(extras.phi_O), np.sin(extras.phi_O)])
+            along = np.array([-normal[1], normal[0]])
+            span = 2.0 * np.linalg.norm(frame[1] - frame[0])
+            patch = ax.add_patch(plt.Polygon(np.zeros((4, 2)), closed=True, facecolor=OBJECT_COLOUR, edgecolor="none",
+                                             label=OBJECT_NAMES[3], zorder=0.5))
+            back = np.array([span * along, -span * along, -span * along - span * normal, span * along - span * normal])
+
+            def place(n, patch=patch, back=back):
+                patch.set_xy(centre[n] + back)  # clipped by the axes
+        else:
+            patch = ax.add_patch(plt.Circle(centre[0], 1e3 * extras.R_O, facecolor=OBJECT_COLOUR, edgecolor="none",
+                                            label=OBJECT_NAMES[extras.object], zorder=0.5))
+
+            def place(n, patch=patch):
+                patch.set_center(centre[n])
+        place(0)
+        moves.append(place)
+    if extras.strings is not None:
+        ends = 1e3 * extras.strings[..., :2]  # (3, 2, n, 2, 2) mm
+        lines = [[ax.plot(*ends[i, j, 0].T, "-", color=TAUT_COLOUR, lw=1.2, zorder=3,
+                          label="string" if (i, j) == (0, 0) else None)[0] for j in range(2)] for i in range(3)]
+        ax.plot([], [], "-", color=SLACK_COLOUR, lw=1.2, label="slack string")
+
+        def strings(n):
+            for i in range(3):
+                for j in range(2):
+                    lines[i][j].set_data(*ends[i, j, n].T)
+                    lines[i][j].set_color(TAUT_COLOUR if extras.taut[i, j, n] else SLACK_COLOUR)
+        moves.append(strings)
+    if extras.at_stop is not None:
+        stopped, = ax.plot([], [], "o", color=STOP_COLOUR, markersize=4, zorder=4, label="joint at a stop")
+
+        def stops(n):
+            at = extras.at_stop[:, n]
+            stopped.set_data(proximal[at, n, 0], proximal[at, n, 1])
+        stops(0)
+        moves.append(stops)
+    if extras.contact is not None:
+        arrows = 1e3 * extras.contact[..., :2]  # (3, n, 2, 2) mm
+        quiver = ax.quiver(arrows[:, 0, 0, 0], arrows[:, 0, 0, 1], *(arrows[:, 0, 1] - arrows[:, 0, 0]).T,
+                           angles="xy", scale_units="xy", scale=1.0, color=CONTACT_COLOUR, width=0.012, zorder=5,
+                           label=f"contact force ({1e3 * extras.contact_scale:.3g} mm/N)")
+
+        def forces(n):
+            quiver.set_offsets(arrows[:, n, 0])
+            quiver.set_UVC(*(arrows[:, n, 1] - arrows[:, n, 0]).T)
+        moves.append(forces)
+    return moves
 
 
 def write_gif(result, path: Path, params: FingerParams | None = None, fps: float = 25.0, speed: float = 1.0) -> Path:
@@ -60,7 +124,7 @@ def write_gif(result, path: Path, params: FingerParams | None = None, fps: float
 
     from ..plots import pyplot
 
-    keys = sample(result, rate=fps / speed)
+    keys = sample(result, rate=fps / speed, params=params)
     fig, draw = gif_frames(keys, params)
     path = Path(path)
     writer = PillowWriter(fps=fps)
