@@ -553,3 +553,21 @@ def test_the_page_shows_the_object_and_the_contact_forces(grasp, viewer, tmp_pat
     sand = np.all(np.abs(image - np.array([236, 224, 196])) < 40, axis=-1)  # OBJECT_COLOUR, lit
     magenta = (image[..., 0] > 150) & (image[..., 1] < 80) & (image[..., 2] > 120)
     assert sand.sum() > 1000 and magenta.sum() > 30, (sand.sum(), magenta.sum())
+
+
+def test_command_line_takes_the_parameters_the_result_does_not_hold(grasp, viewer, tmp_path, capsys):
+    csv = tmp_path / "result.csv"
+    cosim.write_csv(grasp[:501], csv)
+    out = tmp_path / "anim"
+    assert main(["animate", str(csv), "--out", str(out), "--parameters", "object", "1", "R_O", "0.02",
+                 "--viewer-dir", str(viewer)]) == 0
+    text = (out / "finger.wrl").read_text()
+    assert "DEF OBJECT Transform" in text and "DEF F1 Transform" in text
+    assert main(["animate", str(csv), "--out", str(out)]) == 0  # without them: no object (the CSV holds none)
+    assert "OBJECT" not in (out / "finger.wrl").read_text()
+    capsys.readouterr()
+    for words, message in ((["objet", "1"], "did you mean object"), (["R_O", "x"], "not a number"), (["R_O"], "pairs"),
+                           (["R_O", "-1"], "must be > 0"), (["one_way", "2"], "Boolean")):
+        assert main(["animate", str(csv), "--out", str(out), "--parameters", *words]) == 2
+        err = capsys.readouterr().err
+        assert message in err and len(err.strip().splitlines()) == 1, err

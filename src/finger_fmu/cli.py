@@ -36,6 +36,9 @@ def main(argv=None):
     an.add_argument("--rate", type=float, default=50.0, help="keys per second of simulated time (default 50)")
     an.add_argument("--speed", type=float, default=1.0,
                     help="simulated seconds per second of play (default 1 = real time)")
+    an.add_argument("--parameters", nargs="+", metavar="NAME VALUE",
+                    help="the run's Finger parameters that are not the defaults and that the result does not hold, "
+                         "pairs: object 1 R_O 0.02 (the object; link sizes; one_way true to draw the strings)")
     an.add_argument("--viewer-dir", type=Path,
                     help="folder with x3dom.js and x3dom.css, or with node_modules/x3dom "
                          "(default: $FINGER_FMU_X3DOM, else ./viewer after `npm ci --prefix viewer`)")
@@ -83,8 +86,10 @@ def main(argv=None):
         from .cosim import read_csv
 
         existing(a.result)
+        params = finger_parameters(a.parameters) if a.parameters else None
         out = a.out or a.result.parent
-        for path in export_all(read_csv(a.result), out, rate=a.rate, speed=a.speed, viewer_dir=a.viewer_dir):
+        for path in export_all(read_csv(a.result), out, params=params, rate=a.rate, speed=a.speed,
+                               viewer_dir=a.viewer_dir):
             print(path)
     elif a.command == "sweep":
         existing(a.study)
@@ -102,6 +107,47 @@ def main(argv=None):
             raise UsageError(str(e)) from None
         print(f"{out}: {counts['cases']} cases: {counts['skipped']} finished before, {counts['ran']} ran, "
               f"{counts['failed']} of them failed")
+
+
+def finger_parameters(words):
+    """FingerParams of NAME VALUE pairs: a parameter's name sets all its elements (R_O 0.02, one_way true), its
+    element name one (l_x_P[3] 0.03); UsageError for an odd count, an unknown name (with did-you-mean), a value
+    that is not a number or Boolean, or a value the Finger refuses."""
+    import difflib
+
+    import numpy as np
+
+    from .params import SPECS, FingerParams, element_names
+
+    if len(words) % 2:
+        raise UsageError(f"--parameters takes NAME VALUE pairs, got {len(words)} words")
+    p = FingerParams()
+    for name, text in zip(words[::2], words[1::2]):
+        base, _, index = name.partition("[")
+        spec = SPECS.get(base)
+        if spec is None or (index and name not in element_names(spec)):
+            close = difflib.get_close_matches(name, list(SPECS), n=3, cutoff=0.6)
+            raise UsageError(f"--parameters {name}: no such Finger parameter"
+                             + (f"; did you mean {', '.join(close)}?" if close else ""))
+        if spec.check == "boolean":
+            if text.lower() not in ("true", "false", "1", "0"):
+                raise UsageError(f"--parameters {name} {text}: not a Boolean")
+            value = text.lower() in ("true", "1")
+        else:
+            try:
+                value = float(text)
+            except ValueError:
+                raise UsageError(f"--parameters {name} {text}: not a number") from None
+        if index:
+            values = p[base].copy()
+            values.flat[element_names(spec).index(name)] = value
+            p[base] = values
+        else:
+            p[base] = np.full(spec.shape, value)
+    problems = p.problems()
+    if problems:
+        raise UsageError(f"--parameters: {problems[0]}")
+    return p
 
 
 if __name__ == "__main__":
