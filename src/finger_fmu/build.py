@@ -220,12 +220,11 @@ def build_fmu(slave_module: str, fmu_name: str, dest: Path, description_dir: Pat
 
 
 SLAVES = {"Finger": "slave", "TorqueProfile": "torque_profile", "Object": "grasp_object"}  # FMU: slave module
-PAPER_FMUS = ("Finger", "TorqueProfile")  # the components of FingerPaper.ssp
 
 
 def build_all(dest="build", description_dir=None) -> list:
-    """Build every FMU of the project and the SSP of the paper scenario; returns their paths."""
-    from .ssp import build_ssp
+    """Build every FMU of the project and the SSPs of the scenarios (scenarios.py); returns their paths."""
+    from .ssp import build_scenarios
 
     dest = Path(dest)
     desc = Path(description_dir) if description_dir is not None else None
@@ -234,5 +233,4 @@ def build_all(dest="build", description_dir=None) -> list:
 
     native = build_native(dest / "native", fmus, desc / "native" if desc is not None else None)
     # the native build first, so that a {stem: path} of the list keeps the pythonfmu FMUs, the default build
-    paper = {name: fmus[name] for name in PAPER_FMUS}
-    return [*native.values(), *fmus.values(), build_ssp(paper, dest / "FingerPaper.ssp")]
+    return [*native.values(), *fmus.values(), *build_scenarios(fmus, dest).values()]

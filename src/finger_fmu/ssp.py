@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .scenarios import PAPER, Scenario
+from .scenarios import GRASP, PAPER, Scenario
 
 SSD = "http://ssp-standard.org/SSP1/SystemStructureDescription"
 SSC = "http://ssp-standard.org/SSP1/SystemStructureCommon"
@@ -101,6 +101,11 @@ def build_ssp(fmus: dict, path: Path, parameters: dict | None = None, scenario: 
         for name in scenario.components:
             z.write(fmus[name], f"resources/{Path(fmus[name]).name}")
     return path
+
+
+def build_scenarios(fmus: dict, dest: Path) -> dict:
+    """FingerPaper.ssp and FingerGrasp.ssp in dest over the FMUs {name: path}; returns {scenario name: path}."""
+    return {sc.name: build_ssp(fmus, Path(dest) / f"{sc.name}.ssp", scenario=sc) for sc in (PAPER, GRASP)}
 
 
 def _as_result(times, columns: dict) -> np.ndarray:

@@ -212,15 +212,15 @@ def build_model(model: NativeModel, pythonfmu_xml: bytes, dest: Path, descriptio
 
 def build_native(dest="build/native", pythonfmu_fmus: dict | None = None, description_dir=None,
                  toolchains=TOOLCHAINS) -> dict:
-    """Build the native Finger.fmu, TorqueProfile.fmu, Object.fmu and FingerPaper.ssp (the paper scenario over
-    the first two) into dest; returns {name: path}.
+    """Build the native Finger.fmu, TorqueProfile.fmu, Object.fmu and the scenarios' FingerPaper.ssp and
+    FingerGrasp.ssp over them into dest; returns {name: path}.
 
     pythonfmu_fmus: {"Finger": path, "TorqueProfile": path, "Object": path} of the pythonfmu build to take the
     descriptions from (default: build them in a temporary folder).  description_dir: where to write the
     native modelDescriptions (default: nowhere).  toolchains: the compilers to try; a platform whose
     compiler is missing is left out of the FMU.
     """
-    from ..ssp import build_ssp
+    from ..ssp import build_scenarios
 
     dest = Path(dest)
     desc = Path(description_dir) if description_dir is not None else None
@@ -234,7 +234,5 @@ def build_native(dest="build/native", pythonfmu_fmus: dict | None = None, descri
             with zipfile.ZipFile(path) as z:
                 descriptions[name] = z.read("modelDescription.xml")
     fmus = {m.name: build_model(m, descriptions[m.name], dest, desc, toolchains) for m in MODELS}
-    from ..build import PAPER_FMUS
-
-    return {**fmus, "FingerPaper": build_ssp({n: fmus[n] for n in PAPER_FMUS}, dest / "FingerPaper.ssp")}
+    return {**fmus, **build_scenarios(fmus, dest)}
 

@@ -66,7 +66,7 @@ static void FN(contact)(const fp_params *p, int b, const SCALAR *x, const double
     for (int i = 0; i < 3; i++) F_n[i] = 0.0, F_t[i] = 0.0;
     if (p->object == FP_PLATE) {
         const double n[3] = {cos(p->phi_O), sin(p->phi_O), 0.0};
-        SCALAR nS[3] = {n[0], n[1], n[2]}, fsum = 0.0, wsum[3] = {0.0, 0.0, 0.0}, closest[3];
+        SCALAR nS[3] = {n[0], n[1], n[2]}, fsum = 0.0, wsum[3] = {0.0, 0.0, 0.0}, closest[3] = {0.0, 0.0, 0.0};
         SCALAR h_min = 0.0;
         for (int k = 0; k < 2; k++) {
             const double lam = k == 0 ? -half : half;
