@@ -36,6 +36,7 @@ s.enterInitializationMode()
 s.exitInitializationMode()
 print(json.dumps({"first_instantiation_s": time.perf_counter() - t0}))
 s.terminate(); s.freeInstance()
+import shutil; shutil.rmtree(d, ignore_errors=True)
 """
 
 FMU_LOOP = r"""
@@ -47,8 +48,8 @@ md = read_model_description(fmu)
 vr = {v.name: v.valueReference for v in md.modelVariables}
 tau = [vr[f"tau_A[{i}]"] for i in (1, 2, 3)]
 outs = [v.valueReference for v in md.modelVariables if v.causality == "output"]
-s = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu), modelIdentifier=md.coSimulation.modelIdentifier,
-              instanceName="f")
+d = extract(fmu)
+s = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="f")
 s.instantiate(); s.setupExperiment(startTime=0.0); s.enterInitializationMode(); s.exitInitializationMode()
 amp = (0.001, 0.00025, 0.00005)
 t0 = time.perf_counter()
@@ -62,6 +63,7 @@ wall = time.perf_counter() - t0
 print(json.dumps({"wall_s": wall, "peak_rss_MB": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
                   "n_outputs": len(outs)}))
 s.terminate(); s.freeInstance()
+import shutil; shutil.rmtree(d, ignore_errors=True)
 """
 
 MODEL_LOOP = r"""

@@ -52,7 +52,7 @@ def _with_special_values(result):
     special = np.array([np.nan, np.inf, -np.inf, -0.0, 0.0, 5e-324, 1.7976931348623157e308, 0.1, 1 / 3,
                         -2.2250738585072014e-308, 123456789.12345679, 1e22, 2.0 ** -1074 * 3])
     extra = {"special": np.resize(special, n), "minus_zero": np.full(n, -0.0), "constant": np.full(n, np.pi),
-             "zeros": np.where(np.arange(n) % 2, 0.0, -0.0)}
+             "zeros": np.where(np.arange(n) % 2, 0.0, -0.0), "nan": np.full(n, np.nan), "tiny": np.full(n, 5e-324)}
     out = np.zeros(n, dtype=result.dtype.descr + [(k, float) for k in extra])
     for name in result.dtype.names:
         out[name] = result[name]
@@ -67,8 +67,8 @@ def _bits(result):
 
 @pytest.mark.parametrize("threads", [1, 2, 3])
 def test_result_csv_round_trips_bit_for_bit(paper_cosim, tmp_path, threads):
-    """write_csv in parts at once writes what pyarrow's CSV writer makes of the whole table in one, and read_csv
-    gives back every double bit for bit."""
+    """write_csv (constant columns formatted once, the rows in parts at once) writes what pyarrow's CSV writer
+    makes of the whole table in one call, and read_csv gives back every double bit for bit."""
     import pyarrow as pa
     import pyarrow.csv as pacsv
 
@@ -81,6 +81,8 @@ def test_result_csv_round_trips_bit_for_bit(paper_cosim, tmp_path, threads):
     back = cosim.read_csv(tmp_path / "r.csv")
     assert back.dtype.names == result.dtype.names
     np.testing.assert_array_equal(_bits(back), _bits(result))
+    cosim.write_csv(result[:1], tmp_path / "one.csv", threads=threads)  # one row: no column is constant
+    np.testing.assert_array_equal(_bits(cosim.read_csv(tmp_path / "one.csv")), _bits(result[:1]))
 
 
 def test_result_parquet_round_trips_bit_for_bit(paper_cosim, tmp_path):

@@ -332,20 +332,29 @@ def run(fmus: dict, connections=PAPER.connections, stop_time=5.0, step_size=1e-3
 
 def write_csv(result: np.ndarray, path: Path, threads: int | None = None) -> None:
     """The result as CSV with a header of the quoted variable names, as fmpy writes it, by pyarrow's CSV writer:
-    every number in its shortest form that reads back as the same double.  The rows are written in `threads`
-    parts at once (default: one per core, at most 4; the writer releases the GIL), the same bytes as one
-    write (benchmarks/bench_results.py: 0.04 s for the paper scenario's 5001 x 161 values on 2 free cores,
-    0.06 s in one part, 0.27 s by numpy's savetxt)."""
+    every number in its shortest form that reads back as the same double; the same bytes as one call of the
+    writer on the table of doubles.  A constant column (the same bits in every row: most inputs and the
+    outputs of what a scenario does not use) is formatted once and written as a dictionary column; the rows
+    are written in `threads` parts at once (default: one per core, at most 4; the writer releases the GIL),
+    which helps where a core is free (benchmarks/bench_results.py)."""
     import pyarrow as pa
     import pyarrow.csv as pacsv
 
-    table = pa.table({n: np.ascontiguousarray(result[n]) for n in result.dtype.names})
-    parts = max(1, min(threads or os.cpu_count() or 1, 4, table.num_rows // 500))
-    cuts = [table.num_rows * j // parts for j in range(parts + 1)]
+    names = list(result.dtype.names)
+    columns = [np.ascontiguousarray(result[n], dtype=float) for n in names]
+    rows = len(result)
+    constant = [rows > 1 and bool((c.view(np.uint64) == c.view(np.uint64)[0]).all()) for c in columns]
+    texts = iter(_csv_text([c[:1] for c, k in zip(columns, constant) if k]))
+    first = pa.array(np.zeros(rows, dtype=np.int8))  # every row: the one entry of the dictionary
+    table = pa.table([pa.DictionaryArray.from_arrays(first, pa.array([next(texts)])) if k else pa.array(c)
+                      for c, k in zip(columns, constant)], names=names)
+    parts = max(1, min(threads or os.cpu_count() or 1, 4, rows // 500))
+    cuts = [rows * j // parts for j in range(parts + 1)]
 
-    def text(j):
+    def text(j):  # quoting "none": numbers need no quotes, and their texts are strings here
         sink = pa.BufferOutputStream()
-        pacsv.write_csv(table.slice(cuts[j], cuts[j + 1] - cuts[j]), sink, pacsv.WriteOptions(include_header=j == 0))
+        pacsv.write_csv(table.slice(cuts[j], cuts[j + 1] - cuts[j]), sink,
+                        pacsv.WriteOptions(include_header=j == 0, quoting_style="none"))
         return sink.getvalue()
 
     if parts > 1:
@@ -359,6 +368,19 @@ def write_csv(result: np.ndarray, path: Path, threads: int | None = None) -> Non
     with open(path, "wb") as f:
         for chunk in chunks:
             f.write(chunk)
+
+
+def _csv_text(values: list) -> list:
+    """pyarrow's CSV text of each double in values (arrays of one), as its writer formats them."""
+    import pyarrow as pa
+    import pyarrow.csv as pacsv
+
+    if not values:
+        return []
+    sink = pa.BufferOutputStream()
+    pacsv.write_csv(pa.table({str(k): v for k, v in enumerate(values)}), sink,
+                    pacsv.WriteOptions(include_header=False))
+    return sink.getvalue().to_pybytes().decode().rstrip("\n").split(",")  # no number holds a comma
 
 
 def read_csv(path: Path) -> np.ndarray:
