@@ -8,7 +8,8 @@ in one part, pyarrow's CSV writer on the whole table in one call (what write_csv
 write_parquet and read_parquet, each the best wall time of --repeat, with its CPU time.  Then
 `examples/co_sim/paper_scenario.py --no-figures` (CSV written) in fresh processes, start to exit, for the
 pythonfmu build (FMUS) and the native one (FMUS/native): the best wall time of --repeat and that process's
-CPU time.  The load average of the machine is printed before and after: on a loaded machine the wall times are what is left of the CPU.
+CPU time.  The load average of the machine is printed before and after: on a loaded machine the wall times
+are what is left of the CPU.
 """
 import argparse
 import os
