@@ -1,6 +1,6 @@
 """The paper scenario (sec. 3.1): TorqueProfile.fmu drives Finger.fmu for 5 s, co-simulated with fmpy.
 
-    python examples/co_sim/paper_scenario.py [--step 1e-3] [--stop 5] [--fmus build] [--out results/paper]
+    python examples/co_sim/paper_scenario.py [--step 1e-3] [--stop 5] [--fmus build/native] [--out results/paper]
                                              [--format csv|parquet] [--no-figures]
 
 Connects TorqueProfile.tau[i] -> Finger.tau_A[i] (eqs 7-9 are the profile's
@@ -22,7 +22,10 @@ def main(argv=None):
     ap.add_argument("--step", type=step_size, default=1e-3, help="communication step, s (default 1e-3; when it "
                     "does not divide the stop time the last step is shortened)")
     ap.add_argument("--stop", type=float, default=5.0, help="stop time, s (default 5)")
-    ap.add_argument("--fmus", type=Path, default=Path("build"), help="folder with Finger.fmu, TorqueProfile.fmu")
+    ap.add_argument("--fmus", type=Path, default=Path("build/native"),
+                    help="folder with Finger.fmu, TorqueProfile.fmu (default build/native: the native C FMUs, the "
+                         "faster, which pass the torques' first derivatives; build: the pythonfmu FMUs, which hold "
+                         "the torques over each step)")
     ap.add_argument("--out", type=Path, default=Path("results/paper"), help="folder for the CSV and figures")
     ap.add_argument("--format", choices=("csv", "parquet"), default="csv",
                     help="of the result file: csv (fmpy's, the default) or parquet")
