@@ -92,8 +92,9 @@ def test_a_refused_parameter_is_visible_through_plain_fmpy_simulate(fmus, tmp_pa
     """`fmpy simulate` without --debug-logging: the message reaches the user in both builds; the native build
     also fails the run (fmi2Error from fmi2ExitInitializationMode), pythonfmu 0.7.0 cannot return fmi2Error:
     its run ends early (fmi2Discard) with exit code 0 (docs/cli.md)."""
+    # fmpy's simulate_fmu leaves the folder it extracted into when the run raises: TMPDIR puts it in tmp_path
     proc = run([BIN / "fmpy", "simulate", fmus[name], "--start-values", *start, "--output-file",
-                tmp_path / "out.csv"], tmp_path)
+                tmp_path / "out.csv"], tmp_path, env=dict(os.environ, TMPDIR=str(tmp_path)))
     shown = proc.stdout + proc.stderr
     assert message in shown, shown
     if fmus["build"] == "native":

@@ -15,6 +15,7 @@ from __future__ import annotations
 import itertools
 import os
 import shutil
+import tempfile
 from ctypes import POINTER, byref, c_void_p
 from pathlib import Path
 
@@ -43,13 +44,14 @@ class CoSimulationError(FMICallException):
 
 
 class Instance:
-    """One instantiated FMU: its variables by name, an FMU2Slave; its log messages go to `log`."""
+    """One instantiated FMU: its variables by name, an FMU2Slave; its log messages go to `log`.  It is extracted
+    into a new folder of `scratch` (default: the temporary directory), which close() removes."""
 
-    def __init__(self, name: str, fmu: Path, log: list):
+    def __init__(self, name: str, fmu: Path, log: list, scratch: Path | None = None):
         self.name = name
         self.md = read_model_description(str(fmu))
         self.variables = {v.name: v for v in self.md.modelVariables}
-        self.unzip_dir = extract(str(fmu))
+        self.unzip_dir = extract(str(fmu), tempfile.mkdtemp(dir=scratch) if scratch else None)
         self.slave = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzip_dir,
                                modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
         self.dll = self.slave.dll  # its functions as fmpy typed them, called without fmpy's wrapper in run()
@@ -170,17 +172,20 @@ class Session:
     """The FMUs instantiated once; every run() resets them, sets its start values and co-simulates.
 
     fmus: {instance name: path to .fmu}; connections: (source, output, destination, input) tuples;
-    record: the instance whose inputs and outputs run() returns.  `log` holds the (instance, fmi2Status,
-    message) the FMUs logged during the last run.  A context manager: leaving it frees the instances.
+    record: the instance whose inputs and outputs run() returns; scratch: the folder to extract the FMUs into
+    (default: the temporary directory; a process that may end without close() passes one that is removed
+    anyway).  `log` holds the (instance, fmi2Status, message) the FMUs logged during the last run.  A
+    context manager: leaving it frees the instances.
     """
 
-    def __init__(self, fmus: dict, connections=PAPER.connections, record: str = "Finger"):
+    def __init__(self, fmus: dict, connections=PAPER.connections, record: str = "Finger",
+                 scratch: Path | None = None):
         self.log = []
         self.instances = {}
         self.connections, self.record = tuple(connections), record
         try:
             for name, path in fmus.items():
-                self.instances[name] = Instance(name, Path(path), self.log)
+                self.instances[name] = Instance(name, Path(path), self.log, scratch)
         except BaseException:
             self.close()
             raise

@@ -16,6 +16,7 @@ import difflib
 import math
 import os
 import sys
+import tempfile
 from pathlib import Path
 
 from .errors import RunError, UsageError, existing, warn_coarse
@@ -68,7 +69,7 @@ def simulate(fmu, start_values=(), step: float = 1e-3, start_time=None, stop_tim
 
     start_values: (name, text) pairs.  Raises UsageError for a bad command line, RunError when the run fails
     (the messages are in its text and were printed to stream, default stderr, as they came)."""
-    from fmpy import read_csv, read_model_description, simulate_fmu
+    from fmpy import extract, read_csv, read_model_description, simulate_fmu
     from fmpy.fmi1 import FMICallException
 
     stream = stream or sys.stderr
@@ -118,8 +119,11 @@ def simulate(fmu, start_values=(), step: float = 1e-3, start_time=None, stop_tim
     # debug logging on: pythonfmu's binary passes no message at all with it off; the logger above shows
     # warnings and errors, so the pythonfmu slaves' own copy of their errors on stderr is not needed
     os.environ["FINGER_FMU_STDERR"] = "0"
+    # extracted here, not by simulate_fmu: it leaves its folder behind when the run raises
+    unzipped = tempfile.TemporaryDirectory(prefix="finger_fmu_simulate_")
     try:
-        result = simulate_fmu(str(fmu), start_time=t0, stop_time=t1, output_interval=step, start_values=values,
+        extract(str(fmu), unzipped.name)
+        result = simulate_fmu(unzipped.name, start_time=t0, stop_time=t1, output_interval=step, start_values=values,
                               input=signals, output=output, debug_logging=True, logger=logger,
                               step_finished=step_finished)
     except FMICallException as e:
@@ -128,6 +132,7 @@ def simulate(fmu, start_values=(), step: float = 1e-3, start_time=None, stop_tim
         raise RunError(f"{fmu.name}: {e}" + _logged(messages)) from None
     finally:
         bar.done()
+        unzipped.cleanup()
     if worst[0] >= 2:
         raise RunError(f"{fmu.name}: the FMU logged {STATUS[worst[0]]}s and refused the run" + _logged(messages))
     if not math.isclose(float(result["time"][-1]), t1, rel_tol=1e-12, abs_tol=1e-12):

@@ -54,7 +54,10 @@ def _session(key: str) -> Session:
     if key not in sessions:
         if key not in _FILES:
             raise RuntimeError(f"this worker has not received the FMUs {key} (ShipFMUs plugin)")
-        sessions[key] = Session(_FILES[key])
+        # extracted into the worker's folder, where the FMUs are: Dask removes it when the worker closes, which
+        # ends the worker process without closing its sessions
+        folder = next(iter(_FILES[key].values())).parent
+        sessions[key] = Session(_FILES[key], scratch=folder)
     return sessions[key]
 
 
