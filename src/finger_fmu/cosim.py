@@ -340,8 +340,8 @@ def write_csv(result: np.ndarray, path: Path, threads: int | None = None) -> Non
     every number in its shortest form that reads back as the same double; the same bytes as one call of the
     writer on the table of doubles.  A constant column (the same bits in every row: most inputs and the
     outputs of what a scenario does not use) is formatted once and written as a dictionary column; the rows
-    are written in `threads` parts at once (default: one per core, at most 4; the writer releases the GIL),
-    which helps where a core is free (benchmarks/bench_results.py)."""
+    are written in `threads` parts at once (the writer releases the GIL; default: one per core the load
+    average leaves free, at most 4: on a busy machine parts only add work, benchmarks/bench_results.py)."""
     import pyarrow as pa
     import pyarrow.csv as pacsv
 
@@ -353,7 +353,7 @@ def write_csv(result: np.ndarray, path: Path, threads: int | None = None) -> Non
     first = pa.array(np.zeros(rows, dtype=np.int8))  # every row: the one entry of the dictionary
     table = pa.table([pa.DictionaryArray.from_arrays(first, pa.array([next(texts)])) if k else pa.array(c)
                       for c, k in zip(columns, constant)], names=names)
-    parts = max(1, min(threads or os.cpu_count() or 1, 4, rows // 500))
+    parts = max(1, min(threads or _free_cores(), 4, rows // 500))
     cuts = [rows * j // parts for j in range(parts + 1)]
 
     def text(j):  # quoting "none": numbers need no quotes, and their texts are strings here
@@ -373,6 +373,15 @@ def write_csv(result: np.ndarray, path: Path, threads: int | None = None) -> Non
     with open(path, "wb") as f:
         for chunk in chunks:
             f.write(chunk)
+
+
+def _free_cores() -> int:
+    """The cores the 1-minute load average leaves free (all of them where the system gives no load average)."""
+    cores = os.cpu_count() or 1
+    try:
+        return max(1, int(cores - os.getloadavg()[0] + 0.5))
+    except (AttributeError, OSError):
+        return cores
 
 
 def _csv_text(values: list) -> list:
