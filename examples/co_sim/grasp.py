@@ -12,7 +12,8 @@ Finger.tau_A[i], with the torques as ramps (TorqueProfile kind 3):
    maximal MCP and PIP flexion moments, docs/grasping.md) over --ramp s and are held for --hold s.
    Writes cylinder.csv, and the figures grasp_wrap.png (the passive finger wrapping the cylinder, the
    natural finger beside it), grasp_forces.png (torques, contact and grip force over time),
-   grasp_advantage.png (grip and pinch force against input torque) and grasp_work.png (input work).
+   grasp_advantage.png (grip and pinch force against input torque) and grasp_work.png (input work), and
+   its animation in animation/ (VRML, X3D, HTML, GIF: the cylinder, the contact forces as arrows).
 2. A pinch against a plate (object = 3, normal +x through (-0.01, -0.1, 0)) with joints 2 and 3 of both
    fingers held by end stops, at each pulley ratio r_P/r_A of --ratios: tau_A[1] ramps from 0 to
    --pinch-tau / ratio over --pinch-ramp s. The torque for a 10 N and a 15 N fingertip force is read off
@@ -336,7 +337,7 @@ def main(argv=None):
                     help="pinch: tau_A[1] at the end of the ramp times r_P/r_A, N m (default 2.2: about 19 N)")
     ap.add_argument("--K_S", type=number("--K_S"), default=None,
                     help="string stiffness of all six strings, N/m (default: the paper's 1e4)")
-    ap.add_argument("--no-figures", action="store_true", help="the CSVs only")
+    ap.add_argument("--no-figures", action="store_true", help="the CSVs only: no figures, no animation")
     a = ap.parse_args(argv)
     fmus = built_fmus(a.fmus)
     for name, duration in (("--ramp", a.ramp + a.hold), ("--pinch-ramp", a.pinch_ramp)):
@@ -388,6 +389,13 @@ def main(argv=None):
                   plot_advantage(cylinder, pinches, table, a.out / "grasp_advantage.png", plt),
                   plot_work(cylinder, a.out / "grasp_work.png", plt)):
             print(f"figure:  {f}")
+        from finger_fmu.animation import export_all
+        from finger_fmu.params import FingerParams
+
+        # the cylinder grasp with the cylinder and the contact forces (arrows), keys every 20 ms, played at a quarter of real time
+        params = FingerParams(object=1, **({"K_S": a.K_S} if a.K_S is not None else {}))
+        for f in export_all(cylinder, a.out / "animation", params=params, rate=50.0, speed=0.25):
+            print(f"animation: {f}")
 
 
 if __name__ == "__main__":
