@@ -13,7 +13,7 @@ viewer` first, for the HTML viewer).
 import sys
 from pathlib import Path
 
-from finger_fmu.errors import Parser, RunError, UsageError, built_fmus, one_line, step_size, warn_coarse
+from finger_fmu.errors import Parser, RunError, built_fmus, check_run, one_line, step_size, warn_coarse
 
 
 @one_line("paper_scenario.py")
@@ -32,10 +32,7 @@ def main(argv=None):
     ap.add_argument("--no-figures", action="store_true", help="the result only: no figures, no animation")
     a = ap.parse_args(argv)
     fmus = built_fmus(a.fmus)
-    if not a.stop > 0:
-        raise UsageError(f"--stop {a.stop:g}: the stop time must be > 0 s")
-    if a.step > a.stop:
-        raise UsageError(f"--step {a.step:g}: larger than the run (--stop {a.stop:g})")
+    check_run(a.stop, a.step)
     warn_coarse(a.step)
     from finger_fmu import cosim
     from finger_fmu.progress import Progress

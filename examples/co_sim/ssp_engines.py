@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from finger_fmu import cosim, ssp
-from finger_fmu.errors import Parser, UsageError, existing, missing_extra, one_line, step_size
+from finger_fmu.errors import Parser, UsageError, check_run, existing, missing_extra, one_line, step_size
 
 NAMES = [f"theta_{s}[{i}]" for s in "AP" for i in (1, 2, 3)] + [f"r_P[3,{k}]" for k in (1, 2)]
 
@@ -34,8 +34,7 @@ def main(argv=None):
     ap.add_argument("--stop", type=float, default=5.0)
     a = ap.parse_args(argv)
     existing(a.ssp)
-    if not a.stop > 0:
-        raise UsageError(f"--stop {a.stop:g}: the stop time must be > 0 s")
+    check_run(a.stop, a.step)
     if cosim.whole_steps(a.stop, a.step) is None:  # libcosim and Ecos step at one fixed size to the end
         raise UsageError(f"--step {a.step:g} does not divide --stop {a.stop:g}: the SSP engines take fixed steps "
                          "only; choose a step that divides the stop time (e.g. 1e-3)")

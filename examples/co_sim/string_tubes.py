@@ -29,7 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
-from finger_fmu.errors import Parser, RunError, UsageError, built_fmus, one_line, step_size, warn_coarse
+from finger_fmu.errors import Parser, RunError, UsageError, built_fmus, check_run, one_line, step_size, warn_coarse
 
 AMPLITUDES = (0.001, 0.00025, 0.00005)  # N m, eqs 7-9 (TorqueProfile's defaults)
 JOINTS = (1, 2, 3)
@@ -204,10 +204,7 @@ def main(argv=None):
     ap.add_argument("--no-figures", action="store_true", help="the CSVs only: no figures, no animation")
     a = ap.parse_args(argv)
     fmus = built_fmus(a.fmus)
-    if not a.stop > 0:
-        raise UsageError(f"--stop {a.stop:g}: the stop time must be > 0 s")
-    if a.step > a.stop:
-        raise UsageError(f"--step {a.step:g}: larger than the run (--stop {a.stop:g})")
+    check_run(a.stop, a.step)
     parameters = real_parameters(a.T0, a.mu, a.wrap)
     from finger_fmu.params import FingerParams
 

@@ -100,6 +100,14 @@ def step_size(text) -> float:
     return value
 
 
+def check_run(stop: float, step: float) -> None:
+    """The run a script's --stop (s) and --step (s) ask for: a stop time > 0 and a step no longer than it."""
+    if not stop > 0:
+        raise UsageError(f"--stop {stop:g}: the stop time must be > 0 s")
+    if step > stop:
+        raise UsageError(f"--step {step:g}: larger than the run (--stop {stop:g})")
+
+
 COARSE_STEP = 1e-2  # s: above it the held torques move the paper scenario's joint angles by over 1e-2 rad
 
 
