@@ -376,10 +376,11 @@ def write_csv(result: np.ndarray, path: Path, threads: int | None = None) -> Non
 
 
 def _free_cores() -> int:
-    """The cores the 1-minute load average leaves free (all of them where the system gives no load average)."""
+    """The cores the 1-minute load average leaves free, this process's own counted free (it is part of the
+    load); all of them where the system gives no load average."""
     cores = os.cpu_count() or 1
     try:
-        return max(1, int(cores - os.getloadavg()[0] + 0.5))
+        return max(1, int(cores - os.getloadavg()[0] + 1.5))
     except (AttributeError, OSError):
         return cores
 
