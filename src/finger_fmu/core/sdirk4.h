@@ -363,41 +363,29 @@ static int sd_step(const fp_params *p, fp_work *w, const double *x, const double
 EXPORT void fp_reset_work(fp_work *w) { memset(w, 0, sizeof *w); }
 
 /* What fp_advance needs to undo a refused communication step: everything of
- * the work but its matrices, which sd_rebuild recomputes from x_jac, u_jac, h_lu. */
+ * the work but its matrices, which sd_rebuild recomputes from x_jac, u_jac, h_lu.
+ * Its fields, listed once: scalars X(type, name) and arrays A(name, dimensions). */
+#define SD_CARRIED(X, A)                                                                                   \
+    X(double, h) X(double, h_lu) X(double, eta) X(double, h_k) A(k_prev, [5][NX]) A(x_jac, [NX]) A(u_jac, [NU]) \
+    X(int, have_jac) X(int, jac_stale) X(int, have_k) X(long, n_steps) X(long, n_reject) X(long, n_newton_fail) \
+    X(long, n_jac) X(long, n_lu) X(long, n_rhs) X(long, n_newton)
+
+#define SD_FIELD(type, name) type name;
+#define SD_ARRAY(name, dims) double name dims;
 typedef struct {
-    double h, h_lu, eta, h_k, k_prev[5][NX], x_jac[NX], u_jac[NU];
-    int have_jac, jac_stale, have_k;
-    long n_steps, n_reject, n_newton_fail, n_jac, n_lu, n_rhs, n_newton;
+    SD_CARRIED(SD_FIELD, SD_ARRAY)
 } sd_carried;
+#undef SD_FIELD
+#undef SD_ARRAY
 
-static void sd_save(const fp_work *w, sd_carried *c)
-{
-    c->h = w->h, c->h_lu = w->h_lu, c->eta = w->eta;
-    c->h_k = w->h_k;
-    memcpy(c->k_prev, w->k_prev, sizeof c->k_prev);
-    memcpy(c->x_jac, w->x_jac, sizeof c->x_jac);
-    memcpy(c->u_jac, w->u_jac, sizeof c->u_jac);
-    c->have_jac = w->have_jac, c->jac_stale = w->jac_stale, c->have_k = w->have_k;
-    c->n_steps = w->n_steps, c->n_reject = w->n_reject, c->n_newton_fail = w->n_newton_fail;
-    c->n_jac = w->n_jac, c->n_lu = w->n_lu, c->n_rhs = w->n_rhs, c->n_newton = w->n_newton;
-}
+/* to = from, field by field (to and from are an fp_work and an sd_carried, either way round) */
+#define SD_COPY_FIELD(type, name) to->name = from->name;
+#define SD_COPY_ARRAY(name, dims) memcpy(to->name, from->name, sizeof to->name);
+static void sd_save(const fp_work *from, sd_carried *to) { SD_CARRIED(SD_COPY_FIELD, SD_COPY_ARRAY) }
+static void sd_load(fp_work *to, const sd_carried *from) { SD_CARRIED(SD_COPY_FIELD, SD_COPY_ARRAY) }
+#undef SD_COPY_FIELD
+#undef SD_COPY_ARRAY
 
-static void sd_load(fp_work *w, const sd_carried *c)
-{
-    w->h = c->h, w->h_lu = c->h_lu, w->eta = c->eta;
-    w->h_k = c->h_k;
-    memcpy(w->k_prev, c->k_prev, sizeof c->k_prev);
-    memcpy(w->x_jac, c->x_jac, sizeof c->x_jac);
-    memcpy(w->u_jac, c->u_jac, sizeof c->u_jac);
-    w->have_jac = c->have_jac, w->jac_stale = c->jac_stale, w->have_k = c->have_k;
-    w->n_steps = c->n_steps, w->n_reject = c->n_reject, w->n_newton_fail = c->n_newton_fail;
-    w->n_jac = c->n_jac, w->n_lu = c->n_lu, w->n_rhs = c->n_rhs, w->n_newton = c->n_newton;
-}
-
-/* Give w the carried part c and recompute its matrices from it: the Jacobian at
- * (x_jac, u_jac) if it had one, factorised at h_lu if it was.  The computations
- * are those that made them, so the result is the same bit for bit.  0, or -1
- * when the Newton matrix is singular. */
 static int sd_rebuild(const fp_params *p, fp_work *w, const sd_carried *c, int jacobian, int factors)
 {
     if (c->have_jac && jacobian) sd_jacobian(p, w, c->x_jac, c->u_jac);
