@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from conftest import run
+from conftest import paper_torques, run
 from finger_fmu.finger import OUTPUT_SLICES, U_START, FingerPair
 from finger_fmu.params import FingerParams
 
@@ -47,7 +47,6 @@ def test_an_object_out_of_reach_gives_exactly_the_free_motion():
         far = FingerParams(object=shape, phi_O=np.pi / 2)
         f = FingerPair(far)
         f.u[6:9] = (1.0, -1.0, 0.0) if shape != 3 else (0.0, -1.0, 0.0)  # a plate 1 m below faces up
-        from conftest import paper_torques
         tau = paper_torques(np.arange(1000) * 1e-3)
         for k in range(1000):
             f.u[:3] = tau[k]

@@ -127,9 +127,10 @@ def test_anatomical_limits_keep_the_joints_in_their_ranges():
     p = FingerParams(anatomical_limits=True)
     t, out = run(p, torques=lambda t: 10 * paper_torques(t))
     lo, hi = np.array(ANATOMICAL[0]), np.array(ANATOMICAL[1])
-    slack_angle = 10 * np.abs(out["tau_stop_A"]).max() / 10.0  # a few tau / k_stop
-    assert np.all(out["theta_A"] <= hi + slack_angle) and np.all(out["theta_A"] >= lo - slack_angle)
-    assert np.all(-out["theta_P"] <= hi + slack_angle) and np.all(-out["theta_P"] >= lo - slack_angle)
+    tau_max = max(np.abs(out["tau_stop_A"]).max(), np.abs(out["tau_stop_P"]).max())
+    margin = 10 * tau_max / p["k_stop_A"][0]  # a few tau / k_stop beyond a stop
+    assert np.all(out["theta_A"] <= hi + margin) and np.all(out["theta_A"] >= lo - margin)
+    assert np.all(-out["theta_P"] <= hi + margin) and np.all(-out["theta_P"] >= lo - margin)
     _, free = run(torques=lambda t: 10 * paper_torques(t))
     assert np.any(free["theta_A"] > hi + 0.5)  # without them the fingers leave the anatomical ranges
 

@@ -19,9 +19,9 @@
 #define CONTACT_DAMPING_ONSET 1e-4 /* m */
 
 /* One contact point: surface point p of link b (centre r, rotation R, velocities v, w body frame), normal n,
- * penetration d.  Adds the wrench to F (inertial) and T (body frame) of the link, writes the force and
- * accumulates the powers. */
-static void FN(contact_point)(const fp_params *p, const SCALAR *r, const SCALAR *R, const SCALAR *v, const SCALAR *w,
+ * penetration d.  Adds the wrench to F (inertial) and T (body frame) of the link and the forces to F_n, F_t,
+ * accumulates the powers, and returns the normal force f_n. */
+static SCALAR FN(contact_point)(const fp_params *p, const SCALAR *r, const SCALAR *R, const SCALAR *v, const SCALAR *w,
                               const SCALAR *pt, const SCALAR *n, SCALAR d, const double *v_O, SCALAR *F, SCALAR *T,
                               SCALAR *F_n, SCALAR *F_t, SCALAR *V, SCALAR *P_diss, SCALAR *P_in)
 {
@@ -52,6 +52,7 @@ static void FN(contact_point)(const fp_params *p, const SCALAR *r, const SCALAR 
     *V += Vn;
     *P_diss += Pn + g * vt2;
     *P_in += FL[0] * v_O[0] + FL[1] * v_O[1] + FL[2] * v_O[2];
+    return f;
 }
 
 /* The contact of passive link b with the object at r_O (moving at v_O): adds the wrench to F, T;
@@ -66,22 +67,16 @@ static void FN(contact)(const fp_params *p, int b, const SCALAR *x, const double
     for (int i = 0; i < 3; i++) F_n[i] = 0.0, F_t[i] = 0.0;
     if (p->object == FP_PLATE) {
         const double n[3] = {cos(p->phi_O), sin(p->phi_O), 0.0};
-        SCALAR nS[3] = {n[0], n[1], n[2]}, fsum = 0.0, wsum[3] = {0.0, 0.0, 0.0}, closest[3] = {0.0, 0.0, 0.0};
-        SCALAR h_min = 0.0;
-        for (int k = 0; k < 2; k++) {
+        SCALAR nS[3] = {n[0], n[1], n[2]}, pt[2][3], h[2] = {0.0, 0.0}, f[2];
+        for (int k = 0; k < 2; k++) { /* the capsule's two ends */
             const double lam = k == 0 ? -half : half;
-            SCALAR pt[3], h = 0.0;
-            for (int i = 0; i < 3; i++) pt[i] = r[i] + lam * e[i] - rho * n[i];
-            for (int i = 0; i < 3; i++) h += n[i] * (pt[i] - r_O[i]);
-            if (k == 0 || RE(h) < RE(h_min))
-                for (int i = 0; i < 3; i++) closest[i] = pt[i], h_min = h;
-            SCALAR f_before = FN(dot)(F_n, nS);
-            FN(contact_point)(p, r, R, v, w, pt, nS, -h, v_O, F, T, F_n, F_t, V, P_diss, P_in);
-            SCALAR f = FN(dot)(F_n, nS) - f_before;
-            fsum += f;
-            for (int i = 0; i < 3; i++) wsum[i] += f * pt[i];
+            for (int i = 0; i < 3; i++) pt[k][i] = r[i] + lam * e[i] - rho * n[i];
+            for (int i = 0; i < 3; i++) h[k] += n[i] * (pt[k][i] - r_O[i]);
+            f[k] = FN(contact_point)(p, r, R, v, w, pt[k], nS, -h[k], v_O, F, T, F_n, F_t, V, P_diss, P_in);
         }
-        for (int i = 0; i < 3; i++) pc[i] = RE(fsum) > 0.0 ? wsum[i] / fsum : closest[i];
+        const SCALAR fsum = f[0] + f[1];
+        const int nearer = RE(h[1]) < RE(h[0]);
+        for (int i = 0; i < 3; i++) pc[i] = RE(fsum) > 0.0 ? (f[0] * pt[0][i] + f[1] * pt[1][i]) / fsum : pt[nearer][i];
         return;
     }
     /* cylinder (distances in the x-y plane) or sphere: the segment's point s closest to the axis or centre */
@@ -98,5 +93,5 @@ static void FN(contact)(const fp_params *p, int b, const SCALAR *x, const double
     SCALAR dist = SMATH(sqrt)(dist2), n[3];
     for (int i = 0; i < 3; i++) n[i] = RE(dist) > 0.0 ? dv[i] / dist : (i == 0);
     for (int i = 0; i < 3; i++) pc[i] = r[i] + lam * e[i] - rho * n[i];
-    FN(contact_point)(p, r, R, v, w, pc, n, p->R_O + rho - dist, v_O, F, T, F_n, F_t, V, P_diss, P_in);
+    (void)FN(contact_point)(p, r, R, v, w, pc, n, p->R_O + rho - dist, v_O, F, T, F_n, F_t, V, P_diss, P_in);
 }
