@@ -25,6 +25,17 @@ def extract_fmu(fmu) -> str:
     return extract(str(fmu), tempfile.mkdtemp(dir=_SCRATCH[0]))
 
 
+def set_start_values(slave, vr: dict, values: dict) -> None:
+    """Set {name: value} on an FMU2Slave by the value's Python type: str String, int Integer, else Real."""
+    for name, value in values.items():
+        if isinstance(value, str):
+            slave.setString([vr[name]], [value])
+        elif isinstance(value, int):
+            slave.setInteger([vr[name]], [value])
+        else:
+            slave.setReal([vr[name]], [value])
+
+
 class Host:
     """Instantiate an FMU with a logger that records (status, message)."""
 

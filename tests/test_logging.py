@@ -114,16 +114,12 @@ class Recorder:
 
     def fresh(self, initialize=True, **start):
         """fmi2Reset, then setup, the start values and (unless initialize is False) the end of initialization."""
+        from fmu_host import set_start_values
+
         self.slave.reset()
         self.slave.setupExperiment(startTime=0.0)
         self.slave.enterInitializationMode()
-        for name, value in start.items():
-            if isinstance(value, str):
-                self.slave.setString([self.vr[name]], [value])
-            elif isinstance(value, int):
-                self.slave.setInteger([self.vr[name]], [value])
-            else:
-                self.slave.setReal([self.vr[name]], [value])
+        set_start_values(self.slave, self.vr, start)
         if initialize:
             self.slave.exitInitializationMode()
         self.messages.clear()

@@ -7,7 +7,7 @@ from fmpy import simulate_fmu
 from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
 
-from fmu_host import Host, extract_fmu
+from fmu_host import Host, extract_fmu, set_start_values
 from finger_fmu.torque_profile import Profile, parse_table
 
 
@@ -99,13 +99,7 @@ class Instance:
         """fmi2SetupExperiment, fmi2EnterInitializationMode and the start values."""
         self.slave.setupExperiment(startTime=start_time)
         self.slave.enterInitializationMode()
-        for name, value in start.items():
-            if isinstance(value, str):
-                self.slave.setString([self.vr[name]], [value])
-            elif isinstance(value, int):
-                self.slave.setInteger([self.vr[name]], [value])
-            else:
-                self.slave.setReal([self.vr[name]], [value])
+        set_start_values(self.slave, self.vr, start)
 
     def initialize(self, start_time=0.0, **start):
         """The status of fmi2ExitInitializationMode (fmi2Error for refused parameters in the native build;
