@@ -266,26 +266,6 @@ def test_the_native_ssp_gives_the_pythonfmu_ssps_motion(fmus, native):
 
 # -- FMU state ---------------------------------------------------------------------------------------------
 
-def test_finger_state_restores_bitwise_also_in_another_instance(native):
-    host = Host(native["Finger"])
-    host.initialize()
-    step_paper(host, 0, 300)
-    state = host.slave.getFMUstate()
-    first = step_paper(host, 300, 300)
-    host.slave.setFMUstate(state)
-    assert step_paper(host, 300, 300) == first
-    blob = host.slave.serializeFMUstate(state)
-    host.slave.freeFMUstate(state)
-    other = Host(native["Finger"], instance_name="other")
-    other.initialize()
-    restored = other.slave.deSerializeFMUstate(blob)
-    other.slave.setFMUstate(restored)
-    assert other.slave.serializeFMUstate(other.slave.getFMUstate()) == blob
-    assert step_paper(other, 300, 300) == first
-    other.close()
-    host.close()
-
-
 def test_a_pythonfmu_state_continues_in_the_native_fmu(fmus, native):
     py = Host(fmus["Finger"], instance_name="pythonfmu")
     py.initialize(**{"K_S[1,1]": 2e4})

@@ -24,6 +24,7 @@ def test_finger_state_restores_bitwise(fmus):
     other = Host(fmus["Finger"], instance_name="other")
     other.initialize()
     other.slave.setFMUstate(other.slave.deSerializeFMUstate(blob))
+    assert other.slave.serializeFMUstate(other.slave.getFMUstate()) == blob  # the same state, byte for byte
     assert step_paper(other, 300, 300) == first
     other.close()
     host.close()
