@@ -61,11 +61,12 @@ def test_command_line_mistakes_are_one_line_with_exit_code_2(pythonfmu_fmus, tmp
     assert list(tmp_path.iterdir()) == []  # no mistake left a file behind
 
 
-def blocked(tmp_path, module: str) -> dict:
-    """An environment in which `import module` fails as it does when the package is not installed."""
+def blocked(tmp_path, module: str, error: str = "ModuleNotFoundError(\"No module named '{m}'\", name='{m}')") -> dict:
+    """An environment in which `import module` raises error (default: as it does when the package is not
+    installed)."""
     folder = tmp_path / f"no_{module}"
     folder.mkdir()
-    (folder / f"{module}.py").write_text(f"raise ModuleNotFoundError(\"No module named '{module}'\", name='{module}')\n")
+    (folder / f"{module}.py").write_text(f"raise {error.format(m=module)}\n")
     return {**os.environ, "PYTHONPATH": str(folder)}
 
 
@@ -83,6 +84,12 @@ def test_a_missing_optional_package_is_named_with_its_extra(pythonfmu_fmus, tmp_
     assert proc.returncode == 1 and "Traceback" not in proc.stderr, proc.stderr
     assert "libcosim (libcosimpy)" in proc.stdout and "skipped: needs the optional package libcosimpy" in proc.stdout
     assert "largest deviation from the master, fmpy SSP support" in proc.stdout
+    # ecospy installed but its engine's system library (TBB) missing: skipped too, with the package to install
+    proc = run([sys.executable, EXAMPLES / "ssp_engines.py", "--ssp", ssp, "--stop", "0.02"], tmp_path,
+               env=blocked(tmp_path, "ecospy", 'OSError("libtbb.so.12: cannot open shared object file")'))
+    assert proc.returncode == 1 and "Traceback" not in proc.stderr, proc.stderr
+    assert "Ecos (ecospy)" in proc.stdout and "skipped: ecospy cannot load its engine" in proc.stdout
+    assert "apt-get install libtbb12" in proc.stdout
 
 
 @pytest.mark.parametrize("name, start, message", [

@@ -53,7 +53,8 @@ def main(argv=None):
 
 
 def compare(a, fmus: dict) -> int:
-    """Run the engines on a.ssp and the master on fmus; 1 when an engine could not run (a missing package)."""
+    """Run the engines on a.ssp and the master on fmus; 1 when an engine could not run (a missing
+    package, or a system library its package needs)."""
     runs, skipped = {}, []
     engines = {
         "fmpy master (finger_fmu.cosim)": lambda: cosim.run(fmus, stop_time=a.stop, step_size=a.step, derivatives=False),
@@ -65,8 +66,8 @@ def compare(a, fmus: dict) -> int:
         t0 = time.perf_counter()
         try:
             runs[label] = fn()
-        except ModuleNotFoundError as e:
-            why = missing_extra(e)
+        except (ModuleNotFoundError, ssp.EngineUnavailable) as e:
+            why = missing_extra(e) if isinstance(e, ModuleNotFoundError) else str(e)
             if why is None:
                 raise
             print(f"{label:32s} skipped: {why}")

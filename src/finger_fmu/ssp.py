@@ -177,6 +177,10 @@ def simulate_libcosim(ssp: Path, stop_time=5.0, step_size=1e-3, component="Finge
     return _as_result(times, columns)
 
 
+class EngineUnavailable(RuntimeError):
+    """An engine's package is installed but cannot run here (a system library it needs is missing)."""
+
+
 def simulate_ecos(ssp: Path, stop_time=5.0, step_size=1e-3, component="Finger") -> np.ndarray:
     """Run the .ssp in Ecos (ecospy, the 'ssp' extra: a C++ engine with its own binaries; on Debian it needs
     libtbb12); returns time and the Real connectors of `component`, read after initialization and after
@@ -189,7 +193,10 @@ def simulate_ecos(ssp: Path, stop_time=5.0, step_size=1e-3, component="Finger") 
     import os
     import tempfile
 
-    from ecospy import EcosLib, EcosSimulation
+    try:
+        from ecospy import EcosLib, EcosSimulation
+    except OSError as e:  # ecospy is installed, its engine (libecosc.so, which links libtbb.so.12) does not load
+        raise EngineUnavailable(f"ecospy cannot load its engine ({e}); on Debian: apt-get install libtbb12") from None
 
     with zipfile.ZipFile(ssp) as z:
         root = ET.fromstring(z.read("SystemStructure.ssd"))
