@@ -1,5 +1,5 @@
-"""Builds the compiled libraries (the finger core, the TorqueProfile and Object models, the pythonfmu exit guard), each
-an extension module loaded with ctypes; all metadata is in pyproject.toml."""
+"""Builds the compiled libraries (the finger core, the TorqueProfile and Object models, the result CSV writer, the
+pythonfmu exit guard), each an extension module loaded with ctypes; all metadata is in pyproject.toml."""
 from pathlib import Path
 
 from setuptools import Extension, setup
@@ -7,6 +7,7 @@ from setuptools import Extension, setup
 CORE = Path("src/finger_fmu/core")
 PROFILE = Path("src/finger_fmu/profile")
 OBJECT = Path("src/finger_fmu/object")
+CSV_TEXT = Path("src/finger_fmu/csv_text")
 
 setup(
     ext_modules=[
@@ -37,6 +38,14 @@ setup(
             define_macros=[("OB_LIBRARY", "1")],
             extra_compile_args=["-O2", "-std=c99", "-ffp-contract=off"],
             libraries=["m"],
+        ),
+        Extension(  # the result CSV writer over the vendored Ryu (csv_text/ryu, not -Wconversion clean)
+            "finger_fmu.csv_text._csv_text",
+            sources=[str(CSV_TEXT / "csv_text.c")],
+            depends=sorted(str(h) for h in CSV_TEXT.glob("ryu/*")),
+            include_dirs=[str(CSV_TEXT)],  # "ryu/…" as Ryu includes its own files
+            define_macros=[("CSV_TEXT_PYINIT", "1")],
+            extra_compile_args=["-O3", "-std=c99"],
         ),
         Extension(  # what both pythonfmu FMUs carry against pythonfmu 0.7.0's exit crash (exit_guard.py)
             "finger_fmu._exit_guard",

@@ -3,9 +3,8 @@
     python benchmarks/bench_results.py [--fmus build] [--repeat 5]
 
 Prints, for the result of the paper scenario (5 s at 1 ms: 5001 rows of time and every input and output of the
-Finger): cosim.write_csv (constant columns formatted once, the rows in parts at once, one per free core), the
-same in one part and in two, pyarrow's CSV writer on the whole table in one call (what write_csv did before),
-read_csv, write_parquet and read_parquet, each the best wall time of --repeat, with its CPU time.  Then
+Finger): cosim.write_csv (csv_text: Ryu's digits in C, one thread), pyarrow's CSV writer on the whole table in
+one call (the same bytes; what write_csv did before), read_csv, write_parquet and read_parquet, each the best wall time of --repeat, with its CPU time.  Then
 `examples/co_sim/paper_scenario.py --no-figures` (CSV written) in fresh processes, start to exit, for the
 pythonfmu build (FMUS) and the native one (FMUS/native): the best wall time of --repeat and that process's
 CPU time.  The load average of the machine is printed before and after: on a loaded machine the wall times
@@ -69,9 +68,7 @@ def main():
         tmp = Path(tmp)
         one_call = lambda: pacsv.write_csv(  # noqa: E731
             pa.table({n: np.ascontiguousarray(result[n]) for n in result.dtype.names}), str(tmp / "w.csv"))
-        rows = [("cosim.write_csv (one part per free core)", lambda: cosim.write_csv(result, tmp / "r.csv")),
-                ("cosim.write_csv, threads=1", lambda: cosim.write_csv(result, tmp / "r1.csv", threads=1)),
-                ("cosim.write_csv, threads=2", lambda: cosim.write_csv(result, tmp / "r2.csv", threads=2)),
+        rows = [("cosim.write_csv", lambda: cosim.write_csv(result, tmp / "r.csv")),
                 ("pyarrow write_csv of the table, one call", one_call),
                 ("cosim.read_csv", lambda: cosim.read_csv(tmp / "r.csv")),
                 ("cosim.write_parquet", lambda: cosim.write_parquet(result, tmp / "r.parquet")),

@@ -65,15 +65,14 @@ def _bits(result):
     return np.column_stack([result[n] for n in result.dtype.names]).view(np.uint64)
 
 
-@pytest.mark.parametrize("threads", [1, 2, 3])
-def test_result_csv_round_trips_bit_for_bit(paper_cosim, tmp_path, threads):
-    """write_csv (constant columns formatted once, the rows in parts at once) writes what pyarrow's CSV writer
-    makes of the whole table in one call, and read_csv gives back every double bit for bit."""
+def test_result_csv_round_trips_bit_for_bit(paper_cosim, tmp_path):
+    """write_csv (csv_text: Ryu's digits) writes what pyarrow's CSV writer makes of the whole table in one call,
+    and read_csv gives back every double bit for bit."""
     import pyarrow as pa
     import pyarrow.csv as pacsv
 
     result = _with_special_values(paper_cosim)
-    cosim.write_csv(result, tmp_path / "r.csv", threads=threads)
+    cosim.write_csv(result, tmp_path / "r.csv")
     pacsv.write_csv(pa.table({n: np.ascontiguousarray(result[n]) for n in result.dtype.names}),
                     str(tmp_path / "writer.csv"))
     assert (tmp_path / "r.csv").read_bytes() == (tmp_path / "writer.csv").read_bytes()
@@ -81,7 +80,7 @@ def test_result_csv_round_trips_bit_for_bit(paper_cosim, tmp_path, threads):
     back = cosim.read_csv(tmp_path / "r.csv")
     assert back.dtype.names == result.dtype.names
     np.testing.assert_array_equal(_bits(back), _bits(result))
-    cosim.write_csv(result[:1], tmp_path / "one.csv", threads=threads)  # one row: no column is constant
+    cosim.write_csv(result[:1], tmp_path / "one.csv")
     np.testing.assert_array_equal(_bits(cosim.read_csv(tmp_path / "one.csv")), _bits(result[:1]))
 
 

@@ -335,67 +335,27 @@ def run(fmus: dict, connections=PAPER.connections, stop_time=5.0, step_size=1e-3
         return session.run(stop_time, step_size, start_values, start_time, derivatives, progress)
 
 
-def write_csv(result: np.ndarray, path: Path, threads: int | None = None) -> None:
-    """The result as CSV with a header of the quoted variable names, as fmpy writes it, by pyarrow's CSV writer:
-    every number in its shortest form that reads back as the same double; the same bytes as one call of the
-    writer on the table of doubles.  A constant column (the same bits in every row: most inputs and the
-    outputs of what a scenario does not use) is formatted once and written as a dictionary column; the rows
-    are written in `threads` parts at once (the writer releases the GIL; default: one per core the load
-    average leaves free, at most 4: on a busy machine parts only add work, benchmarks/bench_results.py)."""
-    import pyarrow as pa
-    import pyarrow.csv as pacsv
+def write_csv(result: np.ndarray, path: Path) -> None:
+    """The result as CSV with a header of the quoted variable names, as fmpy writes it: every number in its
+    shortest form that reads back as the same double (csv_text: Ryu's digits, the same bytes as pyarrow's CSV
+    writer makes of the table; 0.02 s for the paper scenario, benchmarks/bench_results.py)."""
+    from .csv_text import write_rows
 
-    names = list(result.dtype.names)
-    columns = [np.ascontiguousarray(result[n], dtype=float) for n in names]
-    rows = len(result)
-    constant = [rows > 1 and bool((c.view(np.uint64) == c.view(np.uint64)[0]).all()) for c in columns]
-    texts = iter(_csv_text([c[:1] for c, k in zip(columns, constant) if k]))
-    first = pa.array(np.zeros(rows, dtype=np.int8))  # every row: the one entry of the dictionary
-    table = pa.table([pa.DictionaryArray.from_arrays(first, pa.array([next(texts)])) if k else pa.array(c)
-                      for c, k in zip(columns, constant)], names=names)
-    parts = max(1, min(threads or _free_cores(), 4, rows // 500))
-    cuts = [rows * j // parts for j in range(parts + 1)]
-
-    def text(j):  # quoting "none": numbers need no quotes, and their texts are strings here
-        sink = pa.BufferOutputStream()
-        pacsv.write_csv(table.slice(cuts[j], cuts[j + 1] - cuts[j]), sink,
-                        pacsv.WriteOptions(include_header=j == 0, quoting_style="none"))
-        return sink.getvalue()
-
-    if parts > 1:
-        from concurrent.futures import ThreadPoolExecutor
-
-        with ThreadPoolExecutor(parts) as pool:
-            chunks = list(pool.map(text, range(parts)))
-    else:
-        chunks = [text(0)]
+    names = result.dtype.names
+    header = ",".join('"' + n.replace('"', '""') + '"' for n in names) + "\n"
     path.parent.mkdir(parents=True, exist_ok=True)
     with open(path, "wb") as f:
-        for chunk in chunks:
-            f.write(chunk)
+        f.write(header.encode())
+        write_rows(_matrix(result), f)
 
 
-def _free_cores() -> int:
-    """The cores the 1-minute load average leaves free, this process's own counted free (it is part of the
-    load); all of them where the system gives no load average."""
-    cores = os.cpu_count() or 1
-    try:
-        return max(1, int(cores - os.getloadavg()[0] + 1.5))
-    except (AttributeError, OSError):
-        return cores
-
-
-def _csv_text(values: list) -> list:
-    """pyarrow's CSV text of each double in values (arrays of one), as its writer formats them."""
-    import pyarrow as pa
-    import pyarrow.csv as pacsv
-
-    if not values:
-        return []
-    sink = pa.BufferOutputStream()
-    pacsv.write_csv(pa.table({str(k): v for k, v in enumerate(values)}), sink,
-                    pacsv.WriteOptions(include_header=False))
-    return sink.getvalue().to_pybytes().decode().rstrip("\n").split(",")  # no number holds a comma
+def _matrix(result: np.ndarray) -> np.ndarray:
+    """A structured array of numbers as a 2-D array of doubles, a column per field: a view where the fields are
+    packed native doubles (every result of this package), else a copy."""
+    names = result.dtype.names
+    if result.dtype == np.dtype([(n, np.float64) for n in names]) and result.flags.c_contiguous:
+        return result.view(np.float64).reshape(len(result), len(names))
+    return np.array([result[n] for n in names], dtype=np.float64).reshape(len(names), len(result)).T
 
 
 def read_csv(path: Path) -> np.ndarray:
