@@ -331,7 +331,9 @@ def chromium(page: str, output: str, tmp_path: Path, budget_ms: int = 4000) -> s
                "--enable-unsafe-swiftshader", "--disable-quic", "--no-first-run", "--disable-background-networking",
                "--disable-component-update", "--disable-sync", "--host-resolver-rules=MAP * ~NOTFOUND",
                f"--user-data-dir={profile}", output, "--window-size=800,600", f"--virtual-time-budget={budget_ms}",
-               page]
+               # without it Chromium 156 never ends some screenshots of a virtual-time budget (the grasp page: 3
+               # of 8 runs hung past 15 s, 0 of 24 with it)
+               "--run-all-compositor-stages-before-draw", page]
     return subprocess.run(command, capture_output=True, text=True, timeout=60)
 
 

@@ -56,7 +56,7 @@ DISPLAY_UNITS = {"rad": ("deg", 57.29577951308232), "rad/s": ("deg/s", 57.295779
 # what an FMU does not need of the package: the build tooling, the command line, the FMU scripts
 NOT_VENDORED = {"__pycache__", "build.py", "cli.py", "ssp.py", "cosim.py", "plots.py", "slave.py", "torque_profile.py",
                 "grasp_object.py",
-                "animation", "sweep", "native", "exit_guard.c", "fmu_docs.py", "simulate.py", "LICENSE.txt"}
+                "animation", "csv_text", "sweep", "native", "exit_guard.c", "fmu_docs.py", "simulate.py", "LICENSE.txt"}
 # the files of each FMU's model in the package: an FMU leaves out those of the other models
 MODEL_FILES = {"Finger": {"core", "finger.py"}, "TorqueProfile": {"profile"}, "Object": {"object"}}
 
