@@ -573,3 +573,28 @@ def test_command_line_takes_the_parameters_the_result_does_not_hold(grasp, viewe
         assert main(["animate", str(csv), "--out", str(out), "--parameters", *words]) == 2
         err = capsys.readouterr().err
         assert message in err and len(err.strip().splitlines()) == 1, err
+
+
+def test_command_line_animates_parquet_and_names_what_a_file_lacks(paper, viewer, tmp_path, capsys):
+    """`finger-fmu animate` takes a Parquet result as it takes a CSV one; a file that is not a result, or a
+    result without the pose columns or a time span, is one line and exit code 2, and writes nothing."""
+    cosim.write_parquet(paper[:301], tmp_path / "r.parquet")
+    cosim.write_csv(paper[:301], tmp_path / "r.csv")
+    for name in ("r.parquet", "r.csv"):
+        out = tmp_path / name.replace(".", "_")
+        assert main(["animate", str(tmp_path / name), "--out", str(out), "--viewer-dir", str(viewer)]) == 0
+    assert (tmp_path / "r_parquet" / "finger.x3d").read_text() == (tmp_path / "r_csv" / "finger.x3d").read_text()
+    capsys.readouterr()
+    bad = tmp_path / "bad"
+    bad.mkdir()
+    (bad / "empty.csv").write_text("")
+    (bad / "junk.parquet").write_bytes(b"PAR1 not a parquet file")
+    (bad / "other.csv").write_text("time,x\n0,1\n1,2\n")
+    cosim.write_csv(paper[:1], bad / "one_row.csv")
+    for name, message in (("empty.csv", "not a result file"), ("junk.parquet", "not a result file"),
+                          ("other.csv", "has no r_A[1,1], r_A[1,2], r_A[1,3] ..."),
+                          ("one_row.csv", "must span a positive time")):
+        assert main(["animate", str(bad / name), "--out", str(tmp_path / "none")]) == 2
+        err = capsys.readouterr().err
+        assert message in err and len(err.strip().splitlines()) == 1 and name in err, err
+    assert not (tmp_path / "none").exists()

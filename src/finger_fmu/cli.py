@@ -30,8 +30,9 @@ def main(argv=None):
     si.add_argument("--output-variables", nargs="+", metavar="NAME", help="variables to record (default: the outputs)")
     si.add_argument("--output-file", type=Path, help="result CSV (default: results/simulate/<FMU name>.csv)")
     si.add_argument("--no-progress", action="store_true", help="no progress bar")
-    an = sub.add_parser("animate", help="VRML97, X3D, offline HTML viewer (X3DOM) and GIF of a result CSV")
-    an.add_argument("result", type=Path, help="result CSV (finger_fmu.cosim.write_csv or `fmpy simulate`)")
+    an = sub.add_parser("animate", help="VRML97, X3D, offline HTML viewer (X3DOM) and GIF of a result (CSV or Parquet)")
+    an.add_argument("result", type=Path, help="result CSV (finger_fmu.cosim.write_csv or `fmpy simulate`) or "
+                    ".parquet (cosim.write_parquet, --format parquet)")
     an.add_argument("--out", type=Path, help="folder for the files (default: the CSV's folder)")
     an.add_argument("--rate", type=float, default=50.0, help="keys per second of simulated time (default 50)")
     an.add_argument("--speed", type=float, default=1.0,
@@ -83,13 +84,21 @@ def main(argv=None):
         return simulate(a)
     elif a.command == "animate":
         from .animation import export_all
-        from .cosim import read_csv
+        from .cosim import read_result
 
         existing(a.result)
         params = finger_parameters(a.parameters) if a.parameters else None
         out = a.out or a.result.parent
-        for path in export_all(read_csv(a.result), out, params=params, rate=a.rate, speed=a.speed,
-                               viewer_dir=a.viewer_dir):
+        try:  # pyarrow's parse errors are ValueErrors (ArrowInvalid), its I/O errors OSErrors
+            result = read_result(a.result)
+        except (OSError, ValueError) as e:
+            why = str(e).splitlines()[0] if str(e) else type(e).__name__
+            raise UsageError(f"{a.result}: not a result file ({why})") from None
+        try:
+            paths = export_all(result, out, params=params, rate=a.rate, speed=a.speed, viewer_dir=a.viewer_dir)
+        except ValueError as e:  # what the result lacks (the pose columns, a time span), in its words
+            raise UsageError(f"{a.result}: {e}") from None
+        for path in paths:
             print(path)
     elif a.command == "sweep":
         existing(a.study)

@@ -45,9 +45,9 @@ def export_all(result, out_dir, params: FingerParams | None = None, rate: float 
     simulated seconds per second of play.  Without X3DOM (find_x3dom) the rest is still written and
     an X3domMissing warning says how to get it.  Returns the paths written.
     """
+    scene = build(sample(result, rate, params), params, speed)  # first: a result it cannot take writes nothing
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    scene = build(sample(result, rate, params), params, speed)
     paths = []
     for name, text in (("finger.wrl", vrml), ("finger.x3d", x3d), ("finger.html", html)):
         paths.append(out / name)

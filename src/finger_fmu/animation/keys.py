@@ -108,9 +108,21 @@ def rotation_matrix(rot: np.ndarray) -> np.ndarray:
     return c * np.eye(3) + s * cross + (1.0 - c) * n[..., :, None] * n[..., None, :]
 
 
+def pose_columns() -> list:
+    """The columns a result needs for keys: time, and r_*[i,1..3] and rot_*[i,1..4] of every link."""
+    return ["time"] + [f"{prefix}_{link[0]}[{link[1]},{k}]" for link in LINKS
+                       for prefix, n in (("r", 3), ("rot", 4)) for k in range(1, n + 1)]
+
+
 def sample(result, rate: float = 50.0, params: FingerParams | None = None) -> Keys:
     """Keys at `rate` frames per second of simulated time: the result rows nearest to t_first + k/rate
-    and the last row (rows are taken as they are, never interpolated); with their Extras (extras())."""
+    and the last row (rows are taken as they are, never interpolated); with their Extras (extras()).
+    ValueError names the pose columns (pose_columns()) the result lacks."""
+    missing = [n for n in pose_columns() if not _has(result, n)]
+    if missing:
+        raise ValueError(f"the result has no {', '.join(missing[:3])}{' ...' if len(missing) > 3 else ''} "
+                         f"({len(missing)} of the {len(pose_columns())} pose columns: time, r_A, rot_A, r_P, rot_P "
+                         "of every link; record the Finger's outputs)")
     t = np.asarray(result["time"], dtype=float)
     if rate <= 0.0:
         raise ValueError(f"rate = {rate} frames/s must be > 0")
