@@ -84,3 +84,54 @@ def test_the_input_arrays_cannot_be_rebound():
     assert assigned.x is x and np.array_equal(x, direct.x) and x is not direct.x
     with pytest.raises(ValueError, match=f"du holds the {core.NU} inputs' derivatives"):
         assigned.advance(1e-3, du=np.zeros(3))
+
+
+def _expected_struct(p) -> FpParams:
+    """fp_params as the model means it, written out from the parameter table: links 1A 2A 3A 1P 2P 3P, Table 1's
+    cuboid inertias, like -> c = +1, the capsule radius rho = min(t_y, t_z) / 2, stops on where a joint's own
+    switch or anatomical_limits is."""
+    s = FpParams()
+    both = lambda name: np.concatenate([p[f"{name}_A"], p[f"{name}_P"]])  # noqa: E731
+    s.mass[:], s.length[:], s.K_t[:], s.R_t[:] = both("M"), both("l_x"), both("K_t"), both("R_t")
+    for b, row in enumerate(np.concatenate([p.inertia("A"), p.inertia("P")])):
+        s.inertia[b][:] = row
+    for j, (k, r) in enumerate(zip(both("k_r"), both("R_r"))):
+        s.k_r[j][:], s.R_r[j][:] = k, r
+    for i in range(3):
+        s.K_S[i][:], s.R_S[i][:] = p["K_S"][i], p["R_S"][i]
+        s.r_A[i][:], s.r_P[i][:] = p["r_pulley_A"][i], p["r_pulley_P"][i]
+        s.c[i] = 1.0 if p["like"][i] else -1.0
+        for name in ("T0_S", "one_way", "mu_S", "wrap_S", "dwrap_S"):
+            getattr(s, name)[i][:] = p[name][i]
+    s.eps_F, s.v_eps = float(p["eps_F_S"]), float(p["v_eps_S"])
+    s.stop[:] = both("stop") | bool(p["anatomical_limits"])
+    s.object = int(p["object"]) if float(p["object"]) in (0.0, 1.0, 2.0, 3.0) else 0
+    s.R_O, s.phi_O = float(p["R_O"]), float(p["phi_O"])
+    s.k_c, s.R_c, s.mu_c, s.v_eps_c = (float(p[n]) for n in ("k_c", "R_c", "mu_c", "v_eps_c"))
+    s.rho[:] = 0.5 * np.minimum(both("t_y"), both("t_z"))
+    s.theta_min[:], s.theta_max[:] = both("theta_min"), both("theta_max")
+    s.k_stop[:], s.R_stop[:], s.theta0[:] = both("k_stop"), both("R_stop"), both("theta0")
+    s.base[0][:], s.base[1][:] = p["r_base_A"], p["r_base_P"]
+    s.gravity[:] = p["g"]
+    s.rtol, s.atol, s.h_max = float(p["rtol"]), float(p["atol"]), float(p["h_max"])
+    return s
+
+
+def test_the_core_makes_its_parameters_from_the_table_as_the_model_means_them():
+    """fp_params_from (both bindings' one conversion) over the paper's values and 60 random sets, each value
+    within its range, Booleans both ways, the object codes 0..3 and a refused one: bit for bit the struct
+    written out from the table."""
+    from finger_fmu.finger import to_struct
+    from finger_fmu.params import PARAMETERS, FingerParams
+
+    rng = np.random.default_rng(1)
+    for case in range(61):
+        p = FingerParams()
+        if case:
+            for spec in PARAMETERS:
+                if spec.check == "boolean":
+                    p[spec.name] = rng.random(spec.shape) < 0.5
+                else:
+                    p[spec.name] = rng.uniform(max(spec.low, -1.0), min(spec.high, 1.0), spec.shape)
+            p["object"] = case % 5 if case % 5 < 4 else 2.5  # 2.5: refused by the checks, no object here
+        assert bytes(to_struct(p)) == bytes(_expected_struct(p)), case

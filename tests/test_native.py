@@ -16,8 +16,9 @@ from fmpy.validation import validate_fmu
 
 from conftest import paper_torques, run
 from fmu_host import Host, outputs, step_paper
-from finger_fmu.core import NU, FpParams
-from finger_fmu.finger import OUTPUTS, FingerPair, to_struct
+from finger_fmu.core import NU
+from finger_fmu import finger
+from finger_fmu.finger import OUTPUTS, FingerPair
 from finger_fmu.native.build import CFLAGS, MODELS
 from finger_fmu.params import PARAMETERS, FingerParams, element_names
 
@@ -372,7 +373,7 @@ def probe(native, tmp_path_factory):
         '#include "finger_model.c"\n'
         '#define PROBE __attribute__((visibility("default")))\n'
         "PROBE int probe_problem(unsigned vr, double v, char *msg, int n) { return fn_problem(vr, v, msg, (size_t)n); }\n"
-        "PROBE void probe_params(const double *par, fp_params *p) { fn_make_params(par, p); }\n"
+        "PROBE const int *probe_at(void) { return FV_AT; }\n"
         "PROBE void probe_repr(double v, char *buf) { fl_repr(v, buf); }\n"
         "PROBE int probe_parse(const char *s, double *v) { return fl_parse_float(s, strlen(s), v); }\n")
     lib = d / "probe.so"
@@ -380,7 +381,7 @@ def probe(native, tmp_path_factory):
                     src / "fl_text.c", "-lm"], check=True)
     probe = ctypes.CDLL(str(lib))
     probe.probe_problem.argtypes = [ctypes.c_uint, ctypes.c_double, ctypes.c_char_p, ctypes.c_int]
-    probe.probe_params.argtypes = [ctypes.c_void_p, ctypes.c_void_p]
+    probe.probe_at.restype = ctypes.POINTER(ctypes.c_int)
     probe.probe_repr.argtypes = [ctypes.c_double, ctypes.c_char_p]
     probe.probe_parse.argtypes = [ctypes.c_char_p, ctypes.POINTER(ctypes.c_double)]
     return probe
@@ -400,21 +401,11 @@ def test_parameter_checks_give_the_python_messages(probe):
             vr += 1
 
 
-def test_parameters_become_the_core_struct_of_to_struct_bit_for_bit(probe):
-    rng = np.random.default_rng(1)
-    for case in range(50):
-        p = FingerParams()
-        if case:
-            for spec in PARAMETERS:
-                shape = spec.shape
-                if spec.check == "boolean":
-                    p[spec.name] = rng.random(shape) < 0.5
-                else:
-                    p[spec.name] = rng.uniform(max(spec.low, -1.0), min(spec.high, 1.0), shape)
-        got = FpParams()
-        par = np.ascontiguousarray(p.vector())
-        probe.probe_params(par.ctypes.data, ctypes.addressof(got))
-        assert bytes(got) == bytes(to_struct(p)), case
+def test_both_bindings_give_the_core_the_same_parameter_layout(probe):
+    """The native FMU's generated `at` (finger_vars.h) is the Python binding's: fp_params_from makes the same
+    fp_params from the same parameter vector in both (tests/test_binding.py checks what it makes)."""
+    n = len(finger.PARAMETER_STARTS)
+    assert probe.probe_at()[:n] == list(finger.PARAMETER_STARTS)
 
 
 def test_numbers_are_written_and_read_as_python_does(probe):

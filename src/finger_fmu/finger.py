@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .core import DOUBLES, LIB, FP_ERRORS, WORK, FpParams, N_OUT, NQUAD, NU, NX
-from .params import N_PAR, FingerParams
+from .params import FIRST_ELEMENT, N_PAR, FingerParams
 
 
 @dataclass(frozen=True)
@@ -126,42 +126,27 @@ def output_slices() -> dict:
 OUTPUT_SLICES = output_slices()
 
 
+def _parameter_starts() -> ctypes.Array:
+    """fp_params_from's `at`: for each parameter the core reads (fp_at_name), where it starts in
+    FingerParams.vector(); ImportError if the core reads one the table does not have."""
+    names = []
+    while (name := LIB.fp_at_name(len(names))) is not None:
+        names.append(name.decode())
+    unknown = [n for n in names if n not in FIRST_ELEMENT]
+    if unknown:
+        raise ImportError(f"the compiled core reads parameters params.PARAMETERS does not have: {unknown}; "
+                          "reinstall finger-fmu")
+    return (ctypes.c_int * len(names))(*(FIRST_ELEMENT[n] for n in names))
+
+
+PARAMETER_STARTS = _parameter_starts()
+
+
 def to_struct(p: FingerParams) -> FpParams:
-    """Fill the C parameter struct; inertias from Table 1, links ordered 1A 2A 3A 1P 2P 3P."""
+    """The C parameter struct of p, made by the core (fp_params_from) as the native FMU makes it: links
+    1A 2A 3A 1P 2P 3P, inertias of Table 1's cuboids."""
     s = FpParams()
-    both = lambda name: np.concatenate([p[f"{name}_A"], p[f"{name}_P"]])  # noqa: E731
-    s.mass[:] = both("M")
-    s.length[:] = both("l_x")
-    s.K_t[:] = both("K_t")
-    s.R_t[:] = both("R_t")
-    for b, row in enumerate(np.concatenate([p.inertia("A"), p.inertia("P")])):
-        s.inertia[b][:] = row
-    for j, (k, r) in enumerate(zip(both("k_r"), both("R_r"))):
-        s.k_r[j][:] = k
-        s.R_r[j][:] = r
-    for i in range(3):
-        s.K_S[i][:] = p["K_S"][i]
-        s.R_S[i][:] = p["R_S"][i]
-        s.r_A[i][:] = p["r_pulley_A"][i]
-        s.r_P[i][:] = p["r_pulley_P"][i]
-        s.c[i] = 1.0 if p["like"][i] else -1.0
-        for name in ("T0_S", "one_way", "mu_S", "wrap_S", "dwrap_S"):
-            getattr(s, name)[i][:] = p[name][i]
-    s.eps_F, s.v_eps = float(p["eps_F_S"]), float(p["v_eps_S"])
-    s.stop[:] = both("stop") | bool(p["anatomical_limits"])
-    s.object = int(p["object"]) if float(p["object"]) in (0.0, 1.0, 2.0, 3.0) else 0  # refused by problems()
-    s.R_O, s.phi_O = float(p["R_O"]), float(p["phi_O"])
-    s.k_c, s.R_c, s.mu_c, s.v_eps_c = (float(p[n]) for n in ("k_c", "R_c", "mu_c", "v_eps_c"))
-    s.rho[:] = 0.5 * np.minimum(both("t_y"), both("t_z"))
-    s.theta_min[:] = both("theta_min")
-    s.theta_max[:] = both("theta_max")
-    s.k_stop[:] = both("k_stop")
-    s.R_stop[:] = both("R_stop")
-    s.theta0[:] = both("theta0")
-    s.base[0][:] = p["r_base_A"]
-    s.base[1][:] = p["r_base_P"]
-    s.gravity[:] = p["g"]
-    s.rtol, s.atol, s.h_max = float(p["rtol"]), float(p["atol"]), float(p["h_max"])
+    LIB.fp_params_from(np.ascontiguousarray(p.vector()).ctypes.data_as(DOUBLES), PARAMETER_STARTS, ctypes.byref(s))
     return s
 
 

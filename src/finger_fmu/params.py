@@ -159,6 +159,9 @@ def element_names(spec: ParamSpec) -> list:
 
 
 N_PAR = sum(int(np.prod(s.shape)) for s in PARAMETERS)  # scalar parameters (value references 0..N_PAR-1)
+# where each parameter's first element is in FingerParams.vector(), its value reference
+FIRST_ELEMENT = dict(zip((s.name for s in PARAMETERS), np.cumsum([0] + [int(np.prod(s.shape)) for s in PARAMETERS])
+                         .tolist()))
 
 
 def cuboid_inertia(m, l_x, t_y, t_z) -> np.ndarray:

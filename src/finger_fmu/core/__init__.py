@@ -91,6 +91,8 @@ SIGNATURES = {  # the C prototypes (finger_core.c, sdirk4.h, fp_state.h)
     "fp_sizes": (_I, [ctypes.POINTER(_I)]),
     "fp_param_field": (_I, [_I, ctypes.POINTER(_S), ctypes.POINTER(_L), ctypes.POINTER(_L)]),
     "fp_state_block": (_I, [_I, ctypes.POINTER(_S), ctypes.POINTER(_I), ctypes.POINTER(_I), ctypes.POINTER(_I)]),
+    "fp_at_name": (ctypes.c_char_p, [_I]),
+    "fp_params_from": (None, [DOUBLES, ctypes.POINTER(_I), PARAMS]),
     "fp_initial_state": (None, [PARAMS, DOUBLES]),
     "fp_rhs": (None, [PARAMS, DOUBLES, DOUBLES, DOUBLES, DOUBLES]),
     "fp_jacobian": (None, [PARAMS, DOUBLES, DOUBLES, DOUBLES]),

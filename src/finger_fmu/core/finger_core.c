@@ -105,6 +105,93 @@ EXPORT int fp_param_field(int k, const char **name, long *offset, long *size)
     return 1;
 }
 
+/* The parameters fp_params_from reads, by their names in params.PARAMETERS.  A binding passes at[FP_AT_name]:
+ * the index, in its vector of parameter values (value reference order), of the parameter's first element
+ * (arrays row-major); both bindings make at from their one table of variables. */
+#define FP_PAR_NAMES(X)                                                                                             \
+    X(M_A) X(M_P) X(l_x_A) X(l_x_P) X(t_y_A) X(t_y_P) X(t_z_A) X(t_z_P) X(K_t_A) X(K_t_P) X(R_t_A) X(R_t_P)        \
+    X(k_r_A) X(k_r_P) X(R_r_A) X(R_r_P) X(theta0_A) X(theta0_P) X(stop_A) X(stop_P) X(anatomical_limits)           \
+    X(theta_min_A) X(theta_min_P) X(theta_max_A) X(theta_max_P) X(k_stop_A) X(k_stop_P) X(R_stop_A) X(R_stop_P)    \
+    X(r_base_A) X(r_base_P) X(K_S) X(R_S) X(r_pulley_A) X(r_pulley_P) X(T0_S) X(one_way) X(mu_S) X(wrap_S)          \
+    X(dwrap_S) X(like) X(eps_F_S) X(v_eps_S) X(object) X(R_O) X(phi_O) X(k_c) X(R_c) X(mu_c) X(v_eps_c) X(g)       \
+    X(rtol) X(atol) X(h_max)
+#define FP_AT_ENUM(name) FP_AT_##name,
+enum { FP_PAR_NAMES(FP_AT_ENUM) FP_N_AT };
+#undef FP_AT_ENUM
+
+/* The name of entry k of at (FP_AT_*), NULL past the last. */
+EXPORT const char *fp_at_name(int k)
+{
+#define FP_AT_NAME(name) #name,
+    static const char *const names[FP_N_AT] = {FP_PAR_NAMES(FP_AT_NAME)};
+#undef FP_AT_NAME
+    return k >= 0 && k < FP_N_AT ? names[k] : NULL;
+}
+
+/* Principal moments of inertia (kg m^2, body axes) of Table 1's cuboid: mass m, size lx x ty x tz (m). */
+EXPORT void fp_cuboid_inertia(double m, double lx, double ty, double tz, double I3[3])
+{
+    I3[0] = m * (ty * ty + tz * tz) / 12.0;
+    I3[1] = m * (lx * lx + tz * tz) / 12.0;
+    I3[2] = m * (lx * lx + ty * ty) / 12.0;
+}
+
+/* The model's parameters from a binding's vector of parameter values (at: where each one starts): links
+ * 1A 2A 3A 1P 2P 3P, like -> c = +1, unlike -> -1, Booleans nonzero = true; an object code other than 0..3
+ * (refused by the parameter checks) is 0. */
+EXPORT void fp_params_from(const double *par, const int *at, fp_params *p)
+{
+    memset(p, 0, sizeof *p);
+    for (int side = 0; side < 2; side++) {
+        const int A = side == 0;
+#define AT(name) at[A ? FP_AT_##name##_A : FP_AT_##name##_P]
+        for (int i = 0; i < 3; i++) {
+            const int b = 3 * side + i;
+            p->mass[b] = par[AT(M) + i];
+            p->length[b] = par[AT(l_x) + i];
+            p->K_t[b] = par[AT(K_t) + i];
+            p->R_t[b] = par[AT(R_t) + i];
+            fp_cuboid_inertia(p->mass[b], p->length[b], par[AT(t_y) + i], par[AT(t_z) + i], p->inertia[b]);
+            p->rho[b] = 0.5 * fmin(par[AT(t_y) + i], par[AT(t_z) + i]);
+            for (int k = 0; k < 2; k++) {
+                p->k_r[b][k] = par[AT(k_r) + 2 * i + k];
+                p->R_r[b][k] = par[AT(R_r) + 2 * i + k];
+            }
+            p->theta0[b] = par[AT(theta0) + i];
+            p->stop[b] = par[AT(stop) + i] != 0.0 || par[at[FP_AT_anatomical_limits]] != 0.0;
+            p->theta_min[b] = par[AT(theta_min) + i];
+            p->theta_max[b] = par[AT(theta_max) + i];
+            p->k_stop[b] = par[AT(k_stop) + i];
+            p->R_stop[b] = par[AT(R_stop) + i];
+            p->base[side][i] = par[AT(r_base) + i];
+        }
+#undef AT
+    }
+    for (int i = 0; i < NPAIR; i++) {
+        for (int s = 0; s < 2; s++) {
+            const int e = 2 * i + s; /* element [i+1, s+1] */
+            p->K_S[i][s] = par[at[FP_AT_K_S] + e];
+            p->R_S[i][s] = par[at[FP_AT_R_S] + e];
+            p->r_A[i][s] = par[at[FP_AT_r_pulley_A] + e];
+            p->r_P[i][s] = par[at[FP_AT_r_pulley_P] + e];
+            p->T0_S[i][s] = par[at[FP_AT_T0_S] + e];
+            p->one_way[i][s] = par[at[FP_AT_one_way] + e] != 0.0;
+            p->mu_S[i][s] = par[at[FP_AT_mu_S] + e];
+            p->wrap_S[i][s] = par[at[FP_AT_wrap_S] + e];
+            p->dwrap_S[i][s] = par[at[FP_AT_dwrap_S] + e];
+        }
+        p->c[i] = par[at[FP_AT_like] + i] != 0.0 ? 1.0 : -1.0;
+    }
+    p->eps_F = par[at[FP_AT_eps_F_S]], p->v_eps = par[at[FP_AT_v_eps_S]];
+    const double object = par[at[FP_AT_object]];
+    p->object = object == 1.0 ? FP_CYLINDER : object == 2.0 ? FP_SPHERE : object == 3.0 ? FP_PLATE : FP_NO_OBJECT;
+    p->R_O = par[at[FP_AT_R_O]], p->phi_O = par[at[FP_AT_phi_O]];
+    p->k_c = par[at[FP_AT_k_c]], p->R_c = par[at[FP_AT_R_c]], p->mu_c = par[at[FP_AT_mu_c]];
+    p->v_eps_c = par[at[FP_AT_v_eps_c]];
+    for (int k = 0; k < 3; k++) p->gravity[k] = par[at[FP_AT_g] + k];
+    p->rtol = par[at[FP_AT_rtol]], p->atol = par[at[FP_AT_atol]], p->h_max = par[at[FP_AT_h_max]];
+}
+
 /* The layout of the state vector (finger_types.h) for a binding's index tables: block k's name (the
  * macro's), the index of its first element, the stride from one link or joint to the next, and the count
  * of links or joints; 0 for k past the last block. */

@@ -122,6 +122,12 @@ def finger_header(model_description: bytes, guid: str) -> str:
              f"#define FV_N_OUTPUT {len(outputs)}", "",
              "/* value reference of the first element of each parameter (row-major, 1-based names) */"]
     lines += [f"#define FV_{name} {first}" for name, first in par_first.items()]
+    lines += ["", "/* fp_params_from's at (finger_core.c): every parameter by the core's name for it; the count makes sure",
+              " * the core reads no parameter the table lacks */",
+              f"#define FV_N_AT {len(par_first)}",
+              "static const int FV_AT[FV_N_AT] = {"]
+    lines += [f"    [FP_AT_{name}] = FV_{name}," for name in par_first]
+    lines += ["};"]
     lines += ["", "enum { FV_POSITIVE, FV_NONNEGATIVE, FV_FINITE, FV_INTEGER, FV_BOOLEAN };", "",
               "typedef struct {",
               "    const char *unit, *description;",

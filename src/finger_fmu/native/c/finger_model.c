@@ -42,65 +42,8 @@ typedef struct {
     fp_work w;
 } fn_model;
 
-/* Principal moments of inertia (kg m^2) of link i (0..2) of side (0 active, 1 passive), Table 1's
- * cuboid, in the operations of params.cuboid_inertia. */
-static void fn_inertia(const double *par, int side, int i, double I3[3])
-{
-    const double m = par[(side ? FV_M_P : FV_M_A) + i], lx = par[(side ? FV_l_x_P : FV_l_x_A) + i];
-    const double ty = par[(side ? FV_t_y_P : FV_t_y_A) + i], tz = par[(side ? FV_t_z_P : FV_t_z_A) + i];
-    I3[0] = m * (ty * ty + tz * tz) / 12.0;
-    I3[1] = m * (lx * lx + tz * tz) / 12.0;
-    I3[2] = m * (lx * lx + ty * ty) / 12.0;
-}
-
-/* par -> fp_params, as finger.to_struct: links 1A 2A 3A 1P 2P 3P, like -> c = +1, unlike -> -1. */
-static void fn_make_params(const double *par, fp_params *p)
-{
-    memset(p, 0, sizeof *p);
-    for (int side = 0; side < 2; side++) {
-        const int A = side == 0;
-        for (int i = 0; i < 3; i++) {
-            const int b = 3 * side + i;
-            p->mass[b] = par[(A ? FV_M_A : FV_M_P) + i];
-            p->length[b] = par[(A ? FV_l_x_A : FV_l_x_P) + i];
-            p->K_t[b] = par[(A ? FV_K_t_A : FV_K_t_P) + i];
-            p->R_t[b] = par[(A ? FV_R_t_A : FV_R_t_P) + i];
-            fn_inertia(par, side, i, p->inertia[b]);
-            p->rho[b] = 0.5 * fmin(par[(A ? FV_t_y_A : FV_t_y_P) + i], par[(A ? FV_t_z_A : FV_t_z_P) + i]);
-            for (int k = 0; k < 2; k++) {
-                p->k_r[b][k] = par[(A ? FV_k_r_A : FV_k_r_P) + 2 * i + k];
-                p->R_r[b][k] = par[(A ? FV_R_r_A : FV_R_r_P) + 2 * i + k];
-            }
-            p->theta0[b] = par[(A ? FV_theta0_A : FV_theta0_P) + i];
-            p->stop[b] = par[(A ? FV_stop_A : FV_stop_P) + i] != 0.0 || par[FV_anatomical_limits] != 0.0;
-            p->theta_min[b] = par[(A ? FV_theta_min_A : FV_theta_min_P) + i];
-            p->theta_max[b] = par[(A ? FV_theta_max_A : FV_theta_max_P) + i];
-            p->k_stop[b] = par[(A ? FV_k_stop_A : FV_k_stop_P) + i];
-            p->R_stop[b] = par[(A ? FV_R_stop_A : FV_R_stop_P) + i];
-            p->base[side][i] = par[(A ? FV_r_base_A : FV_r_base_P) + i];
-        }
-    }
-    for (int i = 0; i < NPAIR; i++) {
-        for (int s = 0; s < 2; s++) {
-            p->K_S[i][s] = par[FV_K_S + 2 * i + s];
-            p->R_S[i][s] = par[FV_R_S + 2 * i + s];
-            p->r_A[i][s] = par[FV_r_pulley_A + 2 * i + s];
-            p->r_P[i][s] = par[FV_r_pulley_P + 2 * i + s];
-            p->T0_S[i][s] = par[FV_T0_S + 2 * i + s];
-            p->one_way[i][s] = par[FV_one_way + 2 * i + s] != 0.0;
-            p->mu_S[i][s] = par[FV_mu_S + 2 * i + s];
-            p->wrap_S[i][s] = par[FV_wrap_S + 2 * i + s];
-            p->dwrap_S[i][s] = par[FV_dwrap_S + 2 * i + s];
-        }
-        p->c[i] = par[FV_like + i] != 0.0 ? 1.0 : -1.0;
-    }
-    p->eps_F = par[FV_eps_F_S], p->v_eps = par[FV_v_eps_S];
-    p->object = (int)par[FV_object];
-    p->R_O = par[FV_R_O], p->phi_O = par[FV_phi_O];
-    p->k_c = par[FV_k_c], p->R_c = par[FV_R_c], p->mu_c = par[FV_mu_c], p->v_eps_c = par[FV_v_eps_c];
-    for (int k = 0; k < 3; k++) p->gravity[k] = par[FV_g + k];
-    p->rtol = par[FV_rtol], p->atol = par[FV_atol], p->h_max = par[FV_h_max];
-}
+/* the generated at names every parameter the core reads (a name it lacks does not compile) */
+typedef char fn_at_complete[FV_N_AT == FP_N_AT ? 1 : -1];
 
 /* the generated checks are fl_text's (fl_problem), in the same order */
 typedef char fn_checks_agree[(int)FV_POSITIVE == (int)FL_CHECK_POSITIVE && (int)FV_NONNEGATIVE ==
@@ -145,7 +88,7 @@ static int fn_warnings(const fl_instance *fi, const double *par)
 /* The model at the start time in the initial configuration of (valid) par, at rest; inputs kept. */
 static void fn_restart(fn_model *m)
 {
-    fn_make_params(m->par, &m->p);
+    fp_params_from(m->par, FV_AT, &m->p);
     fp_initial_state(&m->p, m->x);
     memset(m->quad, 0, sizeof m->quad);
     fp_reset_work(&m->w);
@@ -283,11 +226,11 @@ static double fn_get_real(const void *model, unsigned vr)
 {
     const fn_model *m = model;
     if (vr < FV_N_PAR) return m->par[vr];
-    if (vr < FV_VR_INPUT) {
-        const unsigned k = vr - FV_VR_CALCULATED; /* I_A[i,k] then I_P[i,k] */
-        double I3[3];
-        fn_inertia(m->par, (int)(k / 9), (int)(k % 9 / 3), I3);
-        return I3[k % 3];
+    if (vr < FV_VR_INPUT) { /* I_A[i,k] then I_P[i,k]: Table 1's cuboids of the current parameters */
+        const unsigned k = vr - FV_VR_CALCULATED;
+        fp_params p;
+        fp_params_from(m->par, FV_AT, &p);
+        return p.inertia[k / 3][k % 3];
     }
     if (vr < FV_VR_OUTPUT) return m->u[vr - FV_VR_INPUT];
     return m->out[vr - FV_VR_OUTPUT];
@@ -381,7 +324,7 @@ static int fn_state_read(fl_instance *fi, void *model, const unsigned char *buf,
                "refused) contradict its flags (%d); the instance keeps its state", problems, flags);
         flags = -1;
     } else if (flags == FL_FLAG_INITIALIZED) {
-        fn_make_params(t->par, &t->p);
+        fp_params_from(t->par, FV_AT, &t->p);
         if (fp_work_rebuild(&t->p, &t->w, why, (int)sizeof why) != 0) {
             fl_log(fi, fmi2Error, "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: %s; the instance keeps its state",
                    why);
