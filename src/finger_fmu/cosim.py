@@ -338,7 +338,9 @@ def run(fmus: dict, connections=PAPER.connections, stop_time=5.0, step_size=1e-3
 def write_csv(result: np.ndarray, path: Path) -> None:
     """The result as CSV with a header of the quoted variable names, as fmpy writes it: every number in its
     shortest form that reads back as the same double (csv_text: Ryu's digits, the same bytes as pyarrow's CSV
-    writer makes of the table; 0.02 s for the paper scenario, benchmarks/bench_results.py)."""
+    writer makes of the table; 0.03 s for the paper scenario, benchmarks/bench_results.py)."""
+    from numpy.lib.recfunctions import structured_to_unstructured
+
     from .csv_text import write_rows
 
     names = result.dtype.names
@@ -346,16 +348,7 @@ def write_csv(result: np.ndarray, path: Path) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     with open(path, "wb") as f:
         f.write(header.encode())
-        write_rows(_matrix(result), f)
-
-
-def _matrix(result: np.ndarray) -> np.ndarray:
-    """A structured array of numbers as a 2-D array of doubles, a column per field: a view where the fields are
-    packed native doubles (every result of this package), else a copy."""
-    names = result.dtype.names
-    if result.dtype == np.dtype([(n, np.float64) for n in names]) and result.flags.c_contiguous:
-        return result.view(np.float64).reshape(len(result), len(names))
-    return np.array([result[n] for n in names], dtype=np.float64).reshape(len(names), len(result)).T
+        write_rows(structured_to_unstructured(result, dtype=np.float64), f)  # a view where it can
 
 
 def read_csv(path: Path) -> np.ndarray:

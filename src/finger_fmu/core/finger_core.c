@@ -129,7 +129,7 @@ EXPORT const char *fp_at_name(int k)
 }
 
 /* Principal moments of inertia (kg m^2, body axes) of Table 1's cuboid: mass m, size lx x ty x tz (m). */
-EXPORT void fp_cuboid_inertia(double m, double lx, double ty, double tz, double I3[3])
+static void fp_cuboid_inertia(double m, double lx, double ty, double tz, double I3[3])
 {
     I3[0] = m * (ty * ty + tz * tz) / 12.0;
     I3[1] = m * (lx * lx + tz * tz) / 12.0;
