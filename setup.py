@@ -1,57 +1,31 @@
-"""Builds the compiled libraries (the finger core, the TorqueProfile and Object models, the result CSV writer, the
-pythonfmu exit guard), each an extension module loaded with ctypes; all metadata is in pyproject.toml."""
+"""Compiles the package's C libraries (clib/libraries.py: each model's, the CSV writer, the pythonfmu exit guard).
+They are plain shared libraries loaded with ctypes, not extension modules: no Python API, no PyInit_ symbol
+(get_export_symbols).  All metadata is in pyproject.toml."""
+import importlib.util
+import sys
 from pathlib import Path
 
 from setuptools import Extension, setup
+from setuptools.command.build_ext import build_ext
 
-CORE = Path("src/finger_fmu/core")
-PROFILE = Path("src/finger_fmu/profile")
-OBJECT = Path("src/finger_fmu/object")
-CSV_TEXT = Path("src/finger_fmu/csv_text")
+PACKAGE = Path("src/finger_fmu")
+_spec = importlib.util.spec_from_file_location("_finger_fmu_libraries", PACKAGE / "clib" / "libraries.py")
+libraries = sys.modules[_spec.name] = importlib.util.module_from_spec(_spec)  # for its dataclasses
+_spec.loader.exec_module(libraries)
 
-setup(
-    ext_modules=[
-        Extension(
-            "finger_fmu.core._core",
-            sources=["src/finger_fmu/core/finger_core.c"],
-            depends=sorted(str(h) for h in CORE.rglob("*.h")),  # every header: an edited module recompiles
-            define_macros=[("FINGER_CORE_PYINIT", "1")],
-            # -O3: vectorised solves; no fast-math, results stay IEEE.  -Werror=conversion: the complex-step
-            # instantiation of the bond graph (finger_core.c) must never drop an imaginary part silently
-            extra_compile_args=["-O3", "-std=c99", "-Werror=conversion"],
-            libraries=["m"],
-        ),
-        Extension(  # the TorqueProfile model, the same files and FP flags as the native TorqueProfile.fmu
-            "finger_fmu.profile._profile",
-            sources=[str(PROFILE / n) for n in ("fl_text.c", "torque_profile.c", "tq_model.c", "tq_library.c")],
-            depends=sorted(str(h) for h in PROFILE.glob("*.h")) + [str(CORE / "state_codec.h")],
-            include_dirs=[str(CORE)],  # state_codec.h, the byte codec of every model's state
-            define_macros=[("TQ_LIBRARY", "1")],
-            extra_compile_args=["-O2", "-std=c99", "-ffp-contract=off"],
-            libraries=["m"],
-        ),
-        Extension(  # the Object model, the same files and FP flags as the native Object.fmu
-            "finger_fmu.object._object",
-            sources=[str(PROFILE / "fl_text.c")] + [str(OBJECT / n) for n in ("ob_model.c", "ob_library.c")],
-            depends=sorted(str(h) for h in OBJECT.glob("*.h")) + [str(PROFILE / "fl_text.h"), str(CORE / "state_codec.h")],
-            include_dirs=[str(PROFILE), str(CORE)],  # fl_text.h, state_codec.h
-            define_macros=[("OB_LIBRARY", "1")],
-            extra_compile_args=["-O2", "-std=c99", "-ffp-contract=off"],
-            libraries=["m"],
-        ),
-        Extension(  # the result CSV writer over the vendored Ryu (csv_text/ryu, not -Wconversion clean)
-            "finger_fmu.csv_text._csv_text",
-            sources=[str(CSV_TEXT / "csv_text.c")],
-            depends=sorted(str(h) for h in CSV_TEXT.glob("ryu/*")),
-            include_dirs=[str(CSV_TEXT)],  # "ryu/…" as Ryu includes its own files
-            define_macros=[("CSV_TEXT_PYINIT", "1")],
-            extra_compile_args=["-O3", "-std=c99"],
-        ),
-        Extension(  # what both pythonfmu FMUs carry against pythonfmu 0.7.0's exit crash (exit_guard.py)
-            "finger_fmu._exit_guard",
-            sources=["src/finger_fmu/exit_guard.c"],
-            define_macros=[("FP_GUARD_PYINIT", "1")],
-            extra_compile_args=["-O2", "-std=c99"],
-        ),
-    ]
-)
+
+class build_plain_libraries(build_ext):
+    """build_ext for ctypes libraries: nothing to export but what the C marks FF_API."""
+
+    def get_export_symbols(self, ext):
+        return []
+
+
+def _extension(lib) -> Extension:
+    headers = sorted(str(h) for d in lib.include_dirs for h in (PACKAGE / d).rglob("*.h"))
+    return Extension(lib.module, sources=[str(PACKAGE / s) for s in lib.sources], depends=headers,
+                     include_dirs=[str(PACKAGE / d) for d in lib.include_dirs], define_macros=[("FF_LIBRARY", "1")],
+                     extra_compile_args=list(lib.cflags), libraries=["m"])
+
+
+setup(ext_modules=[_extension(lib) for lib in libraries.libraries()], cmdclass={"build_ext": build_plain_libraries})

@@ -68,7 +68,7 @@ import shutil; shutil.rmtree(d, ignore_errors=True)
 
 MODEL_LOOP = r"""
 import sys, time, json, math
-from finger_fmu.finger import FingerPair
+from finger_fmu.models.finger.pair import FingerPair
 n, h = int(sys.argv[1]), float(sys.argv[2])
 f = FingerPair()
 amp = (0.001, 0.00025, 0.00005)
@@ -83,8 +83,8 @@ print(json.dumps({"wall_s": time.perf_counter() - t0, "stats": f.stats()}))
 # The floor: pythonfmu with the same variables, nothing computed.
 TRIVIAL_SLAVE = '''
 from pythonfmu import Fmi2Causality, Fmi2Slave, Fmi2Variability, Real
-from finger_fmu.finger import OUTPUTS
-from finger_fmu.params import element_names
+from finger_fmu.models.finger.pair import OUTPUTS
+from finger_fmu.models.finger.tables import element_names
 
 
 class Trivial(Fmi2Slave):

@@ -7,7 +7,7 @@ eqs 7-9 torques held over each 1 ms communication step) stepped communication st
 as a co-simulation master does.  Its error is the largest joint-angle difference from a reference, the
 project's integrator at atol 1e-11 (rtol 1e-9); its cost is the CPU time of the stepping loop alone.
 
-Part 1, 0-5 s, the whole envelope: the project's integrator (core/sdirk4.h) at atol 1e-6 .. 1e-10 (rtol
+Part 1, 0-5 s, the whole envelope: the project's integrator (models/finger/c/sdirk4.h) at atol 1e-6 .. 1e-10 (rtol
 100 atol, the defaults' ratio) over every non-chaotic case; per case the default's error and energy-balance
 residual, the reference's own convergence (atol 1e-10 against 1e-11) and how much the case's physics
 amplifies a 1e-9 rad change of theta0_P[3] within 5 s (what makes a case chaotic).
@@ -44,8 +44,8 @@ DEFAULT_ATOL = 1e-8
 
 
 def _setup(name, atol=None, perturb=0.0):
-    from finger_fmu.finger import FingerPair
-    from finger_fmu.params import FingerParams
+    from finger_fmu.models.finger.pair import FingerPair
+    from finger_fmu.models.finger.tables import FingerParams
 
     over, scale, tip, _ = CASES[name]
     tol = {} if atol is None else {"atol": atol, "rtol": 100 * atol}
@@ -60,7 +60,7 @@ def _setup(name, atol=None, perturb=0.0):
 def project(name, atol, T, perturb=0.0):
     """The project's integrator: (theta (n+1, 6), CPU s, energy residual / E_diss, steps)."""
     from conftest import paper_torques
-    from finger_fmu.core import X_THETA
+    from finger_fmu.models.finger.binding import X_THETA
 
     f, scale = _setup(name, atol, perturb)
     n = int(round(T / H))
@@ -82,8 +82,8 @@ def project(name, atol, T, perturb=0.0):
 
 
 def kind_atol(a):
-    """The project's absolute tolerance of every state at atol a (core/sdirk4.h, sd_weights)."""
-    from finger_fmu.core import NQ, NX, X_R, X_ROT, X_THETA, X_V, X_W
+    """The project's absolute tolerance of every state at atol a (models/finger/c/sdirk4.h, sd_weights)."""
+    from finger_fmu.models.finger.binding import NQ, NX, X_R, X_ROT, X_THETA, X_V, X_W
 
     w = np.empty(NX)
     for b in range(6):
@@ -101,7 +101,7 @@ def scipy_run(name, method, atol, T):
     from scipy.integrate import solve_ivp
 
     from conftest import paper_torques
-    from finger_fmu.core import X_THETA
+    from finger_fmu.models.finger.binding import X_THETA
 
     f, scale = _setup(name)
     n = int(round(T / H))

@@ -7,7 +7,8 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).parent))
 
-from finger_fmu.finger import OUTPUTS, FingerPair  # noqa: E402
+from finger_fmu.models.finger.pair import OUTPUTS, FingerPair  # noqa: E402
+from finger_fmu.models.registry import MODELS  # noqa: E402
 
 AMPLITUDES = np.array([0.001, 0.00025, 0.00005])  # N m, eqs 7-9
 
@@ -85,3 +86,6 @@ def pythonfmu_fmus(builds):
 def native_fmus(builds):
     """The native build only."""
     return builds["native"]
+
+
+MODEL_NAMES = tuple(m.name for m in MODELS)  # every registered model, for the tests that go over all of them

@@ -24,7 +24,7 @@ import pytest
 
 import joint_space
 from conftest import paper_torques, run
-from finger_fmu.params import DEG, FingerParams
+from finger_fmu.models.finger.tables import DEG, FingerParams
 
 T = 5.0
 DEFAULT = {}  # the parameters' own defaults: rtol 1e-6, atol 1e-8

@@ -5,9 +5,9 @@ import ctypes
 import numpy as np
 import pytest
 
-from finger_fmu import core
-from finger_fmu.core import LIB, FpParams, contract_problems
-from finger_fmu.finger import FingerPair
+from finger_fmu.models.finger import binding as core
+from finger_fmu.models.finger.binding import LIB, FpParams, contract_problems
+from finger_fmu.models.finger.pair import FingerPair
 
 
 def mirror(fields):
@@ -121,8 +121,8 @@ def test_the_core_makes_its_parameters_from_the_table_as_the_model_means_them():
     """fp_params_from (both bindings' one conversion) over the paper's values and 60 random sets, each value
     within its range, Booleans both ways, the object codes 0..3 and a refused one: bit for bit the struct
     written out from the table."""
-    from finger_fmu.finger import to_struct
-    from finger_fmu.params import PARAMETERS, FingerParams
+    from finger_fmu.models.finger.pair import to_struct
+    from finger_fmu.models.finger.tables import PARAMETERS, FingerParams
 
     rng = np.random.default_rng(1)
     for case in range(61):

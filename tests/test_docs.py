@@ -6,7 +6,7 @@ import re
 from pathlib import Path
 
 from finger_fmu import doc_tables
-from finger_fmu.params import PARAMETERS
+from finger_fmu.models.finger.tables import PARAMETERS
 
 ROOT = Path(__file__).resolve().parents[1]
 DOCS = ROOT / "docs"

@@ -7,13 +7,16 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import MODEL_NAMES
+
+from finger_fmu.models.registry import BY_NAME
 from fmpy import simulate_fmu
 from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
 
 from conftest import paper_torques, run
 from fmu_host import Host
-from finger_fmu.params import FingerParams
+from finger_fmu.models.finger.tables import FingerParams
 
 
 def test_fmpy_validate_finds_no_problems(fmus):
@@ -166,7 +169,7 @@ def test_inconsistent_string_ratios_are_warned_about_and_run(fmus):
     host.close()
 
 
-@pytest.mark.parametrize("name", ["Finger", "TorqueProfile"])
+@pytest.mark.parametrize("name", MODEL_NAMES)
 def test_the_fmu_offers_only_the_platforms_it_runs_on(fmus, name):
     import shutil
     import zipfile
@@ -179,15 +182,16 @@ def test_the_fmu_offers_only_the_platforms_it_runs_on(fmus, name):
     if fmus["build"] == "pythonfmu":
         assert platforms == {get_platform()}  # pythonfmu ships a win64 binary too, but the vendored core is this one's
         # each FMU carries its own compiled model only, and the exit guard of pythonfmu's binary
-        model = {"Finger": "/core/_core", "TorqueProfile": "/profile/_profile"}[name]
-        assert sorted(n.split("/", 2)[2].split(".")[0] for n in libraries) == sorted([model[1:], "_exit_guard"])
+        model = BY_NAME[name]
+        assert sorted(n.split("/", 2)[2].split(".")[0] for n in libraries) == sorted(
+            [f"{model.folder}/_{model.room}", "pythonfmu/_exit_guard"])
         assert all(n.endswith(".so") for n in libraries)
     else:  # C: this platform's, and Windows' where the cross compiler was there at build time
         assert platforms == {"linux64"} | ({"win64"} if shutil.which("x86_64-w64-mingw32-gcc") else set())
         assert not libraries
 
 
-@pytest.mark.parametrize("name", ["Finger", "TorqueProfile"])
+@pytest.mark.parametrize("name", MODEL_NAMES)
 def test_every_python_file_of_the_fmu_comes_with_its_checked_bytecode(pythonfmu_fmus, name, tmp_path):
     """A fresh extraction imports the FMU's Python without compiling or writing anything: every .py of the
     resources has a hash-checked .pyc of this interpreter (PEP 552: flags 3) of exactly its source."""
@@ -197,7 +201,7 @@ def test_every_python_file_of_the_fmu_comes_with_its_checked_bytecode(pythonfmu_
     with zipfile.ZipFile(pythonfmu_fmus[name]) as z:
         names = set(z.namelist())
         sources = sorted(n for n in names if n.startswith("resources/") and n.endswith(".py"))
-        assert any(n.endswith("/slave.py" if name == "Finger" else "/torque_profile.py") for n in sources)
+        assert any(n.endswith("/" + BY_NAME[name].slave.replace(".", "/") + ".py") for n in sources)
         for source in sources:
             folder, module = source.rsplit("/", 1)
             pyc = z.read(f"{folder}/__pycache__/{module[:-3]}.{sys.implementation.cache_tag}.pyc")

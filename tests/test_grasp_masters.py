@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from finger_fmu import cosim
-from finger_fmu.params import FingerParams
+from finger_fmu.models.finger.tables import FingerParams
 from finger_fmu.sweep.metrics import GRASP_METRICS, METRICS, grasp_metrics, metrics
 
 ROOT = Path(__file__).resolve().parents[1]

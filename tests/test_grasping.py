@@ -3,8 +3,8 @@ import numpy as np
 import pytest
 
 from conftest import paper_torques, run
-from finger_fmu.finger import OUTPUT_SLICES, U_START, FingerPair
-from finger_fmu.params import FingerParams
+from finger_fmu.models.finger.pair import OUTPUT_SLICES, U_START, FingerPair
+from finger_fmu.models.finger.tables import FingerParams
 
 CLOSE = np.array([0.01, 0.004, 0.001])  # N m on the active joints: closes the passive finger (unlike pairs)
 

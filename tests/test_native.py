@@ -16,11 +16,11 @@ from fmpy.validation import validate_fmu
 
 from conftest import paper_torques, run
 from fmu_host import Host, outputs, step_paper
-from finger_fmu.core import NU
-from finger_fmu import finger
-from finger_fmu.finger import OUTPUTS, FingerPair
+from finger_fmu.models.finger.binding import NU
+from finger_fmu.models.finger import pair as finger
+from finger_fmu.models.finger.pair import OUTPUTS, FingerPair
 from finger_fmu.native.build import CFLAGS, MODELS
-from finger_fmu.params import PARAMETERS, FingerParams, element_names
+from finger_fmu.models.finger.tables import PARAMETERS, FingerParams, element_names
 
 ROOT = Path(__file__).resolve().parents[1]
 OK, WARNING, DISCARD, ERROR = 0, 1, 2, 3
@@ -370,7 +370,7 @@ def probe(native, tmp_path_factory):
         z.extractall(d)
     src = d / "sources"
     (src / "probe.c").write_text(
-        '#include "finger_model.c"\n'
+        '#include "finger_fmi2.c"\n'
         '#define PROBE __attribute__((visibility("default")))\n'
         "PROBE int probe_problem(unsigned vr, double v, char *msg, int n) { return fn_problem(vr, v, msg, (size_t)n); }\n"
         "PROBE const int *probe_at(void) { return FV_AT; }\n"
@@ -673,7 +673,7 @@ def test_the_complex_step_instantiation_cannot_drop_an_imaginary_part(tmp_path):
     """The core is compiled (here and by setup.py) with -Werror=conversion: a bond graph module that assigned a
     SCALAR to a double, harmless for the model, would silently zero its part of the complex-step Jacobian;
     the build refuses it."""
-    core = Path(__file__).resolve().parents[1] / "src" / "finger_fmu" / "core"
+    core = Path(__file__).resolve().parents[1] / "src" / "finger_fmu" / "models" / "finger" / "c"
     module = tmp_path / "bondgraph" / "dropping.h"
     module.parent.mkdir()
     module.write_text("static double FN(dropping)(SCALAR e) { double kept = e; return kept; }\n")
@@ -686,6 +686,7 @@ def test_the_complex_step_instantiation_cannot_drop_an_imaginary_part(tmp_path):
                            capture_output=True, text=True)
         assert (r.returncode != 0) == fails, r.stderr
         assert ("discards imaginary component" in r.stderr) == fails
-    r = subprocess.run([GCC, *CFLAGS, "-c", str(core / "finger_core.c"), "-o", str(tmp_path / "core.o")],
+    r = subprocess.run([GCC, *CFLAGS, f"-I{core.parents[2] / 'clib'}", "-c", str(core / "finger_core.c"), "-o",
+                        str(tmp_path / "core.o")],
                        capture_output=True, text=True)
     assert r.returncode == 0 and "conversion" not in r.stderr, r.stderr  # the core itself is clean

@@ -5,9 +5,9 @@ from scipy.spatial.transform import Rotation
 
 import joint_space
 from conftest import paper_torques, run
-from finger_fmu.core import NQ, NX, X_ROT
-from finger_fmu.finger import FingerPair
-from finger_fmu.params import FingerParams
+from finger_fmu.models.finger.binding import NQ, NX, X_ROT
+from finger_fmu.models.finger.pair import FingerPair
+from finger_fmu.models.finger.tables import FingerParams
 
 
 def H_about_base(out, side, params, base):

@@ -13,7 +13,7 @@ import test_plots
 from test_string_tubes import held_chain
 
 from finger_fmu import cosim
-from finger_fmu.params import FingerParams
+from finger_fmu.models.finger.tables import FingerParams
 from finger_fmu.sweep.metrics import METRICS, metrics, range_of_motion, slack_fraction, tube_efficiency
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from conftest import paper_torques, run
-from finger_fmu.params import ANATOMICAL, FingerParams
+from finger_fmu.models.finger.tables import ANATOMICAL, FingerParams
 
 REFERENCE = Path(__file__).parent / "data" / "paper_scenario_ideal.npz"
 

@@ -8,7 +8,7 @@ from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
 
 from fmu_host import Host, extract_fmu, set_start_values
-from finger_fmu.torque_profile import Profile, parse_table
+from finger_fmu.models.torque_profile.slave import Profile, parse_table
 
 
 def test_profiles():
@@ -75,7 +75,7 @@ from fmpy.fmi2 import FMU2Slave  # noqa: E402
 
 import tq_state  # noqa: E402
 from finger_fmu import cosim  # noqa: E402
-from finger_fmu.torque_profile import MAX_TABLE_CHARS, STATE_MAGIC  # noqa: E402
+from finger_fmu.models.torque_profile.slave import MAX_TABLE_CHARS, STATE_MAGIC  # noqa: E402
 
 OK, WARNING, DISCARD, ERROR = 0, 1, 2, 3
 TAU = [f"tau[{i}]" for i in (1, 2, 3)]
@@ -213,7 +213,7 @@ def test_non_finite_start_time_is_refused_and_an_over_long_table_when_set(tp):
         assert tp.step(0.0, 1e-3) == DISCARD
 
 
-# -- the serialized state: one format for both builds (profile/tq_model.c; tests/tq_state.py reads it) ---------
+# -- the serialized state: one format for both builds (models/torque_profile/c/tq_model.c; tests/tq_state.py reads it) ---------
 TABLE = {"kind[3]": 4, "table[3]": "0,0; 1,2"}
 
 

@@ -1,4 +1,4 @@
-"""The serialized TorqueProfile state, read and written by the tests on their own (profile/tq_model.c writes
+"""The serialized TorqueProfile state, read and written by the tests on their own (models/torque_profile/c/tq_model.c writes
 it for both builds), so that a test can craft any field with the CRC made right:
 
   "TQPROFST" (8) | u32 version | u32 length of the whole state | u32 flags (1 initialised, 2 refused)

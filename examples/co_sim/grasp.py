@@ -31,7 +31,7 @@ from pathlib import Path
 import numpy as np
 
 from finger_fmu.errors import Parser, RunError, UsageError, built_fmus, one_line, step_size, warn_coarse
-from finger_fmu.params import FingerParams
+from finger_fmu.models.finger.tables import FingerParams
 
 PINCH_FORCES = (10.0, 15.0)  # N, the fingertip forces asked for
 PLATE = (-0.01, -0.1, 0.0)  # m, a point of the pinch plate (normal +x): 10 mm beyond the passive fingertip
@@ -390,7 +390,7 @@ def main(argv=None):
                   plot_work(cylinder, a.out / "grasp_work.png", plt)):
             print(f"figure:  {f}")
         from finger_fmu.animation import export_all
-        from finger_fmu.params import FingerParams
+        from finger_fmu.models.finger.tables import FingerParams
 
         # the cylinder grasp with the cylinder and the contact forces (arrows), keys every 20 ms, played at a quarter of real time
         params = FingerParams(object=1, **({"K_S": a.K_S} if a.K_S is not None else {}))

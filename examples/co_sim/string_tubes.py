@@ -43,7 +43,7 @@ def real_parameters(T0: float, mu: float, wrap: float) -> dict:
 
 def start_values(parameters: dict) -> dict:
     """{FMI variable: value} of parameters given by name, an array name set on all its elements."""
-    from finger_fmu.params import SPECS, FingerParams, element_names
+    from finger_fmu.models.finger.tables import SPECS, FingerParams, element_names
 
     p = FingerParams(**parameters)
     return {element: value.item() for name in parameters
@@ -82,7 +82,7 @@ def angles_figure(real, ideal, label: str):
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
 
-    from finger_fmu.params import FingerParams
+    from finger_fmu.models.finger.tables import FingerParams
     from finger_fmu.plots import pyplot
 
     p = FingerParams()
@@ -206,7 +206,7 @@ def main(argv=None):
     fmus = built_fmus(a.fmus)
     check_run(a.stop, a.step)
     parameters = real_parameters(a.T0, a.mu, a.wrap)
-    from finger_fmu.params import FingerParams
+    from finger_fmu.models.finger.tables import FingerParams
 
     refused = FingerParams(**parameters).problems()
     if refused:

@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from finger_fmu.errors import one_line
-from finger_fmu.params import FingerParams
+from finger_fmu.models.finger.tables import FingerParams
 
 HERE = Path(__file__).parent
 STUDIES = ("grasp_pinch", "grasp_cylinder")

@@ -25,9 +25,11 @@ import zipfile
 from pathlib import Path
 
 import finger_fmu
+from finger_fmu import __version__
+
+from .models.registry import MODELS, Model
 
 PACKAGE_DIR = Path(finger_fmu.__file__).parent
-VERSION = "0.1.0"
 
 # unit -> SI base unit exponents (FMI 2.0 BaseUnit attributes)
 UNITS = {
@@ -53,17 +55,18 @@ UNITS = {
 DISPLAY_UNITS = {"rad": ("deg", 57.29577951308232), "rad/s": ("deg/s", 57.29577951308232)}
 
 
-# what an FMU does not need of the package: the build tooling, the command line, the FMU scripts
-NOT_VENDORED = {"__pycache__", "build.py", "cli.py", "ssp.py", "cosim.py", "plots.py", "slave.py", "torque_profile.py",
-                "grasp_object.py",
-                "animation", "csv_text", "sweep", "native", "exit_guard.c", "fmu_docs.py", "simulate.py", "LICENSE.txt"}
-# the files of each FMU's model in the package: an FMU leaves out those of the other models
-MODEL_FILES = {"Finger": {"core", "finger.py"}, "TorqueProfile": {"profile"}, "Object": {"object"}}
+# What a pythonfmu FMU carries of the package (an allow-list, relative to the package folder): the package's and
+# the shared rooms' Python, the pythonfmu binding with its exit guard, and its own model's room (its Python and
+# its compiled library; not its C sources); plus the slave module of the registry.
+VENDORED = ("__init__.py", "clib/__init__.py", "models/__init__.py", "models/variables.py", "pythonfmu/*.py",
+            "pythonfmu/_exit_guard*")
 
 
-def not_vendored(fmu_name: str) -> set:
-    """What the FMU fmu_name does not carry of the package (top-level names)."""
-    return NOT_VENDORED.union(*(files for name, files in MODEL_FILES.items() if name != fmu_name))
+def vendored_files(model: Model) -> list:
+    """The package files (relative paths) the pythonfmu FMU of model carries."""
+    patterns = (*VENDORED, f"{model.folder}/*.py", f"{model.folder}/_{model.room}*", model.slave.replace(".", "/") + ".py")
+    files = {f.relative_to(PACKAGE_DIR) for pattern in patterns for f in PACKAGE_DIR.glob(pattern)}
+    return sorted(f for f in files if f.suffix != ".pyc")
 
 
 # The FMU's slave module (resources/<fmu>_<tag>.py) only imports the slave class from the vendored package.
@@ -81,16 +84,6 @@ globals().setdefault("_references_pythonfmu_releases", []).append(globals())
 '''
 
 
-def _ignorer(fmu_name: str):
-    skip = not_vendored(fmu_name)
-
-    def ignore(folder, names):
-        top = Path(folder) == PACKAGE_DIR
-        return [n for n in names if (n in skip if top else n == "__pycache__") or n.endswith(".pyc")]
-
-    return ignore
-
-
 def content_tag(root: Path) -> str:
     """8 hex digits of a hash over the package's files (names and bytes)."""
     h = hashlib.sha256()
@@ -104,7 +97,7 @@ def complete_model_description(xml: bytes) -> bytes:
     """Add UnitDefinitions and InitialUnknowns, fix the generation info, derive the GUID."""
     root = ET.fromstring(xml)
     root.attrib.pop("generationDateAndTime", None)
-    root.set("generationTool", f"finger-fmu {VERSION} (PythonFMU)")
+    root.set("generationTool", f"finger-fmu {__version__} (PythonFMU)")
     variables = root.find("ModelVariables")
     used = sorted({r.get("unit") for r in variables.iter("Real") if r.get("unit")})
     unknown = [u for u in used if u not in UNITS]
@@ -174,7 +167,7 @@ def _exit_guard(model_identifier: str) -> dict:
     from pythonfmu import builder
     from pythonfmu.osutil import get_lib_extension, get_platform
 
-    from .exit_guard import GUARD_FILE, locate
+    from .pythonfmu.exit_guard import GUARD_FILE, locate
 
     platform, ext = get_platform(), get_lib_extension()
     binaries = list((Path(builder.__file__).parent / "resources" / "binaries" / platform).glob(f"*.{ext}"))
@@ -182,19 +175,21 @@ def _exit_guard(model_identifier: str) -> dict:
     return {f"resources/{GUARD_FILE}": json.dumps(info).encode()} if info else {}
 
 
-def build_fmu(slave_module: str, fmu_name: str, dest: Path, description_dir: Path | None) -> Path:
-    """Build dest/<fmu_name>.fmu from finger_fmu.<slave_module> with the package vendored."""
+def build_fmu(model: Model, dest: Path, description_dir: Path | None) -> Path:
+    """Build dest/<model.name>.fmu from its slave (finger_fmu.<model.slave>) with its part of the package vendored."""
     from pythonfmu.builder import FmuBuilder
 
+    fmu_name = model.name
     dest.mkdir(parents=True, exist_ok=True)
     tag = content_tag(PACKAGE_DIR)
     vendored = f"finger_fmu_{fmu_name.lower()}_{tag}"
     with tempfile.TemporaryDirectory(prefix="finger_fmu_build_") as tmp:
         tmp = Path(tmp)
-        shutil.copytree(PACKAGE_DIR, tmp / vendored, ignore=_ignorer(fmu_name))
-        shutil.copy2(PACKAGE_DIR / f"{slave_module}.py", tmp / vendored)
+        for rel in vendored_files(model):
+            (tmp / vendored / rel).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(PACKAGE_DIR / rel, tmp / vendored / rel)
         script = tmp / f"{fmu_name.lower()}_{tag}.py"
-        script.write_text(SLAVE_SCRIPT.format(name=fmu_name, package=vendored, module=slave_module))
+        script.write_text(SLAVE_SCRIPT.format(name=fmu_name, package=vendored, module=model.slave))
         fmu = FmuBuilder.build_FMU(script, dest=dest / f"{fmu_name}.fmu", project_files=[tmp / vendored],
                                    canGetAndSetFMUstate=True, canSerializeFMUstate=True)
     # the builder imported the FMU's modules from the temporary folder: forget them, so that an FMU
@@ -219,16 +214,13 @@ def build_fmu(slave_module: str, fmu_name: str, dest: Path, description_dir: Pat
     return Path(fmu)
 
 
-SLAVES = {"Finger": "slave", "TorqueProfile": "torque_profile", "Object": "grasp_object"}  # FMU: slave module
-
-
 def build_all(dest="build", description_dir=None) -> list:
     """Build every FMU of the project and the SSPs of the scenarios (scenarios.py); returns their paths."""
     from .ssp import build_scenarios
 
     dest = Path(dest)
     desc = Path(description_dir) if description_dir is not None else None
-    fmus = {name: build_fmu(module, name, dest, desc) for name, module in SLAVES.items()}
+    fmus = {m.name: build_fmu(m, dest, desc) for m in MODELS}
     from .native import build_native
 
     native = build_native(dest / "native", fmus, desc / "native" if desc is not None else None)

@@ -126,7 +126,7 @@ def finger_parameters(words):
 
     import numpy as np
 
-    from .params import SPECS, FingerParams, element_names
+    from .models.finger.tables import SPECS, FingerParams, element_names
 
     if len(words) % 2:
         raise UsageError(f"--parameters takes NAME VALUE pairs, got {len(words)} words")

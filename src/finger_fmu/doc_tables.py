@@ -63,7 +63,7 @@ def _values_text(values) -> str:  # strings as they are, one when all are equal
 
 def finger_parameters() -> tuple:
     """(header, rows) of the Finger's parameters: params.PARAMETERS."""
-    from .params import PARAMETERS
+    from .models.finger.tables import PARAMETERS
 
     return _parameter_table(PARAMETERS)
 
@@ -83,7 +83,7 @@ def _parameter_table(specs) -> tuple:
 
 def finger_inputs() -> tuple:
     """(header, rows) of the Finger's inputs: finger.INPUTS."""
-    from .finger import INPUTS
+    from .models.finger.pair import INPUTS
 
     return ("name", "unit", "start", "meaning"), [(f"`{name}`[1..3]", unit, _values(np.asarray(start), unit), text)
                                                  for name, unit, text, start in INPUTS]
@@ -91,7 +91,7 @@ def finger_inputs() -> tuple:
 
 def finger_outputs() -> tuple:
     """(header, rows) of the Finger's outputs: finger.OUTPUTS, in the order of their value references."""
-    from .finger import OUTPUTS
+    from .models.finger.pair import OUTPUTS
 
     rows = [(f"`{b.name}`{_index(b.shape)}", b.unit if isinstance(b.unit, str) else ", ".join(b.unit), b.description)
             for b in OUTPUTS]
@@ -100,8 +100,8 @@ def finger_outputs() -> tuple:
 
 def torque_profile_parameters() -> tuple:
     """(header, rows) of TorqueProfile's parameters: kind, torque_profile.CHANNEL_PARAMETERS, table."""
-    from .profile import START_KINDS, START_TABLES
-    from .torque_profile import CHANNEL_PARAMETERS, VARIABLE_TEXT
+    from .models.torque_profile.binding import START_KINDS, START_TABLES
+    from .models.torque_profile.slave import CHANNEL_PARAMETERS, VARIABLE_TEXT
 
     rows = [("`kind`[1..3]", "", _values_text(START_KINDS), VARIABLE_TEXT["kind"])]
     rows += [(f"`{name}`[1..3]", unit, _values(start), text) for name, unit, start, text in CHANNEL_PARAMETERS]
@@ -112,21 +112,21 @@ def torque_profile_parameters() -> tuple:
 
 def torque_profile_outputs() -> tuple:
     """(header, rows) of TorqueProfile's outputs."""
-    from .torque_profile import VARIABLE_TEXT
+    from .models.torque_profile.slave import VARIABLE_TEXT
 
     return ("name", "unit", "meaning"), [("`tau`[1..3]", "N.m", VARIABLE_TEXT["tau"])]
 
 
 def object_parameters() -> tuple:
     """(header, rows) of Object's parameters: object.PARAMETERS (the C model's table)."""
-    from .object import PARAMETERS
+    from .models.object.binding import PARAMETERS
 
     return _parameter_table(PARAMETERS)
 
 
 def object_variables() -> tuple:
     """(header, rows) of Object's input and outputs: object.INPUTS, OUTPUTS (the C model's table)."""
-    from .object import INPUTS, OUTPUTS
+    from .models.object.binding import INPUTS, OUTPUTS
 
     return ("name", "causality", "unit", "meaning"), [
         (f"`{b.name}`{_index(b.shape)}", causality, b.unit, b.description)

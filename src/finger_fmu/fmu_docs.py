@@ -122,7 +122,7 @@ def icon_png(name: str, size: int = 128) -> bytes:
     """model.png: the two fingers at their initial angles (the paper's defaults) for Finger, the default
     torque curves for TorqueProfile, a disc on a zigzag spring to a wall for Object; drawn here, so that the build
     needs no image library."""
-    from .params import FingerParams
+    from .models.finger.tables import FingerParams
 
     y, x = np.mgrid[0:size, 0:size] + 0.5
     image = np.zeros((size, size, 4), np.uint8)

@@ -14,11 +14,12 @@ import numpy as np
 from pythonfmu import Boolean, DefaultExperiment, Fmi2Causality, Fmi2Variability, Real
 from pythonfmu.enums import Fmi2Status
 
-from .core import LIB
-from .exit_guard import install as guard_exit
-from .finger import INPUTS, OUTPUTS, STATE_INITIALIZED, STATE_PARAMETERS_REFUSED, FingerPair, StateError, StepError
-from .fmi_variables import Fmi2Slave, UnitReal
-from .params import PARAMETERS, FingerParams, element_names
+from . import __version__
+from .models.finger.binding import LIB
+from .pythonfmu.exit_guard import install as guard_exit
+from .models.finger.pair import INPUTS, OUTPUTS, STATE_INITIALIZED, STATE_PARAMETERS_REFUSED, FingerPair, StateError, StepError
+from .pythonfmu.slave_base import Fmi2Slave, UnitReal
+from .models.finger.tables import PARAMETERS, FingerParams, element_names
 
 class Finger(Fmi2Slave):
     """Three-joint prosthetic finger driven by a natural finger through string-tubes."""
@@ -26,7 +27,7 @@ class Finger(Fmi2Slave):
     author = "finger-fmu"
     description = ("Three-joint prosthetic finger actuated by the remaining natural finger through string-tube "
                    "(Bowden cable) mechanisms: multibond graph of two 3-link chains with compliant joints")
-    version = "0.1.0"
+    version = __version__
     license = "MIT"
     default_experiment = DefaultExperiment(start_time=0.0, stop_time=5.0, step_size=1e-3)
 
@@ -226,7 +227,7 @@ class Finger(Fmi2Slave):
         self._copy_pending = True  # the step wrote model.out; self._values takes it when read
         return True
 
-    # -- FMU state: the bytes of core/fp_state.h, the same as the native Finger.fmu's ------------------
+    # -- FMU state: the bytes of models/finger/c/fp_state.h, the same as the native Finger.fmu's ------------------
     def _get_fmu_state(self) -> bytes:
         flags = STATE_INITIALIZED * self.initialized | STATE_PARAMETERS_REFUSED * self.failed
         return self.model.get_state(self.params, flags, self.start_time)

@@ -6,7 +6,7 @@ import shutil
 import warnings
 from pathlib import Path
 
-from ..params import FingerParams
+from ..models.finger.tables import FingerParams
 from .html import X3DOM_FILES, html
 from .keys import sample
 from .scene import build

@@ -11,7 +11,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ..params import FingerParams
+from ..models.finger.tables import FingerParams
 
 SIDES = ("A", "P")
 LINKS = tuple(f"{side}{i}" for side in SIDES for i in (1, 2, 3))  # the order of every per-link array
@@ -183,7 +183,7 @@ def extras(result, rows, keys: Keys, params: FingerParams | None = None) -> Extr
     if show["stops"]:
         out["at_stop"] = np.concatenate([_columns(result, rows, f"tau_stop_{s}", (3,)) != 0.0 for s in SIDES])
     if show["object"]:
-        from ..finger import INPUTS
+        from ..models.finger.pair import INPUTS
 
         start = next(v for name, _, _, v in INPUTS if name == "r_O")
         centre = np.column_stack([np.asarray(result[f"r_O[{k}]"], dtype=float)[rows] if _has(result, f"r_O[{k}]")

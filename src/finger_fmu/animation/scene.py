@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..params import FingerParams
+from ..models.finger.tables import FingerParams
 from .keys import LINKS, Extras, Keys, base_plate, joint_points, link_sizes, segment_frames
 
 COLOURS = {"A": (0.9, 0.45, 0.1), "P": (0.1, 0.35, 0.85)}  # diffuse RGB: active orange, passive blue

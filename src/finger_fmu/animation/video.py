@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..params import FingerParams
+from ..models.finger.tables import FingerParams
 from ..progress import Progress
 from .keys import LINKS, base_plate, joint_points, link_sizes, sample, to_inertial
 from .scene import (BASE_COLOUR, COLOURS, CONTACT_COLOUR, JOINT_COLOUR, OBJECT_COLOUR, OBJECT_NAMES, SIDE_NAMES,

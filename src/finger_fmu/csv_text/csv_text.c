@@ -8,20 +8,13 @@
      otherwise exponential, sign always, no padding: 1e-7, 1.5e+10, 5e-324;
      -0, inf, -inf, nan (any NaN, no sign).
    Rows end in '\n'; no quoting (numbers hold no comma).  Used through ctypes (csv_text/__init__.py). */
-#ifdef CSV_TEXT_PYINIT
-#include <Python.h> /* first, as Python asks; only for the module stub at the end */
-#endif
 #include <stddef.h>
 #include <stdint.h>
 #include <string.h>
 
 #include "ryu/d2s.c" /* for its d2d and d2d_small_int (static): the shortest digits, not Ryu's layout */
 
-#if defined(_WIN32)
-#define EXPORT __declspec(dllexport)
-#else
-#define EXPORT __attribute__((visibility("default")))
-#endif
+#include "export.h" /* FF_API */
 
 /* The longest text of one number: "-1.2345678901234567e-308". */
 #define CSV_TEXT_MAX 24
@@ -114,12 +107,12 @@ static int format_double(double x, char *out) {
 }
 
 /* The bytes n_rows rows of n_cols numbers take at most. */
-EXPORT size_t csv_text_capacity(size_t n_rows, size_t n_cols) { return n_rows * n_cols * (CSV_TEXT_MAX + 1); }
+FF_API size_t csv_text_capacity(size_t n_rows, size_t n_cols) { return n_rows * n_cols * (CSV_TEXT_MAX + 1); }
 
 /* The rows of x (row-major, n_rows × n_cols) as CSV lines into out, which holds csv_text_capacity(n_rows,
    n_cols) bytes; returns the bytes written.  Holds no lock and no state: parts of a table can be written
    at once from several threads. */
-EXPORT size_t csv_text_rows(const double *x, size_t n_rows, size_t n_cols, char *out) {
+FF_API size_t csv_text_rows(const double *x, size_t n_rows, size_t n_cols, char *out) {
   char *p = out;
   for (size_t i = 0; i < n_rows; ++i) {
     const double *row = x + i * n_cols;
@@ -132,9 +125,3 @@ EXPORT size_t csv_text_rows(const double *x, size_t n_rows, size_t n_cols, char 
   return (size_t)(p - out);
 }
 
-#ifdef CSV_TEXT_PYINIT
-/* Only so that setuptools can build and link this as an extension module; it is used through ctypes. */
-static struct PyModuleDef csv_text_module = {PyModuleDef_HEAD_INIT, "_csv_text", "CSV text of doubles (use via ctypes)",
-                                             -1, NULL, NULL, NULL, NULL, NULL};
-PyMODINIT_FUNC PyInit__csv_text(void) { return PyModule_Create(&csv_text_module); }
-#endif

@@ -22,20 +22,14 @@ from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from .. import __version__
+from ..clib.libraries import CFLAGS
+from ..models.registry import MODELS as REGISTERED
+from ..models.registry import SHARED_HEADERS, SHARED_SOURCES, Model
 from . import codegen
 
-C_DIR = Path(__file__).parent / "c"
-CORE_DIR = Path(__file__).parents[1] / "core"
-PROFILE_DIR = Path(__file__).parents[1] / "profile"  # the TorqueProfile model, shared with the pythonfmu build
-PROFILE_FILES = ("fl_text.c", "fl_text.h", "torque_profile.c", "torque_profile.h", "tq_model.c", "tq_model.h")
-OBJECT_DIR = Path(__file__).parents[1] / "object"  # the Object model, shared with the pythonfmu build
-OBJECT_FILES = ("ob_model.c", "ob_model.h")
-CODEC = "state_codec.h"  # core/'s byte codec of the serialized states: flat in sources/ for the models without the core
-VERSION = "0.1.0"
-# the core's flags of setup.py (-O3 vectorises its solves; no fast-math and no FMA contraction, so both builds
-# compute the same IEEE results bit for bit; -Werror=conversion: the core's complex-step instantiation never
-# drops an imaginary part silently, nor does any file a value's range)
-CFLAGS = ("-O3", "-std=c99", "-Wall", "-Wextra", "-Werror=conversion", "-ffp-contract=off", "-fvisibility=hidden")
+PACKAGE_DIR = Path(__file__).resolve().parents[1]
+LAYER = ("native/c/fmi2_layer.c", "native/c/fmi2_layer.h")  # the FMI 2.0 layer every native FMU shares
 FMI_HEADERS = ("fmi2Functions.h", "fmi2FunctionTypes.h", "fmi2TypesPlatform.h")
 EXPORTS = "{ global: fmi2*; local: *; };\n"  # ELF: the library exports the FMI functions only
 
@@ -66,37 +60,50 @@ WIN64 = Toolchain("win64", "x86_64-w64-mingw32-gcc", "dll", ("-static-libgcc", "
 TOOLCHAINS = (LINUX64, WIN64)
 
 
-@dataclass(frozen=True)
-class NativeModel:
-    """What one native FMU is made of: its C files in native/c/, whether it includes the finger core,
-    the generated headers and the capabilities the native layer adds to the pythonfmu description."""
-
-    name: str
-    sources: tuple  # compiled, listed in SourceFiles
-    headers: tuple
-    core: bool
-    capabilities: dict = field(default_factory=dict)
-
-    def generated(self, model_description: bytes, guid: str) -> dict:
-        header, make = GENERATED[self.name]
-        return {header: make(model_description, guid)}
-
-
 GENERATED = {"Finger": ("finger_vars.h", codegen.finger_header),
              "TorqueProfile": ("torque_profile_vars.h", codegen.torque_profile_header),
              "Object": ("object_vars.h", codegen.object_header)}
 
 
-MODELS = (
-    NativeModel("Finger", ("fmi2_layer.c", "fl_text.c", "finger_model.c"), ("fmi2_layer.h", "fl_text.h"), True,
-                {"canInterpolateInputs": "true"}),
-    NativeModel("TorqueProfile", ("fmi2_layer.c", "fl_text.c", "torque_profile.c", "tq_model.c",
-                                  "torque_profile_model.c"),
-                ("fmi2_layer.h", "fl_text.h", "torque_profile.h", "tq_model.h", CODEC), False,
-                {"maxOutputDerivativeOrder": "1"}),
-    NativeModel("Object", ("fmi2_layer.c", "fl_text.c", "ob_model.c", "object_model.c"),
-                ("fmi2_layer.h", "fl_text.h", "ob_model.h", CODEC), False, {"canInterpolateInputs": "true"}),
-)
+@dataclass(frozen=True)
+class NativeModel:
+    """What one native FMU is made of: its registry entry, its C files {name in sources/: path in the package}
+    (the compiled ones listed in SourceFiles), the generated header and the capabilities the native layer adds
+    to the pythonfmu description."""
+
+    model: Model
+    files: dict = field(default_factory=dict)
+
+    @property
+    def name(self) -> str:
+        return self.model.name
+
+    @property
+    def sources(self) -> tuple:
+        """What is compiled, as named in sources/: the layer, the shared C, the model's C, its mapping."""
+        return tuple(n for n in self.files if n.endswith(".c") and n != "finger_core.c")  # included by its mapping
+
+    @property
+    def capabilities(self) -> dict:
+        return self.model.capabilities
+
+    def generated(self, model_description: bytes, guid: str) -> dict:
+        header, make = GENERATED[self.name]
+        return {header: make(model_description, guid)}
+
+    @classmethod
+    def of(cls, model: Model) -> "NativeModel":
+        """Its files: the layer and the shared C flat in sources/, the model's c/ as it is laid out there, the
+        mapping as <room>_fmi2.c."""
+        room_c = f"{model.folder}/c/"
+        files = {Path(f).name: f for f in (*LAYER, *SHARED_SOURCES, *SHARED_HEADERS)}
+        files.update({f[len(room_c):]: f for f in (*model.library, *model.headers)
+                      if f not in model.library_only})
+        files[f"{model.room}_fmi2.c"] = f"{model.folder}/fmi2.c"
+        return cls(model, files)
+
+
+MODELS = tuple(NativeModel.of(m) for m in REGISTERED)
 
 
 def fmi_headers_dir() -> Path:
@@ -112,7 +119,7 @@ def native_model_description(pythonfmu_xml: bytes, model: NativeModel) -> bytes:
     """The native FMU's modelDescription: the pythonfmu one with the native generation tool, capabilities,
     SourceFiles and a GUID that is a hash of the description."""
     root = ET.fromstring(pythonfmu_xml)
-    root.set("generationTool", f"finger-fmu {VERSION} (native C)")
+    root.set("generationTool", f"finger-fmu {__version__} (native C)")
     cs = root.find("CoSimulation")
     cs.set("needsExecutionTool", "false")
     for key, value in model.capabilities.items():
@@ -134,17 +141,10 @@ def guid_of(model_description: bytes) -> str:
 
 def write_sources(model: NativeModel, model_description: bytes, dest: Path) -> list:
     """Write everything the model's binary is compiled from into dest; returns the relative paths."""
-    def folder(name):
-        return (PROFILE_DIR if name in PROFILE_FILES else OBJECT_DIR if name in OBJECT_FILES
-                else CORE_DIR if name == CODEC else C_DIR)
-
-    files = {name: (folder(name) / name).read_bytes() for name in model.sources + model.headers}
+    files = {name: (PACKAGE_DIR / path).read_bytes() for name, path in model.files.items()}
     for name in FMI_HEADERS:
         files[name] = (fmi_headers_dir() / name).read_bytes()
     files.update({n: t.encode() for n, t in model.generated(model_description, guid_of(model_description)).items()})
-    if model.core:
-        core = [CORE_DIR / "finger_core.c"] + sorted(CORE_DIR.rglob("*.h"))
-        files.update({f"core/{p.relative_to(CORE_DIR).as_posix()}": p.read_bytes() for p in core})
     for name, data in files.items():
         (dest / name).parent.mkdir(parents=True, exist_ok=True)
         (dest / name).write_bytes(data)
@@ -226,9 +226,9 @@ def build_native(dest="build/native", pythonfmu_fmus: dict | None = None, descri
     desc = Path(description_dir) if description_dir is not None else None
     with tempfile.TemporaryDirectory(prefix="finger_fmu_pythonfmu_") as tmp:
         if pythonfmu_fmus is None:
-            from ..build import SLAVES, build_fmu
+            from ..build import build_fmu
 
-            pythonfmu_fmus = {name: build_fmu(module, name, Path(tmp), None) for name, module in SLAVES.items()}
+            pythonfmu_fmus = {m.name: build_fmu(m, Path(tmp), None) for m in REGISTERED}
         descriptions = {}
         for name, path in pythonfmu_fmus.items():
             with zipfile.ZipFile(path) as z:

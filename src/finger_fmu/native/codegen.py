@@ -17,13 +17,13 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 
-from ..core import FP_ERRORS
-from ..finger import INPUTS, OUTPUTS, U_START
-from ..params import PARAMETERS, element_names
-from ..object import INPUTS as OBJECT_INPUTS
-from ..object import OUTPUTS as OBJECT_OUTPUTS
-from ..object import PARAMETERS as OBJECT_PARAMETERS
-from ..torque_profile import CHANNEL_PARAMETERS
+from ..models.finger.binding import FP_ERRORS
+from ..models.finger.pair import INPUTS, OUTPUTS, U_START
+from ..models.finger.tables import PARAMETERS, element_names
+from ..models.object.binding import INPUTS as OBJECT_INPUTS
+from ..models.object.binding import OUTPUTS as OBJECT_OUTPUTS
+from ..models.object.binding import PARAMETERS as OBJECT_PARAMETERS
+from ..models.torque_profile.slave import CHANNEL_PARAMETERS
 
 CAUSALITY = {"parameter": "FL_PARAMETER", "calculatedParameter": "FL_CALCULATED", "input": "FL_INPUT",
              "output": "FL_OUTPUT"}

@@ -35,7 +35,7 @@ void fl_log(const fl_instance *fi, fmi2Status status, const char *fmt, ...);
 
 const char *fl_instance_name(const fl_instance *fi);
 
-/* For the models in C with statuses numbered as fmi2Status (profile/tq_model.h, object/ob_model.h): a model's
+/* For the models in C with statuses numbered as fmi2Status (models/torque_profile/c/tq_model.h, models/object/c/ob_model.h): a model's
  * status as fmi2Status (0 .. 3; anything else fmi2Error), and a model logger (fl_text's fl_sink) whose env
  * is the instance. */
 fmi2Status fl_status(int model_status);

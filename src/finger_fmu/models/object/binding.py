@@ -11,8 +11,8 @@ import ctypes
 from pathlib import Path
 from typing import NamedTuple
 
-from ..clib import load
-from ..params import ParamSpec
+from ...clib import load
+from ..variables import ParamSpec
 
 OK, WARNING, DISCARD, ERROR = 0, 1, 2, 3  # statuses, numbered as fmi2Status
 INITIALIZED, REFUSED = 1, 2  # flags of a serialized state

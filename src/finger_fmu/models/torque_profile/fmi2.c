@@ -1,4 +1,4 @@
-/* TorqueProfile.fmu, native: the C model of profile/tq_model.h (the same code the pythonfmu FMU calls)
+/* TorqueProfile.fmu, native: the C model of models/torque_profile/c/tq_model.h (the same code the pythonfmu FMU calls)
  * behind the FMI layer.  This file only maps value references to the model's parameters and outputs,
  * the layer's flags to the model's, and the model's messages to the host's logger:
  *   kind[i] (Integer), amplitude[i] .. duration[i] (Real), table[i] (String): fixed parameters;

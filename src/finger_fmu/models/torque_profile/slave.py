@@ -27,9 +27,10 @@ import weakref
 import numpy as np
 from pythonfmu import DefaultExperiment, Fmi2Causality, Fmi2Variability, Integer, String
 
-from . import profile
-from .fmi_variables import CModelSlave, UnitReal
-from .profile import KINDS, LIB, MAX_TABLE_CHARS, N_NUMBERS, NUMBER_NAMES, START_NUMBERS, STATE_MAGIC, text
+from . import binding as profile
+from ... import __version__
+from ...pythonfmu.slave_base import CModelSlave, UnitReal
+from .binding import KINDS, LIB, MAX_TABLE_CHARS, N_NUMBERS, NUMBER_NAMES, START_NUMBERS, STATE_MAGIC, text
 
 __all__ = ["KINDS", "MAX_TABLE_CHARS", "STATE_MAGIC", "CHANNEL_PARAMETERS", "VARIABLE_TEXT", "Profile", "parse_table",
            "TorqueProfile"]
@@ -106,7 +107,7 @@ class TorqueProfile(CModelSlave):
 
     author = "finger-fmu"
     description = "Prescribed joint torques tau[1..3]: sine (default: the paper's eqs 7-9), step, ramp or table"
-    version = "0.1.0"
+    version = __version__
     license = "MIT"
     default_experiment = DefaultExperiment(start_time=0.0, stop_time=5.0, step_size=1e-3)
 

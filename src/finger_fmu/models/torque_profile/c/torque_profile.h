@@ -9,18 +9,10 @@
 
 #include <stddef.h>
 
-/* Functions the Python binding (finger_fmu.profile, ctypes) calls are exported from its library only; the
- * native FMU's binary exports the fmi2 functions alone. */
-#if !defined(TQ_LIBRARY)
-#define TQ_API
-#elif defined(_WIN32)
-#define TQ_API __declspec(dllexport)
-#else
-#define TQ_API __attribute__((visibility("default")))
-#endif
+#include "export.h" /* FF_API */
 
 /* The kinds of profile, and the numbers of a channel (their units in brackets).  The one source of these
- * names: finger_fmu.torque_profile reads them from the library for its FMI variables. */
+ * names: finger_fmu.models.torque_profile.slave reads them from the library for its FMI variables. */
 enum { TP_SINE = 1, TP_STEP, TP_RAMP, TP_TABLE, TP_N_KINDS = TP_TABLE };
 enum {
     TP_AMPLITUDE, /* [N.m] sine amplitude */

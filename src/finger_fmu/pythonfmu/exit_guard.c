@@ -10,17 +10,10 @@
  * static's destructor: both then see an empty pointer and do nothing.  The PyState is left to the
  * operating system with the rest of the process; the interpreter is not finalised at exit.
  */
-#ifdef FP_GUARD_PYINIT
-#include <Python.h> /* first, as Python asks; only for the module stub at the end */
-#endif
 #include <stdlib.h>
 #include <string.h>
 
-#if defined(_WIN32)
-#define EXPORT __declspec(dllexport)
-#else
-#define EXPORT __attribute__((visibility("default")))
-#endif
+#include "export.h" /* FF_API */
 
 #define FP_MAX_GUARDS 32
 static void *fp_guarded[FP_MAX_GUARDS];
@@ -32,7 +25,7 @@ static void fp_exit_guard(void)
 }
 
 /* Guard the 16-byte shared_ptr at `shared_ptr` (once per address); 0 on success. */
-EXPORT int fp_guard_at_exit(void *shared_ptr)
+FF_API int fp_guard_at_exit(void *shared_ptr)
 {
     for (int i = 0; i < fp_n_guarded; i++)
         if (fp_guarded[i] == shared_ptr) return 0;
@@ -42,9 +35,3 @@ EXPORT int fp_guard_at_exit(void *shared_ptr)
     return atexit(fp_exit_guard);
 }
 
-#ifdef FP_GUARD_PYINIT
-/* Only so that setuptools can build and link this as an extension module; it is used through ctypes. */
-static struct PyModuleDef guard_module = {PyModuleDef_HEAD_INIT, "_exit_guard", "exit guard (use via ctypes)", -1,
-                                          NULL, NULL, NULL, NULL, NULL};
-PyMODINIT_FUNC PyInit__exit_guard(void) { return PyModule_Create(&guard_module); }
-#endif

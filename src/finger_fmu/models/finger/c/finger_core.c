@@ -1,6 +1,6 @@
 /* finger_core: the compiled multibond graph of the finger pair and its stiff
  * integrator.  Plain C99, no Python API in the model; loaded with ctypes by
- * finger_fmu.core.
+ * finger_fmu.models.finger.binding.
  *
  * The bond graph modules in bondgraph/ are written once over a scalar type
  * and instantiated twice: for double (the model) and for double complex, which
@@ -78,7 +78,7 @@ EXPORT int fp_sizes(int *out)
     return 6;
 }
 
-/* The contract of a binding's mirror of fp_params (finger_fmu.core.FpParams), field by field: the name,
+/* The contract of a binding's mirror of fp_params (finger_fmu.models.finger.binding.FpParams), field by field: the name,
  * byte offset and byte size of field k; 0 for k past the last field.  With sizeof(fp_params) (fp_sizes) it
  * catches a field added, removed, reordered, resized or renamed on one side only. */
 #define FP_FIELD(f) {#f, offsetof(fp_params, f), sizeof(((fp_params *)0)->f)}
@@ -277,7 +277,7 @@ static void axis_angle(const double *R, double *out)
     out[3] = 2.0 * atan2(n, q[0]);
 }
 
-/* All FMU outputs, in the order of finger_fmu.finger.OUTPUTS; the integrator statistics from w (0 if NULL). */
+/* All FMU outputs, in the order of finger_fmu.models.finger.pair.OUTPUTS; the integrator statistics from w (0 if NULL). */
 EXPORT void fp_outputs(const fp_params *p, const fp_work *w, const double *x, const double *quad, const double *u,
                        double *out)
 {
@@ -348,14 +348,3 @@ EXPORT void fp_outputs(const fp_params *p, const fp_work *w, const double *x, co
     *o++ = w ? (double)w->n_jac : 0.0;
 }
 
-#ifdef FINGER_CORE_PYINIT
-/* Only so that setuptools can build and link this as an extension module on
- * every platform; the library is used through ctypes.  Python's headers are not
- * held to the core's -Werror=conversion. */
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wconversion"
-#include <Python.h>
-#pragma GCC diagnostic pop
-static struct PyModuleDef core_module = {PyModuleDef_HEAD_INIT, "_core", "finger_core (use via ctypes)", -1, NULL};
-PyMODINIT_FUNC PyInit__core(void) { return PyModule_Create(&core_module); }
-#endif

@@ -1,4 +1,4 @@
-/* Object.fmu, native: the C model of object/ob_model.h (the same code the pythonfmu FMU calls) behind the FMI
+/* Object.fmu, native: the C model of models/object/c/ob_model.h (the same code the pythonfmu FMU calls) behind the FMI
  * layer.  This file only maps value references to the model's parameters, input and outputs, the layer's
  * flags to the model's, and the model's messages to the host's logger:
  *   m_O, r0_O[k], v0_O[k], k_mount[k], d_mount[k], r_anchor[k], g[k]: fixed parameters (the model's values);

@@ -1,5 +1,5 @@
 """Object.fmu: a rigid object the finger grasps, translating in 3D, free or spring-mounted; the pythonfmu facade
-of the model in C (object/ob_model.h).
+of the model in C (models/object/c/ob_model.h).
 
 Per inertial axis k (no rotation: the cylinders, spheres and plates of the grasp studies are symmetric
 enough that the finger's contact forces need only the centre):
@@ -10,7 +10,7 @@ over each communication step it is held (this build) and the step is the exact s
 and the energy bookkeeping: E_kin_O + E_mount_O + E_diss_O = W_F_O + W_g_O + the energy at the start.
 
 A thin adapter, as torque_profile.py is: the variables are declared from the C model's tables
-(finger_fmu.object.PARAMETERS, OUTPUTS, as params.ParamSpec rows); the checks of parameters, steps and restored
+(finger_fmu.models.object.binding.PARAMETERS, OUTPUTS, as params.ParamSpec rows); the checks of parameters, steps and restored
 states, their messages and the serialized state are the C model's (through fmi_variables.CModelSlave), the same
 code as the native Object.fmu's, so the two builds give the same outputs bit for bit, the same messages and the
 same state bytes. pythonfmu cannot return fmi2Error: a refusal here is fmi2OK with an error message (fmi2Discard
@@ -20,10 +20,11 @@ from __future__ import annotations
 
 from pythonfmu import DefaultExperiment, Fmi2Causality, Fmi2Variability
 
-from . import object as object_model
-from .fmi_variables import CModelSlave, UnitReal
-from .object import INPUTS, LIB, OUTPUTS, PARAMETERS
-from .params import element_names
+from . import binding as object_model
+from ... import __version__
+from ...pythonfmu.slave_base import CModelSlave, UnitReal
+from .binding import INPUTS, LIB, OUTPUTS, PARAMETERS
+from ..variables import element_names
 
 __all__ = ["Object", "PARAMETERS", "INPUTS", "OUTPUTS"]
 
@@ -34,7 +35,7 @@ class Object(CModelSlave):
     author = "finger-fmu"
     description = ("Rigid object for grasping: translates in 3D (no rotation) under the force F_O of the finger, "
                    "free or on a spring-damper mount per axis; exact steps")
-    version = "0.1.0"
+    version = __version__
     license = "MIT"
     default_experiment = DefaultExperiment(start_time=0.0, stop_time=5.0, step_size=1e-3)
 

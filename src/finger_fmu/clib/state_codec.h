@@ -1,5 +1,5 @@
-/* The byte codec of the serialized FMU states, one for every model (the Finger's core/fp_state.h,
- * TorqueProfile's profile/tq_model.c, Object's object/ob_model.c): little-endian integers and IEEE
+/* The byte codec of the serialized FMU states, one for every model (the Finger's models/finger/c/fp_state.h,
+ * TorqueProfile's models/torque_profile/c/tq_model.c, Object's models/object/c/ob_model.c): little-endian integers and IEEE
  * doubles at any byte offset, whatever the host's byte order, and the CRC-32 that closes each state.
  * Header-only, static inline (a model uses what it needs); C99, <stdint.h> and <string.h> only.
  * The native FMUs carry it in sources/ (beside core/ for the Finger, flat for the others). */

@@ -8,7 +8,7 @@ from __future__ import annotations
 import ctypes
 from pathlib import Path
 
-from ..clib import load
+from ...clib import load
 
 NB, NJ, NPAIR = 6, 6, 3
 NQ = NB * 12 + NJ
@@ -144,7 +144,7 @@ def contract_problems(lib: ctypes.CDLL, params=None, blocks=None) -> list:
 
 
 def _load() -> ctypes.CDLL:
-    lib = load(Path(__file__).parent, "_core", "the compiled finger core", SIGNATURES)
+    lib = load(Path(__file__).parent, "_finger", "the compiled finger core", SIGNATURES)
     problems = contract_problems(lib)
     if problems:
         raise ImportError("the finger core and its binding disagree (reinstall finger-fmu): " + "; ".join(problems))

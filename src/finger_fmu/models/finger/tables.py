@@ -6,34 +6,11 @@ j = 1..2 of a joint pair, k = 1..3 the x, y, z axes.  Angles are in rad.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-
 import numpy as np
 
+from ..variables import ParamSpec, element_names
+
 DEG = math.pi / 180.0
-
-
-@dataclass(frozen=True)
-class ParamSpec:
-    """One (array) parameter: FMI name, shape, default, unit, description, check and range.
-
-    check: "positive" (> 0), "nonnegative" (>= 0), "finite", "integer" (a whole number) or "boolean"; every
-    real value must also
-    lie in [low, high], the range in which the integrator represents the model faithfully.
-    """
-
-    name: str
-    shape: tuple
-    default: tuple
-    unit: str
-    description: str
-    check: str
-    low: float = 0.0
-    high: float = 0.0
-
-    def default_array(self) -> np.ndarray:
-        dtype = bool if self.check == "boolean" else float
-        return np.broadcast_to(np.asarray(self.default, dtype=dtype), self.shape).copy()
 
 
 # Anatomical ranges of motion of a finger (American Academy of Orthopaedic Surgeons, "Joint Motion: Method of
@@ -149,13 +126,6 @@ PARAMETERS: tuple = tuple(
     ]
 )
 SPECS = {s.name: s for s in PARAMETERS}
-
-
-def element_names(spec: ParamSpec) -> list:
-    """FMI structured names of the scalar elements, 1-based: 'K_S[2,1]'."""
-    if spec.shape == ():
-        return [spec.name]
-    return [f"{spec.name}[{','.join(str(i + 1) for i in idx)}]" for idx in np.ndindex(*spec.shape)]
 
 
 N_PAR = sum(int(np.prod(s.shape)) for s in PARAMETERS)  # scalar parameters (value references 0..N_PAR-1)

@@ -15,7 +15,7 @@ import os
 import struct
 from pathlib import Path
 
-from .clib import load
+from ..clib import load
 
 GUARD_FILE = "exit_guard.json"
 TARGET = "_ZN12_GLOBAL__N_17pyStateE"  # (anonymous namespace)::pyState

@@ -12,8 +12,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .core import DOUBLES, LIB, FP_ERRORS, WORK, FpParams, N_OUT, NQUAD, NU, NX
-from .params import FIRST_ELEMENT, N_PAR, FingerParams
+from .binding import DOUBLES, LIB, FP_ERRORS, WORK, FpParams, N_OUT, NQUAD, NU, NX
+from .tables import FIRST_ELEMENT, N_PAR, FingerParams
 
 
 @dataclass(frozen=True)
@@ -166,7 +166,7 @@ class StateError(ValueError):
     """Bytes that are not an acceptable serialized state; the message says why."""
 
 
-# flags of a serialized state (core/fp_state.h)
+# flags of a serialized state (models/finger/c/fp_state.h)
 STATE_INITIALIZED, STATE_PARAMETERS_REFUSED = 1, 2
 
 
@@ -281,7 +281,7 @@ class FingerPair:
         return dict(zip(("steps", "rejected", "newton_failures", "jacobians", "factorisations", "rhs",
                          "newton_iterations"), list(v)))
 
-    # -- the serialized state (core/fp_state.h), the same bytes as the native Finger.fmu's ----------
+    # -- the serialized state (models/finger/c/fp_state.h), the same bytes as the native Finger.fmu's ----------
     def get_state(self, params: FingerParams | None = None, flags: int = 0, start_time: float = 0.0) -> bytes:
         """Everything needed to continue bit-identically: params (default: the model's; an FMU passes the
         values its host set), the flags STATE_*, the start time, time, state, quadratures, inputs and the

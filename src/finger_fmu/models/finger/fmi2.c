@@ -8,12 +8,12 @@
  *     is kept and refuses the next fmi2DoStep; with fmi2SetRealInputDerivatives (order 1) the inputs are
  *     u + du (tau - t) over the next step, and u + du h after it;
  *   outputs: fp_outputs, recomputed when an input or (before initialization) a parameter changed.
- * FMU state: the core's serialized state (core/fp_state.h), shared with the pythonfmu binding.
+ * FMU state: the core's serialized state (models/finger/c/fp_state.h), shared with the pythonfmu binding.
  */
 #include "fl_text.h" /* first: it selects mingw's C99 stdio */
 
 #define EXPORT           /* the core's functions stay inside: the binary exports the fmi2 functions only */
-#include "core/finger_core.c"
+#include "finger_core.c"
 
 #include <math.h>
 #include <stdio.h>

@@ -9,7 +9,7 @@ from __future__ import annotations
 import ctypes
 from pathlib import Path
 
-from ..clib import load
+from ...clib import load
 
 OK, WARNING, DISCARD, ERROR = 0, 1, 2, 3  # statuses, numbered as fmi2Status
 INITIALIZED, REFUSED = 1, 2  # flags of a serialized state
@@ -45,7 +45,7 @@ def _load() -> ctypes.CDLL:
         "tp_derivative": (D, [P, D]),
         "tp_points": (L, [P, ctypes.POINTER(D), ctypes.POINTER(D)]),
     }
-    return load(Path(__file__).parent, "_profile", "the compiled TorqueProfile model", signatures)
+    return load(Path(__file__).parent, "_torque_profile", "the compiled TorqueProfile model", signatures)
 
 
 LIB = _load()

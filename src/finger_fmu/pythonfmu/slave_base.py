@@ -192,8 +192,8 @@ def _forward(ref, status: int, message: bytes) -> None:
 
 
 class CModelSlave(Fmi2Slave):
-    """A slave over one of the project's C models, which share one interface under a prefix p (profile/tq_model.h,
-    object/ob_model.h): p_new(instance name, logger, env), p_free, p_setup(start time), p_exit_init,
+    """A slave over one of the project's C models, which share one interface under a prefix p (models/torque_profile/c/tq_model.h,
+    models/object/c/ob_model.h): p_new(instance name, logger, env), p_free, p_setup(start time), p_exit_init,
     p_do_step(t, h), p_state_size, p_state_write(flags, buf, cap), p_state_read(buf, len, commit); statuses
     numbered as fmi2Status, state flags 1 (initialised) and 2 (refused).  The model checks every value, step and
     restored state and logs its refusals; this class keeps pythonfmu's side of the state machine and the FMU

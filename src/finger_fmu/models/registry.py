@@ -1,0 +1,63 @@
+"""Every model of the project, once: its FMU name, its room, its C prefix, its pythonfmu slave, its C sources
+and what its native FMU adds.  The package build (setup.py), both FMU builds, the SSPs, the FMU documentation
+and the test fixtures iterate MODELS; adding a model is its room under models/ and one entry here.
+
+Plain Python without imports of the package: setup.py reads this file before anything is compiled.
+Paths are relative to the package folder src/finger_fmu/.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+# the C every model library and native FMU shares (clib/): the text helpers and the state codec
+SHARED_SOURCES = ("clib/fl_text.c",)
+SHARED_HEADERS = ("clib/fl_text.h", "clib/state_codec.h", "clib/export.h")
+
+
+@dataclass(frozen=True)
+class Model:
+    """One model.  name: the FMU's modelIdentifier; room: its folder models/<room>/ (the Python binding
+    binding.py, the pythonfmu slave, the native value-reference mapping fmi2.c, the C in c/); prefix: the
+    prefix of its C model's functions (<prefix>_new, _free, _setup, _exit_init, _do_step, _state_*);
+    slave: the module of its pythonfmu slave class `name`; library: the C sources of the library the Python
+    binding loads (_<room>), beside the shared ones; headers: the C headers they include; capabilities: the
+    <CoSimulation> attributes the native FMI layer adds to the pythonfmu description."""
+
+    name: str
+    room: str
+    prefix: str
+    slave: str
+    library: tuple
+    headers: tuple
+    capabilities: dict = field(default_factory=dict)
+    library_only: tuple = ()  # of library: what only the Python binding needs (its tables by name, ...)
+
+    @property
+    def folder(self) -> str:
+        return f"models/{self.room}"
+
+    @property
+    def extension(self) -> str:
+        """The library's module name (setuptools' Extension), loaded with ctypes by models/<room>/binding.py."""
+        return f"finger_fmu.models.{self.room}._{self.room}"
+
+
+def _c(room: str, *names: str) -> tuple:
+    return tuple(f"models/{room}/c/{n}" for n in names)
+
+
+_FINGER_HEADERS = ("finger_types.h", "fp_state.h", "sdirk4.h") + tuple(f"bondgraph/{n}.h" for n in (
+    "vec3", "rigid_body", "translational_coupling", "rotational_coupling", "string_element", "capstan_tube",
+    "string_tube", "unilateral_cr", "end_stop", "contact", "finger_pair"))
+
+MODELS = (
+    Model("Finger", "finger", "fp", "slave", _c("finger", "finger_core.c"), _c("finger", *_FINGER_HEADERS),
+          {"canInterpolateInputs": "true"}),
+    Model("TorqueProfile", "torque_profile", "tq", "models.torque_profile.slave",
+          _c("torque_profile", "torque_profile.c", "tq_model.c", "tq_library.c"),
+          _c("torque_profile", "torque_profile.h", "tq_model.h"), {"maxOutputDerivativeOrder": "1"},
+          _c("torque_profile", "tq_library.c")),
+    Model("Object", "object", "ob", "models.object.slave", _c("object", "ob_model.c", "ob_library.c"),
+          _c("object", "ob_model.h"), {"canInterpolateInputs": "true"}, _c("object", "ob_library.c")),
+)
+BY_NAME = {m.name: m for m in MODELS}

@@ -1,0 +1,59 @@
+/* What the Python binding (finger_fmu.models.torque_profile.binding, ctypes) needs beyond tq_model.h, compiled into its library
+ * only: the names and limits of the model, for the FMI variables and the checks of the binding's layout,
+ * and single profiles (finger_fmu.models.torque_profile.slave.Profile, parse_table) as opaque pointers. */
+#include "fl_text.h"
+#include "tq_model.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* counts: channels, kinds, numbers, longest table (characters), characters shown, state version */
+FF_API void tq_spec(long out[6])
+{
+    out[0] = TQ_NC, out[1] = TP_N_KINDS, out[2] = TP_N_NUMBERS, out[3] = TP_MAX_TABLE_CHARS, out[4] = TP_SHOWN;
+    out[5] = TQ_STATE_VERSION;
+}
+
+FF_API const char *tq_kind_name(int kind) { return kind >= 1 && kind <= TP_N_KINDS ? TP_KIND_NAMES[kind - 1] : ""; }
+
+FF_API const char *tq_number_name(int j) { return j >= 0 && j < TP_N_NUMBERS ? TP_NUMBER_NAMES[j] : ""; }
+
+/* One profile (kind, numbers[TP_N_NUMBERS], table text) or NULL with why; free with tp_free. */
+FF_API tp_profile *tp_new(int kind, const double *numbers, const char *table, char *why, size_t why_size)
+{
+    tp_profile *p = malloc(sizeof *p);
+    if (!p) {
+        snprintf(why, why_size, "out of memory");
+        return NULL;
+    }
+    if (tp_make(p, kind, numbers, table, why, why_size)) {
+        free(p);
+        return NULL;
+    }
+    return p;
+}
+
+FF_API void tp_free(tp_profile *p)
+{
+    if (p) tp_clear(p), free(p);
+}
+
+/* tau(t) (N m) into *v: 0, or -1 with why */
+FF_API int tp_eval(const tp_profile *p, double t, double *v, char *why, size_t why_size)
+{
+    return tp_value(p, t, v, why, why_size);
+}
+
+FF_API double tp_derivative(const tp_profile *p, double t) { return tp_slope(p, t); }
+
+/* The points of a table profile: their number, and with t, v given their times (s) and values (N m). */
+FF_API long tp_points(const tp_profile *p, double *t, double *v)
+{
+    if (t && v && p->n > 0) {
+        memcpy(t, p->t, sizeof(double) * (size_t)p->n);
+        memcpy(v, p->v, sizeof(double) * (size_t)p->n);
+    }
+    return p->n;
+}
+
