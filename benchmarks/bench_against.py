@@ -21,20 +21,9 @@ import tempfile
 import time
 from pathlib import Path
 
+from bench_finger import COSIM  # the co-simulation per step, as bench_finger.py times it
+
 ROOT = Path(__file__).resolve().parents[1]
-
-COSIM = r"""
-import sys, time, json
-from finger_fmu import cosim
-fmus = {"TorqueProfile": sys.argv[1], "Finger": sys.argv[2]}
-n, h = int(sys.argv[3]), float(sys.argv[4])
-with cosim.Session(fmus) as s:
-    s.run(stop_time=10 * h, step_size=h)  # instantiated, warm
-    t0 = time.perf_counter()
-    s.run(stop_time=n * h, step_size=h)
-    print(json.dumps({"per_step_s": (time.perf_counter() - t0) / n}))
-"""
-
 
 class Checkout:
     """A checkout of the project and the Python its package is installed in."""
