@@ -27,7 +27,7 @@ STATUS = ("ok", "warning", "discard", "error", "fatal", "pending")
 
 def check_names(names, variables: dict, settable: bool) -> None:
     """UsageError for the first name in names that is no variable (or, settable, no parameter or input)."""
-    bases = {}
+    bases: dict = {}
     for n in variables:
         bases.setdefault(n.split("[")[0], []).append(n)
     for name in names:

@@ -33,7 +33,7 @@ def _variables(fmu: Path):
     """(name, type, causality, start, unit) of every variable in the FMU's modelDescription."""
     with zipfile.ZipFile(fmu) as z:
         root = ET.fromstring(z.read("modelDescription.xml"))
-    for sv in root.find("ModelVariables"):
+    for sv in root.iterfind("ModelVariables/*"):
         typ = next(iter(sv))
         yield sv.get("name"), typ.tag, sv.get("causality", "local"), typ.get("start"), typ.get("unit")
 
@@ -200,7 +200,7 @@ def simulate_ecos(ssp: Path, stop_time=5.0, step_size=1e-3, component="Finger") 
 
     with zipfile.ZipFile(ssp) as z:
         root = ET.fromstring(z.read("SystemStructure.ssd"))
-    setters = {"Real": ("set_real", float), "Integer": ("set_integer", int),
+    setters: dict = {"Real": ("set_real", float), "Integer": ("set_integer", int),
                "Boolean": ("set_bool", lambda v: v in ("true", "1")), "String": ("set_string", str)}
     EcosLib.set_log_level("warn")
     with tempfile.TemporaryDirectory(prefix="ecos_") as scratch:
@@ -226,11 +226,11 @@ def simulate_ecos(ssp: Path, stop_time=5.0, step_size=1e-3, component="Finger") 
             if not sim.init():
                 raise RuntimeError(f"Ecos could not initialize {ssp}: {EcosLib.get_last_error()}")
             ids = [f"{component}::{n}" for n in names]
-            rows = [[sim.get_time()] + [sim.get_real(i) for i in ids]]
+            rows: list = [[sim.get_time()] + [sim.get_real(i) for i in ids]]
             for _ in range(int(round(stop_time / step_size))):
                 rows.append([sim.step()] + [sim.get_real(i) for i in ids])
             sim.terminate()
         finally:
             sim.free()
-    rows = np.array(rows)
-    return _as_result(rows[:, 0], {n: rows[:, 1 + i] for i, n in enumerate(names)})
+    table = np.array(rows)
+    return _as_result(table[:, 0], {n: table[:, 1 + i] for i, n in enumerate(names)})

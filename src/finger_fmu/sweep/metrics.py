@@ -128,7 +128,7 @@ def pinch_per_tau(result: np.ndarray) -> float:
 def flexion(result: np.ndarray, side: str) -> np.ndarray:
     """Sum over the joints of theta - theta(start) of side 'A' or 'P' at every row (rad): the rotation of the
     distal link from its start."""
-    return sum(result[f"theta_{side}[{i}]"] - result[f"theta_{side}[{i}]"][0] for i in JOINTS)
+    return np.sum([result[f"theta_{side}[{i}]"] - result[f"theta_{side}[{i}]"][0] for i in JOINTS], axis=0)
 
 
 def first_contact(result: np.ndarray) -> int | None:

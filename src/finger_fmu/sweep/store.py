@@ -67,7 +67,8 @@ class ResultStore:
             tmp.unlink()
         self.finished = (set(read_results(self.out, ["case_id"])["case_id"].to_pylist()) if parts(self.out)
                          else set())
-        self.pending, self.last_flush = [], time.monotonic()
+        self.pending: list = []
+        self.last_flush = time.monotonic()
 
     def add(self, row: dict) -> None:
         """One finished case; writes a part when the batch is due."""

@@ -132,7 +132,7 @@ def parse_study(doc: dict, variables: dict, text: str = "", fmu_builds: dict | N
         start = dict(fixed)
         for name, v in values.items():
             start.update((key, v) for key in targets[name])
-        start_values = {inst: {} for inst in INSTANCES}
+        start_values: dict = {inst: {} for inst in INSTANCES}
         for (inst, var), v in sorted(start.items()):
             start_values[inst][var] = v
         case_id = _hash({"start_values": start_values, "stop_time": stop_time, "step_size": step_size})
@@ -180,7 +180,8 @@ def _fixed(entries: dict, variables: dict) -> dict:
 
 def _varied(specs: dict, variables: dict) -> dict:
     """{study name: [(instance, variable), ...]} of the varied parameters; no element twice."""
-    targets, seen = {}, set()
+    targets: dict = {}
+    seen: set = set()
     for name in specs:
         keys = list(_elements(name, variables))
         shared = seen.intersection(keys)

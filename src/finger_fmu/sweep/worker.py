@@ -19,7 +19,7 @@ from .metrics import metrics
 
 FATAL = 4  # fmi2Fatal: the instance is gone, a reset cannot bring it back
 
-_FILES = {}  # FMU set key -> {instance: path of its .fmu} on this worker
+_FILES: dict = {}  # FMU set key -> {instance: path of its .fmu} on this worker
 _LOCAL = threading.local()  # per thread: {FMU set key: cosim.Session}
 
 
@@ -69,7 +69,7 @@ def run_case(key: str, start_values: dict, stop_time: float, step_size: float, s
     """
     session = _session(key)
     t0 = time.perf_counter()
-    row = {"status": "ok", "error": None}
+    row: dict = {"status": "ok", "error": None}
     try:
         result = session.run(stop_time, step_size, start_values)
         row.update(metrics(result))
