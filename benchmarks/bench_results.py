@@ -3,7 +3,7 @@
     python benchmarks/bench_results.py [--fmus build] [--repeat 5]
 
 Prints, for the result of the paper scenario (5 s at 1 ms: 5001 rows of time and every input and output of the
-Finger): cosim.write_csv (csv_text: Ryu's digits in C, one thread), pyarrow's CSV writer on the whole table in
+Finger): results.write_csv (csv_text: Ryu's digits in C, one thread), pyarrow's CSV writer on the whole table in
 one call (the same bytes; what write_csv did before), read_csv, write_parquet and read_parquet, each the best wall time of --repeat, with its CPU time.  Then
 `examples/co_sim/paper_scenario.py --no-figures` (CSV written) in fresh processes, start to exit, for the
 pythonfmu build (FMUS) and the native one (FMUS/native): the best wall time of --repeat and that process's
@@ -57,7 +57,7 @@ def main():
     import pyarrow as pa
     import pyarrow.csv as pacsv
 
-    from finger_fmu import cosim
+    from finger_fmu import cosim, results
 
     load = os.getloadavg()[0]
     builds = {"pythonfmu": a.fmus, "native": a.fmus / "native"}
@@ -68,11 +68,11 @@ def main():
         tmp = Path(tmp)
         one_call = lambda: pacsv.write_csv(  # noqa: E731
             pa.table({n: np.ascontiguousarray(result[n]) for n in result.dtype.names}), str(tmp / "w.csv"))
-        rows = [("cosim.write_csv", lambda: cosim.write_csv(result, tmp / "r.csv")),
+        rows = [("results.write_csv", lambda: results.write_csv(result, tmp / "r.csv")),
                 ("pyarrow write_csv of the table, one call", one_call),
-                ("cosim.read_csv", lambda: cosim.read_csv(tmp / "r.csv")),
-                ("cosim.write_parquet", lambda: cosim.write_parquet(result, tmp / "r.parquet")),
-                ("cosim.read_parquet", lambda: cosim.read_parquet(tmp / "r.parquet"))]
+                ("results.read_csv", lambda: results.read_csv(tmp / "r.csv")),
+                ("results.write_parquet", lambda: results.write_parquet(result, tmp / "r.parquet")),
+                ("results.read_parquet", lambda: results.read_parquet(tmp / "r.parquet"))]
         print(f"{'':48} {'wall (s)':>9} {'CPU (s)':>9}")
         for label, function in rows:
             wall, cpu = best(function, a.repeat)

@@ -1,5 +1,5 @@
 """A small fmpy host for the tests: an FMU2Slave whose log messages are kept (its own, also when several
-instances are alive: finger_fmu.cosim.logging_callbacks tells them apart); extract_fmu for the tests'
+instances are alive: finger_fmu.fmpy_logging.logging_callbacks tells them apart); extract_fmu for the tests'
 own hosts, so that no extracted folder outlives the test process."""
 import atexit
 import shutil
@@ -10,7 +10,7 @@ from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave
 
-from finger_fmu.cosim import logging_callbacks, release_callbacks
+from finger_fmu.fmpy_logging import logging_callbacks, release_callbacks
 
 
 _SCRATCH = []  # the folder this process extracts FMUs into, made on first use

@@ -11,7 +11,7 @@ from conftest import as_result, paper_torques, run
 from PIL import Image
 from scipy.spatial.transform import Rotation
 
-from finger_fmu import cosim, plots
+from finger_fmu import plots, results
 from finger_fmu.animation import X3domMissing, export_all, find_x3dom, sample
 from finger_fmu.animation.keys import (CONTACT_LENGTH, LINKS, base_plate, joint_points, link_sizes, rotation_matrix,
                                       shows, string_ends)
@@ -303,7 +303,7 @@ def test_x3dom_is_found_from_the_environment_then_the_working_directory(viewer, 
 
 def test_command_line_animates_a_result_csv(paper, viewer, tmp_path, capsys):
     csv = tmp_path / "result.csv"
-    cosim.write_csv(paper[:301], csv)
+    results.write_csv(paper[:301], csv)
     main(["animate", str(csv), "--out", str(tmp_path / "anim"), "--rate", "20", "--speed", "0.5",
           "--viewer-dir", str(viewer.parents[1])])  # viewer/, holding node_modules/x3dom
     printed = capsys.readouterr().out.split()
@@ -559,7 +559,7 @@ def test_the_page_shows_the_object_and_the_contact_forces(grasp, viewer, tmp_pat
 
 def test_command_line_takes_the_parameters_the_result_does_not_hold(grasp, viewer, tmp_path, capsys):
     csv = tmp_path / "result.csv"
-    cosim.write_csv(grasp[:501], csv)
+    results.write_csv(grasp[:501], csv)
     out = tmp_path / "anim"
     assert main(["animate", str(csv), "--out", str(out), "--parameters", "object", "1", "R_O", "0.02",
                  "--viewer-dir", str(viewer)]) == 0
@@ -578,8 +578,8 @@ def test_command_line_takes_the_parameters_the_result_does_not_hold(grasp, viewe
 def test_command_line_animates_parquet_and_names_what_a_file_lacks(paper, viewer, tmp_path, capsys):
     """`finger-fmu animate` takes a Parquet result as it takes a CSV one; a file that is not a result, or a
     result without the pose columns or a time span, is one line and exit code 2, and writes nothing."""
-    cosim.write_parquet(paper[:301], tmp_path / "r.parquet")
-    cosim.write_csv(paper[:301], tmp_path / "r.csv")
+    results.write_parquet(paper[:301], tmp_path / "r.parquet")
+    results.write_csv(paper[:301], tmp_path / "r.csv")
     for name in ("r.parquet", "r.csv"):
         out = tmp_path / name.replace(".", "_")
         assert main(["animate", str(tmp_path / name), "--out", str(out), "--viewer-dir", str(viewer)]) == 0
@@ -590,7 +590,7 @@ def test_command_line_animates_parquet_and_names_what_a_file_lacks(paper, viewer
     (bad / "empty.csv").write_text("")
     (bad / "junk.parquet").write_bytes(b"PAR1 not a parquet file")
     (bad / "other.csv").write_text("time,x\n0,1\n1,2\n")
-    cosim.write_csv(paper[:1], bad / "one_row.csv")
+    results.write_csv(paper[:1], bad / "one_row.csv")
     for name, message in (("empty.csv", "not a result file"), ("junk.parquet", "not a result file"),
                           ("other.csv", "has no r_A[1,1], r_A[1,2], r_A[1,3] ..."),
                           ("one_row.csv", "must span a positive time")):

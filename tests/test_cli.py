@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from finger_fmu import cosim
+from finger_fmu import cosim, results
 
 ROOT = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
@@ -122,12 +122,12 @@ def test_finger_fmu_simulate_fails_a_refused_run_and_records_every_step(fmus, tm
                 "--start-values", "K_S[1,1]", "2e4"], tmp_path)
     assert proc.returncode == 0, proc.stderr
     out = tmp_path / "results" / "simulate" / "Finger.csv"
-    table = cosim.read_csv(out)
+    table = results.read_csv(out)
     assert len(table) == 5001 and table["time"][1] == 0.001 and table["time"][-1] == 5.0  # output = the step
     proc = run([cli, "simulate", fmus["TorqueProfile"], "--step", "0.003", "--output-file", tmp_path / "t.csv"],
                tmp_path)
     assert proc.returncode == 0, proc.stderr
-    times = cosim.read_csv(tmp_path / "t.csv")["time"]
+    times = results.read_csv(tmp_path / "t.csv")["time"]
     assert times[-1] == 5.0 and len(times) == 1668  # 1666 steps of 3 ms, then 2 ms to the stop time
     proc = run([cli, "simulate", fmus["TorqueProfile"], "--step", "0.5", "--output-file", tmp_path / "c.csv"],
                tmp_path)
@@ -147,7 +147,7 @@ def test_paper_scenario_ends_at_the_stop_time_with_a_step_that_does_not_divide_i
     proc = run([sys.executable, EXAMPLES / "paper_scenario.py", "--fmus", native_fmus["Finger"].parent, "--step",
                 "0.003", "--stop", "0.01", "--no-figures", "--out", tmp_path / "out"], tmp_path)
     assert proc.returncode == 0, proc.stderr
-    times = cosim.read_csv(tmp_path / "out" / "result.csv")["time"]
+    times = results.read_csv(tmp_path / "out" / "result.csv")["time"]
     assert list(times) == [k * 0.003 for k in range(4)] + [0.01]
     assert "co-simulated 0.01 s" in proc.stdout
 

@@ -2,13 +2,13 @@
 import numpy as np
 import pytest
 from conftest import paper_torques, run
-from finger_fmu import cosim
+from finger_fmu import cosim, results
 
 ROOT = __import__("pathlib").Path(__file__).resolve().parents[1]
 
 
 def test_shipped_torques_are_eqs_7_to_9():
-    table = cosim.read_csv(ROOT / "examples" / "paper_torques.csv")
+    table = results.read_csv(ROOT / "examples" / "paper_torques.csv")
     assert len(table) == 5001 and table["time"][-1] == 5.0
     tau = paper_torques(table["time"])
     for i in range(3):
@@ -72,26 +72,26 @@ def test_result_csv_round_trips_bit_for_bit(paper_cosim, tmp_path):
     import pyarrow.csv as pacsv
 
     result = _with_special_values(paper_cosim)
-    cosim.write_csv(result, tmp_path / "r.csv")
+    results.write_csv(result, tmp_path / "r.csv")
     pacsv.write_csv(pa.table({n: np.ascontiguousarray(result[n]) for n in result.dtype.names}),
                     str(tmp_path / "writer.csv"))
     assert (tmp_path / "r.csv").read_bytes() == (tmp_path / "writer.csv").read_bytes()
     assert (tmp_path / "r.csv").read_bytes().startswith(b'"time","tau_A[1]"')
-    back = cosim.read_csv(tmp_path / "r.csv")
+    back = results.read_csv(tmp_path / "r.csv")
     assert back.dtype.names == result.dtype.names
     np.testing.assert_array_equal(_bits(back), _bits(result))
-    cosim.write_csv(result[:1], tmp_path / "one.csv")
-    np.testing.assert_array_equal(_bits(cosim.read_csv(tmp_path / "one.csv")), _bits(result[:1]))
+    results.write_csv(result[:1], tmp_path / "one.csv")
+    np.testing.assert_array_equal(_bits(results.read_csv(tmp_path / "one.csv")), _bits(result[:1]))
 
 
 def test_result_parquet_round_trips_bit_for_bit(paper_cosim, tmp_path):
     result = _with_special_values(paper_cosim)
-    cosim.write_result(result, tmp_path / "r.parquet")
-    back = cosim.read_result(tmp_path / "r.parquet")
+    results.write_result(result, tmp_path / "r.parquet")
+    back = results.read_result(tmp_path / "r.parquet")
     assert back.dtype.names == result.dtype.names
     np.testing.assert_array_equal(_bits(back), _bits(result))
-    cosim.write_result(result[:0], tmp_path / "empty.csv")  # the header only
-    assert cosim.read_result(tmp_path / "empty.csv").dtype.names == result.dtype.names
+    results.write_result(result[:0], tmp_path / "empty.csv")  # the header only
+    assert results.read_result(tmp_path / "empty.csv").dtype.names == result.dtype.names
 
 
 def test_paper_scenario_script_writes_csv_and_figures(fmus, tmp_path):

@@ -5,7 +5,7 @@ import io
 import numpy as np
 import pytest
 
-from finger_fmu import cosim
+from finger_fmu import results
 from finger_fmu.csv_text import write_rows
 
 pa = pytest.importorskip("pyarrow")
@@ -69,7 +69,7 @@ def test_write_csv_of_any_layout(tmp_path):
     for n in names:
         mixed[n] = packed[n][::2]
     for result in (packed, packed[::2], mixed, packed[:0]):
-        cosim.write_csv(result, tmp_path / "r.csv")
+        results.write_csv(result, tmp_path / "r.csv")
         table = pa.table({n: np.asarray(result[n], dtype=float) for n in names})
         pacsv.write_csv(table, str(tmp_path / "writer.csv"))
         assert (tmp_path / "r.csv").read_bytes() == (tmp_path / "writer.csv").read_bytes()

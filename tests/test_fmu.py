@@ -149,7 +149,7 @@ def test_fmpy_command_line_runs_the_paper_scenario_from_the_shipped_input_file(f
     subprocess.run([str(fmpy), "simulate", str(fmus["Finger"]), "--input-file",
                     str(root / "examples" / "paper_torques.csv"), "--output-interval", "0.001", "--stop-time", "1.0",
                     "--output-file", str(out)], check=True, capture_output=True, timeout=120)
-    from finger_fmu.cosim import read_csv
+    from finger_fmu.results import read_csv
 
     res = read_csv(out)
     t, direct = run(T=1.0)

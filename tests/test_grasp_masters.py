@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from finger_fmu import cosim
+from finger_fmu import cosim, results
 from finger_fmu.models.finger.tables import FingerParams
 from finger_fmu.sweep.metrics import GRASP_METRICS, METRICS, grasp_metrics, metrics
 
@@ -60,7 +60,7 @@ def test_the_master_writes_its_tables_and_figures(grasp_out):
 
 
 def test_the_grip_is_positive_once_in_contact(grasp_out):
-    res = cosim.read_csv(grasp_out[0] / "cylinder.csv")
+    res = results.read_csv(grasp_out[0] / "cylinder.csv")
     touching = sum(res[f"contact_P[{i}]"] for i in (1, 2, 3)) > 0
     first = int(np.argmax(touching))
     assert touching.any() and res["F_grip"][0] == 0.0

@@ -12,7 +12,7 @@ from conftest import as_result, run
 import test_plots
 from test_string_tubes import held_chain
 
-from finger_fmu import cosim
+from finger_fmu import results
 from finger_fmu.models.finger.tables import FingerParams
 from finger_fmu.sweep.metrics import METRICS, metrics, range_of_motion, slack_fraction, tube_efficiency
 
@@ -83,7 +83,7 @@ def test_the_example_runs_on_both_builds_and_its_outputs_make_sense(fmus, tmp_pa
                           capture_output=True, text=True, timeout=600)
     assert proc.returncode == 0, proc.stderr
     assert "joint pair 1: passive range of motion" in proc.stdout
-    real, ideal = cosim.read_csv(out / "result.csv"), cosim.read_csv(out / "ideal.csv")
+    real, ideal = results.read_csv(out / "result.csv"), results.read_csv(out / "ideal.csv")
     assert real["time"][-1] == ideal["time"][-1] == 3.0
     capstan = math.exp(-0.15 * math.pi / 2)
     slack = 0

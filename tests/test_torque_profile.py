@@ -74,7 +74,7 @@ from fmpy import read_model_description  # noqa: E402
 from fmpy.fmi2 import FMU2Slave  # noqa: E402
 
 import tq_state  # noqa: E402
-from finger_fmu import cosim  # noqa: E402
+from finger_fmu import fmpy_logging  # noqa: E402
 from finger_fmu.models.torque_profile.slave import MAX_TABLE_CHARS, STATE_MAGIC  # noqa: E402
 
 OK, WARNING, DISCARD, ERROR = 0, 1, 2, 3
@@ -83,14 +83,14 @@ KINDS = "is not one of 1 (sine), 2 (step), 3 (ramp), 4 (table)"
 
 
 class Instance:
-    """A TorqueProfile instance whose messages (status, text) are its own (cosim.logging_callbacks)."""
+    """A TorqueProfile instance whose messages (status, text) are its own (fmpy_logging.logging_callbacks)."""
 
     def __init__(self, fmu, name="tp"):
         md = read_model_description(str(fmu))
         self.vr = {v.name: v.valueReference for v in md.modelVariables}
         self.native = md.coSimulation.needsExecutionTool is False  # C in the host; else pythonfmu
         self.messages = []
-        self.callbacks = cosim.logging_callbacks(lambda status, _c, text: self.messages.append((status, text)))
+        self.callbacks = fmpy_logging.logging_callbacks(lambda status, _c, text: self.messages.append((status, text)))
         self.slave = FMU2Slave(guid=md.guid, unzipDirectory=extract_fmu(fmu),
                                modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
         self.slave.instantiate(callbacks=self.callbacks, loggingOn=True)
@@ -143,7 +143,7 @@ class Instance:
     def close(self):
         self.status(self.slave.terminate)  # fmi2Error in the native build's error state: free it all the same
         self.slave.freeInstance()
-        cosim.release_callbacks(self.callbacks)
+        fmpy_logging.release_callbacks(self.callbacks)
 
 
 @pytest.fixture

@@ -349,6 +349,7 @@ def main(argv=None):
 
         plt = pyplot()  # a missing matplotlib is named before anything runs
     from finger_fmu import cosim
+    from finger_fmu.results import write_csv
 
     a.out.mkdir(parents=True, exist_ok=True)
     strings = {} if a.K_S is None else {f"K_S[{i},{j}]": a.K_S for i in (1, 2, 3) for j in (1, 2)}
@@ -364,10 +365,10 @@ def main(argv=None):
         raise RunError(str(e)) from None
     cylinder = results.pop("cylinder")
     pinches = results
-    cosim.write_csv(cylinder, a.out / "cylinder.csv")
+    write_csv(cylinder, a.out / "cylinder.csv")
     table = []
     for ratio, res in pinches.items():
-        cosim.write_csv(res, a.out / f"pinch_{ratio:g}.csv")
+        write_csv(res, a.out / f"pinch_{ratio:g}.csv")
         table += pinch_torques(res, ratio)
     write_table(table, a.out / "pinch_torques.csv")
     K_S = a.K_S or float(DEFAULTS["K_S"][0, 0])

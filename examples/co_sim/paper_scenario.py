@@ -34,7 +34,7 @@ def main(argv=None):
     fmus = built_fmus(a.fmus)
     check_run(a.stop, a.step)
     warn_coarse(a.step)
-    from finger_fmu import cosim
+    from finger_fmu import cosim, results
     from finger_fmu.progress import Progress
 
     bar = Progress("co-simulation", a.stop, " s")
@@ -46,7 +46,7 @@ def main(argv=None):
         bar.done()
     a.out.mkdir(parents=True, exist_ok=True)
     path = a.out / f"result.{a.format}"
-    cosim.write_result(result, path)
+    results.write_result(result, path)
     figures, animations = [], []
     if not a.no_figures:
         from finger_fmu import animation, plots

@@ -212,7 +212,7 @@ def main(argv=None):
     if refused:
         raise UsageError(f"the Finger refuses {refused[0]}")
     warn_coarse(a.step)
-    from finger_fmu import cosim
+    from finger_fmu import cosim, results
     from finger_fmu.progress import Progress
 
     bar = Progress("co-simulation", 2 * a.stop, " s")
@@ -231,8 +231,8 @@ def main(argv=None):
         bar.done()
     a.out.mkdir(parents=True, exist_ok=True)
     written = [a.out / "result.csv", a.out / "ideal.csv"]
-    cosim.write_csv(real, written[0])
-    cosim.write_csv(ideal, written[1])
+    results.write_csv(real, written[0])
+    results.write_csv(ideal, written[1])
     if not a.no_figures:
         from finger_fmu import animation
         from finger_fmu.plots import pyplot

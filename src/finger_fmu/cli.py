@@ -31,8 +31,8 @@ def main(argv=None):
     si.add_argument("--output-file", type=Path, help="result CSV (default: results/simulate/<FMU name>.csv)")
     si.add_argument("--no-progress", action="store_true", help="no progress bar")
     an = sub.add_parser("animate", help="VRML97, X3D, offline HTML viewer (X3DOM) and GIF of a result (CSV or Parquet)")
-    an.add_argument("result", type=Path, help="result CSV (finger_fmu.cosim.write_csv or `fmpy simulate`) or "
-                    ".parquet (cosim.write_parquet, --format parquet)")
+    an.add_argument("result", type=Path, help="result CSV (finger_fmu.results.write_csv or `fmpy simulate`) or "
+                    ".parquet (results.write_parquet, --format parquet)")
     an.add_argument("--out", type=Path, help="folder for the files (default: the CSV's folder)")
     an.add_argument("--rate", type=float, default=50.0, help="keys per second of simulated time (default 50)")
     an.add_argument("--speed", type=float, default=1.0,
@@ -84,7 +84,7 @@ def main(argv=None):
         return simulate(a)
     elif a.command == "animate":
         from .animation import export_all
-        from .cosim import read_result
+        from .results import read_result
 
         existing(a.result)
         params = finger_parameters(a.parameters) if a.parameters else None

@@ -8,25 +8,25 @@ source gives the first derivatives of its outputs (maxOutputDerivativeOrder
 >= 1): then the derivatives are passed too (fmi2SetRealInputDerivatives), the
 inputs are linear over the step and the coupling is second order in the step.
 `Session` instantiates the FMUs once and re-uses them (fmi2Reset between
-runs); `run` is one session of one run.  Needs the 'fmu' extra (fmpy).
+runs); `run` is one session of one run.  Its log messages are told apart per instance by fmpy_logging; its
+results are written and read by results.py.  Needs the 'fmu' extra (fmpy).
 """
 from __future__ import annotations
 
-import itertools
 import os
 import shutil
 import tempfile
-from ctypes import POINTER, byref, c_void_p
+from ctypes import POINTER
 from pathlib import Path
 
 import numpy as np
 from fmpy import extract, read_model_description
-from fmpy.fmi1 import FMICallException, calloc, free
-from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
-                       fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2Integer, fmi2Real, fmi2True,
-                       fmi2ValueReference)
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import FMU2Slave, fmi2Integer, fmi2Real, fmi2True, fmi2ValueReference
 
+from .fmpy_logging import install_dispatcher, logging_callbacks, release_callbacks
 from .scenarios import PAPER
+
 STATUS = ("ok", "warning", "discard", "error", "fatal", "pending")  # fmi2Status by value
 
 
@@ -57,7 +57,7 @@ class Instance:
         self.dll = self.slave.dll  # its functions as fmpy typed them, called without fmpy's wrapper in run()
         self._callbacks = logging_callbacks(lambda status, _category, message: log.append((name, status, message)))
         # this master reads every message through the logger: the pythonfmu slaves' copy of their errors on
-        # stderr (fmi_variables.Fmi2Slave.log) would only repeat them
+        # stderr (pythonfmu/slave_base.Fmi2Slave.log) would only repeat them
         os.environ.setdefault("FINGER_FMU_STDERR", "0")
         try:
             self.slave.instantiate(callbacks=self._callbacks, loggingOn=True)
@@ -110,64 +110,6 @@ class Instance:
             shutil.rmtree(self.unzip_dir, ignore_errors=True)  # as fmpy's simulate_fmu does
 
 
-# -- log messages, attributed to the instance that logged them ------------------------------
-# fmpy's addLoggerProxy replaces the logger of a callbacks struct by one C function that formats the
-# message (as the printf format the FMI 2.0 logger contract makes it) and hands it to ONE
-# process-wide Python logger: the one of the struct proxied last.  A logger closure per instance
-# therefore receives every instance's messages once a later instance has been created.  Instead
-# every struct made here points to the same dispatcher, and tells its instance apart by the
-# fmi2ComponentEnvironment it carries (an FMU passes it back with every message).
-_SINKS: dict = {}  # componentEnvironment -> sink(status, category, message)
-_ENVIRONMENTS = itertools.count(1)
-
-
-def _dispatch(env, instance_name, status, category, message):
-    sink = _SINKS.get(env)
-    if sink is None:  # not an instance of ours: print it as fmpy's default logger would
-        from fmpy.fmi2 import printLogMessage
-
-        printLogMessage(env, instance_name, status, category, message)
-        return
-    sink(int(status), (category or b"").decode(errors="replace"), (message or b"").decode(errors="replace"))
-
-
-_DISPATCH = fmi2CallbackLoggerTYPE(_dispatch)
-
-
-def _install_dispatcher() -> None:
-    """Make the dispatcher the target of fmpy's logger proxy again (another host may have replaced it)."""
-    from fmpy.logging import addLoggerProxy
-
-    probe = fmi2CallbackFunctions()
-    probe.logger = _DISPATCH
-    addLoggerProxy(byref(probe))
-
-
-def logging_callbacks(sink) -> fmi2CallbackFunctions:
-    """fmi2 callbacks whose log messages, formatted by fmpy's proxy, go to sink(status, category, message).
-
-    Each call gets its own componentEnvironment, so the messages of every instance instantiated with
-    its own callbacks reach its own sink, however many instances the process has.  Keep the struct
-    alive while the instance lives; release_callbacks() after fmi2FreeInstance.
-    """
-    from fmpy.logging import addLoggerProxy
-
-    env = next(_ENVIRONMENTS)
-    _SINKS[env] = sink
-    callbacks = fmi2CallbackFunctions()
-    callbacks.logger = _DISPATCH
-    callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-    callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-    callbacks.componentEnvironment = c_void_p(env)
-    addLoggerProxy(byref(callbacks))
-    return callbacks
-
-
-def release_callbacks(callbacks: fmi2CallbackFunctions) -> None:
-    """Forget the sink of callbacks made by logging_callbacks (its messages are then printed)."""
-    _SINKS.pop(callbacks.componentEnvironment, None)
-
-
 class Session:
     """The FMUs instantiated once; every run() resets them, sets its start values and co-simulates.
 
@@ -205,7 +147,7 @@ class Session:
         last_step = step_size if np.isclose(times[-1] - times[-2], step_size, rtol=1e-9, atol=0) \
             else times[-1] - times[-2]
         self.log.clear()
-        _install_dispatcher()
+        install_dispatcher()
         start_values = start_values or {}
         inst = self.instances
         current, t = None, start_time
@@ -333,70 +275,3 @@ def run(fmus: dict, connections=PAPER.connections, stop_time=5.0, step_size=1e-3
     """
     with Session(fmus, connections, record) as session:
         return session.run(stop_time, step_size, start_values, start_time, derivatives, progress)
-
-
-def write_csv(result: np.ndarray, path: Path) -> None:
-    """The result as CSV with a header of the quoted variable names, as fmpy writes it: every number in its
-    shortest form that reads back as the same double (csv_text: Ryu's digits, the same bytes as pyarrow's CSV
-    writer makes of the table; 0.03 s for the paper scenario, benchmarks/bench_results.py)."""
-    from numpy.lib.recfunctions import structured_to_unstructured
-
-    from .csv_text import write_rows
-
-    names = result.dtype.names
-    header = ",".join('"' + n.replace('"', '""') + '"' for n in names) + "\n"
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with open(path, "wb") as f:
-        f.write(header.encode())
-        write_rows(structured_to_unstructured(result, dtype=np.float64), f)  # a view where it can
-
-
-def read_csv(path: Path) -> np.ndarray:
-    """A result CSV of write_csv or of `fmpy simulate` as a structured array (names may contain commas).  Every
-    column is read as doubles (a column of "0" and "-0" left to pyarrow's inference would become integers
-    and lose the sign of zero)."""
-    import csv
-
-    import pyarrow as pa
-    import pyarrow.csv as pacsv
-
-    with open(path, newline="") as f:
-        names = next(csv.reader(f), [])
-    doubles = pacsv.ConvertOptions(column_types={n: pa.float64() for n in names})
-    return _structured(pacsv.read_csv(str(path), convert_options=doubles))
-
-
-def write_parquet(result: np.ndarray, path: Path) -> None:
-    """The result as a Parquet file, one double column per variable, exact (snappy, no dictionary: 0.01-0.02 s and
-    3.7 MB for the paper scenario)."""
-    import pyarrow as pa
-    import pyarrow.parquet as pq
-
-    path.parent.mkdir(parents=True, exist_ok=True)
-    pq.write_table(pa.table({n: np.ascontiguousarray(result[n], dtype=float) for n in result.dtype.names}),
-                   str(path), use_dictionary=False)
-
-
-def read_parquet(path: Path) -> np.ndarray:
-    """A result of write_parquet as a structured array."""
-    import pyarrow.parquet as pq
-
-    return _structured(pq.read_table(str(path)))
-
-
-def write_result(result: np.ndarray, path: Path) -> None:
-    """write_parquet for a path ending in .parquet, write_csv otherwise."""
-    (write_parquet if Path(path).suffix == ".parquet" else write_csv)(result, Path(path))
-
-
-def read_result(path: Path) -> np.ndarray:
-    """read_parquet for a path ending in .parquet, read_csv otherwise."""
-    return (read_parquet if Path(path).suffix == ".parquet" else read_csv)(Path(path))
-
-
-def _structured(table) -> np.ndarray:
-    """A pyarrow table of numbers as a structured array of doubles, one field per column."""
-    result = np.zeros(table.num_rows, dtype=[(n, float) for n in table.column_names])
-    for n in table.column_names:
-        result[n] = table.column(n).to_numpy().astype(float)
-    return result

@@ -1,7 +1,7 @@
 """The paper's figures (9-11) and the bookkeeping plots, from a result (never the model).
 
 A result is a structured array with the finger's variable names (as written by
-cosim.write_csv or `fmpy simulate`).  Needs the 'plot' extra (matplotlib).
+results.write_csv or `fmpy simulate`).  Needs the 'plot' extra (matplotlib).
 
 Every figure is laid out by matplotlib's constrained layout, keeps its legends outside the
 axes, and draws the active (natural) and the passive (prosthetic) finger in panels of their own

@@ -148,7 +148,7 @@ def _logged(messages) -> str:
 
 def main(a) -> int:
     """The `simulate` subcommand of finger-fmu (cli.py parses a)."""
-    from .cosim import write_csv  # quoted names ("K_S[1,1]"), numbers that read back exactly; fmpy's does neither
+    from .results import write_csv  # quoted names ("K_S[1,1]"), numbers that read back exactly; fmpy's does neither
 
     pairs = a.start_values or []
     if len(pairs) % 2:
