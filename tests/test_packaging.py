@@ -9,7 +9,9 @@ import numpy as np
 import pytest
 from fmpy import simulate_fmu
 
+from finger_fmu import doc_tables, fmu_docs
 from finger_fmu.fmu_docs import EXTRA_DIR, reference_names
+from finger_fmu.models.registry import MODELS
 
 NAMES = ("Finger", "TorqueProfile", "Object")
 
@@ -93,8 +95,6 @@ def test_without_matplotlib_at_build_time_the_page_says_so(native_fmus, monkeypa
     """The plot is made only where the FMU is built, and only if matplotlib is there; the rest is unchanged."""
     import sys
 
-    from finger_fmu import fmu_docs
-
     with_plot = fmu_docs.members("TorqueProfile", "native", native_fmus["TorqueProfile"])
     monkeypatch.setitem(sys.modules, "matplotlib", None)  # import matplotlib raises ImportError
     files = fmu_docs.members("TorqueProfile", "native", native_fmus["TorqueProfile"])
@@ -102,3 +102,18 @@ def test_without_matplotlib_at_build_time_the_page_says_so(native_fmus, monkeypa
     page = files["documentation/index.html"].decode()
     assert "matplotlib was not installed when this FMU was built" in page and "result.svg" not in page
     assert files[f"{EXTRA_DIR}/TorqueProfile_ref.csv"] == with_plot[f"{EXTRA_DIR}/TorqueProfile_ref.csv"]
+
+
+@pytest.mark.parametrize("model", MODELS, ids=lambda m: m.name)
+def test_every_registered_model_has_its_documentation_hooks_in_its_room(model):
+    """The builder is generic: what is a model's own comes from models/<room>/docs.py, which the pythonfmu FMU,
+    whose slave never documents itself, does not carry."""
+    hooks = fmu_docs.hooks(model.name)
+    assert hooks.__name__ == f"finger_fmu.models.{model.room}.docs"
+    assert [h for h in fmu_docs.HOOKS if not hasattr(hooks, h)] == []
+    assert all(isinstance(title, str) and table in doc_tables.TABLES for title, table in hooks.TABLES)
+
+
+def test_the_pythonfmu_fmus_carry_no_documentation_hooks(pythonfmu_fmus):
+    for name in NAMES:
+        assert not [n for n in members(pythonfmu_fmus[name]) if n.endswith("/docs.py")], name

@@ -57,7 +57,8 @@ DISPLAY_UNITS = {"rad": ("deg", 57.29577951308232), "rad/s": ("deg/s", 57.295779
 
 # What a pythonfmu FMU carries of the package (an allow-list, relative to the package folder): the package's and
 # the shared rooms' Python, the pythonfmu binding with its exit guard, and its own model's room (its Python and
-# its compiled library; not its C sources); plus the slave module of the registry.
+# its compiled library; not its C sources, nor its documentation hooks docs.py, which the build runs); plus the
+# slave module of the registry.
 VENDORED = ("__init__.py", "clib/__init__.py", "models/__init__.py", "models/variables.py", "pythonfmu/*.py",
             "pythonfmu/_exit_guard*")
 
@@ -66,7 +67,7 @@ def vendored_files(model: Model) -> list:
     """The package files (relative paths) the pythonfmu FMU of model carries."""
     patterns = (*VENDORED, f"{model.folder}/*.py", f"{model.folder}/_{model.room}*", model.slave.replace(".", "/") + ".py")
     files = {f.relative_to(PACKAGE_DIR) for pattern in patterns for f in PACKAGE_DIR.glob(pattern)}
-    return sorted(f for f in files if f.suffix != ".pyc")
+    return sorted(f for f in files if f.suffix != ".pyc" and f != Path(model.folder, "docs.py"))
 
 
 # The FMU's slave module (resources/<fmu>_<tag>.py) only imports the slave class from the vendored package.

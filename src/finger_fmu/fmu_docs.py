@@ -7,38 +7,48 @@ variable tables generated from the code's own tables, a plot of the default expe
 ``extra/finger-fmu/<Name>_ref.csv``, run on the built FMU at build time.
 
 ``members(name, build, fmu)`` returns these files for the FMU at ``fmu``; both builds (build.py and
-native/build.py) add them.  The plot needs matplotlib at build time (never in the host): without it the page
-says so.  Everything is deterministic: the same FMU gives the same bytes.
+native/build.py) add them.  The builder is the same for every registered model (models/registry.py); what is the
+model's own (its text, tables, reference selection, plot and icon) comes from the hooks in its room,
+``models/<room>/docs.py`` (hooks()).  The icon is drawn and encoded by png.py.  The plot needs matplotlib at build
+time (never in the host): without it the page says so.  Everything is deterministic: the same FMU gives the same
+bytes.
 """
 from __future__ import annotations
 
 import html
+import importlib
 import io
 import re
-import struct
 import xml.etree.ElementTree as ET
 import zipfile
-import zlib
 from pathlib import Path
+from types import ModuleType
 
 import numpy as np
 
+from .models.registry import BY_NAME
+from .png import Canvas
+
 LICENSE_FILE = Path(__file__).parent / "LICENSE.txt"  # the project's license (MIT)
 EXTRA_DIR = "extra/finger-fmu"  # the project's own subfolder of extra/ (FMI 2.0.4 sec. 2.3, Extra Directory)
-# what the reference result of the Finger records (all 150 outputs at 1 ms would be 15 MB)
-FINGER_REFERENCE = ("theta_A", "theta_P", "e_S", "E_kin", "E_stored", "W_in", "E_diss")
-PAPER = ("<i>Modeling and Simulation of a Three-Joint Prosthetic Finger Actuated by Remaining Functional "
-         "Natural Fingers: A Bond Graph Approach</i>")
+HOOKS = ("TEXT", "TABLES", "REFERENCE", "REFERENCE_TEXT", "plot", "icon")  # what every models/<room>/docs.py has
+
+
+def hooks(name: str) -> ModuleType:
+    """The documentation hooks of FMU name: the module docs of its room (models/<room>/docs.py), with HOOKS."""
+    return importlib.import_module(f"{__package__}.models.{BY_NAME[name].room}.docs")
 
 
 # -- the reference result ----------------------------------------------------------------------------------
 def reference_names(name: str, model_description: bytes) -> list:
-    """The variables the reference result of FMU name records: Finger a selection, the others every output."""
+    """The variables the reference result of FMU name records: the output blocks of its hook REFERENCE (in the
+    order of the modelDescription), every output where it is None."""
     root = ET.fromstring(model_description)
     outputs = [sv.get("name") for sv in root.iter("ScalarVariable") if sv.get("causality") == "output"]
-    if name != "Finger":
+    selection = hooks(name).REFERENCE
+    if selection is None:
         return outputs
-    return [n for n in outputs if n.split("[")[0] in FINGER_REFERENCE]
+    return [n for n in outputs if n.split("[")[0] in selection]
 
 
 def run_default_experiment(fmu: Path, names: list) -> np.ndarray:
@@ -59,7 +69,7 @@ def csv_text(result: np.ndarray) -> bytes:
 
 
 def result_svg(name: str, result: np.ndarray) -> bytes | None:
-    """documentation/result.svg: the default experiment plotted; None without matplotlib."""
+    """documentation/result.svg: the default experiment plotted by the hook plot; None without matplotlib."""
     try:
         import matplotlib
 
@@ -68,27 +78,7 @@ def result_svg(name: str, result: np.ndarray) -> bytes | None:
     except ImportError:
         return None
     with matplotlib.rc_context({"svg.hashsalt": "finger-fmu", "font.size": 9}):
-        t = result["time"]
-        if name == "Finger":
-            fig, axes = plt.subplots(1, 2, figsize=(8, 3), sharex=True, layout="constrained")
-            for ax, side, word in zip(axes, "AP", ("active", "passive")):
-                for i, style in zip(range(1, 4), ("-", "--", ":")):  # dashed: equal angles stay visible
-                    ax.plot(t, np.degrees(result[f"theta_{side}[{i}]"]), style, label=f"joint {i}")
-                ax.set(title=f"{word} joint angles", xlabel="t (s)", ylabel=f"theta_{side} (deg)")
-                ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize=8, frameon=False)
-        elif name == "Object":
-            fig, ax = plt.subplots(figsize=(6, 3), layout="constrained")
-            for i, style in zip(range(1, 4), ("-", "--", ":")):  # dashed: equal curves stay visible
-                ax.plot(t, 1e3 * (result[f"r_O[{i}]"] - result[f"r_O[{i}]"][0]), style, label=f"r_O[{i}]")
-            ax.set(title="the default experiment: F_O = 0, the object rests on its anchor", xlabel="t (s)",
-                   ylabel="r_O - r0_O (mm)")
-            ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize=8, frameon=False)
-        else:
-            fig, ax = plt.subplots(figsize=(6, 3), layout="constrained")
-            for i in range(1, 4):
-                ax.plot(t, 1e3 * result[f"tau[{i}]"], label=f"tau[{i}]")
-            ax.set(title="torques of the default experiment (eqs 7-9)", xlabel="t (s)", ylabel="tau (mN m)")
-            ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize=8, frameon=False)
+        fig = hooks(name).plot(result, plt)
         out = io.BytesIO()
         fig.savefig(out, format="svg", metadata={"Date": None})
         plt.close(fig)
@@ -96,73 +86,12 @@ def result_svg(name: str, result: np.ndarray) -> bytes | None:
 
 
 # -- the icon ----------------------------------------------------------------------------------------------
-def _png(rgba: np.ndarray) -> bytes:
-    """An RGBA uint8 image (h, w, 4) as PNG bytes."""
-    h, w, _ = rgba.shape
-    raw = b"".join(b"\x00" + rgba[y].tobytes() for y in range(h))
-
-    def chunk(kind, data):
-        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
-
-    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 6, 0, 0, 0))
-            + chunk(b"IDAT", zlib.compress(raw, 9)) + chunk(b"IEND", b""))
-
-
-def _joints(base, lengths, angles) -> np.ndarray:
-    """Joint points (4, 2) of a planar 3-link chain: base, then each link's distal end (relative angles)."""
-    points, phi, p = [np.asarray(base[:2], float)], 0.0, np.asarray(base[:2], float)
-    for length, angle in zip(lengths, angles):
-        phi += angle
-        p = p + length * np.array([np.cos(phi), np.sin(phi)])
-        points.append(p)
-    return np.array(points)
-
-
 def icon_png(name: str, size: int = 128) -> bytes:
-    """model.png: the two fingers at their initial angles (the paper's defaults) for Finger, the default
-    torque curves for TorqueProfile, a disc on a zigzag spring to a wall for Object; drawn here, so that the build
-    needs no image library."""
-    from .models.finger.tables import FingerParams
-
-    y, x = np.mgrid[0:size, 0:size] + 0.5
-    image = np.zeros((size, size, 4), np.uint8)
-    image[...] = (255, 255, 255, 255)
-
-    def stroke(points, radius, colour):
-        for a, b in zip(points[:-1], points[1:]):
-            d = b - a
-            s = np.clip(((x - a[0]) * d[0] + (y - a[1]) * d[1]) / max(d @ d, 1e-12), 0.0, 1.0)
-            near = (x - a[0] - s * d[0]) ** 2 + (y - a[1] - s * d[1]) ** 2 <= radius ** 2
-            image[near] = colour
-
-    if name == "Finger":
-        p = FingerParams()
-        chains = [_joints(p[f"r_base_{s}"], p[f"l_x_{s}"], p[f"theta0_{s}"]) for s in "AP"]
-        every = np.vstack(chains)
-        lo, hi = every.min(axis=0), every.max(axis=0)
-        scale = 0.8 * size / max(hi - lo)
-        for chain, colour in zip(chains, ((200, 120, 90, 255), (60, 90, 160, 255))):
-            pixels = (chain - (lo + hi) / 2) * scale * np.array([1, -1]) + size / 2  # y up
-            stroke(pixels, size / 24, colour)
-            for q in pixels:  # the joints
-                stroke(np.array([q, q]), size / 60, (255, 255, 255, 255))
-    elif name == "Object":
-        wall = 0.15 * size
-        stroke(np.array([[wall, 0.2 * size], [wall, 0.8 * size]]), size / 40, (40, 40, 40, 255))
-        zig = np.linspace(wall, 0.5 * size, 9)
-        spring = np.column_stack([zig, size / 2 + 0.07 * size * np.array([0, 1, -1, 1, -1, 1, -1, 1, 0])])
-        stroke(spring, size / 60, (90, 90, 90, 255))
-        centre = np.array([0.68 * size, size / 2])
-        image[(x - centre[0]) ** 2 + (y - centre[1]) ** 2 <= (0.2 * size) ** 2] = (60, 120, 170, 255)
-    else:
-        t = np.linspace(0.0, 2.0, 200)
-        for k, (amplitude, colour) in enumerate(zip((1.0, 0.6, 0.3), ((200, 60, 60, 255), (60, 150, 60, 255),
-                                                                        (60, 90, 200, 255)))):
-            curve = np.column_stack([0.1 * size + 0.8 * size * t / 2.0,
-                                     size / 2 - 0.35 * size * amplitude * np.sin(np.pi * t)])
-            stroke(curve, size / 40, colour)
-        stroke(np.array([[0.1 * size, size / 2], [0.9 * size, size / 2]]), size / 80, (40, 40, 40, 255))
-    return _png(image)
+    """model.png: the drawing of the hook icon on a white square of size pixels (png.Canvas: numpy only, so that
+    the build needs no image library)."""
+    canvas = Canvas(size)
+    hooks(name).icon(canvas)
+    return canvas.png()
 
 
 # -- the documentation -------------------------------------------------------------------------------------
@@ -196,18 +125,9 @@ def _table(name: str, variables: dict) -> str:
 
 
 def _tables(name: str, variables: dict) -> list:
-    """(title, html table) of FMU name: its inputs, parameters and outputs, and the calculated parameters."""
-    if name == "Finger":
-        tables = [("Inputs", _table("finger-inputs", variables)),
-                  ("Parameters (fixed; checked at fmi2ExitInitializationMode)", _table("finger-parameters", variables)),
-                  ("Outputs", _table("finger-outputs", variables))]
-    elif name == "Object":
-        tables = [("Parameters (fixed; checked at fmi2ExitInitializationMode)", _table("object-parameters", variables)),
-                  ("Input and outputs", _table("object-variables", variables))]
-    else:
-        tables = [("Parameters (fixed; checked at fmi2ExitInitializationMode)",
-                   _table("torque-profile-parameters", variables)),
-                  ("Outputs", _table("torque-profile-outputs", variables))]
+    """(title, html table) of FMU name: the hook TABLES (its inputs, parameters and outputs), and the calculated
+    parameters."""
+    tables = [(title, _table(table, variables)) for title, table in hooks(name).TABLES]
     derived = sorted({n.split("[")[0] for n, (_, causality, _) in variables.items() if causality == "calculatedParameter"})
     if derived:
         rows = "\n".join(f"<tr><td><code>{n}</code></td><td>calculated parameter (from the parameters at "
@@ -215,76 +135,6 @@ def _tables(name: str, variables: dict) -> list:
         tables.append(("Calculated parameters", f"<table>\n<tr><th>name</th><th>what</th></tr>\n{rows}\n</table>"))
     return tables
 
-
-OBJECT_TEXT = """
-<p>A rigid object that the finger grasps (a cylinder, sphere or plate), translating in 3D without rotation, free
-or held by a spring-damper mount per inertial axis k: <code>m_O dv_O/dt = F_O + m_O g &minus; k_mount (r_O &minus;
-r_anchor) &minus; d_mount v_O</code>, <code>dr_O/dt = v_O</code>; <code>k_mount,k = d_mount,k = 0</code>: free along k.
-The input <code>F_O</code> is the force the finger exerts on the object (inertial frame), the outputs its centre
-<code>r_O</code>, velocity <code>v_O</code> and the energy bookkeeping: <code>E_kin_O + E_mount_O + E_diss_O = W_F_O +
-W_g_O</code> + the energy at the start.</p>
-<p>Each axis is linear: a communication step is its exact solution, the matrix exponential of the axis with
-<code>F_O</code> held over the step, or linear in time where the host passes its first derivative
-(<code>fmi2SetRealInputDerivatives</code>, native build); the energies are integrated exactly with it (Van Loan's
-integral). The object adds no integration error to a co-simulation. No output depends directly on the input.
-A non-finite <code>F_O</code> refuses the step (fmi2Discard, the outputs kept).</p>
-"""
-
-FINGER_TEXT = f"""
-<p>An active (natural) finger of three links drives a passive (prosthetic) finger of three links through
-string-tube (Bowden cable) mechanisms, after {PAPER}. Each joint pair is coupled by two strings over 5 mm pulleys,
-each string a spring <code>K_S</code> with a damper <code>R_S</code>, in the <i>like</i> (same sense) or
-<i>unlike</i> (opposite sense) configuration. Every link is a rigid body in 3D (Newton-Euler), every joint a
-compliant multibond coupling (the paper's Tables 2-3). The inputs are the torques of the natural finger
-<code>tau_A</code> and a force on the passive fingertip <code>F_tip</code>; the outputs the joint angles, link
-positions, orientations and velocities, string extensions and tensions, joint reactions and the energy balance.</p>
-<h2>Equations</h2>
-<table>
-<tr><th>element</th><th>paper</th><th>equations</th></tr>
-<tr><td>rigid body (each link)</td><td>sec. 1.2.1, eqs 1-2</td><td><code>M dv/dt = &Sigma;F + M g</code> (inertial
-frame); <code>I d&omega;_B/dt = &tau;_B &minus; &omega;_B &times; I&omega;_B</code> (body frame); <code>dr/dt = v</code>,
-<code>dR/dt = R[&omega;_B]&times;</code></td></tr>
-<tr><td>translational coupling (each joint)</td><td>Table 2</td><td><code>&Delta; = (r_c + R_c b) &minus; (r_p + R_p a)</code>,
-<code>F = &minus;K_t &Delta; &minus; R_t d&Delta;/dt</code> on the child link, <code>&minus;F</code> on the parent</td></tr>
-<tr><td>rotational coupling (each joint)</td><td>Table 3</td><td><code>u = R_p<sup>T</sup>R_c e_z</code>; stiffness
-<code>V = (k_x u_y&sup2; + k_y u_x&sup2;)/2</code>, damping <code>R_r</code> on the relative rate about x and y; free
-about z: <code>d&theta;/dt = &omega;_r,z</code></td></tr>
-<tr><td>string-tube (string s of joint pair i, &sigma; = &plusmn;1)</td><td>Fig. 4, eq. 3</td><td><code>e = &sigma;(r_A(&theta;_A
-&minus; &theta;_A0) &minus; c r_P(&theta;_P &minus; &theta;_P0))</code>, c = +1 like, &minus;1 unlike; <code>F_S = K_S e + R_S de/dt</code>;
-torques <code>&minus;&sigma; r_A F_S</code> (active joint), <code>+&sigma; c r_P F_S</code> (passive joint)</td></tr>
-<tr><td>the paper scenario (TorqueProfile's default)</td><td>eqs 7-9</td><td><code>tau_A = (1, 0.25, 0.05) mN m &middot;
-sin(&pi; t)</code></td></tr>
-</table>
-<p>Frames: inertial frame with the fingers in its x-y plane and every joint axis along +z; joint angles are
-Denavit-Hartenberg angles relative to the previous link (joint 1 to the base x axis), positive about +z, continuous.
-114 states (per link position, orientation, velocity, angular velocity; the six joint angles), integrated by an
-implicit integrator with error control inside each communication step (parameters <code>rtol</code>,
-<code>atol</code>, <code>h_max</code>). Optional and off by default: string pretension, one-way (slack) strings
-and capstan friction in the tubes, joint end stops, contact of the passive links with one object (a cylinder, a
-sphere or a plate), gravity (<code>g = 0</code>). Not modelled: contact between the links, friction about the
-joint axes, rigid joints (the joints are the compliant couplings above).</p>
-<p>The inputs are held over each communication step (zero-order hold); the native build also accepts first
-derivatives (<code>fmi2SetRealInputDerivatives</code>). The communication step is free; 1 ms is the default
-experiment's and the one the paper's figures use.</p>
-"""
-
-TORQUE_PROFILE_TEXT = f"""
-<p>Prescribed joint torques <code>tau[1..3]</code> (N m) for the three active joints of Finger.fmu, connected
-<code>TorqueProfile.tau[i] &rarr; Finger.tau_A[i]</code> (the paper scenario of {PAPER}). Per channel i a profile
-kind and its numbers:</p>
-<table>
-<tr><th>kind</th><th>profile</th></tr>
-<tr><td>1 sine (default)</td><td><code>offset + amplitude sin(2&pi; frequency t + phase)</code>; the defaults are the
-paper's eqs 7-9: amplitudes 1, 0.25, 0.05 mN m at 0.5 Hz, <code>tau = amplitude sin(&pi; t)</code></td></tr>
-<tr><td>2 step</td><td><code>offset</code>, and <code>offset + height</code> from <code>t_start</code> on</td></tr>
-<tr><td>3 ramp</td><td><code>offset</code> until <code>t_start</code>, then linearly to <code>offset + height</code> over
-<code>duration</code>, then held</td></tr>
-<tr><td>4 table</td><td>piecewise-linear through the points of <code>table[i]</code> = <code>"t1,v1; t2,v2; ..."</code>
-(s, N m), held constant outside them</td></tr>
-</table>
-<p>The outputs are exactly the profile at the communication point reached (before the first step: at the start
-time). The native build also gives their first derivatives (<code>fmi2GetRealOutputDerivatives</code>).</p>
-"""
 
 STYLE = ("body{font-family:sans-serif;max-width:60em;margin:1em auto;padding:0 1em;line-height:1.4}"
          "table{border-collapse:collapse;margin:0.5em 0}td,th{border:1px solid #ccc;padding:2px 6px;"
@@ -299,7 +149,7 @@ def index_html(name: str, build: str, model_description: bytes, plotted: bool, r
     variables = _variables(model_description)
     experiment = root.find("DefaultExperiment")
     tables = _tables(name, variables)
-    text = {"Finger": FINGER_TEXT, "TorqueProfile": TORQUE_PROFILE_TEXT, "Object": OBJECT_TEXT}[name]
+    model = hooks(name)
     if build == "pythonfmu":
         build_text = ("<p>This is the <b>pythonfmu build</b> (<code>needsExecutionTool=\"true\"</code>): the binary "
                       "runs the model in a Python interpreter of the host process. What the host must provide is in "
@@ -324,12 +174,7 @@ def index_html(name: str, build: str, model_description: bytes, plotted: bool, r
     else:
         result = (f"<p>The default experiment, {start} to {stop} s with a communication step of {step} s (the "
                   f"output interval; inputs at their start values), run on this FMU with fmpy when it was built; "
-                  f"its result is <code>{reference}</code>"
-                  + (" (the joint angles, string extensions and energies; the other outputs are left out to keep "
-                     "the FMU small). With zero torques and no tip force the fingers stay at their initial angles: "
-                     "connect TorqueProfile.fmu for the paper scenario." if name == "Finger" else
-                     ": with F_O = 0 the object rests on its anchor; connect the Finger's force on it."
-                     if name == "Object" else ".") + "</p>")
+                  f"its result is <code>{reference}</code>{model.REFERENCE_TEXT}</p>")
         result += ('<p><img src="result.svg" alt="plot of the default experiment"></p>' if plotted else
                    "<p>matplotlib was not installed when this FMU was built: no plot (plot the CSV above).</p>")
     sections = "\n".join(f"<h3>{html.escape(title)}</h3>\n{table}" for title, table in tables)
@@ -341,7 +186,7 @@ def index_html(name: str, build: str, model_description: bytes, plotted: bool, r
 {html.escape(root.get("version", ""))}, generated by {html.escape(root.get("generationTool", ""))},
 GUID <code>{html.escape(root.get("guid", ""))}</code>.</p>
 {build_text}
-{text}
+{model.TEXT}
 <h2>Variables</h2>
 <p>Array elements are structured names, 1-based (<code>K_S[2,1]</code>), with consecutive value references in the
 order of the elements (the last index fastest).</p>
