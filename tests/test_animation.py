@@ -13,14 +13,15 @@ from scipy.spatial.transform import Rotation
 
 from finger_fmu import plots, results
 from finger_fmu.animation import X3domMissing, export_all, find_x3dom, sample
-from finger_fmu.animation.keys import (CONTACT_LENGTH, LINKS, base_plate, joint_points, link_sizes, rotation_matrix,
-                                      shows, string_ends)
+from finger_fmu.animation.keys import (CONTACT_LENGTH, LINKS, R_O_START, base_plate, joint_points, link_sizes,
+                                      rotation_matrix, shows, string_ends)
 from finger_fmu.animation.scene import (BASE_COLOUR, COLOURS, CONTACT_COLOUR, FIELD_OF_VIEW, OBJECT_COLOUR,
                                        SLACK_COLOUR, STOP_COLOUR, TAUT_COLOUR, build)
 from finger_fmu.animation.video import gif_frames
 from finger_fmu.animation.vrml import vrml
 from finger_fmu.animation.x3d import x3d
 from finger_fmu.cli import main
+from finger_fmu.models.finger.pair import INPUTS
 from finger_fmu.models.finger.tables import FingerParams
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -494,6 +495,7 @@ def test_the_object_and_the_contact_forces(grasp):
     assert extras.object == 1 and extras.touching.any() and extras.contact is not None
     start = np.array([-0.01, -0.075, 0.0])  # Finger.r_O's start: the result holds no r_O, the default is used
     np.testing.assert_allclose(extras.centre, np.broadcast_to(start, extras.centre.shape))
+    assert R_O_START == next(v for name, _, _, v in INPUTS if name == "r_O")  # the model's start, without the model
     scene = build(keys, GRASP)
     defs = defs_of(vrml(scene))
     assert defs["OBJECT"].children[0].children[0].geometry.radius == pytest.approx(0.02)
@@ -598,3 +600,26 @@ def test_command_line_animates_parquet_and_names_what_a_file_lacks(paper, viewer
         err = capsys.readouterr().err
         assert message in err and len(err.strip().splitlines()) == 1 and name in err, err
     assert not (tmp_path / "none").exists()
+
+
+def test_the_animation_reads_results_and_tables_only():
+    """Nothing of finger_fmu.animation imports the compiled model (a binding) or an FMU host, also while it draws
+    a result with an object (whose start it takes from the tables, not from the model)."""
+    import subprocess
+    import sys
+
+    probe = """
+import sys
+import numpy as np
+from finger_fmu.animation import sample
+from finger_fmu.animation.keys import pose_columns
+from finger_fmu.models.finger.tables import FingerParams
+result = {n: np.zeros(2) for n in pose_columns()}
+result["time"] = np.array([0.0, 1.0])
+result.update({n: np.ones(2) for n in pose_columns() if n.startswith("rot_") and n.endswith(",3]")})
+assert sample(result, params=FingerParams(object=1, R_O=0.02)).extras.object == 1
+print(" ".join(sorted(m for m in sys.modules if m.endswith((".binding", ".pair", ".slave", "_finger"))
+                      or m.split(".")[0] in ("fmpy", "pythonfmu"))))
+"""
+    loaded = subprocess.run([sys.executable, "-c", probe], check=True, capture_output=True, text=True).stdout.split()
+    assert loaded == []

@@ -3,7 +3,8 @@
 A result is a structured array or a mapping, column name -> 1-D array, with "time" (s) and, for
 link i = 1..3 of the active (A) and passive (P) finger, r_A[i,k] (centre of mass, m, inertial
 frame, k = x, y, z) and rot_A[i,k] (orientation of the body frame: unit axis k = 1..3 in the
-inertial frame, angle k = 4 in rad).  Quaternions are (w, x, y, z).  Numpy only.
+inertial frame, angle k = 4 in rad).  Quaternions are (w, x, y, z).  Numpy only: the animation reads results
+and the Finger's parameter tables (models/finger/tables.py), never the compiled model.
 """
 from __future__ import annotations
 
@@ -14,6 +15,9 @@ import numpy as np
 from ..models.finger.tables import FingerParams
 
 SIDES = ("A", "P")
+# the start value of the Finger's input r_O (models/finger/pair.py INPUTS; tests/test_animation.py checks they
+# agree), where the object is drawn when a result does not record r_O
+R_O_START = (-0.01, -0.075, 0.0)
 LINKS = tuple(f"{side}{i}" for side in SIDES for i in (1, 2, 3))  # the order of every per-link array
 
 
@@ -183,11 +187,8 @@ def extras(result, rows, keys: Keys, params: FingerParams | None = None) -> Extr
     if show["stops"]:
         out["at_stop"] = np.concatenate([_columns(result, rows, f"tau_stop_{s}", (3,)) != 0.0 for s in SIDES])
     if show["object"]:
-        from ..models.finger.pair import INPUTS
-
-        start = next(v for name, _, _, v in INPUTS if name == "r_O")
         centre = np.column_stack([np.asarray(result[f"r_O[{k}]"], dtype=float)[rows] if _has(result, f"r_O[{k}]")
-                                  else np.full(n, start[k - 1]) for k in (1, 2, 3)])
+                                  else np.full(n, R_O_START[k - 1]) for k in (1, 2, 3)])
         out.update(object=show["object"], R_O=float(p["R_O"]), phi_O=float(p["phi_O"]), centre=centre)
         if _has(result, "F_cn_P[1,1]"):
             force = np.moveaxis(_columns(result, rows, "F_cn_P", (3, 3)) + _columns(result, rows, "F_ct_P", (3, 3)),
