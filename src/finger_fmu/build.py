@@ -1,17 +1,17 @@
-"""Build the FMUs from the installed package and complete their modelDescription.
+"""Build the FMUs from the installed package: build_all, the orchestration of every binding of every registered
+model (models/registry.py) and the SSPs; build_fmu, the pythonfmu FMU of one model.
 
-pythonfmu writes the variables; this adds what FMI 2.0 asks for and pythonfmu
-leaves out (unit definitions, ModelStructure/InitialUnknowns), makes the GUID a
-hash of the description so that a build is reproducible, and vendors the
-package into the FMU's resources under a name unique to the FMU and its
-contents, so that different FMUs and builds, and the host's own finger_fmu,
-never share a module.  Each FMU carries only its own model (MODEL_FILES):
-Finger the compiled finger core, TorqueProfile the compiled profile model,
-Object the compiled object model; all carry the exit guard of the pythonfmu
-binary (_exit_guard) and params.py (ParamSpec, the Finger's and Object's
-tables).  Every Python file of the resources comes with its bytecode for this
-interpreter, checked against the source's hash (PEP 552), so that a fresh
-extraction imports without compiling (or writing) anything.
+build_all builds the pythonfmu FMUs, then the native ones from their descriptions (native/build.py), then the
+SSPs of the scenarios (scenarios.py, ssp.py) over each build.  For the pythonfmu FMU, pythonfmu writes the
+variables; this adds what FMI 2.0 asks for and pythonfmu leaves out (unit definitions,
+ModelStructure/InitialUnknowns), makes the GUID a hash of the description so that a build is reproducible, and
+vendors the package into the FMU's resources under a name unique to the FMU and its contents, so that different
+FMUs and builds, and the host's own finger_fmu, never share a module.  Each FMU carries only what its slave
+imports (VENDORED, an allow-list): the package's and the shared rooms' Python, the pythonfmu binding with the
+exit guard of the pythonfmu binary, and its own model's room with its compiled library.  Every Python file of
+the resources comes with its bytecode for this interpreter, checked against the source's hash (PEP 552), so
+that a fresh extraction imports without compiling (or writing) anything.  Both builds add the FMU's
+documentation (fmu_docs.py).
 """
 from __future__ import annotations
 
@@ -216,14 +216,15 @@ def build_fmu(model: Model, dest: Path, description_dir: Path | None) -> Path:
 
 
 def build_all(dest="build", description_dir=None) -> list:
-    """Build every FMU of the project and the SSPs of the scenarios (scenarios.py); returns their paths."""
+    """Build every FMU of the project, both builds, and the SSPs of the scenarios (scenarios.py) over each build
+    into dest (pythonfmu) and dest/native; returns their paths."""
+    from .native import build_native
     from .ssp import build_scenarios
 
     dest = Path(dest)
     desc = Path(description_dir) if description_dir is not None else None
     fmus = {m.name: build_fmu(m, dest, desc) for m in MODELS}
-    from .native import build_native
-
     native = build_native(dest / "native", fmus, desc / "native" if desc is not None else None)
     # the native build first, so that a {stem: path} of the list keeps the pythonfmu FMUs, the default build
-    return [*native.values(), *fmus.values(), *build_scenarios(fmus, dest).values()]
+    return [*native.values(), *build_scenarios(native, dest / "native").values(), *fmus.values(),
+            *build_scenarios(fmus, dest).values()]

@@ -1,13 +1,17 @@
-"""Build the native FMUs: Finger.fmu, TorqueProfile.fmu and Object.fmu, whose binaries are plain C, no Python
-in the host.
+"""Build the native FMUs, one per registered model (models/registry.py: Finger.fmu, TorqueProfile.fmu,
+Object.fmu), whose binaries are plain C, no Python in the host.
 
 Each FMU is made from its pythonfmu twin's modelDescription (the same variables, value references, units, start
 values, descriptions and default experiment; its own GUID, generation tool, the capabilities the C layer adds
-and the SourceFiles) and from the C sources: the FMI layer and the model files of native/c/, the TorqueProfile
-model and the text helpers of profile/ and the Object model of object/ (the same files the pythonfmu
-TorqueProfile's and Object's libraries are compiled from), the finger core (core/), the headers generated from
-the Python tables (codegen.py) and the FMI 2.0 headers of fmpy. All of them travel in sources/, so a host can
-compile the FMU for its own platform; binaries/<platform>/ holds one library per toolchain found.
+and the SourceFiles) and from the C sources (NativeModel.of): the FMI 2.0 layer of native/c/, the shared C of
+clib/ (the text helpers, the state codec, the EXPORT macro), the model's own C of models/<room>/c/ (the same
+files its Python binding's library is compiled from) and its value-reference mapping models/<room>/fmi2.c (as
+<room>_fmi2.c), the header generated from the model's tables (codegen.py) and the FMI 2.0 headers of fmpy.  All
+of them travel in sources/, so a host can compile the FMU for its own platform; binaries/<platform>/ holds one
+library per toolchain found, compiled with the package's CFLAGS (clib/libraries.py).
+
+This builds the native FMUs only; build.py orchestrates (the pythonfmu FMUs first, whose descriptions this
+takes, then these, then the SSPs over each build).
 """
 from __future__ import annotations
 
@@ -210,29 +214,17 @@ def build_model(model: NativeModel, pythonfmu_xml: bytes, dest: Path, descriptio
     return fmu
 
 
-def build_native(dest="build/native", pythonfmu_fmus: dict | None = None, description_dir=None,
-                 toolchains=TOOLCHAINS) -> dict:
-    """Build the native Finger.fmu, TorqueProfile.fmu, Object.fmu and the scenarios' FingerPaper.ssp and
-    FingerGrasp.ssp over them into dest; returns {name: path}.
+def build_native(dest, pythonfmu_fmus: dict, description_dir=None, toolchains=TOOLCHAINS) -> dict:
+    """Build the native FMU of every registered model into dest; returns {name: path}.
 
-    pythonfmu_fmus: {"Finger": path, "TorqueProfile": path, "Object": path} of the pythonfmu build to take the
-    descriptions from (default: build them in a temporary folder).  description_dir: where to write the
-    native modelDescriptions (default: nowhere).  toolchains: the compilers to try; a platform whose
-    compiler is missing is left out of the FMU.
+    pythonfmu_fmus: {name: path} of the pythonfmu build to take the descriptions from (build.py builds them
+    first).  description_dir: where to write the native modelDescriptions (default: nowhere).  toolchains: the
+    compilers to try; a platform whose compiler is missing is left out of the FMU.
     """
-    from ..ssp import build_scenarios
-
     dest = Path(dest)
     desc = Path(description_dir) if description_dir is not None else None
-    with tempfile.TemporaryDirectory(prefix="finger_fmu_pythonfmu_") as tmp:
-        if pythonfmu_fmus is None:
-            from ..build import build_fmu
-
-            pythonfmu_fmus = {m.name: build_fmu(m, Path(tmp), None) for m in REGISTERED}
-        descriptions = {}
-        for name, path in pythonfmu_fmus.items():
-            with zipfile.ZipFile(path) as z:
-                descriptions[name] = z.read("modelDescription.xml")
-    fmus = {m.name: build_model(m, descriptions[m.name], dest, desc, toolchains) for m in MODELS}
-    return {**fmus, **build_scenarios(fmus, dest)}
-
+    descriptions = {}
+    for name, path in pythonfmu_fmus.items():
+        with zipfile.ZipFile(path) as z:
+            descriptions[name] = z.read("modelDescription.xml")
+    return {m.name: build_model(m, descriptions[m.name], dest, desc, toolchains) for m in MODELS}
