@@ -59,8 +59,9 @@ BUILDS = ("pythonfmu", "native")  # the two bindings of every FMU: pythonfmu (th
 
 @pytest.fixture(scope="session")
 def builds(tmp_path_factory):
-    """Build every FMU once from the installed package: {build: {name: path, "modeldescription": dir}} with
-    the names Finger, TorqueProfile and FingerPaper (the .ssp)."""
+    """Build every FMU once from the installed package: {build: {name: path, "modeldescription": dir, "build":
+    build}} with the name of every registered model (MODEL_NAMES: Finger, TorqueProfile, Object) and of the
+    scenarios' SSPs (FingerPaper, FingerGrasp)."""
     from finger_fmu.build import build_all
 
     dest = tmp_path_factory.mktemp("fmus")

@@ -6,13 +6,17 @@ import sys
 from pathlib import Path
 
 from .errors import Parser, RunError, UsageError, existing, one_line, step_size
+from .models.registry import MODELS
+
+# "Finger.fmu, TorqueProfile.fmu and Object.fmu": every registered model's FMU
+FMUS = ", ".join(f"{m.name}.fmu" for m in MODELS[:-1]) + f" and {MODELS[-1].name}.fmu"
 
 
 @one_line("finger-fmu")
 def main(argv=None):
     ap = Parser(prog="finger-fmu", description="Three-joint prosthetic finger FMU tools")
     sub = ap.add_subparsers(dest="command", required=True)
-    b = sub.add_parser("build", help="build Finger.fmu, TorqueProfile.fmu and Object.fmu (both builds)")
+    b = sub.add_parser("build", help=f"build {FMUS} (both builds)")
     b.add_argument("--dest", default="build", help="folder for the FMUs (default: build)")
     b.add_argument("--model-description", type=Path,
                    help="also write the modelDescription files into this folder (build_fmu.py: the repository's "
@@ -70,8 +74,7 @@ def main(argv=None):
     elif a.command == "build":
         from .build import build_all
 
-        print(f"building Finger.fmu and TorqueProfile.fmu, pythonfmu and native C, into {a.dest} (about 10 s) ...",
-              file=sys.stderr, flush=True)
+        print(f"building {FMUS}, pythonfmu and native C, into {a.dest} (about 10 s) ...", file=sys.stderr, flush=True)
         try:
             paths = build_all(a.dest, a.model_description)
         except RuntimeError as e:  # no C compiler, no fmpy for the FMI headers, a compiler error
