@@ -35,9 +35,9 @@ def main(argv=None):
     check_run(a.stop, a.step)
     warn_coarse(a.step)
     from finger_fmu import cosim, results
-    from finger_fmu.progress import Progress
+    from finger_fmu.progress import ProgressBar
 
-    bar = Progress("co-simulation", a.stop, " s")
+    bar = ProgressBar("co-simulation", a.stop, " s")
     try:
         result = cosim.run(fmus, stop_time=a.stop, step_size=a.step, progress=bar)
     except cosim.CoSimulationError as e:

@@ -19,7 +19,7 @@ import numpy as np
 
 from finger_fmu import cosim
 from finger_fmu.errors import Parser, existing, one_line
-from finger_fmu.progress import Progress
+from finger_fmu.progress import ProgressBar
 
 STEPS = (2e-2, 1e-2, 5e-3, 2e-3, 1e-3)
 REFERENCE_STEP = 1e-4
@@ -45,7 +45,7 @@ def main(argv=None):
     start = {"Finger": {"atol": a.atol}}
     errors = {mode: {} for mode in MODES}
     with cosim.Session(fmus) as session:
-        bar = Progress(f"reference run at {REFERENCE_STEP:g} s", a.stop, " s")
+        bar = ProgressBar(f"reference run at {REFERENCE_STEP:g} s", a.stop, " s")
         ref = session.run(a.stop, REFERENCE_STEP, start, derivatives=True, progress=bar)
         bar.done()
         print(f"{'mode':>24} {'step (s)':>9} {'max |theta - theta_ref| (rad)':>30} {'order':>6} {'wall (s)':>9}")

@@ -213,9 +213,9 @@ def main(argv=None):
         raise UsageError(f"the Finger refuses {refused[0]}")
     warn_coarse(a.step)
     from finger_fmu import cosim, results
-    from finger_fmu.progress import Progress
+    from finger_fmu.progress import ProgressBar
 
-    bar = Progress("co-simulation", 2 * a.stop, " s")
+    bar = ProgressBar("co-simulation", 2 * a.stop, " s")
     done = [0.0]
 
     def progress(t):

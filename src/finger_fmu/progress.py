@@ -1,4 +1,6 @@
-"""A one-line progress bar on standard error for the jobs that take seconds (co-simulation, GIF, simulate).
+"""A one-line progress bar on standard error for the jobs that take seconds (co-simulation, GIF, simulate): how
+much of a known total (simulated seconds, frames) is done.  A sweep's progress, counted in cases with its failures
+and the time left, and logged where stderr is no terminal, is sweep/progress.py's SweepProgress.
 
 Drawn only when stderr is a terminal (a log file or a pipe gets no carriage-return lines), at most 10 times a
 second, and cleared at the end.
@@ -9,8 +11,8 @@ import sys
 import time
 
 
-class Progress:
-    """progress = Progress("co-simulation", total=5.0, unit="s"); progress(2.5); ...; progress.done()."""
+class ProgressBar:
+    """bar = ProgressBar("co-simulation", total=5.0, unit=" s"); bar(2.5); ...; bar.done()."""
 
     def __init__(self, label: str, total: float, unit: str = "", stream=None, enabled: bool | None = None):
         self.label, self.total, self.unit = label, float(total), unit

@@ -20,7 +20,7 @@ import tempfile
 from pathlib import Path
 
 from .errors import RunError, UsageError, existing, warn_coarse
-from .progress import Progress
+from .progress import ProgressBar
 
 STATUS = ("ok", "warning", "discard", "error", "fatal", "pending")
 
@@ -110,7 +110,7 @@ def simulate(fmu, start_values=(), step: float = 1e-3, start_time=None, stop_tim
             stream.write(f"{instance.decode('utf-8', 'replace')} [{STATUS[min(status, 5)]}] {text}\n")
             stream.flush()
 
-    bar = Progress(fmu.name, t1 - t0, " s", stream=stream, enabled=None if progress else False)
+    bar = ProgressBar(fmu.name, t1 - t0, " s", stream=stream, enabled=None if progress else False)
 
     def step_finished(time, _recorder):
         bar(time - t0)

@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 
 from ..models.finger.tables import FingerParams
-from ..progress import Progress
+from ..progress import ProgressBar
 from .keys import LINKS, base_plate, joint_points, link_sizes, sample, to_inertial
 from .scene import (BASE_COLOUR, COLOURS, CONTACT_COLOUR, JOINT_COLOUR, OBJECT_COLOUR, OBJECT_NAMES, SIDE_NAMES,
                     SLACK_COLOUR, STOP_COLOUR, TAUT_COLOUR, object_points)
@@ -128,7 +128,7 @@ def write_gif(result, path: Path, params: FingerParams | None = None, fps: float
     fig, draw = gif_frames(keys, params)
     path = Path(path)
     writer = PillowWriter(fps=fps)
-    bar = Progress(path.name, len(keys.time), " frames")  # about 10 s for the paper scenario's 5 s
+    bar = ProgressBar(path.name, len(keys.time), " frames")  # about 10 s for the paper scenario's 5 s
     with writer.saving(fig, path, dpi=fig.dpi):
         for n in range(len(keys.time)):
             draw(n)

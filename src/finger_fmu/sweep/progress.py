@@ -1,4 +1,4 @@
-"""One line of progress on a stream: cases done of all, failed, rate and time left.
+"""The progress of a sweep on a stream, one line: cases done of all, failed, rate and time left.
 
 On a terminal the line is rewritten in place (at most 5 times a second); elsewhere (a CI log, a file)
 a full line is written at most every 30 s, and always at the end.
@@ -8,7 +8,9 @@ from __future__ import annotations
 import time
 
 
-class Progress:
+class SweepProgress:
+    """progress = SweepProgress(cases, stream, skipped); progress.update(ok) per finished case; progress.close()."""
+
     def __init__(self, total: int, stream, skipped: int = 0):
         self.total, self.stream, self.skipped = total, stream, skipped
         self.done = self.failed = 0

@@ -8,7 +8,7 @@ import uuid
 from contextlib import ExitStack, contextmanager
 from pathlib import Path
 
-from .progress import Progress
+from .progress import SweepProgress
 from .store import ResultStore
 from .study import INSTANCES
 from .worker import ShipFMUs, run_case
@@ -40,7 +40,7 @@ def run_study(study, fmus: dict, out, *, client=None, scheduler: str | None = No
     counts = {"cases": len(study.cases), "skipped": len(study.cases) - len(todo), "ran": 0, "failed": 0}
     if not todo:
         return counts
-    bar = Progress(len(todo), progress, counts["skipped"])
+    bar = SweepProgress(len(todo), progress, counts["skipped"])
     with ExitStack() as stack:
         client = client or stack.enter_context(client_for(scheduler, workers))
         plugin = ShipFMUs({name: Path(fmus[name]).read_bytes() for name in INSTANCES})
