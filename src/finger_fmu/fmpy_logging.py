@@ -18,8 +18,12 @@ import itertools
 from ctypes import byref, c_void_p
 
 from fmpy.fmi1 import calloc, free
-from fmpy.fmi2 import (fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE, fmi2CallbackFunctions,
-                       fmi2CallbackLoggerTYPE)
+from fmpy.fmi2 import (
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+)
 
 _SINKS: dict = {}  # componentEnvironment -> sink(status, category, message)
 _ENVIRONMENTS = itertools.count(1)

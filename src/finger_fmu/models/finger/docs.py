@@ -23,6 +23,7 @@ TABLES = (("Inputs", "finger-inputs"),
           ("Parameters (fixed; checked at fmi2ExitInitializationMode)", "finger-parameters"),
           ("Outputs", "finger-outputs"))
 
+# HTML; a backslash ending a line joins it to the next (short source lines, the page's lines as they are)
 TEXT = f"""
 <p>An active (natural) finger of three links drives a passive (prosthetic) finger of three links through
 string-tube (Bowden cable) mechanisms, after {PAPER}. Each joint pair is coupled by two strings over 5 mm pulleys,
@@ -35,15 +36,20 @@ positions, orientations and velocities, string extensions and tensions, joint re
 <table>
 <tr><th>element</th><th>paper</th><th>equations</th></tr>
 <tr><td>rigid body (each link)</td><td>sec. 1.2.1, eqs 1-2</td><td><code>M dv/dt = &Sigma;F + M g</code> (inertial
-frame); <code>I d&omega;_B/dt = &tau;_B &minus; &omega;_B &times; I&omega;_B</code> (body frame); <code>dr/dt = v</code>,
+frame); <code>I d&omega;_B/dt = &tau;_B &minus; &omega;_B &times; I&omega;_B</code> (body frame); \
+<code>dr/dt = v</code>,
 <code>dR/dt = R[&omega;_B]&times;</code></td></tr>
-<tr><td>translational coupling (each joint)</td><td>Table 2</td><td><code>&Delta; = (r_c + R_c b) &minus; (r_p + R_p a)</code>,
-<code>F = &minus;K_t &Delta; &minus; R_t d&Delta;/dt</code> on the child link, <code>&minus;F</code> on the parent</td></tr>
+<tr><td>translational coupling (each joint)</td><td>Table 2</td><td>\
+<code>&Delta; = (r_c + R_c b) &minus; (r_p + R_p a)</code>,
+<code>F = &minus;K_t &Delta; &minus; R_t d&Delta;/dt</code> on the child link, \
+<code>&minus;F</code> on the parent</td></tr>
 <tr><td>rotational coupling (each joint)</td><td>Table 3</td><td><code>u = R_p<sup>T</sup>R_c e_z</code>; stiffness
 <code>V = (k_x u_y&sup2; + k_y u_x&sup2;)/2</code>, damping <code>R_r</code> on the relative rate about x and y; free
 about z: <code>d&theta;/dt = &omega;_r,z</code></td></tr>
-<tr><td>string-tube (string s of joint pair i, &sigma; = &plusmn;1)</td><td>Fig. 4, eq. 3</td><td><code>e = &sigma;(r_A(&theta;_A
-&minus; &theta;_A0) &minus; c r_P(&theta;_P &minus; &theta;_P0))</code>, c = +1 like, &minus;1 unlike; <code>F_S = K_S e + R_S de/dt</code>;
+<tr><td>string-tube (string s of joint pair i, &sigma; = &plusmn;1)</td><td>Fig. 4, eq. 3</td><td>\
+<code>e = &sigma;(r_A(&theta;_A
+&minus; &theta;_A0) &minus; c r_P(&theta;_P &minus; &theta;_P0))</code>, c = +1 like, &minus;1 unlike; \
+<code>F_S = K_S e + R_S de/dt</code>;
 torques <code>&minus;&sigma; r_A F_S</code> (active joint), <code>+&sigma; c r_P F_S</code> (passive joint)</td></tr>
 <tr><td>the paper scenario (TorqueProfile's default)</td><td>eqs 7-9</td><td><code>tau_A = (1, 0.25, 0.05) mN m &middot;
 sin(&pi; t)</code></td></tr>

@@ -15,6 +15,7 @@ REFERENCE_TEXT = "."
 TABLES = (("Parameters (fixed; checked at fmi2ExitInitializationMode)", "torque-profile-parameters"),
           ("Outputs", "torque-profile-outputs"))
 
+# HTML; a backslash ending a line joins it to the next (short source lines, the page's lines as they are)
 TEXT = f"""
 <p>Prescribed joint torques <code>tau[1..3]</code> (N m) for the three active joints of Finger.fmu, connected
 <code>TorqueProfile.tau[i] &rarr; Finger.tau_A[i]</code> (the paper scenario of {PAPER}). Per channel i a profile
@@ -24,7 +25,8 @@ kind and its numbers:</p>
 <tr><td>1 sine (default)</td><td><code>offset + amplitude sin(2&pi; frequency t + phase)</code>; the defaults are the
 paper's eqs 7-9: amplitudes 1, 0.25, 0.05 mN m at 0.5 Hz, <code>tau = amplitude sin(&pi; t)</code></td></tr>
 <tr><td>2 step</td><td><code>offset</code>, and <code>offset + height</code> from <code>t_start</code> on</td></tr>
-<tr><td>3 ramp</td><td><code>offset</code> until <code>t_start</code>, then linearly to <code>offset + height</code> over
+<tr><td>3 ramp</td><td><code>offset</code> until <code>t_start</code>, then linearly to \
+<code>offset + height</code> over
 <code>duration</code>, then held</td></tr>
 <tr><td>4 table</td><td>piecewise-linear through the points of <code>table[i]</code> = <code>"t1,v1; t2,v2; ..."</code>
 (s, N m), held constant outside them</td></tr>
@@ -49,8 +51,7 @@ def icon(canvas) -> None:
     """Three sine half-waves of decreasing amplitude over a time axis."""
     size = canvas.size
     t = np.linspace(0.0, 2.0, 200)
-    for k, (amplitude, colour) in enumerate(zip((1.0, 0.6, 0.3), ((200, 60, 60, 255), (60, 150, 60, 255),
-                                                                    (60, 90, 200, 255)))):
+    for amplitude, colour in zip((1.0, 0.6, 0.3), ((200, 60, 60, 255), (60, 150, 60, 255), (60, 90, 200, 255))):
         curve = np.column_stack([0.1 * size + 0.8 * size * t / 2.0,
                                  size / 2 - 0.35 * size * amplitude * np.sin(np.pi * t)])
         canvas.stroke(curve, size / 40, colour)
