@@ -12,7 +12,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "finger_types.h"
+#include "finger_core.h"
 
 #define SCALAR double
 #define FN(name) name##_r
@@ -65,8 +65,6 @@
 #include "sdirk4.h"
 #include "fp_state.h"
 
-#define N_OUT 211
-
 EXPORT int fp_sizes(int *out)
 {
     out[0] = NX;
@@ -104,20 +102,6 @@ EXPORT int fp_param_field(int k, const char **name, long *offset, long *size)
     *size = (long)FP_PARAMS_FIELDS[k].size;
     return 1;
 }
-
-/* The parameters fp_params_from reads, by their names in params.PARAMETERS.  A binding passes at[FP_AT_name]:
- * the index, in its vector of parameter values (value reference order), of the parameter's first element
- * (arrays row-major); both bindings make at from their one table of variables. */
-#define FP_PAR_NAMES(X)                                                                                             \
-    X(M_A) X(M_P) X(l_x_A) X(l_x_P) X(t_y_A) X(t_y_P) X(t_z_A) X(t_z_P) X(K_t_A) X(K_t_P) X(R_t_A) X(R_t_P)        \
-    X(k_r_A) X(k_r_P) X(R_r_A) X(R_r_P) X(theta0_A) X(theta0_P) X(stop_A) X(stop_P) X(anatomical_limits)           \
-    X(theta_min_A) X(theta_min_P) X(theta_max_A) X(theta_max_P) X(k_stop_A) X(k_stop_P) X(R_stop_A) X(R_stop_P)    \
-    X(r_base_A) X(r_base_P) X(K_S) X(R_S) X(r_pulley_A) X(r_pulley_P) X(T0_S) X(one_way) X(mu_S) X(wrap_S)          \
-    X(dwrap_S) X(like) X(eps_F_S) X(v_eps_S) X(object) X(R_O) X(phi_O) X(k_c) X(R_c) X(mu_c) X(v_eps_c) X(g)       \
-    X(rtol) X(atol) X(h_max)
-#define FP_AT_ENUM(name) FP_AT_##name,
-enum { FP_PAR_NAMES(FP_AT_ENUM) FP_N_AT };
-#undef FP_AT_ENUM
 
 /* The name of entry k of at (FP_AT_*), NULL past the last. */
 EXPORT const char *fp_at_name(int k)

@@ -32,7 +32,7 @@
  * iteration error of the velocities must stay below a / 10 s.
  *
  * Needs: finger_types.h, the double instantiation of the bond graph (finger_rhs_r, aux_r,
- * mtm_r), fp_jacobian (finger_core.c, the complex-step one), <math.h>, <string.h>, EXPORT.
+ * mtm_r), fp_jacobian and fp_outputs (finger_core.h), <math.h>, <string.h>, EXPORT.
  */
 static const double SD_G = 0.25;
 static const double SD_A[5][5] = {
@@ -60,8 +60,6 @@ enum { FP_OK = 0, FP_ERR_STEP_TOO_SMALL = -1, FP_ERR_NONFINITE = -2, FP_ERR_TOO_
 
 /* Internal steps (accepted or not) one communication step may take before it is refused. */
 #define FP_MAX_STEPS 20000
-
-EXPORT void fp_jacobian(const fp_params *p, const double *x, const double *u, double *J);
 
 static void sd_jacobian(const fp_params *p, fp_work *w, const double *x, const double *u)
 {
@@ -398,9 +396,6 @@ static int sd_rebuild(const fp_params *p, fp_work *w, const sd_carried *c, int j
  * u + du (tau - t) (du NULL: u held) and write the outputs at t + H into out
  * (if not NULL).  On failure x, quad, out and the whole integrator work (step
  * size, predictor, Jacobian, factors, counters) are left as they were. */
-EXPORT void fp_outputs(const fp_params *p, const fp_work *w, const double *x, const double *quad, const double *u,
-                       double *out);
-
 EXPORT int fp_advance(const fp_params *p, fp_work *w, double *x, double *quad, double t, double H,
                       const double *u, const double *du, double *out)
 {
