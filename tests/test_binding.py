@@ -135,3 +135,13 @@ def test_the_core_makes_its_parameters_from_the_table_as_the_model_means_them():
                     p[spec.name] = rng.uniform(max(spec.low, -1.0), min(spec.high, 1.0), spec.shape)
             p["object"] = case % 5 if case % 5 < 4 else 2.5  # 2.5: refused by the checks, no object here
         assert bytes(to_struct(p)) == bytes(_expected_struct(p)), case
+
+
+def test_the_committed_c_table_is_the_one_the_python_tables_make():
+    """core/finger_table.h, which both bindings compile, is generated from params.PARAMETERS and finger's tables
+    and committed (the Python library is built from it); after a change of a table, regenerate it."""
+    from finger_fmu.native import codegen
+
+    assert codegen.TABLE.read_text(encoding="utf-8") == codegen.finger_table(), \
+        f"core/finger_table.h is stale: run `{codegen.TABLE_COMMAND}` and commit it"
+    assert codegen.main(["--check"]) == 0

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .core import DOUBLES, LIB, FP_ERRORS, WORK, FpParams, N_OUT, NQUAD, NU, NX
-from .params import FIRST_ELEMENT, N_PAR, FingerParams
+from .params import FIRST_ELEMENT, N_PAR, PARAMETERS, FingerParams, element_names
 
 
 @dataclass(frozen=True)
@@ -34,6 +34,9 @@ class OutputBlock:
 
 
 _LINK = "link i (1 = proximal)"
+CALCULATED: tuple = tuple(  # calculated parameters: Table 1's cuboid inertias of the current parameters
+    OutputBlock(f"I_{side}", (3, 3), "kg.m2", f"principal moment of inertia of {word} link i about its body axis k "
+                "through the centre of mass (Table 1)") for side, word in (("A", "active"), ("P", "passive")))
 # The order and shapes are those fp_outputs (finger_core.c) writes.
 INPUTS: tuple = (  # name, unit, description, start: 3-vectors, in the order of the core's u
     ("tau_A", "N.m", "torque applied by the natural finger about active joint i (+z: flexes the joint)", (0.0,) * 3),
@@ -111,6 +114,19 @@ OUTPUTS: tuple = (
                 "right-hand sides each)"),
 )
 assert sum(int(np.prod(b.shape)) for b in OUTPUTS) == N_OUT
+
+
+def variables() -> list:
+    """(name, type, causality) of every variable of Finger.fmu by value reference, in the order slave.Finger
+    declares them: the parameters (params.PARAMETERS; type "Boolean" or "Real"), the calculated parameters
+    (CALCULATED), the inputs (INPUTS) and the outputs (OUTPUTS), arrays row-major; the C table
+    core/finger_table.h is generated from it (native/codegen.py)."""
+    rows = [(name, "Boolean" if spec.check == "boolean" else "Real", "parameter")
+            for spec in PARAMETERS for name in element_names(spec)]
+    rows += [(name, "Real", "calculatedParameter") for block in CALCULATED for name in element_names(block)]
+    rows += [(f"{name}[{i}]", "Real", "input") for name, *_ in INPUTS for i in (1, 2, 3)]
+    rows += [(name, "Real", "output") for block in OUTPUTS for name in element_names(block)]
+    return rows
 
 
 def output_slices() -> dict:
