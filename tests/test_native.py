@@ -361,7 +361,7 @@ BAD_VALUES = [0.0, -0.0, -1.0, -1e-300, float("nan"), float("inf"), -float("inf"
 
 @pytest.fixture(scope="module")
 def probe(native, tmp_path_factory):
-    """finger_model.c compiled with the layer into a test library that exposes its parameter checks and
+    """finger_model.c compiled with the layer into a test library that exposes the model's parameter checks and
     conversion (the FMU itself exports only fmi2*)."""
     if GCC is None:
         pytest.skip("no gcc")
@@ -372,8 +372,8 @@ def probe(native, tmp_path_factory):
     (src / "probe.c").write_text(
         '#include "finger_model.c"\n'
         '#define PROBE __attribute__((visibility("default")))\n'
-        "PROBE int probe_problem(unsigned vr, double v, char *msg, int n) { return fn_problem(vr, v, msg, (size_t)n); }\n"
-        "PROBE const int *probe_at(void) { return FV_AT; }\n"
+        "PROBE int probe_problem(unsigned vr, double v, char *msg, int n) { return problem(vr, v, msg, (size_t)n); }\n"
+        "PROBE const int *probe_at(void) { return AT; }\n"
         "PROBE void probe_repr(double v, char *buf) { fl_repr(v, buf); }\n"
         "PROBE int probe_parse(const char *s, double *v) { return fl_parse_float(s, strlen(s), v); }\n")
     lib = d / "probe.so"

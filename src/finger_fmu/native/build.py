@@ -142,8 +142,8 @@ def write_sources(model: NativeModel, model_description: bytes, dest: Path) -> l
     for name in FMI_HEADERS:
         files[name] = (fmi_headers_dir() / name).read_bytes()
     files.update({n: t.encode() for n, t in model.generated(model_description, guid_of(model_description)).items()})
-    if model.core:
-        core = [CORE_DIR / "finger_core.c"] + sorted(CORE_DIR.rglob("*.h"))
+    if model.core:  # the core and the Finger's C model, which the model's file includes
+        core = [CORE_DIR / "finger_core.c", CORE_DIR / "finger_model.c"] + sorted(CORE_DIR.rglob("*.h"))
         files.update({f"core/{p.relative_to(CORE_DIR).as_posix()}": p.read_bytes() for p in core})
     for name, data in files.items():
         (dest / name).parent.mkdir(parents=True, exist_ok=True)

@@ -2,17 +2,15 @@
 
 The Finger's table, core/finger_table.h (finger_table: its variables by value reference as finger.variables()
 lists them, its parameters' checks, ranges and exact start values from params.PARAMETERS, the inputs' starts,
-the integrator's messages), is for the C code of both bindings: it is committed, `python -m
-finger_fmu.native.codegen` rewrites it after a change of the tables and `--check` says whether it is current
-(tests/test_binding.py fails until it is).
+the integrator's messages), is compiled into both bindings' C model (core/finger_model.c): it is committed,
+`python -m finger_fmu.native.codegen` rewrites it after a change of the tables and `--check` says whether it is
+current (tests/test_binding.py fails until it is).
 
 The native FMUs' headers are written into each FMU's sources/ at build time (none is committed) from the
-pythonfmu modelDescription, which pythonfmu writes from the same tables (params.PARAMETERS, finger.INPUTS,
-finger.OUTPUTS, torque_profile.CHANNEL_PARAMETERS), so the two builds cannot disagree on a value reference;
-what the Finger's C needs beyond it (checks, ranges, exact start values, messages) comes from the tables
-themselves.  The TorqueProfile and Object models are C in both builds (profile/, object/): their headers here
-only map value references.  Every layout the C code relies on is checked here against both, so a change of a
-table either regenerates consistent headers or stops the build with the reason.
+pythonfmu modelDescription, which pythonfmu writes from the same tables: the Finger's only adds its GUID, once
+the description is checked to hold the committed table's variables; TorqueProfile's and Object's map value
+references to their C models (profile/, object/), checked against the tables, so a change of a table either
+regenerates consistent headers or stops the build with the reason.
 """
 from __future__ import annotations
 
@@ -23,14 +21,12 @@ from pathlib import Path
 import numpy as np
 
 from ..core import FP_ERRORS, N_OUT, NU
-from ..finger import INPUTS, OUTPUTS, U_START, variables
+from ..finger import INPUTS, U_START, variables
 from ..params import FIRST_ELEMENT, PARAMETERS, element_names
 
 CAUSALITY = {"parameter": "FL_PARAMETER", "calculatedParameter": "FL_CALCULATED", "input": "FL_INPUT",
              "output": "FL_OUTPUT"}
 TYPE = {"Real": "FL_REAL", "Integer": "FL_INTEGER", "Boolean": "FL_BOOLEAN", "String": "FL_STRING"}
-CHECK = {"positive": "FV_POSITIVE", "nonnegative": "FV_NONNEGATIVE", "finite": "FV_FINITE", "integer": "FV_INTEGER",
-         "boolean": "FV_BOOLEAN"}
 
 
 def c_string(text: str) -> str:
@@ -150,65 +146,17 @@ def finger_table() -> str:
 
 
 def finger_header(model_description: bytes, guid: str) -> str:
-    """finger_vars.h: the Finger's variables by value reference, the parameters' checks, ranges and exact
-    start values (params.PARAMETERS), the first value reference of each parameter and the integrator's
-    refusal messages (core.FP_ERRORS)."""
-    rows = variables_of(model_description)
-    vr = 0
-    par_first = {}
-    for spec in PARAMETERS:
-        par_first[spec.name] = vr
-        vr = _expect(rows, vr, element_names(spec), "parameter", f"parameter {spec.name}")
-    n_par = vr
-    calculated = [f"I_{s}[{i},{k}]" for s in "AP" for i in (1, 2, 3) for k in (1, 2, 3)]
-    vr_calc = vr
-    vr = _expect(rows, vr, calculated, "calculatedParameter", "calculated parameters")
-    vr_input = vr
-    vr = _expect(rows, vr, [f"{n}[{i}]" for n, *_ in INPUTS for i in (1, 2, 3)], "input", "inputs")
-    vr_output = vr
-    outputs = [n for b in OUTPUTS for n in element_names(b)]
-    vr = _expect(rows, vr, outputs, "output", "outputs")
-    if vr != len(rows):
-        raise ValueError(f"the modelDescription has {len(rows) - vr} variables the Python tables do not know")
-    lines = [HEADER.format(sources="params.PARAMETERS, finger.OUTPUTS, finger.INPUTS, core.FP_ERRORS"),
-             "#ifndef FINGER_VARS_H", "#define FINGER_VARS_H", "", '#include "fmi2_layer.h" /* fl_variable */', "",
-             f"#define FV_GUID {c_string(guid)}",
-             f"#define FV_N_VARS {len(rows)}",
-             f"#define FV_N_PAR {n_par}          /* parameters: value references 0 .. FV_N_PAR-1 */",
-             f"#define FV_VR_CALCULATED {vr_calc} /* I_A[i,k], then I_P[i,k] (kg m^2), i, k = 1..3 */",
-             f"#define FV_VR_INPUT {vr_input}      /* {', '.join(n for n, *_ in INPUTS)}: the core's u */",
-             f"#define FV_N_INPUT {len(U_START)}",
-             f"static const double FV_INPUT_START[FV_N_INPUT] = {{{', '.join(c_double(v) for v in U_START)}}};",
-             f"#define FV_VR_OUTPUT {vr_output}     /* in the order fp_outputs writes them */",
-             f"#define FV_N_OUTPUT {len(outputs)}", "",
-             "/* value reference of the first element of each parameter (row-major, 1-based names) */"]
-    lines += [f"#define FV_{name} {first}" for name, first in par_first.items()]
-    lines += ["", "/* fp_params_from's at (finger_core.c): every parameter by the core's name for it; the count makes sure",
-              " * the core reads no parameter the table lacks */",
-              f"#define FV_N_AT {len(par_first)}",
-              "static const int FV_AT[FV_N_AT] = {"]
-    lines += [f"    [FP_AT_{name}] = FV_{name}," for name in par_first]
-    lines += ["};"]
-    lines += ["", "enum { FV_POSITIVE, FV_NONNEGATIVE, FV_FINITE, FV_INTEGER, FV_BOOLEAN };", "",
-              "typedef struct {",
-              "    const char *unit, *description;",
-              "    int check;         /* FV_*: > 0, >= 0, finite, a whole number, or a Boolean (0 or 1, not checked) */",
-              "    double low, high;  /* the range the integrator is made for (not for Booleans) */",
-              "    double start;",
-              "} fv_parameter;", "",
-              f"static const fv_parameter FV_PARAMETERS[FV_N_PAR] = {{"]
-    for spec in PARAMETERS:
-        for name, start in zip(element_names(spec), spec.default_array().ravel()):
-            lines.append(f"    {{{c_string(spec.unit)}, {c_string(spec.description)}, {CHECK[spec.check]}, "
-                         f"{c_double(spec.low)}, {c_double(spec.high)}, {c_double(start)}}}, /* {name} */")
-    lines += ["};", "",
-              "/* why fp_advance refused a step, by -status - 1 */",
-              f"static const char *const FV_STEP_ERRORS[{len(FP_ERRORS)}] = {{"]
-    if sorted(FP_ERRORS) != list(range(-len(FP_ERRORS), 0)):
-        raise ValueError(f"core.FP_ERRORS are not -1, -2, ...: {sorted(FP_ERRORS)}")
-    lines += [f"    {c_string(FP_ERRORS[-k])}," for k in range(1, len(FP_ERRORS) + 1)]
-    lines += ["};", "", _variable_table("FV_VARIABLES", rows), "", "#endif", ""]
-    return "\n".join(lines)
+    """finger_vars.h: the native Finger's GUID, all that is particular to the build (its variables are the
+    committed core/finger_table.h), once the modelDescription is checked to hold exactly those variables."""
+    got = [(name, typ, causality) for _, name, typ, causality, _ in variables_of(model_description)]
+    want = variables()
+    if got != want:
+        k = next((k for k, (a, b) in enumerate(zip(got, want)) if a != b), min(len(got), len(want)))
+        raise ValueError("the modelDescription's variables are not finger.variables() (core/finger_table.h): value "
+                         f"reference {k} is {got[k] if k < len(got) else None} there, "
+                         f"{want[k] if k < len(want) else None} in the tables")
+    return "\n".join([HEADER.format(sources="finger.variables()"), "#ifndef FINGER_VARS_H", "#define FINGER_VARS_H",
+                      "", f"#define FV_GUID {c_string(guid)}", "", "#endif", ""])
 
 
 def main(argv=None) -> int:

@@ -1,370 +1,95 @@
-/* Finger.fmu: the compiled finger pair of core/ behind the FMI layer, with the variables, semantics and
- * messages of finger_fmu.slave.Finger (the pythonfmu binding):
- *   parameters (value references 0 .. FV_N_PAR-1, finger_vars.h): fixed, checked at
- *     fmi2ExitInitializationMode with the rules and words of params.FingerParams.problems();
- *   I_A, I_P: the cuboid inertias of Table 1 from the current parameters (kg m^2, body axes);
- *   tau_A[1..3] (N m about the active joints), F_tip[1..3] (N, inertial frame), r_O[1..3] (m), v_O[1..3]
- *     (m/s), the object's centre and velocity: inputs (start values finger.INPUTS); a non-finite one
- *     is kept and refuses the next fmi2DoStep; with fmi2SetRealInputDerivatives (order 1) the inputs are
- *     u + du (tau - t) over the next step, and u + du h after it;
- *   outputs: fp_outputs, recomputed when an input or (before initialization) a parameter changed.
- * FMU state: the core's serialized state (core/fp_state.h), shared with the pythonfmu binding.
+/* Finger.fmu, native: the C model of core/finger_model.h (the same code the pythonfmu FMU calls) behind the FMI
+ * layer.  This file only maps the layer's calls, value references and flags to the model's, and the model's
+ * messages to the host's logger; the variables are the table core/finger_table.h, the GUID is this build's
+ * (finger_vars.h).  The core and the model are compiled into this file: the binary exports the fmi2
+ * functions only.
  */
 #include "fl_text.h" /* first: it selects mingw's C99 stdio */
 
-#define EXPORT           /* the core's functions stay inside: the binary exports the fmi2 functions only */
+#define EXPORT /* the core's functions stay inside */
 #include "core/finger_core.c"
-
-#include <math.h>
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
+#include "core/finger_model.c"
 
 #include "finger_vars.h"
 #include "fmi2_layer.h"
 
-/* the generated table and the core agree on the layout (a negative array size stops the build) */
-typedef char fn_layout_matches_the_core[FV_N_OUTPUT == N_OUT && FV_N_INPUT == NU ? 1 : -1];
+/* the layer's FL_FLAG_* are the model's FG_*, its statuses are fmi2's (fl_status) */
+typedef char fn_flags_agree[(int)FL_FLAG_INITIALIZED == (int)FG_INITIALIZED && (int)FL_FLAG_REFUSED == (int)FG_REFUSED
+                            ? 1 : -1];
+typedef char fn_statuses_agree[(int)FG_OK == (int)fmi2OK && (int)FG_WARNING == (int)fmi2Warning &&
+                               (int)FG_DISCARD == (int)fmi2Discard && (int)FG_ERROR == (int)fmi2Error ? 1 : -1];
 
-typedef struct {
-    double par[FV_N_PAR];    /* parameter values by value reference, Booleans 0 or 1 */
-    int par_dirty;           /* par changed since p and the initial state were made (before initialization) */
-    fp_params p;             /* from the last valid par */
-    double start_time, time; /* s */
-    double x[NX], quad[NQUAD], u[NU];
-    double du[NU];           /* d u/dt over the next doStep (unit of u per s), if have_du */
-    int have_du;
-    int n_bad, bad[NU];      /* the non-finite inputs, in the order they became so */
-    double out[N_OUT];
-    int out_stale;           /* out is not fp_outputs of the current x, quad, u */
-    double largest;          /* longest communication step, fp_max_steps() h_max (s) */
-    double host_tolerance;   /* the tolerance of fmi2SetupExperiment, 0 if none */
-    fp_work w;
-} fn_model;
-
-/* the generated at names every parameter the core reads (a name it lacks does not compile) */
-typedef char fn_at_complete[FV_N_AT == FP_N_AT ? 1 : -1];
-
-/* the generated checks are fl_text's (fl_problem), in the same order */
-typedef char fn_checks_agree[(int)FV_POSITIVE == (int)FL_CHECK_POSITIVE && (int)FV_NONNEGATIVE ==
-                             (int)FL_CHECK_NONNEGATIVE && (int)FV_FINITE == (int)FL_CHECK_FINITE &&
-                             (int)FV_INTEGER == (int)FL_CHECK_INTEGER && (int)FV_BOOLEAN == (int)FL_CHECK_BOOLEAN
-                             ? 1 : -1];
-
-/* The problem with parameter vr = v, in the words of FingerParams.problems(): 1 and msg, or 0. */
-static int fn_problem(unsigned vr, double v, char *msg, size_t size)
-{
-    const fv_parameter *s = &FV_PARAMETERS[vr];
-    return fl_problem(FV_VARIABLES[vr].name, v, s->check, s->low, s->high, s->unit, s->description, "the integrator",
-                      msg, size);
-}
-
-static int fn_problem_of(int vr, double v, char *msg, size_t size) { return fn_problem((unsigned)vr, v, msg, size); }
-
-/* Number of refused parameters; each logged as "invalid parameter: ..." if fi is given, and the first
- * ones written into text, joined by "; ", if it is given. */
-static int fn_problems(const fl_instance *fi, const double *par, char *text, size_t size)
-{
-    return fl_problems(FV_N_PAR, par, fn_problem_of, fi ? fl_model_log : NULL, (void *)fi, fmi2Error, text, size);
-}
-
-/* params.FingerParams.warnings(): strings of a joint pair with different pulley ratios. */
-static int fn_warnings(const fl_instance *fi, const double *par)
-{
-    int n = 0;
-    for (int i = 0; i < NPAIR; i++) {
-        const double r1 = par[FV_r_pulley_P + 2 * i] / par[FV_r_pulley_A + 2 * i];
-        const double r2 = par[FV_r_pulley_P + 2 * i + 1] / par[FV_r_pulley_A + 2 * i + 1];
-        if (fabs(r1 - r2) > 1e-12 * fabs(r1)) {
-            char a[FL_NUM], b[FL_NUM];
-            fl_log(fi, fmi2Warning, "joint pair %d: string 1 has r_P/r_A = %s but string 2 has %s; the strings cannot "
-                   "both stay at rest length and will strain (eq. 3)", i + 1, fl_fmt_g(r1, 6, a), fl_fmt_g(r2, 6, b));
-            n++;
-        }
-    }
-    return n;
-}
-
-/* The model at the start time in the initial configuration of (valid) par, at rest; inputs kept. */
-static void fn_restart(fn_model *m)
-{
-    fp_params_from(m->par, FV_AT, &m->p);
-    fp_initial_state(&m->p, m->x);
-    memset(m->quad, 0, sizeof m->quad);
-    fp_reset_work(&m->w);
-    m->time = m->start_time;
-    m->par_dirty = 0;
-    m->out_stale = 1;
-}
-
-static void fn_update_outputs(fn_model *m)
-{
-    fp_outputs(&m->p, &m->w, m->x, m->quad, m->u, m->out);
-    m->out_stale = 0;
-}
-
-/* Track input k as finite or not, keeping the order in which inputs became non-finite. */
-static void fn_track_input(fn_model *m, int k)
-{
-    int at = 0;
-    while (at < m->n_bad && m->bad[at] != k) at++;
-    if (!isfinite(m->u[k])) {
-        if (at == m->n_bad) m->bad[m->n_bad++] = k;
-    } else if (at < m->n_bad) {
-        memmove(m->bad + at, m->bad + at + 1, sizeof(int) * (size_t)(m->n_bad - at - 1));
-        m->n_bad--;
-    }
-}
+#define FN_VARIABLE(name, type, causality) {name, FL_##type, FL_##causality},
+static const fl_variable VARIABLES[FT_N_VARS] = {FT_VARIABLES(FN_VARIABLE)};
+#undef FN_VARIABLE
 
 static void *fn_create(fl_instance *fi)
 {
-    fn_model *m = calloc(1, sizeof *m);
-    if (!m) {
-        fl_log(fi, fmi2Error, "Finger: out of memory");
-        return NULL;
-    }
-    for (unsigned vr = 0; vr < FV_N_PAR; vr++) m->par[vr] = FV_PARAMETERS[vr].start;
-    memcpy(m->u, FV_INPUT_START, sizeof m->u);
-    fn_restart(m);
-    fn_update_outputs(m);
+    fg_model *m = fg_new(fl_instance_name(fi), fl_model_log, fi);
+    if (!m) fl_log(fi, fmi2Error, "Finger: out of memory");
     return m;
 }
 
-static void fn_destroy(void *m) { free(m); }
+static void fn_destroy(void *m) { fg_free(m); }
 
-static fmi2Status fn_setup(fl_instance *fi, void *model, int tolerance_defined, double tolerance, double start_time)
+static fmi2Status fn_setup(fl_instance *fi, void *m, int tolerance_defined, double tolerance, double start_time)
 {
-    fn_model *m = model;
-    char a[FL_NUM], b[FL_NUM];
-    if (!(fabs(start_time) <= fp_time_limit())) {
-        fl_log(fi, fmi2Error, "fmi2SetupExperiment refused: start time %s s is not a finite number within +-%s s",
-               fl_repr(start_time, a), fl_fmt_g(fp_time_limit(), 6, b));
-        return fmi2Error;
-    }
-    m->host_tolerance = 0.0;
-    if (tolerance_defined) {
-        if (isfinite(tolerance) && tolerance > 0.0) { /* it can tighten rtol at initialization, never loosen it */
-            m->host_tolerance = tolerance;
-        } else {
-            fl_log(fi, fmi2Warning, "the tolerance %s of fmi2SetupExperiment is not a number > 0; rtol stays %s",
-                   fl_repr(tolerance, a), fl_repr(m->par[FV_rtol], b));
-        }
-    }
-    m->start_time = m->time = start_time;
-    return fmi2OK;
+    (void)fi;
+    return fl_status(fg_setup(m, start_time, tolerance_defined, tolerance, 1)); /* the host is told */
 }
 
-static fmi2Status fn_exit_init(fl_instance *fi, void *model)
+static fmi2Status fn_exit_init(fl_instance *fi, void *m)
 {
-    fn_model *m = model;
-    if (fn_problems(fi, m->par, NULL, 0)) {
-        fl_log(fi, fmi2Error, "Finger refuses to initialise: correct the parameters above after fmi2Reset (or in a "
-               "new instance)");
-        return fmi2Error;
-    }
-    const int warned = fn_warnings(fi, m->par);
-    /* the integrator runs at the tighter of the parameter rtol and the host's tolerance (within rtol's range) */
-    const double tight = fmax(m->host_tolerance, FV_PARAMETERS[FV_rtol].low);
-    if (m->host_tolerance > 0.0 && tight < m->par[FV_rtol]) {
-        char a[FL_NUM], b[FL_NUM];
-        fl_log(fi, fmi2OK, "rtol = %s: the tolerance of fmi2SetupExperiment, tighter than the parameter's %s",
-               fl_repr(tight, a), fl_repr(m->par[FV_rtol], b));
-        m->par[FV_rtol] = tight;
-    }
-    fn_restart(m);
-    fn_update_outputs(m);
-    m->largest = fp_max_steps() * m->p.h_max;
-    return warned ? fmi2Warning : fmi2OK;
+    (void)fi;
+    return fl_status(fg_exit_init(m));
 }
 
-static fmi2Status fn_do_step(fl_instance *fi, void *model, double t, double h)
+static fmi2Status fn_do_step(fl_instance *fi, void *m, double t, double h)
 {
-    fn_model *m = model;
-    char a[FL_NUM], b[FL_NUM], c[FL_NUM];
-    if (h > m->largest) {
-        fl_log(fi, fmi2Error, "doStep refused: communication step size %s s is larger than one call can take (%d "
-               "internal steps of at most h_max = %s s = %s s); split it into smaller steps", fl_repr(h, a),
-               fp_max_steps(), fl_repr(m->p.h_max, b), fl_repr(m->largest, c));
-        return fmi2Discard;
-    }
-    if (m->n_bad) {
-        char list[NU * (16 + FL_NUM)] = "";
-        for (int i = 0; i < m->n_bad; i++) {
-            const int k = m->bad[i];
-            snprintf(list + strlen(list), sizeof list - strlen(list), "%s%s = %s", i ? ", " : "",
-                     FV_VARIABLES[FV_VR_INPUT + k].name, fl_repr(m->u[k], a));
-        }
-        fl_log(fi, fmi2Error, "doStep refused: non-finite input %s; set finite values and step again", list);
-        return fmi2Discard;
-    }
-    const int status = fp_advance(&m->p, &m->w, m->x, m->quad, m->time, h, m->u, m->have_du ? m->du : NULL, m->out);
-    if (status != 0) {
-        fl_log(fi, fmi2Error, "doStep refused at t = %s over %s s: %s; the state is kept. Reduce the inputs or the "
-               "communication step, or loosen rtol/atol", fl_repr(t, a), fl_repr(h, b), FV_STEP_ERRORS[-status - 1]);
-        return fmi2Discard;
-    }
-    m->time += h;
-    if (m->have_du) { /* the inputs at the new communication point, as fp_advance used them for out */
-        for (int k = 0; k < NU; k++) m->u[k] = m->u[k] + m->du[k] * h;
-        memset(m->du, 0, sizeof m->du);
-        m->have_du = 0;
-    }
-    m->out_stale = 0;
-    return fmi2OK;
+    (void)fi;
+    return fl_status(fg_do_step(m, t, h));
 }
 
-static double fn_time(const void *model) { return ((const fn_model *)model)->time; }
+static double fn_time(const void *m) { return fg_time(m); }
 
-static void fn_prepare_get(void *model, int flags)
+static void fn_prepare_get(void *m, int flags) { fg_prepare(m, flags); }
+
+static double fn_get_real(const void *m, unsigned vr) { return fg_get_real(m, vr); }
+
+static fmi2Status fn_set_real(fl_instance *fi, void *m, unsigned vr, double v, int flags)
 {
-    fn_model *m = model;
-    if (!flags && m->par_dirty && !fn_problems(NULL, m->par, NULL, 0)) fn_restart(m);
-    if (m->out_stale) fn_update_outputs(m);
+    (void)fi;
+    return fl_status(fg_set_real(m, vr, v, flags));
 }
 
-static double fn_get_real(const void *model, unsigned vr)
+static int fn_get_boolean(const void *m, unsigned vr) { return fg_get_boolean(m, vr); }
+
+static fmi2Status fn_set_boolean(fl_instance *fi, void *m, unsigned vr, int v, int flags)
 {
-    const fn_model *m = model;
-    if (vr < FV_N_PAR) return m->par[vr];
-    if (vr < FV_VR_INPUT) { /* I_A[i,k] then I_P[i,k]: Table 1's cuboids of the current parameters */
-        const unsigned k = vr - FV_VR_CALCULATED;
-        fp_params p;
-        fp_params_from(m->par, FV_AT, &p);
-        return p.inertia[k / 3][k % 3];
-    }
-    if (vr < FV_VR_OUTPUT) return m->u[vr - FV_VR_INPUT];
-    return m->out[vr - FV_VR_OUTPUT];
+    (void)fi;
+    return fl_status(fg_set_boolean(m, vr, v, flags));
 }
 
-static fmi2Status fixed_parameter(fl_instance *fi, unsigned vr, const char *value)
+static void fn_set_input_derivative(void *m, unsigned vr, double v) { fg_set_input_derivative(m, vr, v); }
+
+static long fn_state_size(const void *m) { return fg_state_size(m); }
+
+static long fn_state_write(const void *m, int flags, unsigned char *buf, long cap)
 {
-    fl_log(fi, fmi2Warning, "%s is a fixed parameter: it can only be set before initialization; the value %s is "
-           "ignored", FV_VARIABLES[vr].name, value);
-    return fmi2Warning;
+    return fg_state_write(m, flags, buf, cap);
 }
 
-static fmi2Status fn_set_real(fl_instance *fi, void *model, unsigned vr, double v, int flags)
+static int fn_state_read(fl_instance *fi, void *m, const unsigned char *buf, long len, int commit)
 {
-    fn_model *m = model;
-    if (vr < FV_N_PAR) {
-        char a[FL_NUM];
-        if (flags) return fixed_parameter(fi, vr, fl_repr(v, a));
-        m->par[vr] = v;
-        m->par_dirty = 1;
-    } else {
-        m->u[vr - FV_VR_INPUT] = v;
-        fn_track_input(m, (int)(vr - FV_VR_INPUT));
-    }
-    m->out_stale = 1;
-    return fmi2OK;
-}
-
-static int fn_get_boolean(const void *model, unsigned vr) { return ((const fn_model *)model)->par[vr] != 0.0; }
-
-static fmi2Status fn_set_boolean(fl_instance *fi, void *model, unsigned vr, int v, int flags)
-{
-    fn_model *m = model;
-    if (flags) return fixed_parameter(fi, vr, v ? "True" : "False");
-    m->par[vr] = v ? 1.0 : 0.0;
-    m->par_dirty = m->out_stale = 1;
-    return fmi2OK;
-}
-
-static void fn_set_input_derivative(void *model, unsigned vr, double v)
-{
-    fn_model *m = model;
-    m->du[vr - FV_VR_INPUT] = v;
-    m->have_du = 1;
-}
-
-static long fn_state_size(const void *model)
-{
-    (void)model;
-    return fp_state_size(FV_N_PAR);
-}
-
-static long fn_state_write(const void *model, int flags, unsigned char *buf, long cap)
-{
-    const fn_model *m = model;
-    return fp_state_write(&m->w, m->time, m->x, m->quad, m->u, m->par, FV_N_PAR, flags, m->start_time, buf, cap);
-}
-
-/* Restore: decode into temporaries, check the parameters as fmi2SetBoolean and fmi2ExitInitializationMode
- * do, rebuild the integrator's matrices under them, and only then replace the model's state.  A state
- * from before initialization carries the settable values (parameters, inputs, start time); its model
- * is made from them as after fmi2SetReal. */
-static int fn_state_read(fl_instance *fi, void *model, const unsigned char *buf, long len, int commit)
-{
-    fn_model *m = model, *t = malloc(sizeof *t);
-    char why[300], problems_text[2048];
-    int flags = -1;
-    if (!t) {
-        fl_log(fi, fmi2Error, "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: out of memory");
-        return -1;
-    }
-    if (fp_state_read(buf, len, FV_N_PAR, t->par, &flags, &t->start_time, &t->time, t->x, t->quad, t->u, &t->w, why,
-                      (int)sizeof why) != 0) {
-        fl_log(fi, fmi2Error, "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: %s; the instance keeps its state", why);
-        flags = -1;
-    }
-    for (unsigned vr = 0; flags >= 0 && vr < FV_N_PAR; vr++)
-        if (FV_PARAMETERS[vr].check == FV_BOOLEAN && t->par[vr] != 0.0 && t->par[vr] != 1.0) {
-            char a[FL_NUM];
-            fl_log(fi, fmi2Error, "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: its %s = %s is not a Boolean "
-                   "(0 or 1); the instance keeps its state", FV_VARIABLES[vr].name, fl_repr(t->par[vr], a));
-            flags = -1;
-        }
-    const int problems = flags >= 0 ? fn_problems(NULL, t->par, problems_text, sizeof problems_text) : 0;
-    if (flags == FL_FLAG_INITIALIZED && problems) {
-        fl_log(fi, fmi2Error, "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: the Finger state holds invalid "
-               "parameters: %s; the instance keeps its state", problems_text);
-        flags = -1;
-    } else if (flags == (FL_FLAG_INITIALIZED | FL_FLAG_REFUSED) || (flags == FL_FLAG_REFUSED && !problems)) {
-        fl_log(fi, fmi2Error, "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: the Finger state's parameters (%d "
-               "refused) contradict its flags (%d); the instance keeps its state", problems, flags);
-        flags = -1;
-    } else if (flags == FL_FLAG_INITIALIZED) {
-        fp_params_from(t->par, FV_AT, &t->p);
-        if (fp_work_rebuild(&t->p, &t->w, why, (int)sizeof why) != 0) {
-            fl_log(fi, fmi2Error, "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: %s; the instance keeps its state",
-                   why);
-            flags = -1;
-        }
-    } else if (flags >= 0 && t->w.have_jac) {
-        fl_log(fi, fmi2Error, "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: a Finger state from before "
-               "initialization has integrator history; the instance keeps its state");
-        flags = -1;
-    }
-    if (flags >= 0 && commit) {
-        memcpy(m->par, t->par, sizeof m->par);
-        memcpy(m->u, t->u, sizeof m->u);
-        memcpy(m->x, t->x, sizeof m->x);
-        memcpy(m->quad, t->quad, sizeof m->quad);
-        m->start_time = t->start_time, m->time = t->time;
-        if (flags == FL_FLAG_INITIALIZED) {
-            m->p = t->p;
-            m->w = t->w;
-            m->par_dirty = 0;
-            m->largest = fp_max_steps() * m->p.h_max;
-            fn_update_outputs(m);
-        } else { /* made again from par when they are valid, at the next read or initialization */
-            fp_reset_work(&m->w);
-            m->par_dirty = m->out_stale = 1;
-        }
-        memset(m->du, 0, sizeof m->du);
-        m->have_du = 0;
-        m->n_bad = 0;
-        for (int k = 0; k < NU; k++) fn_track_input(m, k);
-    }
-    free(t);
-    return flags;
+    (void)fi; /* the model logs through the logger it was made with */
+    return fg_state_read(m, buf, len, commit);
 }
 
 const fl_model FL_MODEL = {
     .name = "Finger",
     .guid = FV_GUID,
-    .n_vars = FV_N_VARS,
-    .vars = FV_VARIABLES,
+    .n_vars = FT_N_VARS,
+    .vars = VARIABLES,
     .input_derivative_order = 1,
     .output_derivative_order = 0,
     .create = fn_create,
