@@ -1,5 +1,6 @@
-"""Builds the compiled libraries (the finger core, the TorqueProfile and Object models, the result CSV writer, the
-pythonfmu exit guard), each an extension module loaded with ctypes; all metadata is in pyproject.toml."""
+"""Builds the compiled libraries (the finger core with the Finger model, the TorqueProfile and Object models, the
+result CSV writer, the pythonfmu exit guard), each an extension module loaded with ctypes; all metadata is in
+pyproject.toml."""
 from pathlib import Path
 
 from setuptools import Extension, setup
@@ -11,11 +12,13 @@ CSV_TEXT = Path("src/finger_fmu/csv_text")
 
 setup(
     ext_modules=[
-        Extension(
+        Extension(  # the finger core and the Finger's C model, the files the native Finger.fmu includes
             "finger_fmu.core._core",
-            sources=["src/finger_fmu/core/finger_core.c"],
-            depends=sorted(str(h) for h in CORE.rglob("*.h")),  # every header: an edited module recompiles
-            define_macros=[("FINGER_CORE_PYINIT", "1")],
+            sources=[str(CORE / "finger_core.c"), str(CORE / "finger_model.c"), str(PROFILE / "fl_text.c")],
+            # every header: an edited module or table recompiles
+            depends=sorted(str(h) for h in CORE.rglob("*.h")) + [str(PROFILE / "fl_text.h")],
+            include_dirs=[str(PROFILE)],  # fl_text.h
+            define_macros=[("FINGER_CORE_PYINIT", "1"), ("FG_LIBRARY", "1")],
             # -O3: vectorised solves; no fast-math, results stay IEEE.  -Werror=conversion: the complex-step
             # instantiation of the bond graph (finger_core.c) must never drop an imaginary part silently
             extra_compile_args=["-O3", "-std=c99", "-Werror=conversion"],

@@ -8,12 +8,13 @@ joint axis.
 from __future__ import annotations
 
 import ctypes
+import functools
 from dataclasses import dataclass
 
 import numpy as np
 
 from .core import DOUBLES, LIB, FP_ERRORS, WORK, FpParams, N_OUT, NQUAD, NU, NX
-from .params import FIRST_ELEMENT, N_PAR, PARAMETERS, FingerParams, element_names
+from .params import FIRST_ELEMENT, PARAMETERS, FingerParams, element_names
 
 
 @dataclass(frozen=True)
@@ -129,6 +130,19 @@ def variables() -> list:
     return rows
 
 
+@functools.lru_cache(maxsize=None)
+def check_library() -> None:
+    """ImportError unless the compiled Finger model (core/finger_model.c) was built from the table these Python
+    tables make (core/finger_table.h): the same variables by value reference."""
+    spec = (ctypes.c_long * 6)()
+    LIB.fg_spec(spec)
+    names = [LIB.fg_name(vr).decode() for vr in range(spec[0])]
+    if names != [name for name, *_ in variables()]:
+        raise ImportError("the compiled Finger model's variables are not those of params.PARAMETERS and finger's "
+                          "tables: run `python -m finger_fmu.native.codegen` if a table changed, and reinstall "
+                          "finger-fmu")
+
+
 def output_slices() -> dict:
     """name -> slice of the flat output vector."""
     out, k = {}, 0
@@ -176,14 +190,6 @@ def _state(x) -> np.ndarray:
 
 class StepError(RuntimeError):
     """The integrator could not complete a communication step; the state is unchanged."""
-
-
-class StateError(ValueError):
-    """Bytes that are not an acceptable serialized state; the message says why."""
-
-
-# flags of a serialized state (core/fp_state.h)
-STATE_INITIALIZED, STATE_PARAMETERS_REFUSED = 1, 2
 
 
 class _Buffer:
@@ -296,41 +302,3 @@ class FingerPair:
         LIB.fp_stats(self._ptr[3], v)
         return dict(zip(("steps", "rejected", "newton_failures", "jacobians", "factorisations", "rhs",
                          "newton_iterations"), list(v)))
-
-    # -- the serialized state (core/fp_state.h), the same bytes as the native Finger.fmu's ----------
-    def get_state(self, params: FingerParams | None = None, flags: int = 0, start_time: float = 0.0) -> bytes:
-        """Everything needed to continue bit-identically: params (default: the model's; an FMU passes the
-        values its host set), the flags STATE_*, the start time, time, state, quadratures, inputs and the
-        integrator's carried state."""
-        par = np.ascontiguousarray((params or self.params).vector(), dtype=float)
-        buf = (ctypes.c_ubyte * LIB.fp_state_size(N_PAR))()
-        n = LIB.fp_state_write(self._ptr[3], self.time, self._ptr[0], self._ptr[1], self._ptr[2],
-                               par.ctypes.data_as(DOUBLES), N_PAR, flags, start_time, buf, len(buf))
-        return bytes(buf)[:n]
-
-    @classmethod
-    def from_state(cls, blob: bytes) -> tuple:
-        """(FingerPair, parameters, flags, start time) of a get_state(); StateError (with the reason) for
-        bytes that are damaged, of another format, with non-finite or out-of-range values, or with
-        parameters the model refuses in a state that says it was initialized."""
-        blob = bytes(blob)
-        data = (ctypes.c_ubyte * len(blob)).from_buffer_copy(blob)
-        par, x, quad, u = np.zeros(N_PAR), np.zeros(NX), np.zeros(NQUAD), np.zeros(NU)
-        flags, start_time, t = ctypes.c_int(), ctypes.c_double(), ctypes.c_double()
-        work = np.zeros(LIB.work_size, dtype=np.uint8)
-        why = ctypes.create_string_buffer(512)
-        doubles = [a.ctypes.data_as(DOUBLES) for a in (par, x, quad, u)]
-        if LIB.fp_state_read(data, len(blob), N_PAR, doubles[0], ctypes.byref(flags), ctypes.byref(start_time),
-                             ctypes.byref(t), *doubles[1:], work.ctypes.data_as(WORK), why, len(why)) != 0:
-            raise StateError(why.value.decode())
-        params = FingerParams.from_vector(par)
-        problems = params.problems()
-        if flags.value & STATE_INITIALIZED and problems:
-            raise StateError(f"the Finger state holds invalid parameters: {'; '.join(problems)}")
-        model = cls(params)
-        if not problems and LIB.fp_work_rebuild(model._p, work.ctypes.data_as(WORK), why, len(why)) != 0:
-            raise StateError(why.value.decode())
-        model.x[:], model.quad[:], model.u[:], model.work[:] = x, quad, u, work
-        model.time = t.value
-        model.update_outputs()
-        return model, params, flags.value, start_time.value

@@ -5,7 +5,7 @@ as its printf format, and hands value references over as signed C ints (2**32 - 
 The base class escapes every message, checks every value reference against the model's variables,
 answers a bad one with a logged error, and wraps every FMI entry point of a slave so that no exception
 reaches pythonfmu: one is logged as an error and the call answers as refused.  CModelSlave is that base
-over a model in C (TorqueProfile, Object): the life cycle and the FMU state are the model's.
+over a model in C (Finger, TorqueProfile, Object): the life cycle and the FMU state are the model's.
 """
 import ctypes
 import functools
@@ -192,13 +192,13 @@ def _forward(ref, status: int, message: bytes) -> None:
 
 
 class CModelSlave(Fmi2Slave):
-    """A slave over one of the project's C models, which share one interface under a prefix p (profile/tq_model.h,
-    object/ob_model.h): p_new(instance name, logger, env), p_free, p_setup(start time), p_exit_init,
-    p_do_step(t, h), p_state_size, p_state_write(flags, buf, cap), p_state_read(buf, len, commit); statuses
-    numbered as fmi2Status, state flags 1 (initialised) and 2 (refused).  The model checks every value, step and
-    restored state and logs its refusals; this class keeps pythonfmu's side of the state machine and the FMU
-    state as the model's bytes, the same as the native FMU's.  A subclass sets `binding` (the ctypes module: LIB,
-    LOGGER) and `prefix`, and declares its variables over the model self._m."""
+    """A slave over one of the project's C models, which share one interface under a prefix p (core/finger_model.h,
+    profile/tq_model.h, object/ob_model.h): p_new(instance name, logger, env), p_free, p_setup(start time, ...),
+    p_exit_init, p_do_step(t, h), p_state_size, p_state_write(flags, buf, cap), p_state_read(buf, len, commit);
+    statuses numbered as fmi2Status, state flags 1 (initialised) and 2 (refused).  The model checks every value,
+    step and restored state and logs its refusals; this class keeps pythonfmu's side of the state machine and the
+    FMU state as the model's bytes, the same as the native FMU's.  A subclass sets `binding` (the ctypes module:
+    LIB, LOGGER) and `prefix`, and declares its variables over the model self._m."""
 
     binding = None
     prefix = ""
@@ -224,7 +224,7 @@ class CModelSlave(Fmi2Slave):
         self._c["setup"](self._m, float(start_time))  # a refused start time makes exitInitializationMode refuse
 
     def exit_initialization_mode(self):
-        self.initialized = self._c["exit_init"](self._m) == 0
+        self.initialized = self._c["exit_init"](self._m) in (0, 1)  # fmi2OK or fmi2Warning (logged)
         self.refused = not self.initialized
 
     def do_step(self, current_time, step_size):

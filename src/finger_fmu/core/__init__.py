@@ -1,4 +1,4 @@
-"""ctypes binding of the compiled finger pair (finger_core.c).
+"""ctypes binding of the compiled finger pair (finger_core.c) and of the Finger's C model (finger_model.h).
 
 The library is the extension module ``_core`` built beside this file; it has no
 Python API and is loaded by path, so it needs nothing but the C runtime.
@@ -86,8 +86,11 @@ PARAMS = ctypes.POINTER(FpParams)
 WORK = ctypes.POINTER(FpWork)
 DOUBLES = ctypes.POINTER(_d)
 _I, _L, _S = ctypes.c_int, ctypes.c_long, ctypes.c_char_p
-BYTES = ctypes.POINTER(ctypes.c_ubyte)
-SIGNATURES = {  # the C prototypes (finger_core.c, sdirk4.h, fp_state.h)
+OK, WARNING, DISCARD, ERROR = 0, 1, 2, 3  # the Finger model's statuses, numbered as fmi2Status
+INITIALIZED, REFUSED = 1, 2  # flags of a serialized state
+LOGGER = ctypes.CFUNCTYPE(None, ctypes.c_void_p, _I, _S)  # fg_logger(env, status, text)
+_P, _U = ctypes.c_void_p, ctypes.c_uint
+SIGNATURES = {  # the C prototypes (finger_core.h, finger_model.h)
     "fp_sizes": (_I, [ctypes.POINTER(_I)]),
     "fp_param_field": (_I, [_I, ctypes.POINTER(_S), ctypes.POINTER(_L), ctypes.POINTER(_L)]),
     "fp_state_block": (_I, [_I, ctypes.POINTER(_S), ctypes.POINTER(_I), ctypes.POINTER(_I), ctypes.POINTER(_I)]),
@@ -99,14 +102,30 @@ SIGNATURES = {  # the C prototypes (finger_core.c, sdirk4.h, fp_state.h)
     "fp_outputs": (None, [PARAMS, WORK, DOUBLES, DOUBLES, DOUBLES, DOUBLES]),
     "fp_reset_work": (None, [WORK]),
     "fp_advance": (_I, [PARAMS, WORK, DOUBLES, DOUBLES, _d, _d, DOUBLES, DOUBLES, DOUBLES]),
-    "fp_state_size": (_L, [_I]),
-    "fp_state_write": (_L, [WORK, _d, DOUBLES, DOUBLES, DOUBLES, DOUBLES, _I, _I, _d, BYTES, _L]),
-    "fp_state_read": (_I, [BYTES, _L, _I, DOUBLES, ctypes.POINTER(_I), DOUBLES, DOUBLES, DOUBLES, DOUBLES, DOUBLES,
-                           WORK, ctypes.c_char_p, _I]),
-    "fp_work_rebuild": (_I, [PARAMS, WORK, ctypes.c_char_p, _I]),
     "fp_stats": (None, [WORK, ctypes.POINTER(_L)]),
     "fp_max_steps": (_I, []),
     "fp_time_limit": (_d, []),
+    "fg_new": (_P, [_S, LOGGER, _P]),
+    "fg_free": (None, [_P]),
+    "fg_setup": (_I, [_P, _d, _I, _d, _I]),
+    "fg_exit_init": (_I, [_P]),
+    "fg_do_step": (_I, [_P, _d, _d]),
+    "fg_time": (_d, [_P]),
+    "fg_prepare": (None, [_P, _I]),
+    "fg_get_real": (_d, [_P, _U]),
+    "fg_get_boolean": (_I, [_P, _U]),
+    "fg_get_reals": (None, [_P, _I, ctypes.POINTER(_U), ctypes.c_size_t, DOUBLES]),
+    "fg_set_real": (_I, [_P, _U, _d, _I]),
+    "fg_set_boolean": (_I, [_P, _U, _I, _I]),
+    "fg_state_size": (_L, [_P]),
+    "fg_state_write": (_L, [_P, _I, ctypes.c_char_p, _L]),
+    "fg_state_read": (_I, [_P, ctypes.c_char_p, _L, _I]),
+    "fg_spec": (None, [ctypes.POINTER(_L)]),
+    "fg_name": (_S, [_U]),
+    "fg_parameter_problems": (_I, [DOUBLES, LOGGER, _P]),
+    "fg_parameter_warnings": (_I, [DOUBLES, LOGGER, _P]),
+    "fg_arrays": (None, [_P] + [ctypes.POINTER(DOUBLES)] * 4 + [ctypes.POINTER(_P)] * 2),
+    "fg_advance": (_I, [_P, _d, DOUBLES]),
 }
 
 
