@@ -117,11 +117,23 @@ def _expected_struct(p) -> FpParams:
     return s
 
 
+def to_struct(p) -> FpParams:
+    """fp_params_from of p's values, each parameter found where the table puts it (params.FIRST_ELEMENT)."""
+    from finger_fmu.params import FIRST_ELEMENT
+
+    names = []
+    while (name := LIB.fp_at_name(len(names))) is not None:
+        names.append(name.decode())
+    at = (ctypes.c_int * len(names))(*(FIRST_ELEMENT[n] for n in names))
+    s = FpParams()
+    LIB.fp_params_from(np.ascontiguousarray(p.vector()).ctypes.data_as(core.DOUBLES), at, ctypes.byref(s))
+    return s
+
+
 def test_the_core_makes_its_parameters_from_the_table_as_the_model_means_them():
-    """fp_params_from (both bindings' one conversion) over the paper's values and 60 random sets, each value
+    """fp_params_from (the model's one conversion) over the paper's values and 60 random sets, each value
     within its range, Booleans both ways, the object codes 0..3 and a refused one: bit for bit the struct
-    written out from the table."""
-    from finger_fmu.finger import to_struct
+    written out from the table; and where the model takes them, the struct it made is that one."""
     from finger_fmu.params import PARAMETERS, FingerParams
 
     rng = np.random.default_rng(1)
@@ -135,6 +147,8 @@ def test_the_core_makes_its_parameters_from_the_table_as_the_model_means_them():
                     p[spec.name] = rng.uniform(max(spec.low, -1.0), min(spec.high, 1.0), spec.shape)
             p["object"] = case % 5 if case % 5 < 4 else 2.5  # 2.5: refused by the checks, no object here
         assert bytes(to_struct(p)) == bytes(_expected_struct(p)), case
+        if case % 5 != 4:
+            assert bytes(FingerPair(p)._struct) == bytes(_expected_struct(p)), case
 
 
 def test_the_committed_c_table_is_the_one_the_python_tables_make():

@@ -17,7 +17,6 @@ from fmpy.validation import validate_fmu
 from conftest import paper_torques, run
 from fmu_host import Host, outputs, step_paper
 from finger_fmu.core import NU
-from finger_fmu import finger
 from finger_fmu.finger import OUTPUTS, FingerPair
 from finger_fmu.native.build import CFLAGS, MODELS
 from finger_fmu.params import PARAMETERS, FingerParams, element_names
@@ -361,8 +360,8 @@ BAD_VALUES = [0.0, -0.0, -1.0, -1e-300, float("nan"), float("inf"), -float("inf"
 
 @pytest.fixture(scope="module")
 def probe(native, tmp_path_factory):
-    """finger_model.c compiled with the layer into a test library that exposes the model's parameter checks and
-    conversion (the FMU itself exports only fmi2*)."""
+    """finger_model.c compiled with the layer into a test library that exposes the model's parameter check and
+    the number formatting and parsing (the FMU itself exports only fmi2*)."""
     if GCC is None:
         pytest.skip("no gcc")
     d = tmp_path_factory.mktemp("probe")
@@ -373,7 +372,6 @@ def probe(native, tmp_path_factory):
         '#include "finger_model.c"\n'
         '#define PROBE __attribute__((visibility("default")))\n'
         "PROBE int probe_problem(unsigned vr, double v, char *msg, int n) { return problem(vr, v, msg, (size_t)n); }\n"
-        "PROBE const int *probe_at(void) { return AT; }\n"
         "PROBE void probe_repr(double v, char *buf) { fl_repr(v, buf); }\n"
         "PROBE int probe_parse(const char *s, double *v) { return fl_parse_float(s, strlen(s), v); }\n")
     lib = d / "probe.so"
@@ -381,31 +379,44 @@ def probe(native, tmp_path_factory):
                     src / "fl_text.c", "-lm"], check=True)
     probe = ctypes.CDLL(str(lib))
     probe.probe_problem.argtypes = [ctypes.c_uint, ctypes.c_double, ctypes.c_char_p, ctypes.c_int]
-    probe.probe_at.restype = ctypes.POINTER(ctypes.c_int)
     probe.probe_repr.argtypes = [ctypes.c_double, ctypes.c_char_p]
     probe.probe_parse.argtypes = [ctypes.c_char_p, ctypes.POINTER(ctypes.c_double)]
     return probe
 
 
-def test_parameter_checks_give_the_python_messages(probe):
+def expected_problem(spec, label, v) -> list:
+    """The rule of a parameter check, written out from the table: the message for label = v, or none."""
+    if spec.check == "boolean":
+        return []
+    if not math.isfinite(v):
+        return [f"{label} = {v} is not a finite number"]
+    if spec.check == "positive" and v <= 0.0:
+        return [f"{label} = {v} {spec.unit} must be > 0 ({spec.description})"]
+    if spec.check == "nonnegative" and v < 0.0:
+        return [f"{label} = {v} {spec.unit} must be >= 0 ({spec.description})"]
+    if not spec.low <= v <= spec.high:
+        return [f"{label} = {v} {spec.unit} is outside [{spec.low:g}, {spec.high:g}] {spec.unit}, the range the "
+                f"integrator is made for ({spec.description})"]
+    if spec.check == "integer" and v != math.floor(v):
+        return [f"{label} = {v} must be a whole number ({spec.description})"]
+    return []
+
+
+def test_parameter_checks_are_the_rules_of_the_table(probe):
+    """The model's check of every parameter value (as the native FMU has it compiled, and as
+    params.FingerParams.problems() calls it) gives the rule's words, for every value in and around its range."""
     vr = 0
     for spec in PARAMETERS:
         for idx, name in zip(np.ndindex(*spec.shape), element_names(spec)):
             for v in BAD_VALUES + [spec.low, spec.high, np.nextafter(spec.low, -1), np.nextafter(spec.high, 2)]:
+                v = float(v)
                 p = FingerParams()
                 if spec.check != "boolean":
                     p.values[spec.name][idx] = v
                 buf = ctypes.create_string_buffer(1024)
                 got = [buf.value.decode()] if probe.probe_problem(vr, v, buf, len(buf)) else []
-                assert got == p.problems(), (name, v)
+                assert got == p.problems() == expected_problem(spec, name, v), (name, v)
             vr += 1
-
-
-def test_both_bindings_give_the_core_the_same_parameter_layout(probe):
-    """The native FMU's generated `at` (finger_vars.h) is the Python binding's: fp_params_from makes the same
-    fp_params from the same parameter vector in both (tests/test_binding.py checks what it makes)."""
-    n = len(finger.PARAMETER_STARTS)
-    assert probe.probe_at()[:n] == list(finger.PARAMETER_STARTS)
 
 
 def test_numbers_are_written_and_read_as_python_does(probe):

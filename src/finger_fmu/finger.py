@@ -1,6 +1,7 @@
-"""The finger pair: parameters -> compiled multibond graph, state, stepping, outputs.
+"""The finger pair: the tables of its inputs and outputs, and FingerPair, the Finger's C model in Python terms.
 
-Knows nothing of FMI.  Frames: inertial frame 0 with the fingers' plane x-y
+FingerPair is the model both FMU builds run (core/finger_model.h: the parameters' checks, the initial
+configuration, the integrator), without FMI.  Frames: inertial frame 0 with the fingers' plane x-y
 and joint axes along +z; the body frame of a link has its origin at the centre
 of mass, x along the link from the proximal to the distal joint, z along the
 joint axis.
@@ -9,12 +10,13 @@ from __future__ import annotations
 
 import ctypes
 import functools
+import weakref
 from dataclasses import dataclass
 
 import numpy as np
 
-from .core import DOUBLES, LIB, FP_ERRORS, WORK, FpParams, N_OUT, NQUAD, NU, NX
-from .params import FIRST_ELEMENT, PARAMETERS, FingerParams, element_names
+from .core import DOUBLES, ERROR, FP_ERRORS, LIB, LOGGER, N_OUT, NQUAD, NU, NX, WORK, FpParams
+from .params import PARAMETERS, FingerParams, element_names
 
 
 @dataclass(frozen=True)
@@ -156,30 +158,6 @@ def output_slices() -> dict:
 OUTPUT_SLICES = output_slices()
 
 
-def _parameter_starts() -> ctypes.Array:
-    """fp_params_from's `at`: for each parameter the core reads (fp_at_name), where it starts in
-    FingerParams.vector(); ImportError if the core reads one the table does not have."""
-    names = []
-    while (name := LIB.fp_at_name(len(names))) is not None:
-        names.append(name.decode())
-    unknown = [n for n in names if n not in FIRST_ELEMENT]
-    if unknown:
-        raise ImportError(f"the compiled core reads parameters params.PARAMETERS does not have: {unknown}; "
-                          "reinstall finger-fmu")
-    return (ctypes.c_int * len(names))(*(FIRST_ELEMENT[n] for n in names))
-
-
-PARAMETER_STARTS = _parameter_starts()
-
-
-def to_struct(p: FingerParams) -> FpParams:
-    """The C parameter struct of p, made by the core (fp_params_from) as the native FMU makes it: links
-    1A 2A 3A 1P 2P 3P, inertias of Table 1's cuboids."""
-    s = FpParams()
-    LIB.fp_params_from(np.ascontiguousarray(p.vector()).ctypes.data_as(DOUBLES), PARAMETER_STARTS, ctypes.byref(s))
-    return s
-
-
 def _state(x) -> np.ndarray:
     """x as a contiguous array of the NX doubles of a state; ValueError for another shape."""
     x = np.ascontiguousarray(x, dtype=float)
@@ -193,9 +171,9 @@ class StepError(RuntimeError):
 
 
 class _Buffer:
-    """An array attribute of FingerPair that the C core reads or writes through a pointer taken once: the array
-    is never replaced.  Assigning copies into it (`pair.u = values`, the shape checked), or, for a buffer only
-    the model writes, raises AttributeError."""
+    """An array attribute of FingerPair over the C model's own array, which the core reads or writes in place:
+    the array is never replaced.  Assigning copies into it (`pair.u = values`, the shape checked), or, for a
+    buffer only the model writes, raises AttributeError."""
 
     def __init__(self, shape: tuple, dtype=float, writable: bool = True):
         self.shape, self.dtype, self.writable = shape, dtype, writable
@@ -206,10 +184,12 @@ class _Buffer:
     def __get__(self, pair, owner=None):
         return self if pair is None else pair.__dict__[self.name]
 
-    def allocate(self, pair) -> np.ndarray:
-        """The pair's array, zero (FingerPair.__init__, once)."""
-        array = pair.__dict__[self.name] = np.zeros(self.shape, self.dtype)
-        return array
+    def bind(self, pair, address: int, owner) -> None:
+        """The pair's array: the model's memory at address, which it keeps alive through owner (FingerPair.__init__,
+        once)."""
+        memory = (ctypes.c_char * (int(np.prod(self.shape)) * np.dtype(self.dtype).itemsize)).from_address(address)
+        memory.owner = owner
+        pair.__dict__[self.name] = np.frombuffer(memory, dtype=self.dtype).reshape(self.shape)
 
     def __set__(self, pair, values):
         if not self.writable:
@@ -221,16 +201,30 @@ class _Buffer:
         pair.__dict__[self.name][:] = values
 
 
-class FingerPair:
-    """The active and passive finger coupled by string-tubes, integrated in time.
+class _Model:
+    """An instance of the Finger's C model (core/finger_model.h), freed with the last of its owners: the
+    FingerPair and the arrays over its memory.  `messages` collects what it logs."""
 
-    ``u`` holds the inputs (INPUTS): tau_A[1..3] (N m, about the active joints),
-    F_tip[1..3] (N, on the passive fingertip, inertial frame), the object's centre r_O[1..3] (m) and
-    velocity v_O[1..3] (m/s); ``advance(H)``
-    integrates over H seconds with them held (or, given ``du``, linear in time).
-    The whole integrator state is kept between calls.  ``x``, ``quad``, ``u`` and
-    ``out`` are the arrays the C core works on: set their elements or assign whole
-    arrays of the same shape (copied in); ``out`` is the model's to write.
+    def __init__(self):
+        self.messages = messages = []
+        self._logger = LOGGER(lambda _env, _status, text: messages.append(text.decode("utf-8", "replace")))
+        self.m = LIB.fg_new(b"FingerPair", self._logger, None)
+        if not self.m:
+            raise MemoryError("FingerPair: out of memory")
+        self._free = weakref.finalize(self, LIB.fg_free, self.m)
+
+
+class FingerPair:
+    """The active and passive finger coupled by string-tubes, integrated in time: the Finger's C model
+    (core/finger_model.h) that both FMU builds run, without FMI.
+
+    ``FingerPair(params)`` checks the parameters as fmi2ExitInitializationMode does (ValueError with the refused
+    ones) and starts at rest in the initial configuration at t = 0.  ``u`` holds the inputs (INPUTS):
+    tau_A[1..3] (N m, about the active joints), F_tip[1..3] (N, on the passive fingertip, inertial frame), the
+    object's centre r_O[1..3] (m) and velocity v_O[1..3] (m/s); ``advance(H)`` integrates over H seconds with
+    them held (or, given ``du``, linear in time).  The whole integrator state is kept between calls.  ``x``,
+    ``quad``, ``u`` and ``out`` are the model's arrays, which the C core works on: set their elements or assign
+    whole arrays of the same shape (copied in); ``out`` is the model's to write.
     """
 
     x = _Buffer((NX,))
@@ -240,22 +234,29 @@ class FingerPair:
     work = _Buffer((LIB.work_size,), np.uint8)  # fp_work, the integrator's carried state
 
     def __init__(self, params: FingerParams | None = None):
+        check_library()
         self.params = params if params is not None else FingerParams()
-        self._struct = to_struct(self.params)
+        model = _Model()
+        self._m = model.m
+        for vr, value in enumerate(self.params.vector().tolist()):  # Booleans as 0.0 or 1.0
+            LIB.fg_set_real(self._m, vr, value, 0)
+        if LIB.fg_exit_init(self._m) == ERROR:
+            raise ValueError("FingerPair: " + "; ".join(m for m in model.messages if m.startswith("invalid parameter")))
+        model.messages.clear()  # the pulley-ratio warnings: params.FingerParams.warnings()
+        pointers = [DOUBLES() for _ in range(4)] + [ctypes.c_void_p(), ctypes.c_void_p()]
+        LIB.fg_arrays(self._m, *(ctypes.byref(p) for p in pointers))
+        x, quad, u, out = (ctypes.cast(p, ctypes.c_void_p).value for p in pointers[:4])
+        for name, address in (("x", x), ("quad", quad), ("u", u), ("out", out), ("work", pointers[4].value)):
+            getattr(FingerPair, name).bind(self, address, model)
+        self._struct = FpParams.from_address(pointers[5].value)  # the model's parameters, made by fp_params_from
+        self._struct.owner = model
         self._p = ctypes.pointer(self._struct)
-        x, quad, u, work, out = (getattr(FingerPair, n).allocate(self) for n in ("x", "quad", "u", "work", "out"))
-        self._ptr = (x.ctypes.data_as(DOUBLES), quad.ctypes.data_as(DOUBLES), u.ctypes.data_as(DOUBLES),
-                     work.ctypes.data_as(WORK), out.ctypes.data_as(DOUBLES))
-        self.reset()
+        self._ptr = (pointers[0], pointers[1], pointers[2], ctypes.cast(pointers[4], WORK), pointers[3])
 
-    def reset(self) -> None:
-        """Back to the initial configuration (sec. 3.1.1) at t = 0, at rest."""
-        LIB.fp_initial_state(self._p, self._ptr[0])
-        self.quad[:] = 0.0
-        self.u[:] = U_START
-        LIB.fp_reset_work(self._ptr[3])
-        self.time = 0.0
-        self.update_outputs()
+    @property
+    def time(self) -> float:
+        """The time reached, s."""
+        return LIB.fg_time(self._m)
 
     def advance(self, H: float, du=None) -> None:
         """Integrate over H seconds with the inputs self.u (+ du (t - t0) if du, the inputs' derivatives, is
@@ -266,11 +267,9 @@ class FingerPair:
             if du.shape != (NU,):
                 raise ValueError(f"du holds the {NU} inputs' derivatives; got shape {du.shape}")
             du_ptr = du.ctypes.data_as(DOUBLES)
-        status = LIB.fp_advance(self._p, self._ptr[3], self._ptr[0], self._ptr[1], self.time, H, self._ptr[2],
-                                du_ptr, self._ptr[4])
+        status = LIB.fg_advance(self._m, H, du_ptr)
         if status != 0:
             raise StepError(FP_ERRORS.get(status, f"status {status}"))
-        self.time += H
 
     def update_outputs(self) -> None:
         """Recompute self.out (after changing the inputs or the state by hand)."""
@@ -297,7 +296,7 @@ class FingerPair:
         return J
 
     def stats(self) -> dict:
-        """Integrator counters since reset."""
+        """Integrator counters since the start."""
         v = (ctypes.c_long * 7)()
         LIB.fp_stats(self._ptr[3], v)
         return dict(zip(("steps", "rejected", "newton_failures", "jacobians", "factorisations", "rhs",

@@ -194,49 +194,20 @@ class FingerParams:
         order of the FMU's value references."""
         return np.concatenate([self.values[s.name].ravel().astype(float) for s in PARAMETERS])
 
-    @classmethod
-    def from_vector(cls, v) -> "FingerParams":
-        """The inverse of vector(); a Boolean is true when its value is not 0."""
-        p, k = cls(), 0
-        for spec in PARAMETERS:
-            n = int(np.prod(spec.shape))
-            chunk = np.asarray(v[k:k + n], dtype=float).reshape(spec.shape)
-            p[spec.name] = chunk != 0.0 if spec.check == "boolean" else chunk
-            k += n
-        return p
-
     def inertia(self, side: str) -> np.ndarray:
         """Principal inertias (3 links x 3 axes) of side 'A' or 'P', from Table 1."""
         return cuboid_inertia(self[f"M_{side}"], self[f"l_x_{side}"], self[f"t_y_{side}"], self[f"t_z_{side}"])
 
     def problems(self) -> list:
-        """Messages naming every non-physical value (empty when all are fine)."""
-        out = []
-        for spec in PARAMETERS:
-            if spec.check == "boolean":
-                continue
-            for label, v in zip(element_names(spec), self.values[spec.name].ravel()):
-                if not math.isfinite(v):
-                    out.append(f"{label} = {v} is not a finite number")
-                elif spec.check == "positive" and v <= 0.0:
-                    out.append(f"{label} = {v} {spec.unit} must be > 0 ({spec.description})")
-                elif spec.check == "nonnegative" and v < 0.0:
-                    out.append(f"{label} = {v} {spec.unit} must be >= 0 ({spec.description})")
-                elif not spec.low <= v <= spec.high:
-                    out.append(f"{label} = {v} {spec.unit} is outside [{spec.low:g}, {spec.high:g}] {spec.unit}, "
-                               f"the range the integrator is made for ({spec.description})")
-                elif spec.check == "integer" and v != math.floor(v):
-                    out.append(f"{label} = {v} must be a whole number ({spec.description})")
-        return out
+        """Messages naming every non-physical value (empty when all are fine): the checks of the Finger's C model,
+        in the words its fmi2ExitInitializationMode logs."""
+        from .core import parameter_messages  # here: the other FMUs carry this module without the finger core
+
+        return parameter_messages(self.vector())
 
     def warnings(self) -> list:
-        """Physically possible but suspicious settings: strings of a pair with different ratios."""
-        out = []
-        ratio = self["r_pulley_P"] / self["r_pulley_A"]
-        for i in range(3):
-            if abs(ratio[i, 0] - ratio[i, 1]) > 1e-12 * abs(ratio[i, 0]):
-                out.append(
-                    f"joint pair {i + 1}: string 1 has r_P/r_A = {ratio[i, 0]:.6g} but string 2 has "
-                    f"{ratio[i, 1]:.6g}; the strings cannot both stay at rest length and will strain (eq. 3)"
-                )
-        return out
+        """Physically possible but suspicious settings: strings of a pair with different ratios (the Finger's C
+        model's warnings at initialization)."""
+        from .core import parameter_messages
+
+        return parameter_messages(self.vector(), warnings=True)

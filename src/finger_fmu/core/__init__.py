@@ -176,3 +176,22 @@ def _load() -> ctypes.CDLL:
 
 
 LIB = _load()
+
+
+_model_spec = (_L * 6)()
+LIB.fg_spec(_model_spec)
+N_VARS, N_PAR = int(_model_spec[0]), int(_model_spec[1])  # the Finger model's variables and parameter values
+
+
+def parameter_messages(par, warnings: bool = False) -> list:
+    """The problems (or, with warnings, the warnings) of the N_PAR parameter values par, in value-reference order
+    with Booleans 0 or 1: the Finger model's checks (fg_parameter_problems, fg_parameter_warnings), in the words
+    of its initialization."""
+    values = [float(v) for v in par]
+    if len(values) != N_PAR:
+        raise ValueError(f"the Finger model has {N_PAR} parameter values; got {len(values)}")
+    out = []
+    logger = LOGGER(lambda _env, _status, text: out.append(text.decode("utf-8", "replace")))
+    check = LIB.fg_parameter_warnings if warnings else LIB.fg_parameter_problems
+    check((_d * N_PAR)(*values), logger, None)
+    return out

@@ -65,7 +65,7 @@ static const fg_row *row_of(unsigned vr)
 
 /* ---- the checks --------------------------------------------------------------------------------------- */
 
-/* The problem with parameter vr = v, in the words of params.FingerParams.problems(): 1 and msg, or 0. */
+/* The problem with parameter vr = v (what params.FingerParams.problems() reports): 1 and msg, or 0. */
 static int problem(unsigned vr, double v, char *msg, size_t size)
 {
     const fg_row *r = row_of(vr);
