@@ -122,6 +122,50 @@ def test_a_damaged_or_crafted_state_is_refused_with_its_reason_and_the_instance_
     clean.close()
 
 
+def with_flags(blob: bytes, flags: int) -> bytes:
+    """The state with other flags (bit 0 initialized, bit 1 parameters refused) and its CRC made right again."""
+    return with_crc(blob[:24] + struct.pack("<I", flags) + blob[28:])
+
+
+@pytest.mark.parametrize("craft, why", [
+    (lambda b, vr: put_f64(b, PAR + vr["like[2]"], 2.0), "its like[2] = 2.0 is not a Boolean (0 or 1)"),
+    (lambda b, vr: with_flags(put_f64(b, PAR + vr["stop_P[1]"], -1.0), 0), "its stop_P[1] = -1.0 is not a Boolean (0 or 1)"),
+    (lambda b, vr: with_flags(b, 3), "the Finger state's parameters (0 refused) contradict its flags (3)"),
+    (lambda b, vr: with_flags(b, 0), "a Finger state from before initialization has integrator history"),
+    (lambda b, vr: with_flags(b, 2), "a Finger state from before initialization has integrator history"),
+], ids=["Boolean 2.0", "Boolean -1.0 before initialization", "initialized and refused", "history before initialization",
+        "history in a refused state"])
+def test_both_builds_refuse_a_crafted_state_in_the_same_words(saved, craft, why):
+    """One C model checks a restored state in both builds (core/finger_model.c): a state whose CRC is right but
+    that no instance can have been in is refused with the same message, and the instance goes on unchanged."""
+    host, blob = saved
+    before = outputs(host)
+    assert not try_state(host, craft(blob, host.vr))
+    assert host.messages[-1] == (ERROR, f"fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: {why}; the instance keeps "
+                                        "its state")
+    assert outputs(host) == before
+    assert step_paper(host, 200, 5) == [OK] * 5
+
+
+def test_a_refused_state_may_hold_parameters_that_pass_and_restores_as_refused(fmus):
+    """The pythonfmu build refuses to initialise after a start time it could not refuse in fmi2SetupExperiment:
+    its state says refused, with parameters that pass.  Both builds take such a state, as refused."""
+    host = Host(fmus["Finger"])
+    host.slave.setupExperiment(startTime=0.0)
+    host.slave.enterInitializationMode()
+    refused = with_flags(bytes(host.slave.serializeFMUstate(host.slave.getFMUstate())), 2)
+    host.close()
+    other = Host(fmus["Finger"], instance_name="other")
+    other.initialize()
+    assert try_state(other, refused)
+    with pytest.raises(FMICallException) as e:
+        other.slave.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-3)
+    assert e.value.status in (DISCARD, ERROR)  # pythonfmu: discard; native: a call in the error state
+    assert other.messages[-1] == (ERROR, "doStep refused: its parameters were refused (see the errors logged at "
+                                         "fmi2ExitInitializationMode); correct them after fmi2Reset")
+    other.close()
+
+
 def test_a_state_restores_bit_for_bit_in_another_instance_with_its_parameters(fmus):
     a = Host(fmus["Finger"], instance_name="a")
     a.initialize(**{"K_S[1,1]": 2e4, "like[2]": True})
