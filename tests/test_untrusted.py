@@ -129,7 +129,8 @@ def with_flags(blob: bytes, flags: int) -> bytes:
 
 @pytest.mark.parametrize("craft, why", [
     (lambda b, vr: put_f64(b, PAR + vr["like[2]"], 2.0), "its like[2] = 2.0 is not a Boolean (0 or 1)"),
-    (lambda b, vr: with_flags(put_f64(b, PAR + vr["stop_P[1]"], -1.0), 0), "its stop_P[1] = -1.0 is not a Boolean (0 or 1)"),
+    (lambda b, vr: with_flags(put_f64(b, PAR + vr["stop_P[1]"], -1.0), 0),
+     "its stop_P[1] = -1.0 is not a Boolean (0 or 1)"),
     (lambda b, vr: with_flags(b, 3), "the Finger state's parameters (0 refused) contradict its flags (3)"),
     (lambda b, vr: with_flags(b, 0), "a Finger state from before initialization has integrator history"),
     (lambda b, vr: with_flags(b, 2), "a Finger state from before initialization has integrator history"),

@@ -13,10 +13,10 @@
 #define FT_VR_OUTPUT 205 /* in the order fp_outputs writes them */
 #define FT_N_OUTPUT 211
 
-/* every parameter, X(name, first, count, unit, description, check, low, high): the value reference of
- * its first element (arrays row-major), its number of elements; check POSITIVE (> 0), NONNEGATIVE (>= 0),
- * FINITE, INTEGER (a whole number) or BOOLEAN (0 or 1); every other value must also lie in [low, high],
- * the range the integrator is made for */
+/* every parameter, X(name, first, count, unit, description, check, low, high): the value reference
+ * of its first element (arrays row-major), its number of elements; check POSITIVE (> 0), NONNEGATIVE
+ * (>= 0), FINITE, INTEGER (a whole number) or BOOLEAN (0 or 1); every other value must also lie in
+ * [low, high], the range the integrator is made for */
 #define FT_PARAMETERS(X) \
     X(M_A, 0, 3, "kg", "mass of active link i (Table 1)", POSITIVE, 1e-06, 10.0) \
     X(l_x_A, 3, 3, "m", "length of active link i along its x axis, proximal to distal joint (Table 1)", POSITIVE, 0.0001, 1.0) \

@@ -102,9 +102,9 @@ def finger_table() -> str:
     integrator's refusal messages (core.FP_ERRORS), for the C model (core/finger_model.c) of both bindings.
     Both bindings are compiled from it, so it is committed; tests/test_binding.py checks it is current."""
     rows = variables()
-    first = {kind: next(vr for vr, row in enumerate(rows) if row[2] == kind) for kind in CAUSALITIES}
-    outputs = len(rows) - first["output"]
-    if first["input"] - first["calculatedParameter"] != 18 or outputs != N_OUT or len(U_START) != NU:
+    n_par, vr_input, vr_output = (next(vr for vr, row in enumerate(rows) if row[2] == kind)
+                                  for kind in ("calculatedParameter", "input", "output"))
+    if vr_input - n_par != 18 or len(rows) - vr_output != N_OUT or len(U_START) != NU:
         raise ValueError("the Python tables do not have the core's layout (18 calculated, NU inputs, N_OUT outputs)")
     if sorted(FP_ERRORS) != list(range(-len(FP_ERRORS), 0)):
         raise ValueError(f"core.FP_ERRORS are not -1, -2, ...: {sorted(FP_ERRORS)}")
@@ -114,23 +114,25 @@ def finger_table() -> str:
              " * for the Finger model (finger_model.c) in both bindings. */",
              "#ifndef FINGER_TABLE_H", "#define FINGER_TABLE_H", "",
              f"#define FT_N_VARS {len(rows)}",
-             f"#define FT_N_PAR {first['calculatedParameter']} /* parameters: value references 0 .. FT_N_PAR-1 */",
-             f"#define FT_VR_CALCULATED {first['calculatedParameter']} /* I_A[i,k], then I_P[i,k] (kg m^2), i, k = 1..3 */",
-             f"#define FT_VR_INPUT {first['input']} /* {', '.join(n for n, *_ in INPUTS)}: the core's u */",
+             f"#define FT_N_PAR {n_par} /* parameters: value references 0 .. FT_N_PAR-1 */",
+             f"#define FT_VR_CALCULATED {n_par} /* I_A[i,k], then I_P[i,k] (kg m^2), i, k = 1..3 */",
+             f"#define FT_VR_INPUT {vr_input} /* {', '.join(n for n, *_ in INPUTS)}: the core's u */",
              f"#define FT_N_INPUT {len(U_START)}",
-             f"#define FT_VR_OUTPUT {first['output']} /* in the order fp_outputs writes them */",
-             f"#define FT_N_OUTPUT {outputs}", "",
-             "/* every parameter, X(name, first, count, unit, description, check, low, high): the value reference of",
-             " * its first element (arrays row-major), its number of elements; check POSITIVE (> 0), NONNEGATIVE (>= 0),",
-             " * FINITE, INTEGER (a whole number) or BOOLEAN (0 or 1); every other value must also lie in [low, high],",
-             " * the range the integrator is made for */"]
+             f"#define FT_VR_OUTPUT {vr_output} /* in the order fp_outputs writes them */",
+             f"#define FT_N_OUTPUT {len(rows) - vr_output}", "",
+             "/* every parameter, X(name, first, count, unit, description, check, low, high): the value reference",
+             " * of its first element (arrays row-major), its number of elements; check POSITIVE (> 0), NONNEGATIVE",
+             " * (>= 0), FINITE, INTEGER (a whole number) or BOOLEAN (0 or 1); every other value must also lie in",
+             " * [low, high], the range the integrator is made for */"]
     body = ["#define FT_PARAMETERS(X)"]
     for spec in PARAMETERS:
-        body.append(f"    X({spec.name}, {FIRST_ELEMENT[spec.name]}, {int(np.prod(spec.shape))}, {c_string(spec.unit)}, "
-                    f"{c_string(spec.description)}, {spec.check.upper()}, {c_double(spec.low)}, {c_double(spec.high)})")
+        body.append(f"    X({spec.name}, {FIRST_ELEMENT[spec.name]}, {int(np.prod(spec.shape))}, "
+                    f"{c_string(spec.unit)}, {c_string(spec.description)}, {spec.check.upper()}, "
+                    f"{c_double(spec.low)}, {c_double(spec.high)})")
     lines += _continued(body) + ["", "/* the start value of every parameter, by value reference */"]
     body = ["#define FT_PARAMETER_STARTS {"]
-    body += [f"    {', '.join(c_double(v) for v in spec.default_array().ravel())}, /* {spec.name} */" for spec in PARAMETERS]
+    body += [f"    {', '.join(c_double(v) for v in spec.default_array().ravel())}, /* {spec.name} */"
+             for spec in PARAMETERS]
     lines += _continued(body + ["}"])
     lines += ["", "/* the start values of the inputs */",
               f"#define FT_INPUT_STARTS {{{', '.join(c_double(v) for v in U_START)}}}", "",

@@ -50,7 +50,7 @@ char *fl_shown(const char *s, size_t n, size_t limit, char *buf, size_t size);
 typedef void (*fl_sink)(void *env, int status, const char *text);
 FL_PRINTF(4, 5) void fl_say(fl_sink sink, void *env, int status, const char *fmt, ...);
 
-/* The checks of a parameter value, in the order of the generated FV_* and of OB_POSITIVE ..: > 0, >= 0,
+/* The checks of a parameter value, in the order of OB_POSITIVE .. (the Finger's table names them): > 0, >= 0,
  * finite, a whole number; a Boolean is not checked.  Every other value must also lie in [low, high]. */
 enum { FL_CHECK_POSITIVE, FL_CHECK_NONNEGATIVE, FL_CHECK_FINITE, FL_CHECK_INTEGER, FL_CHECK_BOOLEAN };
 
