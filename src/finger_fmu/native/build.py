@@ -4,9 +4,9 @@ in the host.
 Each FMU is made from its pythonfmu twin's modelDescription (the same variables, value references, units, start
 values, descriptions and default experiment; its own GUID, generation tool, the capabilities the C layer adds
 and the SourceFiles) and from the C sources: the FMI layer and the model files of native/c/, the TorqueProfile
-model and the text helpers of profile/ and the Object model of object/ (the same files the pythonfmu
-TorqueProfile's and Object's libraries are compiled from), the finger core (core/), the headers generated from
-the Python tables (codegen.py) and the FMI 2.0 headers of fmpy. All of them travel in sources/, so a host can
+model and the text helpers of profile/, the Object model of object/, the finger core and the Finger's model of
+core/ with its table (the same files the pythonfmu FMUs' libraries are compiled from), the headers generated
+from the Python tables (codegen.py) and the FMI 2.0 headers of fmpy. All of them travel in sources/, so a host can
 compile the FMU for its own platform; binaries/<platform>/ holds one library per toolchain found.
 """
 from __future__ import annotations
@@ -68,8 +68,9 @@ TOOLCHAINS = (LINUX64, WIN64)
 
 @dataclass(frozen=True)
 class NativeModel:
-    """What one native FMU is made of: its C files in native/c/, whether it includes the finger core,
-    the generated headers and the capabilities the native layer adds to the pythonfmu description."""
+    """What one native FMU is made of: its C files in native/c/, whether it includes the finger core (and the
+    Finger's model), the generated headers and the capabilities the native layer adds to the pythonfmu
+    description."""
 
     name: str
     sources: tuple  # compiled, listed in SourceFiles
