@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .core import DOUBLES, ERROR, FP_ERRORS, LIB, LOGGER, N_OUT, NQUAD, NU, NX, WORK, FpParams
+from .core import DOUBLES, ERROR, FP_ERRORS, LIB, LOGGER, N_OUT, N_VARS, NQUAD, NU, NX, WORK, FpParams
 from .params import PARAMETERS, FingerParams, element_names
 
 
@@ -136,9 +136,7 @@ def variables() -> list:
 def check_library() -> None:
     """ImportError unless the compiled Finger model (core/finger_model.c) was built from the table these Python
     tables make (core/finger_table.h): the same variables by value reference."""
-    spec = (ctypes.c_long * 6)()
-    LIB.fg_spec(spec)
-    names = [LIB.fg_name(vr).decode() for vr in range(spec[0])]
+    names = [LIB.fg_name(vr).decode() for vr in range(N_VARS)]
     if names != [name for name, *_ in variables()]:
         raise ImportError("the compiled Finger model's variables are not those of params.PARAMETERS and finger's "
                           "tables: run `python -m finger_fmu.native.codegen` if a table changed, and reinstall "

@@ -178,7 +178,7 @@ def _load() -> ctypes.CDLL:
 LIB = _load()
 
 
-_model_spec = (_L * 6)()
+_model_spec = (_L * 2)()
 LIB.fg_spec(_model_spec)
 N_VARS, N_PAR = int(_model_spec[0]), int(_model_spec[1])  # the Finger model's variables and parameter values
 

@@ -442,10 +442,9 @@ int fg_state_read(fg_model *m, const unsigned char *buf, long len, int commit)
 
 /* ---- for the Python binding --------------------------------------------------------------------------- */
 
-void fg_spec(long out[6])
+void fg_spec(long out[2])
 {
-    out[0] = FT_N_VARS, out[1] = FT_N_PAR, out[2] = FT_VR_CALCULATED, out[3] = FT_VR_INPUT, out[4] = FT_VR_OUTPUT;
-    out[5] = N_OUT;
+    out[0] = FT_N_VARS, out[1] = FT_N_PAR;
 }
 
 const char *fg_name(unsigned vr) { return vr < FT_N_VARS ? NAMES[vr] : ""; }

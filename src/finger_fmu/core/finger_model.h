@@ -86,9 +86,8 @@ FG_API long fg_state_write(const fg_model *m, int flags, unsigned char *buf, lon
 FG_API int fg_state_read(fg_model *m, const unsigned char *buf, long len, int commit);
 
 /* For the Python binding (finger_fmu.core, finger.FingerPair, params.FingerParams):
- * the table's counts: variables, parameters, first calculated, input and output value reference, outputs;
- * the name of variable vr ("" past the last); */
-FG_API void fg_spec(long out[6]);
+ * the table's counts: variables, parameter values; the name of variable vr ("" past the last); */
+FG_API void fg_spec(long out[2]);
 FG_API const char *fg_name(unsigned vr);
 /* the problems and the warnings of the parameter values par[0 .. FT_N_PAR-1] (value-reference order, Booleans
  * 0 or 1), each sent to log(env, FG_ERROR or FG_WARNING, text) in the words fg_exit_init logs (without its
