@@ -85,7 +85,7 @@ class NativeModel:
     @property
     def sources(self) -> tuple:
         """What is compiled, as named in sources/: the layer, the shared C, the model's C, its mapping."""
-        return tuple(n for n in self.files if n.endswith(".c") and n != "finger_core.c")  # included by its mapping
+        return tuple(n for n in self.files if n.endswith(".c"))
 
     @property
     def capabilities(self) -> dict:

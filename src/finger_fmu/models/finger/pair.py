@@ -1,6 +1,7 @@
-"""The finger pair: parameters -> compiled multibond graph, state, stepping, outputs.
+"""The finger pair: the tables of its inputs and outputs, and FingerPair, the Finger's C model in Python terms.
 
-Knows nothing of FMI.  Frames: inertial frame 0 with the fingers' plane x-y
+FingerPair is the model both FMU builds run (models/finger/c/finger_model.h: the parameters' checks, the initial
+configuration, the integrator), without FMI.  Frames: inertial frame 0 with the fingers' plane x-y
 and joint axes along +z; the body frame of a link has its origin at the centre
 of mass, x along the link from the proximal to the distal joint, z along the
 joint axis.
@@ -8,12 +9,15 @@ joint axis.
 from __future__ import annotations
 
 import ctypes
+import functools
+import weakref
 from dataclasses import dataclass
 
 import numpy as np
 
-from .binding import DOUBLES, LIB, FP_ERRORS, WORK, FpParams, N_OUT, NQUAD, NU, NX
-from .tables import FIRST_ELEMENT, N_PAR, FingerParams
+from .binding import DOUBLES, ERROR, FP_ERRORS, LIB, LOGGER, N_OUT, N_VARS, NQUAD, NU, NX, WORK, FpParams
+from .tables import PARAMETERS, FingerParams
+from ..variables import element_names
 
 
 @dataclass(frozen=True)
@@ -34,6 +38,9 @@ class OutputBlock:
 
 
 _LINK = "link i (1 = proximal)"
+CALCULATED: tuple = tuple(  # calculated parameters: Table 1's cuboid inertias of the current parameters
+    OutputBlock(f"I_{side}", (3, 3), "kg.m2", f"principal moment of inertia of {word} link i about its body axis k "
+                "through the centre of mass (Table 1)") for side, word in (("A", "active"), ("P", "passive")))
 # The order and shapes are those fp_outputs (finger_core.c) writes.
 INPUTS: tuple = (  # name, unit, description, start: 3-vectors, in the order of the core's u
     ("tau_A", "N.m", "torque applied by the natural finger about active joint i (+z: flexes the joint)", (0.0,) * 3),
@@ -113,6 +120,30 @@ OUTPUTS: tuple = (
 assert sum(int(np.prod(b.shape)) for b in OUTPUTS) == N_OUT
 
 
+def variables() -> list:
+    """(name, type, causality) of every variable of Finger.fmu by value reference, in the order slave.Finger
+    declares them: the parameters (params.PARAMETERS; type "Boolean" or "Real"), the calculated parameters
+    (CALCULATED), the inputs (INPUTS) and the outputs (OUTPUTS), arrays row-major; the C table
+    models/finger/c/finger_table.h is generated from it (native/codegen.py)."""
+    rows = [(name, "Boolean" if spec.check == "boolean" else "Real", "parameter")
+            for spec in PARAMETERS for name in element_names(spec)]
+    rows += [(name, "Real", "calculatedParameter") for block in CALCULATED for name in element_names(block)]
+    rows += [(f"{name}[{i}]", "Real", "input") for name, *_ in INPUTS for i in (1, 2, 3)]
+    rows += [(name, "Real", "output") for block in OUTPUTS for name in element_names(block)]
+    return rows
+
+
+@functools.lru_cache(maxsize=None)
+def check_library() -> None:
+    """ImportError unless the compiled Finger model (models/finger/c/finger_model.c) was built from the table these Python
+    tables make (models/finger/c/finger_table.h): the same variables by value reference."""
+    names = [LIB.fg_name(vr).decode() for vr in range(N_VARS)]
+    if names != [name for name, *_ in variables()]:
+        raise ImportError("the compiled Finger model's variables are not those of params.PARAMETERS and finger's "
+                          "tables: run `python -m finger_fmu.native.codegen` if a table changed, and reinstall "
+                          "finger-fmu")
+
+
 def output_slices() -> dict:
     """name -> slice of the flat output vector."""
     out, k = {}, 0
@@ -124,30 +155,6 @@ def output_slices() -> dict:
 
 
 OUTPUT_SLICES = output_slices()
-
-
-def _parameter_starts() -> ctypes.Array:
-    """fp_params_from's `at`: for each parameter the core reads (fp_at_name), where it starts in
-    FingerParams.vector(); ImportError if the core reads one the table does not have."""
-    names = []
-    while (name := LIB.fp_at_name(len(names))) is not None:
-        names.append(name.decode())
-    unknown = [n for n in names if n not in FIRST_ELEMENT]
-    if unknown:
-        raise ImportError(f"the compiled core reads parameters params.PARAMETERS does not have: {unknown}; "
-                          "reinstall finger-fmu")
-    return (ctypes.c_int * len(names))(*(FIRST_ELEMENT[n] for n in names))
-
-
-PARAMETER_STARTS = _parameter_starts()
-
-
-def to_struct(p: FingerParams) -> FpParams:
-    """The C parameter struct of p, made by the core (fp_params_from) as the native FMU makes it: links
-    1A 2A 3A 1P 2P 3P, inertias of Table 1's cuboids."""
-    s = FpParams()
-    LIB.fp_params_from(np.ascontiguousarray(p.vector()).ctypes.data_as(DOUBLES), PARAMETER_STARTS, ctypes.byref(s))
-    return s
 
 
 def _state(x) -> np.ndarray:
@@ -162,18 +169,10 @@ class StepError(RuntimeError):
     """The integrator could not complete a communication step; the state is unchanged."""
 
 
-class StateError(ValueError):
-    """Bytes that are not an acceptable serialized state; the message says why."""
-
-
-# flags of a serialized state (models/finger/c/fp_state.h)
-STATE_INITIALIZED, STATE_PARAMETERS_REFUSED = 1, 2
-
-
 class _Buffer:
-    """An array attribute of FingerPair that the C core reads or writes through a pointer taken once: the array
-    is never replaced.  Assigning copies into it (`pair.u = values`, the shape checked), or, for a buffer only
-    the model writes, raises AttributeError."""
+    """An array attribute of FingerPair over the C model's own array, which the core reads or writes in place:
+    the array is never replaced.  Assigning copies into it (`pair.u = values`, the shape checked), or, for a
+    buffer only the model writes, raises AttributeError."""
 
     def __init__(self, shape: tuple, dtype=float, writable: bool = True):
         self.shape, self.dtype, self.writable = shape, dtype, writable
@@ -184,10 +183,12 @@ class _Buffer:
     def __get__(self, pair, owner=None):
         return self if pair is None else pair.__dict__[self.name]
 
-    def allocate(self, pair) -> np.ndarray:
-        """The pair's array, zero (FingerPair.__init__, once)."""
-        array = pair.__dict__[self.name] = np.zeros(self.shape, self.dtype)
-        return array
+    def bind(self, pair, address: int, owner) -> None:
+        """The pair's array: the model's memory at address, which it keeps alive through owner (FingerPair.__init__,
+        once)."""
+        memory = (ctypes.c_char * (int(np.prod(self.shape)) * np.dtype(self.dtype).itemsize)).from_address(address)
+        memory.owner = owner
+        pair.__dict__[self.name] = np.frombuffer(memory, dtype=self.dtype).reshape(self.shape)
 
     def __set__(self, pair, values):
         if not self.writable:
@@ -199,16 +200,30 @@ class _Buffer:
         pair.__dict__[self.name][:] = values
 
 
-class FingerPair:
-    """The active and passive finger coupled by string-tubes, integrated in time.
+class _Model:
+    """An instance of the Finger's C model (models/finger/c/finger_model.h), freed with the last of its owners: the
+    FingerPair and the arrays over its memory.  `messages` collects what it logs."""
 
-    ``u`` holds the inputs (INPUTS): tau_A[1..3] (N m, about the active joints),
-    F_tip[1..3] (N, on the passive fingertip, inertial frame), the object's centre r_O[1..3] (m) and
-    velocity v_O[1..3] (m/s); ``advance(H)``
-    integrates over H seconds with them held (or, given ``du``, linear in time).
-    The whole integrator state is kept between calls.  ``x``, ``quad``, ``u`` and
-    ``out`` are the arrays the C core works on: set their elements or assign whole
-    arrays of the same shape (copied in); ``out`` is the model's to write.
+    def __init__(self):
+        self.messages = messages = []
+        self._logger = LOGGER(lambda _env, _status, text: messages.append(text.decode("utf-8", "replace")))
+        self.m = LIB.fg_new(b"FingerPair", self._logger, None)
+        if not self.m:
+            raise MemoryError("FingerPair: out of memory")
+        self._free = weakref.finalize(self, LIB.fg_free, self.m)
+
+
+class FingerPair:
+    """The active and passive finger coupled by string-tubes, integrated in time: the Finger's C model
+    (models/finger/c/finger_model.h) that both FMU builds run, without FMI.
+
+    ``FingerPair(params)`` checks the parameters as fmi2ExitInitializationMode does (ValueError with the refused
+    ones) and starts at rest in the initial configuration at t = 0.  ``u`` holds the inputs (INPUTS):
+    tau_A[1..3] (N m, about the active joints), F_tip[1..3] (N, on the passive fingertip, inertial frame), the
+    object's centre r_O[1..3] (m) and velocity v_O[1..3] (m/s); ``advance(H)`` integrates over H seconds with
+    them held (or, given ``du``, linear in time).  The whole integrator state is kept between calls.  ``x``,
+    ``quad``, ``u`` and ``out`` are the model's arrays, which the C core works on: set their elements or assign
+    whole arrays of the same shape (copied in); ``out`` is the model's to write.
     """
 
     x = _Buffer((NX,))
@@ -218,22 +233,29 @@ class FingerPair:
     work = _Buffer((LIB.work_size,), np.uint8)  # fp_work, the integrator's carried state
 
     def __init__(self, params: FingerParams | None = None):
+        check_library()
         self.params = params if params is not None else FingerParams()
-        self._struct = to_struct(self.params)
+        model = _Model()
+        self._m = model.m
+        for vr, value in enumerate(self.params.vector().tolist()):  # Booleans as 0.0 or 1.0
+            LIB.fg_set_real(self._m, vr, value, 0)
+        if LIB.fg_exit_init(self._m) == ERROR:
+            raise ValueError("FingerPair: " + "; ".join(m for m in model.messages if m.startswith("invalid parameter")))
+        model.messages.clear()  # the pulley-ratio warnings: params.FingerParams.warnings()
+        pointers = [DOUBLES() for _ in range(4)] + [ctypes.c_void_p(), ctypes.c_void_p()]
+        LIB.fg_arrays(self._m, *(ctypes.byref(p) for p in pointers))
+        x, quad, u, out = (ctypes.cast(p, ctypes.c_void_p).value for p in pointers[:4])
+        for name, address in (("x", x), ("quad", quad), ("u", u), ("out", out), ("work", pointers[4].value)):
+            getattr(FingerPair, name).bind(self, address, model)
+        self._struct = FpParams.from_address(pointers[5].value)  # the model's parameters, made by fp_params_from
+        self._struct.owner = model
         self._p = ctypes.pointer(self._struct)
-        x, quad, u, work, out = (getattr(FingerPair, n).allocate(self) for n in ("x", "quad", "u", "work", "out"))
-        self._ptr = (x.ctypes.data_as(DOUBLES), quad.ctypes.data_as(DOUBLES), u.ctypes.data_as(DOUBLES),
-                     work.ctypes.data_as(WORK), out.ctypes.data_as(DOUBLES))
-        self.reset()
+        self._ptr = (pointers[0], pointers[1], pointers[2], ctypes.cast(pointers[4], WORK), pointers[3])
 
-    def reset(self) -> None:
-        """Back to the initial configuration (sec. 3.1.1) at t = 0, at rest."""
-        LIB.fp_initial_state(self._p, self._ptr[0])
-        self.quad[:] = 0.0
-        self.u[:] = U_START
-        LIB.fp_reset_work(self._ptr[3])
-        self.time = 0.0
-        self.update_outputs()
+    @property
+    def time(self) -> float:
+        """The time reached, s."""
+        return LIB.fg_time(self._m)
 
     def advance(self, H: float, du=None) -> None:
         """Integrate over H seconds with the inputs self.u (+ du (t - t0) if du, the inputs' derivatives, is
@@ -244,11 +266,9 @@ class FingerPair:
             if du.shape != (NU,):
                 raise ValueError(f"du holds the {NU} inputs' derivatives; got shape {du.shape}")
             du_ptr = du.ctypes.data_as(DOUBLES)
-        status = LIB.fp_advance(self._p, self._ptr[3], self._ptr[0], self._ptr[1], self.time, H, self._ptr[2],
-                                du_ptr, self._ptr[4])
+        status = LIB.fg_advance(self._m, H, du_ptr)
         if status != 0:
             raise StepError(FP_ERRORS.get(status, f"status {status}"))
-        self.time += H
 
     def update_outputs(self) -> None:
         """Recompute self.out (after changing the inputs or the state by hand)."""
@@ -275,46 +295,8 @@ class FingerPair:
         return J
 
     def stats(self) -> dict:
-        """Integrator counters since reset."""
+        """Integrator counters since the start."""
         v = (ctypes.c_long * 7)()
         LIB.fp_stats(self._ptr[3], v)
         return dict(zip(("steps", "rejected", "newton_failures", "jacobians", "factorisations", "rhs",
                          "newton_iterations"), list(v)))
-
-    # -- the serialized state (models/finger/c/fp_state.h), the same bytes as the native Finger.fmu's ----------
-    def get_state(self, params: FingerParams | None = None, flags: int = 0, start_time: float = 0.0) -> bytes:
-        """Everything needed to continue bit-identically: params (default: the model's; an FMU passes the
-        values its host set), the flags STATE_*, the start time, time, state, quadratures, inputs and the
-        integrator's carried state."""
-        par = np.ascontiguousarray((params or self.params).vector(), dtype=float)
-        buf = (ctypes.c_ubyte * LIB.fp_state_size(N_PAR))()
-        n = LIB.fp_state_write(self._ptr[3], self.time, self._ptr[0], self._ptr[1], self._ptr[2],
-                               par.ctypes.data_as(DOUBLES), N_PAR, flags, start_time, buf, len(buf))
-        return bytes(buf)[:n]
-
-    @classmethod
-    def from_state(cls, blob: bytes) -> tuple:
-        """(FingerPair, parameters, flags, start time) of a get_state(); StateError (with the reason) for
-        bytes that are damaged, of another format, with non-finite or out-of-range values, or with
-        parameters the model refuses in a state that says it was initialized."""
-        blob = bytes(blob)
-        data = (ctypes.c_ubyte * len(blob)).from_buffer_copy(blob)
-        par, x, quad, u = np.zeros(N_PAR), np.zeros(NX), np.zeros(NQUAD), np.zeros(NU)
-        flags, start_time, t = ctypes.c_int(), ctypes.c_double(), ctypes.c_double()
-        work = np.zeros(LIB.work_size, dtype=np.uint8)
-        why = ctypes.create_string_buffer(512)
-        doubles = [a.ctypes.data_as(DOUBLES) for a in (par, x, quad, u)]
-        if LIB.fp_state_read(data, len(blob), N_PAR, doubles[0], ctypes.byref(flags), ctypes.byref(start_time),
-                             ctypes.byref(t), *doubles[1:], work.ctypes.data_as(WORK), why, len(why)) != 0:
-            raise StateError(why.value.decode())
-        params = FingerParams.from_vector(par)
-        problems = params.problems()
-        if flags.value & STATE_INITIALIZED and problems:
-            raise StateError(f"the Finger state holds invalid parameters: {'; '.join(problems)}")
-        model = cls(params)
-        if not problems and LIB.fp_work_rebuild(model._p, work.ctypes.data_as(WORK), why, len(why)) != 0:
-            raise StateError(why.value.decode())
-        model.x[:], model.quad[:], model.u[:], model.work[:] = x, quad, u, work
-        model.time = t.value
-        model.update_outputs()
-        return model, params, flags.value, start_time.value

@@ -11,7 +11,7 @@ and the energy bookkeeping: E_kin_O + E_mount_O + E_diss_O = W_F_O + W_g_O + the
 
 A thin adapter, as torque_profile.py is: the variables are declared from the C model's tables
 (finger_fmu.models.object.binding.PARAMETERS, OUTPUTS, as params.ParamSpec rows); the checks of parameters, steps and restored
-states, their messages and the serialized state are the C model's (through fmi_variables.CModelSlave), the same
+states, their messages and the serialized state are the C model's (through pythonfmu.slave_base.CModelSlave), the same
 code as the native Object.fmu's, so the two builds give the same outputs bit for bit, the same messages and the
 same state bytes. pythonfmu cannot return fmi2Error: a refusal here is fmi2OK with an error message (fmi2Discard
 for doStep), where the native build returns fmi2Error.

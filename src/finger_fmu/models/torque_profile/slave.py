@@ -13,7 +13,7 @@ A thin adapter, as slave.py is over the finger: the variables are declared once 
 the profiles, the checks of parameters, steps and restored states, their messages and the serialized state
 are the C model of profile/ (tq_model.h), the same code as the native TorqueProfile.fmu's, so that the two
 builds give the same outputs bit for bit, the same messages and the same state bytes.  The C model's
-messages, life cycle and FMU state go through the shared base class (fmi_variables.CModelSlave: '%'
+messages, life cycle and FMU state go through the shared base class (pythonfmu.slave_base.CModelSlave: '%'
 escaped, every entry point guarded).  pythonfmu cannot return fmi2Error: a refusal here is fmi2OK with an
 error message (fmi2Discard for doStep), where the native build returns fmi2Error.
 

@@ -12,7 +12,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "finger_types.h"
+#include "finger_core.h"
 
 #define SCALAR double
 #define FN(name) name##_r
@@ -54,20 +54,12 @@
 #undef SMATH
 #undef RE
 
-#ifndef EXPORT /* a binding that compiles the core into its own binary defines it empty */
-#if defined(_WIN32)
-#define EXPORT __declspec(dllexport)
-#else
-#define EXPORT __attribute__((visibility("default")))
-#endif
-#endif
+#include "export.h" /* FF_API */
 
 #include "sdirk4.h"
 #include "fp_state.h"
 
-#define N_OUT 211
-
-EXPORT int fp_sizes(int *out)
+FF_API int fp_sizes(int *out)
 {
     out[0] = NX;
     out[1] = NQUAD;
@@ -96,7 +88,7 @@ static const struct {
 };
 #undef FP_FIELD
 
-EXPORT int fp_param_field(int k, const char **name, long *offset, long *size)
+FF_API int fp_param_field(int k, const char **name, long *offset, long *size)
 {
     if (k < 0 || k >= (int)(sizeof FP_PARAMS_FIELDS / sizeof FP_PARAMS_FIELDS[0])) return 0;
     *name = FP_PARAMS_FIELDS[k].name;
@@ -105,22 +97,8 @@ EXPORT int fp_param_field(int k, const char **name, long *offset, long *size)
     return 1;
 }
 
-/* The parameters fp_params_from reads, by their names in params.PARAMETERS.  A binding passes at[FP_AT_name]:
- * the index, in its vector of parameter values (value reference order), of the parameter's first element
- * (arrays row-major); both bindings make at from their one table of variables. */
-#define FP_PAR_NAMES(X)                                                                                             \
-    X(M_A) X(M_P) X(l_x_A) X(l_x_P) X(t_y_A) X(t_y_P) X(t_z_A) X(t_z_P) X(K_t_A) X(K_t_P) X(R_t_A) X(R_t_P)        \
-    X(k_r_A) X(k_r_P) X(R_r_A) X(R_r_P) X(theta0_A) X(theta0_P) X(stop_A) X(stop_P) X(anatomical_limits)           \
-    X(theta_min_A) X(theta_min_P) X(theta_max_A) X(theta_max_P) X(k_stop_A) X(k_stop_P) X(R_stop_A) X(R_stop_P)    \
-    X(r_base_A) X(r_base_P) X(K_S) X(R_S) X(r_pulley_A) X(r_pulley_P) X(T0_S) X(one_way) X(mu_S) X(wrap_S)          \
-    X(dwrap_S) X(like) X(eps_F_S) X(v_eps_S) X(object) X(R_O) X(phi_O) X(k_c) X(R_c) X(mu_c) X(v_eps_c) X(g)       \
-    X(rtol) X(atol) X(h_max)
-#define FP_AT_ENUM(name) FP_AT_##name,
-enum { FP_PAR_NAMES(FP_AT_ENUM) FP_N_AT };
-#undef FP_AT_ENUM
-
 /* The name of entry k of at (FP_AT_*), NULL past the last. */
-EXPORT const char *fp_at_name(int k)
+FF_API const char *fp_at_name(int k)
 {
 #define FP_AT_NAME(name) #name,
     static const char *const names[FP_N_AT] = {FP_PAR_NAMES(FP_AT_NAME)};
@@ -139,7 +117,7 @@ static void fp_cuboid_inertia(double m, double lx, double ty, double tz, double 
 /* The model's parameters from a binding's vector of parameter values (at: where each one starts): links
  * 1A 2A 3A 1P 2P 3P, like -> c = +1, unlike -> -1, Booleans nonzero = true; an object code other than 0..3
  * (refused by the parameter checks) is 0. */
-EXPORT void fp_params_from(const double *par, const int *at, fp_params *p)
+FF_API void fp_params_from(const double *par, const int *at, fp_params *p)
 {
     memset(p, 0, sizeof *p);
     for (int side = 0; side < 2; side++) {
@@ -195,7 +173,7 @@ EXPORT void fp_params_from(const double *par, const int *at, fp_params *p)
 /* The layout of the state vector (finger_types.h) for a binding's index tables: block k's name (the
  * macro's), the index of its first element, the stride from one link or joint to the next, and the count
  * of links or joints; 0 for k past the last block. */
-EXPORT int fp_state_block(int k, const char **name, int *first, int *stride, int *count)
+FF_API int fp_state_block(int k, const char **name, int *first, int *stride, int *count)
 {
     static const char *names[] = {"X_R", "X_ROT", "X_THETA", "X_V", "X_W"};
     const int firsts[] = {X_R(0), X_ROT(0), X_THETA(0), X_V(0), X_W(0)};
@@ -210,7 +188,7 @@ EXPORT int fp_state_block(int k, const char **name, int *first, int *stride, int
 /* The rest configuration of the paper (sec. 3.1.1): planar chains in the x-y
  * plane of the inertial frame, Denavit-Hartenberg angles theta0 relative to
  * the previous link (the first to the base x axis), joints coincident, at rest. */
-EXPORT void fp_initial_state(const fp_params *p, double *x)
+FF_API void fp_initial_state(const fp_params *p, double *x)
 {
     memset(x, 0, NX * sizeof(double));
     for (int side = 0; side < 2; side++) {
@@ -228,14 +206,14 @@ EXPORT void fp_initial_state(const fp_params *p, double *x)
     }
 }
 
-EXPORT void fp_rhs(const fp_params *p, const double *x, const double *u, double *xd, double *quad_dot)
+FF_API void fp_rhs(const fp_params *p, const double *x, const double *u, double *xd, double *quad_dot)
 {
     aux_r aux;
     finger_rhs_r(p, x, u, xd, quad_dot, &aux);
 }
 
 /* Full NX x NX Jacobian d xdot / d x (row major), for tests. */
-EXPORT void fp_jacobian(const fp_params *p, const double *x, const double *u, double *J)
+FF_API void fp_jacobian(const fp_params *p, const double *x, const double *u, double *J)
 {
     static const double hcs = 1e-30;
     double complex xc[NX], xdc[NX], qc[NQUAD];
@@ -278,7 +256,7 @@ static void axis_angle(const double *R, double *out)
 }
 
 /* All FMU outputs, in the order of finger_fmu.models.finger.pair.OUTPUTS; the integrator statistics from w (0 if NULL). */
-EXPORT void fp_outputs(const fp_params *p, const fp_work *w, const double *x, const double *quad, const double *u,
+FF_API void fp_outputs(const fp_params *p, const fp_work *w, const double *x, const double *quad, const double *u,
                        double *out)
 {
     double xd[NX], qd[NQUAD];

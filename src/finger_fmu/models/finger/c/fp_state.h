@@ -1,6 +1,6 @@
 /* The serialized state of a Finger FMU instance, one format for both bindings (pythonfmu and native).
  *
- * Needs: finger_types.h, sdirk4.h (sd_carried, sd_rebuild), <math.h>, <string.h>, EXPORT; the byte codec is
+ * Needs: finger_types.h, sdirk4.h (sd_carried, sd_rebuild), <math.h>, <string.h>, FF_API; the byte codec is
  * state_codec.h, shared with the other models.
  *
  * Plain bytes, little-endian, every field at a fixed offset:
@@ -50,13 +50,13 @@ static int fs_f64(const unsigned char **b, double *v, int n, int any_value)
 }
 
 /* Bytes of a serialized state with n_par parameter values (-1 for a negative or absurd n_par). */
-EXPORT long fp_state_size(int n_par)
+FF_API long fp_state_size(int n_par)
 {
     return n_par < 0 || n_par > 100000 ? -1 : FP_STATE_HEADER + 8L * n_par + FP_STATE_BODY + 4;
 }
 
 /* Serialize into buf (cap bytes); returns the bytes written, or -1 if cap is too small. */
-EXPORT long fp_state_write(const fp_work *w, double t, const double *x, const double *quad, const double *u,
+FF_API long fp_state_write(const fp_work *w, double t, const double *x, const double *quad, const double *u,
                            const double *par, int n_par, int flags, double start_time, unsigned char *buf, long cap)
 {
     long n = fp_state_size(n_par);
@@ -106,7 +106,7 @@ static double fs_orthonormality_error(const double *R)
 /* Check and decode buf into the caller's variables; nothing else is touched.  w receives the carried
  * part of the integrator; its matrices are made by fp_work_rebuild once the parameters are known.
  * Returns FP_STATE_OK, or a negative code with the reason in why. */
-EXPORT int fp_state_read(const unsigned char *buf, long len, int n_par, double *par, int *flags, double *start_time,
+FF_API int fp_state_read(const unsigned char *buf, long len, int n_par, double *par, int *flags, double *start_time,
                          double *t, double *x, double *quad, double *u, fp_work *w, char *why, int why_size)
 {
     const long n = fp_state_size(n_par);
@@ -159,7 +159,7 @@ EXPORT int fp_state_read(const unsigned char *buf, long len, int n_par, double *
 
 /* Recompute the matrices of a work decoded by fp_state_read under the parameters p; 0, or
  * FP_STATE_SINGULAR (with why) when its Newton matrix cannot be factorised. */
-EXPORT int fp_work_rebuild(const fp_params *p, fp_work *w, char *why, int why_size)
+FF_API int fp_work_rebuild(const fp_params *p, fp_work *w, char *why, int why_size)
 {
     sd_carried c;
     sd_save(w, &c);

@@ -32,7 +32,7 @@
  * iteration error of the velocities must stay below a / 10 s.
  *
  * Needs: finger_types.h, the double instantiation of the bond graph (finger_rhs_r, aux_r,
- * mtm_r), fp_jacobian (finger_core.c, the complex-step one), <math.h>, <string.h>, EXPORT.
+ * mtm_r), fp_jacobian and fp_outputs (finger_core.h), <math.h>, <string.h>, FF_API.
  */
 static const double SD_G = 0.25;
 static const double SD_A[5][5] = {
@@ -60,8 +60,6 @@ enum { FP_OK = 0, FP_ERR_STEP_TOO_SMALL = -1, FP_ERR_NONFINITE = -2, FP_ERR_TOO_
 
 /* Internal steps (accepted or not) one communication step may take before it is refused. */
 #define FP_MAX_STEPS 20000
-
-EXPORT void fp_jacobian(const fp_params *p, const double *x, const double *u, double *J);
 
 static void sd_jacobian(const fp_params *p, fp_work *w, const double *x, const double *u)
 {
@@ -360,7 +358,7 @@ static int sd_step(const fp_params *p, fp_work *w, const double *x, const double
     return 1;
 }
 
-EXPORT void fp_reset_work(fp_work *w) { memset(w, 0, sizeof *w); }
+FF_API void fp_reset_work(fp_work *w) { memset(w, 0, sizeof *w); }
 
 /* What fp_advance needs to undo a refused communication step: everything of
  * the work but its matrices, which sd_rebuild recomputes from x_jac, u_jac, h_lu.
@@ -398,10 +396,7 @@ static int sd_rebuild(const fp_params *p, fp_work *w, const sd_carried *c, int j
  * u + du (tau - t) (du NULL: u held) and write the outputs at t + H into out
  * (if not NULL).  On failure x, quad, out and the whole integrator work (step
  * size, predictor, Jacobian, factors, counters) are left as they were. */
-EXPORT void fp_outputs(const fp_params *p, const fp_work *w, const double *x, const double *quad, const double *u,
-                       double *out);
-
-EXPORT int fp_advance(const fp_params *p, fp_work *w, double *x, double *quad, double t, double H,
+FF_API int fp_advance(const fp_params *p, fp_work *w, double *x, double *quad, double t, double H,
                       const double *u, const double *du, double *out)
 {
     double xa[NX], qa[NQUAD], xb[NX], qb[NQUAD], ua[NU];
@@ -465,12 +460,12 @@ EXPORT int fp_advance(const fp_params *p, fp_work *w, double *x, double *quad, d
     return FP_OK;
 }
 
-EXPORT int fp_max_steps(void) { return FP_MAX_STEPS; }
+FF_API int fp_max_steps(void) { return FP_MAX_STEPS; }
 
-EXPORT double fp_time_limit(void) { return FP_T_MAX; }
+FF_API double fp_time_limit(void) { return FP_T_MAX; }
 
 /* steps, rejected, Newton failures, Jacobians, factorisations, rhs evaluations, Newton iterations */
-EXPORT void fp_stats(const fp_work *w, long *out)
+FF_API void fp_stats(const fp_work *w, long *out)
 {
     out[0] = w->n_steps, out[1] = w->n_reject, out[2] = w->n_newton_fail;
     out[3] = w->n_jac, out[4] = w->n_lu, out[5] = w->n_rhs, out[6] = w->n_newton;
