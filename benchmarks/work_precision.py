@@ -7,7 +7,7 @@ eqs 7-9 torques held over each 1 ms communication step) stepped communication st
 as a co-simulation master does.  Its error is the largest joint-angle difference from a reference, the
 project's integrator at atol 1e-11 (rtol 1e-9); its cost is the CPU time of the stepping loop alone.
 
-Part 1, 0-5 s, the whole envelope: the project's integrator (models/finger/c/sdirk4.h) at atol 1e-6 .. 1e-10 (rtol
+Part 1, 0-5 s, the whole envelope: the project's integrator (models/finger/c/sdirk4.c) at atol 1e-6 .. 1e-10 (rtol
 100 atol, the defaults' ratio) over every non-chaotic case; per case the default's error and energy-balance
 residual, the reference's own convergence (atol 1e-10 against 1e-11) and how much the case's physics
 amplifies a 1e-9 rad change of theta0_P[3] within 5 s (what makes a case chaotic).
@@ -82,7 +82,7 @@ def project(name, atol, T, perturb=0.0):
 
 
 def kind_atol(a):
-    """The project's absolute tolerance of every state at atol a (models/finger/c/sdirk4.h, sd_weights)."""
+    """The project's absolute tolerance of every state at atol a (models/finger/c/sdirk4.c, sd_weights)."""
     from finger_fmu.models.finger.binding import NQ, NX, X_R, X_ROT, X_THETA, X_V, X_W
 
     w = np.empty(NX)

@@ -210,7 +210,7 @@ def _instance_name_checks(name):
 
 def _state_checks(name):
     """Every FMU's state is binary and CRC-checked, one format per FMU for both builds (the Finger's
-    models/finger/c/fp_state.h, TorqueProfile's models/torque_profile/c/tq_model.c, Object's models/object/c/ob_model.c)."""
+    models/finger/c/fp_state.c, TorqueProfile's models/torque_profile/c/tq_model.c, Object's models/object/c/ob_model.c)."""
     def crc(blob):
         return blob[:-4] + struct.pack("<I", zlib.crc32(blob[:-4]))
 

@@ -376,7 +376,7 @@ def probe(native, tmp_path_factory):
         "PROBE int probe_parse(const char *s, double *v) { return fl_parse_float(s, strlen(s), v); }\n")
     lib = d / "probe.so"
     subprocess.run([GCC, *CFLAGS, "-shared", "-fPIC", "-o", lib, src / "probe.c", src / "finger_core.c",
-                    src / "fl_text.c", "-lm"], check=True)
+                    src / "sdirk4.c", src / "fp_state.c", src / "fl_text.c", "-lm"], check=True)
     probe = ctypes.CDLL(str(lib))
     probe.probe_problem.argtypes = [ctypes.c_uint, ctypes.c_double, ctypes.c_char_p, ctypes.c_int]
     probe.probe_repr.argtypes = [ctypes.c_double, ctypes.c_char_p]

@@ -13,7 +13,7 @@ from fmu_host import Host, outputs as output_references
 from finger_fmu.models.finger.tables import N_PAR
 
 OK, WARNING, DISCARD, ERROR, FATAL = 0, 1, 2, 3, 4
-HEADER = 48  # models/finger/c/fp_state.h: magic, version, n_par, NX, NU, flags, integrator flags, start time, time
+HEADER = 48  # models/finger/c/fp_state.c: magic, version, n_par, NX, NU, flags, integrator flags, start time, time
 NX, NQUAD, NU = 114, 3, 12
 
 

@@ -1,10 +1,12 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Finger" guid="{e8083242-48e2-5301-a31e-4f20bb6e4921}" generationTool="finger-fmu 0.1.0 (native C)" variableNamingConvention="structured" description="Three-joint prosthetic finger actuated by the remaining natural finger through string-tube (Bowden cable) mechanisms: multibond graph of two 3-link chains with compliant joints" author="finger-fmu" license="MIT" version="0.1.0">
+<fmiModelDescription fmiVersion="2.0" modelName="Finger" guid="{02983319-56a4-59f2-a5a9-4671134691e1}" generationTool="finger-fmu 0.1.0 (native C)" variableNamingConvention="structured" description="Three-joint prosthetic finger actuated by the remaining natural finger through string-tube (Bowden cable) mechanisms: multibond graph of two 3-link chains with compliant joints" author="finger-fmu" license="MIT" version="0.1.0">
   <CoSimulation needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="Finger" canNotUseMemoryManagementFunctions="true">
     <SourceFiles>
       <File name="fmi2_layer.c" />
       <File name="fl_text.c" />
       <File name="finger_core.c" />
+      <File name="sdirk4.c" />
+      <File name="fp_state.c" />
       <File name="finger_model.c" />
       <File name="finger_fmi2.c" />
     </SourceFiles>

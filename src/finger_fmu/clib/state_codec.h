@@ -1,4 +1,4 @@
-/* The byte codec of the serialized FMU states, one for every model (the Finger's models/finger/c/fp_state.h,
+/* The byte codec of the serialized FMU states, one for every model (the Finger's models/finger/c/fp_state.c,
  * TorqueProfile's models/torque_profile/c/tq_model.c, Object's models/object/c/ob_model.c): little-endian integers and IEEE
  * doubles at any byte offset, whatever the host's byte order, and the CRC-32 that closes each state.
  * Header-only, static inline (a model uses what it needs); C99, <stdint.h> and <string.h> only.

@@ -46,12 +46,12 @@ def _c(room: str, *names: str) -> tuple:
     return tuple(f"models/{room}/c/{n}" for n in names)
 
 
-_FINGER_HEADERS = ("finger_core.h", "finger_model.h", "finger_table.h", "finger_types.h", "fp_state.h", "sdirk4.h") + tuple(f"bondgraph/{n}.h" for n in (
+_FINGER_HEADERS = ("finger_core.h", "finger_model.h", "finger_table.h", "finger_types.h", "sdirk4.h") + tuple(f"bondgraph/{n}.h" for n in (
     "vec3", "rigid_body", "translational_coupling", "rotational_coupling", "string_element", "capstan_tube",
     "string_tube", "unilateral_cr", "end_stop", "contact", "finger_pair"))
 
 MODELS = (
-    Model("Finger", "finger", "fg", "slave", _c("finger", "finger_core.c", "finger_model.c"), _c("finger", *_FINGER_HEADERS),
+    Model("Finger", "finger", "fg", "slave", _c("finger", "finger_core.c", "sdirk4.c", "fp_state.c", "finger_model.c"), _c("finger", *_FINGER_HEADERS),
           {"canInterpolateInputs": "true"}),
     Model("TorqueProfile", "torque_profile", "tq", "models.torque_profile.slave",
           _c("torque_profile", "torque_profile.c", "tq_model.c", "tq_library.c"),

@@ -56,8 +56,6 @@
 
 #include "export.h" /* FF_API */
 
-#include "sdirk4.h"
-#include "fp_state.h"
 
 FF_API int fp_sizes(int *out)
 {

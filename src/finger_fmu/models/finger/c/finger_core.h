@@ -1,4 +1,4 @@
-/* The finger core's functions (finger_core.c, sdirk4.h, fp_state.h) for the C code that calls them: the
+/* The finger core's functions (finger_core.c, sdirk4.c, fp_state.c) for the C code that calls them: the
  * Finger model (finger_model.c) in both bindings.  The Python binding's ctypes prototypes (models/finger/binding.py)
  * are the same.  finger_core.c includes this header, so a definition that drifts from its prototype does
  * not compile. */
@@ -35,7 +35,7 @@ void fp_jacobian(const fp_params *p, const double *x, const double *u, double *J
 void fp_outputs(const fp_params *p, const fp_work *w, const double *x, const double *quad, const double *u,
                 double *out);
 
-/* sdirk4.h: the integrator.  fp_advance returns 0 or one of the negative FP_ERR_* (sdirk4.h) */
+/* sdirk4.c: the integrator.  fp_advance returns 0 or one of the negative FP_ERR_* (sdirk4.c) */
 void fp_reset_work(fp_work *w);
 int fp_advance(const fp_params *p, fp_work *w, double *x, double *quad, double t, double H, const double *u,
                const double *du, double *out);
@@ -43,7 +43,7 @@ int fp_max_steps(void);
 double fp_time_limit(void);
 void fp_stats(const fp_work *w, long *out);
 
-/* fp_state.h: the serialized state */
+/* fp_state.c: the serialized state */
 long fp_state_size(int n_par);
 long fp_state_write(const fp_work *w, double t, const double *x, const double *quad, const double *u,
                     const double *par, int n_par, int flags, double start_time, unsigned char *buf, long cap);

@@ -354,7 +354,7 @@ int fg_set_input_derivative(fg_model *m, unsigned vr, double v)
     return FG_OK;
 }
 
-/* ---- the serialized state (models/finger/c/fp_state.h) ---------------------------------------------------------- */
+/* ---- the serialized state (fp_state.c) ---------------------------------------------------------- */
 
 long fg_state_size(const fg_model *m)
 {

@@ -68,7 +68,7 @@ FF_API int fg_set_real(fg_model *m, unsigned vr, double v, int fixed);
 FF_API int fg_set_boolean(fg_model *m, unsigned vr, int v, int fixed);
 FF_API int fg_set_input_derivative(fg_model *m, unsigned vr, double v);
 
-/* The serialized state, models/finger/c/fp_state.h, one byte format for both bindings: its size, the bytes (the count, -1
+/* The serialized state, models/finger/c/fp_state.c, one byte format for both bindings: its size, the bytes (the count, -1
  * if cap is too small) with the binding's flags, and the restore, which checks everything first (the core's
  * checks, Booleans 0 or 1, the parameters as fg_exit_init checks them when the state says it was initialised,
  * flags that do not contradict, no integrator history before initialization) and with commit != 0 replaces

@@ -67,7 +67,7 @@ typedef struct {
     double theta0[NJ];        /* joint angles at which the strings are at rest length, rad */
     double base[2][3];        /* joint point of joint 1 of the active, passive finger, m */
     double gravity[3];        /* m/s^2, inertial frame */
-    double rtol, atol;        /* integrator tolerances (their meaning: sdirk4.h) */
+    double rtol, atol;        /* integrator tolerances (their meaning: sdirk4.c) */
     double h_max;             /* largest internal step, s */
 } fp_params;
 

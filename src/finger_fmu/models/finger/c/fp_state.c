@@ -1,7 +1,6 @@
 /* The serialized state of a Finger FMU instance, one format for both bindings (pythonfmu and native).
  *
- * Needs: finger_types.h, sdirk4.h (sd_carried, sd_rebuild), <math.h>, <string.h>, FF_API; the byte codec is
- * state_codec.h, shared with the other models.
+ * The byte codec is state_codec.h, shared with the other models.
  *
  * Plain bytes, little-endian, every field at a fixed offset:
  *   "FINGERST"  magic (8)              u32 version            u32 n_par (parameter values)
@@ -21,8 +20,14 @@
  * bit for bit, and nothing a file holds is ever used as an index.  The parameters are returned to the
  * binding, which checks them as it checks fmi2SetReal and builds fp_params before fp_work_rebuild.
  */
+#include <math.h>
 #include <stdint.h>
+#include <stdio.h>
+#include <string.h>
 
+#include "export.h" /* FF_API */
+#include "finger_core.h"
+#include "sdirk4.h"
 #include "state_codec.h" /* sc_crc32, sc_put_*, sc_u32, sc_u64 */
 
 #define FP_STATE_VERSION 3u
