@@ -374,11 +374,11 @@ def probe(native, tmp_path_factory):
         '#define PROBE __attribute__((visibility("default")))\n'
         "PROBE int probe_problem(unsigned vr, double v, char *msg, int n) { return fn_problem(vr, v, msg, (size_t)n); }\n"
         "PROBE const int *probe_at(void) { return FV_AT; }\n"
-        "PROBE void probe_repr(double v, char *buf) { fl_repr(v, buf); }\n"
-        "PROBE int probe_parse(const char *s, double *v) { return fl_parse_float(s, strlen(s), v); }\n")
+        "PROBE void probe_repr(double v, char *buf) { tx_repr(v, buf); }\n"
+        "PROBE int probe_parse(const char *s, double *v) { return tx_parse_float(s, strlen(s), v); }\n")
     lib = d / "probe.so"
     subprocess.run([GCC, *CFLAGS, "-shared", "-fPIC", "-o", lib, src / "probe.c", src / "fmi2_layer.c",
-                    src / "fl_text.c", "-lm"], check=True)
+                    src / "text.c", "-lm"], check=True)
     probe = ctypes.CDLL(str(lib))
     probe.probe_problem.argtypes = [ctypes.c_uint, ctypes.c_double, ctypes.c_char_p, ctypes.c_int]
     probe.probe_at.restype = ctypes.POINTER(ctypes.c_int)

@@ -1,9 +1,9 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Finger" guid="{d70e9fd5-bcad-5ccc-8c75-8b04fd1983b2}" generationTool="finger-fmu 0.1.0 (native C)" variableNamingConvention="structured" description="Three-joint prosthetic finger actuated by the remaining natural finger through string-tube (Bowden cable) mechanisms: multibond graph of two 3-link chains with compliant joints" author="finger-fmu" license="MIT" version="0.1.0">
+<fmiModelDescription fmiVersion="2.0" modelName="Finger" guid="{89241a3d-5a61-5952-88b1-75fdd07b8c07}" generationTool="finger-fmu 0.1.0 (native C)" variableNamingConvention="structured" description="Three-joint prosthetic finger actuated by the remaining natural finger through string-tube (Bowden cable) mechanisms: multibond graph of two 3-link chains with compliant joints" author="finger-fmu" license="MIT" version="0.1.0">
   <CoSimulation needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="Finger" canNotUseMemoryManagementFunctions="true">
     <SourceFiles>
       <File name="fmi2_layer.c" />
-      <File name="fl_text.c" />
+      <File name="text.c" />
       <File name="finger_fmi2.c" />
     </SourceFiles>
   </CoSimulation>

@@ -1,9 +1,9 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TorqueProfile" guid="{2d9e7386-34ea-52d9-984f-0b256739d779}" generationTool="finger-fmu 0.1.0 (native C)" variableNamingConvention="structured" description="Prescribed joint torques tau[1..3]: sine (default: the paper's eqs 7-9), step, ramp or table" author="finger-fmu" license="MIT" version="0.1.0">
+<fmiModelDescription fmiVersion="2.0" modelName="TorqueProfile" guid="{f52cb81a-2544-5370-a7f9-2925c40b1458}" generationTool="finger-fmu 0.1.0 (native C)" variableNamingConvention="structured" description="Prescribed joint torques tau[1..3]: sine (default: the paper's eqs 7-9), step, ramp or table" author="finger-fmu" license="MIT" version="0.1.0">
   <CoSimulation needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="TorqueProfile" canNotUseMemoryManagementFunctions="true" maxOutputDerivativeOrder="1">
     <SourceFiles>
       <File name="fmi2_layer.c" />
-      <File name="fl_text.c" />
+      <File name="text.c" />
       <File name="torque_profile.c" />
       <File name="tq_model.c" />
       <File name="torque_profile_fmi2.c" />

@@ -10,8 +10,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 # the C every model library and native FMU shares (clib/): the text helpers and the state codec
-SHARED_SOURCES = ("clib/fl_text.c",)
-SHARED_HEADERS = ("clib/fl_text.h", "clib/state_codec.h", "clib/export.h")
+SHARED_SOURCES = ("clib/text.c",)
+SHARED_HEADERS = ("clib/text.h", "clib/state_codec.h", "clib/export.h")
 
 
 @dataclass(frozen=True)

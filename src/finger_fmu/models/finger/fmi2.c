@@ -10,7 +10,7 @@
  *   outputs: fp_outputs, recomputed when an input or (before initialization) a parameter changed.
  * FMU state: the core's serialized state (models/finger/c/fp_state.h), shared with the pythonfmu binding.
  */
-#include "fl_text.h" /* first: it selects mingw's C99 stdio */
+#include "text.h" /* first: it selects mingw's C99 stdio */
 
 #define EXPORT           /* the core's functions stay inside: the binary exports the fmi2 functions only */
 #include "finger_core.c"
@@ -45,17 +45,17 @@ typedef struct {
 /* the generated at names every parameter the core reads (a name it lacks does not compile) */
 typedef char fn_at_complete[FV_N_AT == FP_N_AT ? 1 : -1];
 
-/* the generated checks are fl_text's (fl_problem), in the same order */
-typedef char fn_checks_agree[(int)FV_POSITIVE == (int)FL_CHECK_POSITIVE && (int)FV_NONNEGATIVE ==
-                             (int)FL_CHECK_NONNEGATIVE && (int)FV_FINITE == (int)FL_CHECK_FINITE &&
-                             (int)FV_INTEGER == (int)FL_CHECK_INTEGER && (int)FV_BOOLEAN == (int)FL_CHECK_BOOLEAN
+/* the generated checks are text.h's (tx_problem), in the same order */
+typedef char fn_checks_agree[(int)FV_POSITIVE == (int)TX_CHECK_POSITIVE && (int)FV_NONNEGATIVE ==
+                             (int)TX_CHECK_NONNEGATIVE && (int)FV_FINITE == (int)TX_CHECK_FINITE &&
+                             (int)FV_INTEGER == (int)TX_CHECK_INTEGER && (int)FV_BOOLEAN == (int)TX_CHECK_BOOLEAN
                              ? 1 : -1];
 
 /* The problem with parameter vr = v, in the words of FingerParams.problems(): 1 and msg, or 0. */
 static int fn_problem(unsigned vr, double v, char *msg, size_t size)
 {
     const fv_parameter *s = &FV_PARAMETERS[vr];
-    return fl_problem(FV_VARIABLES[vr].name, v, s->check, s->low, s->high, s->unit, s->description, "the integrator",
+    return tx_problem(FV_VARIABLES[vr].name, v, s->check, s->low, s->high, s->unit, s->description, "the integrator",
                       msg, size);
 }
 
@@ -65,7 +65,7 @@ static int fn_problem_of(int vr, double v, char *msg, size_t size) { return fn_p
  * ones written into text, joined by "; ", if it is given. */
 static int fn_problems(const fl_instance *fi, const double *par, char *text, size_t size)
 {
-    return fl_problems(FV_N_PAR, par, fn_problem_of, fi ? fl_model_log : NULL, (void *)fi, fmi2Error, text, size);
+    return tx_problems(FV_N_PAR, par, fn_problem_of, fi ? fl_model_log : NULL, (void *)fi, fmi2Error, text, size);
 }
 
 /* params.FingerParams.warnings(): strings of a joint pair with different pulley ratios. */
@@ -76,9 +76,9 @@ static int fn_warnings(const fl_instance *fi, const double *par)
         const double r1 = par[FV_r_pulley_P + 2 * i] / par[FV_r_pulley_A + 2 * i];
         const double r2 = par[FV_r_pulley_P + 2 * i + 1] / par[FV_r_pulley_A + 2 * i + 1];
         if (fabs(r1 - r2) > 1e-12 * fabs(r1)) {
-            char a[FL_NUM], b[FL_NUM];
+            char a[TX_NUM], b[TX_NUM];
             fl_log(fi, fmi2Warning, "joint pair %d: string 1 has r_P/r_A = %s but string 2 has %s; the strings cannot "
-                   "both stay at rest length and will strain (eq. 3)", i + 1, fl_fmt_g(r1, 6, a), fl_fmt_g(r2, 6, b));
+                   "both stay at rest length and will strain (eq. 3)", i + 1, tx_fmt_g(r1, 6, a), tx_fmt_g(r2, 6, b));
             n++;
         }
     }
@@ -135,10 +135,10 @@ static void fn_destroy(void *m) { free(m); }
 static fmi2Status fn_setup(fl_instance *fi, void *model, int tolerance_defined, double tolerance, double start_time)
 {
     fn_model *m = model;
-    char a[FL_NUM], b[FL_NUM];
+    char a[TX_NUM], b[TX_NUM];
     if (!(fabs(start_time) <= fp_time_limit())) {
         fl_log(fi, fmi2Error, "fmi2SetupExperiment refused: start time %s s is not a finite number within +-%s s",
-               fl_repr(start_time, a), fl_fmt_g(fp_time_limit(), 6, b));
+               tx_repr(start_time, a), tx_fmt_g(fp_time_limit(), 6, b));
         return fmi2Error;
     }
     m->host_tolerance = 0.0;
@@ -147,7 +147,7 @@ static fmi2Status fn_setup(fl_instance *fi, void *model, int tolerance_defined, 
             m->host_tolerance = tolerance;
         } else {
             fl_log(fi, fmi2Warning, "the tolerance %s of fmi2SetupExperiment is not a number > 0; rtol stays %s",
-                   fl_repr(tolerance, a), fl_repr(m->par[FV_rtol], b));
+                   tx_repr(tolerance, a), tx_repr(m->par[FV_rtol], b));
         }
     }
     m->start_time = m->time = start_time;
@@ -166,9 +166,9 @@ static fmi2Status fn_exit_init(fl_instance *fi, void *model)
     /* the integrator runs at the tighter of the parameter rtol and the host's tolerance (within rtol's range) */
     const double tight = fmax(m->host_tolerance, FV_PARAMETERS[FV_rtol].low);
     if (m->host_tolerance > 0.0 && tight < m->par[FV_rtol]) {
-        char a[FL_NUM], b[FL_NUM];
+        char a[TX_NUM], b[TX_NUM];
         fl_log(fi, fmi2OK, "rtol = %s: the tolerance of fmi2SetupExperiment, tighter than the parameter's %s",
-               fl_repr(tight, a), fl_repr(m->par[FV_rtol], b));
+               tx_repr(tight, a), tx_repr(m->par[FV_rtol], b));
         m->par[FV_rtol] = tight;
     }
     fn_restart(m);
@@ -180,19 +180,19 @@ static fmi2Status fn_exit_init(fl_instance *fi, void *model)
 static fmi2Status fn_do_step(fl_instance *fi, void *model, double t, double h)
 {
     fn_model *m = model;
-    char a[FL_NUM], b[FL_NUM], c[FL_NUM];
+    char a[TX_NUM], b[TX_NUM], c[TX_NUM];
     if (h > m->largest) {
         fl_log(fi, fmi2Error, "doStep refused: communication step size %s s is larger than one call can take (%d "
-               "internal steps of at most h_max = %s s = %s s); split it into smaller steps", fl_repr(h, a),
-               fp_max_steps(), fl_repr(m->p.h_max, b), fl_repr(m->largest, c));
+               "internal steps of at most h_max = %s s = %s s); split it into smaller steps", tx_repr(h, a),
+               fp_max_steps(), tx_repr(m->p.h_max, b), tx_repr(m->largest, c));
         return fmi2Discard;
     }
     if (m->n_bad) {
-        char list[NU * (16 + FL_NUM)] = "";
+        char list[NU * (16 + TX_NUM)] = "";
         for (int i = 0; i < m->n_bad; i++) {
             const int k = m->bad[i];
             snprintf(list + strlen(list), sizeof list - strlen(list), "%s%s = %s", i ? ", " : "",
-                     FV_VARIABLES[FV_VR_INPUT + k].name, fl_repr(m->u[k], a));
+                     FV_VARIABLES[FV_VR_INPUT + k].name, tx_repr(m->u[k], a));
         }
         fl_log(fi, fmi2Error, "doStep refused: non-finite input %s; set finite values and step again", list);
         return fmi2Discard;
@@ -200,7 +200,7 @@ static fmi2Status fn_do_step(fl_instance *fi, void *model, double t, double h)
     const int status = fp_advance(&m->p, &m->w, m->x, m->quad, m->time, h, m->u, m->have_du ? m->du : NULL, m->out);
     if (status != 0) {
         fl_log(fi, fmi2Error, "doStep refused at t = %s over %s s: %s; the state is kept. Reduce the inputs or the "
-               "communication step, or loosen rtol/atol", fl_repr(t, a), fl_repr(h, b), FV_STEP_ERRORS[-status - 1]);
+               "communication step, or loosen rtol/atol", tx_repr(t, a), tx_repr(h, b), FV_STEP_ERRORS[-status - 1]);
         return fmi2Discard;
     }
     m->time += h;
@@ -247,8 +247,8 @@ static fmi2Status fn_set_real(fl_instance *fi, void *model, unsigned vr, double 
 {
     fn_model *m = model;
     if (vr < FV_N_PAR) {
-        char a[FL_NUM];
-        if (flags) return fixed_parameter(fi, vr, fl_repr(v, a));
+        char a[TX_NUM];
+        if (flags) return fixed_parameter(fi, vr, tx_repr(v, a));
         m->par[vr] = v;
         m->par_dirty = 1;
     } else {
@@ -309,9 +309,9 @@ static int fn_state_read(fl_instance *fi, void *model, const unsigned char *buf,
     }
     for (unsigned vr = 0; flags >= 0 && vr < FV_N_PAR; vr++)
         if (FV_PARAMETERS[vr].check == FV_BOOLEAN && t->par[vr] != 0.0 && t->par[vr] != 1.0) {
-            char a[FL_NUM];
+            char a[TX_NUM];
             fl_log(fi, fmi2Error, "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: its %s = %s is not a Boolean "
-                   "(0 or 1); the instance keeps its state", FV_VARIABLES[vr].name, fl_repr(t->par[vr], a));
+                   "(0 or 1); the instance keeps its state", FV_VARIABLES[vr].name, tx_repr(t->par[vr], a));
             flags = -1;
         }
     const int problems = flags >= 0 ? fn_problems(NULL, t->par, problems_text, sizeof problems_text) : 0;

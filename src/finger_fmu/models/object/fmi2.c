@@ -7,7 +7,7 @@
  *   r_O, v_O and the energies (outputs).
  * The FMU state is the model's bytes (ob_state_write/ob_state_read), the same in both builds.
  */
-#include "fl_text.h" /* first: it selects mingw's C99 stdio */
+#include "text.h" /* first: it selects mingw's C99 stdio */
 
 #include "fmi2_layer.h"
 #include "ob_model.h"

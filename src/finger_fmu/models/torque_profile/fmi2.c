@@ -5,7 +5,7 @@
  *   tau[i] (output, N m); fmi2GetRealOutputDerivatives: d tau/dt (N m/s, right-hand at kinks).
  * The FMU state is the model's bytes (tq_state_write/tq_state_read), the same in both builds.
  */
-#include "fl_text.h" /* first: it selects mingw's C99 stdio */
+#include "text.h" /* first: it selects mingw's C99 stdio */
 
 #include <string.h>
 

@@ -10,7 +10,7 @@
  *     the instance goes to step failed.  There, beyond the standard's table, inputs may be set and
  *     fmi2DoStep called again: nothing of the discarded step remains.
  */
-#include "fl_text.h" /* first: it selects mingw's C99 stdio */
+#include "text.h" /* first: it selects mingw's C99 stdio */
 
 #include <limits.h>
 #include <math.h>
@@ -255,14 +255,14 @@ fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fm
                                fmi2Boolean stopTimeDefined, fmi2Real stopTime)
 {
     ENTER("fmi2SetupExperiment", S_INSTANTIATED);
-    char a[FL_NUM], b[FL_NUM];
+    char a[TX_NUM], b[TX_NUM];
     if (!isfinite(startTime)) {
-        fl_log(fi, fmi2Error, "fmi2SetupExperiment refused: the start time %s must be a finite number", fl_repr(startTime, a));
+        fl_log(fi, fmi2Error, "fmi2SetupExperiment refused: the start time %s must be a finite number", tx_repr(startTime, a));
         return fmi2Error;
     }
     if (stopTimeDefined && !(stopTime >= startTime)) {
         fl_log(fi, fmi2Error, "fmi2SetupExperiment refused: the stop time %s is not after the start time %s",
-               fl_repr(stopTime, a), fl_repr(startTime, b));
+               tx_repr(stopTime, a), tx_repr(startTime, b));
         return fmi2Error;
     }
     return FL_MODEL.setup(fi, fi->model, toleranceDefined != fmi2False, tolerance, startTime);
@@ -434,9 +434,9 @@ fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueReference
         return fmi2Error;
     for (size_t i = 0; i < nvr; i++)
         if (!isfinite(value[i])) {
-            char a[FL_NUM];
+            char a[TX_NUM];
             fl_log(fi, fmi2Error, "fmi2SetRealInputDerivatives refused: the derivative of %s = %s is not a finite "
-                   "number", FL_MODEL.vars[vr[i]].name, fl_repr(value[i], a));
+                   "number", FL_MODEL.vars[vr[i]].name, tx_repr(value[i], a));
             return fmi2Error;
         }
     for (size_t i = 0; i < nvr; i++) FL_MODEL.set_input_derivative(fi->model, vr[i], value[i]);
@@ -482,15 +482,15 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2R
             refuse_call(fi, "fmi2DoStep", S_STEPPING);
         return fmi2Error;
     }
-    char a[FL_NUM];
+    char a[TX_NUM];
     fmi2Status status;
     if (!isfinite(currentCommunicationPoint)) {
         fl_log(fi, fmi2Error, "doStep refused: the communication point %s is not a finite number; the outputs are "
-               "kept", fl_repr(currentCommunicationPoint, a));
+               "kept", tx_repr(currentCommunicationPoint, a));
         status = fmi2Discard;
     } else if (!(isfinite(communicationStepSize) && communicationStepSize > 0.0)) {
         fl_log(fi, fmi2Error, "doStep refused: communication step size %s must be a finite number > 0",
-               fl_repr(communicationStepSize, a));
+               tx_repr(communicationStepSize, a));
         status = fmi2Discard;
     } else {
         status = FL_MODEL.do_step(fi, fi->model, currentCommunicationPoint, communicationStepSize);

@@ -27,7 +27,7 @@ typedef struct fl_instance fl_instance;
 /* Log through the host's logger: status fmi2OK (category logAll) only when debug logging is on,
  * warnings and errors always.  The text is passed as the argument of "%s", never as a format. */
 #if defined(__MINGW32__)
-__attribute__((format(gnu_printf, 3, 4))) /* mingw's C99 printf (fl_text.h) */
+__attribute__((format(gnu_printf, 3, 4))) /* mingw's C99 printf (text.h) */
 #elif defined(__GNUC__)
 __attribute__((format(printf, 3, 4)))
 #endif
@@ -36,7 +36,7 @@ void fl_log(const fl_instance *fi, fmi2Status status, const char *fmt, ...);
 const char *fl_instance_name(const fl_instance *fi);
 
 /* For the models in C with statuses numbered as fmi2Status (models/torque_profile/c/tq_model.h, models/object/c/ob_model.h): a model's
- * status as fmi2Status (0 .. 3; anything else fmi2Error), and a model logger (fl_text's fl_sink) whose env
+ * status as fmi2Status (0 .. 3; anything else fmi2Error), and a model logger (text.h's tx_sink) whose env
  * is the instance. */
 fmi2Status fl_status(int model_status);
 void fl_model_log(void *fi, int model_status, const char *text);

@@ -1,6 +1,6 @@
 /* What the Python binding (finger_fmu.models.object.binding, ctypes) needs beyond ob_model.h, compiled into its library only:
  * the counts and tables of the model, for the FMI variables and the checks of the binding's layout. */
-#include "fl_text.h"
+#include "text.h"
 #include "ob_model.h"
 
 /* counts: parameter rows, parameter values, output rows, output values, state version, state bytes, shown */

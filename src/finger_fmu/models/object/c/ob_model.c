@@ -1,5 +1,5 @@
 /* Object: the translating rigid object, its exact step, checks, messages and serialized state (ob_model.h). */
-#include "fl_text.h" /* first: it selects mingw's C99 stdio */
+#include "text.h" /* first: it selects mingw's C99 stdio */
 #include "ob_model.h"
 
 #include "state_codec.h" /* core/: the byte codec of every model's state */
@@ -192,11 +192,11 @@ struct ob_model {
     void *env;
 };
 
-#define say(m, status, ...) fl_say((m)->log, (m)->env, status, __VA_ARGS__) /* m: an ob_model */
+#define say(m, status, ...) tx_say((m)->log, (m)->env, status, __VA_ARGS__) /* m: an ob_model */
 
 static const char *instance(const ob_model *m, char shown[SHOWN_SIZE])
 {
-    return fl_shown(m->name, strlen(m->name), OB_SHOWN, shown, SHOWN_SIZE);
+    return tx_shown(m->name, strlen(m->name), OB_SHOWN, shown, SHOWN_SIZE);
 }
 
 /* "k_mount[2]" of value k */
@@ -209,9 +209,9 @@ static char *label(int k, char buf[40])
     return buf;
 }
 
-/* the checks are fl_text's (fl_problem), in the same order */
-typedef char ob_checks_agree[(int)OB_POSITIVE == (int)FL_CHECK_POSITIVE && (int)OB_NONNEGATIVE ==
-                             (int)FL_CHECK_NONNEGATIVE && (int)OB_FINITE == (int)FL_CHECK_FINITE ? 1 : -1];
+/* the checks are text.h's (tx_problem), in the same order */
+typedef char ob_checks_agree[(int)OB_POSITIVE == (int)TX_CHECK_POSITIVE && (int)OB_NONNEGATIVE ==
+                             (int)TX_CHECK_NONNEGATIVE && (int)OB_FINITE == (int)TX_CHECK_FINITE ? 1 : -1];
 
 /* The problem with value k = v in the words of params.FingerParams.problems(): 1 and msg, or 0. */
 static int problem(int k, double v, char *msg, size_t size)
@@ -220,14 +220,14 @@ static int problem(int k, double v, char *msg, size_t size)
     locate(k, &row, &element);
     const ob_param *s = &OB_PARAMS[row];
     char name[40];
-    return fl_problem(label(k, name), v, s->check, s->low, s->high, s->unit, s->description, "the model", msg, size);
+    return tx_problem(label(k, name), v, s->check, s->low, s->high, s->unit, s->description, "the model", msg, size);
 }
 
 /* Number of refused values of par; each logged as "invalid parameter: ..." if m is given, the first ones
  * joined by "; " into text if it is given. */
 static int problems(const ob_model *m, const double *par, char *text, size_t size)
 {
-    return fl_problems(NPAR, par, problem, m ? m->log : NULL, m ? m->env : NULL, OB_ERROR, text, size);
+    return tx_problems(NPAR, par, problem, m ? m->log : NULL, m ? m->env : NULL, OB_ERROR, text, size);
 }
 
 /* the state of a model that has not stepped: at r0_O, v0_O, nothing done */
@@ -290,11 +290,11 @@ double ob_output(const ob_model *m, int j)
 
 int ob_set_par(ob_model *m, int k, double v, int fixed)
 {
-    char name[40], a[FL_NUM];
+    char name[40], a[TX_NUM];
     if (k < 0 || k >= NPAR) return OB_ERROR;
     if (fixed) {
         say(m, OB_WARNING, "%s is a fixed parameter: set it before initialization; the value %s is ignored",
-            label(k, name), fl_repr(v, a));
+            label(k, name), tx_repr(v, a));
         return OB_WARNING;
     }
     m->par[k] = v;
@@ -318,11 +318,11 @@ int ob_set_input_derivative(ob_model *m, int i, double v)
 
 int ob_setup(ob_model *m, double start_time)
 {
-    char a[FL_NUM];
+    char a[TX_NUM];
     if (!isfinite(start_time)) {
         m->bad_start = 1;
         say(m, OB_ERROR, "fmi2SetupExperiment refused: the start time %s must be a finite number",
-            fl_repr(start_time, a));
+            tx_repr(start_time, a));
         return OB_ERROR;
     }
     m->bad_start = 0;
@@ -347,26 +347,26 @@ int ob_exit_init(ob_model *m)
 
 int ob_do_step(ob_model *m, double t, double h)
 {
-    char a[FL_NUM], b[FL_NUM];
+    char a[TX_NUM], b[TX_NUM];
     if (!isfinite(t)) {
         say(m, OB_ERROR, "doStep refused: the communication point %s is not a finite number; the outputs are kept",
-            fl_repr(t, a));
+            tx_repr(t, a));
         return OB_DISCARD;
     }
     if (!(isfinite(h) && h > 0.0)) {
-        say(m, OB_ERROR, "doStep refused: communication step size %s must be a finite number > 0", fl_repr(h, a));
+        say(m, OB_ERROR, "doStep refused: communication step size %s must be a finite number > 0", tx_repr(h, a));
         return OB_DISCARD;
     }
     if (!isfinite(m->time + h)) {
         say(m, OB_ERROR, "doStep refused at t = %s over %s s: the communication point reached is not finite; the "
-            "outputs are kept", fl_repr(t, a), fl_repr(h, b));
+            "outputs are kept", tx_repr(t, a), tx_repr(h, b));
         return OB_DISCARD;
     }
-    char list[3 * (16 + FL_NUM)] = "";
+    char list[3 * (16 + TX_NUM)] = "";
     for (int k = 0; k < 3; k++)
         if (!isfinite(m->F[k]))
             snprintf(list + strlen(list), sizeof list - strlen(list), "%sF_O[%d] = %s", list[0] ? ", " : "", k + 1,
-                     fl_repr(m->F[k], a));
+                     tx_repr(m->F[k], a));
     if (list[0]) {
         say(m, OB_ERROR, "doStep refused: non-finite input %s; set finite values and step again", list);
         return OB_DISCARD;
@@ -390,7 +390,7 @@ int ob_do_step(ob_model *m, double t, double h)
     if (!ok) {
         say(m, OB_ERROR, "doStep refused at t = %s over %s s: the object would leave the representable state (|r_O|, "
             "|v_O| <= 1e+100, finite energies); the state is kept. Reduce F_O or the communication step",
-            fl_repr(t, a), fl_repr(h, b));
+            tx_repr(t, a), tx_repr(h, b));
         return OB_DISCARD;
     }
     memcpy(m->r, r, sizeof r);
@@ -450,7 +450,7 @@ int ob_state_read(ob_model *m, const unsigned char *buf, long len, int commit)
 {
     ob_model t; /* the state's values, checked before anything of m changes */
     double energies[3];
-    char why[2400], text[2048], a[FL_NUM], c[FL_NUM];
+    char why[2400], text[2048], a[TX_NUM], c[TX_NUM];
     int result = -1;
     memset(&t, 0, sizeof t);
     if (!buf || len < 8 || memcmp(buf, MAGIC, 8) != 0) REFUSED("the bytes are not a serialized Object state");
@@ -471,12 +471,12 @@ int ob_state_read(ob_model *m, const unsigned char *buf, long len, int commit)
     sc_get_f64(b, t.F, 3);
     if (!isfinite(t.start) || !isfinite(t.time)) REFUSED("its start time or time is not a finite number");
     if (flags == OB_INITIALIZED ? !(t.time >= t.start) : t.time != t.start)
-        REFUSED("its time %s s is %s its start time %s s", fl_repr(t.time, a),
-                flags == OB_INITIALIZED ? "before" : "not", fl_repr(t.start, c));
+        REFUSED("its time %s s is %s its start time %s s", tx_repr(t.time, a),
+                flags == OB_INITIALIZED ? "before" : "not", tx_repr(t.start, c));
     for (int k = 0; k < 3; k++)
         if (!(fabs(t.r[k]) <= OB_MAX && fabs(t.v[k]) <= OB_MAX))
             REFUSED("its r_O[%d] = %s m or v_O[%d] = %s m/s is not a finite number within 1e+100", k + 1,
-                    fl_repr(t.r[k], a), k + 1, fl_repr(t.v[k], c));
+                    tx_repr(t.r[k], a), k + 1, tx_repr(t.v[k], c));
     if (!all_finite(energies, 3) || !(energies[0] >= 0.0))
         REFUSED("its energies are not finite numbers (E_diss_O >= 0)");
     if (flags != OB_INITIALIZED && (energies[0] != 0.0 || energies[1] != 0.0 || energies[2] != 0.0))

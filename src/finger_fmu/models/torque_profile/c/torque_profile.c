@@ -1,6 +1,6 @@
 /* The torque profile of one channel (see torque_profile.h); tables are interpolated as numpy.interp does,
  * the same operations in the same order. */
-#include "fl_text.h" /* first: it selects mingw's C99 stdio */
+#include "text.h" /* first: it selects mingw's C99 stdio */
 #include "torque_profile.h"
 
 #include <math.h>
@@ -21,12 +21,12 @@ const char *const TP_NUMBER_NAMES[TP_N_NUMBERS] = {"amplitude", "frequency", "ph
 /* The row r (n bytes) with Python's str.strip(). */
 static void strip(const char **r, size_t *n)
 {
-    while (*n && fl_isspace(**r)) (*r)++, (*n)--;
-    while (*n && fl_isspace((*r)[*n - 1])) (*n)--;
+    while (*n && tx_isspace(**r)) (*r)++, (*n)--;
+    while (*n && tx_isspace((*r)[*n - 1])) (*n)--;
 }
 
 /* One table row "t,v" (n bytes, not yet stripped) into *t, *v: spaces removed, then float() of each
- * side (Python's syntax, fl_parse_float); 0 or -1 with why. */
+ * side (Python's syntax, tx_parse_float); 0 or -1 with why. */
 static int parse_point(const char *r, size_t n, double *t, double *v, char *why, size_t why_size)
 {
     char *packed = malloc(n + 1), shown[4 * TP_SHOWN + 32];
@@ -40,11 +40,11 @@ static int parse_point(const char *r, size_t n, double *t, double *v, char *why,
     const char *s = r;
     size_t len = n;
     strip(&s, &len);
-    fl_shown(s, len, TP_SHOWN, shown, sizeof shown);
+    tx_shown(s, len, TP_SHOWN, shown, sizeof shown);
     int status = -1;
     if (commas != 1)
         snprintf(why, why_size, "point '%s' is not 't,value'", shown);
-    else if (fl_parse_float(packed, comma, t) || fl_parse_float(packed + comma + 1, k - comma - 1, v))
+    else if (tx_parse_float(packed, comma, t) || tx_parse_float(packed + comma + 1, k - comma - 1, v))
         snprintf(why, why_size, "point '%s' is not two numbers", shown);
     else if (!(isfinite(*t) && isfinite(*v)))
         snprintf(why, why_size, "point '%s' is not finite", shown);
@@ -83,15 +83,15 @@ static int parse_table(tp_profile *p, const char *text, char *why, size_t why_si
 int tp_make(tp_profile *p, int kind, const double *numbers, const char *table, char *why, size_t why_size)
 {
     memset(p, 0, sizeof *p);
-    char a[FL_NUM];
+    char a[TX_NUM];
     if (kind < 1 || kind > TP_N_KINDS) return REFUSE("kind = %d is not one of %s", kind, TP_KINDS_TEXT);
     for (int j = 0; j < TP_N_NUMBERS; j++) {
         if (!isfinite(numbers[j]))
-            return REFUSE("%s = %s is not a finite number", TP_NUMBER_NAMES[j], fl_repr(numbers[j], a));
+            return REFUSE("%s = %s is not a finite number", TP_NUMBER_NAMES[j], tx_repr(numbers[j], a));
         p->c[j] = numbers[j];
     }
     if (kind == TP_RAMP && numbers[TP_DURATION] <= 0.0)
-        return REFUSE("duration = %s s must be > 0 for a ramp", fl_repr(numbers[TP_DURATION], a));
+        return REFUSE("duration = %s s must be > 0 for a ramp", tx_repr(numbers[TP_DURATION], a));
     p->kind = kind;
     return kind == TP_TABLE ? parse_table(p, table, why, why_size) : 0;
 }
@@ -155,11 +155,11 @@ static double value(const tp_profile *p, double t)
 
 int tp_value(const tp_profile *p, double t, double *v, char *why, size_t why_size)
 {
-    char a[FL_NUM];
+    char a[TX_NUM];
     *v = value(p, t);
     if (isfinite(*v)) return 0;
     snprintf(why, why_size, "the %s profile is not a finite number at t = %s s", TP_KIND_NAMES[p->kind - 1],
-             fl_repr(t, a));
+             tx_repr(t, a));
     return -1;
 }
 

@@ -1,7 +1,7 @@
 /* What the Python binding (finger_fmu.models.torque_profile.binding, ctypes) needs beyond tq_model.h, compiled into its library
  * only: the names and limits of the model, for the FMI variables and the checks of the binding's layout,
  * and single profiles (finger_fmu.models.torque_profile.slave.Profile, parse_table) as opaque pointers. */
-#include "fl_text.h"
+#include "text.h"
 #include "tq_model.h"
 
 #include <stdio.h>

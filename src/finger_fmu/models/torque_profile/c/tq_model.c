@@ -1,5 +1,5 @@
 /* TorqueProfile's three channels, their checks, messages and serialized state (see tq_model.h). */
-#include "fl_text.h" /* first: it selects mingw's C99 stdio */
+#include "text.h" /* first: it selects mingw's C99 stdio */
 #include "tq_model.h"
 
 #include "state_codec.h" /* core/: the byte codec of every model's state */
@@ -11,7 +11,7 @@
 #include <string.h>
 
 #define NC TQ_NC
-#define SHOWN_SIZE (4 * TP_SHOWN + 32) /* room for fl_shown(.., TP_SHOWN, ..) */
+#define SHOWN_SIZE (4 * TP_SHOWN + 32) /* room for tx_shown(.., TP_SHOWN, ..) */
 
 /* start values: the paper's eqs 7-9, tau_i = A_i sin(pi t) (N m) */
 static const double START_NUMBERS[TP_N_NUMBERS][NC] = {
@@ -40,7 +40,7 @@ struct tq_model {
     void *env;
 };
 
-#define say(m, status, ...) fl_say((m)->log, (m)->env, status, __VA_ARGS__) /* m: a tq_model */
+#define say(m, status, ...) tx_say((m)->log, (m)->env, status, __VA_ARGS__) /* m: a tq_model */
 
 static char *copy_text(const char *s, size_t n)
 {
@@ -51,7 +51,7 @@ static char *copy_text(const char *s, size_t n)
 
 static const char *instance(const tq_model *m, char shown[SHOWN_SIZE])
 {
-    return fl_shown(m->name, strlen(m->name), TP_SHOWN, shown, SHOWN_SIZE);
+    return tx_shown(m->name, strlen(m->name), TP_SHOWN, shown, SHOWN_SIZE);
 }
 
 /* Remake the profiles of t's parameters at t's time: when every channel makes a profile with a finite value,
@@ -131,7 +131,7 @@ static int ignored(const tq_model *m, const char *name, int i, const char *value
 {
     char shown[SHOWN_SIZE];
     say(m, TQ_WARNING, "%s[%d] is a fixed parameter: set it before initialization; the value '%s' is ignored", name,
-        i + 1, fl_shown(value, strlen(value), TP_SHOWN, shown, sizeof shown));
+        i + 1, tx_shown(value, strlen(value), TP_SHOWN, shown, sizeof shown));
     return TQ_WARNING;
 }
 
@@ -148,9 +148,9 @@ int tq_set_kind(tq_model *m, int i, int v, int fixed)
 
 int tq_set_number(tq_model *m, int j, int i, double v, int fixed)
 {
-    char a[FL_NUM];
+    char a[TX_NUM];
     if (!CHANNEL_OK(i) || !NUMBER_OK(j)) return TQ_ERROR;
-    if (fixed) return ignored(m, TP_NUMBER_NAMES[j], i, fl_repr(v, a));
+    if (fixed) return ignored(m, TP_NUMBER_NAMES[j], i, tx_repr(v, a));
     m->num[j][i] = v;
     build(NULL, m, NULL, 0);
     return TQ_OK;
@@ -169,16 +169,16 @@ int tq_set_table(tq_model *m, int i, const char *text, size_t n, int fixed)
         free(copy);
         return status;
     }
-    const size_t chars = fl_chars(text, n);
+    const size_t chars = tx_chars(text, n);
     char why[80] = "";
     if (memchr(text, '\0', n)) snprintf(why, sizeof why, "it holds a NUL character");
-    else if (!fl_utf8_valid(text, n)) snprintf(why, sizeof why, "it is not UTF-8 text");
+    else if (!tx_utf8_valid(text, n)) snprintf(why, sizeof why, "it is not UTF-8 text");
     else if (chars > TP_MAX_TABLE_CHARS)
         snprintf(why, sizeof why, "%zu characters, more than %d", chars, TP_MAX_TABLE_CHARS);
     if (why[0]) {
         char kept[SHOWN_SIZE];
         say(m, TQ_ERROR, "table[%d] refused: %s; the value '%s' is kept", i + 1, why,
-            fl_shown(m->table[i], strlen(m->table[i]), TP_SHOWN, kept, sizeof kept));
+            tx_shown(m->table[i], strlen(m->table[i]), TP_SHOWN, kept, sizeof kept));
         free(copy);
         return TQ_ERROR;
     }
@@ -190,11 +190,11 @@ int tq_set_table(tq_model *m, int i, const char *text, size_t n, int fixed)
 
 int tq_setup(tq_model *m, double start_time)
 {
-    char a[FL_NUM];
+    char a[TX_NUM];
     if (!isfinite(start_time)) {
         m->bad_start = 1, m->start = start_time;
         say(m, TQ_ERROR, "fmi2SetupExperiment refused: the start time %s must be a finite number",
-            fl_repr(start_time, a));
+            tx_repr(start_time, a));
         return TQ_ERROR;
     }
     m->bad_start = 0;
@@ -205,11 +205,11 @@ int tq_setup(tq_model *m, double start_time)
 
 int tq_exit_init(tq_model *m)
 {
-    char a[FL_NUM], name[SHOWN_SIZE];
+    char a[TX_NUM], name[SHOWN_SIZE];
     const int problems = build(m, m, NULL, 0);
     if (m->bad_start)
         say(m, TQ_ERROR, "invalid parameter: the start time %s of fmi2SetupExperiment is not a finite number",
-            fl_repr(m->start, a));
+            tx_repr(m->start, a));
     if (!problems && !m->bad_start) return TQ_OK;
     say(m, TQ_ERROR, "TorqueProfile instance '%s' refuses to initialise: correct the parameters above after "
         "fmi2Reset (or in a new instance)", instance(m, name));
@@ -220,25 +220,25 @@ int tq_do_step(tq_model *m, double t, double h)
 {
     const double next = t + h; /* the host's communication point is the profiles' time */
     double tau[NC];
-    char a[FL_NUM], b[FL_NUM], why[600];
+    char a[TX_NUM], b[TX_NUM], why[600];
     if (!isfinite(t)) {
         say(m, TQ_ERROR, "doStep refused: the communication point %s is not a finite number; the outputs are kept",
-            fl_repr(t, a));
+            tx_repr(t, a));
         return TQ_DISCARD;
     }
     if (!(isfinite(h) && h > 0.0)) {
-        say(m, TQ_ERROR, "doStep refused: communication step size %s must be a finite number > 0", fl_repr(h, a));
+        say(m, TQ_ERROR, "doStep refused: communication step size %s must be a finite number > 0", tx_repr(h, a));
         return TQ_DISCARD;
     }
     if (!isfinite(next)) {
         say(m, TQ_ERROR, "doStep refused at t = %s over %s s: the communication point reached, %s + %s, is not "
-            "finite; the outputs are kept", fl_repr(t, a), fl_repr(h, b), a, b);
+            "finite; the outputs are kept", tx_repr(t, a), tx_repr(h, b), a, b);
         return TQ_DISCARD;
     }
     for (int i = 0; i < NC; i++)
         if (tp_value(&m->prof[i], next, &tau[i], why, sizeof why)) {
-            say(m, TQ_ERROR, "doStep refused at t = %s over %s s: %s; the outputs are kept", fl_repr(t, a),
-                fl_repr(h, b), why);
+            say(m, TQ_ERROR, "doStep refused at t = %s over %s s: %s; the outputs are kept", tx_repr(t, a),
+                tx_repr(h, b), why);
             return TQ_DISCARD;
         }
     m->time = next;
@@ -320,14 +320,14 @@ int tq_state_read(tq_model *m, const unsigned char *buf, long len, int commit)
     uint32_t lengths[NC];
     for (int i = 0; i < NC; i++, b += 4) text += lengths[i] = sc_u32(b);
     if (text != (uint64_t)(len - 4 - FIXED)) REFUSED("the lengths of its tables do not add up");
-    char a[FL_NUM];
-    if (!isfinite(t.time)) REFUSED("time = %s is not a finite number", fl_repr(t.time, a));
+    char a[TX_NUM];
+    if (!isfinite(t.time)) REFUSED("time = %s is not a finite number", tx_repr(t.time, a));
     for (int i = 0; i < NC; i++)
-        if (!isfinite(t.tau[i])) REFUSED("tau[%d] = %s is not a finite number", i + 1, fl_repr(t.tau[i], a));
+        if (!isfinite(t.tau[i])) REFUSED("tau[%d] = %s is not a finite number", i + 1, tx_repr(t.tau[i], a));
     for (int i = 0; i < NC; b += lengths[i++]) {
         if (memchr(b, '\0', lengths[i])) REFUSED("table[%d] holds a NUL character", i + 1);
-        if (!fl_utf8_valid((const char *)b, lengths[i])) REFUSED("table[%d] is not UTF-8 text", i + 1);
-        if (fl_chars((const char *)b, lengths[i]) > TP_MAX_TABLE_CHARS)
+        if (!tx_utf8_valid((const char *)b, lengths[i])) REFUSED("table[%d] is not UTF-8 text", i + 1);
+        if (tx_chars((const char *)b, lengths[i]) > TP_MAX_TABLE_CHARS)
             REFUSED("table[%d] has more than %d characters", i + 1, TP_MAX_TABLE_CHARS);
         if (!(t.table[i] = copy_text((const char *)b, lengths[i]))) REFUSED("out of memory");
     }
@@ -337,9 +337,9 @@ int tq_state_read(tq_model *m, const unsigned char *buf, long len, int commit)
         REFUSED("an initialised state with parameters that do not initialise: %s", why_build);
     for (int i = 0; i < NC; i++)
         if (!problems && tau[i] != t.tau[i]) {
-            char b2[FL_NUM], c[FL_NUM];
-            REFUSED("tau[%d] = %s is not the profile at t = %s s (%s)", i + 1, fl_repr(tau[i], a), fl_repr(t.time, b2),
-                    fl_repr(t.tau[i], c));
+            char b2[TX_NUM], c[TX_NUM];
+            REFUSED("tau[%d] = %s is not the profile at t = %s s (%s)", i + 1, tx_repr(tau[i], a), tx_repr(t.time, b2),
+                    tx_repr(t.tau[i], c));
         }
     result = (int)flags;
     if (commit) {

@@ -1,5 +1,5 @@
-/* Python-compatible number formatting and parsing (see fl_text.h). */
-#include "fl_text.h" /* first: it selects mingw's C99 stdio */
+/* Python-compatible number formatting and parsing (see text.h). */
+#include "text.h" /* first: it selects mingw's C99 stdio */
 
 #include <locale.h>
 #include <stdarg.h>
@@ -15,7 +15,7 @@ static char locale_point(void)
     return lc && lc->decimal_point && lc->decimal_point[0] ? lc->decimal_point[0] : '.';
 }
 
-char *fl_repr(double v, char buf[FL_NUM])
+char *tx_repr(double v, char buf[TX_NUM])
 {
     if (isnan(v)) return strcpy(buf, "nan");
     if (isinf(v)) return strcpy(buf, v > 0.0 ? "inf" : "-inf");
@@ -60,17 +60,17 @@ char *fl_repr(double v, char buf[FL_NUM])
     return buf;
 }
 
-char *fl_fmt_g(double v, int prec, char buf[FL_NUM])
+char *tx_fmt_g(double v, int prec, char buf[TX_NUM])
 {
     if (isnan(v)) return strcpy(buf, "nan");
-    snprintf(buf, FL_NUM, "%.*g", prec, v);
+    snprintf(buf, TX_NUM, "%.*g", prec, v);
     const char point = locale_point();
     for (char *c = buf; *c; c++)
         if (*c == point) *c = '.';
     return buf;
 }
 
-int fl_isspace(char c)
+int tx_isspace(char c)
 {
     return c == ' ' || (c >= '\t' && c <= '\r') || (c >= '\x1c' && c <= '\x1f');
 }
@@ -100,7 +100,7 @@ static int equals_nocase(const char *s, size_t n, const char *word)
     return i == n && word[i] == '\0';
 }
 
-int fl_parse_float(const char *s, size_t n, double *v)
+int tx_parse_float(const char *s, size_t n, double *v)
 {
     size_t a = 0, b = n;
     while (a < b && float_space(s[a])) a++;
@@ -150,14 +150,14 @@ int fl_parse_float(const char *s, size_t n, double *v)
     return ok ? 0 : -1;
 }
 
-size_t fl_chars(const char *s, size_t n)
+size_t tx_chars(const char *s, size_t n)
 {
     size_t k = 0;
     for (size_t i = 0; i < n; i++) k += ((unsigned char)s[i] & 0xC0) != 0x80; /* not a continuation byte */
     return k;
 }
 
-int fl_utf8_valid(const char *s, size_t n)
+int tx_utf8_valid(const char *s, size_t n)
 {
     const unsigned char *b = (const unsigned char *)s;
     for (size_t i = 0; i < n;) {
@@ -177,9 +177,9 @@ int fl_utf8_valid(const char *s, size_t n)
     return 1;
 }
 
-char *fl_shown(const char *s, size_t n, size_t limit, char *buf, size_t size)
+char *tx_shown(const char *s, size_t n, size_t limit, char *buf, size_t size)
 {
-    const size_t chars = fl_chars(s, n);
+    const size_t chars = tx_chars(s, n);
     size_t end = n;
     if (chars > limit) { /* the byte where character limit + 1 starts */
         size_t k = 0;
@@ -193,7 +193,7 @@ char *fl_shown(const char *s, size_t n, size_t limit, char *buf, size_t size)
     return buf;
 }
 
-void fl_say(fl_sink sink, void *env, int status, const char *fmt, ...)
+void tx_say(tx_sink sink, void *env, int status, const char *fmt, ...)
 {
     char small[1024], *text = small;
     va_list ap;
@@ -210,29 +210,29 @@ void fl_say(fl_sink sink, void *env, int status, const char *fmt, ...)
     if (text != small) free(text);
 }
 
-int fl_problem(const char *name, double v, int check, double low, double high, const char *unit,
+int tx_problem(const char *name, double v, int check, double low, double high, const char *unit,
                const char *description, const char *made_for, char *msg, size_t size)
 {
-    char a[FL_NUM], lo[FL_NUM], hi[FL_NUM];
-    if (check == FL_CHECK_BOOLEAN) return 0;
-    fl_repr(v, a);
+    char a[TX_NUM], lo[TX_NUM], hi[TX_NUM];
+    if (check == TX_CHECK_BOOLEAN) return 0;
+    tx_repr(v, a);
     if (!isfinite(v))
         snprintf(msg, size, "%s = %s is not a finite number", name, a);
-    else if (check == FL_CHECK_POSITIVE && v <= 0.0)
+    else if (check == TX_CHECK_POSITIVE && v <= 0.0)
         snprintf(msg, size, "%s = %s %s must be > 0 (%s)", name, a, unit, description);
-    else if (check == FL_CHECK_NONNEGATIVE && v < 0.0)
+    else if (check == TX_CHECK_NONNEGATIVE && v < 0.0)
         snprintf(msg, size, "%s = %s %s must be >= 0 (%s)", name, a, unit, description);
     else if (!(low <= v && v <= high))
         snprintf(msg, size, "%s = %s %s is outside [%s, %s] %s, the range %s is made for (%s)", name, a, unit,
-                 fl_fmt_g(low, 6, lo), fl_fmt_g(high, 6, hi), unit, made_for, description);
-    else if (check == FL_CHECK_INTEGER && v != floor(v))
+                 tx_fmt_g(low, 6, lo), tx_fmt_g(high, 6, hi), unit, made_for, description);
+    else if (check == TX_CHECK_INTEGER && v != floor(v))
         snprintf(msg, size, "%s = %s must be a whole number (%s)", name, a, description);
     else
         return 0;
     return 1;
 }
 
-int fl_problems(int n, const double *par, fl_problem_of problem, fl_sink sink, void *env, int status, char *text,
+int tx_problems(int n, const double *par, tx_problem_of problem, tx_sink sink, void *env, int status, char *text,
                 size_t size)
 {
     char msg[800];
@@ -240,7 +240,7 @@ int fl_problems(int n, const double *par, fl_problem_of problem, fl_sink sink, v
     if (text) text[0] = '\0';
     for (int k = 0; k < n; k++)
         if (problem(k, par[k], msg, sizeof msg)) {
-            if (sink) fl_say(sink, env, status, "invalid parameter: %s", msg);
+            if (sink) tx_say(sink, env, status, "invalid parameter: %s", msg);
             if (text) {
                 const size_t used = strlen(text);
                 snprintf(text + used, size - used, "%s%s", count ? "; " : "", msg);
