@@ -1,10 +1,11 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Object" guid="{1848cf5c-e5a5-52e4-a5f5-186f9e56db46}" generationTool="finger-fmu 0.1.0 (native C)" variableNamingConvention="structured" description="Rigid object for grasping: translates in 3D (no rotation) under the force F_O of the finger, free or on a spring-damper mount per axis; exact steps" author="finger-fmu" license="MIT" version="0.1.0">
+<fmiModelDescription fmiVersion="2.0" modelName="Object" guid="{40a7565d-e789-5ab2-ba9b-182dbc121e87}" generationTool="finger-fmu 0.1.0 (native C)" variableNamingConvention="structured" description="Rigid object for grasping: translates in 3D (no rotation) under the force F_O of the finger, free or on a spring-damper mount per axis; exact steps" author="finger-fmu" license="MIT" version="0.1.0">
   <CoSimulation needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="Object" canNotUseMemoryManagementFunctions="true">
     <SourceFiles>
       <File name="fmi2_layer.c" />
       <File name="text.c" />
       <File name="ob_model.c" />
+      <File name="ob_step.c" />
       <File name="object_fmi2.c" />
     </SourceFiles>
   </CoSimulation>

@@ -1,6 +1,8 @@
-/* Object: the translating rigid object, its exact step, checks, messages and serialized state (ob_model.h). */
+/* Object: the translating rigid object, its tables, life cycle, checks, messages and serialized state
+ * (ob_model.h); the exact step of an axis is ob_step.c's. */
 #include "text.h" /* first: it selects mingw's C99 stdio */
 #include "ob_model.h"
+#include "ob_step.h"
 
 #include "state_codec.h" /* core/: the byte codec of every model's state */
 
@@ -56,125 +58,6 @@ static void locate(int k, int *row, int *element)
     int j = 0, first = 0;
     while (j < OB_N_PARAMS - 1 && k >= first + OB_PARAMS[j].size) first += OB_PARAMS[j++].size;
     *row = j, *element = k - first;
-}
-
-/* ---- the exact step of one axis ---------------------------------------------------------------------
- * Over the step the axis is linear: with e = r - r_anchor, e' = v, v' = -kappa e - delta v + c0 + c1 tau.
- * Augmented by X = integral of e, the constant c0, phi = c1 tau and the constant c1 it is homogeneous,
- * w' = M w with w = (e, v, X, c0, phi, c1), and w(h) = exp(M h) w(0).  The square integral of v comes with
- * it: integral of v^2 = w0' G w0, G = integral over the step of exp(M' s) c c' exp(M s), c the unit vector
- * of v.  Both by Van Loan's block exponential of [[-M'h, c c' h], [0, M h]] (1978): computed for h / 2^j
- * by its Taylor series (norm <= 1) and doubled j times, G(2s) = G(s) + E(s)' G(s) E(s), E(2s) = E(s)^2,
- * so that nothing grows like exp(+M' h).  In the balanced variables e ws, v, X ws^2, c0 / ws, phi / ws,
- * c1 / ws^2 with ws = max(sqrt(kappa), 1/h) every entry of M h is h ws, h kappa / ws or h delta: a stiff or
- * fast axis is scaled as well as a free one. */
-#define AX 6
-
-typedef struct {
-    int valid;
-    double kappa, delta, h; /* what E, G were made for */
-    double ws;              /* 1/s: the balancing scale */
-    double E[AX][AX], G[AX][AX]; /* balanced, G over the step in units of h */
-} ob_axis;
-
-static void mat_mul(int n, const double *a, const double *b, double *c) /* c = a b, n x n row-major */
-{
-    for (int i = 0; i < n; i++)
-        for (int j = 0; j < n; j++) {
-            double s = 0.0;
-            for (int k = 0; k < n; k++) s += a[i * n + k] * b[k * n + j];
-            c[i * n + j] = s;
-        }
-}
-
-static void axis_make(ob_axis *ax, double kappa, double delta, double h)
-{
-    const double ws = fmax(sqrt(kappa), 1.0 / h);
-    double M[AX][AX] = {{0.0}};
-    M[0][1] = h * ws;
-    M[1][0] = -h * kappa / ws, M[1][1] = -h * delta, M[1][3] = h * ws, M[1][4] = h * ws;
-    M[2][0] = h * ws;
-    M[4][5] = h * ws;
-    double norm = 0.0; /* 1-norm */
-    for (int j = 0; j < AX; j++) {
-        double s = 0.0;
-        for (int i = 0; i < AX; i++) s += fabs(M[i][j]);
-        norm = fmax(norm, s);
-    }
-    int j = 1; /* h / 2^j: |M h| / 2^j <= 1/2 and the weight 2^-j of c c' <= 1/2 */
-    while (norm > 0.5 * ldexp(1.0, j) && j < 2000) j++;
-    const double s = ldexp(1.0, -j);
-    enum { N = 2 * AX };
-    double C[N * N] = {0.0}, S[N * N] = {0.0}, T[N * N] = {0.0}, U[N * N];
-    for (int a = 0; a < AX; a++)
-        for (int b = 0; b < AX; b++) {
-            C[a * N + b] = -M[b][a] * s;
-            C[(AX + a) * N + AX + b] = M[a][b] * s;
-        }
-    C[1 * N + AX + 1] = s; /* c c' with c = e_v */
-    for (int a = 0; a < N; a++) S[a * N + a] = T[a * N + a] = 1.0;
-    for (int n = 1; n <= 30; n++) { /* T = C^n / n!, norm <= 1/n!: 1/23! < 1e-22 */
-        mat_mul(N, T, C, U);
-        double largest = 0.0;
-        for (int a = 0; a < N * N; a++) T[a] = U[a] / n, S[a] += T[a], largest = fmax(largest, fabs(T[a]));
-        if (largest < 1e-20) break;
-    }
-    double E[AX * AX], G[AX * AX], W[AX * AX], V[AX * AX];
-    for (int a = 0; a < AX; a++)
-        for (int b = 0; b < AX; b++) E[a * AX + b] = S[(AX + a) * N + AX + b];
-    for (int a = 0; a < AX; a++) /* G = E' F12 */
-        for (int b = 0; b < AX; b++) {
-            double g = 0.0;
-            for (int k = 0; k < AX; k++) g += E[k * AX + a] * S[k * N + AX + b];
-            G[a * AX + b] = g;
-        }
-    for (int d = 0; d < j; d++) {
-        mat_mul(AX, G, E, W); /* W = G E, V = E' W */
-        for (int a = 0; a < AX; a++)
-            for (int b = 0; b < AX; b++) {
-                double v = 0.0;
-                for (int k = 0; k < AX; k++) v += E[k * AX + a] * W[k * AX + b];
-                V[a * AX + b] = v;
-            }
-        for (int a = 0; a < AX * AX; a++) G[a] += V[a];
-        mat_mul(AX, E, E, W);
-        memcpy(E, W, sizeof E);
-    }
-    ax->valid = 1, ax->kappa = kappa, ax->delta = delta, ax->h = h, ax->ws = ws;
-    memcpy(ax->E, E, sizeof E);
-    memcpy(ax->G, G, sizeof G);
-}
-
-/* the step of one axis with ax made for (kappa, delta, h); out: e, v, integral of e, integral of v^2 */
-static void axis_apply(const ob_axis *ax, double e, double v, double c0, double c1, double out[4])
-{
-    const double ws = ax->ws, h = ax->h;
-    const double w[AX] = {e * ws, v, 0.0, c0 / ws, 0.0, c1 / (ws * ws)};
-    double w1[AX], vv = 0.0;
-    for (int a = 0; a < AX; a++) {
-        double s = 0.0, q = 0.0;
-        for (int b = 0; b < AX; b++) s += ax->E[a][b] * w[b], q += ax->G[a][b] * w[b];
-        w1[a] = s, vv += w[a] * q;
-    }
-    out[0] = w1[0] / ws, out[1] = w1[1], out[2] = w1[2] / (ws * ws);
-    out[3] = h * fmax(vv, 0.0); /* G is positive semidefinite: a negative vv is rounding of a v that is 0 */
-}
-
-static int all_finite(const double *v, int n)
-{
-    for (int i = 0; i < n; i++)
-        if (!isfinite(v[i])) return 0;
-    return 1;
-}
-
-int ob_axis_step(double kappa, double delta, double h, double e, double v, double c0, double c1, double out[4])
-{
-    const double in[7] = {kappa, delta, h, e, v, c0, c1};
-    if (!all_finite(in, 7) || !(kappa >= 0.0 && delta >= 0.0 && h > 0.0)) return -1;
-    ob_axis ax;
-    axis_make(&ax, kappa, delta, h);
-    axis_apply(&ax, e, v, c0, c1, out);
-    return all_finite(out, 4) ? 0 : -1;
 }
 
 /* ---- the model -------------------------------------------------------------------------------------- */
@@ -376,10 +259,10 @@ int ob_do_step(ob_model *m, double t, double h)
     for (int k = 0; k < 3; k++) {
         const double kappa = m->par[P_K + k] / mass, delta = m->par[P_D + k] / mass, anchor = m->par[P_ANCHOR + k];
         ob_axis *ax = &m->axis[k];
-        if (!(ax->valid && ax->kappa == kappa && ax->delta == delta && ax->h == h)) axis_make(ax, kappa, delta, h);
+        if (!(ax->valid && ax->kappa == kappa && ax->delta == delta && ax->h == h)) ob_axis_make(ax, kappa, delta, h);
         const double e0 = m->r[k] - anchor, g = m->par[P_G + k];
         double out[4]; /* e, v, integral of e, integral of v^2 */
-        axis_apply(ax, e0, m->v[k], m->F[k] / mass + g, m->dF[k] / mass, out);
+        ob_axis_apply(ax, e0, m->v[k], m->F[k] / mass + g, m->dF[k] / mass, out);
         r[k] = anchor + out[0], v[k] = out[1];
         diss += m->par[P_D + k] * out[3];
         work += m->F[k] * (out[0] - e0) + m->dF[k] * (h * out[0] - out[2]);
@@ -477,7 +360,7 @@ int ob_state_read(ob_model *m, const unsigned char *buf, long len, int commit)
         if (!(fabs(t.r[k]) <= OB_MAX && fabs(t.v[k]) <= OB_MAX))
             REFUSED("its r_O[%d] = %s m or v_O[%d] = %s m/s is not a finite number within 1e+100", k + 1,
                     tx_repr(t.r[k], a), k + 1, tx_repr(t.v[k], c));
-    if (!all_finite(energies, 3) || !(energies[0] >= 0.0))
+    if (!(isfinite(energies[0]) && isfinite(energies[1]) && isfinite(energies[2]) && energies[0] >= 0.0))
         REFUSED("its energies are not finite numbers (E_diss_O >= 0)");
     if (flags != OB_INITIALIZED && (energies[0] != 0.0 || energies[1] != 0.0 || energies[2] != 0.0))
         REFUSED("a state from before initialization has energies that are not 0");

@@ -5,7 +5,7 @@
  * FMU calls it through ctypes) and into the native FMU (native/c/object_model.c puts it behind the FMI
  * layer).  Each axis is a linear system: over a communication step with F_O linear in time (held, or
  * u + du (t - t_k) where the host passes input derivatives) it is advanced by its exact solution, the
- * matrix exponential of the axis (ob_model.c), and so are the energies.  No FMI here: statuses are ints
+ * matrix exponential of the axis (ob_step.h), and so are the energies.  No FMI here: statuses are ints
  * numbered as FMI's, flags the binding's view of its state machine, messages finished text for the
  * binding's logger.  SI units: m, s, kg, N, J; every vector in the inertial frame.
  */
@@ -87,12 +87,5 @@ FF_API int ob_do_step(ob_model *m, double t, double h);
 FF_API long ob_state_size(const ob_model *m);
 FF_API long ob_state_write(const ob_model *m, int flags, unsigned char *buf, long cap);
 FF_API int ob_state_read(ob_model *m, const unsigned char *buf, long len, int commit);
-
-/* The exact step of one axis (what ob_do_step does per axis), for the tests: from e = r - r_anchor (m)
- * and v (m/s) over h (s) with the acceleration c0 + c1 tau (m/s^2, tau in 0..h) of the mass-normalised
- * stiffness kappa = k/m (1/s^2) and damping delta = d/m (1/s); out: e, v, the integral of e (m s) and
- * of v^2 (m^2/s) over the step.  0, or -1 when an argument or the result is not finite. */
-FF_API int ob_axis_step(double kappa, double delta, double h, double e, double v, double c0, double c1,
-                        double out[4]);
 
 #endif
