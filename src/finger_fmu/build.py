@@ -59,8 +59,8 @@ DISPLAY_UNITS = {"rad": ("deg", 57.29577951308232), "rad/s": ("deg/s", 57.295779
 # the shared rooms' Python, the pythonfmu binding with its exit guard, and its own model's room (its Python and
 # its compiled library; not its C sources, nor its documentation hooks docs.py, which the build runs); plus the
 # slave module of the registry.
-VENDORED = ("__init__.py", "clib/__init__.py", "models/__init__.py", "models/variables.py", "pythonfmu/*.py",
-            "pythonfmu/_exit_guard*")
+VENDORED = ("__init__.py", "clib/__init__.py", "models/__init__.py", "models/model.py", "models/variables.py",
+            "pythonfmu/*.py", "pythonfmu/_exit_guard*")
 
 
 def vendored_files(model: Model) -> list:

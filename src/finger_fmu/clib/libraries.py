@@ -44,7 +44,7 @@ def _registry():
 def libraries() -> list:
     """Every library of the package: one per registered model, then the CSV writer and the exit guard."""
     registry = _registry()
-    out = [Library(m.extension, registry.SHARED_SOURCES + m.library, ("clib", f"{m.folder}/c"))
+    out = [Library(m.extension, registry.SHARED_SOURCES + m.library, ("clib", "models", f"{m.folder}/c"))
            for m in registry.MODELS]
     out.append(Library("finger_fmu.csv_text._csv_text", ("csv_text/csv_text.c",), ("clib", "csv_text"),
                        VENDORED_CFLAGS))

@@ -9,16 +9,17 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-# the C every model library and native FMU shares (clib/): the text helpers and the state codec
+# the C every model library and native FMU shares: the text helpers, the state codec and the export macro (clib/),
+# the C model interface (models/model.h)
 SHARED_SOURCES = ("clib/text.c",)
-SHARED_HEADERS = ("clib/text.h", "clib/state_codec.h", "clib/export.h")
+SHARED_HEADERS = ("clib/text.h", "clib/state_codec.h", "clib/export.h", "models/model.h")
 
 
 @dataclass(frozen=True)
 class Model:
     """One model.  name: the FMU's modelIdentifier; room: its folder models/<room>/ (the Python binding
     binding.py, the pythonfmu slave, the native value-reference mapping fmi2.c, the C in c/); prefix: the
-    prefix of its C model's functions (<prefix>_new, _free, _setup, _exit_init, _do_step, _state_*);
+    prefix under which its C model implements models/model.h (<prefix>_new, _free, _setup, _exit_init, ...);
     slave: the module of its pythonfmu slave class `name`; library: the C sources of the library the Python
     binding loads (_<room>), beside the shared ones; headers: the C headers they include; capabilities: the
     <CoSimulation> attributes the native FMI layer adds to the pythonfmu description."""

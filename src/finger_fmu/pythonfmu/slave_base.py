@@ -17,6 +17,9 @@ from pythonfmu import Boolean, Integer, Real, String
 from pythonfmu import Fmi2Slave as _PythonFmuSlave
 from pythonfmu.enums import Fmi2Status
 
+from .. import __version__
+from ..models import model
+
 # what a get of a bad value reference answers, per type
 _PLACEHOLDER = {Real: float("nan"), Integer: 0, Boolean: False, String: ""}
 
@@ -89,7 +92,12 @@ _ENTRY_POINTS = {
 
 class Fmi2Slave(_PythonFmuSlave):
     """A pythonfmu slave whose log text is data, whose value references are checked, and none of whose FMI
-    entry points (_ENTRY_POINTS, also those a subclass defines) raises into pythonfmu."""
+    entry points (_ENTRY_POINTS, also those a subclass defines) raises into pythonfmu.  The project's author,
+    version and license are its modelDescription's."""
+
+    author = "finger-fmu"
+    version = __version__
+    license = "MIT"
 
     def __init_subclass__(cls, **kwargs):
         super().__init_subclass__(**kwargs)
@@ -192,13 +200,13 @@ def _forward(ref, status: int, message: bytes) -> None:
 
 
 class CModelSlave(Fmi2Slave):
-    """A slave over one of the project's C models, which share one interface under a prefix p (models/torque_profile/c/tq_model.h,
-    models/object/c/ob_model.h): p_new(instance name, logger, env), p_free, p_setup(start time), p_exit_init,
-    p_do_step(t, h), p_state_size, p_state_write(flags, buf, cap), p_state_read(buf, len, commit); statuses
-    numbered as fmi2Status, state flags 1 (initialised) and 2 (refused).  The model checks every value, step and
-    restored state and logs its refusals; this class keeps pythonfmu's side of the state machine and the FMU
-    state as the model's bytes, the same as the native FMU's.  A subclass sets `binding` (the ctypes module: LIB,
-    LOGGER) and `prefix`, and declares its variables over the model self._m."""
+    """A slave over one of the project's C models, which implement one interface under a prefix p
+    (models/model.h, models/model.py): p_new(instance name, logger, env), p_free, p_setup(start time),
+    p_exit_init, p_do_step(t, h), p_state_size, p_state_write(flags, buf, cap), p_state_read(buf, len, commit).
+    The model checks every value, step and restored state and logs its refusals; this class keeps pythonfmu's
+    side of the state machine and the FMU state as the model's bytes, the same as the native FMU's.  A subclass
+    sets `binding` (the ctypes module with LIB) and `prefix`, and declares its variables over the model
+    self._m."""
 
     binding = None
     prefix = ""
@@ -211,10 +219,8 @@ class CModelSlave(Fmi2Slave):
         self.initialized = False  # fmi2ExitInitializationMode accepted the parameters
         self.refused = False  # ... refused them
         lib = self.binding.LIB
-        self._c = {name: getattr(lib, f"{self.prefix}_{name}") for name in
-                   ("new", "free", "setup", "exit_init", "do_step", "state_size", "state_write", "state_read")}
-        self._logger = self.binding.LOGGER(lambda _env, status, message, ref=weakref.ref(self):
-                                           _forward(ref, status, message))
+        self._c = {name: getattr(lib, f"{self.prefix}_{name}") for name in model.FUNCTIONS}
+        self._logger = model.LOGGER(lambda _env, status, message, ref=weakref.ref(self): _forward(ref, status, message))
         self._m = self._c["new"](str(self.instance_name).encode("utf-8", "surrogatepass"), self._logger, None)
         if not self._m:
             raise MemoryError(f"{type(self).__name__}: out of memory")
@@ -224,7 +230,7 @@ class CModelSlave(Fmi2Slave):
         self._c["setup"](self._m, float(start_time))  # a refused start time makes exitInitializationMode refuse
 
     def exit_initialization_mode(self):
-        self.initialized = self._c["exit_init"](self._m) == 0
+        self.initialized = self._c["exit_init"](self._m) == model.OK
         self.refused = not self.initialized
 
     def do_step(self, current_time, step_size):
@@ -236,10 +242,10 @@ class CModelSlave(Fmi2Slave):
                 self.log("doStep refused: it has not been initialised (call fmi2ExitInitializationMode first)",
                          Fmi2Status.error)
             return False
-        return self._c["do_step"](self._m, float(current_time), float(step_size)) == 0
+        return self._c["do_step"](self._m, float(current_time), float(step_size)) == model.OK
 
     def _get_fmu_state(self) -> bytes:
-        flags = 1 * self.initialized | 2 * self.refused
+        flags = model.INITIALIZED * self.initialized | model.REFUSED * self.refused
         n = self._c["state_size"](self._m)
         buf = ctypes.create_string_buffer(n)
         if self._c["state_write"](self._m, flags, buf, n) != n:
@@ -250,7 +256,7 @@ class CModelSlave(Fmi2Slave):
         data = state if isinstance(state, bytes) else b""  # anything else: refused as not a state
         flags = self._c["state_read"](self._m, data, len(data), 1)  # checked completely, refusals logged
         if flags >= 0:
-            self.initialized, self.refused = bool(flags & 1), bool(flags & 2)
+            self.initialized, self.refused = bool(flags & model.INITIALIZED), bool(flags & model.REFUSED)
 
     @staticmethod
     def _fmu_state_to_bytes(state) -> bytes:

@@ -12,11 +12,9 @@ from pathlib import Path
 from typing import NamedTuple
 
 from ...clib import load
+from ..model import LOGGER, signatures
 from ..variables import ParamSpec
 
-OK, WARNING, DISCARD, ERROR = 0, 1, 2, 3  # statuses, numbered as fmi2Status
-INITIALIZED, REFUSED = 1, 2  # flags of a serialized state
-LOGGER = ctypes.CFUNCTYPE(None, ctypes.c_void_p, ctypes.c_int, ctypes.c_char_p)  # ob_logger(env, status, text)
 CHECKS = ("positive", "nonnegative", "finite")  # OB_POSITIVE .. OB_FINITE
 
 
@@ -33,28 +31,20 @@ class _Output(ctypes.Structure):  # ob_output_info
 
 def _load() -> ctypes.CDLL:
     P, I, D, L = ctypes.c_void_p, ctypes.c_int, ctypes.c_double, ctypes.c_long
-    signatures = {
+    functions = {
+        **signatures("ob"),
         "ob_spec": (None, [ctypes.POINTER(L)]),
         "ob_param_row": (ctypes.POINTER(_Param), [I]),
         "ob_output_row": (ctypes.POINTER(_Output), [I]),
-        "ob_new": (P, [ctypes.c_char_p, LOGGER, P]),
-        "ob_free": (None, [P]),
         "ob_par": (D, [P, I]),
         "ob_input": (D, [P, I]),
         "ob_output": (D, [P, I]),
-        "ob_time": (D, [P]),
         "ob_set_par": (I, [P, I, D, I]),
         "ob_set_input": (I, [P, I, D]),
         "ob_set_input_derivative": (I, [P, I, D]),
-        "ob_setup": (I, [P, D]),
-        "ob_exit_init": (I, [P]),
-        "ob_do_step": (I, [P, D, D]),
-        "ob_state_size": (L, [P]),
-        "ob_state_write": (L, [P, I, ctypes.c_char_p, L]),
-        "ob_state_read": (I, [P, ctypes.c_char_p, L, I]),
         "ob_axis_step": (I, [D, D, D, D, D, D, D, ctypes.POINTER(D)]),
     }
-    return load(Path(__file__).parent, "_object", "the compiled Object model", signatures)
+    return load(Path(__file__).parent, "_object", "the compiled Object model", functions)
 
 
 LIB = _load()

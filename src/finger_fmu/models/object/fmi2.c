@@ -17,12 +17,12 @@
 typedef char ov_layout_matches_the_model[OV_N_PAR == OB_N_PAR && OV_VR_INPUT + 3 == OV_VR_OUTPUT &&
                                          OV_N_VARS - OV_VR_OUTPUT == OB_N_OUT ? 1 : -1];
 /* the layer's FL_FLAG_* are the model's OB_* */
-typedef char ov_flags_agree[(int)FL_FLAG_INITIALIZED == (int)OB_INITIALIZED && (int)FL_FLAG_REFUSED == (int)OB_REFUSED
+typedef char ov_flags_agree[(int)FL_FLAG_INITIALIZED == (int)MODEL_INITIALIZED && (int)FL_FLAG_REFUSED == (int)MODEL_REFUSED
                             ? 1 : -1];
 
 /* the model's statuses are fmi2's (fl_status) */
-typedef char statuses_agree[(int)OB_OK == (int)fmi2OK && (int)OB_WARNING == (int)fmi2Warning &&
-                            (int)OB_DISCARD == (int)fmi2Discard && (int)OB_ERROR == (int)fmi2Error ? 1 : -1];
+typedef char statuses_agree[(int)MODEL_OK == (int)fmi2OK && (int)MODEL_WARNING == (int)fmi2Warning &&
+                            (int)MODEL_DISCARD == (int)fmi2Discard && (int)MODEL_ERROR == (int)fmi2Error ? 1 : -1];
 
 static void *ov_create(fl_instance *fi)
 {

@@ -21,7 +21,6 @@ from __future__ import annotations
 from pythonfmu import DefaultExperiment, Fmi2Causality, Fmi2Variability
 
 from . import binding as object_model
-from ... import __version__
 from ...pythonfmu.slave_base import CModelSlave, UnitReal
 from .binding import INPUTS, LIB, OUTPUTS, PARAMETERS
 from ..variables import element_names
@@ -32,11 +31,8 @@ __all__ = ["Object", "PARAMETERS", "INPUTS", "OUTPUTS"]
 class Object(CModelSlave):
     """A rigid object translating in 3D under the finger's force F_O, free or spring-mounted per axis."""
 
-    author = "finger-fmu"
     description = ("Rigid object for grasping: translates in 3D (no rotation) under the force F_O of the finger, "
                    "free or on a spring-damper mount per axis; exact steps")
-    version = __version__
-    license = "MIT"
     default_experiment = DefaultExperiment(start_time=0.0, stop_time=5.0, step_size=1e-3)
 
     binding, prefix = object_model, "ob"  # the C model: life cycle, checks, messages and FMU state

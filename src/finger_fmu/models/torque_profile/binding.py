@@ -10,42 +10,31 @@ import ctypes
 from pathlib import Path
 
 from ...clib import load
-
-OK, WARNING, DISCARD, ERROR = 0, 1, 2, 3  # statuses, numbered as fmi2Status
-INITIALIZED, REFUSED = 1, 2  # flags of a serialized state
-LOGGER = ctypes.CFUNCTYPE(None, ctypes.c_void_p, ctypes.c_int, ctypes.c_char_p)  # tq_logger(env, status, text)
+from ..model import LOGGER, signatures
 
 
 def _load() -> ctypes.CDLL:
     P, I, D, L, S = ctypes.c_void_p, ctypes.c_int, ctypes.c_double, ctypes.c_long, ctypes.c_size_t
-    signatures = {
+    functions = {
+        **signatures("tq"),
         "tq_spec": (None, [ctypes.POINTER(L)]),
         "tq_kind_name": (ctypes.c_char_p, [I]),
         "tq_number_name": (ctypes.c_char_p, [I]),
-        "tq_new": (P, [ctypes.c_char_p, LOGGER, P]),
-        "tq_free": (None, [P]),
         "tq_kind": (I, [P, I]),
         "tq_number": (D, [P, I, I]),
         "tq_table": (ctypes.c_char_p, [P, I]),
         "tq_tau": (D, [P, I]),
         "tq_slope": (D, [P, I]),
-        "tq_time": (D, [P]),
         "tq_set_kind": (I, [P, I, I, I]),
         "tq_set_number": (I, [P, I, I, D, I]),
         "tq_set_table": (I, [P, I, ctypes.c_char_p, S, I]),
-        "tq_setup": (I, [P, D]),
-        "tq_exit_init": (I, [P]),
-        "tq_do_step": (I, [P, D, D]),
-        "tq_state_size": (L, [P]),
-        "tq_state_write": (L, [P, I, ctypes.c_char_p, L]),
-        "tq_state_read": (I, [P, ctypes.c_char_p, L, I]),
         "tp_new": (P, [I, ctypes.POINTER(D), ctypes.c_char_p, ctypes.c_char_p, S]),
         "tp_free": (None, [P]),
         "tp_eval": (I, [P, D, ctypes.POINTER(D), ctypes.c_char_p, S]),
         "tp_derivative": (D, [P, D]),
         "tp_points": (L, [P, ctypes.POINTER(D), ctypes.POINTER(D)]),
     }
-    return load(Path(__file__).parent, "_torque_profile", "the compiled TorqueProfile model", signatures)
+    return load(Path(__file__).parent, "_torque_profile", "the compiled TorqueProfile model", functions)
 
 
 LIB = _load()

@@ -16,11 +16,11 @@
 #define NC TQ_NC
 
 /* the model's statuses are fmi2's (fl_status) */
-typedef char statuses_agree[(int)TQ_OK == (int)fmi2OK && (int)TQ_WARNING == (int)fmi2Warning &&
-                            (int)TQ_DISCARD == (int)fmi2Discard && (int)TQ_ERROR == (int)fmi2Error ? 1 : -1];
+typedef char statuses_agree[(int)MODEL_OK == (int)fmi2OK && (int)MODEL_WARNING == (int)fmi2Warning &&
+                            (int)MODEL_DISCARD == (int)fmi2Discard && (int)MODEL_ERROR == (int)fmi2Error ? 1 : -1];
 
 /* the layer's FL_FLAG_* are the model's TQ_* (checked at compile time below) */
-typedef char flags_agree[(int)FL_FLAG_INITIALIZED == (int)TQ_INITIALIZED && (int)FL_FLAG_REFUSED == (int)TQ_REFUSED
+typedef char flags_agree[(int)FL_FLAG_INITIALIZED == (int)MODEL_INITIALIZED && (int)FL_FLAG_REFUSED == (int)MODEL_REFUSED
                          ? 1 : -1];
 
 static void *tp_create(fl_instance *fi)

@@ -28,7 +28,6 @@ import numpy as np
 from pythonfmu import DefaultExperiment, Fmi2Causality, Fmi2Variability, Integer, String
 
 from . import binding as profile
-from ... import __version__
 from ...pythonfmu.slave_base import CModelSlave, UnitReal
 from .binding import KINDS, LIB, MAX_TABLE_CHARS, N_NUMBERS, NUMBER_NAMES, START_NUMBERS, STATE_MAGIC, text
 
@@ -105,10 +104,7 @@ def parse_table(text: str) -> np.ndarray:
 class TorqueProfile(CModelSlave):
     """Prescribed active-joint torques for the finger: sine (the paper's eqs 7-9), step, ramp or table."""
 
-    author = "finger-fmu"
     description = "Prescribed joint torques tau[1..3]: sine (default: the paper's eqs 7-9), step, ramp or table"
-    version = __version__
-    license = "MIT"
     default_experiment = DefaultExperiment(start_time=0.0, stop_time=5.0, step_size=1e-3)
 
     binding, prefix = profile, "tq"  # the C model: life cycle, checks, messages and FMU state

@@ -71,7 +71,7 @@ struct ob_model {
     int bad_start;            /* the last start time was refused (it was start) */
     ob_axis axis[3];          /* the exponentials of the last step, per axis */
     char *name;
-    ob_logger log;
+    model_logger log;
     void *env;
 };
 
@@ -110,7 +110,7 @@ static int problem(int k, double v, char *msg, size_t size)
  * joined by "; " into text if it is given. */
 static int problems(const ob_model *m, const double *par, char *text, size_t size)
 {
-    return tx_problems(NPAR, par, problem, m ? m->log : NULL, m ? m->env : NULL, OB_ERROR, text, size);
+    return tx_problems(NPAR, par, problem, m ? m->log : NULL, m ? m->env : NULL, MODEL_ERROR, text, size);
 }
 
 /* the state of a model that has not stepped: at r0_O, v0_O, nothing done */
@@ -122,7 +122,7 @@ static void restart(ob_model *m)
     m->time = m->start;
 }
 
-ob_model *ob_new(const char *instance_name, ob_logger log, void *env)
+ob_model *ob_new(const char *instance_name, model_logger log, void *env)
 {
     ob_model *m = calloc(1, sizeof *m);
     const char *name = instance_name ? instance_name : "";
@@ -174,29 +174,29 @@ double ob_output(const ob_model *m, int j)
 int ob_set_par(ob_model *m, int k, double v, int fixed)
 {
     char name[40], a[TX_NUM];
-    if (k < 0 || k >= NPAR) return OB_ERROR;
+    if (k < 0 || k >= NPAR) return MODEL_ERROR;
     if (fixed) {
-        say(m, OB_WARNING, "%s is a fixed parameter: set it before initialization; the value %s is ignored",
+        say(m, MODEL_WARNING, "%s is a fixed parameter: set it before initialization; the value %s is ignored",
             label(k, name), tx_repr(v, a));
-        return OB_WARNING;
+        return MODEL_WARNING;
     }
     m->par[k] = v;
     if (!problems(NULL, m->par, NULL, 0)) restart(m);
-    return OB_OK;
+    return MODEL_OK;
 }
 
 int ob_set_input(ob_model *m, int i, double v)
 {
-    if (i < 0 || i >= 3) return OB_ERROR;
+    if (i < 0 || i >= 3) return MODEL_ERROR;
     m->F[i] = v;
-    return OB_OK;
+    return MODEL_OK;
 }
 
 int ob_set_input_derivative(ob_model *m, int i, double v)
 {
-    if (i < 0 || i >= 3 || !isfinite(v)) return OB_ERROR;
+    if (i < 0 || i >= 3 || !isfinite(v)) return MODEL_ERROR;
     m->dF[i] = v;
-    return OB_OK;
+    return MODEL_OK;
 }
 
 int ob_setup(ob_model *m, double start_time)
@@ -204,13 +204,13 @@ int ob_setup(ob_model *m, double start_time)
     char a[TX_NUM];
     if (!isfinite(start_time)) {
         m->bad_start = 1;
-        say(m, OB_ERROR, "fmi2SetupExperiment refused: the start time %s must be a finite number",
+        say(m, MODEL_ERROR, "fmi2SetupExperiment refused: the start time %s must be a finite number",
             tx_repr(start_time, a));
-        return OB_ERROR;
+        return MODEL_ERROR;
     }
     m->bad_start = 0;
     m->start = m->time = start_time;
-    return OB_OK;
+    return MODEL_OK;
 }
 
 int ob_exit_init(ob_model *m)
@@ -218,32 +218,32 @@ int ob_exit_init(ob_model *m)
     char name[SHOWN_SIZE];
     const int n = problems(m, m->par, NULL, 0);
     if (m->bad_start)
-        say(m, OB_ERROR, "invalid parameter: the start time of fmi2SetupExperiment is not a finite number");
+        say(m, MODEL_ERROR, "invalid parameter: the start time of fmi2SetupExperiment is not a finite number");
     if (n || m->bad_start) {
-        say(m, OB_ERROR, "Object instance '%s' refuses to initialise: correct the parameters above after "
+        say(m, MODEL_ERROR, "Object instance '%s' refuses to initialise: correct the parameters above after "
             "fmi2Reset (or in a new instance)", instance(m, name));
-        return OB_ERROR;
+        return MODEL_ERROR;
     }
     restart(m);
-    return OB_OK;
+    return MODEL_OK;
 }
 
 int ob_do_step(ob_model *m, double t, double h)
 {
     char a[TX_NUM], b[TX_NUM];
     if (!isfinite(t)) {
-        say(m, OB_ERROR, "doStep refused: the communication point %s is not a finite number; the outputs are kept",
+        say(m, MODEL_ERROR, "doStep refused: the communication point %s is not a finite number; the outputs are kept",
             tx_repr(t, a));
-        return OB_DISCARD;
+        return MODEL_DISCARD;
     }
     if (!(isfinite(h) && h > 0.0)) {
-        say(m, OB_ERROR, "doStep refused: communication step size %s must be a finite number > 0", tx_repr(h, a));
-        return OB_DISCARD;
+        say(m, MODEL_ERROR, "doStep refused: communication step size %s must be a finite number > 0", tx_repr(h, a));
+        return MODEL_DISCARD;
     }
     if (!isfinite(m->time + h)) {
-        say(m, OB_ERROR, "doStep refused at t = %s over %s s: the communication point reached is not finite; the "
+        say(m, MODEL_ERROR, "doStep refused at t = %s over %s s: the communication point reached is not finite; the "
             "outputs are kept", tx_repr(t, a), tx_repr(h, b));
-        return OB_DISCARD;
+        return MODEL_DISCARD;
     }
     char list[3 * (16 + TX_NUM)] = "";
     for (int k = 0; k < 3; k++)
@@ -251,8 +251,8 @@ int ob_do_step(ob_model *m, double t, double h)
             snprintf(list + strlen(list), sizeof list - strlen(list), "%sF_O[%d] = %s", list[0] ? ", " : "", k + 1,
                      tx_repr(m->F[k], a));
     if (list[0]) {
-        say(m, OB_ERROR, "doStep refused: non-finite input %s; set finite values and step again", list);
-        return OB_DISCARD;
+        say(m, MODEL_ERROR, "doStep refused: non-finite input %s; set finite values and step again", list);
+        return MODEL_DISCARD;
     }
     const double mass = m->par[P_M];
     double r[3], v[3], diss = m->E_diss, work = m->W_F, grav = m->W_g;
@@ -271,23 +271,23 @@ int ob_do_step(ob_model *m, double t, double h)
     int ok = isfinite(diss) && isfinite(work) && isfinite(grav);
     for (int k = 0; k < 3; k++) ok &= fabs(r[k]) <= OB_MAX && fabs(v[k]) <= OB_MAX; /* false for NaN */
     if (!ok) {
-        say(m, OB_ERROR, "doStep refused at t = %s over %s s: the object would leave the representable state (|r_O|, "
-            "|v_O| <= 1e+100, finite energies); the state is kept. Reduce F_O or the communication step",
+        say(m, MODEL_ERROR, "doStep refused at t = %s over %s s: the object would leave the representable state "
+            "(|r_O|, |v_O| <= 1e+100, finite energies); the state is kept. Reduce F_O or the communication step",
             tx_repr(t, a), tx_repr(h, b));
-        return OB_DISCARD;
+        return MODEL_DISCARD;
     }
     memcpy(m->r, r, sizeof r);
     memcpy(m->v, v, sizeof v);
     m->E_diss = diss, m->W_F = work, m->W_g = grav;
     for (int k = 0; k < 3; k++) m->F[k] += m->dF[k] * h, m->dF[k] = 0.0; /* the input reached; slopes are per step */
     m->time += h;
-    return OB_OK;
+    return MODEL_OK;
 }
 
 /* ---- the serialized state ------------------------------------------------------------------------
  * Plain bytes, little-endian, the same in both bindings, every field at a fixed offset:
  *   "OBJECTST" magic (8)   u32 version (OB_STATE_VERSION)   u32 length of the whole state (bytes)
- *   u32 flags (OB_INITIALIZED, OB_REFUSED: at most one)
+ *   u32 flags (MODEL_INITIALIZED, MODEL_REFUSED: at most one)
  *   f64 par[19] (m_O, r0_O, v0_O, k_mount, d_mount, r_anchor, g)
  *   f64 start time, time (s)   f64 r_O[3] (m), v_O[3] (m/s)   f64 E_diss_O, W_F_O, W_g_O (J)
  *   f64 F_O[3] (N)
@@ -344,7 +344,7 @@ int ob_state_read(ob_model *m, const unsigned char *buf, long len, int commit)
                                                    (unsigned)sc_u32(buf + 12));
     if (sc_u32(buf + len - 4) != sc_crc32(buf, len - 4)) REFUSED("the checksum does not match: the state is damaged");
     const uint32_t flags = sc_u32(buf + 16);
-    if (flags > OB_REFUSED) REFUSED("the state has unknown flags %u", (unsigned)flags);
+    if (flags > MODEL_REFUSED) REFUSED("the state has unknown flags %u", (unsigned)flags);
     const unsigned char *b = sc_get_f64(buf + 20, t.par, NPAR);
     b = sc_get_f64(b, &t.start, 1);
     b = sc_get_f64(b, &t.time, 1);
@@ -353,21 +353,22 @@ int ob_state_read(ob_model *m, const unsigned char *buf, long len, int commit)
     b = sc_get_f64(b, energies, 3);
     sc_get_f64(b, t.F, 3);
     if (!isfinite(t.start) || !isfinite(t.time)) REFUSED("its start time or time is not a finite number");
-    if (flags == OB_INITIALIZED ? !(t.time >= t.start) : t.time != t.start)
+    if (flags == MODEL_INITIALIZED ? !(t.time >= t.start) : t.time != t.start)
         REFUSED("its time %s s is %s its start time %s s", tx_repr(t.time, a),
-                flags == OB_INITIALIZED ? "before" : "not", tx_repr(t.start, c));
+                flags == MODEL_INITIALIZED ? "before" : "not", tx_repr(t.start, c));
     for (int k = 0; k < 3; k++)
         if (!(fabs(t.r[k]) <= OB_MAX && fabs(t.v[k]) <= OB_MAX))
             REFUSED("its r_O[%d] = %s m or v_O[%d] = %s m/s is not a finite number within 1e+100", k + 1,
                     tx_repr(t.r[k], a), k + 1, tx_repr(t.v[k], c));
     if (!(isfinite(energies[0]) && isfinite(energies[1]) && isfinite(energies[2]) && energies[0] >= 0.0))
         REFUSED("its energies are not finite numbers (E_diss_O >= 0)");
-    if (flags != OB_INITIALIZED && (energies[0] != 0.0 || energies[1] != 0.0 || energies[2] != 0.0))
+    if (flags != MODEL_INITIALIZED && (energies[0] != 0.0 || energies[1] != 0.0 || energies[2] != 0.0))
         REFUSED("a state from before initialization has energies that are not 0");
     const int n = problems(NULL, t.par, text, sizeof text);
-    if (n && flags == OB_INITIALIZED) REFUSED("an initialised state with parameters that do not initialise: %s", text);
-    if (!n && flags == OB_REFUSED) REFUSED("a state whose parameters were refused holds parameters that pass");
-    if (!n && flags != OB_INITIALIZED &&
+    if (n && flags == MODEL_INITIALIZED)
+        REFUSED("an initialised state with parameters that do not initialise: %s", text);
+    if (!n && flags == MODEL_REFUSED) REFUSED("a state whose parameters were refused holds parameters that pass");
+    if (!n && flags != MODEL_INITIALIZED &&
         (memcmp(t.r, t.par + P_R0, sizeof t.r) || memcmp(t.v, t.par + P_V0, sizeof t.v)))
         REFUSED("a state from before initialization is not at r0_O, v0_O");
     result = (int)flags;
@@ -384,7 +385,7 @@ int ob_state_read(ob_model *m, const unsigned char *buf, long len, int commit)
 done:
     if (result < 0) {
         char name[SHOWN_SIZE];
-        say(m, OB_ERROR, "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: %s; Object instance '%s' keeps its state",
+        say(m, MODEL_ERROR, "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: %s; Object instance '%s' keeps its state",
             why, instance(m, name));
     }
     return result;

@@ -36,7 +36,7 @@ struct tq_model {
     int bad_start;       /* the last start time was refused (it was start) */
     double start;
     char *name;          /* the instance's, for the messages */
-    tq_logger log;
+    model_logger log;
     void *env;
 };
 
@@ -70,7 +70,7 @@ static int build(const tq_model *m, tq_model *t, char *text, size_t size)
         for (int j = 0; j < TP_N_NUMBERS; j++) numbers[j] = t->num[j][i];
         if (tp_make(&made[i], t->kind[i], numbers, t->table[i], why, sizeof why) ||
             tp_value(&made[i], t->time, &tau[i], why, sizeof why)) {
-            if (m) say(m, TQ_ERROR, "invalid parameter: channel %d: %s", i + 1, why);
+            if (m) say(m, MODEL_ERROR, "invalid parameter: channel %d: %s", i + 1, why);
             if (text) {
                 const size_t n = strlen(text);
                 snprintf(text + n, size - n, "%schannel %d: %s", problems ? "; " : "", i + 1, why);
@@ -90,7 +90,7 @@ static int build(const tq_model *m, tq_model *t, char *text, size_t size)
     return problems;
 }
 
-tq_model *tq_new(const char *instance_name, tq_logger log, void *env)
+tq_model *tq_new(const char *instance_name, model_logger log, void *env)
 {
     tq_model *m = calloc(1, sizeof *m);
     if (!m) return NULL;
@@ -130,39 +130,39 @@ double tq_time(const tq_model *m) { return m->time; }
 static int ignored(const tq_model *m, const char *name, int i, const char *value)
 {
     char shown[SHOWN_SIZE];
-    say(m, TQ_WARNING, "%s[%d] is a fixed parameter: set it before initialization; the value '%s' is ignored", name,
+    say(m, MODEL_WARNING, "%s[%d] is a fixed parameter: set it before initialization; the value '%s' is ignored", name,
         i + 1, tx_shown(value, strlen(value), TP_SHOWN, shown, sizeof shown));
-    return TQ_WARNING;
+    return MODEL_WARNING;
 }
 
 int tq_set_kind(tq_model *m, int i, int v, int fixed)
 {
     char a[16];
-    if (!CHANNEL_OK(i)) return TQ_ERROR;
+    if (!CHANNEL_OK(i)) return MODEL_ERROR;
     snprintf(a, sizeof a, "%d", v);
     if (fixed) return ignored(m, "kind", i, a);
     m->kind[i] = v;
     build(NULL, m, NULL, 0);
-    return TQ_OK;
+    return MODEL_OK;
 }
 
 int tq_set_number(tq_model *m, int j, int i, double v, int fixed)
 {
     char a[TX_NUM];
-    if (!CHANNEL_OK(i) || !NUMBER_OK(j)) return TQ_ERROR;
+    if (!CHANNEL_OK(i) || !NUMBER_OK(j)) return MODEL_ERROR;
     if (fixed) return ignored(m, TP_NUMBER_NAMES[j], i, tx_repr(v, a));
     m->num[j][i] = v;
     build(NULL, m, NULL, 0);
-    return TQ_OK;
+    return MODEL_OK;
 }
 
 int tq_set_table(tq_model *m, int i, const char *text, size_t n, int fixed)
 {
-    if (!CHANNEL_OK(i) || !text) return TQ_ERROR;
+    if (!CHANNEL_OK(i) || !text) return MODEL_ERROR;
     char *copy = copy_text(text, n);
     if (!copy) {
-        say(m, TQ_ERROR, "table[%d] refused: out of memory", i + 1);
-        return TQ_ERROR;
+        say(m, MODEL_ERROR, "table[%d] refused: out of memory", i + 1);
+        return MODEL_ERROR;
     }
     if (fixed) {
         const int status = ignored(m, "table", i, copy);
@@ -177,15 +177,15 @@ int tq_set_table(tq_model *m, int i, const char *text, size_t n, int fixed)
         snprintf(why, sizeof why, "%zu characters, more than %d", chars, TP_MAX_TABLE_CHARS);
     if (why[0]) {
         char kept[SHOWN_SIZE];
-        say(m, TQ_ERROR, "table[%d] refused: %s; the value '%s' is kept", i + 1, why,
+        say(m, MODEL_ERROR, "table[%d] refused: %s; the value '%s' is kept", i + 1, why,
             tx_shown(m->table[i], strlen(m->table[i]), TP_SHOWN, kept, sizeof kept));
         free(copy);
-        return TQ_ERROR;
+        return MODEL_ERROR;
     }
     free(m->table[i]);
     m->table[i] = copy;
     build(NULL, m, NULL, 0);
-    return TQ_OK;
+    return MODEL_OK;
 }
 
 int tq_setup(tq_model *m, double start_time)
@@ -193,14 +193,14 @@ int tq_setup(tq_model *m, double start_time)
     char a[TX_NUM];
     if (!isfinite(start_time)) {
         m->bad_start = 1, m->start = start_time;
-        say(m, TQ_ERROR, "fmi2SetupExperiment refused: the start time %s must be a finite number",
+        say(m, MODEL_ERROR, "fmi2SetupExperiment refused: the start time %s must be a finite number",
             tx_repr(start_time, a));
-        return TQ_ERROR;
+        return MODEL_ERROR;
     }
     m->bad_start = 0;
     m->time = start_time;
     build(NULL, m, NULL, 0);
-    return TQ_OK;
+    return MODEL_OK;
 }
 
 int tq_exit_init(tq_model *m)
@@ -208,12 +208,12 @@ int tq_exit_init(tq_model *m)
     char a[TX_NUM], name[SHOWN_SIZE];
     const int problems = build(m, m, NULL, 0);
     if (m->bad_start)
-        say(m, TQ_ERROR, "invalid parameter: the start time %s of fmi2SetupExperiment is not a finite number",
+        say(m, MODEL_ERROR, "invalid parameter: the start time %s of fmi2SetupExperiment is not a finite number",
             tx_repr(m->start, a));
-    if (!problems && !m->bad_start) return TQ_OK;
-    say(m, TQ_ERROR, "TorqueProfile instance '%s' refuses to initialise: correct the parameters above after "
+    if (!problems && !m->bad_start) return MODEL_OK;
+    say(m, MODEL_ERROR, "TorqueProfile instance '%s' refuses to initialise: correct the parameters above after "
         "fmi2Reset (or in a new instance)", instance(m, name));
-    return TQ_ERROR;
+    return MODEL_ERROR;
 }
 
 int tq_do_step(tq_model *m, double t, double h)
@@ -222,34 +222,34 @@ int tq_do_step(tq_model *m, double t, double h)
     double tau[NC];
     char a[TX_NUM], b[TX_NUM], why[600];
     if (!isfinite(t)) {
-        say(m, TQ_ERROR, "doStep refused: the communication point %s is not a finite number; the outputs are kept",
+        say(m, MODEL_ERROR, "doStep refused: the communication point %s is not a finite number; the outputs are kept",
             tx_repr(t, a));
-        return TQ_DISCARD;
+        return MODEL_DISCARD;
     }
     if (!(isfinite(h) && h > 0.0)) {
-        say(m, TQ_ERROR, "doStep refused: communication step size %s must be a finite number > 0", tx_repr(h, a));
-        return TQ_DISCARD;
+        say(m, MODEL_ERROR, "doStep refused: communication step size %s must be a finite number > 0", tx_repr(h, a));
+        return MODEL_DISCARD;
     }
     if (!isfinite(next)) {
-        say(m, TQ_ERROR, "doStep refused at t = %s over %s s: the communication point reached, %s + %s, is not "
+        say(m, MODEL_ERROR, "doStep refused at t = %s over %s s: the communication point reached, %s + %s, is not "
             "finite; the outputs are kept", tx_repr(t, a), tx_repr(h, b), a, b);
-        return TQ_DISCARD;
+        return MODEL_DISCARD;
     }
     for (int i = 0; i < NC; i++)
         if (tp_value(&m->prof[i], next, &tau[i], why, sizeof why)) {
-            say(m, TQ_ERROR, "doStep refused at t = %s over %s s: %s; the outputs are kept", tx_repr(t, a),
+            say(m, MODEL_ERROR, "doStep refused at t = %s over %s s: %s; the outputs are kept", tx_repr(t, a),
                 tx_repr(h, b), why);
-            return TQ_DISCARD;
+            return MODEL_DISCARD;
         }
     m->time = next;
     memcpy(m->tau, tau, sizeof tau);
-    return TQ_OK;
+    return MODEL_OK;
 }
 
 /* ---- the serialized state ------------------------------------------------------------------------
  * Plain bytes, little-endian, the same in both bindings:
  *   "TQPROFST" magic (8)   u32 version (TQ_STATE_VERSION)   u32 length of the whole state (bytes)
- *   u32 flags (TQ_INITIALIZED, TQ_REFUSED: at most one)
+ *   u32 flags (MODEL_INITIALIZED, MODEL_REFUSED: at most one)
  *   i32 kind[3]            f64 numbers[TP_N_NUMBERS][3] (TP_AMPLITUDE .. TP_DURATION, channels 1..3)
  *   f64 time (s)           f64 tau[3] (N m)
  *   u32 table length[3] (bytes)   the three table texts (UTF-8, no terminators)
@@ -309,7 +309,7 @@ int tq_state_read(tq_model *m, const unsigned char *buf, long len, int commit)
         REFUSED("the state has %ld bytes, its header says %u", len, (unsigned)sc_u32(buf + 12));
     if (sc_u32(buf + len - 4) != sc_crc32(buf, len - 4)) REFUSED("the checksum does not match: the state is damaged");
     const uint32_t flags = sc_u32(buf + 16);
-    if (flags > TQ_REFUSED) REFUSED("the state has unknown flags %u", (unsigned)flags);
+    if (flags > MODEL_REFUSED) REFUSED("the state has unknown flags %u", (unsigned)flags);
     const unsigned char *b = buf + 20;
     for (int i = 0; i < NC; i++, b += 4) t.kind[i] = (int)(int32_t)sc_u32(b);
     for (int j = 0; j < TP_N_NUMBERS; j++)
@@ -333,7 +333,7 @@ int tq_state_read(tq_model *m, const unsigned char *buf, long len, int commit)
     }
     const double tau[NC] = {t.tau[0], t.tau[1], t.tau[2]};
     const int problems = build(NULL, &t, why_build, sizeof why_build); /* into t.prof, t.tau when valid */
-    if (problems && flags == TQ_INITIALIZED)
+    if (problems && flags == MODEL_INITIALIZED)
         REFUSED("an initialised state with parameters that do not initialise: %s", why_build);
     for (int i = 0; i < NC; i++)
         if (!problems && tau[i] != t.tau[i]) {
@@ -362,7 +362,7 @@ done:
     for (int i = 0; i < NC; i++) free(t.table[i]), tp_clear(&t.prof[i]);
     if (result < 0) {
         char name[SHOWN_SIZE];
-        say(m, TQ_ERROR, "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: %s; TorqueProfile instance '%s' keeps "
+        say(m, MODEL_ERROR, "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: %s; TorqueProfile instance '%s' keeps "
             "its state", why, instance(m, name));
     }
     return result;

@@ -1,0 +1,66 @@
+/* The C model interface of finger-fmu, as the Modelica Reference-FMUs' include/model.h: what every model in C
+ * implements, the one model of its FMU for both bindings.  The pythonfmu slave calls it through ctypes
+ * (pythonfmu/slave_base.py CModelSlave, models/model.py); the native FMU puts it behind the FMI 2.0 layer
+ * (native/c/fmi2_layer.h FL_ADAPT), whose mapping (models/<room>/fmi2.c) only adds the value references.
+ *
+ * A model is an opaque struct p_model with the functions that MODEL_FUNCTIONS(p) declares under its prefix p
+ * (models/registry.py), here with their contract:
+ *   p_new(instance_name, logger, env)  a model with its start values at time 0, or NULL if out of memory;
+ *                                      instance_name is copied (for the messages); every message of the model
+ *                                      goes to logger(env, status, text)
+ *   p_free(m)                          nothing for NULL
+ *   p_setup(m, start_time)             MODEL_OK, or MODEL_ERROR (logged) when start_time is not finite: the
+ *                                      time is then kept and p_exit_init refuses
+ *   p_exit_init(m)                     initialization: MODEL_OK, or MODEL_ERROR with every problem logged
+ *                                      ("invalid parameter: ...")
+ *   p_do_step(m, t, h)                 from the communication point t over h (both checked here too): MODEL_OK,
+ *                                      or MODEL_DISCARD (logged) with the model as it was; only once initialised
+ *   p_time(m)                          s: the start time, then the last communication point reached
+ *   p_state_size(m)                    the bytes of the serialized state
+ *   p_state_write(m, flags, buf, cap)  the state with the binding's flags (MODEL_INITIALIZED, MODEL_REFUSED: at
+ *                                      most one): the count of bytes, or -1 if cap is too small
+ *   p_state_read(m, buf, len, commit)  the restore: checks everything first and with commit != 0 replaces the
+ *                                      model's state; the state's flags, or -1 (logged, the model unchanged)
+ * One byte format of the state for both bindings, little-endian, with a magic, a version, its length and a
+ * CRC-32 (clib/state_codec.h).  Values (parameters, inputs, outputs) have each model's own getters and
+ * setters (p_model.h); a parameter set takes fixed != 0 once initialised and is then ignored with a warning.
+ *
+ * No FMI here: statuses are ints numbered as fmi2Status, flags are the binding's view of its state machine,
+ * messages are finished UTF-8 text (never a format), host text in them shortened (clib/text.h tx_shown).
+ *
+ * The prefixes of the project's C, one per meaning:
+ *   MODEL_, model_  this interface
+ *   tq_             the TorqueProfile model (models/torque_profile/c/tq_model.h)
+ *   tp_             one torque profile, the physics of a TorqueProfile channel (torque_profile.h)
+ *   ob_             the Object model (models/object/c/ob_model.h), its exact step too (ob_step.h)
+ *   fp_             the finger pair's core (models/finger/c/finger_core.c); fn_ the Finger's native mapping
+ *   fl_             the native FMI 2.0 layer (native/c/fmi2_layer.h)
+ *   tx_             the text helpers: numbers as Python writes them, messages, parameter checks (clib/text.h)
+ *   sc_             the state codec (clib/state_codec.h)
+ *   FF_             the export of a library's functions (clib/export.h)
+ */
+#ifndef MODEL_H
+#define MODEL_H
+
+#include "export.h" /* FF_API */
+
+enum { MODEL_OK = 0, MODEL_WARNING = 1, MODEL_DISCARD = 2, MODEL_ERROR = 3 }; /* statuses, as fmi2Status */
+enum { MODEL_INITIALIZED = 1, MODEL_REFUSED = 2 }; /* state flags: initialised; its parameters were refused */
+
+/* Where a model's messages go: status MODEL_WARNING or MODEL_ERROR, text UTF-8. */
+typedef void (*model_logger)(void *env, int status, const char *text);
+
+/* The declarations of the interface's functions for prefix p (see above); p_model.h says MODEL_FUNCTIONS(p); */
+#define MODEL_FUNCTIONS(p)                                                                                       \
+    typedef struct p##_model p##_model;                                                                          \
+    FF_API p##_model *p##_new(const char *instance_name, model_logger logger, void *env);                       \
+    FF_API void p##_free(p##_model *m);                                                                          \
+    FF_API int p##_setup(p##_model *m, double start_time);                                                       \
+    FF_API int p##_exit_init(p##_model *m);                                                                      \
+    FF_API int p##_do_step(p##_model *m, double t, double h);                                                    \
+    FF_API double p##_time(const p##_model *m);                                                                  \
+    FF_API long p##_state_size(const p##_model *m);                                                              \
+    FF_API long p##_state_write(const p##_model *m, int flags, unsigned char *buf, long cap);                   \
+    FF_API int p##_state_read(p##_model *m, const unsigned char *buf, long len, int commit)
+
+#endif
