@@ -80,6 +80,10 @@ void fl_log(const fl_instance *fi, fmi2Status status, const char *fmt, ...)
 
 const char *fl_instance_name(const fl_instance *fi) { return fi->name; }
 
+/* the model interface's statuses are fmi2's: fl_status passes them on as they are */
+typedef char fl_statuses_agree[(int)MODEL_OK == (int)fmi2OK && (int)MODEL_WARNING == (int)fmi2Warning &&
+                               (int)MODEL_DISCARD == (int)fmi2Discard && (int)MODEL_ERROR == (int)fmi2Error ? 1 : -1];
+
 fmi2Status fl_status(int model_status)
 {
     return model_status >= fmi2OK && model_status <= fmi2Error ? (fmi2Status)model_status : fmi2Error;
@@ -128,7 +132,7 @@ static fmi2Status refuse_call(const fl_instance *fi, const char *function, int a
 
 static int flags(const fl_instance *fi)
 {
-    return (fi->state & (S_STEPPING | S_TERMINATED) ? FL_FLAG_INITIALIZED : 0) | (fi->state & S_ERROR ? FL_FLAG_REFUSED : 0);
+    return (fi->state & (S_STEPPING | S_TERMINATED) ? MODEL_INITIALIZED : 0) | (fi->state & S_ERROR ? MODEL_REFUSED : 0);
 }
 
 static const char *const TYPE_NAMES[] = {"Real", "Integer", "Boolean", "String"};
@@ -601,8 +605,8 @@ fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate FMUstate)
     if (!s) return fmi2Error;
     const int restored = FL_MODEL.state_read(fi, fi->model, s->bytes, s->len, 1);
     if (restored < 0) return fmi2Error;
-    if (restored & FL_FLAG_INITIALIZED) fi->state = S_STEP_COMPLETE;
-    else if (restored & FL_FLAG_REFUSED) fi->state = S_ERROR;
+    if (restored & MODEL_INITIALIZED) fi->state = S_STEP_COMPLETE;
+    else if (restored & MODEL_REFUSED) fi->state = S_ERROR;
     else if (!(fi->state & (S_INSTANTIATED | S_INIT))) fi->state = S_INSTANTIATED;
     return fmi2OK;
 }

@@ -3,19 +3,23 @@
  * fmi2_layer.c implements every fmi2* function once: the state machine (instantiated, initialization
  * mode, step complete, step failed, terminated, error), argument checks (NULL arrays, value references
  * against the model's table, types, causality, non-finite numbers), logging through the host's logger
- * and the FMU state as plain bytes.  A model file (finger_model.c, torque_profile_model.c) defines
- * FL_MODEL: its variable table (generated from the Python tables) and the functions below, which are
- * only called with arguments the layer has checked.  Memory: malloc/free (the modelDescription says
- * canNotUseMemoryManagementFunctions="true"); an FMU state is one malloc'ed block.
+ * and the FMU state as plain bytes.  A model's mapping (models/<room>/fmi2.c) defines FL_MODEL: its variable
+ * table (generated from the model's tables) and the functions below, which are only called with arguments
+ * the layer has checked.  A model of the C model interface (models/model.h) gets its life cycle and state
+ * from FL_ADAPT (below); its mapping only maps value references to the model's getters and setters.
+ * Memory: malloc/free (the modelDescription says canNotUseMemoryManagementFunctions="true"); an FMU state
+ * is one malloc'ed block.
  */
 #ifndef FMI2_LAYER_H
 #define FMI2_LAYER_H
 
 #include "fmi2Functions.h"
+#include "model.h" /* the flags of the layer's state, MODEL_INITIALIZED and MODEL_REFUSED; FL_ADAPT's functions */
 
 enum { FL_REAL, FL_INTEGER, FL_BOOLEAN, FL_STRING };                /* fl_variable.type */
 enum { FL_PARAMETER, FL_CALCULATED, FL_INPUT, FL_OUTPUT };           /* fl_variable.causality */
-enum { FL_FLAG_INITIALIZED = 1, FL_FLAG_REFUSED = 2 };               /* what the layer's state says */
+/* the Finger's mapping's names of MODEL_INITIALIZED, MODEL_REFUSED (until the Finger is a model of model.h) */
+enum { FL_FLAG_INITIALIZED = MODEL_INITIALIZED, FL_FLAG_REFUSED = MODEL_REFUSED };
 
 typedef struct {
     const char *name;
@@ -35,9 +39,8 @@ void fl_log(const fl_instance *fi, fmi2Status status, const char *fmt, ...);
 
 const char *fl_instance_name(const fl_instance *fi);
 
-/* For the models in C with statuses numbered as fmi2Status (models/torque_profile/c/tq_model.h, models/object/c/ob_model.h): a model's
- * status as fmi2Status (0 .. 3; anything else fmi2Error), and a model logger (text.h's tx_sink) whose env
- * is the instance. */
+/* For the models in C (models/model.h, statuses numbered as fmi2Status): a model's status as fmi2Status (0 .. 3;
+ * anything else fmi2Error), and a model_logger whose env is the instance. */
 fmi2Status fl_status(int model_status);
 void fl_model_log(void *fi, int model_status, const char *text);
 
@@ -60,7 +63,8 @@ typedef struct {
     fmi2Status (*do_step)(fl_instance *fi, void *m, double t, double h);
     double (*time)(const void *m); /* the last communication point reached, s */
 
-    /* values by value reference (type and causality checked); flags: FL_FLAG_* of the instance.
+    /* values by value reference (type and causality checked); flags: MODEL_INITIALIZED, MODEL_REFUSED of the
+     * instance.
      * A set returns fmi2OK, fmi2Warning (ignored, logged) or fmi2Error (logged, nothing changed).
      * NULL for the functions of a type the model has no variables of. */
     void (*prepare_get)(void *m, int flags); /* bring what the getters read up to date (or NULL) */
@@ -79,12 +83,60 @@ typedef struct {
 
     /* FMU state as bytes: the size, the bytes (returns the count, -1 if cap is too small), and the
      * restore: checks everything and with commit != 0 replaces the model's state; returns the
-     * FL_FLAG_* the state carries, or -1 (logged, nothing changed) */
+     * flags the state carries, or -1 (logged, nothing changed) */
     long (*state_size)(const void *m);
     long (*state_write)(const void *m, int flags, unsigned char *buf, long cap);
     int (*state_read)(fl_instance *fi, void *m, const unsigned char *buf, long len, int commit);
 } fl_model;
 
 extern const fl_model FL_MODEL;
+
+/* The life cycle and state of FL_MODEL for a model of the C model interface (models/model.h) under the prefix p:
+ * FL_ADAPT(p); defines the entries, FL_LIFE_CYCLE(p) names them in the mapping's FL_MODEL:
+ *     FL_ADAPT(tq);
+ *     const fl_model FL_MODEL = {.name = "TorqueProfile", ..., FL_LIFE_CYCLE(tq), .get_real = get_real, ...};
+ * The model logs to the instance (fl_model_log); its statuses are fmi2's (fl_status); the host's tolerance is
+ * not the model's. */
+#define FL_ADAPT(p)                                                                                              \
+    static void *fl_##p##_create(fl_instance *fi)                                                                \
+    {                                                                                                            \
+        p##_model *m = p##_new(fl_instance_name(fi), fl_model_log, fi);                                          \
+        if (!m) fl_log(fi, fmi2Error, "%s: out of memory", FL_MODEL.name);                                       \
+        return m;                                                                                                \
+    }                                                                                                            \
+    static void fl_##p##_destroy(void *m) { p##_free(m); }                                                       \
+    static fmi2Status fl_##p##_setup(fl_instance *fi, void *m, int tolerance_defined, double tolerance,          \
+                                     double start_time)                                                          \
+    {                                                                                                            \
+        (void)fi, (void)tolerance_defined, (void)tolerance;                                                      \
+        return fl_status(p##_setup(m, start_time));                                                              \
+    }                                                                                                            \
+    static fmi2Status fl_##p##_exit_init(fl_instance *fi, void *m)                                               \
+    {                                                                                                            \
+        (void)fi;                                                                                                \
+        return fl_status(p##_exit_init(m));                                                                      \
+    }                                                                                                            \
+    static fmi2Status fl_##p##_do_step(fl_instance *fi, void *m, double t, double h)                             \
+    {                                                                                                            \
+        (void)fi;                                                                                                \
+        return fl_status(p##_do_step(m, t, h));                                                                  \
+    }                                                                                                            \
+    static double fl_##p##_time(const void *m) { return p##_time(m); }                                           \
+    static long fl_##p##_state_size(const void *m) { return p##_state_size(m); }                                 \
+    static long fl_##p##_state_write(const void *m, int flags, unsigned char *buf, long cap)                     \
+    {                                                                                                            \
+        return p##_state_write(m, flags, buf, cap);                                                              \
+    }                                                                                                            \
+    static int fl_##p##_state_read(fl_instance *fi, void *m, const unsigned char *buf, long len, int commit)     \
+    {                                                                                                            \
+        (void)fi; /* the model logs through the logger it was made with */                                      \
+        return p##_state_read(m, buf, len, commit);                                                              \
+    }                                                                                                            \
+    extern const fl_model FL_MODEL
+
+#define FL_LIFE_CYCLE(p)                                                                                         \
+    .create = fl_##p##_create, .destroy = fl_##p##_destroy, .setup = fl_##p##_setup,                             \
+    .exit_init = fl_##p##_exit_init, .do_step = fl_##p##_do_step, .time = fl_##p##_time,                         \
+    .state_size = fl_##p##_state_size, .state_write = fl_##p##_state_write, .state_read = fl_##p##_state_read
 
 #endif
