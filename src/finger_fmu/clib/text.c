@@ -1,4 +1,4 @@
-/* Python-compatible number formatting and parsing (see text.h). */
+/* Python-compatible number formatting and parsing, and the messages made with them (see text.h). */
 #include "text.h" /* first: it selects mingw's C99 stdio */
 
 #include <locale.h>
@@ -248,4 +248,27 @@ int tx_problems(int n, const double *par, tx_problem_of problem, tx_sink sink, v
             count++;
         }
     return count;
+}
+
+int tx_start_refused(tx_sink sink, void *env, int status, double start_time)
+{
+    char a[TX_NUM];
+    if (isfinite(start_time)) return 0;
+    tx_say(sink, env, status, "fmi2SetupExperiment refused: the start time %s must be a finite number",
+           tx_repr(start_time, a));
+    return 1;
+}
+
+int tx_step_refused(tx_sink sink, void *env, int status, double t, double h)
+{
+    char a[TX_NUM];
+    if (!isfinite(t))
+        tx_say(sink, env, status, "doStep refused: the communication point %s is not a finite number; the outputs are "
+               "kept", tx_repr(t, a));
+    else if (!(isfinite(h) && h > 0.0))
+        tx_say(sink, env, status, "doStep refused: communication step size %s must be a finite number > 0",
+               tx_repr(h, a));
+    else
+        return 0;
+    return 1;
 }

@@ -1,5 +1,5 @@
 /* Numbers and strings as text the way Python writes and reads them (repr of a float, float() of a string),
- * for the messages of the TorqueProfile model and of the native FMI layer, which the pythonfmu FMUs log in
+ * and the messages they make, for the models in C and the native FMI layer, which the pythonfmu FMUs log in
  * the same words.  Independent of the C locale the host may have set (the decimal point is always '.').
  * No FMI here. */
 #ifndef TX_TEXT_H
@@ -50,7 +50,7 @@ char *tx_shown(const char *s, size_t n, size_t limit, char *buf, size_t size);
 typedef void (*tx_sink)(void *env, int status, const char *text);
 TX_PRINTF(4, 5) void tx_say(tx_sink sink, void *env, int status, const char *fmt, ...);
 
-/* The checks of a parameter value, in the order of the generated FV_* and of OB_POSITIVE ..: > 0, >= 0,
+/* The checks of a parameter value, in the order of the generated FV_*: > 0, >= 0,
  * finite, a whole number; a Boolean is not checked.  Every other value must also lie in [low, high]. */
 enum { TX_CHECK_POSITIVE, TX_CHECK_NONNEGATIVE, TX_CHECK_FINITE, TX_CHECK_INTEGER, TX_CHECK_BOOLEAN };
 
@@ -66,6 +66,13 @@ int tx_problem(const char *name, double v, int check, double low, double high, c
 typedef int (*tx_problem_of)(int k, double v, char *msg, size_t size);
 int tx_problems(int n, const double *par, tx_problem_of problem, tx_sink sink, void *env, int status, char *text,
                 size_t size);
+
+/* The checks every model and the native layer make of the life cycle's arguments, in the words of the FMI
+ * functions that pass them: 0 when the start time is finite (tx_start_refused), when the communication point
+ * t is finite and the step h a finite number > 0 (tx_step_refused); else 1, the refusal sent with status to
+ * sink(env, ...) ("fmi2SetupExperiment refused: ...", "doStep refused: ..."). */
+int tx_start_refused(tx_sink sink, void *env, int status, double start_time);
+int tx_step_refused(tx_sink sink, void *env, int status, double t, double h);
 
 /* Python str.isspace() for one ASCII byte. */
 int tx_isspace(char c);

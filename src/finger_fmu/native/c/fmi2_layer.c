@@ -260,10 +260,7 @@ fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fm
 {
     ENTER("fmi2SetupExperiment", S_INSTANTIATED);
     char a[TX_NUM], b[TX_NUM];
-    if (!isfinite(startTime)) {
-        fl_log(fi, fmi2Error, "fmi2SetupExperiment refused: the start time %s must be a finite number", tx_repr(startTime, a));
-        return fmi2Error;
-    }
+    if (tx_start_refused(fl_model_log, fi, fmi2Error, startTime)) return fmi2Error;
     if (stopTimeDefined && !(stopTime >= startTime)) {
         fl_log(fi, fmi2Error, "fmi2SetupExperiment refused: the stop time %s is not after the start time %s",
                tx_repr(stopTime, a), tx_repr(startTime, b));
@@ -272,11 +269,17 @@ fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fm
     return FL_MODEL.setup(fi, fi->model, toleranceDefined != fmi2False, tolerance, startTime);
 }
 
+/* A call that only moves the instance from one of the states allowed to the state next. */
+static fmi2Status go_to(fmi2Component c, const char *function, int allowed, int next)
+{
+    ENTER(function, allowed);
+    fi->state = next;
+    return fmi2OK;
+}
+
 fmi2Status fmi2EnterInitializationMode(fmi2Component c)
 {
-    ENTER("fmi2EnterInitializationMode", S_INSTANTIATED);
-    fi->state = S_INIT;
-    return fmi2OK;
+    return go_to(c, "fmi2EnterInitializationMode", S_INSTANTIATED, S_INIT);
 }
 
 fmi2Status fmi2ExitInitializationMode(fmi2Component c)
@@ -287,12 +290,7 @@ fmi2Status fmi2ExitInitializationMode(fmi2Component c)
     return status;
 }
 
-fmi2Status fmi2Terminate(fmi2Component c)
-{
-    ENTER("fmi2Terminate", S_STEPPING);
-    fi->state = S_TERMINATED;
-    return fmi2OK;
-}
+fmi2Status fmi2Terminate(fmi2Component c) { return go_to(c, "fmi2Terminate", S_STEPPING, S_TERMINATED); }
 
 fmi2Status fmi2Reset(fmi2Component c)
 {
@@ -486,19 +484,10 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2R
             refuse_call(fi, "fmi2DoStep", S_STEPPING);
         return fmi2Error;
     }
-    char a[TX_NUM];
-    fmi2Status status;
-    if (!isfinite(currentCommunicationPoint)) {
-        fl_log(fi, fmi2Error, "doStep refused: the communication point %s is not a finite number; the outputs are "
-               "kept", tx_repr(currentCommunicationPoint, a));
-        status = fmi2Discard;
-    } else if (!(isfinite(communicationStepSize) && communicationStepSize > 0.0)) {
-        fl_log(fi, fmi2Error, "doStep refused: communication step size %s must be a finite number > 0",
-               tx_repr(communicationStepSize, a));
-        status = fmi2Discard;
-    } else {
-        status = FL_MODEL.do_step(fi, fi->model, currentCommunicationPoint, communicationStepSize);
-    }
+    const fmi2Status status = tx_step_refused(fl_model_log, fi, fmi2Error, currentCommunicationPoint,
+                                              communicationStepSize)
+                              ? fmi2Discard
+                              : FL_MODEL.do_step(fi, fi->model, currentCommunicationPoint, communicationStepSize);
     fi->state = status == fmi2OK ? S_STEP_COMPLETE : S_STEP_FAILED;
     return status;
 }
@@ -511,49 +500,47 @@ fmi2Status fmi2CancelStep(fmi2Component c)
     return fmi2Error;
 }
 
-static fmi2Status no_status(fl_instance *fi, const char *function, int kind)
+#define NO_KIND (-1) /* of begin_status: no status kind is available */
+
+/* The checks of fmi2Get*Status: fmi2OK when the status kind s is known (the one available) and may be asked
+ * for now, else the refusal (logged): fmi2Error out of turn or for a NULL value, fmi2Discard for another kind. */
+static fmi2Status begin_status(fmi2Component c, const char *function, const void *value, fmi2StatusKind s, int known)
 {
-    fl_log(fi, fmi2Discard, "%s: status kind %d is not available (fmi2DoStep never returns fmi2Pending)", function, kind);
+    ENTER(function, S_STEPPING | S_TERMINATED);
+    REQUIRE(value, function);
+    if ((int)s == known) return fmi2OK;
+    fl_log(fi, fmi2Discard, "%s: status kind %d is not available (fmi2DoStep never returns fmi2Pending)", function,
+           (int)s);
     return fmi2Discard;
 }
 
 fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status *value)
 {
-    ENTER("fmi2GetStatus", S_STEPPING | S_TERMINATED);
-    REQUIRE(value, "fmi2GetStatus");
-    return no_status(fi, "fmi2GetStatus", (int)s);
+    return begin_status(c, "fmi2GetStatus", value, s, NO_KIND);
 }
 
 fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real *value)
 {
-    ENTER("fmi2GetRealStatus", S_STEPPING | S_TERMINATED);
-    REQUIRE(value, "fmi2GetRealStatus");
-    if (s != fmi2LastSuccessfulTime) return no_status(fi, "fmi2GetRealStatus", (int)s);
-    *value = FL_MODEL.time(fi->model);
-    return fmi2OK;
+    const fmi2Status status = begin_status(c, "fmi2GetRealStatus", value, s, fmi2LastSuccessfulTime);
+    if (status == fmi2OK) *value = FL_MODEL.time(((fl_instance *)c)->model);
+    return status;
 }
 
 fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind s, fmi2Integer *value)
 {
-    ENTER("fmi2GetIntegerStatus", S_STEPPING | S_TERMINATED);
-    REQUIRE(value, "fmi2GetIntegerStatus");
-    return no_status(fi, "fmi2GetIntegerStatus", (int)s);
+    return begin_status(c, "fmi2GetIntegerStatus", value, s, NO_KIND);
 }
 
 fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boolean *value)
 {
-    ENTER("fmi2GetBooleanStatus", S_STEPPING | S_TERMINATED);
-    REQUIRE(value, "fmi2GetBooleanStatus");
-    if (s != fmi2Terminated) return no_status(fi, "fmi2GetBooleanStatus", (int)s);
-    *value = fmi2False; /* the model never asks to end the simulation */
-    return fmi2OK;
+    const fmi2Status status = begin_status(c, "fmi2GetBooleanStatus", value, s, fmi2Terminated);
+    if (status == fmi2OK) *value = fmi2False; /* the model never asks to end the simulation */
+    return status;
 }
 
 fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind s, fmi2String *value)
 {
-    ENTER("fmi2GetStringStatus", S_STEPPING | S_TERMINATED);
-    REQUIRE(value, "fmi2GetStringStatus");
-    return no_status(fi, "fmi2GetStringStatus", (int)s);
+    return begin_status(c, "fmi2GetStringStatus", value, s, NO_KIND);
 }
 
 /* ---- FMU state -------------------------------------------------------------------------------- */

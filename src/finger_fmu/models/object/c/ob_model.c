@@ -201,11 +201,8 @@ int ob_set_input_derivative(ob_model *m, int i, double v)
 
 int ob_setup(ob_model *m, double start_time)
 {
-    char a[TX_NUM];
-    if (!isfinite(start_time)) {
+    if (tx_start_refused(m->log, m->env, MODEL_ERROR, start_time)) {
         m->bad_start = 1;
-        say(m, MODEL_ERROR, "fmi2SetupExperiment refused: the start time %s must be a finite number",
-            tx_repr(start_time, a));
         return MODEL_ERROR;
     }
     m->bad_start = 0;
@@ -231,15 +228,7 @@ int ob_exit_init(ob_model *m)
 int ob_do_step(ob_model *m, double t, double h)
 {
     char a[TX_NUM], b[TX_NUM];
-    if (!isfinite(t)) {
-        say(m, MODEL_ERROR, "doStep refused: the communication point %s is not a finite number; the outputs are kept",
-            tx_repr(t, a));
-        return MODEL_DISCARD;
-    }
-    if (!(isfinite(h) && h > 0.0)) {
-        say(m, MODEL_ERROR, "doStep refused: communication step size %s must be a finite number > 0", tx_repr(h, a));
-        return MODEL_DISCARD;
-    }
+    if (tx_step_refused(m->log, m->env, MODEL_ERROR, t, h)) return MODEL_DISCARD;
     if (!isfinite(m->time + h)) {
         say(m, MODEL_ERROR, "doStep refused at t = %s over %s s: the communication point reached is not finite; the "
             "outputs are kept", tx_repr(t, a), tx_repr(h, b));

@@ -190,11 +190,8 @@ int tq_set_table(tq_model *m, int i, const char *text, size_t n, int fixed)
 
 int tq_setup(tq_model *m, double start_time)
 {
-    char a[TX_NUM];
-    if (!isfinite(start_time)) {
+    if (tx_start_refused(m->log, m->env, MODEL_ERROR, start_time)) {
         m->bad_start = 1, m->start = start_time;
-        say(m, MODEL_ERROR, "fmi2SetupExperiment refused: the start time %s must be a finite number",
-            tx_repr(start_time, a));
         return MODEL_ERROR;
     }
     m->bad_start = 0;
@@ -221,15 +218,7 @@ int tq_do_step(tq_model *m, double t, double h)
     const double next = t + h; /* the host's communication point is the profiles' time */
     double tau[NC];
     char a[TX_NUM], b[TX_NUM], why[600];
-    if (!isfinite(t)) {
-        say(m, MODEL_ERROR, "doStep refused: the communication point %s is not a finite number; the outputs are kept",
-            tx_repr(t, a));
-        return MODEL_DISCARD;
-    }
-    if (!(isfinite(h) && h > 0.0)) {
-        say(m, MODEL_ERROR, "doStep refused: communication step size %s must be a finite number > 0", tx_repr(h, a));
-        return MODEL_DISCARD;
-    }
+    if (tx_step_refused(m->log, m->env, MODEL_ERROR, t, h)) return MODEL_DISCARD;
     if (!isfinite(next)) {
         say(m, MODEL_ERROR, "doStep refused at t = %s over %s s: the communication point reached, %s + %s, is not "
             "finite; the outputs are kept", tx_repr(t, a), tx_repr(h, b), a, b);
