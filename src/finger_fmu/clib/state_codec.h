@@ -1,8 +1,8 @@
 /* The byte codec of the serialized FMU states, one for every model (the Finger's models/finger/c/fp_state.h,
- * TorqueProfile's models/torque_profile/c/tq_model.c, Object's models/object/c/ob_model.c): little-endian integers and IEEE
- * doubles at any byte offset, whatever the host's byte order, and the CRC-32 that closes each state.
- * Header-only, static inline (a model uses what it needs); C99, <stdint.h> and <string.h> only.
- * The native FMUs carry it in sources/ (beside core/ for the Finger, flat for the others). */
+ * TorqueProfile's models/torque_profile/c/tq_model.c, Object's models/object/c/ob_model.c): little-endian
+ * integers and IEEE doubles at any byte offset, whatever the host's byte order, the header that opens each
+ * state and the CRC-32 that closes it.  Header-only, static inline (a model uses what it needs); C99,
+ * <stdint.h> and <string.h> only.  The native FMUs carry it in sources/. */
 #ifndef STATE_CODEC_H
 #define STATE_CODEC_H
 
@@ -72,6 +72,16 @@ static inline const unsigned char *sc_get_f64(const unsigned char *b, double *v,
 {
     for (int i = 0; i < n; i++, b += 8) v[i] = sc_f64(b);
     return b;
+}
+
+/* The start of a state at buf: its magic (8 bytes), format version, the length of the whole state (bytes) and
+ * the binding's flags, each u32; returns the byte after them. */
+static inline unsigned char *sc_open(unsigned char *buf, const char *magic, uint32_t version, long length, int flags)
+{
+    memcpy(buf, magic, 8);
+    unsigned char *b = sc_put_u32(buf + 8, version);
+    b = sc_put_u32(b, (uint32_t)length);
+    return sc_put_u32(b, (uint32_t)flags);
 }
 
 /* The end of a state written from buf up to b: its CRC-32 appended; returns the state's length in bytes. */

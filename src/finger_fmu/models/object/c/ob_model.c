@@ -300,11 +300,7 @@ long ob_state_size(const ob_model *m)
 long ob_state_write(const ob_model *m, int flags, unsigned char *buf, long cap)
 {
     if (cap < STATE_BYTES) return -1;
-    unsigned char *b = buf;
-    memcpy(b, MAGIC, 8);
-    b = sc_put_u32(b + 8, OB_STATE_VERSION);
-    b = sc_put_u32(b, (uint32_t)STATE_BYTES);
-    b = sc_put_u32(b, (uint32_t)flags);
+    unsigned char *b = sc_open(buf, MAGIC, OB_STATE_VERSION, STATE_BYTES, flags);
     b = sc_put_f64(b, m->par, NPAR);
     b = sc_put_f64(b, &m->start, 1);
     b = sc_put_f64(b, &m->time, 1);

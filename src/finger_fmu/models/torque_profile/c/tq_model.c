@@ -263,11 +263,7 @@ long tq_state_write(const tq_model *m, int flags, unsigned char *buf, long cap)
 {
     const long n = tq_state_size(m);
     if (cap < n) return -1;
-    unsigned char *b = buf;
-    memcpy(b, MAGIC, 8);
-    b = sc_put_u32(b + 8, TQ_STATE_VERSION);
-    b = sc_put_u32(b, (uint32_t)n);
-    b = sc_put_u32(b, (uint32_t)flags);
+    unsigned char *b = sc_open(buf, MAGIC, TQ_STATE_VERSION, n, flags);
     for (int i = 0; i < NC; i++) b = sc_put_u32(b, (uint32_t)m->kind[i]);
     for (int j = 0; j < TP_N_NUMBERS; j++) b = sc_put_f64(b, m->num[j], NC);
     b = sc_put_f64(b, &m->time, 1);
