@@ -8,8 +8,9 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from fmu_host import Host, outputs
-from finger_fmu.models.object.binding import PARAMETERS, STATE_BYTES, STATE_MAGIC, axis_step
-from finger_fmu.models.finger.tables import element_names
+from finger_fmu.models.object.binding import STATE_BYTES, STATE_MAGIC, axis_step
+from finger_fmu.models.object.tables import PARAMETERS
+from finger_fmu.models.variables import element_names
 
 OK, WARNING, DISCARD, ERROR = 0, 1, 2, 3
 START = {n: float(v) for s in PARAMETERS for n, v in zip(element_names(s), s.default_array().ravel())}

@@ -244,7 +244,8 @@ def object_in_host(platform, hosts, unzipped, forces_csv, out_csv, env, steps, h
 def test_object_dll_under_wine_gives_the_linux64_bits(hosts, unzipped, wine_env, tmp_path):
     """Object's exact steps use arithmetic and sqrt only (correctly rounded on both platforms): Object.dll gives
     the linux64 binary's outputs and the compiled model's (the pythonfmu build's library) bit for bit."""
-    from finger_fmu.models.object.binding import LIB, LOGGER
+    from finger_fmu.models.model import LOGGER
+    from finger_fmu.models.object.binding import LIB
 
     steps, h = 2000, 1e-3
     forces = np.random.default_rng(11).normal(0.0, 2.0, (steps + 1, 3))

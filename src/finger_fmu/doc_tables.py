@@ -9,7 +9,7 @@ A generated block in a Markdown file is everything between the two lines
     <!-- END GENERATED TABLE finger-parameters -->
 
 and TABLES names what goes in it: params.PARAMETERS, finger.INPUTS, finger.OUTPUTS, TorqueProfile's tables
-(torque_profile.CHANNEL_PARAMETERS and VARIABLE_TEXT) and Object's (object.PARAMETERS, INPUTS, OUTPUTS). Add a
+(torque_profile.CHANNEL_PARAMETERS and VARIABLE_TEXT) and Object's (models/object/tables.py). Add a
 parameter or an output there, run the command, and commit the .md files with the code (tests/test_docs.py fails
 until they agree).
 """
@@ -118,15 +118,15 @@ def torque_profile_outputs() -> tuple:
 
 
 def object_parameters() -> tuple:
-    """(header, rows) of Object's parameters: object.PARAMETERS (the C model's table)."""
-    from .models.object.binding import PARAMETERS
+    """(header, rows) of Object's parameters: models/object/tables.py PARAMETERS."""
+    from .models.object.tables import PARAMETERS
 
     return _parameter_table(PARAMETERS)
 
 
 def object_variables() -> tuple:
-    """(header, rows) of Object's input and outputs: object.INPUTS, OUTPUTS (the C model's table)."""
-    from .models.object.binding import INPUTS, OUTPUTS
+    """(header, rows) of Object's input and outputs: models/object/tables.py INPUTS, OUTPUTS."""
+    from .models.object.tables import INPUTS, OUTPUTS
 
     return ("name", "causality", "unit", "meaning"), [
         (f"`{b.name}`{_index(b.shape)}", causality, b.unit, b.description)

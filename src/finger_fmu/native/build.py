@@ -64,9 +64,10 @@ WIN64 = Toolchain("win64", "x86_64-w64-mingw32-gcc", "dll", ("-static-libgcc", "
 TOOLCHAINS = (LINUX64, WIN64)
 
 
+# the headers made at build time: the Finger's from its tables and the pythonfmu description, every other model's
+# <room>_vars.h from its room's tables (codegen.tables_header)
 GENERATED = {"Finger": ("finger_vars.h", codegen.finger_header),
-             "TorqueProfile": ("torque_profile_vars.h", codegen.torque_profile_header),
-             "Object": ("object_vars.h", codegen.object_header)}
+             "TorqueProfile": ("torque_profile_vars.h", codegen.torque_profile_header)}
 
 
 @dataclass(frozen=True)
@@ -92,8 +93,10 @@ class NativeModel:
         return self.model.capabilities
 
     def generated(self, model_description: bytes, guid: str) -> dict:
-        header, make = GENERATED[self.name]
-        return {header: make(model_description, guid)}
+        if self.name in GENERATED:
+            header, make = GENERATED[self.name]
+            return {header: make(model_description, guid)}
+        return {f"{self.model.room}_vars.h": codegen.tables_header(self.model, model_description, guid)}
 
     @classmethod
     def of(cls, model: Model) -> "NativeModel":

@@ -1,58 +1,32 @@
-"""C headers for the native FMUs, generated from the Python tables: the one source of truth for variables.
+"""C headers for the native FMUs, made at build time (they hold the FMU's GUID; none is committed).
 
-The variable table (name, type, causality by value reference) is read from the pythonfmu modelDescription,
-which pythonfmu writes from the same tables (params.PARAMETERS, finger.INPUTS, finger.OUTPUTS,
-torque_profile.CHANNEL_PARAMETERS), so the two builds cannot disagree on a value reference; what the Finger's C
-needs beyond it (checks, ranges, exact start values, messages) comes from the tables themselves.  The
-TorqueProfile and Object models are C in both builds (profile/, object/): their headers here only map value
-references.  Every layout
-the C code relies on is checked here against both, so a change of a table either regenerates consistent
-headers or stops the build with the reason.
-
-The headers are written into each FMU's sources/ at build time; none is committed.
+Object (tables_header): its variable table (name, type, causality by value reference) and
+FL_MODEL's description, from its room's tables.py, the same tables that made the committed c/<p>_tables.h
+(the value references the mapping uses, models/codegen.py), that the pythonfmu slave declares and that the
+pythonfmu modelDescription is written from; the native build checks that the modelDescription it ships declares
+those variables.  TorqueProfile (torque_profile_header): its value references read from the pythonfmu
+modelDescription.  The Finger (finger_header): its variable table read from the pythonfmu modelDescription, which
+pythonfmu writes from the Finger's tables (tables.PARAMETERS, pair.INPUTS, pair.OUTPUTS), and what the Finger's C
+needs beyond it (checks, ranges, exact start values, messages) from the tables themselves.  Every layout the C
+code relies on is checked here, so a change of a table either regenerates consistent headers or stops the build
+with the reason.
 """
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 
-import numpy as np
-
+from ..models.codegen import c_double, c_string, committed, tables_of
 from ..models.finger.binding import FP_ERRORS
 from ..models.finger.pair import INPUTS, OUTPUTS, U_START
 from ..models.finger.tables import PARAMETERS, element_names
-from ..models.object.binding import INPUTS as OBJECT_INPUTS
-from ..models.object.binding import OUTPUTS as OBJECT_OUTPUTS
-from ..models.object.binding import PARAMETERS as OBJECT_PARAMETERS
 from ..models.torque_profile.slave import CHANNEL_PARAMETERS
+from ..models.variables import layout
 
 CAUSALITY = {"parameter": "FL_PARAMETER", "calculatedParameter": "FL_CALCULATED", "input": "FL_INPUT",
              "output": "FL_OUTPUT"}
 TYPE = {"Real": "FL_REAL", "Integer": "FL_INTEGER", "Boolean": "FL_BOOLEAN", "String": "FL_STRING"}
 CHECK = {"positive": "FV_POSITIVE", "nonnegative": "FV_NONNEGATIVE", "finite": "FV_FINITE", "integer": "FV_INTEGER",
          "boolean": "FV_BOOLEAN"}
-
-
-def c_string(text: str) -> str:
-    """A C string literal of text (UTF-8, anything but printable ASCII escaped in octal)."""
-    out = []
-    for b in text.encode():
-        ch = chr(b)
-        if ch in '"\\':
-            out.append("\\" + ch)
-        elif 0x20 <= b < 0x7F and ch != "?":  # '?' escaped: no trigraphs
-            out.append(ch)
-        else:
-            out.append(f"\\{b:03o}")
-    return '"' + "".join(out) + '"'
-
-
-def c_double(v: float) -> str:
-    """An exact C double literal (Python's repr reads back to the same double)."""
-    v = float(v)
-    if not np.isfinite(v):
-        raise ValueError(f"{v} has no C literal here")
-    text = repr(v)
-    return text if any(c in text for c in ".e") else text + ".0"
 
 
 def variables(model_description: bytes) -> list:
@@ -150,6 +124,31 @@ def finger_header(model_description: bytes, guid: str) -> str:
     return "\n".join(lines)
 
 
+def tables_header(model, model_description: bytes, guid: str) -> str:
+    """<room>_vars.h of a model whose C is made from its room's tables (models/registry.py Model): its variables by
+    value reference (tables.VARIABLES) and FL_DESCRIPTION, the name, GUID, variables and derivative orders (the
+    registry's capabilities) of its FL_MODEL.  model_description: the one the native FMU ships, which must
+    declare the same variables; the committed c/<tables.C_HEADER> must be what the tables make now."""
+    tables, (path, text) = tables_of(model), committed(model)
+    if not path.exists() or path.read_text(encoding="utf-8") != text:
+        raise ValueError(f"{path} is not what {tables.__name__} makes: run python -m finger_fmu.models.codegen")
+    rows = [(s.vr, s.name, s.block.type, s.block.causality, None) for s in layout(tables.VARIABLES)]
+    described = [r[:4] for r in variables(model_description)]
+    if described != [r[:4] for r in rows]:
+        raise ValueError(f"the modelDescription of {model.name} does not declare the variables of {tables.__name__}")
+    prefix, guard = model.prefix.upper(), f"{model.room.upper()}_VARS_H"
+    inputs = 1 if model.capabilities.get("canInterpolateInputs") == "true" else 0
+    outputs = int(model.capabilities.get("maxOutputDerivativeOrder", "0"))
+    return "\n".join([
+        f"/* Generated by finger_fmu.native.codegen from {tables.__name__} and models/registry.py: do not edit. */",
+        f"#ifndef {guard}", f"#define {guard}", "", '#include "fmi2_layer.h" /* fl_variable */', "",
+        _variable_table(f"{prefix}_VARIABLES", rows), "",
+        "/* FL_MODEL's name, GUID, variables and derivative orders (the capabilities of models/registry.py) */",
+        f"#define FL_DESCRIPTION .name = {c_string(model.name)}, .guid = {c_string(guid)}, .n_vars = {len(rows)}, \\",
+        f"                       .vars = {prefix}_VARIABLES, .input_derivative_order = {inputs}, \\",
+        f"                       .output_derivative_order = {outputs}", "", "#endif", ""])
+
+
 def _preamble(sources: str, guard: str, prefix: str, guid: str, n_vars: int) -> list:
     """The first lines of a model's header: what it is made from, the include guard, the GUID, the count."""
     return [HEADER.format(sources=sources), f"#ifndef {guard}", f"#define {guard}", "",
@@ -179,28 +178,4 @@ def torque_profile_header(model_description: bytes, guid: str) -> str:
              f"#define TV_VR_NUMBERS {vr_numbers}          /* number j of channel i at TV_VR_NUMBERS + 3 j + i - 1 */",
              f"#define TV_VR_TABLE {vr_table}", f"#define TV_VR_TAU {vr_tau}", "",
              _variable_table("TV_VARIABLES", rows), "", "#endif", ""]
-    return "\n".join(lines)
-
-
-def object_header(model_description: bytes, guid: str) -> str:
-    """object_vars.h: Object's variables by value reference (the model's parameters, the input F_O, the outputs,
-    in the order of the C model's tables; the start values, checks and messages are the C model's)."""
-    rows = variables(model_description)
-    vr = 0
-    for spec in OBJECT_PARAMETERS:
-        vr = _expect(rows, vr, element_names(spec), "parameter", f"parameter {spec.name}")
-    vr_input = vr
-    for block in OBJECT_INPUTS:
-        vr = _expect(rows, vr, element_names(block), "input", f"input {block.name}")
-    vr_output = vr
-    for block in OBJECT_OUTPUTS:
-        vr = _expect(rows, vr, element_names(block), "output", f"output {block.name}")
-    if vr != len(rows) or {r[2] for r in rows} != {"Real"}:
-        raise ValueError("the modelDescription has variables the Object's tables do not know")
-    lines = [*_preamble("object.PARAMETERS, INPUTS, OUTPUTS (the C model's tables)", "OBJECT_VARS_H", "OV", guid,
-                        len(rows)),
-             f"#define OV_N_PAR {vr_input}    /* parameters: value references 0 .. OV_N_PAR-1, the model's values */",
-             f"#define OV_VR_INPUT {vr_input} /* F_O[1..3] (N) */",
-             f"#define OV_VR_OUTPUT {vr_output} /* the model's outputs 0 .. OV_N_VARS - OV_VR_OUTPUT - 1 */", "",
-             _variable_table("OV_VARIABLES", rows), "", "#endif", ""]
     return "\n".join(lines)

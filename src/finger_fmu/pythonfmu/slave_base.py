@@ -13,12 +13,13 @@ import os
 import sys
 import weakref
 
-from pythonfmu import Boolean, Integer, Real, String
+from pythonfmu import Boolean, Fmi2Causality, Fmi2Variability, Integer, Real, String
 from pythonfmu import Fmi2Slave as _PythonFmuSlave
 from pythonfmu.enums import Fmi2Status
 
 from .. import __version__
 from ..models import model
+from ..models.variables import layout
 
 # what a get of a bad value reference answers, per type
 _PLACEHOLDER = {Real: float("nan"), Integer: 0, Boolean: False, String: ""}
@@ -199,17 +200,26 @@ def _forward(ref, status: int, message: bytes) -> None:
         pass
 
 
+# a block's causality as FMI's causality and variability, its type as pythonfmu's variable
+_CAUSALITY = {"parameter": (Fmi2Causality.parameter, Fmi2Variability.fixed),
+              "input": (Fmi2Causality.input, Fmi2Variability.continuous),
+              "output": (Fmi2Causality.output, Fmi2Variability.continuous)}
+_TYPES = {"Real": UnitReal, "Integer": Integer, "Boolean": Boolean, "String": String}
+
+
 class CModelSlave(Fmi2Slave):
     """A slave over one of the project's C models, which implement one interface under a prefix p
     (models/model.h, models/model.py): p_new(instance name, logger, env), p_free, p_setup(start time),
     p_exit_init, p_do_step(t, h), p_state_size, p_state_write(flags, buf, cap), p_state_read(buf, len, commit).
     The model checks every value, step and restored state and logs its refusals; this class keeps pythonfmu's
     side of the state machine and the FMU state as the model's bytes, the same as the native FMU's.  A subclass
-    sets `binding` (the ctypes module with LIB) and `prefix`, and declares its variables over the model
-    self._m."""
+    sets `binding` (the ctypes module with LIB), `prefix` and `variables` (its tables' blocks, models/variables.py
+    Block, in value-reference order), and gives access(scalar), the getter and setter of each variable over the
+    model self._m; this class declares the variables."""
 
     binding = None
     prefix = ""
+    variables: tuple = ()
 
     def __init__(self, **kwargs):
         from .exit_guard import install as guard_exit
@@ -225,6 +235,18 @@ class CModelSlave(Fmi2Slave):
         if not self._m:
             raise MemoryError(f"{type(self).__name__}: out of memory")
         self._free = weakref.finalize(self, self._c["free"], self._m)
+        for scalar in layout(self.variables):
+            block = scalar.block
+            causality, variability = _CAUSALITY[block.causality]
+            getter, setter = self.access(scalar)
+            unit = {"unit": block.row.unit} if block.type == "Real" else {}
+            self.register_variable(_TYPES[block.type](scalar.name, description=block.row.description,
+                                                      causality=causality, variability=variability, getter=getter,
+                                                      setter=setter, **unit))
+
+    def access(self, scalar) -> tuple:
+        """(getter, setter or None) of the variable scalar (models/variables.py Scalar) over the model self._m."""
+        raise NotImplementedError
 
     def setup_experiment(self, start_time, stop_time=None, tolerance=None):
         self._c["setup"](self._m, float(start_time))  # a refused start time makes exitInitializationMode refuse

@@ -1,32 +1,18 @@
 """ctypes binding of the Object model in C (ob_model.h): a rigid object translating in 3D, free or spring-mounted.
 
 The library is the extension module ``_object`` built beside this file from the same C files the native
-Object.fmu is compiled from; it has no Python API and is loaded by path.  The model's parameter and output
-tables are read from the library (the C side is their one source) into params.ParamSpec rows, the machinery
-of the Finger's parameters (element names, start arrays, the documentation's tables).
+Object.fmu is compiled from; it has no Python API and is loaded by path.  Its tables are tables.py's (the C
+header c/ob_tables.h is made from them); the library's counts are checked against them.
 """
 from __future__ import annotations
 
 import ctypes
 from pathlib import Path
-from typing import NamedTuple
 
 from ...clib import load
-from ..model import LOGGER, signatures
-from ..variables import ParamSpec
-
-CHECKS = ("positive", "nonnegative", "finite")  # OB_POSITIVE .. OB_FINITE
-
-
-class _Param(ctypes.Structure):  # ob_param
-    _fields_ = [("name", ctypes.c_char_p), ("size", ctypes.c_int), ("unit", ctypes.c_char_p),
-                ("description", ctypes.c_char_p), ("check", ctypes.c_int), ("low", ctypes.c_double),
-                ("high", ctypes.c_double), ("start", ctypes.c_double * 3)]
-
-
-class _Output(ctypes.Structure):  # ob_output_info
-    _fields_ = [("name", ctypes.c_char_p), ("size", ctypes.c_int), ("unit", ctypes.c_char_p),
-                ("description", ctypes.c_char_p)]
+from ..model import signatures
+from ..variables import layout
+from .tables import VARIABLES
 
 
 def _load() -> ctypes.CDLL:
@@ -34,8 +20,6 @@ def _load() -> ctypes.CDLL:
     functions = {
         **signatures("ob"),
         "ob_spec": (None, [ctypes.POINTER(L)]),
-        "ob_param_row": (ctypes.POINTER(_Param), [I]),
-        "ob_output_row": (ctypes.POINTER(_Output), [I]),
         "ob_par": (D, [P, I]),
         "ob_input": (D, [P, I]),
         "ob_output": (D, [P, I]),
@@ -49,41 +33,14 @@ def _load() -> ctypes.CDLL:
 
 LIB = _load()
 
-_spec = (ctypes.c_long * 7)()
+_spec = (ctypes.c_long * 6)()
 LIB.ob_spec(_spec)
-N_PARAMS, N_PAR, N_OUTPUTS, N_OUT, STATE_VERSION, STATE_BYTES, SHOWN = (int(v) for v in _spec)
+N_PAR, N_IN, N_OUT, STATE_VERSION, STATE_BYTES, SHOWN = (int(v) for v in _spec)
 STATE_MAGIC = b"OBJECTST"
-
-
-class Variable(NamedTuple):
-    """An input or output block: FMI name, shape (() or (3,)), unit, description (its element names:
-    params.element_names)."""
-
-    name: str
-    shape: tuple
-    unit: str
-    description: str
-
-
-def _parameter(j: int) -> ParamSpec:
-    p = LIB.ob_param_row(j).contents
-    shape = () if p.size == 1 else (p.size,)
-    default = p.start[0] if p.size == 1 else tuple(p.start[:p.size])
-    return ParamSpec(p.name.decode(), shape, default, p.unit.decode(), p.description.decode(), CHECKS[p.check],
-                     p.low, p.high)
-
-
-def _output(j: int) -> Variable:
-    o = LIB.ob_output_row(j).contents
-    return Variable(o.name.decode(), () if o.size == 1 else (o.size,), o.unit.decode(), o.description.decode())
-
-
-PARAMETERS: tuple = tuple(_parameter(j) for j in range(N_PARAMS))  # m_O, r0_O, v0_O, k_mount, d_mount, r_anchor, g
-OUTPUTS: tuple = tuple(_output(j) for j in range(N_OUTPUTS))  # r_O, v_O, E_kin_O, E_mount_O, E_diss_O, W_F_O, W_g_O
-INPUTS = (Variable("F_O", (3,), "N", "force on the object (what the finger exerts on it), component k, inertial "
-                   "frame"),)
-if sum(max(1, sum(s.shape)) for s in PARAMETERS) != N_PAR or sum(max(1, sum(o.shape)) for o in OUTPUTS) != N_OUT:
-    raise ImportError("Object: the C model's tables do not add up to its counts")
+_counts = [sum(s.block.causality == c for s in layout(VARIABLES)) for c in ("parameter", "input", "output")]
+if _counts != [N_PAR, N_IN, N_OUT]:
+    raise ImportError(f"the compiled Object model has {N_PAR, N_IN, N_OUT} parameters, inputs and outputs, its "
+                      f"tables {tuple(_counts)}: reinstall finger-fmu")
 
 
 def axis_step(kappa: float, delta: float, h: float, e: float, v: float, c0: float, c1: float = 0.0) -> tuple:

@@ -9,23 +9,23 @@ over each communication step it is held (this build) and the step is the exact s
 (the matrix exponential), so the object adds no integration error.  The outputs are the pose, the velocity
 and the energy bookkeeping: E_kin_O + E_mount_O + E_diss_O = W_F_O + W_g_O + the energy at the start.
 
-A thin adapter, as torque_profile.py is: the variables are declared from the C model's tables
-(finger_fmu.models.object.binding.PARAMETERS, OUTPUTS, as params.ParamSpec rows); the checks of parameters, steps and restored
-states, their messages and the serialized state are the C model's (through fmi_variables.CModelSlave), the same
-code as the native Object.fmu's, so the two builds give the same outputs bit for bit, the same messages and the
-same state bytes. pythonfmu cannot return fmi2Error: a refusal here is fmi2OK with an error message (fmi2Discard
-for doStep), where the native build returns fmi2Error.
+A thin adapter, as the TorqueProfile's slave is: the variables are declared from the model's tables
+(tables.VARIABLES) by the shared base class (pythonfmu/slave_base.py CModelSlave); the checks of parameters,
+steps and restored states, their messages and the serialized state are the C model's, the same code as the
+native Object.fmu's, so the two builds give the same outputs bit for bit, the same messages and the same state
+bytes. pythonfmu cannot return fmi2Error: a refusal here is fmi2OK with an error message (fmi2Discard for
+doStep), where the native build returns fmi2Error.
 """
 from __future__ import annotations
 
-from pythonfmu import DefaultExperiment, Fmi2Causality, Fmi2Variability
+from pythonfmu import DefaultExperiment
 
 from . import binding as object_model
-from ...pythonfmu.slave_base import CModelSlave, UnitReal
-from .binding import INPUTS, LIB, OUTPUTS, PARAMETERS
-from ..variables import element_names
+from ...pythonfmu.slave_base import CModelSlave
+from .binding import LIB
+from .tables import VARIABLES
 
-__all__ = ["Object", "PARAMETERS", "INPUTS", "OUTPUTS"]
+__all__ = ["Object"]
 
 
 class Object(CModelSlave):
@@ -35,28 +35,12 @@ class Object(CModelSlave):
                    "free or on a spring-damper mount per axis; exact steps")
     default_experiment = DefaultExperiment(start_time=0.0, stop_time=5.0, step_size=1e-3)
 
-    binding, prefix = object_model, "ob"  # the C model: life cycle, checks, messages and FMU state
+    binding, prefix, variables = object_model, "ob", VARIABLES  # the C model and its tables
 
-    def __init__(self, **kwargs):
-        super().__init__(**kwargs)
-        m = self._m
-        fixed = dict(causality=Fmi2Causality.parameter, variability=Fmi2Variability.fixed)
-        k = 0
-        for spec in PARAMETERS:
-            for name in element_names(spec):
-                self.register_variable(UnitReal(
-                    name, unit=spec.unit, description=spec.description, getter=lambda k=k: LIB.ob_par(m, k),
-                    setter=lambda v, k=k: LIB.ob_set_par(m, k, float(v), self.initialized), **fixed))
-                k += 1
-        for block in INPUTS:  # F_O[1..3]: the model's input i
-            for i, name in enumerate(element_names(block)):
-                self.register_variable(UnitReal(
-                    name, unit=block.unit, description=block.description, causality=Fmi2Causality.input,
-                    variability=Fmi2Variability.continuous, getter=lambda i=i: LIB.ob_input(m, i),
-                    setter=lambda v, i=i: LIB.ob_set_input(m, i, float(v))))
-        names = [name for block in OUTPUTS for name in element_names(block)]
-        blocks = [block for block in OUTPUTS for _ in element_names(block)]
-        for j, (name, block) in enumerate(zip(names, blocks)):  # the model's output j
-            self.register_variable(UnitReal(
-                name, unit=block.unit, description=block.description, causality=Fmi2Causality.output,
-                variability=Fmi2Variability.continuous, getter=lambda j=j: LIB.ob_output(m, j)))
+    def access(self, scalar) -> tuple:
+        m, n = self._m, scalar.n  # the model's parameter, input or output n
+        if scalar.block.causality == "parameter":
+            return (lambda: LIB.ob_par(m, n)), (lambda v: LIB.ob_set_par(m, n, float(v), self.initialized))
+        if scalar.block.causality == "input":
+            return (lambda: LIB.ob_input(m, n)), (lambda v: LIB.ob_set_input(m, n, float(v)))
+        return (lambda: LIB.ob_output(m, n)), None

@@ -1,5 +1,5 @@
-/* Object: the translating rigid object, its tables, life cycle, checks, messages and serialized state
- * (ob_model.h); the exact step of an axis is ob_step.c's. */
+/* Object: the translating rigid object, its life cycle, checks, messages and serialized state (ob_model.h); its
+ * tables are ob_tables.h's (made from tables.py), the exact step of an axis is ob_step.c's. */
 #include "text.h" /* first: it selects mingw's C99 stdio */
 #include "ob_model.h"
 #include "ob_step.h"
@@ -12,58 +12,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* ---- the tables ------------------------------------------------------------------------------------ */
-
-const ob_param OB_PARAMS[OB_N_PARAMS] = {
-    {"m_O", 1, "kg", "mass of the object", OB_POSITIVE, 1e-4, 100.0, {0.1}},
-    {"r0_O", 3, "m", "initial position of the object's centre, component k, inertial frame (the default is the "
-     "Finger's start of its input r_O: in the palm of the passive finger)", OB_FINITE, -10.0, 10.0,
-     {-0.01, -0.075, 0.0}},
-    {"v0_O", 3, "m/s", "initial velocity of the object, component k, inertial frame", OB_FINITE, -100.0, 100.0,
-     {0.0, 0.0, 0.0}},
-    {"k_mount", 3, "N/m", "stiffness of the mount spring along inertial axis k, pulling the centre towards "
-     "r_anchor (0: free along k)", OB_NONNEGATIVE, 0.0, 1e8, {1000.0, 1000.0, 1000.0}},
-    {"d_mount", 3, "N.s/m", "damping of the mount along inertial axis k, on the object's velocity (0: none)",
-     OB_NONNEGATIVE, 0.0, 1e5, {2.0, 2.0, 2.0}},
-    {"r_anchor", 3, "m", "rest position of the mount spring, component k, inertial frame (start value: r0_O's)",
-     OB_FINITE, -10.0, 10.0, {-0.01, -0.075, 0.0}},
-    {"g", 3, "m/s2", "gravitational acceleration on the object, inertial frame", OB_FINITE, -1e3, 1e3,
-     {0.0, 0.0, 0.0}},
-};
-
-const ob_output_info OB_OUTPUTS[OB_N_OUTPUTS] = {
-    {"r_O", 3, "m", "position of the object's centre, component k, inertial frame"},
-    {"v_O", 3, "m/s", "velocity of the object, component k, inertial frame"},
-    {"E_kin_O", 1, "J", "kinetic energy of the object, m_O |v_O|^2 / 2"},
-    {"E_mount_O", 1, "J", "energy stored in the mount spring, sum over k of k_mount,k (r_O,k - r_anchor,k)^2 / 2"},
-    {"E_diss_O", 1, "J", "energy dissipated in the mount damper since the start, integral of sum d_mount,k v_O,k^2"},
-    {"W_F_O", 1, "J", "work of F_O on the object since the start, integral of F_O . v_O"},
-    {"W_g_O", 1, "J", "work of gravity on the object since the start, m_O g . (r_O - r0_O)"},
-};
-
-#define NPAR OB_N_PAR
-#define P_M 0     /* value index of m_O */
-#define P_R0 1    /* r0_O[1..3] */
-#define P_V0 4
-#define P_K 7
-#define P_D 10
-#define P_ANCHOR 13
-#define P_G 16
 #define OB_MAX 1e100 /* largest |r_O|, |v_O| a state may hold */
 #define SHOWN_SIZE (4 * OB_SHOWN + 32)
-
-/* index of the parameter row and element of value k */
-static void locate(int k, int *row, int *element)
-{
-    int j = 0, first = 0;
-    while (j < OB_N_PARAMS - 1 && k >= first + OB_PARAMS[j].size) first += OB_PARAMS[j++].size;
-    *row = j, *element = k - first;
-}
 
 /* ---- the model -------------------------------------------------------------------------------------- */
 
 struct ob_model {
-    double par[NPAR];
+    double par[OB_N_PAR];
     double start, time;       /* s */
     double r[3], v[3];        /* m, m/s */
     double E_diss, W_F, W_g;  /* J, since the start */
@@ -82,42 +37,25 @@ static const char *instance(const ob_model *m, char shown[SHOWN_SIZE])
     return tx_shown(m->name, strlen(m->name), OB_SHOWN, shown, SHOWN_SIZE);
 }
 
-/* "k_mount[2]" of value k */
-static char *label(int k, char buf[40])
-{
-    int row, element;
-    locate(k, &row, &element);
-    if (OB_PARAMS[row].size == 1) snprintf(buf, 40, "%s", OB_PARAMS[row].name);
-    else snprintf(buf, 40, "%s[%d]", OB_PARAMS[row].name, element + 1);
-    return buf;
-}
-
-/* the checks are text.h's (tx_problem), in the same order */
-typedef char ob_checks_agree[(int)OB_POSITIVE == (int)TX_CHECK_POSITIVE && (int)OB_NONNEGATIVE ==
-                             (int)TX_CHECK_NONNEGATIVE && (int)OB_FINITE == (int)TX_CHECK_FINITE ? 1 : -1];
-
-/* The problem with value k = v in the words of params.FingerParams.problems(): 1 and msg, or 0. */
+/* The problem with parameter k = v in the words of params.FingerParams.problems(): 1 and msg, or 0. */
 static int problem(int k, double v, char *msg, size_t size)
 {
-    int row, element;
-    locate(k, &row, &element);
-    const ob_param *s = &OB_PARAMS[row];
-    char name[40];
-    return tx_problem(label(k, name), v, s->check, s->low, s->high, s->unit, s->description, "the model", msg, size);
+    const ob_parameter *s = &OB_PARAMETERS[OB_PAR_ROWS[k]];
+    return tx_problem(OB_PAR_NAMES[k], v, s->check, s->low, s->high, s->unit, s->description, "the model", msg, size);
 }
 
 /* Number of refused values of par; each logged as "invalid parameter: ..." if m is given, the first ones
  * joined by "; " into text if it is given. */
 static int problems(const ob_model *m, const double *par, char *text, size_t size)
 {
-    return tx_problems(NPAR, par, problem, m ? m->log : NULL, m ? m->env : NULL, MODEL_ERROR, text, size);
+    return tx_problems(OB_N_PAR, par, problem, m ? m->log : NULL, m ? m->env : NULL, MODEL_ERROR, text, size);
 }
 
 /* the state of a model that has not stepped: at r0_O, v0_O, nothing done */
 static void restart(ob_model *m)
 {
-    memcpy(m->r, m->par + P_R0, sizeof m->r);
-    memcpy(m->v, m->par + P_V0, sizeof m->v);
+    memcpy(m->r, m->par + OB_PAR_R0_O, sizeof m->r);
+    memcpy(m->v, m->par + OB_PAR_V0_O, sizeof m->v);
     m->E_diss = m->W_F = m->W_g = 0.0;
     m->time = m->start;
 }
@@ -132,11 +70,7 @@ ob_model *ob_new(const char *instance_name, model_logger log, void *env)
     }
     strcpy(m->name, name);
     m->log = log, m->env = env;
-    for (int k = 0; k < NPAR; k++) {
-        int row, element;
-        locate(k, &row, &element);
-        m->par[k] = OB_PARAMS[row].start[element];
-    }
+    memcpy(m->par, OB_PAR_STARTS, sizeof m->par);
     restart(m);
     return m;
 }
@@ -148,36 +82,36 @@ void ob_free(ob_model *m)
     free(m);
 }
 
-double ob_par(const ob_model *m, int k) { return k >= 0 && k < NPAR ? m->par[k] : NAN; }
-double ob_input(const ob_model *m, int i) { return i >= 0 && i < 3 ? m->F[i] : NAN; }
+double ob_par(const ob_model *m, int k) { return k >= 0 && k < OB_N_PAR ? m->par[k] : NAN; }
+double ob_input(const ob_model *m, int i) { return i >= 0 && i < OB_N_IN ? m->F[i] : NAN; }
 double ob_time(const ob_model *m) { return m->time; }
 
 double ob_output(const ob_model *m, int j)
 {
-    if (j >= 0 && j < 3) return m->r[j];
-    if (j >= 3 && j < 6) return m->v[j - 3];
+    if (j >= OB_OUT_R_O && j < OB_OUT_R_O + 3) return m->r[j - OB_OUT_R_O];
+    if (j >= OB_OUT_V_O && j < OB_OUT_V_O + 3) return m->v[j - OB_OUT_V_O];
     double kin = 0.0, mount = 0.0;
     for (int k = 0; k < 3; k++) {
-        const double e = m->r[k] - m->par[P_ANCHOR + k];
-        kin += m->v[k] * m->v[k], mount += m->par[P_K + k] * e * e;
+        const double e = m->r[k] - m->par[OB_PAR_R_ANCHOR + k];
+        kin += m->v[k] * m->v[k], mount += m->par[OB_PAR_K_MOUNT + k] * e * e;
     }
     switch (j) {
-    case 6: return 0.5 * m->par[P_M] * kin;
-    case 7: return 0.5 * mount;
-    case 8: return m->E_diss;
-    case 9: return m->W_F;
-    case 10: return m->W_g;
+    case OB_OUT_E_KIN_O: return 0.5 * m->par[OB_PAR_M_O] * kin;
+    case OB_OUT_E_MOUNT_O: return 0.5 * mount;
+    case OB_OUT_E_DISS_O: return m->E_diss;
+    case OB_OUT_W_F_O: return m->W_F;
+    case OB_OUT_W_G_O: return m->W_g;
     default: return NAN;
     }
 }
 
 int ob_set_par(ob_model *m, int k, double v, int fixed)
 {
-    char name[40], a[TX_NUM];
-    if (k < 0 || k >= NPAR) return MODEL_ERROR;
+    char a[TX_NUM];
+    if (k < 0 || k >= OB_N_PAR) return MODEL_ERROR;
     if (fixed) {
         say(m, MODEL_WARNING, "%s is a fixed parameter: set it before initialization; the value %s is ignored",
-            label(k, name), tx_repr(v, a));
+            OB_PAR_NAMES[k], tx_repr(v, a));
         return MODEL_WARNING;
     }
     m->par[k] = v;
@@ -187,14 +121,14 @@ int ob_set_par(ob_model *m, int k, double v, int fixed)
 
 int ob_set_input(ob_model *m, int i, double v)
 {
-    if (i < 0 || i >= 3) return MODEL_ERROR;
+    if (i < 0 || i >= OB_N_IN) return MODEL_ERROR;
     m->F[i] = v;
     return MODEL_OK;
 }
 
 int ob_set_input_derivative(ob_model *m, int i, double v)
 {
-    if (i < 0 || i >= 3 || !isfinite(v)) return MODEL_ERROR;
+    if (i < 0 || i >= OB_N_IN || !isfinite(v)) return MODEL_ERROR;
     m->dF[i] = v;
     return MODEL_OK;
 }
@@ -243,17 +177,18 @@ int ob_do_step(ob_model *m, double t, double h)
         say(m, MODEL_ERROR, "doStep refused: non-finite input %s; set finite values and step again", list);
         return MODEL_DISCARD;
     }
-    const double mass = m->par[P_M];
+    const double mass = m->par[OB_PAR_M_O];
     double r[3], v[3], diss = m->E_diss, work = m->W_F, grav = m->W_g;
     for (int k = 0; k < 3; k++) {
-        const double kappa = m->par[P_K + k] / mass, delta = m->par[P_D + k] / mass, anchor = m->par[P_ANCHOR + k];
+        const double kappa = m->par[OB_PAR_K_MOUNT + k] / mass, delta = m->par[OB_PAR_D_MOUNT + k] / mass;
+        const double anchor = m->par[OB_PAR_R_ANCHOR + k];
         ob_axis *ax = &m->axis[k];
         if (!(ax->valid && ax->kappa == kappa && ax->delta == delta && ax->h == h)) ob_axis_make(ax, kappa, delta, h);
-        const double e0 = m->r[k] - anchor, g = m->par[P_G + k];
+        const double e0 = m->r[k] - anchor, g = m->par[OB_PAR_G + k];
         double out[4]; /* e, v, integral of e, integral of v^2 */
         ob_axis_apply(ax, e0, m->v[k], m->F[k] / mass + g, m->dF[k] / mass, out);
         r[k] = anchor + out[0], v[k] = out[1];
-        diss += m->par[P_D + k] * out[3];
+        diss += m->par[OB_PAR_D_MOUNT + k] * out[3];
         work += m->F[k] * (out[0] - e0) + m->dF[k] * (h * out[0] - out[2]);
         grav += mass * g * (out[0] - e0);
     }
@@ -289,7 +224,7 @@ int ob_do_step(ob_model *m, double t, double h)
  * parameters pass must be at r0_O, v0_O bit for bit.  F_O may be anything the setter takes (a non-finite
  * input refuses the next step, as when set). */
 #define MAGIC "OBJECTST"
-#define STATE_BYTES (8 + 4 * 3 + 8 * (NPAR + 2 + 6 + 3 + 3) + 4)
+#define STATE_BYTES (8 + 4 * 3 + 8 * (OB_N_PAR + 2 + 6 + 3 + 3) + 4)
 
 long ob_state_size(const ob_model *m)
 {
@@ -301,7 +236,7 @@ long ob_state_write(const ob_model *m, int flags, unsigned char *buf, long cap)
 {
     if (cap < STATE_BYTES) return -1;
     unsigned char *b = sc_open(buf, MAGIC, OB_STATE_VERSION, STATE_BYTES, flags);
-    b = sc_put_f64(b, m->par, NPAR);
+    b = sc_put_f64(b, m->par, OB_N_PAR);
     b = sc_put_f64(b, &m->start, 1);
     b = sc_put_f64(b, &m->time, 1);
     b = sc_put_f64(b, m->r, 3);
@@ -330,7 +265,7 @@ int ob_state_read(ob_model *m, const unsigned char *buf, long len, int commit)
     if (sc_u32(buf + len - 4) != sc_crc32(buf, len - 4)) REFUSED("the checksum does not match: the state is damaged");
     const uint32_t flags = sc_u32(buf + 16);
     if (flags > MODEL_REFUSED) REFUSED("the state has unknown flags %u", (unsigned)flags);
-    const unsigned char *b = sc_get_f64(buf + 20, t.par, NPAR);
+    const unsigned char *b = sc_get_f64(buf + 20, t.par, OB_N_PAR);
     b = sc_get_f64(b, &t.start, 1);
     b = sc_get_f64(b, &t.time, 1);
     b = sc_get_f64(b, t.r, 3);
@@ -354,7 +289,7 @@ int ob_state_read(ob_model *m, const unsigned char *buf, long len, int commit)
         REFUSED("an initialised state with parameters that do not initialise: %s", text);
     if (!n && flags == MODEL_REFUSED) REFUSED("a state whose parameters were refused holds parameters that pass");
     if (!n && flags != MODEL_INITIALIZED &&
-        (memcmp(t.r, t.par + P_R0, sizeof t.r) || memcmp(t.v, t.par + P_V0, sizeof t.v)))
+        (memcmp(t.r, t.par + OB_PAR_R0_O, sizeof t.r) || memcmp(t.v, t.par + OB_PAR_V0_O, sizeof t.v)))
         REFUSED("a state from before initialization is not at r0_O, v0_O");
     result = (int)flags;
     if (commit) {

@@ -14,43 +14,19 @@
 #include <stddef.h>
 
 #include "model.h"
+#include "ob_tables.h" /* OB_N_PAR, OB_PAR_*, OB_N_IN, OB_N_OUT, OB_OUT_*, the parameters' rows: from tables.py */
 
-/* The parameters, in the order of the FMU's value references, each a scalar or a 3-vector (x, y, z).
- * The one source of their names, units, descriptions, checks, ranges and start values: finger_fmu.models.object.binding
- * reads this table from the library and makes its params.ParamSpec rows from it. */
-enum { OB_M, OB_R0, OB_V0, OB_K_MOUNT, OB_D_MOUNT, OB_R_ANCHOR, OB_G, OB_N_PARAMS };
-enum { OB_POSITIVE, OB_NONNEGATIVE, OB_FINITE }; /* checks: > 0, >= 0, finite; and within [low, high] */
-typedef struct {
-    const char *name;
-    int size; /* 1 or 3 */
-    const char *unit, *description;
-    int check;
-    double low, high;
-    double start[3];
-} ob_param;
-extern const ob_param OB_PARAMS[OB_N_PARAMS];
-#define OB_N_PAR 19 /* scalar parameter values: 1 + 6 x 3 */
-
-/* The outputs, in the order of their value references after the inputs F_O[1..3] (N). */
-enum { OB_OUT_R, OB_OUT_V, OB_OUT_E_KIN, OB_OUT_E_MOUNT, OB_OUT_E_DISS, OB_OUT_W_F, OB_OUT_W_G, OB_N_OUTPUTS };
-typedef struct {
-    const char *name;
-    int size;
-    const char *unit, *description;
-} ob_output_info;
-extern const ob_output_info OB_OUTPUTS[OB_N_OUTPUTS];
-#define OB_N_OUT 11 /* scalar outputs: r_O[3], v_O[3], the five energies */
 #define OB_SHOWN 80 /* characters of the instance name echoed in a message */
 
-/* ob_new: the start values of OB_PARAMS.  ob_exit_init: the object at r0_O, v0_O, or each problem logged
+/* ob_new: the start values OB_PAR_STARTS.  ob_exit_init: the object at r0_O, v0_O, or each problem logged
  * ("invalid parameter: m_O = -1.0 kg must be > 0 (...)").  ob_do_step refuses when t, h or t + h is not
  * finite, h <= 0, an input is not finite, or the result is beyond the representable state.  The state: see
  * ob_model.c. */
 MODEL_FUNCTIONS(ob);
 #define OB_STATE_VERSION 1u
 
-/* Values.  Parameter value k in 0..OB_N_PAR-1 (m_O, r0_O[1..3], v0_O[1..3], ...), input F_O[i] and its
- * derivative i in 0..2 (N, N/s), output j in 0..OB_N_OUT-1; others give NaN. */
+/* Values, by their index in the tables: parameter k in 0..OB_N_PAR-1 (m_O, r0_O[1..3], v0_O[1..3], ...), input
+ * F_O[i] and its derivative i in 0..OB_N_IN-1 (N, N/s), output j in 0..OB_N_OUT-1; others give NaN. */
 FF_API double ob_par(const ob_model *m, int k);
 FF_API double ob_input(const ob_model *m, int i);
 FF_API double ob_output(const ob_model *m, int j);

@@ -1,0 +1,52 @@
+"""The models' tables (models/<room>/tables.py) are the one source of their variables: the committed C headers are
+what they make now, and the shipped modelDescriptions declare exactly their variables, units, descriptions and
+start values."""
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import pytest
+
+from finger_fmu.models.codegen import committed, generated, tables_of
+from finger_fmu.models.registry import MODELS
+from finger_fmu.models.variables import ParamSpec, layout
+
+ROOT = Path(__file__).resolve().parents[1]
+TABLED = [m for m in MODELS if committed(m) is not None]  # the models whose C is made from their tables
+
+
+def test_the_tabled_models_include_object():
+    assert {m.name for m in TABLED} >= {"Object"}
+
+
+@pytest.mark.parametrize("model", TABLED, ids=[m.name for m in TABLED])
+def test_the_committed_c_header_is_what_the_tables_make(model):
+    path, text = committed(model)
+    assert path.read_text(encoding="utf-8") == text, f"{path} is stale: run python -m finger_fmu.models.codegen"
+    assert path in generated()
+
+
+def _start(scalar):
+    row = scalar.block.row
+    if not isinstance(row, ParamSpec):
+        return None
+    value = row.default_array().ravel()[scalar.i]
+    return value if scalar.block.type == "String" else float(value)
+
+
+@pytest.mark.parametrize("model", TABLED, ids=[m.name for m in TABLED])
+@pytest.mark.parametrize("build", ["", "native"])
+def test_the_shipped_model_description_declares_the_tables(model, build):
+    root = ET.parse(ROOT / "modeldescription" / build / f"{model.name}.xml").getroot()
+    declared = list(root.find("ModelVariables"))
+    scalars = layout(tables_of(model).VARIABLES)
+    assert len(declared) == len(scalars)
+    for sv, s in zip(declared, scalars):
+        typ = next(iter(sv))
+        assert (int(sv.get("valueReference")), sv.get("name"), typ.tag, sv.get("causality")) == \
+               (s.vr, s.name, s.block.type, s.block.causality)
+        assert sv.get("description") == s.block.row.description, s.name
+        assert typ.get("unit") == ((s.block.row.unit or None) if s.block.type == "Real" else None), s.name
+        start = _start(s)
+        if start is not None:
+            got = typ.get("start")
+            assert (got if isinstance(start, str) else float(got)) == start, s.name
