@@ -14,8 +14,8 @@ ROOT = Path(__file__).resolve().parents[1]
 TABLED = [m for m in MODELS if committed(m) is not None]  # the models whose C is made from their tables
 
 
-def test_the_tabled_models_include_object():
-    assert {m.name for m in TABLED} >= {"Object"}
+def test_the_tabled_models_are_torque_profile_and_object():
+    assert {m.name for m in TABLED} >= {"TorqueProfile", "Object"}
 
 
 @pytest.mark.parametrize("model", TABLED, ids=[m.name for m in TABLED])

@@ -9,7 +9,7 @@ A generated block in a Markdown file is everything between the two lines
     <!-- END GENERATED TABLE finger-parameters -->
 
 and TABLES names what goes in it: params.PARAMETERS, finger.INPUTS, finger.OUTPUTS, TorqueProfile's tables
-(torque_profile.CHANNEL_PARAMETERS and VARIABLE_TEXT) and Object's (models/object/tables.py). Add a
+(models/torque_profile/tables.py) and Object's (models/object/tables.py). Add a
 parameter or an output there, run the command, and commit the .md files with the code (tests/test_docs.py fails
 until they agree).
 """
@@ -99,22 +99,21 @@ def finger_outputs() -> tuple:
 
 
 def torque_profile_parameters() -> tuple:
-    """(header, rows) of TorqueProfile's parameters: kind, torque_profile.CHANNEL_PARAMETERS, table."""
-    from .models.torque_profile.binding import START_KINDS, START_TABLES
-    from .models.torque_profile.slave import CHANNEL_PARAMETERS, VARIABLE_TEXT
+    """(header, rows) of TorqueProfile's parameters: models/torque_profile/tables.py KIND, NUMBERS, TABLE."""
+    from .models.torque_profile.tables import KIND, NUMBERS, TABLE
 
-    rows = [("`kind`[1..3]", "", _values_text(START_KINDS), VARIABLE_TEXT["kind"])]
-    rows += [(f"`{name}`[1..3]", unit, _values(start), text) for name, unit, start, text in CHANNEL_PARAMETERS]
-    tables = _values_text(f'"{t}"' for t in START_TABLES)
-    rows.append(("`table`[1..3]", "s, N.m", tables, VARIABLE_TEXT["table"]))
+    rows = [(f"`{KIND.name}`[1..3]", KIND.unit, _values_text(int(k) for k in KIND.default_array()), KIND.description)]
+    rows += [(f"`{n.name}`[1..3]", n.unit, _values(n.default_array()), n.description) for n in NUMBERS]
+    tables = _values_text(f'"{t}"' for t in TABLE.default_array())
+    rows.append((f"`{TABLE.name}`[1..3]", TABLE.unit, tables, TABLE.description))
     return ("name", "unit", "default", "meaning"), rows
 
 
 def torque_profile_outputs() -> tuple:
-    """(header, rows) of TorqueProfile's outputs."""
-    from .models.torque_profile.slave import VARIABLE_TEXT
+    """(header, rows) of TorqueProfile's outputs: models/torque_profile/tables.py TAU."""
+    from .models.torque_profile.tables import TAU
 
-    return ("name", "unit", "meaning"), [("`tau`[1..3]", "N.m", VARIABLE_TEXT["tau"])]
+    return ("name", "unit", "meaning"), [(f"`{TAU.name}`[1..3]", TAU.unit, TAU.description)]
 
 
 def object_parameters() -> tuple:

@@ -66,8 +66,7 @@ TOOLCHAINS = (LINUX64, WIN64)
 
 # the headers made at build time: the Finger's from its tables and the pythonfmu description, every other model's
 # <room>_vars.h from its room's tables (codegen.tables_header)
-GENERATED = {"Finger": ("finger_vars.h", codegen.finger_header),
-             "TorqueProfile": ("torque_profile_vars.h", codegen.torque_profile_header)}
+GENERATED = {"Finger": ("finger_vars.h", codegen.finger_header)}
 
 
 @dataclass(frozen=True)

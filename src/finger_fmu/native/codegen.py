@@ -1,11 +1,10 @@
 """C headers for the native FMUs, made at build time (they hold the FMU's GUID; none is committed).
 
-Object (tables_header): its variable table (name, type, causality by value reference) and
-FL_MODEL's description, from its room's tables.py, the same tables that made the committed c/<p>_tables.h
-(the value references the mapping uses, models/codegen.py), that the pythonfmu slave declares and that the
+TorqueProfile and Object (tables_header): their variable table (name, type, causality by value reference) and
+FL_MODEL's description, from their room's tables.py, the same tables that made the committed c/<p>_tables.h
+(the value references the mappings use, models/codegen.py), that the pythonfmu slaves declare and that the
 pythonfmu modelDescription is written from; the native build checks that the modelDescription it ships declares
-those variables.  TorqueProfile (torque_profile_header): its value references read from the pythonfmu
-modelDescription.  The Finger (finger_header): its variable table read from the pythonfmu modelDescription, which
+those variables.  The Finger (finger_header): its variable table read from the pythonfmu modelDescription, which
 pythonfmu writes from the Finger's tables (tables.PARAMETERS, pair.INPUTS, pair.OUTPUTS), and what the Finger's C
 needs beyond it (checks, ranges, exact start values, messages) from the tables themselves.  Every layout the C
 code relies on is checked here, so a change of a table either regenerates consistent headers or stops the build
@@ -19,7 +18,6 @@ from ..models.codegen import c_double, c_string, committed, tables_of
 from ..models.finger.binding import FP_ERRORS
 from ..models.finger.pair import INPUTS, OUTPUTS, U_START
 from ..models.finger.tables import PARAMETERS, element_names
-from ..models.torque_profile.slave import CHANNEL_PARAMETERS
 from ..models.variables import layout
 
 CAUSALITY = {"parameter": "FL_PARAMETER", "calculatedParameter": "FL_CALCULATED", "input": "FL_INPUT",
@@ -147,35 +145,3 @@ def tables_header(model, model_description: bytes, guid: str) -> str:
         f"#define FL_DESCRIPTION .name = {c_string(model.name)}, .guid = {c_string(guid)}, .n_vars = {len(rows)}, \\",
         f"                       .vars = {prefix}_VARIABLES, .input_derivative_order = {inputs}, \\",
         f"                       .output_derivative_order = {outputs}", "", "#endif", ""])
-
-
-def _preamble(sources: str, guard: str, prefix: str, guid: str, n_vars: int) -> list:
-    """The first lines of a model's header: what it is made from, the include guard, the GUID, the count."""
-    return [HEADER.format(sources=sources), f"#ifndef {guard}", f"#define {guard}", "",
-            '#include "fmi2_layer.h" /* fl_variable */', "", f"#define {prefix}_GUID {c_string(guid)}",
-            f"#define {prefix}_N_VARS {n_vars}"]
-
-
-def torque_profile_header(model_description: bytes, guid: str) -> str:
-    """torque_profile_vars.h: TorqueProfile's variables by value reference (the start values are the C model's)."""
-    rows = variables(model_description)
-    channels = (1, 2, 3)
-    vr = _expect(rows, 0, [f"kind[{i}]" for i in channels], "parameter", "kinds")
-    vr_numbers = vr
-    for name, *_ in CHANNEL_PARAMETERS:
-        vr = _expect(rows, vr, [f"{name}[{i}]" for i in channels], "parameter", f"parameter {name}")
-    vr_table = vr
-    vr = _expect(rows, vr, [f"table[{i}]" for i in channels], "parameter", "tables")
-    vr_tau = vr
-    vr = _expect(rows, vr, [f"tau[{i}]" for i in channels], "output", "outputs")
-    if vr != len(rows):
-        raise ValueError(f"the modelDescription has {len(rows) - vr} variables the Python tables do not know")
-    types = [r[2] for r in rows]
-    if set(types[:3]) != {"Integer"} or set(types[vr_table:vr_tau]) != {"String"}:
-        raise ValueError("kind must be Integer and table String variables")
-    lines = [*_preamble("torque_profile.CHANNEL_PARAMETERS", "TORQUE_PROFILE_VARS_H", "TV", guid, len(rows)),
-             f"#define TV_VR_KIND 0             /* kind[i] at TV_VR_KIND + i - 1 */",
-             f"#define TV_VR_NUMBERS {vr_numbers}          /* number j of channel i at TV_VR_NUMBERS + 3 j + i - 1 */",
-             f"#define TV_VR_TABLE {vr_table}", f"#define TV_VR_TAU {vr_tau}", "",
-             _variable_table("TV_VARIABLES", rows), "", "#endif", ""]
-    return "\n".join(lines)

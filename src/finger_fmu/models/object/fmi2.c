@@ -37,10 +37,6 @@ static void set_input_derivative(void *m, unsigned vr, double v)
     ob_set_input_derivative(m, (int)(vr - OB_VR_IN), v);
 }
 
-const fl_model FL_MODEL = {
-    FL_DESCRIPTION,
-    FL_LIFE_CYCLE(ob),
-    .get_real = get_real,
-    .set_real = set_real,
-    .set_input_derivative = set_input_derivative,
-};
+/* the FMU: its description, its life cycle and state, its values */
+const fl_model FL_MODEL = {FL_DESCRIPTION, FL_LIFE_CYCLE(ob), .get_real = get_real, .set_real = set_real,
+                           .set_input_derivative = set_input_derivative};

@@ -1,8 +1,9 @@
 """ctypes binding of the TorqueProfile model in C (tq_model.h, torque_profile.h).
 
-The library is the extension module ``_profile`` built beside this file from the same C files the native
-TorqueProfile.fmu is compiled from; it has no Python API and is loaded by path, so it needs nothing but
-the C runtime.  The model's names and limits are read from the library (the C side is their one source).
+The library is the extension module ``_torque_profile`` built beside this file from the same C files the native
+TorqueProfile.fmu is compiled from; it has no Python API and is loaded by path, so it needs nothing but the C
+runtime.  Its names and start values are tables.py's (the C header c/tq_tables.h is made from them; the
+library's counts are checked against them), its limits the C model's (read from the library).
 """
 from __future__ import annotations
 
@@ -10,7 +11,8 @@ import ctypes
 from pathlib import Path
 
 from ...clib import load
-from ..model import LOGGER, signatures
+from ..model import signatures
+from .tables import CHANNELS, KINDS, NUMBERS
 
 
 def _load() -> ctypes.CDLL:
@@ -18,8 +20,6 @@ def _load() -> ctypes.CDLL:
     functions = {
         **signatures("tq"),
         "tq_spec": (None, [ctypes.POINTER(L)]),
-        "tq_kind_name": (ctypes.c_char_p, [I]),
-        "tq_number_name": (ctypes.c_char_p, [I]),
         "tq_kind": (I, [P, I]),
         "tq_number": (D, [P, I, I]),
         "tq_table": (ctypes.c_char_p, [P, I]),
@@ -42,25 +42,11 @@ LIB = _load()
 _spec = (ctypes.c_long * 6)()
 LIB.tq_spec(_spec)
 N_CHANNELS, N_KINDS, N_NUMBERS, MAX_TABLE_CHARS, SHOWN, STATE_VERSION = (int(v) for v in _spec)
-KINDS = {k: LIB.tq_kind_name(k).decode() for k in range(1, N_KINDS + 1)}  # 1: "sine" ...
-NUMBER_NAMES = tuple(LIB.tq_number_name(j).decode() for j in range(N_NUMBERS))  # "amplitude" ... "duration"
+if (N_CHANNELS, N_KINDS, N_NUMBERS) != (CHANNELS, len(KINDS), len(NUMBERS)):
+    raise ImportError(f"the compiled TorqueProfile model has {N_CHANNELS, N_KINDS, N_NUMBERS} channels, kinds and "
+                      f"numbers, its tables {CHANNELS, len(KINDS), len(NUMBERS)}: reinstall finger-fmu")
+NUMBER_NAMES = tuple(n.name for n in NUMBERS)  # "amplitude" ... "duration", the model's numbers j
 STATE_MAGIC = b"TQPROFST"
-
-
-def _start_values() -> tuple:
-    """(kinds, {number name: values}, tables) of a new model, per channel."""
-    m = LIB.tq_new(b"", LOGGER(), None)
-    if not m:
-        raise MemoryError("tq_new")
-    try:
-        return ([LIB.tq_kind(m, i) for i in range(N_CHANNELS)],
-                {n: tuple(LIB.tq_number(m, j, i) for i in range(N_CHANNELS)) for j, n in enumerate(NUMBER_NAMES)},
-                [LIB.tq_table(m, i).decode() for i in range(N_CHANNELS)])
-    finally:
-        LIB.tq_free(m)
-
-
-START_KINDS, START_NUMBERS, START_TABLES = _start_values()
 
 
 def text(value) -> str:

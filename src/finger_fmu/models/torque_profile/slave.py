@@ -9,12 +9,12 @@ Per channel i a profile kind and its numbers (all FMI parameters):
 The outputs are exactly the profile value at the communication point reached
 (after doStep(t, h): profile(t + h); before the first step: profile(start time)).
 
-A thin adapter, as slave.py is over the finger: the variables are declared once from CHANNEL_PARAMETERS;
-the profiles, the checks of parameters, steps and restored states, their messages and the serialized state
-are the C model of profile/ (tq_model.h), the same code as the native TorqueProfile.fmu's, so that the two
-builds give the same outputs bit for bit, the same messages and the same state bytes.  The C model's
-messages, life cycle and FMU state go through the shared base class (fmi_variables.CModelSlave: '%'
-escaped, every entry point guarded).  pythonfmu cannot return fmi2Error: a refusal here is fmi2OK with an
+A thin adapter: the variables are declared from the model's tables (tables.VARIABLES) by the shared base class
+(pythonfmu/slave_base.py CModelSlave: '%' escaped, every entry point guarded), which also takes the C model's
+messages, life cycle and FMU state; the profiles, the checks of parameters, steps and restored states, their
+messages and the serialized state are the C model's (c/tq_model.h), the same code as the native
+TorqueProfile.fmu's, so that the two builds give the same outputs bit for bit, the same messages and the same
+state bytes.  pythonfmu cannot return fmi2Error: a refusal here is fmi2OK with an
 error message (fmi2Discard for doStep), where the native build returns fmi2Error.
 
 Knows nothing of the finger: the two FMUs meet only through their variables.
@@ -25,36 +25,14 @@ import ctypes
 import weakref
 
 import numpy as np
-from pythonfmu import DefaultExperiment, Fmi2Causality, Fmi2Variability, Integer, String
+from pythonfmu import DefaultExperiment
 
 from . import binding as profile
-from ...pythonfmu.slave_base import CModelSlave, UnitReal
-from .binding import KINDS, LIB, MAX_TABLE_CHARS, N_NUMBERS, NUMBER_NAMES, START_NUMBERS, STATE_MAGIC, text
+from ...pythonfmu.slave_base import CModelSlave
+from .binding import LIB, MAX_TABLE_CHARS, N_NUMBERS, NUMBER_NAMES, STATE_MAGIC, text
+from .tables import VARIABLES
 
-__all__ = ["KINDS", "MAX_TABLE_CHARS", "STATE_MAGIC", "CHANNEL_PARAMETERS", "VARIABLE_TEXT", "Profile", "parse_table",
-           "TorqueProfile"]
-
-# name -> unit, description of the FMI variables; the names, their order and the start values are the C model's
-_UNITS = {
-    "amplitude": ("N.m", "sine amplitude of channel i"),
-    "frequency": ("Hz", "sine frequency of channel i"),
-    "phase": ("rad", "sine phase of channel i"),
-    "offset": ("N.m", "constant part of channel i (all kinds but table)"),
-    "height": ("N.m", "step or ramp height of channel i"),
-    "t_start": ("s", "time of the step, or start of the ramp, of channel i"),
-    "duration": ("s", "duration of the ramp of channel i"),
-}
-if set(_UNITS) != set(NUMBER_NAMES):
-    raise ImportError(f"TorqueProfile: the C model's numbers {NUMBER_NAMES} are not the variables {tuple(_UNITS)}")
-# name, unit, start value per channel, description
-CHANNEL_PARAMETERS = tuple((n, _UNITS[n][0], START_NUMBERS[n], _UNITS[n][1]) for n in NUMBER_NAMES)
-VALUE_NAMES = NUMBER_NAMES
-# description of the other variables (every channel i = 1..3)
-VARIABLE_TEXT = {
-    "kind": "profile of channel i: " + ", ".join(f"{k} = {v}" for k, v in KINDS.items()),
-    "table": "piecewise-linear points 't1,v1; t2,v2; ...' (s, N m) of channel i",
-    "tau": "torque of channel i at the current communication point",
-}
+__all__ = ["MAX_TABLE_CHARS", "STATE_MAGIC", "Profile", "parse_table", "TorqueProfile"]
 
 
 # -- single profiles (the tests, plots): thin wrappers over the C functions ------------------------------------
@@ -107,32 +85,18 @@ class TorqueProfile(CModelSlave):
     description = "Prescribed joint torques tau[1..3]: sine (default: the paper's eqs 7-9), step, ramp or table"
     default_experiment = DefaultExperiment(start_time=0.0, stop_time=5.0, step_size=1e-3)
 
-    binding, prefix = profile, "tq"  # the C model: life cycle, checks, messages and FMU state
+    binding, prefix, variables = profile, "tq", VARIABLES  # the C model and its tables
 
-    def __init__(self, **kwargs):
-        super().__init__(**kwargs)
-        m = self._m
-        fixed = dict(causality=Fmi2Causality.parameter, variability=Fmi2Variability.fixed)
-        for i in range(3):
-            self.register_variable(Integer(
-                f"kind[{i + 1}]", description=VARIABLE_TEXT["kind"],
-                getter=lambda i=i: LIB.tq_kind(m, i),
-                setter=lambda v, i=i: LIB.tq_set_kind(m, i, int(v), self.initialized), **fixed))
-        for j, (name, unit, _, description) in enumerate(CHANNEL_PARAMETERS):
-            for i in range(3):
-                self.register_variable(UnitReal(
-                    f"{name}[{i + 1}]", unit=unit, description=description,
-                    getter=lambda j=j, i=i: LIB.tq_number(m, j, i),
-                    setter=lambda v, j=j, i=i: LIB.tq_set_number(m, j, i, float(v), self.initialized), **fixed))
-        for i in range(3):
-            self.register_variable(String(
-                f"table[{i + 1}]", description=VARIABLE_TEXT["table"],
-                getter=lambda i=i: text(LIB.tq_table(m, i)), setter=lambda v, i=i: self._set_table(i, v), **fixed))
-        for i in range(3):
-            self.register_variable(UnitReal(
-                f"tau[{i + 1}]", unit="N.m", causality=Fmi2Causality.output, variability=Fmi2Variability.continuous,
-                description=VARIABLE_TEXT["tau"],
-                getter=lambda i=i: LIB.tq_tau(m, i)))
+    def access(self, scalar) -> tuple:
+        m, i, name = self._m, scalar.i, scalar.block.row.name  # channel i
+        if name == "kind":
+            return (lambda: LIB.tq_kind(m, i)), (lambda v: LIB.tq_set_kind(m, i, int(v), self.initialized))
+        if name == "table":
+            return (lambda: text(LIB.tq_table(m, i))), (lambda v: self._set_table(i, v))
+        if name == "tau":
+            return (lambda: LIB.tq_tau(m, i)), None
+        j = NUMBER_NAMES.index(name)  # the model's number j
+        return (lambda: LIB.tq_number(m, j, i)), (lambda v: LIB.tq_set_number(m, j, i, float(v), self.initialized))
 
     def _set_table(self, i, value):
         data = str(value).encode("utf-8", "surrogatepass")  # not UTF-8: the model refuses it with a message

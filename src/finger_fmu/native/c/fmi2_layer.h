@@ -94,7 +94,9 @@ extern const fl_model FL_MODEL;
 /* The life cycle and state of FL_MODEL for a model of the C model interface (models/model.h) under the prefix p:
  * FL_ADAPT(p); defines the entries, FL_LIFE_CYCLE(p) names them in the mapping's FL_MODEL:
  *     FL_ADAPT(tq);
- *     const fl_model FL_MODEL = {.name = "TorqueProfile", ..., FL_LIFE_CYCLE(tq), .get_real = get_real, ...};
+ *     const fl_model FL_MODEL = {FL_DESCRIPTION, FL_LIFE_CYCLE(tq), .get_real = get_real, ...};
+ * (FL_DESCRIPTION: the name, GUID, variables and derivative orders, in the header the native build makes from
+ * the model's tables, native/codegen.py tables_header).
  * The model logs to the instance (fl_model_log); its statuses are fmi2's (fl_status); the host's tolerance is
  * not the model's. */
 #define FL_ADAPT(p)                                                                                              \

@@ -4,7 +4,7 @@
 #include "ob_model.h"
 #include "ob_step.h"
 
-#include "state_codec.h" /* core/: the byte codec of every model's state */
+#include "state_codec.h" /* clib/: the byte codec of every model's state */
 
 #include <math.h>
 #include <stdint.h>

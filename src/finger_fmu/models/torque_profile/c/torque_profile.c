@@ -12,10 +12,6 @@
 #define M_PI 3.14159265358979323846
 #endif
 
-const char *const TP_KIND_NAMES[TP_N_KINDS] = {"sine", "step", "ramp", "table"};
-const char *const TP_NUMBER_NAMES[TP_N_NUMBERS] = {"amplitude", "frequency", "phase", "offset", "height", "t_start",
-                                                   "duration"};
-
 #define REFUSE(...) (snprintf(why, why_size, __VA_ARGS__), tp_clear(p), -1)
 
 /* The row r (n bytes) with Python's str.strip(). */

@@ -9,24 +9,12 @@
 
 #include <stddef.h>
 
-#include "export.h" /* FF_API */
+#include "export.h"    /* FF_API */
+#include "tq_tables.h" /* TP_SINE .., TP_AMPLITUDE .. */
 
-/* The kinds of profile, and the numbers of a channel (their units in brackets).  The one source of these
- * names: finger_fmu.models.torque_profile.slave reads them from the library for its FMI variables. */
-enum { TP_SINE = 1, TP_STEP, TP_RAMP, TP_TABLE, TP_N_KINDS = TP_TABLE };
-enum {
-    TP_AMPLITUDE, /* [N.m] sine amplitude */
-    TP_FREQUENCY, /* [Hz]  sine frequency */
-    TP_PHASE,     /* [rad] sine phase */
-    TP_OFFSET,    /* [N.m] constant part (all kinds but table) */
-    TP_HEIGHT,    /* [N.m] step or ramp height */
-    TP_T_START,   /* [s]   time of the step, or start of the ramp */
-    TP_DURATION,  /* [s]   duration of the ramp */
-    TP_N_NUMBERS
-};
-extern const char *const TP_KIND_NAMES[TP_N_KINDS];     /* "sine", "step", "ramp", "table" */
-extern const char *const TP_NUMBER_NAMES[TP_N_NUMBERS]; /* "amplitude" .. "duration" */
-#define TP_KINDS_TEXT "1 (sine), 2 (step), 3 (ramp), 4 (table)"
+/* The kinds of profile (TP_SINE = 1 .. TP_N_KINDS, their names TP_KIND_NAMES, TP_KINDS_TEXT) and the numbers of a
+ * channel (TP_AMPLITUDE .. TP_DURATION, TP_N_NUMBERS, TP_NUMBER_NAMES; units: amplitude, offset, height N m,
+ * frequency Hz, phase rad, t_start, duration s) are tq_tables.h's, made from the room's tables.py. */
 #define TP_MAX_TABLE_CHARS 1000000 /* longest table text, characters (about 50 000 points) */
 #define TP_SHOWN 80                /* characters of host text echoed in a message */
 

@@ -1,6 +1,7 @@
-/* What the Python binding (finger_fmu.models.torque_profile.binding, ctypes) needs beyond tq_model.h, compiled into its library
- * only: the names and limits of the model, for the FMI variables and the checks of the binding's layout,
- * and single profiles (finger_fmu.models.torque_profile.slave.Profile, parse_table) as opaque pointers. */
+/* What the Python binding (finger_fmu.models.torque_profile.binding, ctypes) needs beyond tq_model.h, compiled into
+ * its library only: the counts and limits of the model, for the checks that the library was made from the
+ * binding's tables, and single profiles (finger_fmu.models.torque_profile.slave.Profile, parse_table) as opaque
+ * pointers. */
 #include "text.h"
 #include "tq_model.h"
 
@@ -14,10 +15,6 @@ FF_API void tq_spec(long out[6])
     out[0] = TQ_NC, out[1] = TP_N_KINDS, out[2] = TP_N_NUMBERS, out[3] = TP_MAX_TABLE_CHARS, out[4] = TP_SHOWN;
     out[5] = TQ_STATE_VERSION;
 }
-
-FF_API const char *tq_kind_name(int kind) { return kind >= 1 && kind <= TP_N_KINDS ? TP_KIND_NAMES[kind - 1] : ""; }
-
-FF_API const char *tq_number_name(int j) { return j >= 0 && j < TP_N_NUMBERS ? TP_NUMBER_NAMES[j] : ""; }
 
 /* One profile (kind, numbers[TP_N_NUMBERS], table text) or NULL with why; free with tp_free. */
 FF_API tp_profile *tp_new(int kind, const double *numbers, const char *table, char *why, size_t why_size)

@@ -2,7 +2,7 @@
 #include "text.h" /* first: it selects mingw's C99 stdio */
 #include "tq_model.h"
 
-#include "state_codec.h" /* core/: the byte codec of every model's state */
+#include "state_codec.h" /* clib/: the byte codec of every model's state */
 
 #include <math.h>
 #include <stdint.h>
@@ -12,19 +12,6 @@
 
 #define NC TQ_NC
 #define SHOWN_SIZE (4 * TP_SHOWN + 32) /* room for tx_shown(.., TP_SHOWN, ..) */
-
-/* start values: the paper's eqs 7-9, tau_i = A_i sin(pi t) (N m) */
-static const double START_NUMBERS[TP_N_NUMBERS][NC] = {
-    {0.001, 0.00025, 0.00005}, /* amplitude, N m */
-    {0.5, 0.5, 0.5},           /* frequency, Hz */
-    {0.0, 0.0, 0.0},           /* phase, rad */
-    {0.0, 0.0, 0.0},           /* offset, N m */
-    {0.0, 0.0, 0.0},           /* height, N m */
-    {0.0, 0.0, 0.0},           /* t_start, s */
-    {1.0, 1.0, 1.0},           /* duration, s */
-};
-#define START_KIND TP_SINE
-#define START_TABLE "0,0; 1,0"
 
 struct tq_model {
     int kind[NC];
@@ -98,9 +85,9 @@ tq_model *tq_new(const char *instance_name, model_logger log, void *env)
     const char *name = instance_name ? instance_name : "";
     int ok = (m->name = copy_text(name, strlen(name))) != NULL;
     for (int i = 0; ok && i < NC; i++) {
-        m->kind[i] = START_KIND;
-        for (int j = 0; j < TP_N_NUMBERS; j++) m->num[j][i] = START_NUMBERS[j][i];
-        ok = (m->table[i] = copy_text(START_TABLE, strlen(START_TABLE))) != NULL;
+        m->kind[i] = TQ_START_KINDS[i];
+        for (int j = 0; j < TP_N_NUMBERS; j++) m->num[j][i] = TQ_START_NUMBERS[j][i];
+        ok = (m->table[i] = copy_text(TQ_START_TABLES[i], strlen(TQ_START_TABLES[i]))) != NULL;
     }
     if (!ok || build(NULL, m, NULL, 0)) { /* the start values always make profiles: out of memory */
         tq_free(m);

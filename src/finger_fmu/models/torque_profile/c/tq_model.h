@@ -15,11 +15,9 @@
 #include <stddef.h>
 
 #include "model.h"
-#include "torque_profile.h" /* TP_* */
+#include "torque_profile.h" /* TP_*; tq_tables.h: TQ_NC channels, the value references, TQ_START_* */
 
-#define TQ_NC 3 /* channels */
-
-/* tq_new: the start values are the paper's eqs 7-9 on all channels.  tq_exit_init logs each refused channel
+/* tq_new: the start values TQ_START_* (the paper's eqs 7-9 on all channels).  tq_exit_init logs each refused channel
  * as "invalid parameter: channel i: why".  tq_do_step: tau the profiles at t + h.  The state: see tq_model.c. */
 MODEL_FUNCTIONS(tq);
 #define TQ_STATE_VERSION 1u
