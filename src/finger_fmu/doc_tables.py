@@ -69,7 +69,7 @@ def finger_parameters() -> tuple:
 
 
 def _parameter_table(specs) -> tuple:
-    """(header, rows) of params.ParamSpec rows: name, unit, default, range, meaning."""
+    """(header, rows) of ParamSpec rows (models/variables.py): name, unit, default, range, meaning."""
     rows = []
     for spec in specs:
         if spec.check == "boolean":

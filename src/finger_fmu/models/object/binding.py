@@ -33,9 +33,9 @@ def _load() -> ctypes.CDLL:
 
 LIB = _load()
 
-_spec = (ctypes.c_long * 6)()
+_spec = (ctypes.c_long * 4)()
 LIB.ob_spec(_spec)
-N_PAR, N_IN, N_OUT, STATE_VERSION, STATE_BYTES, SHOWN = (int(v) for v in _spec)
+N_PAR, N_IN, N_OUT, STATE_BYTES = (int(v) for v in _spec)
 STATE_MAGIC = b"OBJECTST"
 _counts = [sum(s.block.causality == c for s in layout(VARIABLES)) for c in ("parameter", "input", "output")]
 if _counts != [N_PAR, N_IN, N_OUT]:

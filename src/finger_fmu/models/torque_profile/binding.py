@@ -39,9 +39,9 @@ def _load() -> ctypes.CDLL:
 
 LIB = _load()
 
-_spec = (ctypes.c_long * 6)()
+_spec = (ctypes.c_long * 4)()
 LIB.tq_spec(_spec)
-N_CHANNELS, N_KINDS, N_NUMBERS, MAX_TABLE_CHARS, SHOWN, STATE_VERSION = (int(v) for v in _spec)
+N_CHANNELS, N_KINDS, N_NUMBERS, MAX_TABLE_CHARS = (int(v) for v in _spec)
 if (N_CHANNELS, N_KINDS, N_NUMBERS) != (CHANNELS, len(KINDS), len(NUMBERS)):
     raise ImportError(f"the compiled TorqueProfile model has {N_CHANNELS, N_KINDS, N_NUMBERS} channels, kinds and "
                       f"numbers, its tables {CHANNELS, len(KINDS), len(NUMBERS)}: reinstall finger-fmu")

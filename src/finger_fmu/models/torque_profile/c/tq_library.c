@@ -9,11 +9,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* counts: channels, kinds, numbers, longest table (characters), characters shown, state version */
-FF_API void tq_spec(long out[6])
+/* counts: channels, kinds, numbers, longest table (characters) */
+FF_API void tq_spec(long out[4])
 {
-    out[0] = TQ_NC, out[1] = TP_N_KINDS, out[2] = TP_N_NUMBERS, out[3] = TP_MAX_TABLE_CHARS, out[4] = TP_SHOWN;
-    out[5] = TQ_STATE_VERSION;
+    out[0] = TQ_NC, out[1] = TP_N_KINDS, out[2] = TP_N_NUMBERS, out[3] = TP_MAX_TABLE_CHARS;
 }
 
 /* One profile (kind, numbers[TP_N_NUMBERS], table text) or NULL with why; free with tp_free. */
