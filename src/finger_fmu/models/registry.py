@@ -59,6 +59,7 @@ MODELS = (
           _c("torque_profile", "torque_profile.h", "tq_model.h", "tq_tables.h"), {"maxOutputDerivativeOrder": "1"},
           _c("torque_profile", "tq_library.c")),
     Model("Object", "object", "ob", "models.object.slave", _c("object", "ob_model.c", "ob_step.c", "ob_library.c"),
-          _c("object", "ob_model.h", "ob_step.h", "ob_tables.h"), {"canInterpolateInputs": "true"}, _c("object", "ob_library.c")),
+          _c("object", "ob_model.h", "ob_step.h", "ob_tables.h"), {"canInterpolateInputs": "true"},
+          _c("object", "ob_library.c")),
 )
 BY_NAME = {m.name: m for m in MODELS}

@@ -3,7 +3,7 @@ blocks of FMI variables they make in value-reference order (Block, layout) and t
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -19,7 +19,7 @@ class ParamSpec:
 
     name: str
     shape: tuple
-    default: tuple
+    default: Any  # a value for every element, or one value per element (a tuple or nested tuples)
     unit: str
     description: str
     check: str
@@ -62,7 +62,8 @@ class Scalar(NamedTuple):
 
 def layout(blocks) -> list:
     """The Scalars of the blocks, value references 0, 1, 2, ... in the order of the blocks and their elements."""
-    out, counts = [], {}
+    out: list[Scalar] = []
+    counts: dict[str, int] = {}
     for block in blocks:
         for i, name in enumerate(element_names(block.row)):
             n = counts.get(block.causality, 0)

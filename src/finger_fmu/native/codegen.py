@@ -127,7 +127,10 @@ def tables_header(model, model_description: bytes, guid: str) -> str:
     value reference (tables.VARIABLES) and FL_DESCRIPTION, the name, GUID, variables and derivative orders (the
     registry's capabilities) of its FL_MODEL.  model_description: the one the native FMU ships, which must
     declare the same variables; the committed c/<tables.C_HEADER> must be what the tables make now."""
-    tables, (path, text) = tables_of(model), committed(model)
+    tables, header = tables_of(model), committed(model)
+    if tables is None or header is None:
+        raise ValueError(f"{model.name} has no tables.py with a C header in models/{model.room}")
+    path, text = header
     if not path.exists() or path.read_text(encoding="utf-8") != text:
         raise ValueError(f"{path} is not what {tables.__name__} makes: run python -m finger_fmu.models.codegen")
     rows = [(s.vr, s.name, s.block.type, s.block.causality, None) for s in layout(tables.VARIABLES)]

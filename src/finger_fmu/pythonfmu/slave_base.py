@@ -12,6 +12,7 @@ import functools
 import os
 import sys
 import weakref
+from typing import Any
 
 from pythonfmu import Boolean, Fmi2Causality, Fmi2Variability, Integer, Real, String
 from pythonfmu import Fmi2Slave as _PythonFmuSlave
@@ -217,7 +218,7 @@ class CModelSlave(Fmi2Slave):
     Block, in value-reference order), and gives access(scalar), the getter and setter of each variable over the
     model self._m; this class declares the variables."""
 
-    binding = None
+    binding: Any = None  # the ctypes binding's module
     prefix = ""
     variables: tuple = ()
 

@@ -20,8 +20,8 @@ from __future__ import annotations
 
 from pythonfmu import DefaultExperiment
 
-from . import binding as object_model
 from ...pythonfmu.slave_base import CModelSlave
+from . import binding as object_model
 from .binding import LIB
 from .tables import VARIABLES
 

@@ -27,8 +27,8 @@ import weakref
 import numpy as np
 from pythonfmu import DefaultExperiment
 
-from . import binding as profile
 from ...pythonfmu.slave_base import CModelSlave
+from . import binding as profile
 from .binding import LIB, MAX_TABLE_CHARS, N_NUMBERS, NUMBER_NAMES, STATE_MAGIC, text
 from .tables import VARIABLES
 
