@@ -67,8 +67,9 @@ def header(module: str, prefix: str, lines: list, includes: tuple = ()) -> str:
     guard = f"{prefix}_TABLES_H"
     return "\n".join([f"/* Generated from {module}: do not edit; after a change of the tables run",
                       " * python -m finger_fmu.models.codegen and commit (tests/test_tables.py checks it). */",
+                      "/* clang-format off */",
                       f"#ifndef {guard}", f"#define {guard}", "", *(f'#include "{h}"' for h in includes),
-                      *([""] if includes else []), *lines, "", "#endif", ""])
+                      *([""] if includes else []), *lines, "", "#endif", "/* clang-format on */", ""])
 
 
 def indices(prefix: str, blocks) -> list:

@@ -1,5 +1,6 @@
 /* Generated from finger_fmu.models.object.tables: do not edit; after a change of the tables run
  * python -m finger_fmu.models.codegen and commit (tests/test_tables.py checks it). */
+/* clang-format off */
 #ifndef OB_TABLES_H
 #define OB_TABLES_H
 
@@ -71,3 +72,4 @@ static const double OB_PAR_STARTS[OB_N_PAR] = {
 };
 
 #endif
+/* clang-format on */

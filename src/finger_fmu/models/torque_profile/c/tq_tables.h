@@ -1,5 +1,6 @@
 /* Generated from finger_fmu.models.torque_profile.tables: do not edit; after a change of the tables run
  * python -m finger_fmu.models.codegen and commit (tests/test_tables.py checks it). */
+/* clang-format off */
 #ifndef TQ_TABLES_H
 #define TQ_TABLES_H
 
@@ -46,3 +47,4 @@ static const double TQ_START_NUMBERS[TP_N_NUMBERS][TQ_NC] = {
 static const char *const TQ_START_TABLES[TQ_NC] = {"0,0; 1,0", "0,0; 1,0", "0,0; 1,0"};
 
 #endif
+/* clang-format on */
