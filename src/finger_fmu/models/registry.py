@@ -9,16 +9,17 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-# the C every model library and native FMU shares (clib/): the text helpers and the state codec
-SHARED_SOURCES = ("clib/fl_text.c",)
-SHARED_HEADERS = ("clib/fl_text.h", "clib/state_codec.h", "clib/export.h")
+# the C every model library and native FMU shares: the text helpers, the state codec and the export macro (clib/),
+# the C model interface (models/model.h)
+SHARED_SOURCES = ("clib/text.c",)
+SHARED_HEADERS = ("clib/text.h", "clib/state_codec.h", "clib/export.h", "models/model.h")
 
 
 @dataclass(frozen=True)
 class Model:
     """One model.  name: the FMU's modelIdentifier; room: its folder models/<room>/ (the Python binding
     binding.py, the pythonfmu slave, the native value-reference mapping fmi2.c, the C in c/); prefix: the
-    prefix of its C model's functions (<prefix>_new, _free, _setup, _exit_init, _do_step, _state_*);
+    prefix under which its C model implements models/model.h (<prefix>_new, _free, _setup, _exit_init, ...);
     slave: the module of its pythonfmu slave class `name`; library: the C sources of the library the Python
     binding loads (_<room>), beside the shared ones; headers: the C headers they include; capabilities: the
     <CoSimulation> attributes the native FMI layer adds to the pythonfmu description."""
@@ -55,9 +56,10 @@ MODELS = (
           {"canInterpolateInputs": "true"}),
     Model("TorqueProfile", "torque_profile", "tq", "models.torque_profile.slave",
           _c("torque_profile", "torque_profile.c", "tq_model.c", "tq_library.c"),
-          _c("torque_profile", "torque_profile.h", "tq_model.h"), {"maxOutputDerivativeOrder": "1"},
+          _c("torque_profile", "torque_profile.h", "tq_model.h", "tq_tables.h"), {"maxOutputDerivativeOrder": "1"},
           _c("torque_profile", "tq_library.c")),
-    Model("Object", "object", "ob", "models.object.slave", _c("object", "ob_model.c", "ob_library.c"),
-          _c("object", "ob_model.h"), {"canInterpolateInputs": "true"}, _c("object", "ob_library.c")),
+    Model("Object", "object", "ob", "models.object.slave", _c("object", "ob_model.c", "ob_step.c", "ob_library.c"),
+          _c("object", "ob_model.h", "ob_step.h", "ob_tables.h"), {"canInterpolateInputs": "true"},
+          _c("object", "ob_library.c")),
 )
 BY_NAME = {m.name: m for m in MODELS}

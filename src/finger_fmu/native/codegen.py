@@ -1,16 +1,16 @@
-"""C headers from the Python tables: the one source of truth for variables.
+"""C headers from the models' tables: the one source of truth for variables.
 
-The Finger's table, models/finger/c/finger_table.h (finger_table: its variables by value reference as finger.variables()
-lists them, its parameters' checks, ranges and exact start values from params.PARAMETERS, the inputs' starts,
-the integrator's messages), is compiled into both bindings' C model (models/finger/c/finger_model.c): it is committed,
+The Finger's table, models/finger/c/finger_table.h (its variables by value reference as pair.variables() lists
+them, its parameters' checks, ranges and exact start values from tables.PARAMETERS, the inputs' starts, the
+integrator's messages), is compiled into both bindings' C model (models/finger/c/finger_model.c): it is committed,
 `python -m finger_fmu.native.codegen` rewrites it after a change of the tables and `--check` says whether it is
-current (tests/test_binding.py fails until it is).
+current (tests/test_binding.py fails until it is).  TorqueProfile's and Object's committed tables headers are
+models/codegen.py's.
 
-The native FMUs' headers are written into each FMU's sources/ at build time (none is committed) from the
-pythonfmu modelDescription, which pythonfmu writes from the same tables: the Finger's only adds its GUID, once
-the description is checked to hold the committed table's variables; TorqueProfile's and Object's map value
-references to their C models (profile/, object/), checked against the tables, so a change of a table either
-regenerates consistent headers or stops the build with the reason.
+The native FMUs' headers are written into each FMU's sources/ at build time (they hold the GUID; none is
+committed): the Finger's (finger_header) once the pythonfmu modelDescription is checked to hold the committed
+table's variables; TorqueProfile's and Object's (tables_header) with their variable table and FL_MODEL's
+description from their room's tables.py, checked against the modelDescription the native FMU ships.
 """
 from __future__ import annotations
 
@@ -20,37 +20,15 @@ from pathlib import Path
 
 import numpy as np
 
+from ..models.codegen import c_double, c_string, committed, tables_of
 from ..models.finger.binding import FP_ERRORS, N_OUT, NU
 from ..models.finger.pair import INPUTS, U_START, variables
 from ..models.finger.tables import FIRST_ELEMENT, PARAMETERS
-from ..models.variables import element_names
+from ..models.variables import layout
 
 CAUSALITY = {"parameter": "FL_PARAMETER", "calculatedParameter": "FL_CALCULATED", "input": "FL_INPUT",
              "output": "FL_OUTPUT"}
 TYPE = {"Real": "FL_REAL", "Integer": "FL_INTEGER", "Boolean": "FL_BOOLEAN", "String": "FL_STRING"}
-
-
-def c_string(text: str) -> str:
-    """A C string literal of text (UTF-8, anything but printable ASCII escaped in octal)."""
-    out = []
-    for b in text.encode():
-        ch = chr(b)
-        if ch in '"\\':
-            out.append("\\" + ch)
-        elif 0x20 <= b < 0x7F and ch != "?":  # '?' escaped: no trigraphs
-            out.append(ch)
-        else:
-            out.append(f"\\{b:03o}")
-    return '"' + "".join(out) + '"'
-
-
-def c_double(v: float) -> str:
-    """An exact C double literal (Python's repr reads back to the same double)."""
-    v = float(v)
-    if not np.isfinite(v):
-        raise ValueError(f"{v} has no C literal here")
-    text = repr(v)
-    return text if any(c in text for c in ".e") else text + ".0"
 
 
 def variables_of(model_description: bytes) -> list:
@@ -176,67 +154,29 @@ def main(argv=None) -> int:
     return 0
 
 
-def _preamble(sources: str, guard: str, prefix: str, guid: str, n_vars: int) -> list:
-    """The first lines of a model's header: what it is made from, the include guard, the GUID, the count."""
-    return [HEADER.format(sources=sources), f"#ifndef {guard}", f"#define {guard}", "",
-            '#include "fmi2_layer.h" /* fl_variable */', "", f"#define {prefix}_GUID {c_string(guid)}",
-            f"#define {prefix}_N_VARS {n_vars}"]
-
-
-def torque_profile_header(model_description: bytes, guid: str) -> str:
-    """torque_profile_vars.h: TorqueProfile's variables by value reference (the start values are the C model's)."""
-    from ..models.torque_profile.slave import CHANNEL_PARAMETERS  # pythonfmu's slave module: only where it is needed
-
-    rows = variables_of(model_description)
-    channels = (1, 2, 3)
-    vr = _expect(rows, 0, [f"kind[{i}]" for i in channels], "parameter", "kinds")
-    vr_numbers = vr
-    for name, *_ in CHANNEL_PARAMETERS:
-        vr = _expect(rows, vr, [f"{name}[{i}]" for i in channels], "parameter", f"parameter {name}")
-    vr_table = vr
-    vr = _expect(rows, vr, [f"table[{i}]" for i in channels], "parameter", "tables")
-    vr_tau = vr
-    vr = _expect(rows, vr, [f"tau[{i}]" for i in channels], "output", "outputs")
-    if vr != len(rows):
-        raise ValueError(f"the modelDescription has {len(rows) - vr} variables the Python tables do not know")
-    types = [r[2] for r in rows]
-    if set(types[:3]) != {"Integer"} or set(types[vr_table:vr_tau]) != {"String"}:
-        raise ValueError("kind must be Integer and table String variables")
-    lines = [*_preamble("torque_profile.CHANNEL_PARAMETERS", "TORQUE_PROFILE_VARS_H", "TV", guid, len(rows)),
-             f"#define TV_VR_KIND 0             /* kind[i] at TV_VR_KIND + i - 1 */",
-             f"#define TV_VR_NUMBERS {vr_numbers}          /* number j of channel i at TV_VR_NUMBERS + 3 j + i - 1 */",
-             f"#define TV_VR_TABLE {vr_table}", f"#define TV_VR_TAU {vr_tau}", "",
-             _variable_table("TV_VARIABLES", rows), "", "#endif", ""]
-    return "\n".join(lines)
-
-
-def object_header(model_description: bytes, guid: str) -> str:
-    """object_vars.h: Object's variables by value reference (the model's parameters, the input F_O, the outputs,
-    in the order of the C model's tables; the start values, checks and messages are the C model's)."""
-    from ..models.object.binding import INPUTS as OBJECT_INPUTS
-    from ..models.object.binding import OUTPUTS as OBJECT_OUTPUTS
-    from ..models.object.binding import PARAMETERS as OBJECT_PARAMETERS
-
-    rows = variables_of(model_description)
-    vr = 0
-    for spec in OBJECT_PARAMETERS:
-        vr = _expect(rows, vr, element_names(spec), "parameter", f"parameter {spec.name}")
-    vr_input = vr
-    for block in OBJECT_INPUTS:
-        vr = _expect(rows, vr, element_names(block), "input", f"input {block.name}")
-    vr_output = vr
-    for block in OBJECT_OUTPUTS:
-        vr = _expect(rows, vr, element_names(block), "output", f"output {block.name}")
-    if vr != len(rows) or {r[2] for r in rows} != {"Real"}:
-        raise ValueError("the modelDescription has variables the Object's tables do not know")
-    lines = [*_preamble("object.PARAMETERS, INPUTS, OUTPUTS (the C model's tables)", "OBJECT_VARS_H", "OV", guid,
-                        len(rows)),
-             f"#define OV_N_PAR {vr_input}    /* parameters: value references 0 .. OV_N_PAR-1, the model's values */",
-             f"#define OV_VR_INPUT {vr_input} /* F_O[1..3] (N) */",
-             f"#define OV_VR_OUTPUT {vr_output} /* the model's outputs 0 .. OV_N_VARS - OV_VR_OUTPUT - 1 */", "",
-             _variable_table("OV_VARIABLES", rows), "", "#endif", ""]
-    return "\n".join(lines)
-
-
-if __name__ == "__main__":
-    sys.exit(main())
+def tables_header(model, model_description: bytes, guid: str) -> str:
+    """<room>_vars.h of a model whose C is made from its room's tables (models/registry.py Model): its variables by
+    value reference (tables.VARIABLES) and FL_DESCRIPTION, the name, GUID, variables and derivative orders (the
+    registry's capabilities) of its FL_MODEL.  model_description: the one the native FMU ships, which must
+    declare the same variables; the committed c/<tables.C_HEADER> must be what the tables make now."""
+    tables, header = tables_of(model), committed(model)
+    if tables is None or header is None:
+        raise ValueError(f"{model.name} has no tables.py with a C header in models/{model.room}")
+    path, text = header
+    if not path.exists() or path.read_text(encoding="utf-8") != text:
+        raise ValueError(f"{path} is not what {tables.__name__} makes: run python -m finger_fmu.models.codegen")
+    rows = [(s.vr, s.name, s.block.type, s.block.causality, None) for s in layout(tables.VARIABLES)]
+    described = [r[:4] for r in variables_of(model_description)]
+    if described != [r[:4] for r in rows]:
+        raise ValueError(f"the modelDescription of {model.name} does not declare the variables of {tables.__name__}")
+    prefix, guard = model.prefix.upper(), f"{model.room.upper()}_VARS_H"
+    inputs = 1 if model.capabilities.get("canInterpolateInputs") == "true" else 0
+    outputs = int(model.capabilities.get("maxOutputDerivativeOrder", "0"))
+    return "\n".join([
+        f"/* Generated by finger_fmu.native.codegen from {tables.__name__} and models/registry.py: do not edit. */",
+        f"#ifndef {guard}", f"#define {guard}", "", '#include "fmi2_layer.h" /* fl_variable */', "",
+        _variable_table(f"{prefix}_VARIABLES", rows), "",
+        "/* FL_MODEL's name, GUID, variables and derivative orders (the capabilities of models/registry.py) */",
+        f"#define FL_DESCRIPTION .name = {c_string(model.name)}, .guid = {c_string(guid)}, .n_vars = {len(rows)}, \\",
+        f"                       .vars = {prefix}_VARIABLES, .input_derivative_order = {inputs}, \\",
+        f"                       .output_derivative_order = {outputs}", "", "#endif", ""])

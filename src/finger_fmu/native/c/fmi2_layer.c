@@ -10,7 +10,7 @@
  *     the instance goes to step failed.  There, beyond the standard's table, inputs may be set and
  *     fmi2DoStep called again: nothing of the discarded step remains.
  */
-#include "fl_text.h" /* first: it selects mingw's C99 stdio */
+#include "text.h" /* first: it selects mingw's C99 stdio */
 
 #include <limits.h>
 #include <math.h>
@@ -80,6 +80,10 @@ void fl_log(const fl_instance *fi, fmi2Status status, const char *fmt, ...)
 
 const char *fl_instance_name(const fl_instance *fi) { return fi->name; }
 
+/* the model interface's statuses are fmi2's: fl_status passes them on as they are */
+typedef char fl_statuses_agree[(int)MODEL_OK == (int)fmi2OK && (int)MODEL_WARNING == (int)fmi2Warning &&
+                               (int)MODEL_DISCARD == (int)fmi2Discard && (int)MODEL_ERROR == (int)fmi2Error ? 1 : -1];
+
 fmi2Status fl_status(int model_status)
 {
     return model_status >= fmi2OK && model_status <= fmi2Error ? (fmi2Status)model_status : fmi2Error;
@@ -128,7 +132,7 @@ static fmi2Status refuse_call(const fl_instance *fi, const char *function, int a
 
 static int flags(const fl_instance *fi)
 {
-    return (fi->state & (S_STEPPING | S_TERMINATED) ? FL_FLAG_INITIALIZED : 0) | (fi->state & S_ERROR ? FL_FLAG_REFUSED : 0);
+    return (fi->state & (S_STEPPING | S_TERMINATED) ? MODEL_INITIALIZED : 0) | (fi->state & S_ERROR ? MODEL_REFUSED : 0);
 }
 
 static const char *const TYPE_NAMES[] = {"Real", "Integer", "Boolean", "String"};
@@ -255,24 +259,27 @@ fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fm
                                fmi2Boolean stopTimeDefined, fmi2Real stopTime)
 {
     ENTER("fmi2SetupExperiment", S_INSTANTIATED);
-    char a[FL_NUM], b[FL_NUM];
-    if (!isfinite(startTime)) {
-        fl_log(fi, fmi2Error, "fmi2SetupExperiment refused: the start time %s must be a finite number", fl_repr(startTime, a));
-        return fmi2Error;
-    }
+    char a[TX_NUM], b[TX_NUM];
+    if (tx_start_refused(fl_model_log, fi, fmi2Error, startTime)) return fmi2Error;
     if (stopTimeDefined && !(stopTime >= startTime)) {
         fl_log(fi, fmi2Error, "fmi2SetupExperiment refused: the stop time %s is not after the start time %s",
-               fl_repr(stopTime, a), fl_repr(startTime, b));
+               tx_repr(stopTime, a), tx_repr(startTime, b));
         return fmi2Error;
     }
     return FL_MODEL.setup(fi, fi->model, toleranceDefined != fmi2False, tolerance, startTime);
 }
 
+/* A call that only moves the instance from one of the states allowed to the state next. */
+static fmi2Status go_to(fmi2Component c, const char *function, int allowed, int next)
+{
+    ENTER(function, allowed);
+    fi->state = next;
+    return fmi2OK;
+}
+
 fmi2Status fmi2EnterInitializationMode(fmi2Component c)
 {
-    ENTER("fmi2EnterInitializationMode", S_INSTANTIATED);
-    fi->state = S_INIT;
-    return fmi2OK;
+    return go_to(c, "fmi2EnterInitializationMode", S_INSTANTIATED, S_INIT);
 }
 
 fmi2Status fmi2ExitInitializationMode(fmi2Component c)
@@ -283,12 +290,7 @@ fmi2Status fmi2ExitInitializationMode(fmi2Component c)
     return status;
 }
 
-fmi2Status fmi2Terminate(fmi2Component c)
-{
-    ENTER("fmi2Terminate", S_STEPPING);
-    fi->state = S_TERMINATED;
-    return fmi2OK;
-}
+fmi2Status fmi2Terminate(fmi2Component c) { return go_to(c, "fmi2Terminate", S_STEPPING, S_TERMINATED); }
 
 fmi2Status fmi2Reset(fmi2Component c)
 {
@@ -434,9 +436,9 @@ fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueReference
         return fmi2Error;
     for (size_t i = 0; i < nvr; i++)
         if (!isfinite(value[i])) {
-            char a[FL_NUM];
+            char a[TX_NUM];
             fl_log(fi, fmi2Error, "fmi2SetRealInputDerivatives refused: the derivative of %s = %s is not a finite "
-                   "number", FL_MODEL.vars[vr[i]].name, fl_repr(value[i], a));
+                   "number", FL_MODEL.vars[vr[i]].name, tx_repr(value[i], a));
             return fmi2Error;
         }
     for (size_t i = 0; i < nvr; i++) FL_MODEL.set_input_derivative(fi->model, vr[i], value[i]);
@@ -482,19 +484,10 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2R
             refuse_call(fi, "fmi2DoStep", S_STEPPING);
         return fmi2Error;
     }
-    char a[FL_NUM];
-    fmi2Status status;
-    if (!isfinite(currentCommunicationPoint)) {
-        fl_log(fi, fmi2Error, "doStep refused: the communication point %s is not a finite number; the outputs are "
-               "kept", fl_repr(currentCommunicationPoint, a));
-        status = fmi2Discard;
-    } else if (!(isfinite(communicationStepSize) && communicationStepSize > 0.0)) {
-        fl_log(fi, fmi2Error, "doStep refused: communication step size %s must be a finite number > 0",
-               fl_repr(communicationStepSize, a));
-        status = fmi2Discard;
-    } else {
-        status = FL_MODEL.do_step(fi, fi->model, currentCommunicationPoint, communicationStepSize);
-    }
+    const fmi2Status status = tx_step_refused(fl_model_log, fi, fmi2Error, currentCommunicationPoint,
+                                              communicationStepSize)
+                              ? fmi2Discard
+                              : FL_MODEL.do_step(fi, fi->model, currentCommunicationPoint, communicationStepSize);
     fi->state = status == fmi2OK ? S_STEP_COMPLETE : S_STEP_FAILED;
     return status;
 }
@@ -507,49 +500,47 @@ fmi2Status fmi2CancelStep(fmi2Component c)
     return fmi2Error;
 }
 
-static fmi2Status no_status(fl_instance *fi, const char *function, int kind)
+#define NO_KIND (-1) /* of begin_status: no status kind is available */
+
+/* The checks of fmi2Get*Status: fmi2OK when the status kind s is known (the one available) and may be asked
+ * for now, else the refusal (logged): fmi2Error out of turn or for a NULL value, fmi2Discard for another kind. */
+static fmi2Status begin_status(fmi2Component c, const char *function, const void *value, fmi2StatusKind s, int known)
 {
-    fl_log(fi, fmi2Discard, "%s: status kind %d is not available (fmi2DoStep never returns fmi2Pending)", function, kind);
+    ENTER(function, S_STEPPING | S_TERMINATED);
+    REQUIRE(value, function);
+    if ((int)s == known) return fmi2OK;
+    fl_log(fi, fmi2Discard, "%s: status kind %d is not available (fmi2DoStep never returns fmi2Pending)", function,
+           (int)s);
     return fmi2Discard;
 }
 
 fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status *value)
 {
-    ENTER("fmi2GetStatus", S_STEPPING | S_TERMINATED);
-    REQUIRE(value, "fmi2GetStatus");
-    return no_status(fi, "fmi2GetStatus", (int)s);
+    return begin_status(c, "fmi2GetStatus", value, s, NO_KIND);
 }
 
 fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real *value)
 {
-    ENTER("fmi2GetRealStatus", S_STEPPING | S_TERMINATED);
-    REQUIRE(value, "fmi2GetRealStatus");
-    if (s != fmi2LastSuccessfulTime) return no_status(fi, "fmi2GetRealStatus", (int)s);
-    *value = FL_MODEL.time(fi->model);
-    return fmi2OK;
+    const fmi2Status status = begin_status(c, "fmi2GetRealStatus", value, s, fmi2LastSuccessfulTime);
+    if (status == fmi2OK) *value = FL_MODEL.time(((fl_instance *)c)->model);
+    return status;
 }
 
 fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind s, fmi2Integer *value)
 {
-    ENTER("fmi2GetIntegerStatus", S_STEPPING | S_TERMINATED);
-    REQUIRE(value, "fmi2GetIntegerStatus");
-    return no_status(fi, "fmi2GetIntegerStatus", (int)s);
+    return begin_status(c, "fmi2GetIntegerStatus", value, s, NO_KIND);
 }
 
 fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boolean *value)
 {
-    ENTER("fmi2GetBooleanStatus", S_STEPPING | S_TERMINATED);
-    REQUIRE(value, "fmi2GetBooleanStatus");
-    if (s != fmi2Terminated) return no_status(fi, "fmi2GetBooleanStatus", (int)s);
-    *value = fmi2False; /* the model never asks to end the simulation */
-    return fmi2OK;
+    const fmi2Status status = begin_status(c, "fmi2GetBooleanStatus", value, s, fmi2Terminated);
+    if (status == fmi2OK) *value = fmi2False; /* the model never asks to end the simulation */
+    return status;
 }
 
 fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind s, fmi2String *value)
 {
-    ENTER("fmi2GetStringStatus", S_STEPPING | S_TERMINATED);
-    REQUIRE(value, "fmi2GetStringStatus");
-    return no_status(fi, "fmi2GetStringStatus", (int)s);
+    return begin_status(c, "fmi2GetStringStatus", value, s, NO_KIND);
 }
 
 /* ---- FMU state -------------------------------------------------------------------------------- */
@@ -601,8 +592,8 @@ fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate FMUstate)
     if (!s) return fmi2Error;
     const int restored = FL_MODEL.state_read(fi, fi->model, s->bytes, s->len, 1);
     if (restored < 0) return fmi2Error;
-    if (restored & FL_FLAG_INITIALIZED) fi->state = S_STEP_COMPLETE;
-    else if (restored & FL_FLAG_REFUSED) fi->state = S_ERROR;
+    if (restored & MODEL_INITIALIZED) fi->state = S_STEP_COMPLETE;
+    else if (restored & MODEL_REFUSED) fi->state = S_ERROR;
     else if (!(fi->state & (S_INSTANTIATED | S_INIT))) fi->state = S_INSTANTIATED;
     return fmi2OK;
 }

@@ -1,6 +1,6 @@
 /* Finger: the finger pair's parameters, checks, life cycle, messages and serialized state (finger_model.h). */
-#ifndef FL_TEXT_H /* the native FMU's mapping has included it from sources/; the library finds it with -I */
-#include "fl_text.h" /* first: it selects mingw's C99 stdio */
+#ifndef TX_TEXT_H /* the native FMU's mapping has included it from sources/; the library finds it with -I */
+#include "text.h" /* first: it selects mingw's C99 stdio */
 #endif
 #include "finger_model.h"
 
@@ -36,11 +36,11 @@ typedef char fg_at_complete[(0 FT_PARAMETERS(FG_ONE)) == FP_N_AT ? 1 : -1];
 typedef struct {
     unsigned first, count; /* value references first .. first + count - 1 */
     const char *unit, *description;
-    int check; /* FL_CHECK_*: > 0, >= 0, finite, a whole number, or a Boolean (0 or 1, not checked) */
+    int check; /* TX_CHECK_*: > 0, >= 0, finite, a whole number, or a Boolean (0 or 1, not checked) */
     double low, high; /* the range the integrator is made for (not for Booleans) */
 } fg_row;
 #define FG_ROW(name, first, count, unit, description, check, low, high) \
-    {first, count, unit, description, FL_CHECK_##check, low, high},
+    {first, count, unit, description, TX_CHECK_##check, low, high},
 static const fg_row ROWS[] = {FT_PARAMETERS(FG_ROW)};
 #undef FG_ROW
 #define N_ROWS (sizeof ROWS / sizeof ROWS[0])
@@ -69,30 +69,30 @@ static const fg_row *row_of(unsigned vr)
 static int problem(unsigned vr, double v, char *msg, size_t size)
 {
     const fg_row *r = row_of(vr);
-    return fl_problem(NAMES[vr], v, r->check, r->low, r->high, r->unit, r->description, "the integrator", msg, size);
+    return tx_problem(NAMES[vr], v, r->check, r->low, r->high, r->unit, r->description, "the integrator", msg, size);
 }
 
 static int problem_of(int vr, double v, char *msg, size_t size) { return problem((unsigned)vr, v, msg, size); }
 
 /* Number of refused parameters; each sent as "invalid parameter: ..." to sink if it is given, and the first
  * ones written into text, joined by "; ", if it is given. */
-static int problems(fl_sink sink, void *env, const double *par, char *text, size_t size)
+static int problems(tx_sink sink, void *env, const double *par, char *text, size_t size)
 {
-    return fl_problems(FT_N_PAR, par, problem_of, sink, env, FG_ERROR, text, size);
+    return tx_problems(FT_N_PAR, par, problem_of, sink, env, FG_ERROR, text, size);
 }
 
 /* Strings of a joint pair with different pulley ratios: each sent to sink (FG_WARNING); their number. */
-static int warnings(fl_sink sink, void *env, const double *par)
+static int warnings(tx_sink sink, void *env, const double *par)
 {
     int n = 0;
     for (int i = 0; i < NPAIR; i++) {
         const double r1 = par[VR_r_pulley_P + 2 * i] / par[VR_r_pulley_A + 2 * i];
         const double r2 = par[VR_r_pulley_P + 2 * i + 1] / par[VR_r_pulley_A + 2 * i + 1];
         if (fabs(r1 - r2) > 1e-12 * fabs(r1)) {
-            char a[FL_NUM], b[FL_NUM];
-            fl_say(sink, env, FG_WARNING, "joint pair %d: string 1 has r_P/r_A = %s but string 2 has %s; the strings "
-                   "cannot both stay at rest length and will strain (eq. 3)", i + 1, fl_fmt_g(r1, 6, a),
-                   fl_fmt_g(r2, 6, b));
+            char a[TX_NUM], b[TX_NUM];
+            tx_say(sink, env, FG_WARNING, "joint pair %d: string 1 has r_P/r_A = %s but string 2 has %s; the strings "
+                   "cannot both stay at rest length and will strain (eq. 3)", i + 1, tx_fmt_g(r1, 6, a),
+                   tx_fmt_g(r2, 6, b));
             n++;
         }
     }
@@ -104,7 +104,7 @@ int fg_parameter_problems(const double *par, fg_logger log, void *env)
     char msg[800];
     int n = 0;
     for (unsigned vr = 0; vr < FT_N_PAR; vr++)
-        if (problem(vr, par[vr], msg, sizeof msg)) fl_say(log, env, FG_ERROR, "%s", msg), n++;
+        if (problem(vr, par[vr], msg, sizeof msg)) tx_say(log, env, FG_ERROR, "%s", msg), n++;
     return n;
 }
 
@@ -131,7 +131,7 @@ struct fg_model {
     void *env;
 };
 
-#define say(m, status, ...) fl_say((m)->log, (m)->env, status, __VA_ARGS__) /* m: an fg_model */
+#define say(m, status, ...) tx_say((m)->log, (m)->env, status, __VA_ARGS__) /* m: an fg_model */
 
 /* The model at the start time in the initial configuration of (valid) par, at rest; inputs kept. */
 static void restart(fg_model *m)
@@ -181,14 +181,14 @@ void fg_free(fg_model *m) { free(m); }
 
 int fg_setup(fg_model *m, double start_time, int tolerance_defined, double tolerance, int told)
 {
-    char a[FL_NUM], b[FL_NUM];
+    char a[TX_NUM], b[TX_NUM];
     if (!(fabs(start_time) <= fp_time_limit())) {
         if (!isfinite(start_time)) /* the FMI layer's words */
             say(m, FG_ERROR, "fmi2SetupExperiment refused: the start time %s must be a finite number",
-                fl_repr(start_time, a));
+                tx_repr(start_time, a));
         else
             say(m, FG_ERROR, "fmi2SetupExperiment refused: start time %s s is not a finite number within +-%s s",
-                fl_repr(start_time, a), fl_fmt_g(fp_time_limit(), 6, b));
+                tx_repr(start_time, a), tx_fmt_g(fp_time_limit(), 6, b));
         m->bad_start = !told;
         return FG_ERROR;
     }
@@ -199,7 +199,7 @@ int fg_setup(fg_model *m, double start_time, int tolerance_defined, double toler
             m->host_tolerance = tolerance;
         } else {
             say(m, FG_WARNING, "the tolerance %s of fmi2SetupExperiment is not a number > 0; rtol stays %s",
-                fl_repr(tolerance, a), fl_repr(m->par[VR_rtol], b));
+                tx_repr(tolerance, a), tx_repr(m->par[VR_rtol], b));
         }
     }
     m->start_time = m->time = start_time;
@@ -208,10 +208,10 @@ int fg_setup(fg_model *m, double start_time, int tolerance_defined, double toler
 
 int fg_exit_init(fg_model *m)
 {
-    char a[FL_NUM], b[FL_NUM];
+    char a[TX_NUM], b[TX_NUM];
     const int n = problems(m->log, m->env, m->par, NULL, 0);
     if (m->bad_start)
-        say(m, FG_ERROR, "the start time is outside +-%s s (see fmi2SetupExperiment)", fl_fmt_g(fp_time_limit(), 6, a));
+        say(m, FG_ERROR, "the start time is outside +-%s s (see fmi2SetupExperiment)", tx_fmt_g(fp_time_limit(), 6, a));
     if (n || m->bad_start) {
         say(m, FG_ERROR, "Finger refuses to initialise: correct the parameters above after fmi2Reset (or in a new "
             "instance)");
@@ -222,7 +222,7 @@ int fg_exit_init(fg_model *m)
     const double tight = fmax(m->host_tolerance, row_of(VR_rtol)->low);
     if (m->host_tolerance > 0.0 && tight < m->par[VR_rtol]) {
         say(m, FG_OK, "rtol = %s: the tolerance of fmi2SetupExperiment, tighter than the parameter's %s",
-            fl_repr(tight, a), fl_repr(m->par[VR_rtol], b));
+            tx_repr(tight, a), tx_repr(m->par[VR_rtol], b));
         m->par[VR_rtol] = tight;
     }
     restart(m);
@@ -240,28 +240,28 @@ int fg_advance(fg_model *m, double h, const double *du)
 
 int fg_do_step(fg_model *m, double t, double h)
 {
-    char a[FL_NUM], b[FL_NUM], c[FL_NUM];
+    char a[TX_NUM], b[TX_NUM], c[TX_NUM];
     if (!isfinite(t)) { /* the FMI layer's words, here for a binding without its checks */
         say(m, FG_ERROR, "doStep refused: the communication point %s is not a finite number; the outputs are kept",
-            fl_repr(t, a));
+            tx_repr(t, a));
         return FG_DISCARD;
     }
     if (!(isfinite(h) && h > 0.0)) {
-        say(m, FG_ERROR, "doStep refused: communication step size %s must be a finite number > 0", fl_repr(h, a));
+        say(m, FG_ERROR, "doStep refused: communication step size %s must be a finite number > 0", tx_repr(h, a));
         return FG_DISCARD;
     }
     if (h > m->largest) {
         say(m, FG_ERROR, "doStep refused: communication step size %s s is larger than one call can take (%d internal "
-            "steps of at most h_max = %s s = %s s); split it into smaller steps", fl_repr(h, a), fp_max_steps(),
-            fl_repr(m->p.h_max, b), fl_repr(m->largest, c));
+            "steps of at most h_max = %s s = %s s); split it into smaller steps", tx_repr(h, a), fp_max_steps(),
+            tx_repr(m->p.h_max, b), tx_repr(m->largest, c));
         return FG_DISCARD;
     }
     if (m->n_bad) {
-        char list[NU * (16 + FL_NUM)] = "";
+        char list[NU * (16 + TX_NUM)] = "";
         for (int i = 0; i < m->n_bad; i++) {
             const int k = m->bad[i];
             snprintf(list + strlen(list), sizeof list - strlen(list), "%s%s = %s", i ? ", " : "",
-                     NAMES[FT_VR_INPUT + k], fl_repr(m->u[k], a));
+                     NAMES[FT_VR_INPUT + k], tx_repr(m->u[k], a));
         }
         say(m, FG_ERROR, "doStep refused: non-finite input %s; set finite values and step again", list);
         return FG_DISCARD;
@@ -269,7 +269,7 @@ int fg_do_step(fg_model *m, double t, double h)
     const int status = fg_advance(m, h, m->have_du ? m->du : NULL);
     if (status != 0) {
         say(m, FG_ERROR, "doStep refused at t = %s over %s s: %s; the state is kept. Reduce the inputs or the "
-            "communication step, or loosen rtol/atol", fl_repr(t, a), fl_repr(h, b),
+            "communication step, or loosen rtol/atol", tx_repr(t, a), tx_repr(h, b),
             -status >= 1 && -status <= N_STEP_ERRORS ? STEP_ERRORS[-status - 1] : "the integrator failed");
         return FG_DISCARD;
     }
@@ -323,8 +323,8 @@ static int fixed_parameter(const fg_model *m, unsigned vr, const char *value)
 int fg_set_real(fg_model *m, unsigned vr, double v, int fixed)
 {
     if (vr < FT_N_PAR) {
-        char a[FL_NUM];
-        if (fixed) return fixed_parameter(m, vr, fl_repr(v, a));
+        char a[TX_NUM];
+        if (fixed) return fixed_parameter(m, vr, tx_repr(v, a));
         m->par[vr] = v;
         m->par_dirty = 1;
     } else if (vr >= FT_VR_INPUT && vr < FT_VR_OUTPUT) {
@@ -388,10 +388,10 @@ int fg_state_read(fg_model *m, const unsigned char *buf, long len, int commit)
         flags = -1;
     }
     for (unsigned vr = 0; flags >= 0 && vr < FT_N_PAR; vr++)
-        if (row_of(vr)->check == FL_CHECK_BOOLEAN && t->par[vr] != 0.0 && t->par[vr] != 1.0) {
-            char a[FL_NUM];
+        if (row_of(vr)->check == TX_CHECK_BOOLEAN && t->par[vr] != 0.0 && t->par[vr] != 1.0) {
+            char a[TX_NUM];
             say(m, FG_ERROR, "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: its %s = %s is not a Boolean (0 or 1); "
-                "the instance keeps its state", NAMES[vr], fl_repr(t->par[vr], a));
+                "the instance keeps its state", NAMES[vr], tx_repr(t->par[vr], a));
             flags = -1;
         }
     const int n = flags >= 0 ? problems(NULL, NULL, t->par, text, sizeof text) : 0;

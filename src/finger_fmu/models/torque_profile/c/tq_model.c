@@ -1,8 +1,8 @@
 /* TorqueProfile's three channels, their checks, messages and serialized state (see tq_model.h). */
-#include "fl_text.h" /* first: it selects mingw's C99 stdio */
+#include "text.h" /* first: it selects mingw's C99 stdio */
 #include "tq_model.h"
 
-#include "state_codec.h" /* core/: the byte codec of every model's state */
+#include "state_codec.h" /* clib/: the byte codec of every model's state */
 
 #include <math.h>
 #include <stdint.h>
@@ -11,20 +11,7 @@
 #include <string.h>
 
 #define NC TQ_NC
-#define SHOWN_SIZE (4 * TP_SHOWN + 32) /* room for fl_shown(.., TP_SHOWN, ..) */
-
-/* start values: the paper's eqs 7-9, tau_i = A_i sin(pi t) (N m) */
-static const double START_NUMBERS[TP_N_NUMBERS][NC] = {
-    {0.001, 0.00025, 0.00005}, /* amplitude, N m */
-    {0.5, 0.5, 0.5},           /* frequency, Hz */
-    {0.0, 0.0, 0.0},           /* phase, rad */
-    {0.0, 0.0, 0.0},           /* offset, N m */
-    {0.0, 0.0, 0.0},           /* height, N m */
-    {0.0, 0.0, 0.0},           /* t_start, s */
-    {1.0, 1.0, 1.0},           /* duration, s */
-};
-#define START_KIND TP_SINE
-#define START_TABLE "0,0; 1,0"
+#define SHOWN_SIZE (4 * TP_SHOWN + 32) /* room for tx_shown(.., TP_SHOWN, ..) */
 
 struct tq_model {
     int kind[NC];
@@ -36,11 +23,11 @@ struct tq_model {
     int bad_start;       /* the last start time was refused (it was start) */
     double start;
     char *name;          /* the instance's, for the messages */
-    tq_logger log;
+    model_logger log;
     void *env;
 };
 
-#define say(m, status, ...) fl_say((m)->log, (m)->env, status, __VA_ARGS__) /* m: a tq_model */
+#define say(m, status, ...) tx_say((m)->log, (m)->env, status, __VA_ARGS__) /* m: a tq_model */
 
 static char *copy_text(const char *s, size_t n)
 {
@@ -51,7 +38,7 @@ static char *copy_text(const char *s, size_t n)
 
 static const char *instance(const tq_model *m, char shown[SHOWN_SIZE])
 {
-    return fl_shown(m->name, strlen(m->name), TP_SHOWN, shown, SHOWN_SIZE);
+    return tx_shown(m->name, strlen(m->name), TP_SHOWN, shown, SHOWN_SIZE);
 }
 
 /* Remake the profiles of t's parameters at t's time: when every channel makes a profile with a finite value,
@@ -70,7 +57,7 @@ static int build(const tq_model *m, tq_model *t, char *text, size_t size)
         for (int j = 0; j < TP_N_NUMBERS; j++) numbers[j] = t->num[j][i];
         if (tp_make(&made[i], t->kind[i], numbers, t->table[i], why, sizeof why) ||
             tp_value(&made[i], t->time, &tau[i], why, sizeof why)) {
-            if (m) say(m, TQ_ERROR, "invalid parameter: channel %d: %s", i + 1, why);
+            if (m) say(m, MODEL_ERROR, "invalid parameter: channel %d: %s", i + 1, why);
             if (text) {
                 const size_t n = strlen(text);
                 snprintf(text + n, size - n, "%schannel %d: %s", problems ? "; " : "", i + 1, why);
@@ -90,7 +77,7 @@ static int build(const tq_model *m, tq_model *t, char *text, size_t size)
     return problems;
 }
 
-tq_model *tq_new(const char *instance_name, tq_logger log, void *env)
+tq_model *tq_new(const char *instance_name, model_logger log, void *env)
 {
     tq_model *m = calloc(1, sizeof *m);
     if (!m) return NULL;
@@ -98,9 +85,9 @@ tq_model *tq_new(const char *instance_name, tq_logger log, void *env)
     const char *name = instance_name ? instance_name : "";
     int ok = (m->name = copy_text(name, strlen(name))) != NULL;
     for (int i = 0; ok && i < NC; i++) {
-        m->kind[i] = START_KIND;
-        for (int j = 0; j < TP_N_NUMBERS; j++) m->num[j][i] = START_NUMBERS[j][i];
-        ok = (m->table[i] = copy_text(START_TABLE, strlen(START_TABLE))) != NULL;
+        m->kind[i] = TQ_START_KINDS[i];
+        for (int j = 0; j < TP_N_NUMBERS; j++) m->num[j][i] = TQ_START_NUMBERS[j][i];
+        ok = (m->table[i] = copy_text(TQ_START_TABLES[i], strlen(TQ_START_TABLES[i]))) != NULL;
     }
     if (!ok || build(NULL, m, NULL, 0)) { /* the start values always make profiles: out of memory */
         tq_free(m);
@@ -130,126 +117,115 @@ double tq_time(const tq_model *m) { return m->time; }
 static int ignored(const tq_model *m, const char *name, int i, const char *value)
 {
     char shown[SHOWN_SIZE];
-    say(m, TQ_WARNING, "%s[%d] is a fixed parameter: set it before initialization; the value '%s' is ignored", name,
-        i + 1, fl_shown(value, strlen(value), TP_SHOWN, shown, sizeof shown));
-    return TQ_WARNING;
+    say(m, MODEL_WARNING, "%s[%d] is a fixed parameter: set it before initialization; the value '%s' is ignored", name,
+        i + 1, tx_shown(value, strlen(value), TP_SHOWN, shown, sizeof shown));
+    return MODEL_WARNING;
 }
 
 int tq_set_kind(tq_model *m, int i, int v, int fixed)
 {
     char a[16];
-    if (!CHANNEL_OK(i)) return TQ_ERROR;
+    if (!CHANNEL_OK(i)) return MODEL_ERROR;
     snprintf(a, sizeof a, "%d", v);
     if (fixed) return ignored(m, "kind", i, a);
     m->kind[i] = v;
     build(NULL, m, NULL, 0);
-    return TQ_OK;
+    return MODEL_OK;
 }
 
 int tq_set_number(tq_model *m, int j, int i, double v, int fixed)
 {
-    char a[FL_NUM];
-    if (!CHANNEL_OK(i) || !NUMBER_OK(j)) return TQ_ERROR;
-    if (fixed) return ignored(m, TP_NUMBER_NAMES[j], i, fl_repr(v, a));
+    char a[TX_NUM];
+    if (!CHANNEL_OK(i) || !NUMBER_OK(j)) return MODEL_ERROR;
+    if (fixed) return ignored(m, TP_NUMBER_NAMES[j], i, tx_repr(v, a));
     m->num[j][i] = v;
     build(NULL, m, NULL, 0);
-    return TQ_OK;
+    return MODEL_OK;
 }
 
 int tq_set_table(tq_model *m, int i, const char *text, size_t n, int fixed)
 {
-    if (!CHANNEL_OK(i) || !text) return TQ_ERROR;
+    if (!CHANNEL_OK(i) || !text) return MODEL_ERROR;
     char *copy = copy_text(text, n);
     if (!copy) {
-        say(m, TQ_ERROR, "table[%d] refused: out of memory", i + 1);
-        return TQ_ERROR;
+        say(m, MODEL_ERROR, "table[%d] refused: out of memory", i + 1);
+        return MODEL_ERROR;
     }
     if (fixed) {
         const int status = ignored(m, "table", i, copy);
         free(copy);
         return status;
     }
-    const size_t chars = fl_chars(text, n);
+    const size_t chars = tx_chars(text, n);
     char why[80] = "";
     if (memchr(text, '\0', n)) snprintf(why, sizeof why, "it holds a NUL character");
-    else if (!fl_utf8_valid(text, n)) snprintf(why, sizeof why, "it is not UTF-8 text");
+    else if (!tx_utf8_valid(text, n)) snprintf(why, sizeof why, "it is not UTF-8 text");
     else if (chars > TP_MAX_TABLE_CHARS)
         snprintf(why, sizeof why, "%zu characters, more than %d", chars, TP_MAX_TABLE_CHARS);
     if (why[0]) {
         char kept[SHOWN_SIZE];
-        say(m, TQ_ERROR, "table[%d] refused: %s; the value '%s' is kept", i + 1, why,
-            fl_shown(m->table[i], strlen(m->table[i]), TP_SHOWN, kept, sizeof kept));
+        say(m, MODEL_ERROR, "table[%d] refused: %s; the value '%s' is kept", i + 1, why,
+            tx_shown(m->table[i], strlen(m->table[i]), TP_SHOWN, kept, sizeof kept));
         free(copy);
-        return TQ_ERROR;
+        return MODEL_ERROR;
     }
     free(m->table[i]);
     m->table[i] = copy;
     build(NULL, m, NULL, 0);
-    return TQ_OK;
+    return MODEL_OK;
 }
 
 int tq_setup(tq_model *m, double start_time)
 {
-    char a[FL_NUM];
-    if (!isfinite(start_time)) {
+    if (tx_start_refused(m->log, m->env, MODEL_ERROR, start_time)) {
         m->bad_start = 1, m->start = start_time;
-        say(m, TQ_ERROR, "fmi2SetupExperiment refused: the start time %s must be a finite number",
-            fl_repr(start_time, a));
-        return TQ_ERROR;
+        return MODEL_ERROR;
     }
     m->bad_start = 0;
     m->time = start_time;
     build(NULL, m, NULL, 0);
-    return TQ_OK;
+    return MODEL_OK;
 }
 
 int tq_exit_init(tq_model *m)
 {
-    char a[FL_NUM], name[SHOWN_SIZE];
+    char a[TX_NUM], name[SHOWN_SIZE];
     const int problems = build(m, m, NULL, 0);
     if (m->bad_start)
-        say(m, TQ_ERROR, "invalid parameter: the start time %s of fmi2SetupExperiment is not a finite number",
-            fl_repr(m->start, a));
-    if (!problems && !m->bad_start) return TQ_OK;
-    say(m, TQ_ERROR, "TorqueProfile instance '%s' refuses to initialise: correct the parameters above after "
+        say(m, MODEL_ERROR, "invalid parameter: the start time %s of fmi2SetupExperiment is not a finite number",
+            tx_repr(m->start, a));
+    if (!problems && !m->bad_start) return MODEL_OK;
+    say(m, MODEL_ERROR, "TorqueProfile instance '%s' refuses to initialise: correct the parameters above after "
         "fmi2Reset (or in a new instance)", instance(m, name));
-    return TQ_ERROR;
+    return MODEL_ERROR;
 }
 
 int tq_do_step(tq_model *m, double t, double h)
 {
     const double next = t + h; /* the host's communication point is the profiles' time */
     double tau[NC];
-    char a[FL_NUM], b[FL_NUM], why[600];
-    if (!isfinite(t)) {
-        say(m, TQ_ERROR, "doStep refused: the communication point %s is not a finite number; the outputs are kept",
-            fl_repr(t, a));
-        return TQ_DISCARD;
-    }
-    if (!(isfinite(h) && h > 0.0)) {
-        say(m, TQ_ERROR, "doStep refused: communication step size %s must be a finite number > 0", fl_repr(h, a));
-        return TQ_DISCARD;
-    }
+    char a[TX_NUM], b[TX_NUM], why[600];
+    if (tx_step_refused(m->log, m->env, MODEL_ERROR, t, h)) return MODEL_DISCARD;
     if (!isfinite(next)) {
-        say(m, TQ_ERROR, "doStep refused at t = %s over %s s: the communication point reached, %s + %s, is not "
-            "finite; the outputs are kept", fl_repr(t, a), fl_repr(h, b), a, b);
-        return TQ_DISCARD;
+        say(m, MODEL_ERROR, "doStep refused at t = %s over %s s: the communication point reached, %s + %s, is not "
+            "finite; the outputs are kept", tx_repr(t, a), tx_repr(h, b), a, b);
+        return MODEL_DISCARD;
     }
     for (int i = 0; i < NC; i++)
         if (tp_value(&m->prof[i], next, &tau[i], why, sizeof why)) {
-            say(m, TQ_ERROR, "doStep refused at t = %s over %s s: %s; the outputs are kept", fl_repr(t, a),
-                fl_repr(h, b), why);
-            return TQ_DISCARD;
+            say(m, MODEL_ERROR, "doStep refused at t = %s over %s s: %s; the outputs are kept", tx_repr(t, a),
+                tx_repr(h, b), why);
+            return MODEL_DISCARD;
         }
     m->time = next;
     memcpy(m->tau, tau, sizeof tau);
-    return TQ_OK;
+    return MODEL_OK;
 }
 
 /* ---- the serialized state ------------------------------------------------------------------------
  * Plain bytes, little-endian, the same in both bindings:
  *   "TQPROFST" magic (8)   u32 version (TQ_STATE_VERSION)   u32 length of the whole state (bytes)
- *   u32 flags (TQ_INITIALIZED, TQ_REFUSED: at most one)
+ *   u32 flags (MODEL_INITIALIZED, MODEL_REFUSED: at most one)
  *   i32 kind[3]            f64 numbers[TP_N_NUMBERS][3] (TP_AMPLITUDE .. TP_DURATION, channels 1..3)
  *   f64 time (s)           f64 tau[3] (N m)
  *   u32 table length[3] (bytes)   the three table texts (UTF-8, no terminators)
@@ -274,11 +250,7 @@ long tq_state_write(const tq_model *m, int flags, unsigned char *buf, long cap)
 {
     const long n = tq_state_size(m);
     if (cap < n) return -1;
-    unsigned char *b = buf;
-    memcpy(b, MAGIC, 8);
-    b = sc_put_u32(b + 8, TQ_STATE_VERSION);
-    b = sc_put_u32(b, (uint32_t)n);
-    b = sc_put_u32(b, (uint32_t)flags);
+    unsigned char *b = sc_open(buf, MAGIC, TQ_STATE_VERSION, n, flags);
     for (int i = 0; i < NC; i++) b = sc_put_u32(b, (uint32_t)m->kind[i]);
     for (int j = 0; j < TP_N_NUMBERS; j++) b = sc_put_f64(b, m->num[j], NC);
     b = sc_put_f64(b, &m->time, 1);
@@ -309,7 +281,7 @@ int tq_state_read(tq_model *m, const unsigned char *buf, long len, int commit)
         REFUSED("the state has %ld bytes, its header says %u", len, (unsigned)sc_u32(buf + 12));
     if (sc_u32(buf + len - 4) != sc_crc32(buf, len - 4)) REFUSED("the checksum does not match: the state is damaged");
     const uint32_t flags = sc_u32(buf + 16);
-    if (flags > TQ_REFUSED) REFUSED("the state has unknown flags %u", (unsigned)flags);
+    if (flags > MODEL_REFUSED) REFUSED("the state has unknown flags %u", (unsigned)flags);
     const unsigned char *b = buf + 20;
     for (int i = 0; i < NC; i++, b += 4) t.kind[i] = (int)(int32_t)sc_u32(b);
     for (int j = 0; j < TP_N_NUMBERS; j++)
@@ -320,26 +292,26 @@ int tq_state_read(tq_model *m, const unsigned char *buf, long len, int commit)
     uint32_t lengths[NC];
     for (int i = 0; i < NC; i++, b += 4) text += lengths[i] = sc_u32(b);
     if (text != (uint64_t)(len - 4 - FIXED)) REFUSED("the lengths of its tables do not add up");
-    char a[FL_NUM];
-    if (!isfinite(t.time)) REFUSED("time = %s is not a finite number", fl_repr(t.time, a));
+    char a[TX_NUM];
+    if (!isfinite(t.time)) REFUSED("time = %s is not a finite number", tx_repr(t.time, a));
     for (int i = 0; i < NC; i++)
-        if (!isfinite(t.tau[i])) REFUSED("tau[%d] = %s is not a finite number", i + 1, fl_repr(t.tau[i], a));
+        if (!isfinite(t.tau[i])) REFUSED("tau[%d] = %s is not a finite number", i + 1, tx_repr(t.tau[i], a));
     for (int i = 0; i < NC; b += lengths[i++]) {
         if (memchr(b, '\0', lengths[i])) REFUSED("table[%d] holds a NUL character", i + 1);
-        if (!fl_utf8_valid((const char *)b, lengths[i])) REFUSED("table[%d] is not UTF-8 text", i + 1);
-        if (fl_chars((const char *)b, lengths[i]) > TP_MAX_TABLE_CHARS)
+        if (!tx_utf8_valid((const char *)b, lengths[i])) REFUSED("table[%d] is not UTF-8 text", i + 1);
+        if (tx_chars((const char *)b, lengths[i]) > TP_MAX_TABLE_CHARS)
             REFUSED("table[%d] has more than %d characters", i + 1, TP_MAX_TABLE_CHARS);
         if (!(t.table[i] = copy_text((const char *)b, lengths[i]))) REFUSED("out of memory");
     }
     const double tau[NC] = {t.tau[0], t.tau[1], t.tau[2]};
     const int problems = build(NULL, &t, why_build, sizeof why_build); /* into t.prof, t.tau when valid */
-    if (problems && flags == TQ_INITIALIZED)
+    if (problems && flags == MODEL_INITIALIZED)
         REFUSED("an initialised state with parameters that do not initialise: %s", why_build);
     for (int i = 0; i < NC; i++)
         if (!problems && tau[i] != t.tau[i]) {
-            char b2[FL_NUM], c[FL_NUM];
-            REFUSED("tau[%d] = %s is not the profile at t = %s s (%s)", i + 1, fl_repr(tau[i], a), fl_repr(t.time, b2),
-                    fl_repr(t.tau[i], c));
+            char b2[TX_NUM], c[TX_NUM];
+            REFUSED("tau[%d] = %s is not the profile at t = %s s (%s)", i + 1, tx_repr(tau[i], a), tx_repr(t.time, b2),
+                    tx_repr(t.tau[i], c));
         }
     result = (int)flags;
     if (commit) {
@@ -362,7 +334,7 @@ done:
     for (int i = 0; i < NC; i++) free(t.table[i]), tp_clear(&t.prof[i]);
     if (result < 0) {
         char name[SHOWN_SIZE];
-        say(m, TQ_ERROR, "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: %s; TorqueProfile instance '%s' keeps "
+        say(m, MODEL_ERROR, "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: %s; TorqueProfile instance '%s' keeps "
             "its state", why, instance(m, name));
     }
     return result;
