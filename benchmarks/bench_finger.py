@@ -83,7 +83,7 @@ print(json.dumps({"wall_s": time.perf_counter() - t0, "stats": f.stats()}))
 # The floor: pythonfmu with the same variables, nothing computed.
 TRIVIAL_SLAVE = '''
 from pythonfmu import Fmi2Causality, Fmi2Slave, Fmi2Variability, Real
-from finger_fmu.models.finger.pair import OUTPUTS
+from finger_fmu.models.finger.tables import OUTPUTS
 from finger_fmu.models.finger.tables import element_names
 
 

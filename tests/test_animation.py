@@ -21,7 +21,7 @@ from finger_fmu.animation.video import gif_frames
 from finger_fmu.animation.vrml import vrml
 from finger_fmu.animation.x3d import x3d
 from finger_fmu.cli import main
-from finger_fmu.models.finger.pair import INPUTS
+from finger_fmu.models.finger.tables import INPUTS
 from finger_fmu.models.finger.tables import FingerParams
 
 ROOT = Path(__file__).resolve().parents[1]

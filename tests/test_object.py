@@ -150,7 +150,7 @@ def test_a_free_object_without_force_moves_uniformly_and_a_held_one_stays(fmus):
 def test_the_object_starts_where_the_finger_expects_it():
     """Object's r0_O and r_anchor start at the Finger's start of its input r_O: wired together (Object.r_O ->
     Finger.r_O, Finger.F_O -> Object.F_O) the two start as each does alone, the object at rest on its anchor."""
-    from finger_fmu.models.finger.pair import INPUTS
+    from finger_fmu.models.finger.tables import INPUTS
 
     finger_start = next(start for name, _, _, start in INPUTS if name == "r_O")
     for name in ("r0_O", "r_anchor"):

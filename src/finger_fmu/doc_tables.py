@@ -83,7 +83,7 @@ def _parameter_table(specs) -> tuple:
 
 def finger_inputs() -> tuple:
     """(header, rows) of the Finger's inputs: finger.INPUTS."""
-    from .models.finger.pair import INPUTS
+    from .models.finger.tables import INPUTS
 
     return ("name", "unit", "start", "meaning"), [(f"`{name}`[1..3]", unit, _values(np.asarray(start), unit), text)
                                                  for name, unit, text, start in INPUTS]
@@ -91,7 +91,7 @@ def finger_inputs() -> tuple:
 
 def finger_outputs() -> tuple:
     """(header, rows) of the Finger's outputs: finger.OUTPUTS, in the order of their value references."""
-    from .models.finger.pair import OUTPUTS
+    from .models.finger.tables import OUTPUTS
 
     rows = [(f"`{b.name}`{_index(b.shape)}", b.unit if isinstance(b.unit, str) else ", ".join(b.unit), b.description)
             for b in OUTPUTS]

@@ -18,8 +18,8 @@ from pythonfmu import Boolean, DefaultExperiment, Fmi2Causality, Fmi2Variability
 from . import __version__
 from .models.finger import binding as core
 from .models.finger.binding import LIB
-from .models.finger.pair import CALCULATED, INPUTS, OUTPUTS, check_library
-from .models.finger.tables import PARAMETERS
+from .models.finger.pair import check_library
+from .models.finger.tables import CALCULATED, INPUTS, OUTPUTS, PARAMETERS
 from .models.variables import element_names
 from .pythonfmu.slave_base import CModelSlave, UnitReal
 

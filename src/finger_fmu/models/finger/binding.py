@@ -16,7 +16,6 @@ NV = NB * 6
 NX = NQ + NV
 NQUAD = 3
 NU = 12
-N_OUT = 211
 
 # finger_types.h layout of the state vector
 X_R = [12 * b for b in range(NB)]
@@ -24,10 +23,6 @@ X_ROT = [12 * b + 3 for b in range(NB)]
 X_THETA = [NB * 12 + j for j in range(NJ)]
 X_V = [NQ + 6 * b for b in range(NB)]
 X_W = [NQ + 6 * b + 3 for b in range(NB)]
-
-FP_ERRORS = {-1: "the integrator step size fell below its minimum", -2: "the state became non-finite",
-             -3: "the integrator needed more internal steps than one communication step may take",
-             -4: "the time is outside the model's range"}
 
 _d = ctypes.c_double
 
@@ -139,7 +134,7 @@ def contract_problems(lib: ctypes.CDLL, params=None, blocks=None) -> list:
     sizes = (_I * 6)()
     lib.fp_sizes(sizes)
     for what, got, want in (("NX", sizes[0], NX), ("NQUAD", sizes[1], NQUAD), ("NU", sizes[2], NU),
-                            ("sizeof(fp_params)", sizes[3], ctypes.sizeof(params)), ("N_OUT", sizes[5], N_OUT)):
+                            ("sizeof(fp_params)", sizes[3], ctypes.sizeof(params))):
         if got != want:
             problems.append(f"{what}: library {got}, binding {want}")
     name, offset, size = _S(), _L(), _L()
@@ -169,13 +164,14 @@ def _load() -> ctypes.CDLL:
         raise ImportError("the finger core and its binding disagree (reinstall finger-fmu): " + "; ".join(problems))
     sizes = (_I * 6)()
     lib.fp_sizes(sizes)
-    lib.work_size = int(sizes[4])
+    lib.work_size, lib.n_out = int(sizes[4]), int(sizes[5])
     lib.max_steps = int(lib.fp_max_steps())
     lib.time_limit = float(lib.fp_time_limit())
     return lib
 
 
 LIB = _load()
+N_OUT = LIB.n_out  # the outputs fp_outputs writes (the tables' OUTPUTS, pair.py checks)
 
 
 _model_spec = (_L * 2)()

@@ -6,6 +6,7 @@ j = 1..2 of a joint pair, k = 1..3 the x, y, z axes.  Angles are in rad.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 import numpy as np
 
 from ..variables import ParamSpec, element_names
@@ -181,3 +182,120 @@ class FingerParams:
         from .binding import parameter_messages
 
         return parameter_messages(self.vector(), warnings=True)
+
+
+@dataclass(frozen=True)
+class OutputBlock:
+    """One (array) output: FMI name, shape, unit (or one unit per last index), description."""
+
+    name: str
+    shape: tuple
+    unit: object
+    description: str
+
+    def units(self) -> list:
+        """The unit of every element, in the order of params.element_names."""
+        n = int(np.prod(self.shape))
+        if isinstance(self.unit, str):
+            return [self.unit] * n
+        return list(self.unit) * (n // len(self.unit))
+
+
+_LINK = "link i (1 = proximal)"
+CALCULATED: tuple = tuple(  # calculated parameters: Table 1's cuboid inertias of the current parameters
+    OutputBlock(f"I_{side}", (3, 3), "kg.m2", f"principal moment of inertia of {word} link i about its body axis k "
+                "through the centre of mass (Table 1)") for side, word in (("A", "active"), ("P", "passive")))
+# The order and shapes are those fp_outputs (finger_core.c) writes.
+INPUTS: tuple = (  # name, unit, description, start: 3-vectors, in the order of the core's u
+    ("tau_A", "N.m", "torque applied by the natural finger about active joint i (+z: flexes the joint)", (0.0,) * 3),
+    ("F_tip", "N", "external force on the distal end of passive link 3 (grasp load), component k, inertial frame",
+     (0.0,) * 3),
+    ("r_O", "m", "centre of the object (a point of the cylinder's axis, the sphere's centre, a point of the plate), "
+     "inertial frame; the start is in the palm of the passive finger, 10 mm from it at rest", (-0.01, -0.075, 0.0)),
+    ("v_O", "m/s", "velocity of the object, inertial frame (0: a fixed object)", (0.0,) * 3),
+)
+U_START = np.concatenate([start for *_, start in INPUTS])
+
+OUTPUTS: tuple = (
+    OutputBlock("theta_A", (3,), "rad", "angle of active joint i (Denavit-Hartenberg, relative to the previous "
+                "link; joint 1 to the base x axis), continuous"),
+    OutputBlock("theta_P", (3,), "rad", "angle of passive joint i, as theta_A"),
+    OutputBlock("dtheta_A", (3,), "rad/s", "rate of active joint i"),
+    OutputBlock("dtheta_P", (3,), "rad/s", "rate of passive joint i"),
+    OutputBlock("r_A", (3, 3), "m", f"centre of mass of active {_LINK}, component k, inertial frame"),
+    OutputBlock("r_P", (3, 3), "m", f"centre of mass of passive {_LINK}, component k, inertial frame"),
+    OutputBlock("rot_A", (3, 4), ("1", "1", "1", "rad"), f"orientation of active {_LINK} as VRML/X3D rotation: unit axis "
+                "(k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])"),
+    OutputBlock("rot_P", (3, 4), ("1", "1", "1", "rad"), f"orientation of passive {_LINK} as VRML/X3D rotation: unit axis "
+                "(k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])"),
+    OutputBlock("v_A", (3, 3), "m/s", f"velocity of the centre of mass of active {_LINK}, inertial frame"),
+    OutputBlock("v_P", (3, 3), "m/s", f"velocity of the centre of mass of passive {_LINK}, inertial frame"),
+    OutputBlock("omega_A", (3, 3), "rad/s", f"angular velocity of active {_LINK}, inertial frame"),
+    OutputBlock("omega_P", (3, 3), "rad/s", f"angular velocity of passive {_LINK}, inertial frame"),
+    OutputBlock("e_S", (3, 2), "m", "extension of string j of joint pair i (0 at the initial angles)"),
+    OutputBlock("F_S", (3, 2), "N", "tension of string j of joint pair i at the active end: T0_S + K_S e + "
+                "R_S de/dt (one-way strings: never below 0)"),
+    OutputBlock("F_S_P", (3, 2), "N", "tension of string j of joint pair i at the passive end, after the tube's "
+                "capstan friction (= F_S when mu_S = 0)"),
+    OutputBlock("taut_S", (3, 2), "1", "1 while string j of joint pair i carries tension (always for a two-way "
+                "string), 0 while a one-way string is slack"),
+    OutputBlock("eta_S", (3,), "1", "transmission efficiency of joint pair i: the tension ratio along the tube of "
+                "its tauter string, in the direction it transmits (1 without friction)"),
+    OutputBlock("F_J_A", (3, 3), "N", "force of the translational coupling of active joint i on link i "
+                "(reaction from the previous link or the base), inertial frame"),
+    OutputBlock("F_J_P", (3, 3), "N", "force of the translational coupling of passive joint i on link i, "
+                "inertial frame"),
+    OutputBlock("T_J_A", (3, 3), "N.m", "torque of the rotational coupling of active joint i on link i, "
+                "inertial frame"),
+    OutputBlock("T_J_P", (3, 3), "N.m", "torque of the rotational coupling of passive joint i on link i, "
+                "inertial frame"),
+    OutputBlock("tau_S_A", (3,), "N.m", "torque of the string-tubes about active joint i on link i"),
+    OutputBlock("tau_S_P", (3,), "N.m", "torque of the string-tubes about passive joint i on link i"),
+    OutputBlock("tau_stop_A", (3,), "N.m", "torque of the end stops about active joint i on link i (0 within "
+                "its range or with its stops off)"),
+    OutputBlock("tau_stop_P", (3,), "N.m", "torque of the end stops about passive joint i on link i"),
+    OutputBlock("F_cn_P", (3, 3), "N", "normal contact force of the object on passive link i, component k, "
+                "inertial frame (docs/grasping.md)"),
+    OutputBlock("F_ct_P", (3, 3), "N", "tangential (friction) contact force of the object on passive link i, "
+                "inertial frame"),
+    OutputBlock("r_c_P", (3, 3), "m", "contact point of passive link i: its surface point closest to the object "
+                "(force-weighted over the two ends on a plate), inertial frame; 0 without an object"),
+    OutputBlock("contact_P", (3,), "1", "1 while passive link i touches the object, else 0"),
+    OutputBlock("F_O", (3,), "N", "total force of the finger on the object, inertial frame (for an object model)"),
+    OutputBlock("F_grip", (), "N", "grip force: the sum of the magnitudes of the normal contact forces"),
+    OutputBlock("P_in", (), "W", "power put in by tau_A, F_tip and a moving object (-F_O . v_O)"),
+    OutputBlock("P_diss", (), "W", "power dissipated in all R elements (couplings, strings, tube friction, "
+                "end stops)"),
+    OutputBlock("P_fric", (), "W", "power dissipated by the capstan friction of the tubes (part of P_diss)"),
+    OutputBlock("E_kin", (), "J", "kinetic energy of the six links"),
+    OutputBlock("E_stored", (), "J", "energy stored in all C elements (couplings, strings, end stops) plus the "
+                "gravitational potential -sum m g.r_C"),
+    OutputBlock("W_in", (), "J", "work put in since the start, integral of P_in"),
+    OutputBlock("E_diss", (), "J", "energy dissipated since the start, integral of P_diss"),
+    OutputBlock("E_fric", (), "J", "energy dissipated by tube friction since the start, integral of P_fric"),
+    OutputBlock("n_steps", (), "1", "integrator: internal steps accepted since the start (what a setting costs)"),
+    OutputBlock("n_rejected", (), "1", "integrator: internal steps rejected by its error control since the start"),
+    OutputBlock("n_newton", (), "1", "integrator: Newton iterations since the start (one right-hand side "
+                "evaluation and one linear solve each)"),
+    OutputBlock("n_jacobians", (), "1", "integrator: Jacobian evaluations since the start (114 complex-step "
+                "right-hand sides each)"),
+)
+
+
+def variables() -> list:
+    """(name, type, causality) of every variable of Finger.fmu by value reference, in the order slave.Finger
+    declares them: the parameters (params.PARAMETERS; type "Boolean" or "Real"), the calculated parameters
+    (CALCULATED), the inputs (INPUTS) and the outputs (OUTPUTS), arrays row-major; the C table
+    models/finger/c/finger_table.h is generated from it (native/codegen.py)."""
+    rows = [(name, "Boolean" if spec.check == "boolean" else "Real", "parameter")
+            for spec in PARAMETERS for name in element_names(spec)]
+    rows += [(name, "Real", "calculatedParameter") for block in CALCULATED for name in element_names(block)]
+    rows += [(f"{name}[{i}]", "Real", "input") for name, *_ in INPUTS for i in (1, 2, 3)]
+    rows += [(name, "Real", "output") for block in OUTPUTS for name in element_names(block)]
+    return rows
+
+
+# the integrator's refusals (fp_advance's negative statuses, sdirk4.c FP_ERR_*), in the words of both builds
+FP_ERRORS = {-1: "the integrator step size fell below its minimum", -2: "the state became non-finite",
+             -3: "the integrator needed more internal steps than one communication step may take",
+             -4: "the time is outside the model's range"}

@@ -14,6 +14,9 @@
 
 #include "finger_core.h"
 
+/* the generated table has the core's inputs (a negative array size stops the build) */
+typedef char fp_table_has_the_core_inputs[FT_N_INPUT == NU ? 1 : -1];
+
 #define SCALAR double
 #define FN(name) name##_r
 #define SMATH(f) f    /* the libm function of SCALAR */
@@ -98,8 +101,8 @@ FF_API int fp_param_field(int k, const char **name, long *offset, long *size)
 /* The name of entry k of at (FP_AT_*), NULL past the last. */
 FF_API const char *fp_at_name(int k)
 {
-#define FP_AT_NAME(name) #name,
-    static const char *const names[FP_N_AT] = {FP_PAR_NAMES(FP_AT_NAME)};
+#define FP_AT_NAME(name, ...) #name,
+    static const char *const names[FP_N_AT] = {FT_PARAMETERS(FP_AT_NAME)};
 #undef FP_AT_NAME
     return k >= 0 && k < FP_N_AT ? names[k] : NULL;
 }

@@ -7,20 +7,15 @@
 
 #include "finger_types.h"
 
-#define N_OUT 211 /* outputs fp_outputs writes, in the order of finger_fmu.finger.OUTPUTS */
+#include "finger_table.h" /* generated from the Python tables: the variables, the parameters */
 
-/* The parameters fp_params_from reads, by their names in params.PARAMETERS.  A binding passes at[FP_AT_name]:
- * the index, in its vector of parameter values (value reference order), of the parameter's first element
- * (arrays row-major); the Finger model makes at from the table of variables (finger_table.h). */
-#define FP_PAR_NAMES(X)                                                                                             \
-    X(M_A) X(M_P) X(l_x_A) X(l_x_P) X(t_y_A) X(t_y_P) X(t_z_A) X(t_z_P) X(K_t_A) X(K_t_P) X(R_t_A) X(R_t_P)        \
-    X(k_r_A) X(k_r_P) X(R_r_A) X(R_r_P) X(theta0_A) X(theta0_P) X(stop_A) X(stop_P) X(anatomical_limits)           \
-    X(theta_min_A) X(theta_min_P) X(theta_max_A) X(theta_max_P) X(k_stop_A) X(k_stop_P) X(R_stop_A) X(R_stop_P)    \
-    X(r_base_A) X(r_base_P) X(K_S) X(R_S) X(r_pulley_A) X(r_pulley_P) X(T0_S) X(one_way) X(mu_S) X(wrap_S)          \
-    X(dwrap_S) X(like) X(eps_F_S) X(v_eps_S) X(object) X(R_O) X(phi_O) X(k_c) X(R_c) X(mu_c) X(v_eps_c) X(g)       \
-    X(rtol) X(atol) X(h_max)
-#define FP_AT_ENUM(name) FP_AT_##name,
-enum { FP_PAR_NAMES(FP_AT_ENUM) FP_N_AT };
+#define N_OUT FT_N_OUTPUT /* outputs fp_outputs writes, in the order of the tables' OUTPUTS */
+
+/* Every parameter by its name in the tables, FP_AT_name: a binding passes at[FP_AT_name], the index, in its
+ * vector of parameter values (value reference order), of the parameter's first element (arrays row-major); the
+ * Finger model makes at from the table (finger_table.h), and fp_params_from reads what the core needs. */
+#define FP_AT_ENUM(name, ...) FP_AT_##name,
+enum { FT_PARAMETERS(FP_AT_ENUM) FP_N_AT };
 #undef FP_AT_ENUM
 
 /* finger_core.c */

@@ -24,14 +24,10 @@ typedef char fg_layout_matches_the_core[FT_N_OUTPUT == N_OUT && FT_N_INPUT == NU
 enum { FT_PARAMETERS(FG_VR) VR_END };
 #undef FG_VR
 
-/* fp_params_from's at: where each parameter the core reads starts (a name the table lacks does not compile,
- * and the count makes sure the table has none the core does not read) */
+/* fp_params_from's at: where each parameter starts (a name the core reads and the table lacks does not compile) */
 #define FG_AT(name, first, ...) [FP_AT_##name] = first,
 static const int AT[FP_N_AT] = {FT_PARAMETERS(FG_AT)};
 #undef FG_AT
-#define FG_ONE(...) +1
-typedef char fg_at_complete[(0 FT_PARAMETERS(FG_ONE)) == FP_N_AT ? 1 : -1];
-#undef FG_ONE
 
 typedef struct {
     unsigned first, count; /* value references first .. first + count - 1 */
