@@ -13,7 +13,7 @@ from scipy.spatial.transform import Rotation
 
 from finger_fmu import plots, results
 from finger_fmu.animation import X3domMissing, export_all, find_x3dom, sample
-from finger_fmu.animation.keys import (CONTACT_LENGTH, LINKS, R_O_START, base_plate, joint_points, link_sizes,
+from finger_fmu.animation.keys import (CONTACT_LENGTH, LINKS, base_plate, joint_points, link_sizes,
                                       rotation_matrix, shows, string_ends)
 from finger_fmu.animation.scene import (BASE_COLOUR, COLOURS, CONTACT_COLOUR, FIELD_OF_VIEW, OBJECT_COLOUR,
                                        SLACK_COLOUR, STOP_COLOUR, TAUT_COLOUR, build)
@@ -21,7 +21,6 @@ from finger_fmu.animation.video import gif_frames
 from finger_fmu.animation.vrml import vrml
 from finger_fmu.animation.x3d import x3d
 from finger_fmu.cli import main
-from finger_fmu.models.finger.tables import INPUTS
 from finger_fmu.models.finger.tables import FingerParams
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -495,7 +494,6 @@ def test_the_object_and_the_contact_forces(grasp):
     assert extras.object == 1 and extras.touching.any() and extras.contact is not None
     start = np.array([-0.01, -0.075, 0.0])  # Finger.r_O's start: the result holds no r_O, the default is used
     np.testing.assert_allclose(extras.centre, np.broadcast_to(start, extras.centre.shape))
-    assert R_O_START == next(v for name, _, _, v in INPUTS if name == "r_O")  # the model's start, without the model
     scene = build(keys, GRASP)
     defs = defs_of(vrml(scene))
     assert defs["OBJECT"].children[0].children[0].geometry.radius == pytest.approx(0.02)

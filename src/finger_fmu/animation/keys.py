@@ -12,12 +12,12 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ..models.finger.tables import FingerParams
+from ..models.finger.tables import INPUTS, FingerParams
 
 SIDES = ("A", "P")
-# the start value of the Finger's input r_O (models/finger/pair.py INPUTS; tests/test_animation.py checks they
-# agree), where the object is drawn when a result does not record r_O
-R_O_START = (-0.01, -0.075, 0.0)
+# the start value of the Finger's input r_O (the tables' INPUTS), where the object is drawn when a result does
+# not record r_O
+R_O_START = next(start for name, _, _, start in INPUTS if name == "r_O")
 LINKS = tuple(f"{side}{i}" for side in SIDES for i in (1, 2, 3))  # the order of every per-link array
 
 
