@@ -149,13 +149,3 @@ def test_the_core_makes_its_parameters_from_the_table_as_the_model_means_them():
         assert bytes(to_struct(p)) == bytes(_expected_struct(p)), case
         if case % 5 != 4:
             assert bytes(FingerPair(p)._struct) == bytes(_expected_struct(p)), case
-
-
-def test_the_committed_c_table_is_the_one_the_python_tables_make():
-    """models/finger/c/finger_table.h, which both bindings compile, is generated from params.PARAMETERS and finger's tables
-    and committed (the Python library is built from it); after a change of a table, regenerate it."""
-    from finger_fmu.native import codegen
-
-    assert codegen.TABLE.read_text(encoding="utf-8") == codegen.finger_table(), \
-        f"models/finger/c/finger_table.h is stale: run `{codegen.TABLE_COMMAND}` and commit it"
-    assert codegen.main(["--check"]) == 0

@@ -12,10 +12,12 @@ from finger_fmu.models.variables import ParamSpec, layout
 
 ROOT = Path(__file__).resolve().parents[1]
 TABLED = [m for m in MODELS if committed(m) is not None]  # the models whose C is made from their tables
+# the models whose tables are Blocks of models/variables.py (the Finger's variables() is checked by the native build)
+BLOCKS = [m for m in TABLED if hasattr(tables_of(m), "VARIABLES")]
 
 
-def test_the_tabled_models_are_torque_profile_and_object():
-    assert {m.name for m in TABLED} >= {"TorqueProfile", "Object"}
+def test_every_model_has_its_c_header_made_from_its_tables():
+    assert {m.name for m in TABLED} == {m.name for m in MODELS}
 
 
 @pytest.mark.parametrize("model", TABLED, ids=[m.name for m in TABLED])
@@ -33,7 +35,7 @@ def _start(scalar):
     return value if scalar.block.type == "String" else float(value)
 
 
-@pytest.mark.parametrize("model", TABLED, ids=[m.name for m in TABLED])
+@pytest.mark.parametrize("model", BLOCKS, ids=[m.name for m in BLOCKS])
 @pytest.mark.parametrize("build", ["", "native"])
 def test_the_shipped_model_description_declares_the_tables(model, build):
     root = ET.parse(ROOT / "modeldescription" / build / f"{model.name}.xml").getroot()

@@ -8,7 +8,7 @@ its room (made by codegen from its tables), the build adds only the GUID.
 __all__ = ["build_native"]
 
 
-def __getattr__(name):  # build_native on first use: `python -m finger_fmu.native.codegen` imports no build code
+def __getattr__(name):  # build_native on first use: the codegen imports no build code
     if name == "build_native":
         from .build import build_native
 

@@ -29,7 +29,7 @@ def check_library() -> None:
     names = [LIB.fg_name(vr).decode() for vr in range(N_VARS)]
     if names != [name for name, *_ in variables()]:
         raise ImportError("the compiled Finger model's variables are not those of params.PARAMETERS and finger's "
-                          "tables: run `python -m finger_fmu.native.codegen` if a table changed, and reinstall "
+                          "tables: run `python -m finger_fmu.models.codegen` if a table changed, and reinstall "
                           "finger-fmu")
 
 
