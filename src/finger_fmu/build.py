@@ -19,7 +19,6 @@ import hashlib
 import shutil
 import sys
 import tempfile
-import uuid
 import xml.etree.ElementTree as ET
 import zipfile
 from pathlib import Path
@@ -28,6 +27,7 @@ import finger_fmu
 from finger_fmu import __version__
 
 from .models.registry import MODELS, Model
+from .guid import with_guid
 
 PACKAGE_DIR = Path(finger_fmu.__file__).parent
 
@@ -124,12 +124,7 @@ def complete_model_description(xml: bytes) -> bytes:
             ET.SubElement(initial, "Unknown", index=str(index))
     if len(initial) == 0:
         structure.remove(initial)
-    root.set("guid", "{00000000-0000-0000-0000-000000000000}")
-    ET.indent(root)
-    body = ET.tostring(root, encoding="unicode")
-    guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, "finger-fmu:" + body)) + "}"
-    body = body.replace("{00000000-0000-0000-0000-000000000000}", guid, 1)
-    return ('<?xml version="1.0" encoding="UTF-8"?>\n' + body + "\n").encode()
+    return with_guid(root, "finger-fmu:")
 
 
 def _rewrite_fmu(fmu: Path, files: dict, drop: tuple = ()) -> None:

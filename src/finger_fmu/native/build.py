@@ -19,7 +19,6 @@ import shutil
 import subprocess
 import sys
 import tempfile
-import uuid
 import xml.etree.ElementTree as ET
 import zipfile
 from concurrent.futures import ThreadPoolExecutor
@@ -31,6 +30,7 @@ from ..clib.libraries import CFLAGS
 from ..models.registry import MODELS as REGISTERED
 from ..models.registry import SHARED_HEADERS, SHARED_SOURCES, Model
 from . import codegen
+from ..guid import with_guid
 
 PACKAGE_DIR = Path(__file__).resolve().parents[1]
 LAYER = ("native/c/fmi2_layer.c", "native/c/fmi2_layer.h")  # the FMI 2.0 layer every native FMU shares
@@ -133,12 +133,7 @@ def native_model_description(pythonfmu_xml: bytes, model: NativeModel) -> bytes:
     files = ET.SubElement(cs, "SourceFiles")
     for name in model.sources:
         ET.SubElement(files, "File", name=name)
-    root.set("guid", "{00000000-0000-0000-0000-000000000000}")
-    ET.indent(root)
-    body = ET.tostring(root, encoding="unicode")
-    guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, "finger-fmu-native:" + body)) + "}"
-    body = body.replace("{00000000-0000-0000-0000-000000000000}", guid, 1)
-    return ('<?xml version="1.0" encoding="UTF-8"?>\n' + body + "\n").encode()
+    return with_guid(root, "finger-fmu-native:")
 
 
 def guid_of(model_description: bytes) -> str:
