@@ -34,6 +34,7 @@ from ctypes import byref, c_char_p, c_double, c_int, c_size_t, c_uint
 from pathlib import Path
 
 import pytest
+from conftest import MODEL_NAMES
 from fmpy import read_model_description
 from fmpy.fmi1 import calloc, free
 from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
@@ -558,7 +559,7 @@ def parse(text):
 def campaign(fmu_path, seed0=9014):
     """Run every sequence of SEQUENCES on the FMU, each in a child process; returns the results."""
     fmu = Loaded(fmu_path)
-    other_name = "TorqueProfile" if fmu.md.modelName != "TorqueProfile" else "Finger"
+    other_name = next(n for n in MODEL_NAMES if n != fmu.md.modelName)  # a state of another FMU of the build
     other_fmu_path = Path(fmu_path).with_name(other_name + ".fmu")
 
     # prepared in the parent, inherited by every child
@@ -682,7 +683,7 @@ def fatal_key(name, what):
 _CAMPAIGNS = {}
 
 
-@pytest.fixture(params=["Finger", "TorqueProfile", "Object"])
+@pytest.fixture(params=MODEL_NAMES)
 def results(request, fmus, capsys):
     path = fmus[request.param]
     key = str(path)
@@ -860,7 +861,7 @@ def null_campaign(fmu_path):
     return out
 
 
-@pytest.mark.parametrize("name", ["Finger", "TorqueProfile", "Object"])
+@pytest.mark.parametrize("name", MODEL_NAMES)
 def test_null_arguments_are_refused_never_crash(fmus, name):
     # issue 9: "Calls in the wrong state, unknown value references, NULL arrays and non-finite values return
     # fmi2Error or fmi2Discard with a message. Nothing aborts the host."

@@ -1,4 +1,5 @@
 """Finger.fmu through fmpy: validation, simulate_fmu, an FMU2Slave loop, the command line, errors."""
+import json
 import os
 import re
 import subprocess
@@ -221,3 +222,13 @@ def test_every_python_file_of_the_fmu_comes_with_its_checked_bytecode(pythonfmu_
     loaded = re.findall(rf"^# code object from '?{re.escape(str(tmp_path))}/(\S+?)'?$", res.stderr, re.M)
     assert loaded and all(n.endswith(".pyc") for n in loaded), loaded  # none compiled from its source
     assert {p: p.stat().st_mtime_ns for p in tmp_path.rglob("*")} == before  # nor anything written
+
+
+@pytest.mark.parametrize("name", MODEL_NAMES)
+def test_instantiations_keep_no_copy_of_the_slave_class(pythonfmu_fmus, name):
+    """pythonfmu's binary re-executes the slave module per fmi2Instantiate; the built module creates no class."""
+    bench = Path(__file__).resolve().parents[1] / "benchmarks" / "bench_instantiate.py"
+    res = subprocess.run([sys.executable, str(bench), "--child", str(pythonfmu_fmus[name]), "--cycles", "30"],
+                         capture_output=True, text=True, timeout=300)
+    assert res.returncode == 0, res.stderr  # 100 instances: the module's dict is still alive
+    assert json.loads(res.stdout)["classes"] == 1

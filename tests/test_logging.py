@@ -21,6 +21,7 @@ import zlib
 from pathlib import Path
 
 import pytest
+from conftest import MODEL_NAMES
 
 # every printf conversion, flag, length modifier, width and precision; none contains ';', ',' or a newline,
 # so that a table echoes each whole
@@ -37,8 +38,13 @@ PRINTF = [
     "%",
 ]
 OK, WARNING, DISCARD, ERROR, FATAL = 0, 1, 2, 3, 4
-GROUPS = {"TorqueProfile": ["table", "instance_name", "state"], "Finger": ["instance_name", "state"],
-          "Object": ["instance_name", "state"]}
+# a start value each model refuses at fmi2ExitInitializationMode, and the words of the refusal (the instance name
+# is part of the words where the model says it)
+REFUSED = {"Finger": ("M_A[1]", -1.0, "invalid parameter: M_A[1] = -1.0 kg must be > 0"),
+           "TorqueProfile": ("kind[1]", 9, "TorqueProfile instance '{s}' refuses to initialise"),
+           "Object": ("m_O", -1.0, "Object instance '{s}' refuses to initialise")}
+# every model: its instance name and its state; the model with a String parameter (a table) also that
+GROUPS = {name: (["table"] if name == "TorqueProfile" else []) + ["instance_name", "state"] for name in MODEL_NAMES}
 
 
 # -- the parent: pytest ----------------------------------------------------------------------------------------
@@ -184,21 +190,17 @@ def _table_checks():
 
 
 def _instance_name_checks(name):
+    from fmu_host import set_start_values
+
     def check(host, s):
         host.free()
         host.messages.clear()
         host.instantiate(s)
         host.slave.setupExperiment(startTime=0.0)
         host.slave.enterInitializationMode()
-        if name == "TorqueProfile":
-            host.slave.setInteger([host.vr["kind[1]"]], [9])
-            expect = f"TorqueProfile instance '{s}' refuses to initialise"
-        elif name == "Object":
-            host.slave.setReal([host.vr["m_O"]], [-1.0])
-            expect = f"Object instance '{s}' refuses to initialise"
-        else:
-            host.slave.setReal([host.vr["M_A[1]"]], [-1.0])
-            expect = "invalid parameter: M_A[1] = -1.0 kg must be > 0"
+        variable, value, words = REFUSED[name]
+        set_start_values(host.slave, host.vr, {variable: value})
+        expect = words.replace("{s}", s)
         host.refusable(host.slave.exitInitializationMode)
         result = literal(host.messages, s, expect, instance=s)
         host.free()

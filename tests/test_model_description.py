@@ -4,11 +4,12 @@ import zipfile
 from pathlib import Path
 
 import pytest
+from conftest import MODEL_NAMES
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
-@pytest.mark.parametrize("name", ["Finger", "TorqueProfile", "Object"])
+@pytest.mark.parametrize("name", MODEL_NAMES)
 def test_committed_model_description_is_the_built_one(fmus, name):
     shipped = Path("modeldescription", *(["native"] if fmus["build"] == "native" else []), f"{name}.xml")
     built = (fmus["modeldescription"] / f"{name}.xml").read_bytes()
@@ -18,7 +19,7 @@ def test_committed_model_description_is_the_built_one(fmus, name):
         assert z.read("modelDescription.xml") == committed
 
 
-@pytest.mark.parametrize("name", ["Finger", "TorqueProfile", "Object"])
+@pytest.mark.parametrize("name", MODEL_NAMES)
 def test_every_variable_has_unit_description_and_start(name):
     root = ET.parse(ROOT / "modeldescription" / f"{name}.xml").getroot()
     units = {u.get("name") for u in root.iter("Unit")}

@@ -14,11 +14,12 @@ from fmpy import extract, simulate_fmu
 from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
 
-from conftest import paper_torques, run
+from conftest import MODEL_NAMES, paper_torques, run
 from fmu_host import Host, outputs, step_paper
 from finger_fmu.models.finger.binding import NU
 from finger_fmu.models.finger import pair as finger
 from finger_fmu.models.finger.pair import OUTPUTS, FingerPair
+from finger_fmu.models.registry import BY_NAME
 from finger_fmu.native.build import CFLAGS, MODELS
 from finger_fmu.models.finger.tables import PARAMETERS, FingerParams, element_names
 
@@ -46,17 +47,12 @@ def model_description(path) -> ET.Element:
 
 # -- the description ---------------------------------------------------------------------------------------
 
-@pytest.mark.parametrize("name", ["Finger", "TorqueProfile", "Object"])
+@pytest.mark.parametrize("name", MODEL_NAMES)
 def test_fmpy_validate_finds_no_problems(native, name):
     assert validate_fmu(str(native[name])) == []
 
 
-ADDED = {"Finger": {"needsExecutionTool": "false", "canInterpolateInputs": "true"},
-         "TorqueProfile": {"needsExecutionTool": "false", "maxOutputDerivativeOrder": "1"},
-         "Object": {"needsExecutionTool": "false", "canInterpolateInputs": "true"}}
-
-
-@pytest.mark.parametrize("name", ["Finger", "TorqueProfile", "Object"])
+@pytest.mark.parametrize("name", MODEL_NAMES)
 def test_the_description_is_the_pythonfmu_one_but_for_guid_tool_and_added_capabilities(fmus, native, name):
     py, nat = model_description(fmus[name]), model_description(native[name])
     assert nat.get("guid") != py.get("guid") and "native" in nat.get("generationTool")
@@ -66,7 +62,8 @@ def test_the_description_is_the_pythonfmu_one_but_for_guid_tool_and_added_capabi
     sources = [f.get("name") for f in cs_nat.find("SourceFiles")]
     assert sources == list(next(m for m in MODELS if m.name == name).sources)
     cs_nat.remove(cs_nat.find("SourceFiles"))
-    for key, value in ADDED[name].items():
+    added = {"needsExecutionTool": "false", **BY_NAME[name].capabilities}  # C in the host; what its C layer adds
+    for key, value in added.items():
         assert cs_nat.attrib.pop(key) == value
         cs_py.attrib.pop(key, None)
     for el in (*py.iter(), *nat.iter()):  # layout whitespace
@@ -74,7 +71,7 @@ def test_the_description_is_the_pythonfmu_one_but_for_guid_tool_and_added_capabi
     assert ET.tostring(nat) == ET.tostring(py)  # variables, units, starts, descriptions, structure, experiment
 
 
-@pytest.mark.parametrize("name", ["Finger", "TorqueProfile", "Object"])
+@pytest.mark.parametrize("name", MODEL_NAMES)
 def test_committed_native_description_is_the_built_one(native, name):
     built = (native["modeldescription"] / f"{name}.xml").read_bytes()
     committed = (ROOT / "modeldescription" / "native" / f"{name}.xml").read_bytes()
@@ -83,7 +80,7 @@ def test_committed_native_description_is_the_built_one(native, name):
         assert z.read("modelDescription.xml") == committed
 
 
-@pytest.mark.parametrize("name", ["Finger", "TorqueProfile", "Object"])
+@pytest.mark.parametrize("name", MODEL_NAMES)
 def test_binaries_are_plain_c_and_export_only_the_fmi_functions(native, tmp_path, name):
     with zipfile.ZipFile(native[name]) as z:
         z.extractall(tmp_path)
@@ -158,7 +155,7 @@ def test_an_fmu2slave_loop_is_the_model_bit_for_bit(native):
 
 
 @pytest.mark.skipif(GCC is None, reason="no gcc")
-@pytest.mark.parametrize("name", ["Finger", "TorqueProfile", "Object"])
+@pytest.mark.parametrize("name", MODEL_NAMES)
 def test_a_binary_from_exactly_the_shipped_sources_gives_the_same_result(native, tmp_path, name):
     shipped, rebuilt = tmp_path / "shipped", tmp_path / "rebuilt"
     for d in (shipped, rebuilt):
@@ -314,7 +311,7 @@ def damaged(blob: bytes):
                   ("not a state", b"not a state" * 3)]
 
 
-@pytest.mark.parametrize("name", ["Finger", "TorqueProfile", "Object"])
+@pytest.mark.parametrize("name", MODEL_NAMES)
 def test_damaged_states_are_refused_with_an_error_and_the_instance_goes_on(native, name):
     host = Host(native[name])
     host.initialize()

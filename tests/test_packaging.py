@@ -7,11 +7,10 @@ import zipfile
 
 import numpy as np
 import pytest
+from conftest import MODEL_NAMES
 from fmpy import simulate_fmu
 
 from finger_fmu.fmu_docs import EXTRA_DIR, reference_names
-
-NAMES = ("Finger", "TorqueProfile", "Object")
 
 
 def read(fmu, member):
@@ -24,7 +23,7 @@ def members(fmu):
         return set(z.namelist())
 
 
-@pytest.mark.parametrize("name", NAMES)
+@pytest.mark.parametrize("name", MODEL_NAMES)
 def test_every_fmu_carries_icon_documentation_licenses_and_reference(fmus, name):
     fmu = fmus[name]
     names = members(fmu)
@@ -50,7 +49,7 @@ def test_every_fmu_carries_icon_documentation_licenses_and_reference(fmus, name)
         assert f"<code>binaries/linux64/{name}.so</code>: <code>gcc " in page and "-ffp-contract=off" in page
 
 
-@pytest.mark.parametrize("name", NAMES)
+@pytest.mark.parametrize("name", MODEL_NAMES)
 def test_documentation_tables_list_every_variable_with_its_value_references(fmus, name):
     page = read(fmus[name], "documentation/index.html").decode()
     root = ET.fromstring(read(fmus[name], "modelDescription.xml"))
@@ -66,7 +65,7 @@ def test_documentation_tables_list_every_variable_with_its_value_references(fmus
     assert 'src="result.svg"' in page and "../model.png" in page
 
 
-@pytest.mark.parametrize("name", NAMES)
+@pytest.mark.parametrize("name", MODEL_NAMES)
 def test_reference_result_is_the_default_experiment_of_this_fmu(fmus, name):
     """The CSV is the FMU's own default experiment at its 1 ms step, to the last bit."""
     fmu = fmus[name]
@@ -84,7 +83,7 @@ def test_reference_result_is_the_default_experiment_of_this_fmu(fmus, name):
 
 
 def test_both_builds_carry_the_same_reference_result(builds):
-    for name in NAMES:
+    for name in MODEL_NAMES:
         a, b = (read(builds[kind][name], f"{EXTRA_DIR}/{name}_ref.csv") for kind in ("pythonfmu", "native"))
         assert a == b, name
 

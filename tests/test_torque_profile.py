@@ -66,7 +66,6 @@ def test_bad_table_is_logged_and_refused(fmus):
 
 
 # -- untrusted input (issue 14): non-finite steps, kinds, restored states ------------------------------------
-import json  # noqa: E402
 import random  # noqa: E402
 import struct  # noqa: E402
 
@@ -450,17 +449,3 @@ def test_every_mutation_of_a_state_is_refused(tp):
     assert len(tp.errors()) == n and all("refused" in m for m in tp.errors())
     assert tp.tau() == kept
     assert tp.step(0.5, 0.25) == OK and struct.unpack("<3d", tp.tau())[2] == 1.5
-
-
-@pytest.mark.parametrize("name", ["TorqueProfile", "Finger"])
-def test_instantiations_keep_no_copy_of_the_slave_class(pythonfmu_fmus, name):
-    """pythonfmu's binary re-executes the slave module per fmi2Instantiate; the built module creates no class."""
-    import subprocess
-    import sys
-    from pathlib import Path
-
-    bench = Path(__file__).resolve().parents[1] / "benchmarks" / "bench_instantiate.py"
-    res = subprocess.run([sys.executable, str(bench), "--child", str(pythonfmu_fmus[name]), "--cycles", "30"],
-                         capture_output=True, text=True, timeout=300)
-    assert res.returncode == 0, res.stderr  # 100 instances: the module's dict is still alive
-    assert json.loads(res.stdout)["classes"] == 1

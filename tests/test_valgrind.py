@@ -15,6 +15,7 @@ from pathlib import Path
 
 import fmpy
 import pytest
+from conftest import MODEL_NAMES
 from fmpy import read_model_description
 
 HERE = Path(__file__).parent
@@ -89,7 +90,7 @@ def test_control_valgrind_catches_a_leak_and_an_invalid_read(host, tmp_path):
     assert report["errors"] > CYCLES
 
 
-@pytest.mark.parametrize("name", ["Finger", "TorqueProfile", "Object"])
+@pytest.mark.parametrize("name", MODEL_NAMES)
 def test_100_cycles_in_a_c_host_under_valgrind_are_clean(host, fmus, name, tmp_path):
     fmu = fmus[name]
     why = needs_python(fmu)

@@ -29,7 +29,7 @@ import numpy as np
 import pytest
 from fmpy import read_model_description
 
-from conftest import paper_torques, run
+from conftest import MODEL_NAMES, paper_torques, run
 
 HERE = Path(__file__).parent
 MINGW = shutil.which("x86_64-w64-mingw32-gcc")
@@ -103,10 +103,10 @@ def hosts(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def unzipped(native_fmus, tmp_path_factory):
-    """{name: (unzipped dir, GUID, {variable: value reference})} of the native Finger, TorqueProfile, Object."""
+    """{name: (unzipped dir, GUID, {variable: value reference})} of every native FMU."""
     d = tmp_path_factory.mktemp("native_unzipped")
     out = {}
-    for name in ("Finger", "TorqueProfile", "Object"):
+    for name in MODEL_NAMES:
         with zipfile.ZipFile(native_fmus[name]) as z:
             if f"binaries/win64/{name}.dll" not in z.namelist():
                 pytest.skip(f"the native {name}.fmu has no binaries/win64 (mingw-w64 missing when it was built)")
