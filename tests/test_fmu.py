@@ -13,15 +13,10 @@ from conftest import MODEL_NAMES
 from finger_fmu.models.registry import BY_NAME
 from fmpy import simulate_fmu
 from fmpy.fmi1 import FMICallException
-from fmpy.validation import validate_fmu
 
 from conftest import paper_torques, run
 from fmu_host import Host
 from finger_fmu.models.finger.tables import FingerParams
-
-
-def test_fmpy_validate_finds_no_problems(fmus):
-    assert validate_fmu(str(fmus["Finger"])) == []
 
 
 def paper_input(T=5.0, H=1e-3):

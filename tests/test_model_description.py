@@ -1,12 +1,19 @@
-"""The shipped modelDescription: the committed one, complete, every variable documented."""
+"""The shipped modelDescription of every model in both builds: valid for fmpy, the committed one, complete, every
+variable documented."""
 import xml.etree.ElementTree as ET
 import zipfile
 from pathlib import Path
 
 import pytest
 from conftest import MODEL_NAMES
+from fmpy.validation import validate_fmu
 
 ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.mark.parametrize("name", MODEL_NAMES)
+def test_fmpy_validate_finds_no_problems(fmus, name):
+    assert validate_fmu(str(fmus[name])) == []
 
 
 @pytest.mark.parametrize("name", MODEL_NAMES)

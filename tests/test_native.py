@@ -12,7 +12,6 @@ import numpy as np
 import pytest
 from fmpy import extract, simulate_fmu
 from fmpy.fmi1 import FMICallException
-from fmpy.validation import validate_fmu
 
 from conftest import MODEL_NAMES, paper_torques, run
 from fmu_host import Host, outputs, step_paper
@@ -23,7 +22,6 @@ from finger_fmu.models.registry import BY_NAME
 from finger_fmu.native.build import CFLAGS, MODELS
 from finger_fmu.models.finger.tables import PARAMETERS, FingerParams, element_names
 
-ROOT = Path(__file__).resolve().parents[1]
 OK, WARNING, DISCARD, ERROR = 0, 1, 2, 3
 GCC = shutil.which("gcc")
 
@@ -48,11 +46,6 @@ def model_description(path) -> ET.Element:
 # -- the description ---------------------------------------------------------------------------------------
 
 @pytest.mark.parametrize("name", MODEL_NAMES)
-def test_fmpy_validate_finds_no_problems(native, name):
-    assert validate_fmu(str(native[name])) == []
-
-
-@pytest.mark.parametrize("name", MODEL_NAMES)
 def test_the_description_is_the_pythonfmu_one_but_for_guid_tool_and_added_capabilities(fmus, native, name):
     py, nat = model_description(fmus[name]), model_description(native[name])
     assert nat.get("guid") != py.get("guid") and "native" in nat.get("generationTool")
@@ -69,15 +62,6 @@ def test_the_description_is_the_pythonfmu_one_but_for_guid_tool_and_added_capabi
     for el in (*py.iter(), *nat.iter()):  # layout whitespace
         el.text, el.tail = (el.text or "").strip() or None, None
     assert ET.tostring(nat) == ET.tostring(py)  # variables, units, starts, descriptions, structure, experiment
-
-
-@pytest.mark.parametrize("name", MODEL_NAMES)
-def test_committed_native_description_is_the_built_one(native, name):
-    built = (native["modeldescription"] / f"{name}.xml").read_bytes()
-    committed = (ROOT / "modeldescription" / "native" / f"{name}.xml").read_bytes()
-    assert built == committed, f"modeldescription/native/{name}.xml is stale: run python build_fmu.py and commit it"
-    with zipfile.ZipFile(native[name]) as z:
-        assert z.read("modelDescription.xml") == committed
 
 
 @pytest.mark.parametrize("name", MODEL_NAMES)

@@ -5,7 +5,6 @@ import numpy as np
 import pytest
 from fmpy import simulate_fmu
 from fmpy.fmi1 import FMICallException
-from fmpy.validation import validate_fmu
 
 from fmu_host import Host, extract_fmu, set_start_values
 from finger_fmu.models.torque_profile.slave import Profile, parse_table
@@ -27,10 +26,6 @@ def test_profiles():
 def test_bad_tables_are_refused(text, message):
     with pytest.raises(ValueError, match=message):
         parse_table(text)
-
-
-def test_fmu_validates(fmus):
-    assert validate_fmu(str(fmus["TorqueProfile"])) == []
 
 
 def test_default_is_the_papers_eqs_7_to_9_exactly_at_the_communication_points(fmus):
