@@ -14,7 +14,8 @@ from fmpy import extract, simulate_fmu
 from fmpy.fmi1 import FMICallException
 
 from conftest import MODEL_NAMES, paper_torques, run
-from fmu_host import Host, outputs, step_paper
+from fmu_host import Host, step_paper
+from model_cases import cases, drive, initialize
 from finger_fmu.models.finger.binding import NU
 from finger_fmu.models.finger import pair as finger
 from finger_fmu.models.finger.pair import OUTPUTS, FingerPair
@@ -152,30 +153,14 @@ def test_a_binary_from_exactly_the_shipped_sources_gives_the_same_result(native,
                         *(rebuilt / "sources" / s for s in sources), "-lm"], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     results = []
+    start, inputs = next(iter(cases(name).values()))  # tests/model_cases.py: the model moved by its inputs
     for d in (shipped, rebuilt):
         host = Host(native[name], instance_name=d.name, unzip_dir=str(d))
-        host.initialize()
-        if name == "Finger":
-            results.append(step_paper(host, 0, 500))
-        else:  # TorqueProfile by itself; Object pushed along x and y
-            if name == "Object":
-                host.slave.setReal([host.vr["F_O[1]"], host.vr["F_O[2]"]], [1.5, -0.5])
-            for k in range(500):
-                host.slave.doStep(currentCommunicationPoint=k * 1e-3, communicationStepSize=1e-3)
-            results.append(host.slave.getReal(outputs(host)))
+        assert initialize(host, start) == OK
+        results.append(drive(host, inputs, 0, 500))
         host.close()
-    np.testing.assert_allclose(results[1], results[0], rtol=0, atol=1e-12)
-
-
-PROFILES = {
-    "sine": {"phase[1]": 0.3, "offset[2]": 1e-4, "frequency[3]": 1.7},
-    "step": {"kind[1]": 2, "kind[2]": 2, "kind[3]": 2, "height[1]": 0.5, "t_start[1]": 1.25, "height[2]": -1.0,
-             "t_start[2]": 0.0, "offset[3]": 0.2, "t_start[3]": 4.9995},
-    "ramp": {"kind[1]": 3, "kind[2]": 3, "kind[3]": 3, "height[1]": 2.0, "t_start[1]": 0.25, "duration[1]": 0.5,
-             "offset[2]": 1.0, "height[2]": -3.0, "t_start[2]": 1.0, "duration[2]": 3.3, "duration[3]": 1e-3},
-    "table": {"kind[1]": 4, "kind[2]": 4, "kind[3]": 4, "table[1]": "0,0; 0.5,1; 1,0; 4.5,2",
-              "table[2]": "1.5, -2", "table[3]": "-1,1e-3;\n0.1_25,2e-3; 3,-4e-3; 3.0001,0"},
-}
+    shipped_run, rebuilt_run = (np.frombuffer(b"".join(rows), "<f8") for rows in results)
+    np.testing.assert_allclose(rebuilt_run, shipped_run, rtol=0, atol=1e-12)  # -O2 here, the build's flags there
 
 
 def set_start(host, values):
@@ -187,28 +172,6 @@ def set_start(host, values):
             host.slave.setInteger(vr, [v])
         else:
             host.slave.setReal(vr, [v])
-
-
-def profile_run(fmu, values, n=5000, h=1e-3):
-    host = Host(fmu)
-    host.slave.setupExperiment(startTime=0.0)
-    host.slave.enterInitializationMode()
-    set_start(host, values)
-    host.slave.exitInitializationMode()
-    vrs = [host.vr[f"tau[{i}]"] for i in (1, 2, 3)]
-    rows = [host.slave.getReal(vrs)]
-    for k in range(n):
-        host.slave.doStep(currentCommunicationPoint=k * h, communicationStepSize=h)
-        rows.append(host.slave.getReal(vrs))
-    host.close()
-    return np.array(rows)
-
-
-@pytest.mark.parametrize("kind", PROFILES)
-def test_torque_profile_gives_the_pythonfmu_outputs_bit_for_bit(fmus, native, kind):
-    """One model in C (profile/) behind both bindings: the same outputs, bit for bit."""
-    np.testing.assert_array_equal(profile_run(native["TorqueProfile"], PROFILES[kind]),
-                                  profile_run(fmus["TorqueProfile"], PROFILES[kind]))
 
 
 def test_output_derivatives_are_the_profiles_slopes(native):
@@ -244,75 +207,6 @@ def test_the_native_ssp_gives_the_pythonfmu_ssps_motion(fmus, native):
     nat, py = (ssp.simulate_libcosim(f["FingerPaper"], stop_time=1.0, step_size=1e-3) for f in (native, fmus))
     for name in ("theta_A[1]", "theta_P[3]"):
         np.testing.assert_allclose(nat[name], py[name], rtol=0, atol=1e-12)
-
-
-# -- FMU state ---------------------------------------------------------------------------------------------
-
-def test_a_pythonfmu_state_continues_in_the_native_fmu(fmus, native):
-    py = Host(fmus["Finger"], instance_name="pythonfmu")
-    py.initialize(**{"K_S[1,1]": 2e4})
-    step_paper(py, 0, 200)
-    blob = py.slave.serializeFMUstate(py.slave.getFMUstate())
-    expected = step_paper(py, 200, 200)
-    py.close()
-    nat = Host(native["Finger"])
-    nat.initialize()
-    nat.slave.setFMUstate(nat.slave.deSerializeFMUstate(blob))
-    assert nat.get(["K_S[1,1]"]) == [2e4]
-    np.testing.assert_allclose(step_paper(nat, 200, 200), expected, rtol=0, atol=1e-12)
-    nat.close()
-
-
-def test_torque_profile_state_restores_in_another_instance(native):
-    host = Host(native["TorqueProfile"])
-    host.slave.setupExperiment(startTime=0.0)
-    host.slave.enterInitializationMode()
-    set_start(host, PROFILES["table"])
-    host.slave.exitInitializationMode()
-    for k in range(700):
-        host.slave.doStep(currentCommunicationPoint=k * 1e-3, communicationStepSize=1e-3)
-    vrs = [host.vr[n] for n in ("tau[1]", "tau[2]", "tau[3]")]
-    blob = host.slave.serializeFMUstate(host.slave.getFMUstate())
-    at = host.slave.getReal(vrs)
-    other = Host(native["TorqueProfile"], instance_name="other")
-    other.initialize()
-    other.slave.setFMUstate(other.slave.deSerializeFMUstate(blob))
-    assert other.slave.getReal(vrs) == at
-    assert other.slave.getString([other.vr["table[3]"]]) == [PROFILES["table"]["table[3]"].encode()]
-    for h in (host, other):
-        h.slave.doStep(currentCommunicationPoint=0.7, communicationStepSize=0.3)
-    assert other.slave.getReal(vrs) == host.slave.getReal(vrs)
-    other.close()
-    host.close()
-
-
-def damaged(blob: bytes):
-    """(what, bytes): flipped bytes all over, truncations, another magic, trailing bytes."""
-    out = [(f"byte {i} flipped", blob[:i] + bytes([blob[i] ^ 0x5A]) + blob[i + 1:])
-           for i in sorted({0, 8, 12, 24, 40, 100, len(blob) // 2, len(blob) - 5, len(blob) - 1})]
-    out += [(f"truncated to {n}", blob[:n]) for n in (0, 7, 47, len(blob) - 1)]
-    return out + [("wrong magic", b"XXXXXXXX" + blob[8:]), ("trailing byte", blob + b"\0"),
-                  ("not a state", b"not a state" * 3)]
-
-
-@pytest.mark.parametrize("name", MODEL_NAMES)
-def test_damaged_states_are_refused_with_an_error_and_the_instance_goes_on(native, name):
-    host = Host(native[name])
-    host.initialize()
-    for k in range(20):
-        host.slave.doStep(currentCommunicationPoint=k * 1e-3, communicationStepSize=1e-3)
-    before = host.slave.getReal(outputs(host))
-    blob = host.slave.serializeFMUstate(host.slave.getFMUstate())
-    for what, bad in damaged(blob):
-        n = len(host.messages)
-        with pytest.raises(FMICallException) as e:
-            host.slave.deSerializeFMUstate(bad)
-        assert e.value.status == ERROR, what
-        assert host.messages[n:] and all(s == ERROR for s, _ in host.messages[n:]), what
-        assert "refused" in host.messages[-1][1], (what, host.messages[-1])
-    assert host.slave.getReal(outputs(host)) == before
-    host.slave.doStep(currentCommunicationPoint=0.02, communicationStepSize=1e-3)
-    host.close()
 
 
 # -- the FMI contract --------------------------------------------------------------------------------------
@@ -448,24 +342,6 @@ def test_an_over_long_table_is_refused_when_set_and_the_old_one_kept(native):
     assert host.slave.getString([host.vr["table[2]"]]) == [b"0,0; 1,0"]
     host.slave.exitInitializationMode()
     host.close()
-
-
-def test_a_state_from_before_initialization_may_hold_parameters_initialization_refuses(native):
-    host = Host(native["TorqueProfile"])
-    host.slave.setupExperiment(startTime=0.0)
-    host.slave.enterInitializationMode()
-    set_start(host, {"kind[1]": 9, "amplitude[2]": float("nan")})
-    blob = host.slave.serializeFMUstate(host.slave.getFMUstate())
-    other = Host(native["TorqueProfile"], instance_name="other")
-    other.slave.setupExperiment(startTime=0.0)
-    other.slave.enterInitializationMode()
-    other.slave.setFMUstate(other.slave.deSerializeFMUstate(blob))
-    assert other.slave.getInteger([other.vr["kind[1]"]]) == [9]
-    with pytest.raises(FMICallException):
-        other.slave.exitInitializationMode()
-    assert "invalid parameter: channel 1: kind = 9 is not one of 1 (sine)" in other.text()
-    for h in (host, other):
-        h.slave.freeInstance()
 
 
 def test_input_derivatives_make_a_linear_input_exact(native):

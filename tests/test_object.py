@@ -206,35 +206,14 @@ def crc_edit(blob: bytes, offset: int, data: bytes) -> bytes:
     return body + struct.pack("<I", zlib.crc32(body))
 
 
-def test_the_state_restores_bitwise_and_is_one_format_for_both_builds(builds):
-    """A state saved in one build continues in the other with the same outputs, bit for bit."""
-    h, n = 1e-3, 100
-    values = np.random.default_rng(5).normal(0.0, 1.0, (2 * n, 3))
-    blobs, after = {}, {}
-    for b in ("pythonfmu", "native"):
-        host = Host(builds[b]["Object"])
-        assert host.initialize(**MIXED) == OK
-        vrs = [host.vr[f"F_O[{k}]"] for k in (1, 2, 3)]
-        for j in range(n):
-            host.slave.setReal(vrs, list(values[j]))
-            host.slave.doStep(j * h, h)
-        blobs[b] = host.slave.serializeFMUstate(host.slave.getFMUstate())
-        host.close()
-    assert blobs["pythonfmu"] == blobs["native"] and len(blobs["native"]) == STATE_BYTES
-    assert blobs["native"].startswith(STATE_MAGIC)
-    for b in ("pythonfmu", "native"):
-        host = Host(builds[b]["Object"], instance_name="other")
-        assert host.initialize() == OK
-        assert host.restore(blobs["native" if b == "pythonfmu" else "pythonfmu"])
-        vrs = [host.vr[f"F_O[{k}]"] for k in (1, 2, 3)]
-        for j in range(n, 2 * n):
-            host.slave.setReal(vrs, list(values[j]))
-            host.slave.doStep(j * h, h)
-        after[b] = host.slave.getReal(outputs(host))
-        host.close()
-    assert after["pythonfmu"] == after["native"]
-    straight = run_object(builds["native"]["Object"], MIXED, piecewise(values), 2 * n, h)
-    assert list(straight[-1]) == after["native"]
+def test_the_state_has_the_documented_size_and_magic(fmus):
+    """One format for both builds and its restore (every model): tests/test_reliability.py."""
+    host = Host(fmus["Object"])
+    assert host.initialize(**MIXED) == OK
+    host.slave.doStep(0.0, 1e-3)
+    blob = host.slave.serializeFMUstate(host.slave.getFMUstate())
+    assert len(blob) == STATE_BYTES and blob.startswith(STATE_MAGIC)
+    host.close()
 
 
 PAR, START_T, TIME, R, V, ENERGIES = 20, 20 + 8 * 19, 20 + 8 * 20, 20 + 8 * 21, 20 + 8 * 24, 20 + 8 * 27

@@ -1,59 +1,143 @@
-"""Reliability of both FMUs: whole-state save and restore, reset, many instances, bad input."""
+"""Reliability of every FMU in both builds: whole-state save and restore, reset, many instances, bad input."""
 import math
 import time
 
 import numpy as np
 import pytest
+from conftest import BUILDS, MODEL_NAMES
 from fmpy.fmi1 import FMICallException
 
 from fmu_host import Host, outputs, step_paper
+from model_cases import H, cases, drive, every_value, initialize, set_values
+from model_cases import outputs as model_outputs
 
-DISCARD, ERROR, FATAL = 2, 3, 4
+OK, WARNING, DISCARD, ERROR, FATAL = 0, 1, 2, 3, 4
 
 
-def test_finger_state_restores_bitwise(fmus):
-    host = Host(fmus["Finger"])
-    host.initialize()
-    step_paper(host, 0, 300)
+# -- the FMU state of every model, in both builds (each model's format, its fields and crafted damages:
+#    test_untrusted.py for the Finger, test_torque_profile.py, test_object.py) ---------------------------------
+
+# the steps before the state is taken and after it (then one step of 100 H): TorqueProfile's past the kinks of
+# its profiles
+STEPS = {"TorqueProfile": (1200, 800)}
+STATE_CASES = [(name, case) for name in MODEL_NAMES for case in cases(name)]
+IDS = [f"{n}-{c}" for n, c in STATE_CASES]
+
+
+def continued(host, name, inputs) -> list:
+    """The outputs after each step from the state point on, bitwise."""
+    k0, n = STEPS.get(name, (200, 100))
+    rows = drive(host, inputs, k0, n)
+    set_values(host, inputs(k0 + n))
+    host.slave.doStep(currentCommunicationPoint=(k0 + n) * H, communicationStepSize=100 * H)
+    return rows + [model_outputs(host)]
+
+
+def take_state(host, name, start, inputs):
+    """The instance initialised with start and driven to the state point: its state (not freed), the state's
+    bytes, every variable then and the outputs continued from there."""
+    assert initialize(host, start) == OK, host.text()
+    drive(host, inputs, 0, STEPS.get(name, (200, 100))[0])
     state = host.slave.getFMUstate()
-    first = step_paper(host, 300, 300)
-    host.slave.setFMUstate(state)
-    assert step_paper(host, 300, 300) == first  # every output, bit for bit
-    blob = host.slave.serializeFMUstate(state)
+    return state, host.slave.serializeFMUstate(state), every_value(host), continued(host, name, inputs)
+
+
+_SAVED = {}
+
+
+def saved(fmu, name, case):
+    """take_state of a case in an instance of its own, once per FMU: (bytes, every variable, outputs after)."""
+    key = (str(fmu), case)
+    if key not in _SAVED:
+        start, inputs = cases(name)[case]
+        host = Host(fmu, instance_name="saved")
+        _, *_SAVED[key] = take_state(host, name, start, inputs)
+        host.close()
+    return _SAVED[key]
+
+
+@pytest.mark.parametrize("name, case", STATE_CASES, ids=IDS)
+def test_a_state_restores_bit_for_bit_in_the_same_instance(fmus, name, case):
+    """fmi2SetFMUstate of a state the instance handed out, then fmi2DeSerializeFMUstate of its bytes: every
+    variable as it was and the same outputs from there on, bit for bit."""
+    start, inputs = cases(name)[case]
+    host = Host(fmus[name])
+    state, blob, values, expected = take_state(host, name, start, inputs)
+    host.slave.setFMUstate(state)  # back in time
+    assert every_value(host) == values
+    assert continued(host, name, inputs) == expected
     host.slave.freeFMUstate(state)
-    other = Host(fmus["Finger"], instance_name="other")
-    other.initialize()
-    other.slave.setFMUstate(other.slave.deSerializeFMUstate(blob))
-    assert other.slave.serializeFMUstate(other.slave.getFMUstate()) == blob  # the same state, byte for byte
-    assert step_paper(other, 300, 300) == first
-    other.close()
+    assert host.restore(blob)  # and from its bytes
+    assert every_value(host) == values and continued(host, name, inputs) == expected
+    assert not [m for s, m in host.messages if s >= WARNING], host.text()
     host.close()
 
 
-def test_torque_profile_state_restores(fmus):
-    host = Host(fmus["TorqueProfile"])
-    host.initialize()
-    vrs = [host.vr[f"tau[{i}]"] for i in (1, 2, 3)]
-    for k in range(100):
-        host.slave.doStep(currentCommunicationPoint=k * 1e-3, communicationStepSize=1e-3)
-    state = host.slave.getFMUstate()
-    blob = host.slave.serializeFMUstate(state)
-    at = host.slave.getReal(vrs)
-    for k in range(100, 200):
-        host.slave.doStep(currentCommunicationPoint=k * 1e-3, communicationStepSize=1e-3)
-    host.slave.setFMUstate(host.slave.deSerializeFMUstate(blob))
-    assert host.slave.getReal(vrs) == at
-    host.close()
+@pytest.mark.parametrize("name, case", STATE_CASES, ids=IDS)
+def test_both_builds_save_the_same_state(builds, name, case):
+    """One state format per model for both builds: the same bytes at the same point, the same outputs after."""
+    (blob_p, _, after_p), (blob_n, _, after_n) = (saved(builds[b][name], name, case) for b in BUILDS)
+    assert blob_p == blob_n
+    assert after_p == after_n
 
 
-def test_damaged_state_is_refused_and_the_instance_goes_on(fmus):
-    host = Host(fmus["Finger"])
-    host.initialize()
-    before = step_paper(host, 0, 50)
-    for _ in range(100):
+@pytest.mark.parametrize("source, target", [(s, t) for s in BUILDS for t in BUILDS], ids=lambda b: b)
+@pytest.mark.parametrize("name, case", STATE_CASES, ids=IDS)
+def test_a_saved_state_restores_bit_for_bit_in_another_instance(builds, name, case, source, target):
+    """The serialized state of one build in a new instance of the other or the same build, only instantiated or
+    initialised with the defaults: taken without a warning, the same bytes back, every variable (changed
+    parameters, strings too) as it was, and the same outputs from there on, bit for bit."""
+    blob, values, expected = saved(builds[source][name], name, case)
+    inputs = cases(name)[case][1]
+    for initialised in (False, True):
+        other = Host(builds[target][name], instance_name=f"{source} state in {target}")
+        if initialised:
+            assert initialize(other, {}) == OK
+        assert other.restore(blob), other.text()
+        assert not [m for s, m in other.messages if s >= WARNING], other.text()
+        assert other.slave.serializeFMUstate(other.slave.getFMUstate()) == blob  # byte for byte
+        assert every_value(other) == values
+        assert continued(other, name, inputs) == expected
+        other.close()
+
+
+def damaged(blob: bytes):
+    """(what, bytes): flipped bytes all over, truncations, another magic, trailing bytes."""
+    out = [(f"byte {i} flipped", blob[:i] + bytes([blob[i] ^ 0x5A]) + blob[i + 1:])
+           for i in sorted({0, 8, 12, 24, 40, 100, len(blob) // 2, len(blob) - 5, len(blob) - 1})]
+    out += [(f"truncated to {n}", blob[:n]) for n in (0, 7, 47, len(blob) - 1)]
+    return out + [("wrong magic", b"XXXXXXXX" + blob[8:]), ("trailing byte", blob + b"\0"),
+                  ("not a state", b"not a state" * 3)]
+
+
+@pytest.mark.parametrize("name", MODEL_NAMES)
+def test_a_damaged_state_is_refused_with_an_error_and_the_instance_goes_on(fmus, name):
+    """The native build refuses in fmi2DeSerializeFMUstate (fmi2Error); pythonfmu, which cannot, keeps the bytes
+    and refuses them in fmi2SetFMUstate; either way with an error message and the instance as it was."""
+    start, inputs = next(iter(cases(name).values()))
+    host = Host(fmus[name])
+    assert initialize(host, start) == OK
+    drive(host, inputs, 0, 20)
+    before = model_outputs(host)
+    blob = host.slave.serializeFMUstate(host.slave.getFMUstate())
+    for what, bad in damaged(blob):
+        n = len(host.messages)
+        try:
+            state, status = host.slave.deSerializeFMUstate(bad), OK
+        except FMICallException as e:
+            state, status = None, e.status
+        if fmus["build"] == "native":
+            assert status == ERROR, what
+        if state is not None:
+            host.status(host.slave.setFMUstate, state)
+            host.slave.freeFMUstate(state)
+        assert host.messages[n:] and all(s == ERROR for s, _ in host.messages[n:]), (what, host.messages[n:])
+        assert "refused" in host.messages[-1][1], (what, host.messages[-1])
+    assert f"not a serialized {name} state" in host.messages[-1][1]
+    for _ in range(100):  # again and again
         assert not host.restore(b"not a state" * 3)
-    assert "not a serialized Finger state" in host.text()
-    assert host.slave.getReal(outputs(host)) == before
+    assert model_outputs(host) == before
+    drive(host, inputs, 20, 1)  # and steps on
     host.close()
 
 

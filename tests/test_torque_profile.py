@@ -68,6 +68,7 @@ from fmpy import read_model_description  # noqa: E402
 from fmpy.fmi2 import FMU2Slave  # noqa: E402
 
 import tq_state  # noqa: E402
+from model_cases import PROFILES  # noqa: E402
 from finger_fmu import cosim  # noqa: E402
 from finger_fmu.models.torque_profile.slave import MAX_TABLE_CHARS, STATE_MAGIC  # noqa: E402
 
@@ -227,29 +228,6 @@ def test_the_state_holds_the_instance_in_the_documented_format(tp):
     assert f["time"] == 0.5 and struct.pack("<3d", *f["tau"]) == tp.tau()
 
 
-def test_state_round_trip_into_another_instance_is_exact(fmus, tp):
-    blob = _state_at(tp)
-    other = Instance(fmus["TorqueProfile"], "other")
-    other.initialize()
-    assert other.restore(blob) == OK
-    assert other.tau() == tp.tau() and other.errors() == []
-    assert other.state() == blob
-    assert other.step(0.5, 0.25) == OK and tp.step(0.5, 0.25) == OK
-    assert other.tau() == tp.tau() and struct.unpack("<3d", tp.tau())[2] == 1.5
-    other.close()
-
-
-PROFILES = {  # every kind on some channel, with kinks inside the 5 s
-    "sine": {"phase[1]": 0.3, "offset[2]": 1e-4, "frequency[3]": 1.7, "amplitude[3]": 2.5},
-    "step": {"kind[1]": 2, "kind[2]": 2, "kind[3]": 2, "height[1]": 0.5, "t_start[1]": 1.25, "height[2]": -1.0,
-             "offset[3]": 0.2, "t_start[3]": 4.9995},
-    "ramp": {"kind[1]": 3, "kind[2]": 3, "kind[3]": 3, "height[1]": 2.0, "t_start[1]": 0.25, "duration[1]": 0.5,
-             "offset[2]": 1.0, "height[2]": -3.0, "t_start[2]": 1.0, "duration[2]": 3.3, "duration[3]": 1e-3},
-    "table": {"kind[1]": 4, "kind[2]": 4, "kind[3]": 4, "table[1]": "0,0; 0.5,1; 1,0; 4.5,2",
-              "table[2]": "1.5, -2", "table[3]": "-1,1e-3;\n0.1_25,2e-3; 3,-4e-3; 3.0001,0"},
-}
-
-
 def _run(inst, k0, n, h=1e-3) -> bytes:
     """The outputs, bitwise, after each of n steps from communication point k0 h."""
     out = []
@@ -268,24 +246,6 @@ def test_both_builds_give_the_same_outputs_bit_for_bit_over_5_s(builds, kind):
         runs[build] = inst.tau() + _run(inst, 0, 5000)
         inst.close()
     assert runs["pythonfmu"] == runs["native"]
-
-
-@pytest.mark.parametrize("kind", PROFILES)
-@pytest.mark.parametrize("source, target", [("pythonfmu", "native"), ("native", "pythonfmu")])
-def test_a_state_saved_by_one_build_restores_in_the_other_bit_for_bit(builds, source, target, kind):
-    src = Instance(builds[source]["TorqueProfile"], source)
-    assert src.initialize(**PROFILES[kind]) == OK
-    _run(src, 0, 1200)
-    blob = src.state()
-    dst = Instance(builds[target]["TorqueProfile"], target)
-    dst.initialize()
-    assert dst.restore(blob) == OK and dst.errors() == []
-    assert dst.tau() == src.tau() and dst.state() == blob  # the same bytes back
-    names = [n for n in PROFILES[kind] if n.startswith("table")]
-    assert dst.slave.getString([dst.vr[n] for n in names]) == src.slave.getString([src.vr[n] for n in names])
-    assert _run(dst, 1200, 800) == _run(src, 1200, 800)
-    for inst in (src, dst):
-        inst.close()
 
 
 INIT = "an initialised state with parameters that do not initialise: "

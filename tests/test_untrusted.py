@@ -122,22 +122,6 @@ def test_a_damaged_or_crafted_state_is_refused_with_its_reason_and_the_instance_
     clean.close()
 
 
-def test_a_state_restores_bit_for_bit_in_another_instance_with_its_parameters(fmus):
-    a = Host(fmus["Finger"], instance_name="a")
-    a.initialize(**{"K_S[1,1]": 2e4, "like[2]": True})
-    step_paper(a, 0, 150)
-    blob = a.slave.serializeFMUstate(a.slave.getFMUstate())
-    b = Host(fmus["Finger"], instance_name="b")  # default parameters, not even initialized
-    assert try_state(b, blob)
-    assert b.slave.getReal([b.vr["K_S[1,1]"]]) == [2e4] and b.slave.getBoolean([b.vr["like[2]"]]) == [True]
-    assert outputs(b) == outputs(a)
-    step_paper(a, 150, 100)
-    step_paper(b, 150, 100)
-    assert outputs(b) == outputs(a)
-    a.close()
-    b.close()
-
-
 def run_forked(host, blobs):
     """Restore each blob in a child process of its own and step it on; per blob (exit status, taken, statuses,
     outputs finite).  A crash of the host shows as a signal in the exit status."""
