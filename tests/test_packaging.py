@@ -1,6 +1,6 @@
 """What each FMU carries besides its model (FMI 2.0.4 sec. 2.3, as the Modelica Reference-FMUs do): icon,
 documentation generated from the code's tables, licenses, the host requirements of the pythonfmu build and the
-reference result of the default experiment; in both builds."""
+reference result of the default experiment (a regression pin: the FMU's own output); in both builds."""
 import re
 import xml.etree.ElementTree as ET
 import zipfile
@@ -66,8 +66,11 @@ def test_documentation_tables_list_every_variable_with_its_value_references(fmus
 
 
 @pytest.mark.parametrize("name", MODEL_NAMES)
-def test_reference_result_is_the_default_experiment_of_this_fmu(fmus, name):
-    """The CSV is the FMU's own default experiment at its 1 ms step, to the last bit."""
+def test_regression_pin_the_reference_result_is_this_fmus_own_default_experiment(fmus, name):
+    """REGRESSION PIN, not a physics check: the CSV is the FMU's own default experiment at its 1 ms step, recorded
+    by the build; run again, the FMU gives it to the last bit.  It shows that the FMU is deterministic and
+    carries its own result, not that the result is right (the physics: tests/test_physics.py and the other
+    invariants; the pins of every output across commits: tests/test_regression_pins.py)."""
     fmu = fmus[name]
     text = read(fmu, f"{EXTRA_DIR}/{name}_ref.csv").decode().splitlines()
     header = text[0].split(",") if name == "TorqueProfile" else None
@@ -82,7 +85,8 @@ def test_reference_result_is_the_default_experiment_of_this_fmu(fmus, name):
         assert table[:, 1].max() == pytest.approx(1e-3, rel=1e-6)  # eq 7's amplitude
 
 
-def test_both_builds_carry_the_same_reference_result(builds):
+def test_regression_pin_both_builds_carry_the_same_reference_result(builds):
+    """The pins above are one result per model: the pythonfmu and the native build carry the same bytes."""
     for name in MODEL_NAMES:
         a, b = (read(builds[kind][name], f"{EXTRA_DIR}/{name}_ref.csv") for kind in ("pythonfmu", "native"))
         assert a == b, name

@@ -1,28 +1,10 @@
-"""Real string-tubes and joints (one-way strings, pretension, capstan friction, end stops), tested by invariants."""
-from pathlib import Path
-
+"""Real string-tubes and joints (one-way strings, pretension, capstan friction, end stops), tested by invariants.
+(That the defaults give the ideal model's recorded run is a regression pin: tests/test_regression_pins.py.)"""
 import numpy as np
 import pytest
 
 from conftest import paper_torques, run
 from finger_fmu.models.finger.tables import ANATOMICAL, FingerParams
-
-REFERENCE = Path(__file__).parent / "data" / "paper_scenario_ideal.npz"
-
-
-def test_defaults_reproduce_the_ideal_model():
-    """Every output of the paper scenario as the ideal model (before these elements existed) gave it, recorded
-    every 0.25 s: mu_S = 0, T0_S = 0, two-way strings and no stops change nothing."""
-    ref = np.load(REFERENCE)
-    t, out = run()
-    rows = slice(0, None, 250)
-    np.testing.assert_array_equal(t[rows], ref["time"])
-    names = [n for n in ref.files if n != "time"]
-    assert len(names) == 30
-    for name in names:
-        scale = max(1.0, np.abs(ref[name]).max())
-        np.testing.assert_allclose(out[name][rows], ref[name], rtol=0, atol=1e-12 * scale, err_msg=name)
-
 
 def test_stops_that_are_never_reached_change_nothing():
     _, ideal = run(T=1.0)
