@@ -91,35 +91,47 @@ def test_the_state_format_is_the_documented_one(saved):
     assert par[0] == 0.05  # M_A[1], value reference 0
 
 
-@pytest.mark.parametrize("damage, reason", [
-    (lambda b: b[:-1], "wrong size"),
-    (lambda b: b + b"\0", "wrong size"),
-    (lambda b: b"NOTSTATE" + b[8:], "not a serialized Finger state"),
-    (lambda b: with_crc(b[:8] + struct.pack("<I", 1) + b[12:]), "format version 1"),
-    (lambda b: b[:100] + bytes([b[100] ^ 1]) + b[101:], "CRC-32"),
-    (lambda b: with_crc(b[:24] + struct.pack("<I", 9) + b[28:]), "unknown flags"),
-    (lambda b: put_f64(b, X + 5, float("nan")), "model state is not finite"),
-    (lambda b: put_f64(b, X + 3, 2.0), "orientation of link 1 is not a rotation"),
-    (lambda b: put_f64(b, H, -1e-3), "step sizes are out of range"),
-    (lambda b: put_f64(b, H + 1, 2.0), "step sizes are out of range"),
-    (lambda b: put_f64(b, H + 1, 1e300), "integrator data is not finite or out of range"),
-    (lambda b: put_f64(b, PAR, -1.0), "M_A[1] = -1.0 kg must be > 0"),
-    (lambda b: put_f64(b, PAR + 1, 1e300), "M_A[2] = 1e+300 kg is outside"),
-    (lambda b: b"", "not a serialized Finger state"),
-], ids=["truncated", "extended", "magic", "version", "bit flip", "flags", "nan", "not a rotation", "negative h",
-        "h_lu 2 s", "huge h_lu", "negative mass", "huge mass", "empty"])
+DAMAGES = [
+    pytest.param(lambda b: b[:-1], "wrong size", id="truncated"),
+    pytest.param(lambda b: b + b"\0", "wrong size", id="extended"),
+    pytest.param(lambda b: b"NOTSTATE" + b[8:], "not a serialized Finger state", id="magic"),
+    pytest.param(lambda b: with_crc(b[:8] + struct.pack("<I", 1) + b[12:]), "format version 1", id="version"),
+    pytest.param(lambda b: b[:100] + bytes([b[100] ^ 1]) + b[101:], "CRC-32", id="bit flip"),
+    pytest.param(lambda b: with_crc(b[:24] + struct.pack("<I", 9) + b[28:]), "unknown flags", id="flags"),
+    pytest.param(lambda b: put_f64(b, X + 5, float("nan")), "model state is not finite", id="nan"),
+    pytest.param(lambda b: put_f64(b, X + 3, 2.0), "orientation of link 1 is not a rotation", id="not a rotation"),
+    pytest.param(lambda b: put_f64(b, H, -1e-3), "step sizes are out of range", id="negative h"),
+    pytest.param(lambda b: put_f64(b, H + 1, 2.0), "step sizes are out of range", id="h_lu 2 s"),
+    pytest.param(lambda b: put_f64(b, H + 1, 1e300), "integrator data is not finite or out of range", id="huge h_lu"),
+    pytest.param(lambda b: put_f64(b, PAR, -1.0), "M_A[1] = -1.0 kg must be > 0", id="negative mass"),
+    pytest.param(lambda b: put_f64(b, PAR + 1, 1e300), "M_A[2] = 1e+300 kg is outside", id="huge mass"),
+    pytest.param(lambda b: b"", "not a serialized Finger state", id="empty"),
+]
+_CLEAN = {}
+
+
+def clean_run(fmu):
+    """The paper scenario in an instance no state was restored into, once per FMU: the statuses of steps 200 to
+    249 and the outputs after them."""
+    if str(fmu) not in _CLEAN:
+        clean = Host(fmu, instance_name="clean")
+        clean.initialize()
+        step_paper(clean, 0, 200)
+        _CLEAN[str(fmu)] = step_paper(clean, 200, 50), outputs(clean)
+        clean.close()
+    return _CLEAN[str(fmu)]
+
+
+@pytest.mark.parametrize("damage, reason", DAMAGES)
 def test_a_damaged_or_crafted_state_is_refused_with_its_reason_and_the_instance_goes_on(saved, fmus, damage, reason):
     host, blob = saved
     before = outputs(host)
     assert not try_state(host, damage(blob))
     assert reason in host.messages[-1][1], host.messages[-1]
     assert outputs(host) == before  # bit for bit: nothing of the refused state was used
-    clean = Host(fmus["Finger"], instance_name="clean")
-    clean.initialize()
-    step_paper(clean, 0, 200)
-    assert step_paper(host, 200, 50) == step_paper(clean, 200, 50) == [OK] * 50
-    assert outputs(host) == outputs(clean)
-    clean.close()
+    statuses, clean_outputs = clean_run(fmus["Finger"])
+    assert step_paper(host, 200, 50) == statuses == [OK] * 50
+    assert outputs(host) == clean_outputs
 
 
 def run_forked(host, blobs):
