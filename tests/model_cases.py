@@ -47,7 +47,8 @@ def object_forces(k: int) -> dict:
 CASES = {
     # the paper scenario with a stiffer string and a like pair
     "Finger": {"paper": ({"K_S[1,1]": 2e4, "like[2]": True}, finger_paper)},
-    "TorqueProfile": {kind: (values, no_inputs) for kind, values in PROFILES.items()},
+    # the table first (a model's first case is the one of the fast tier): its strings travel in the state
+    "TorqueProfile": {kind: (PROFILES[kind], no_inputs) for kind in ("table", "sine", "step", "ramp")},
     # free along x, stiff and undamped along z, under gravity, pushed by a random force
     "Object": {"pushed": ({"k_mount[1]": 0.0, "d_mount[1]": 0.5, "k_mount[3]": 5e4, "d_mount[3]": 0.0, "m_O": 0.25,
                            "g[3]": -9.81, "r_anchor[2]": 0.031, "v0_O[2]": -0.05}, object_forces)},

@@ -26,6 +26,8 @@ import joint_space
 from conftest import paper_torques, run
 from finger_fmu.models.finger.tables import DEG, FingerParams
 
+pytestmark = pytest.mark.slow  # the accuracy envelope: 21 cases of 5 s, each at two tolerances
+
 T = 5.0
 DEFAULT = {}  # the parameters' own defaults: rtol 1e-6, atol 1e-8
 REFERENCE = {"rtol": 1e-8, "atol": 1e-10}

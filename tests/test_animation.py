@@ -252,6 +252,7 @@ def exported(paper, viewer, tmp_path_factory):
     return paper[:2001], out, export_all(paper[:2001], out, viewer_dir=viewer)
 
 
+@pytest.mark.slow
 def test_export_all_writes_every_file(exported):
     _, out, paths = exported
     names = ["finger.wrl", "finger.x3d", "finger.html", "x3dom.js", "x3dom.css", "finger.gif"]
@@ -267,6 +268,7 @@ def test_export_all_writes_every_file(exported):
     assert plate.sum() > 50  # the base plate
 
 
+@pytest.mark.slow
 def test_the_gif_is_mostly_plot_its_legend_off_it_and_every_frame_inside_it(keys):
     fig, draw = gif_frames(keys)
     ax, (legend,) = fig.axes[0], fig.legends
@@ -283,6 +285,7 @@ def test_the_gif_is_mostly_plot_its_legend_off_it_and_every_frame_inside_it(keys
     plots.pyplot().close(fig)
 
 
+@pytest.mark.slow
 def test_without_x3dom_the_rest_is_written_and_the_warning_says_how_to_get_it(paper, tmp_path):
     with pytest.warns(X3domMissing, match=r"npm ci --prefix viewer"):
         paths = export_all(paper[:101], tmp_path, viewer_dir=tmp_path / "nowhere")
@@ -301,6 +304,7 @@ def test_x3dom_is_found_from_the_environment_then_the_working_directory(viewer, 
     assert find_x3dom() == ROOT / "viewer" / "node_modules" / "x3dom"
 
 
+@pytest.mark.slow
 def test_command_line_animates_a_result_csv(paper, viewer, tmp_path, capsys):
     csv = tmp_path / "result.csv"
     cosim.write_csv(paper[:301], csv)
@@ -361,6 +365,7 @@ def pixel_of(points: np.ndarray, viewpoint: np.ndarray, size=(800, 600)) -> np.n
 
 @pytest.mark.skipif(not CHROMIUM.exists(), reason="needs Debian's chromium at /usr/bin/chromium "
                                                    "(apt-get install -y chromium)")
+@pytest.mark.slow
 def test_the_page_renders_both_fingers_offline_and_pauses_at_t(exported, tmp_path):
     result, out, _ = exported
     keys = sample(result)
@@ -395,6 +400,7 @@ def test_the_page_renders_both_fingers_offline_and_pauses_at_t(exported, tmp_pat
 
 @pytest.mark.skipif(not CHROMIUM.exists(), reason="needs Debian's chromium at /usr/bin/chromium "
                                                    "(apt-get install -y chromium)")
+@pytest.mark.slow
 def test_the_page_shows_the_simulated_time_playing_and_paused(exported, tmp_path):
     _, out, _ = exported
     page = (out / "finger.html").as_uri()
@@ -514,6 +520,7 @@ def test_the_object_and_the_contact_forces(grasp):
     assert "cylinder sand; contact forces magenta" in scene.caption
 
 
+@pytest.mark.slow
 def test_the_extras_are_valid_x3d_and_vrml97(grasp, real):
     from x3d import x3d as X
 
@@ -528,6 +535,7 @@ def test_the_extras_are_valid_x3d_and_vrml97(grasp, real):
     assert "Box" in x3d(scene) and "the plate sand" in scene.caption
 
 
+@pytest.mark.slow
 def test_the_gif_shows_strings_stops_the_object_and_the_forces(real, grasp):
     for result, p, colours in ((real, REAL, (TAUT_COLOUR, SLACK_COLOUR, STOP_COLOUR)),
                                (grasp, GRASP, (OBJECT_COLOUR, CONTACT_COLOUR))):
@@ -548,6 +556,7 @@ def test_the_gif_shows_strings_stops_the_object_and_the_forces(real, grasp):
 
 @pytest.mark.skipif(not CHROMIUM.exists(), reason="needs Debian's chromium at /usr/bin/chromium "
                                                    "(apt-get install -y chromium)")
+@pytest.mark.slow
 def test_the_page_shows_the_object_and_the_contact_forces(grasp, viewer, tmp_path):
     out = tmp_path / "grasp"
     export_all(grasp, out, params=GRASP, viewer_dir=viewer)
@@ -557,6 +566,7 @@ def test_the_page_shows_the_object_and_the_contact_forces(grasp, viewer, tmp_pat
     assert sand.sum() > 1000 and magenta.sum() > 30, (sand.sum(), magenta.sum())
 
 
+@pytest.mark.slow
 def test_command_line_takes_the_parameters_the_result_does_not_hold(grasp, viewer, tmp_path, capsys):
     csv = tmp_path / "result.csv"
     cosim.write_csv(grasp[:501], csv)
@@ -575,6 +585,7 @@ def test_command_line_takes_the_parameters_the_result_does_not_hold(grasp, viewe
         assert message in err and len(err.strip().splitlines()) == 1, err
 
 
+@pytest.mark.slow
 def test_command_line_animates_parquet_and_names_what_a_file_lacks(paper, viewer, tmp_path, capsys):
     """`finger-fmu animate` takes a Parquet result as it takes a CSV one; a file that is not a result, or a
     result without the pose columns or a time span, is one line and exit code 2, and writes nothing."""

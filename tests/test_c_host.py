@@ -53,6 +53,7 @@ def run_host(host, out, steps, env):
                           capture_output=True, text=True, timeout=120)
 
 
+@pytest.mark.slow
 def test_c_host_gives_the_fmpy_result(host, fmus, tmp_path):
     res = run_host(host, tmp_path / "c.csv", 2000, environment(fmus))
     assert res.returncode == 0, res.stderr
@@ -65,6 +66,7 @@ def test_c_host_gives_the_fmpy_result(host, fmus, tmp_path):
 
 
 @pytest.mark.parametrize("preload", [True, False], ids=["LD_PRELOAD", "dlopen RTLD_GLOBAL"])
+@pytest.mark.slow
 def test_c_host_exits_cleanly_20_times_in_a_row(host, fmus, tmp_path, preload):
     if fmus["build"] == "native" and not preload:
         pytest.skip("the native build needs no libpython to preload or dlopen")

@@ -42,7 +42,8 @@ from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFr
 from fmpy.logging import addLoggerProxy
 from fmu_host import extract_fmu
 
-pytestmark = pytest.mark.skipif(not hasattr(os, "fork"), reason="needs os.fork")
+pytestmark = [pytest.mark.slow,  # random call sequences and NULL arguments, each in a process of its own
+              pytest.mark.skipif(not hasattr(os, "fork"), reason="needs os.fork")]
 
 OK, WARNING, DISCARD, ERROR, FATAL = range(5)
 STATUS_NAMES = ("ok", "warning", "discard", "error", "fatal")

@@ -34,6 +34,7 @@ def one_line_error(proc, code: int, *words) -> str:
     return err
 
 
+@pytest.mark.slow
 def test_command_line_mistakes_are_one_line_with_exit_code_2(pythonfmu_fmus, tmp_path):
     finger = pythonfmu_fmus["Finger"]
     cli = BIN / "finger-fmu"
@@ -70,6 +71,7 @@ def blocked(tmp_path, module: str, error: str = "ModuleNotFoundError(\"No module
     return {**os.environ, "PYTHONPATH": str(folder)}
 
 
+@pytest.mark.slow
 def test_a_missing_optional_package_is_named_with_its_extra(pythonfmu_fmus, tmp_path):
     csv = tmp_path / "result.csv"
     csv.write_text("time,theta_A[1]\n0,0\n")
@@ -110,6 +112,7 @@ def test_a_refused_parameter_is_visible_through_plain_fmpy_simulate(fmus, tmp_pa
         assert proc.returncode == 0 and f"{name} [error] {message}" in proc.stderr
 
 
+@pytest.mark.slow
 def test_finger_fmu_simulate_fails_a_refused_run_and_records_every_step(fmus, tmp_path):
     cli = BIN / "finger-fmu"
     proc = run([cli, "simulate", fmus["Finger"], "--start-values", "M_A[1]", "-1"], tmp_path)
@@ -152,6 +155,7 @@ def test_paper_scenario_ends_at_the_stop_time_with_a_step_that_does_not_divide_i
     assert "co-simulated 0.01 s" in proc.stdout
 
 
+@pytest.mark.slow
 def test_build_writes_no_modeldescription_folder_into_the_current_folder(tmp_path):
     proc = run([BIN / "finger-fmu", "build", "--dest", tmp_path / "fmus"], tmp_path, timeout=600)
     assert proc.returncode == 0, proc.stderr

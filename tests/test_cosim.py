@@ -32,6 +32,7 @@ def test_cosimulation_equals_the_finger_driven_directly(paper_cosim):
         np.testing.assert_allclose(paper_cosim[f"theta_P[{k}]"], direct["theta_P"][:, k - 1], atol=1e-9)
 
 
+@pytest.mark.slow
 def test_communication_steps_converge(fmus):
     pair = {"TorqueProfile": fmus["TorqueProfile"], "Finger": fmus["Finger"]}
     runs = {h: cosim.run(pair, stop_time=1.0, step_size=h, derivatives=False) for h in (1e-2, 1e-3, 1e-4)}
@@ -94,6 +95,7 @@ def test_result_parquet_round_trips_bit_for_bit(paper_cosim, tmp_path):
     assert cosim.read_result(tmp_path / "empty.csv").dtype.names == result.dtype.names
 
 
+@pytest.mark.slow
 def test_paper_scenario_script_writes_csv_and_figures(fmus, tmp_path):
     import subprocess
     import sys
@@ -137,6 +139,7 @@ def test_log_messages_carry_the_instance_that_logged_them(fmus):
         other.close()
 
 
+@pytest.mark.slow
 def test_input_derivatives_make_the_coupling_second_order(fmus):
     """Where TorqueProfile gives output derivatives and Finger interpolates its inputs (the native build), the
     master passes them: the coupling error falls by ~100 per tenfold smaller step (order 2), against ~10 held."""
@@ -190,6 +193,7 @@ def plain_master(fmus, stop_time, h):
         finger.close()
 
 
+@pytest.mark.slow
 def test_lean_master_equals_a_plain_master(fmus):
     """The Session's one call per FMU and step, through arrays made once, changes nothing: the joint angles
     within 1e-12 rad of the plain master's (issue 10), and in fact every recorded value the same double."""

@@ -30,6 +30,8 @@ except OSError as e:  # its engine, libecosc.so, links Debian's libtbb.so.12
 except ImportError:
     pytest.skip("ecospy is not installed (pip install '.[ssp]')", allow_module_level=True)
 
+pytestmark = pytest.mark.slow  # a C++ engine, its own process for the command
+
 T, H = 5.0, 1e-3
 ANGLES = [f"theta_{s}[{i}]" for s in "AP" for i in (1, 2, 3)]
 TOL = 1e-7  # rad: inputs that differ in the last bits (measured 9.9e-9; one ulp of torque: 3.4e-8)

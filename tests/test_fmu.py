@@ -64,6 +64,7 @@ def test_fmu2slave_loop_and_parameters(fmus):
     assert d[3] / d[0] == pytest.approx(0.5, rel=5e-3)  # like, r_P = 2 r_A on joint pair 1
 
 
+@pytest.mark.slow
 def test_fmpy_command_line_runs_the_default_experiment(fmus, tmp_path):
     out = tmp_path / "result.csv"
     fmpy = Path(sys.executable).with_name("fmpy")  # the console script of the environment running the tests
@@ -138,6 +139,7 @@ def test_bad_step_size_is_refused(fmus, h):
     host.close()
 
 
+@pytest.mark.slow
 def test_fmpy_command_line_runs_the_paper_scenario_from_the_shipped_input_file(fmus, tmp_path):
     out = tmp_path / "result.csv"
     fmpy = Path(sys.executable).with_name("fmpy")
@@ -220,6 +222,7 @@ def test_every_python_file_of_the_fmu_comes_with_its_checked_bytecode(pythonfmu_
 
 
 @pytest.mark.parametrize("name", MODEL_NAMES)
+@pytest.mark.slow
 def test_instantiations_keep_no_copy_of_the_slave_class(pythonfmu_fmus, name):
     """pythonfmu's binary re-executes the slave module per fmi2Instantiate; the built module creates no class."""
     bench = Path(__file__).resolve().parents[1] / "benchmarks" / "bench_instantiate.py"

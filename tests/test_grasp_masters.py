@@ -50,6 +50,7 @@ def grasp_out(request, grasp_run):
     return grasp_run[request.param]
 
 
+@pytest.mark.slow
 def test_the_master_writes_its_tables_and_figures(grasp_out):
     folder, stdout = grasp_out
     for name in ("cylinder.csv", "pinch_1.csv", "pinch_2.csv", "pinch_torques.csv", "summary.txt") + FIGURES:
@@ -59,6 +60,7 @@ def test_the_master_writes_its_tables_and_figures(grasp_out):
     assert "pinch: the torque tau_A[1]" in stdout
 
 
+@pytest.mark.slow
 def test_the_grip_is_positive_once_in_contact(grasp_out):
     res = cosim.read_csv(grasp_out[0] / "cylinder.csv")
     touching = sum(res[f"contact_P[{i}]"] for i in (1, 2, 3)) > 0
@@ -69,6 +71,7 @@ def test_the_grip_is_positive_once_in_contact(grasp_out):
     assert np.all(res["F_grip"][~touching] == 0.0)
 
 
+@pytest.mark.slow
 def test_the_pinch_torques_follow_the_lever_and_the_pulley_ratio(grasp_out):
     with (grasp_out[0] / "pinch_torques.csv").open() as f:
         rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
@@ -89,6 +92,7 @@ def test_the_master_answers_a_mistake_in_one_line(tmp_path):
 
 
 @pytest.mark.parametrize("ratio", [0.5, 2.0])
+@pytest.mark.slow
 def test_pinch_per_tau_is_the_pulley_ratio_over_the_lever_arm(fmus, ratio):
     """A held pinch at rest (frictionless pads, the string mode damped): F_grip / tau_A[1] = (r_P/r_A) / lever."""
     grasp = load_grasp()
@@ -102,6 +106,7 @@ def test_pinch_per_tau_is_the_pulley_ratio_over_the_lever_arm(fmus, ratio):
     assert m["F_grip_end"] == pytest.approx(0.4 / lever, rel=1e-2)  # 0.4 N m on the passive joint 1
 
 
+@pytest.mark.slow
 def test_the_closing_angles_follow_the_pulley_ratio_until_contact(fmus):
     """Two-way strings at r_P/r_A = 2 and a gentle ramp: up to the first contact the natural finger flexes twice as
     far as the passive finger closes (eq. 3, the strings barely stretched)."""

@@ -34,6 +34,7 @@ def test_the_ssp_holds_the_three_fmus_and_the_grasp_connections(fmus):
     assert ("Finger", "F_O[2]", "Object", "F_O[2]") in wired and ("Object", "r_O[1]", "Finger", "r_O[1]") in wired
 
 
+@pytest.mark.slow
 def test_the_master_grasps_the_mounted_cylinder(grasp_1ms):
     r = grasp_1ms
     assert r["F_grip"][0] == 0.0 and r["F_grip"][-1] > 0.1  # it touches only once closed, and holds
@@ -44,6 +45,7 @@ def test_the_master_grasps_the_mounted_cylinder(grasp_1ms):
     np.testing.assert_allclose(1000.0 * shift[-1], F_O, rtol=2e-2)
 
 
+@pytest.mark.slow
 def test_libcosim_runs_the_grasp_as_the_master(fmus, grasp_1ms):
     pytest.importorskip("libcosimpy")
     r = ssp.simulate_libcosim(fmus["FingerGrasp"], stop_time=GRASP.stop_time, step_size=1e-3)
@@ -54,6 +56,7 @@ def test_libcosim_runs_the_grasp_as_the_master(fmus, grasp_1ms):
         assert abs(r[name][-1] - m[name][-1]) < 5e-3, name
 
 
+@pytest.mark.slow
 def test_fmpy_ssp_support_runs_the_grasp(fmus, grasp_1ms):
     """fmpy's simulate_ssp starts every connection at 0 (it reads no output before the first step), so the
     finger's first step sees the cylinder at the origin and is kicked; the grasp still closes and holds."""
@@ -62,6 +65,7 @@ def test_fmpy_ssp_support_runs_the_grasp(fmus, grasp_1ms):
     np.testing.assert_allclose(r["F_grip"][-1], grasp_1ms["F_grip"][-1], rtol=5e-2)
 
 
+@pytest.mark.slow
 def test_the_grasp_converges_with_the_communication_step(native_fmus):
     """Against a 0.25 ms run: the impact's peak grip force and the passive angles converge as the step
     shrinks, and from 1 ms on the held grasp agrees to 1 %."""

@@ -121,6 +121,7 @@ def test_a_quasi_static_pinch_matches_the_lever_arm_and_the_pulley_ratio(ratio):
     np.testing.assert_allclose(f_n * lever, ratio * tau, rtol=1e-2)
 
 
+@pytest.mark.slow
 def test_sliding_contact_friction_never_adds_energy_and_the_balance_closes():
     """The fingertip sweeps along a plate with friction, then a sphere moves into the finger (the object's
     work enters W_in); the energy balance closes and no R element ever gives power back."""

@@ -21,7 +21,8 @@ import zlib
 from pathlib import Path
 
 import pytest
-from conftest import MODEL_NAMES
+
+from finger_fmu.models.registry import MODELS  # (not conftest's MODEL_NAMES: this file is also the light child)
 
 # every printf conversion, flag, length modifier, width and precision; none contains ';', ',' or a newline,
 # so that a table echoes each whole
@@ -44,7 +45,8 @@ REFUSED = {"Finger": ("M_A[1]", -1.0, "invalid parameter: M_A[1] = -1.0 kg must 
            "TorqueProfile": ("kind[1]", 9, "TorqueProfile instance '{s}' refuses to initialise"),
            "Object": ("m_O", -1.0, "Object instance '{s}' refuses to initialise")}
 # every model: its instance name and its state; the model with a String parameter (a table) also that
-GROUPS = {name: (["table"] if name == "TorqueProfile" else []) + ["instance_name", "state"] for name in MODEL_NAMES}
+GROUPS = {m.name: (["table"] if m.name == "TorqueProfile" else []) + ["instance_name", "state"] for m in MODELS}
+FAST = ("TorqueProfile", "table")  # the fast tier's group (pytest -m "not slow"); every group runs in the full suite
 
 
 # -- the parent: pytest ----------------------------------------------------------------------------------------
@@ -70,7 +72,8 @@ def run_group(fmu: Path, group: str) -> dict:
     return results
 
 
-@pytest.mark.parametrize("name, group", [(n, g) for n, gs in GROUPS.items() for g in gs])
+@pytest.mark.parametrize("name, group", [pytest.param(n, g, marks=() if (n, g) == FAST else pytest.mark.slow)
+                                         for n, gs in GROUPS.items() for g in gs])
 def test_printf_conversions_in_host_strings_arrive_literally_and_never_crash(fmus, name, group):
     results = run_group(fmus[name], group)
     labels = [label for label, _ in checks(name, group)]

@@ -118,6 +118,7 @@ def model_on_fmpy_grid(T, H=1e-3):
     return np.array(rows)
 
 
+@pytest.mark.slow
 def test_simulate_fmu_gives_the_model_and_the_pythonfmu_result(fmus, native):
     T, names = 5.0, ["theta_A[1]", "theta_A[2]", "theta_A[3]", "theta_P[1]", "theta_P[2]", "theta_P[3]"]
     kw = dict(stop_time=T, step_size=1e-3, output_interval=1e-3, input=paper_signals(T), output=names)
@@ -141,6 +142,7 @@ def test_an_fmu2slave_loop_is_the_model_bit_for_bit(native):
 
 @pytest.mark.skipif(GCC is None, reason="no gcc")
 @pytest.mark.parametrize("name", MODEL_NAMES)
+@pytest.mark.slow
 def test_a_binary_from_exactly_the_shipped_sources_gives_the_same_result(native, tmp_path, name):
     shipped, rebuilt = tmp_path / "shipped", tmp_path / "rebuilt"
     for d in (shipped, rebuilt):
@@ -196,6 +198,7 @@ def test_output_derivatives_are_the_profiles_slopes(native):
     host.close()
 
 
+@pytest.mark.slow
 def test_the_native_ssp_gives_the_pythonfmu_ssps_motion(fmus, native):
     from finger_fmu import ssp
 
@@ -262,6 +265,7 @@ def probe(native, tmp_path_factory):
     return probe
 
 
+@pytest.mark.slow
 def test_parameter_checks_give_the_python_messages(probe):
     vr = 0
     for spec in PARAMETERS:
@@ -276,6 +280,7 @@ def test_parameter_checks_give_the_python_messages(probe):
             vr += 1
 
 
+@pytest.mark.slow
 def test_both_bindings_give_the_core_the_same_parameter_layout(probe):
     """The native FMU's generated `at` (finger_vars.h) is the Python binding's: fp_params_from makes the same
     fp_params from the same parameter vector in both (tests/test_binding.py checks what it makes)."""
@@ -283,6 +288,7 @@ def test_both_bindings_give_the_core_the_same_parameter_layout(probe):
     assert probe.probe_at()[:n] == list(finger.PARAMETER_STARTS)
 
 
+@pytest.mark.slow
 def test_numbers_are_written_and_read_as_python_does(probe):
     rng = np.random.default_rng(2)
     values = list(rng.standard_normal(300) * 10.0 ** rng.integers(-30, 30, 300)) + BAD_VALUES + [
@@ -526,6 +532,7 @@ def test_a_c_host_without_python_runs_the_paper_scenario(native, tmp_path):
 
 
 @pytest.mark.skipif(GCC is None, reason="needs gcc")
+@pytest.mark.slow
 def test_the_complex_step_instantiation_cannot_drop_an_imaginary_part(tmp_path):
     """The core is compiled (here and by setup.py) with -Werror=conversion: a bond graph module that assigned a
     SCALAR to a double, harmless for the model, would silently zero its part of the complex-step Jacobian;

@@ -73,7 +73,7 @@ MIXED = dict(START, **{"k_mount[1]": 0.0, "d_mount[1]": 0.5, "k_mount[3]": 5e4, 
 CASES = {"mounted": MOUNTED, "free fall": FREE_FALL, "free x, stiff z, undamped": MIXED}
 
 
-@pytest.mark.parametrize("case", CASES)
+@pytest.mark.parametrize("case", [pytest.param(c, marks=pytest.mark.slow if CASES[c] is MIXED else ()) for c in CASES])
 def test_held_force_steps_are_the_exact_solution(fmus, case):
     """F_O held over each step (a random staircase): every output at every point is the reference's, to its
     accuracy (no integration error beyond rounding)."""
@@ -87,6 +87,7 @@ def test_held_force_steps_are_the_exact_solution(fmus, case):
     assert err < 1e-9
 
 
+@pytest.mark.slow
 def test_a_linear_force_with_its_derivative_is_integrated_exactly(native_fmus):
     """Native: F_O = F0 + F1 t passed with its slope gives the reference under the ramp, at any step size; held
     it lags by about F1 h / 2."""

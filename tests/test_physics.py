@@ -115,6 +115,7 @@ def test_unlike_mirrors_the_active_finger(paper):
     assert np.abs(out["theta_A"][:, 0] - out["theta_A"][0, 0]).max() > 1.0  # it does move
 
 
+@pytest.mark.slow
 def test_converges_to_the_exact_constraint_model_as_K_t_grows():
     T, H = 1.0, 5e-3
     times = np.arange(0.0, T + H / 2, H)
@@ -131,6 +132,7 @@ def test_converges_to_the_exact_constraint_model_as_K_t_grows():
         assert 7.0 < coarse / fine < 14.0, gaps
 
 
+@pytest.mark.slow
 def test_default_tolerance_agrees_with_a_much_tighter_run(paper):
     _, out = paper
     _, tight = run(FingerParams(rtol=1e-9, atol=1e-12))

@@ -15,7 +15,11 @@ def paper():
     return as_result(*run(T=5.0))
 
 
-@pytest.fixture(scope="module", params=[name for name, _ in plots.ALL])
+SLOWEST = ("fig09_centres_of_mass.png", "power_bookkeeping.png", "joint_reactions.png")  # the fast tier draws the rest
+
+
+@pytest.fixture(scope="module", params=[pytest.param(name, marks=pytest.mark.slow if name in SLOWEST else ())
+                                        for name, _ in plots.ALL])
 def figure(request, paper):
     fig = dict(plots.ALL)[request.param](paper)
     fig.canvas.draw()
@@ -67,6 +71,7 @@ def test_no_curve_lies_hidden_under_another(figure):
             assert gap > 0.01 or band, f"{ax.get_title()!r}: {a.get_label()} hides {b.get_label()}"
 
 
+@pytest.mark.slow
 def test_plot_all_writes_every_figure(paper, tmp_path):
     paths = plots.plot_all(paper[:1001], tmp_path / "figures")
     assert [p.name for p in paths] == [name for name, _ in plots.ALL]

@@ -20,8 +20,9 @@ OK, WARNING, DISCARD, ERROR, FATAL = 0, 1, 2, 3, 4
 # the steps before the state is taken and after it (then one step of 100 H): TorqueProfile's past the kinks of
 # its profiles
 STEPS = {"TorqueProfile": (1200, 800)}
-STATE_CASES = [(name, case) for name in MODEL_NAMES for case in cases(name)]
-IDS = [f"{n}-{c}" for n, c in STATE_CASES]
+# every case of every model; the fast tier (pytest -m "not slow") keeps each model's first
+STATE_CASES = [pytest.param(name, case, id=f"{name}-{case}", marks=() if i == 0 else pytest.mark.slow)
+               for name in MODEL_NAMES for i, case in enumerate(cases(name))]
 
 
 def continued(host, name, inputs) -> list:
@@ -56,7 +57,7 @@ def saved(fmu, name, case):
     return _SAVED[key]
 
 
-@pytest.mark.parametrize("name, case", STATE_CASES, ids=IDS)
+@pytest.mark.parametrize("name, case", STATE_CASES)
 def test_a_state_restores_bit_for_bit_in_the_same_instance(fmus, name, case):
     """fmi2SetFMUstate of a state the instance handed out, then fmi2DeSerializeFMUstate of its bytes: every
     variable as it was and the same outputs from there on, bit for bit."""
@@ -73,7 +74,7 @@ def test_a_state_restores_bit_for_bit_in_the_same_instance(fmus, name, case):
     host.close()
 
 
-@pytest.mark.parametrize("name, case", STATE_CASES, ids=IDS)
+@pytest.mark.parametrize("name, case", STATE_CASES)
 def test_both_builds_save_the_same_state(builds, name, case):
     """One state format per model for both builds: the same bytes at the same point, the same outputs after."""
     (blob_p, _, after_p), (blob_n, _, after_n) = (saved(builds[b][name], name, case) for b in BUILDS)
@@ -82,7 +83,7 @@ def test_both_builds_save_the_same_state(builds, name, case):
 
 
 @pytest.mark.parametrize("source, target", [(s, t) for s in BUILDS for t in BUILDS], ids=lambda b: b)
-@pytest.mark.parametrize("name, case", STATE_CASES, ids=IDS)
+@pytest.mark.parametrize("name, case", STATE_CASES)
 def test_a_saved_state_restores_bit_for_bit_in_another_instance(builds, name, case, source, target):
     """The serialized state of one build in a new instance of the other or the same build, only instantiated or
     initialised with the defaults: taken without a warning, the same bytes back, every variable (changed
@@ -237,6 +238,7 @@ def test_out_of_order_and_bad_parameters_are_refused(fmus):
     host.close()
 
 
+@pytest.mark.slow
 def test_a_torque_too_large_for_the_integrator_is_refused_and_the_state_kept(fmus):
     host = Host(fmus["Finger"])
     host.initialize()

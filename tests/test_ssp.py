@@ -37,15 +37,18 @@ def test_ssd_is_valid_ssp(fmus):
     assert bound["K_S[1,1]"] == "10000" and bound["like[1]"] == "false" and bound["M_A[3]"] == "0.0281"
 
 
+@pytest.mark.slow
 def test_fmpy_ssp_support_gives_the_masters_motion(fmus, master):
     _agree(ssp.simulate_fmpy(fmus["FingerPaper"], stop_time=T, step_size=1e-3), master, atol=1e-8)
 
 
+@pytest.mark.slow
 def test_libcosim_gives_the_masters_motion(fmus, master):
     pytest.importorskip("libcosimpy")
     _agree(ssp.simulate_libcosim(fmus["FingerPaper"], stop_time=T, step_size=1e-3), master, atol=1e-8)
 
 
+@pytest.mark.slow
 def test_libcosim_applies_the_ssp_parameter_bindings(fmus, tmp_path):
     pytest.importorskip("libcosimpy")
     like = ssp.build_ssp({"TorqueProfile": fmus["TorqueProfile"], "Finger": fmus["Finger"]}, tmp_path / "like.ssp",

@@ -75,6 +75,7 @@ def test_the_sweep_metrics_hold_the_string_tube_columns():
 
 # -- the co-simulation example --------------------------------------------------------------------------------
 
+@pytest.mark.slow
 def test_the_example_runs_on_both_builds_and_its_outputs_make_sense(fmus, tmp_path):
     figures = fmus["build"] == "native"  # figures and animation once; the CSVs on both builds
     out = tmp_path / "out"
@@ -131,6 +132,7 @@ def example_figures():
         pyplot().close(fig)
 
 
+@pytest.mark.slow
 def test_the_example_figures_keep_their_words_inside_and_off_the_data(example_figures):
     for fig in example_figures:
         test_plots.test_every_text_is_inside_the_figure(fig)
@@ -138,6 +140,7 @@ def test_the_example_figures_keep_their_words_inside_and_off_the_data(example_fi
 
 
 @pytest.mark.parametrize("script", ["co_sim/string_tubes.py", "sweep/tube_friction.py", "sweep/pulley_stiffness.py"])
+@pytest.mark.slow
 def test_the_examples_name_missing_fmus_in_one_line(script, tmp_path):
     (tmp_path / "empty").mkdir()
     proc = subprocess.run([sys.executable, str(ROOT / "examples" / script), "--fmus", str(tmp_path / "empty")],
@@ -160,6 +163,7 @@ def load_sweep_example():
     return module
 
 
+@pytest.mark.slow
 def test_the_tube_friction_study_maps_friction_and_pretension_to_efficiency_and_motion(fmus, tmp_path):
     """The study file as shipped (48 cases, one-way strings and anatomical limits in every case), and a smaller
     grid of it run on Dask: the metrics where the answer is known, and its figure readable."""

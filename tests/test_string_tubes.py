@@ -74,6 +74,7 @@ def test_quasi_static_pull_through_the_tube_loses_exp_minus_mu_theta():
     np.testing.assert_allclose(ideal_ratio, 1.0, rtol=1e-2)  # without friction the whole pull arrives
 
 
+@pytest.mark.slow
 def test_hysteresis_loop_area_is_the_friction_dissipation():
     """A slow sine torque through a tube with friction against a spring load: the input-work loop
     (tau_A against theta_A over one period) closes, and its area is what friction dissipated in that period."""
@@ -105,6 +106,7 @@ def test_a_stop_holds_its_joint_within_theta_max_plus_tau_over_k():
     assert np.all(out["tau_stop_A"][:, 0] <= 0.0)  # an upper stop only pushes back
 
 
+@pytest.mark.slow
 def test_anatomical_limits_keep_the_joints_in_their_ranges():
     p = FingerParams(anatomical_limits=True)
     t, out = run(p, torques=lambda t: 10 * paper_torques(t))

@@ -189,6 +189,7 @@ def same_row(a: dict, b: dict) -> bool:
     return a.keys() == b.keys() and all(a[k] == b[k] or nan(a[k]) and nan(b[k]) for k in a)
 
 
+@pytest.mark.slow
 def test_metrics_equal_those_of_single_runs_and_a_bad_case_is_reported(client, pair, tmp_path):
     study = sweep.load_study(write_study(tmp_path / "s.toml", [0.05, -1.0, 0.04, 0.05], [5e3, 1e4, 1e4, 2e4],
                                          [0.005, 0.005, 0.006, 0.004]), pair)
@@ -232,6 +233,7 @@ def test_metrics_equal_those_of_single_runs_and_a_bad_case_is_reported(client, p
     assert ratio[0.004] < ratio[0.005] < ratio[0.006] < 0.0
 
 
+@pytest.mark.slow
 def test_the_study_tolerance_reaches_the_fmu(client, pair, tmp_path):
     """A case of a study with [scenario] atol ends where a single run at that atol does, and not where one at the
     FMU's default does."""
@@ -247,6 +249,7 @@ def test_the_study_tolerance_reaches_the_fmu(client, pair, tmp_path):
     assert row["theta_P_end[1]"] == loose["theta_P[1]"][-1] != default["theta_P[1]"][-1]
 
 
+@pytest.mark.slow
 def test_resume_skips_finished_cases(client, pair, tmp_path):
     first = sweep.load_study(write_study(tmp_path / "a.toml", [0.05] * 3, [5e3, 1e4, 2e4], [0.005] * 3), pair)
     assert sweep.run_study(first, pair, tmp_path / "out", client=client, progress=None)["ran"] == 3
@@ -295,6 +298,7 @@ class InterruptAfter:
         pass
 
 
+@pytest.mark.slow
 def test_an_interrupted_study_keeps_what_it_finished(client, pair, tmp_path):
     study = sweep.load_study(write_study(tmp_path / "s.toml", [0.05] * 6, [4e3, 5e3, 6e3, 7e3, 8e3, 9e3],
                                          [0.005] * 6, stop=1.5), pair)
@@ -308,6 +312,7 @@ def test_an_interrupted_study_keeps_what_it_finished(client, pair, tmp_path):
     assert sweep.read_results(tmp_path / "out").num_rows == 6
 
 
+@pytest.mark.slow
 def test_the_command_line_runs_a_study_and_refuses_to_overwrite(pair, tmp_path, capsys, monkeypatch):
     from finger_fmu.cli import main
 
@@ -326,6 +331,7 @@ def test_the_command_line_runs_a_study_and_refuses_to_overwrite(pair, tmp_path, 
     assert "2 finished before, 0 ran" in capsys.readouterr().out
 
 
+@pytest.mark.slow
 def test_the_cases_of_a_worker_that_dies_are_run_again(client, pair, tmp_path):
     study = sweep.load_study(write_study(tmp_path / "s.toml", [0.05] * 6, [4e3, 5e3, 6e3, 7e3, 8e3, 9e3],
                                          [0.005] * 6, stop=1.5), pair)

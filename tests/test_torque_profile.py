@@ -237,7 +237,7 @@ def _run(inst, k0, n, h=1e-3) -> bytes:
     return b"".join(out)
 
 
-@pytest.mark.parametrize("kind", PROFILES)
+@pytest.mark.parametrize("kind", [pytest.param(k, marks=() if k == "table" else pytest.mark.slow) for k in PROFILES])
 def test_both_builds_give_the_same_outputs_bit_for_bit_over_5_s(builds, kind):
     runs = {}
     for build in ("pythonfmu", "native"):

@@ -91,21 +91,24 @@ def test_the_state_format_is_the_documented_one(saved):
     assert par[0] == 0.05  # M_A[1], value reference 0
 
 
+SLOW = pytest.mark.slow  # the fast tier keeps a damage of each kind: the size, the CRC, a parameter
 DAMAGES = [
     pytest.param(lambda b: b[:-1], "wrong size", id="truncated"),
-    pytest.param(lambda b: b + b"\0", "wrong size", id="extended"),
-    pytest.param(lambda b: b"NOTSTATE" + b[8:], "not a serialized Finger state", id="magic"),
-    pytest.param(lambda b: with_crc(b[:8] + struct.pack("<I", 1) + b[12:]), "format version 1", id="version"),
+    pytest.param(lambda b: b + b"\0", "wrong size", id="extended", marks=SLOW),
+    pytest.param(lambda b: b"NOTSTATE" + b[8:], "not a serialized Finger state", id="magic", marks=SLOW),
+    pytest.param(lambda b: with_crc(b[:8] + struct.pack("<I", 1) + b[12:]), "format version 1", id="version",
+                 marks=SLOW),
     pytest.param(lambda b: b[:100] + bytes([b[100] ^ 1]) + b[101:], "CRC-32", id="bit flip"),
-    pytest.param(lambda b: with_crc(b[:24] + struct.pack("<I", 9) + b[28:]), "unknown flags", id="flags"),
-    pytest.param(lambda b: put_f64(b, X + 5, float("nan")), "model state is not finite", id="nan"),
-    pytest.param(lambda b: put_f64(b, X + 3, 2.0), "orientation of link 1 is not a rotation", id="not a rotation"),
-    pytest.param(lambda b: put_f64(b, H, -1e-3), "step sizes are out of range", id="negative h"),
-    pytest.param(lambda b: put_f64(b, H + 1, 2.0), "step sizes are out of range", id="h_lu 2 s"),
-    pytest.param(lambda b: put_f64(b, H + 1, 1e300), "integrator data is not finite or out of range", id="huge h_lu"),
+    pytest.param(lambda b: with_crc(b[:24] + struct.pack("<I", 9) + b[28:]), "unknown flags", id="flags", marks=SLOW),
+    pytest.param(lambda b: put_f64(b, X + 5, float("nan")), "model state is not finite", id="nan", marks=SLOW),
+    pytest.param(lambda b: put_f64(b, X + 3, 2.0), "orientation of link 1 is not a rotation", id="not a rotation", marks=SLOW),
+    pytest.param(lambda b: put_f64(b, H, -1e-3), "step sizes are out of range", id="negative h", marks=SLOW),
+    pytest.param(lambda b: put_f64(b, H + 1, 2.0), "step sizes are out of range", id="h_lu 2 s", marks=SLOW),
+    pytest.param(lambda b: put_f64(b, H + 1, 1e300), "integrator data is not finite or out of range", id="huge h_lu",
+                 marks=SLOW),
     pytest.param(lambda b: put_f64(b, PAR, -1.0), "M_A[1] = -1.0 kg must be > 0", id="negative mass"),
-    pytest.param(lambda b: put_f64(b, PAR + 1, 1e300), "M_A[2] = 1e+300 kg is outside", id="huge mass"),
-    pytest.param(lambda b: b"", "not a serialized Finger state", id="empty"),
+    pytest.param(lambda b: put_f64(b, PAR + 1, 1e300), "M_A[2] = 1e+300 kg is outside", id="huge mass", marks=SLOW),
+    pytest.param(lambda b: b"", "not a serialized Finger state", id="empty", marks=SLOW),
 ]
 _CLEAN = {}
 
@@ -198,6 +201,7 @@ def mutations(blob: bytes, seed: int = 14, n_random: int = 300, n_crafted: int =
 
 
 @pytest.mark.skipif(not hasattr(os, "fork"), reason="needs fork")
+@pytest.mark.slow
 def test_fuzzed_states_never_crash_never_fatal_and_damage_is_always_refused(saved):
     host, blob = saved
     cases = mutations(blob)
@@ -219,6 +223,7 @@ def test_fuzzed_states_never_crash_never_fatal_and_damage_is_always_refused(save
     print(f"{len(cases)} mutations in as many processes: 0 crashes, 0 fmi2Fatal, accepted {taken}")
 
 
+@pytest.mark.slow
 def test_a_refused_step_leaves_the_integrator_as_it_was(fmus):
     clean = Host(fmus["Finger"], instance_name="clean")
     clean.initialize()

@@ -25,6 +25,7 @@ CYCLES, STEPS, H = 100, 10, 1e-3
 MEMCHECK = ["--error-exitcode=99", "--leak-check=full", "--errors-for-leak-kinds=definite"]
 
 pytestmark = [
+    pytest.mark.slow,  # valgrind: minutes
     pytest.mark.skipif(VALGRIND is None, reason="valgrind is not installed (Debian: apt-get install valgrind)"),
     pytest.mark.skipif(CC is None, reason="needs a C compiler (cc) for the C host"),
 ]

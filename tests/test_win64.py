@@ -47,6 +47,7 @@ SAME_BITS_TOL = 1e-9  # rad: Finger.dll fed the model's torque bits (measured 1.
 ULP_TOL = 1e-7        # rad: inputs that differ in the last bit (measured 1e-9 / 1.3e-8; one ulp: 3.4e-8)
 
 pytestmark = [
+    pytest.mark.slow,  # wine: a prefix booted per session
     pytest.mark.skipif(MINGW is None, reason="mingw-w64 is not installed (Debian: apt-get install gcc-mingw-w64-x86-64)"),
     pytest.mark.skipif(WINE is None or WINESERVER is None,
                        reason="wine is not installed (Debian: apt-get install wine wine64)"),
