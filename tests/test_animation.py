@@ -11,16 +11,17 @@ from conftest import as_result, paper_torques, run
 from PIL import Image
 from scipy.spatial.transform import Rotation
 
-from finger_fmu import cosim, plots
+from finger_fmu import plots, results
 from finger_fmu.animation import X3domMissing, export_all, find_x3dom, sample
-from finger_fmu.animation.keys import (CONTACT_LENGTH, LINKS, base_plate, joint_points, link_sizes, rotation_matrix,
-                                      shows, string_ends)
+from finger_fmu.animation.keys import (CONTACT_LENGTH, LINKS, R_O_START, base_plate, joint_points, link_sizes,
+                                      rotation_matrix, shows, string_ends)
 from finger_fmu.animation.scene import (BASE_COLOUR, COLOURS, CONTACT_COLOUR, FIELD_OF_VIEW, OBJECT_COLOUR,
                                        SLACK_COLOUR, STOP_COLOUR, TAUT_COLOUR, build)
 from finger_fmu.animation.video import gif_frames
 from finger_fmu.animation.vrml import vrml
 from finger_fmu.animation.x3d import x3d
 from finger_fmu.cli import main
+from finger_fmu.models.finger.pair import INPUTS
 from finger_fmu.models.finger.tables import FingerParams
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -307,7 +308,7 @@ def test_x3dom_is_found_from_the_environment_then_the_working_directory(viewer, 
 @pytest.mark.slow
 def test_command_line_animates_a_result_csv(paper, viewer, tmp_path, capsys):
     csv = tmp_path / "result.csv"
-    cosim.write_csv(paper[:301], csv)
+    results.write_csv(paper[:301], csv)
     main(["animate", str(csv), "--out", str(tmp_path / "anim"), "--rate", "20", "--speed", "0.5",
           "--viewer-dir", str(viewer.parents[1])])  # viewer/, holding node_modules/x3dom
     printed = capsys.readouterr().out.split()
@@ -500,6 +501,7 @@ def test_the_object_and_the_contact_forces(grasp):
     assert extras.object == 1 and extras.touching.any() and extras.contact is not None
     start = np.array([-0.01, -0.075, 0.0])  # Finger.r_O's start: the result holds no r_O, the default is used
     np.testing.assert_allclose(extras.centre, np.broadcast_to(start, extras.centre.shape))
+    assert R_O_START == next(v for name, _, _, v in INPUTS if name == "r_O")  # the model's start, without the model
     scene = build(keys, GRASP)
     defs = defs_of(vrml(scene))
     assert defs["OBJECT"].children[0].children[0].geometry.radius == pytest.approx(0.02)
@@ -569,7 +571,7 @@ def test_the_page_shows_the_object_and_the_contact_forces(grasp, viewer, tmp_pat
 @pytest.mark.slow
 def test_command_line_takes_the_parameters_the_result_does_not_hold(grasp, viewer, tmp_path, capsys):
     csv = tmp_path / "result.csv"
-    cosim.write_csv(grasp[:501], csv)
+    results.write_csv(grasp[:501], csv)
     out = tmp_path / "anim"
     assert main(["animate", str(csv), "--out", str(out), "--parameters", "object", "1", "R_O", "0.02",
                  "--viewer-dir", str(viewer)]) == 0
@@ -589,8 +591,8 @@ def test_command_line_takes_the_parameters_the_result_does_not_hold(grasp, viewe
 def test_command_line_animates_parquet_and_names_what_a_file_lacks(paper, viewer, tmp_path, capsys):
     """`finger-fmu animate` takes a Parquet result as it takes a CSV one; a file that is not a result, or a
     result without the pose columns or a time span, is one line and exit code 2, and writes nothing."""
-    cosim.write_parquet(paper[:301], tmp_path / "r.parquet")
-    cosim.write_csv(paper[:301], tmp_path / "r.csv")
+    results.write_parquet(paper[:301], tmp_path / "r.parquet")
+    results.write_csv(paper[:301], tmp_path / "r.csv")
     for name in ("r.parquet", "r.csv"):
         out = tmp_path / name.replace(".", "_")
         assert main(["animate", str(tmp_path / name), "--out", str(out), "--viewer-dir", str(viewer)]) == 0
@@ -601,7 +603,7 @@ def test_command_line_animates_parquet_and_names_what_a_file_lacks(paper, viewer
     (bad / "empty.csv").write_text("")
     (bad / "junk.parquet").write_bytes(b"PAR1 not a parquet file")
     (bad / "other.csv").write_text("time,x\n0,1\n1,2\n")
-    cosim.write_csv(paper[:1], bad / "one_row.csv")
+    results.write_csv(paper[:1], bad / "one_row.csv")
     for name, message in (("empty.csv", "not a result file"), ("junk.parquet", "not a result file"),
                           ("other.csv", "has no r_A[1,1], r_A[1,2], r_A[1,3] ..."),
                           ("one_row.csv", "must span a positive time")):
@@ -609,3 +611,26 @@ def test_command_line_animates_parquet_and_names_what_a_file_lacks(paper, viewer
         err = capsys.readouterr().err
         assert message in err and len(err.strip().splitlines()) == 1 and name in err, err
     assert not (tmp_path / "none").exists()
+
+
+def test_the_animation_reads_results_and_tables_only():
+    """Nothing of finger_fmu.animation imports the compiled model (a binding) or an FMU host, also while it draws
+    a result with an object (whose start it takes from the tables, not from the model)."""
+    import subprocess
+    import sys
+
+    probe = """
+import sys
+import numpy as np
+from finger_fmu.animation import sample
+from finger_fmu.animation.keys import pose_columns
+from finger_fmu.models.finger.tables import FingerParams
+result = {n: np.zeros(2) for n in pose_columns()}
+result["time"] = np.array([0.0, 1.0])
+result.update({n: np.ones(2) for n in pose_columns() if n.startswith("rot_") and n.endswith(",3]")})
+assert sample(result, params=FingerParams(object=1, R_O=0.02)).extras.object == 1
+print(" ".join(sorted(m for m in sys.modules if m.endswith((".binding", ".pair", ".slave", "_finger"))
+                      or m.split(".")[0] in ("fmpy", "pythonfmu"))))
+"""
+    loaded = subprocess.run([sys.executable, "-c", probe], check=True, capture_output=True, text=True).stdout.split()
+    assert loaded == []

@@ -20,14 +20,14 @@ import tempfile
 from pathlib import Path
 
 from .errors import RunError, UsageError, existing, warn_coarse
-from .progress import Progress
+from .progress import ProgressBar
 
 STATUS = ("ok", "warning", "discard", "error", "fatal", "pending")
 
 
 def check_names(names, variables: dict, settable: bool) -> None:
     """UsageError for the first name in names that is no variable (or, settable, no parameter or input)."""
-    bases = {}
+    bases: dict = {}
     for n in variables:
         bases.setdefault(n.split("[")[0], []).append(n)
     for name in names:
@@ -110,7 +110,7 @@ def simulate(fmu, start_values=(), step: float = 1e-3, start_time=None, stop_tim
             stream.write(f"{instance.decode('utf-8', 'replace')} [{STATUS[min(status, 5)]}] {text}\n")
             stream.flush()
 
-    bar = Progress(fmu.name, t1 - t0, " s", stream=stream, enabled=None if progress else False)
+    bar = ProgressBar(fmu.name, t1 - t0, " s", stream=stream, enabled=None if progress else False)
 
     def step_finished(time, _recorder):
         bar(time - t0)
@@ -148,7 +148,7 @@ def _logged(messages) -> str:
 
 def main(a) -> int:
     """The `simulate` subcommand of finger-fmu (cli.py parses a)."""
-    from .cosim import write_csv  # quoted names ("K_S[1,1]"), numbers that read back exactly; fmpy's does neither
+    from .results import write_csv  # quoted names ("K_S[1,1]"), numbers that read back exactly; fmpy's does neither
 
     pairs = a.start_values or []
     if len(pairs) % 2:

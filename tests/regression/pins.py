@@ -111,7 +111,9 @@ from fmpy.fmi2 import (FMU2Slave, fmi2Boolean, fmi2CallbackAllocateMemoryTYPE, f
 from fmpy.logging import addLoggerProxy
 
 FORMAT = 1
-RECORDED_FROM = "ee01a2b"
+# ee01a2b, before the layout change; the pythonfmu Finger's refusals again after its life cycle moved to C (the
+# native build's words, the same in both builds since): the 9 cases whose messages changed, nothing else
+RECORDED_FROM = "ee01a2b (pythonfmu Finger refusals: the merge of the C life cycle)"
 HERE = Path(__file__).resolve().parent
 PINS = HERE.parent / "data" / "regression_pins.json"
 MODELS = ("TorqueProfile", "Finger", "Object")
