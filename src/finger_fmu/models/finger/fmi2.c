@@ -3,7 +3,7 @@
  * messages to the host's logger; the variables are the table c/finger_table.h, the GUID is this build's
  * (finger_vars.h).
  */
-#include "fl_text.h" /* first: it selects mingw's C99 stdio */
+#include "text.h" /* first: it selects mingw's C99 stdio */
 
 #include "finger_model.h"
 #include "finger_table.h"
