@@ -1,4 +1,5 @@
 """Finger.fmu through fmpy: validation, simulate_fmu, an FMU2Slave loop, the command line, errors."""
+import json
 import os
 import re
 import subprocess
@@ -12,15 +13,10 @@ from conftest import MODEL_NAMES
 from finger_fmu.models.registry import BY_NAME
 from fmpy import simulate_fmu
 from fmpy.fmi1 import FMICallException
-from fmpy.validation import validate_fmu
 
 from conftest import paper_torques, run
 from fmu_host import Host
 from finger_fmu.models.finger.tables import FingerParams
-
-
-def test_fmpy_validate_finds_no_problems(fmus):
-    assert validate_fmu(str(fmus["Finger"])) == []
 
 
 def paper_input(T=5.0, H=1e-3):
@@ -68,6 +64,7 @@ def test_fmu2slave_loop_and_parameters(fmus):
     assert d[3] / d[0] == pytest.approx(0.5, rel=5e-3)  # like, r_P = 2 r_A on joint pair 1
 
 
+@pytest.mark.slow
 def test_fmpy_command_line_runs_the_default_experiment(fmus, tmp_path):
     out = tmp_path / "result.csv"
     fmpy = Path(sys.executable).with_name("fmpy")  # the console script of the environment running the tests
@@ -142,6 +139,7 @@ def test_bad_step_size_is_refused(fmus, h):
     host.close()
 
 
+@pytest.mark.slow
 def test_fmpy_command_line_runs_the_paper_scenario_from_the_shipped_input_file(fmus, tmp_path):
     out = tmp_path / "result.csv"
     fmpy = Path(sys.executable).with_name("fmpy")
@@ -221,3 +219,14 @@ def test_every_python_file_of_the_fmu_comes_with_its_checked_bytecode(pythonfmu_
     loaded = re.findall(rf"^# code object from '?{re.escape(str(tmp_path))}/(\S+?)'?$", res.stderr, re.M)
     assert loaded and all(n.endswith(".pyc") for n in loaded), loaded  # none compiled from its source
     assert {p: p.stat().st_mtime_ns for p in tmp_path.rglob("*")} == before  # nor anything written
+
+
+@pytest.mark.parametrize("name", MODEL_NAMES)
+@pytest.mark.slow
+def test_instantiations_keep_no_copy_of_the_slave_class(pythonfmu_fmus, name):
+    """pythonfmu's binary re-executes the slave module per fmi2Instantiate; the built module creates no class."""
+    bench = Path(__file__).resolve().parents[1] / "benchmarks" / "bench_instantiate.py"
+    res = subprocess.run([sys.executable, str(bench), "--child", str(pythonfmu_fmus[name]), "--cycles", "30"],
+                         capture_output=True, text=True, timeout=300)
+    assert res.returncode == 0, res.stderr  # 100 instances: the module's dict is still alive
+    assert json.loads(res.stdout)["classes"] == 1

@@ -22,6 +22,8 @@ from pathlib import Path
 
 import pytest
 
+from finger_fmu.models.registry import MODELS  # (not conftest's MODEL_NAMES: this file is also the light child)
+
 # every printf conversion, flag, length modifier, width and precision; none contains ';', ',' or a newline,
 # so that a table echoes each whole
 PRINTF = [
@@ -37,8 +39,14 @@ PRINTF = [
     "%",
 ]
 OK, WARNING, DISCARD, ERROR, FATAL = 0, 1, 2, 3, 4
-GROUPS = {"TorqueProfile": ["table", "instance_name", "state"], "Finger": ["instance_name", "state"],
-          "Object": ["instance_name", "state"]}
+# a start value each model refuses at fmi2ExitInitializationMode, and the words of the refusal (the instance name
+# is part of the words where the model says it)
+REFUSED = {"Finger": ("M_A[1]", -1.0, "invalid parameter: M_A[1] = -1.0 kg must be > 0"),
+           "TorqueProfile": ("kind[1]", 9, "TorqueProfile instance '{s}' refuses to initialise"),
+           "Object": ("m_O", -1.0, "Object instance '{s}' refuses to initialise")}
+# every model: its instance name and its state; the model with a String parameter (a table) also that
+GROUPS = {m.name: (["table"] if m.name == "TorqueProfile" else []) + ["instance_name", "state"] for m in MODELS}
+FAST = ("TorqueProfile", "table")  # the fast tier's group (pytest -m "not slow"); every group runs in the full suite
 
 
 # -- the parent: pytest ----------------------------------------------------------------------------------------
@@ -64,7 +72,8 @@ def run_group(fmu: Path, group: str) -> dict:
     return results
 
 
-@pytest.mark.parametrize("name, group", [(n, g) for n, gs in GROUPS.items() for g in gs])
+@pytest.mark.parametrize("name, group", [pytest.param(n, g, marks=() if (n, g) == FAST else pytest.mark.slow)
+                                         for n, gs in GROUPS.items() for g in gs])
 def test_printf_conversions_in_host_strings_arrive_literally_and_never_crash(fmus, name, group):
     results = run_group(fmus[name], group)
     labels = [label for label, _ in checks(name, group)]
@@ -184,21 +193,17 @@ def _table_checks():
 
 
 def _instance_name_checks(name):
+    from fmu_host import set_start_values
+
     def check(host, s):
         host.free()
         host.messages.clear()
         host.instantiate(s)
         host.slave.setupExperiment(startTime=0.0)
         host.slave.enterInitializationMode()
-        if name == "TorqueProfile":
-            host.slave.setInteger([host.vr["kind[1]"]], [9])
-            expect = f"TorqueProfile instance '{s}' refuses to initialise"
-        elif name == "Object":
-            host.slave.setReal([host.vr["m_O"]], [-1.0])
-            expect = f"Object instance '{s}' refuses to initialise"
-        else:
-            host.slave.setReal([host.vr["M_A[1]"]], [-1.0])
-            expect = "invalid parameter: M_A[1] = -1.0 kg must be > 0"
+        variable, value, words = REFUSED[name]
+        set_start_values(host.slave, host.vr, {variable: value})
+        expect = words.replace("{s}", s)
         host.refusable(host.slave.exitInitializationMode)
         result = literal(host.messages, s, expect, instance=s)
         host.free()

@@ -1,19 +1,18 @@
 """What each FMU carries besides its model (FMI 2.0.4 sec. 2.3, as the Modelica Reference-FMUs do): icon,
 documentation generated from the code's tables, licenses, the host requirements of the pythonfmu build and the
-reference result of the default experiment; in both builds."""
+reference result of the default experiment (a regression pin: the FMU's own output); in both builds."""
 import re
 import xml.etree.ElementTree as ET
 import zipfile
 
 import numpy as np
 import pytest
+from conftest import MODEL_NAMES
 from fmpy import simulate_fmu
 
 from finger_fmu import doc_tables, fmu_docs
 from finger_fmu.fmu_docs import EXTRA_DIR, reference_names
 from finger_fmu.models.registry import MODELS
-
-NAMES = ("Finger", "TorqueProfile", "Object")
 
 
 def read(fmu, member):
@@ -26,7 +25,7 @@ def members(fmu):
         return set(z.namelist())
 
 
-@pytest.mark.parametrize("name", NAMES)
+@pytest.mark.parametrize("name", MODEL_NAMES)
 def test_every_fmu_carries_icon_documentation_licenses_and_reference(fmus, name):
     fmu = fmus[name]
     names = members(fmu)
@@ -52,7 +51,7 @@ def test_every_fmu_carries_icon_documentation_licenses_and_reference(fmus, name)
         assert f"<code>binaries/linux64/{name}.so</code>: <code>gcc " in page and "-ffp-contract=off" in page
 
 
-@pytest.mark.parametrize("name", NAMES)
+@pytest.mark.parametrize("name", MODEL_NAMES)
 def test_documentation_tables_list_every_variable_with_its_value_references(fmus, name):
     page = read(fmus[name], "documentation/index.html").decode()
     root = ET.fromstring(read(fmus[name], "modelDescription.xml"))
@@ -68,9 +67,12 @@ def test_documentation_tables_list_every_variable_with_its_value_references(fmus
     assert 'src="result.svg"' in page and "../model.png" in page
 
 
-@pytest.mark.parametrize("name", NAMES)
-def test_reference_result_is_the_default_experiment_of_this_fmu(fmus, name):
-    """The CSV is the FMU's own default experiment at its 1 ms step, to the last bit."""
+@pytest.mark.parametrize("name", MODEL_NAMES)
+def test_regression_pin_the_reference_result_is_this_fmus_own_default_experiment(fmus, name):
+    """REGRESSION PIN, not a physics check: the CSV is the FMU's own default experiment at its 1 ms step, recorded
+    by the build; run again, the FMU gives it to the last bit.  It shows that the FMU is deterministic and
+    carries its own result, not that the result is right (the physics: tests/test_physics.py and the other
+    invariants; the pins of every output across commits: tests/test_regression_pins.py)."""
     fmu = fmus[name]
     text = read(fmu, f"{EXTRA_DIR}/{name}_ref.csv").decode().splitlines()
     header = text[0].split(",") if name == "TorqueProfile" else None
@@ -85,8 +87,9 @@ def test_reference_result_is_the_default_experiment_of_this_fmu(fmus, name):
         assert table[:, 1].max() == pytest.approx(1e-3, rel=1e-6)  # eq 7's amplitude
 
 
-def test_both_builds_carry_the_same_reference_result(builds):
-    for name in NAMES:
+def test_regression_pin_both_builds_carry_the_same_reference_result(builds):
+    """The pins above are one result per model: the pythonfmu and the native build carry the same bytes."""
+    for name in MODEL_NAMES:
         a, b = (read(builds[kind][name], f"{EXTRA_DIR}/{name}_ref.csv") for kind in ("pythonfmu", "native"))
         assert a == b, name
 
@@ -115,5 +118,5 @@ def test_every_registered_model_has_its_documentation_hooks_in_its_room(model):
 
 
 def test_the_pythonfmu_fmus_carry_no_documentation_hooks(pythonfmu_fmus):
-    for name in NAMES:
+    for name in MODEL_NAMES:
         assert not [n for n in members(pythonfmu_fmus[name]) if n.endswith("/docs.py")], name

@@ -15,6 +15,7 @@ from pathlib import Path
 
 import fmpy
 import pytest
+from conftest import MODEL_NAMES
 from fmpy import read_model_description
 
 HERE = Path(__file__).parent
@@ -24,6 +25,7 @@ CYCLES, STEPS, H = 100, 10, 1e-3
 MEMCHECK = ["--error-exitcode=99", "--leak-check=full", "--errors-for-leak-kinds=definite"]
 
 pytestmark = [
+    pytest.mark.slow,  # valgrind: minutes
     pytest.mark.skipif(VALGRIND is None, reason="valgrind is not installed (Debian: apt-get install valgrind)"),
     pytest.mark.skipif(CC is None, reason="needs a C compiler (cc) for the C host"),
 ]
@@ -89,7 +91,7 @@ def test_control_valgrind_catches_a_leak_and_an_invalid_read(host, tmp_path):
     assert report["errors"] > CYCLES
 
 
-@pytest.mark.parametrize("name", ["Finger", "TorqueProfile", "Object"])
+@pytest.mark.parametrize("name", MODEL_NAMES)
 def test_100_cycles_in_a_c_host_under_valgrind_are_clean(host, fmus, name, tmp_path):
     fmu = fmus[name]
     why = needs_python(fmu)
