@@ -35,6 +35,7 @@ class Library:
 
 def _registry():
     spec = importlib.util.spec_from_file_location("_finger_fmu_registry", PACKAGE_DIR / "models" / "registry.py")
+    assert spec is not None and spec.loader is not None  # a spec with a loader for any .py path
     module = importlib.util.module_from_spec(spec)
     sys.modules[spec.name] = module  # for its dataclasses
     spec.loader.exec_module(module)

@@ -12,7 +12,7 @@ import functools
 import os
 import sys
 import weakref
-from typing import Any
+from typing import Any, cast
 
 from pythonfmu import Boolean, Fmi2Causality, Fmi2Variability, Integer, Real, String
 from pythonfmu import Fmi2Slave as _PythonFmuSlave
@@ -63,7 +63,7 @@ def _never_raising(method, what: str, refused):
                 pass
             return refused(self, *args)
 
-    guarded.never_raises = True
+    cast(Any, guarded).never_raises = True  # a function attribute, read by the slave's class check
     return guarded
 
 

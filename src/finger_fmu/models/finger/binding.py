@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import ctypes
 from pathlib import Path
+from typing import Any
 
 from ...clib import load
 
@@ -138,27 +139,30 @@ def contract_problems(lib: ctypes.CDLL, params=None, blocks=None) -> list:
         if got != want:
             problems.append(f"{what}: library {got}, binding {want}")
     name, offset, size = _S(), _L(), _L()
-    exported = []
+    exported: list[tuple[str, int, int]] = []
     while lib.fp_param_field(len(exported), ctypes.byref(name), ctypes.byref(offset), ctypes.byref(size)):
+        assert name.value is not None  # the library names every field it exports
         exported.append((name.value.decode(), offset.value, size.value))
     mirrored = [(n, getattr(params, n).offset, getattr(params, n).size) for n, *_ in params._fields_]
     for k in range(max(len(exported), len(mirrored))):
-        got, want = (exported[k] if k < len(exported) else None), (mirrored[k] if k < len(mirrored) else None)
-        if got != want:
-            problems.append(f"fp_params field {k} (name, offset, size): library {got}, binding {want}")
+        field, mirror = (exported[k] if k < len(exported) else None), (mirrored[k] if k < len(mirrored) else None)
+        if field != mirror:
+            problems.append(f"fp_params field {k} (name, offset, size): library {field}, binding {mirror}")
     first, stride, count = _I(), _I(), _I()
-    exported = {}
-    while lib.fp_state_block(len(exported), ctypes.byref(name), ctypes.byref(first), ctypes.byref(stride),
+    exported_blocks: dict[str, list[int]] = {}
+    while lib.fp_state_block(len(exported_blocks), ctypes.byref(name), ctypes.byref(first), ctypes.byref(stride),
                              ctypes.byref(count)):
-        exported[name.value.decode()] = [first.value + stride.value * i for i in range(count.value)]
-    for block in sorted(set(exported) | set(blocks)):
-        if exported.get(block) != blocks.get(block):
-            problems.append(f"state block {block}: library {exported.get(block)}, binding {blocks.get(block)}")
+        assert name.value is not None  # the library names every block it exports
+        exported_blocks[name.value.decode()] = [first.value + stride.value * i for i in range(count.value)]
+    for block in sorted(set(exported_blocks) | set(blocks)):
+        if exported_blocks.get(block) != blocks.get(block):
+            problems.append(f"state block {block}: library {exported_blocks.get(block)}, binding {blocks.get(block)}")
     return problems
 
 
-def _load() -> ctypes.CDLL:
-    lib = load(Path(__file__).parent, "_finger", "the compiled finger core", SIGNATURES)
+def _load() -> Any:
+    """The library (a ctypes.CDLL) with the sizes work_size, n_out, max_steps and time_limit set on it."""
+    lib: Any = load(Path(__file__).parent, "_finger", "the compiled finger core", SIGNATURES)
     problems = contract_problems(lib)
     if problems:
         raise ImportError("the finger core and its binding disagree (reinstall finger-fmu): " + "; ".join(problems))

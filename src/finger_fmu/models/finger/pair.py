@@ -11,6 +11,7 @@ from __future__ import annotations
 import ctypes
 import functools
 import weakref
+from typing import Any
 
 import numpy as np
 
@@ -131,7 +132,7 @@ class FingerPair:
         if LIB.fg_exit_init(self._m) == ERROR:
             raise ValueError("FingerPair: " + "; ".join(m for m in model.messages if m.startswith("invalid parameter")))
         model.messages.clear()  # the pulley-ratio warnings: params.FingerParams.warnings()
-        pointers = [DOUBLES() for _ in range(4)] + [ctypes.c_void_p(), ctypes.c_void_p()]
+        pointers: list[Any] = [DOUBLES() for _ in range(4)] + [ctypes.c_void_p(), ctypes.c_void_p()]
         LIB.fg_arrays(self._m, *(ctypes.byref(p) for p in pointers))
         x, quad, u, out = (ctypes.cast(p, ctypes.c_void_p).value for p in pointers[:4])
         for name, address in (("x", x), ("quad", quad), ("u", u), ("out", out), ("work", pointers[4].value)):

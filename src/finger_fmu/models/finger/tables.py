@@ -190,7 +190,7 @@ class OutputBlock:
 
     name: str
     shape: tuple
-    unit: object
+    unit: str | tuple[str, ...]
     description: str
 
     def units(self) -> list:
