@@ -100,7 +100,8 @@ def complete_model_description(xml: bytes) -> bytes:
     root.attrib.pop("generationDateAndTime", None)
     root.set("generationTool", f"finger-fmu {__version__} (PythonFMU)")
     variables = root.find("ModelVariables")
-    used = sorted({r.get("unit") for r in variables.iter("Real") if r.get("unit")})
+    assert variables is not None  # pythonfmu writes it, as it writes CoSimulation and ModelStructure
+    used = sorted({r.attrib["unit"] for r in variables.iter("Real") if r.get("unit")})
     unknown = [u for u in used if u not in UNITS]
     if unknown:
         raise ValueError(f"units without a definition: {unknown}")
@@ -112,8 +113,11 @@ def complete_model_description(xml: bytes) -> bytes:
             if name in DISPLAY_UNITS:
                 display, factor = DISPLAY_UNITS[name]
                 ET.SubElement(unit, "DisplayUnit", name=display, factor=repr(factor))
-        root.insert(list(root).index(root.find("CoSimulation")) + 1, defs)
+        cosim = root.find("CoSimulation")
+        assert cosim is not None
+        root.insert(list(root).index(cosim) + 1, defs)
     structure = root.find("ModelStructure")
+    assert structure is not None
     for child in list(structure):
         if child.tag == "InitialUnknowns":
             structure.remove(child)
@@ -184,8 +188,8 @@ def build_fmu(model: Model, dest: Path, description_dir: Path | None) -> Path:
     dest.mkdir(parents=True, exist_ok=True)
     tag = content_tag(PACKAGE_DIR)
     vendored = f"finger_fmu_{fmu_name.lower()}_{tag}"
-    with tempfile.TemporaryDirectory(prefix="finger_fmu_build_") as tmp:
-        tmp = Path(tmp)
+    with tempfile.TemporaryDirectory(prefix="finger_fmu_build_") as folder:
+        tmp = Path(folder)
         for rel in vendored_files(model):
             (tmp / vendored / rel).parent.mkdir(parents=True, exist_ok=True)
             shutil.copy2(PACKAGE_DIR / rel, tmp / vendored / rel)

@@ -44,7 +44,7 @@ def reference_names(name: str, model_description: bytes) -> list:
     """The variables the reference result of FMU name records: the output blocks of its hook REFERENCE (in the
     order of the modelDescription), every output where it is None."""
     root = ET.fromstring(model_description)
-    outputs = [sv.get("name") for sv in root.iter("ScalarVariable") if sv.get("causality") == "output"]
+    outputs = [sv.attrib["name"] for sv in root.iter("ScalarVariable") if sv.get("causality") == "output"]
     selection = hooks(name).REFERENCE
     if selection is None:
         return outputs
@@ -62,6 +62,7 @@ def run_default_experiment(fmu: Path, names: list) -> np.ndarray:
 def csv_text(result: np.ndarray) -> bytes:
     """The result as CSV: a header of the variable names, every number in 17 significant digits (round trip)."""
     names = result.dtype.names
+    assert names is not None  # a structured array
     lines = [",".join(f'"{n}"' if "," in n else n for n in names)]
     columns = [result[n].astype(float) for n in names]
     lines += [",".join(repr(float(v)) for v in row) for row in zip(*columns)]
@@ -116,7 +117,9 @@ def _table(name: str, variables: dict) -> str:
     lines = ["<table>", "<tr>" + "".join(f"<th>{html.escape(h)}</th>" for h in (header[0], "value references",
                                                                               *header[1:])) + "</tr>"]
     for row in rows:
-        base = re.match(r"`(\w+)`", row[0]).group(1)
+        match = re.match(r"`(\w+)`", row[0])
+        assert match is not None, row[0]  # every row of a doc table starts with its `name`
+        base = match.group(1)
         vrs = [int(vr) for n, (vr, _, _) in variables.items() if n.split("[")[0] == base]
         shown = "-" if not vrs else str(vrs[0]) if len(vrs) == 1 else f"{min(vrs)}..{max(vrs)}"
         cells = (row[0], shown, *row[1:])
@@ -148,6 +151,7 @@ def index_html(name: str, build: str, model_description: bytes, plotted: bool, r
     root = ET.fromstring(model_description)
     variables = _variables(model_description)
     experiment = root.find("DefaultExperiment")
+    assert experiment is not None  # every FMU of the package has one
     tables = _tables(name, variables)
     model = hooks(name)
     if build == "pythonfmu":
@@ -245,7 +249,7 @@ def licenses(build: str) -> dict:
         text = next((f for f in dist.files or [] if f.name.upper().startswith("LICENSE")), None)
         if text is None:
             raise RuntimeError("the license of pythonfmu is not installed with it: cannot bundle its wrapper")
-        files["documentation/licenses/pythonfmu.txt"] = Path(dist.locate_file(text)).read_bytes()
+        files["documentation/licenses/pythonfmu.txt"] = Path(str(dist.locate_file(text))).read_bytes()
         entry.append(f"pythonfmu {dist.version} (the binary under binaries/ and its Python slave class under "
                      "resources/): MIT License, pythonfmu.txt.")
     else:

@@ -127,6 +127,7 @@ def native_model_description(pythonfmu_xml: bytes, model: NativeModel) -> bytes:
     root = ET.fromstring(pythonfmu_xml)
     root.set("generationTool", f"finger-fmu {__version__} (native C)")
     cs = root.find("CoSimulation")
+    assert cs is not None  # pythonfmu writes it
     cs.set("needsExecutionTool", "false")
     for key, value in model.capabilities.items():
         cs.set(key, value)
@@ -142,7 +143,7 @@ def native_model_description(pythonfmu_xml: bytes, model: NativeModel) -> bytes:
 
 
 def guid_of(model_description: bytes) -> str:
-    return ET.fromstring(model_description).get("guid")
+    return ET.fromstring(model_description).attrib["guid"]
 
 
 def write_sources(model: NativeModel, model_description: bytes, dest: Path) -> list:
@@ -191,8 +192,8 @@ def build_model(model: NativeModel, pythonfmu_xml: bytes, dest: Path, descriptio
     usable = [t for t in toolchains if t.available()]
     if not usable:
         raise RuntimeError(f"no C compiler for {model.name}: none of {[t.cc for t in toolchains]} is installed")
-    with tempfile.TemporaryDirectory(prefix="finger_fmu_native_") as tmp:
-        tmp = Path(tmp)
+    with tempfile.TemporaryDirectory(prefix="finger_fmu_native_") as folder:
+        tmp = Path(folder)
         names = write_sources(model, xml, tmp / "sources")
         members = {"modelDescription.xml": xml}
         members.update({f"sources/{n}": (tmp / "sources" / n).read_bytes() for n in names})

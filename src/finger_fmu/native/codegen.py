@@ -26,9 +26,11 @@ def variables_of(model_description: bytes) -> list:
     """(value reference, name, type, causality, start) of every variable, in value-reference order."""
     root = ET.fromstring(model_description)
     out = []
-    for sv in root.find("ModelVariables"):
+    variables = root.find("ModelVariables")
+    assert variables is not None  # the FMI schema requires it
+    for sv in variables:
         typ = next(iter(sv))
-        out.append((int(sv.get("valueReference")), sv.get("name"), typ.tag, sv.get("causality", "local"),
+        out.append((int(sv.attrib["valueReference"]), sv.get("name"), typ.tag, sv.get("causality", "local"),
                     typ.get("start")))
     if [v[0] for v in out] != list(range(len(out))):
         raise ValueError("the value references are not 0, 1, 2, ... in the order of the variables")
