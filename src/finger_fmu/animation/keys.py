@@ -9,6 +9,7 @@ and the Finger's parameter tables (models/finger/tables.py), never the compiled 
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
+from typing import Any
 
 import numpy as np
 
@@ -180,7 +181,7 @@ def extras(result, rows, keys: Keys, params: FingerParams | None = None) -> Extr
     p = params or FingerParams()
     show = shows(result, params)
     n = len(rows)
-    out = {}
+    out: dict[str, Any] = {}
     if show["strings"]:
         out["strings"] = string_ends(keys, p)
         out["taut"] = _columns(result, rows, "taut_S", (3, 2)) if _has(result, "taut_S[1,1]") else np.ones((3, 2, n))

@@ -14,6 +14,7 @@ rod ending at the contact point).  Without them the scene is the paper scenario'
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -41,7 +42,7 @@ TITLE = "finger-fmu: the finger pair"
 class MF:
     """A multiple-valued field: numbers (n,), vectors (n, m) or strings."""
 
-    values: object
+    values: np.ndarray | Sequence
 
 
 @dataclass
@@ -118,6 +119,7 @@ def object_points(extras: Extras) -> np.ndarray:
     """Points (m, 3) the view must hold to show the object: its outline in the x-y plane (its centre for a plate)."""
     if not extras.object:
         return np.zeros((0, 3))
+    assert extras.centre is not None  # set with the object (keys.extras)
     if extras.object == 3:
         return extras.centre
     ring = extras.R_O * np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0]], dtype=float)
@@ -155,6 +157,7 @@ def _extras(keys: Keys, params: FingerParams | None, used: set) -> tuple:
     extras, fraction, nodes, routes = keys.extras, keys.fraction, [], []
     thin = 0.08 * link_sizes(params)[:, 1].max()
     if extras.strings is not None:
+        assert extras.taut is not None  # set with the strings (keys.extras)
         for i in range(3):
             for j in range(2):
                 name = f"S{i + 1}{j + 1}"
@@ -164,6 +167,7 @@ def _extras(keys: Keys, params: FingerParams | None, used: set) -> tuple:
                 nodes += more + more2
                 routes += links + links2
     if extras.object:
+        assert extras.centre is not None  # set with the object (keys.extras)
         depth = 1.2 * link_sizes(params)[:, 2].max()  # its front face behind the strings and forces (keys.FRONT)
         if extras.object == 1:
             geometry, turn = Node("Cylinder", {"radius": extras.R_O, "height": depth}), [1.0, 0.0, 0.0, math.pi / 2]
@@ -183,6 +187,7 @@ def _extras(keys: Keys, params: FingerParams | None, used: set) -> tuple:
             nodes += more
             routes += links
         if extras.contact is not None:
+            assert extras.touching is not None  # set with the contact forces (keys.extras)
             for k in range(3):
                 more, links = _rod(f"F{k + 1}", extras.contact[k], 1.5 * thin, CONTACT_COLOUR, fraction,
                                    extras.touching[k])
@@ -196,7 +201,7 @@ def build(keys: Keys, params: FingerParams | None = None, speed: float = 1.0) ->
     if speed <= 0.0:
         raise ValueError(f"speed = {speed} must be > 0")
     sizes = link_sizes(params)
-    used = set()
+    used: set[str] = set()
     info = (f"{legend(keys.extras)}; joints dark grey; the bases (joint 1) on a light grey plate",
             f"simulated {keys.time[0]:g} to {keys.time[-1]:g} s, {len(keys.time)} keys, "
             f"played at {speed:g} x real time")

@@ -7,6 +7,7 @@ Needs the 'plot' extra (matplotlib, which brings Pillow).
 """
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -64,7 +65,7 @@ def gif_frames(keys, params: FingerParams | None = None):
 
 def _extras(ax, extras, proximal, frame, plt) -> list:
     """Draw extras (keys.Extras) on ax at frame 0; the functions move(n) that move them to frame n."""
-    moves = []
+    moves: list[Callable[[int], None]] = []
     if extras.object:
         centre = 1e3 * extras.centre[:, :2]  # mm
         if extras.object == 3:  # the plate's face through the centre, across the whole frame
@@ -75,7 +76,7 @@ def _extras(ax, extras, proximal, frame, plt) -> list:
                                              label=OBJECT_NAMES[3], zorder=0.5))
             back = np.array([span * along, -span * along, -span * along - span * normal, span * along - span * normal])
 
-            def place(n, patch=patch, back=back):
+            def place(n, patch=patch):
                 patch.set_xy(centre[n] + back)  # clipped by the axes
         else:
             patch = ax.add_patch(plt.Circle(centre[0], 1e3 * extras.R_O, facecolor=OBJECT_COLOUR, edgecolor="none",
@@ -118,7 +119,7 @@ def _extras(ax, extras, proximal, frame, plt) -> list:
     return moves
 
 
-def write_gif(result, path: Path, params: FingerParams | None = None, fps: float = 25.0, speed: float = 1.0) -> Path:
+def write_gif(result, path: Path, params: FingerParams | None = None, fps: int = 25, speed: float = 1.0) -> Path:
     """GIF of result at fps frames per second of play, speed simulated seconds per second of play."""
     from matplotlib.animation import PillowWriter
 
