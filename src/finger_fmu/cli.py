@@ -144,7 +144,7 @@ def finger_parameters(words):
         if spec.check == "boolean":
             if text.lower() not in ("true", "false", "1", "0"):
                 raise UsageError(f"--parameters {name} {text}: not a Boolean")
-            value = text.lower() in ("true", "1")
+            value: bool | float = text.lower() in ("true", "1")
         else:
             try:
                 value = float(text)

@@ -18,6 +18,7 @@ import shutil
 import tempfile
 from ctypes import POINTER
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 from fmpy import extract, read_model_description
@@ -77,7 +78,7 @@ class Instance:
         self.fresh = False
         self.slave.setupExperiment(startTime=start_time)
         self.slave.enterInitializationMode()
-        by_type = {}
+        by_type: dict[str, list[tuple[int, Any]]] = {}
         for name, value in (start_values or {}).items():
             by_type.setdefault(self.variables[name].type, []).append((self.vr(name), value))
         for kind, pairs in by_type.items():
@@ -122,7 +123,7 @@ class Session:
 
     def __init__(self, fmus: dict, connections=PAPER.connections, record: str = "Finger",
                  scratch: Path | None = None):
-        self.log = []
+        self.log: list[tuple[str, int, str]] = []
         self.instances = {}
         self.connections, self.record = tuple(connections), record
         try:
@@ -184,6 +185,7 @@ class Session:
                 if progress is not None:
                     progress(points[k + 1])
         except FMICallException as e:
+            assert current is not None  # an FMI call is made for an instance
             raise CoSimulationError(current, t, e, self.log) from e
         return rows.view([("time", float)] + [(n, float) for n in names])[:, 0]
 
@@ -229,7 +231,7 @@ def _transfers(instances: dict, connections, derivatives: bool) -> list:
     """Per (source, destination) pair of instances the FMI calls that copy all its connections: one
     fmi2GetReal and one fmi2SetReal (and, where both ends support it and derivatives is true, one
     fmi2GetRealOutputDerivatives and one fmi2SetRealInputDerivatives), each (instance, function, arguments)."""
-    pairs = {}
+    pairs: dict[tuple[str, str], list[tuple[int, int]]] = {}
     for a, va, b, vb in connections:
         pairs.setdefault((a, b), []).append((instances[a].vr(va), instances[b].vr(vb)))
     out = []

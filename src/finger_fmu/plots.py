@@ -10,6 +10,7 @@ wherever their curves would lie on top of each other.
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -62,7 +63,7 @@ def fig9_centres_of_mass(res):
     fig = _figure(14, 6.2)
     grid = fig.add_gridspec(2, 3, width_ratios=(1.0, 1.2, 1.2))
     path_ax = fig.add_subplot(grid[:, 0])
-    time_ax = {}
+    time_ax: dict[tuple[str, str], Any] = {}  # matplotlib Axes
     for row, (side, label) in enumerate(SIDES):
         for col, k in ((1, "x"), (2, "y")):
             ax = fig.add_subplot(grid[row, col], sharex=time_ax.get(("A", "x")))

@@ -22,6 +22,7 @@ def write_csv(result: np.ndarray, path: Path) -> None:
     from .csv_text import write_rows
 
     names = result.dtype.names
+    assert names is not None  # a structured array
     header = ",".join('"' + n.replace('"', '""') + '"' for n in names) + "\n"
     path.parent.mkdir(parents=True, exist_ok=True)
     with open(path, "wb") as f:
@@ -51,7 +52,9 @@ def write_parquet(result: np.ndarray, path: Path) -> None:
     import pyarrow.parquet as pq
 
     path.parent.mkdir(parents=True, exist_ok=True)
-    pq.write_table(pa.table({n: np.ascontiguousarray(result[n], dtype=float) for n in result.dtype.names}),
+    names = result.dtype.names
+    assert names is not None  # a structured array
+    pq.write_table(pa.table({n: np.ascontiguousarray(result[n], dtype=float) for n in names}),
                    str(path), use_dictionary=False)
 
 

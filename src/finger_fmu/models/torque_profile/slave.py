@@ -75,7 +75,9 @@ class Profile:
 
 def parse_table(text: str) -> np.ndarray:
     """'t1,v1; t2,v2; ...' -> array (n, 2) with strictly increasing times; ValueError says what is wrong."""
-    return Profile(4, table=text).points
+    points = Profile(4, table=text).points
+    assert points is not None  # a table has points: the C model refuses an empty one
+    return points
 
 
 # -- the FMU -----------------------------------------------------------------------------------------------
