@@ -1,6 +1,8 @@
 """`finger-fmu`: build the FMUs, simulate one, animate a result, set up a host without Python, run a design study
 (a thin command line; the work is in the modules it imports when a command needs them).  A mistake is one line on
 stderr and exit code 2, a failed run exit code 1 (errors.py; docs/cli.md)."""
+from __future__ import annotations
+
 import argparse
 import sys
 from pathlib import Path

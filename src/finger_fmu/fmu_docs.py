@@ -64,7 +64,7 @@ def csv_text(result: np.ndarray) -> bytes:
     names = result.dtype.names
     assert names is not None  # a structured array
     lines = [",".join(f'"{n}"' if "," in n else n for n in names)]
-    columns = [result[n].astype(float) for n in names]
+    columns: list[np.ndarray] = [result[n].astype(float) for n in names]
     lines += [",".join(repr(float(v)) for v in row) for row in zip(*columns)]
     return ("\n".join(lines) + "\n").encode()
 

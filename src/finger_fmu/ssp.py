@@ -109,7 +109,7 @@ def build_scenarios(fmus: dict, dest: Path) -> dict:
 
 
 def _as_result(times, columns: dict) -> np.ndarray:
-    result = np.zeros(len(times), dtype=[("time", float)] + [(n, float) for n in columns])
+    result: np.ndarray = np.zeros(len(times), dtype=[("time", float)] + [(n, float) for n in columns])
     result["time"] = times
     for n, v in columns.items():
         result[n] = v
