@@ -185,7 +185,7 @@ class Session:
                 if progress is not None:
                     progress(points[k + 1])
         except FMICallException as e:
-            assert current is not None  # an FMI call is made for an instance
+            assert current is not None  # the loops name the instance before its first FMI call
             raise CoSimulationError(current, t, e, self.log) from e
         return rows.view([("time", float)] + [(n, float) for n in names])[:, 0]
 

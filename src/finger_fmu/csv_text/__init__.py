@@ -33,5 +33,5 @@ def write_rows(x: np.ndarray, f: BinaryIO) -> None:
     text = np.empty(_LIB.csv_text_capacity(min(step, rows), cols), dtype=np.uint8)
     for i in range(0, rows, step):
         part = x[i:i + step]
-        # numpy's stubs give ndarray the buffer protocol (__buffer__) only for Python >= 3.12; it has it on all
+        # the ignore: numpy's stubs declare ndarray.__buffer__ only for Python >= 3.12, yet an array is a buffer
         f.write(text[:_LIB.csv_text_rows(part.ctypes.data, len(part), cols, text.ctypes.data)])  # type: ignore[call-overload]
