@@ -1,6 +1,8 @@
 """`finger-fmu`: build the FMUs, simulate one, animate a result, set up a host without Python, run a design study
 (a thin command line; the work is in the modules it imports when a command needs them).  A mistake is one line on
 stderr and exit code 2, a failed run exit code 1 (errors.py; docs/cli.md)."""
+from __future__ import annotations
+
 import argparse
 import sys
 from pathlib import Path
@@ -144,7 +146,7 @@ def finger_parameters(words):
         if spec.check == "boolean":
             if text.lower() not in ("true", "false", "1", "0"):
                 raise UsageError(f"--parameters {name} {text}: not a Boolean")
-            value = text.lower() in ("true", "1")
+            value: bool | float = text.lower() in ("true", "1")
         else:
             try:
                 value = float(text)
