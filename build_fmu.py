@@ -7,6 +7,7 @@ Also writes the shipped modelDescription of each FMU into modeldescription/
 Same as `finger-fmu build --model-description <this folder>/modeldescription` (without the option `finger-fmu
 build` writes no modelDescription files).
 """
+
 import sys
 from pathlib import Path
 
@@ -14,5 +15,9 @@ from finger_fmu.cli import main
 
 if __name__ == "__main__":
     # the shipped modelDescriptions go beside this script, wherever it is run from
-    default = [] if "--model-description" in sys.argv else ["--model-description", str(Path(__file__).parent / "modeldescription")]
+    default = (
+        []
+        if "--model-description" in sys.argv
+        else ["--model-description", str(Path(__file__).parent / "modeldescription")]
+    )
     raise SystemExit(main(["build", *default, *sys.argv[1:]]))

@@ -1,6 +1,7 @@
 """Compiles the package's C libraries (clib/libraries.py: each model's, the CSV writer, the pythonfmu exit guard).
 They are plain shared libraries loaded with ctypes, not extension modules: no Python API, no PyInit_ symbol
 (get_export_symbols).  All metadata is in pyproject.toml."""
+
 import importlib.util
 import sys
 from pathlib import Path
@@ -23,9 +24,15 @@ class build_plain_libraries(build_ext):
 
 def _extension(lib) -> Extension:
     headers = sorted(str(h) for d in lib.include_dirs for h in (PACKAGE / d).rglob("*.h"))
-    return Extension(lib.module, sources=[str(PACKAGE / s) for s in lib.sources], depends=headers,
-                     include_dirs=[str(PACKAGE / d) for d in lib.include_dirs], define_macros=[("FF_LIBRARY", "1")],
-                     extra_compile_args=list(lib.cflags), libraries=["m"])
+    return Extension(
+        lib.module,
+        sources=[str(PACKAGE / s) for s in lib.sources],
+        depends=headers,
+        include_dirs=[str(PACKAGE / d) for d in lib.include_dirs],
+        define_macros=[("FF_LIBRARY", "1")],
+        extra_compile_args=list(lib.cflags),
+        libraries=["m"],
+    )
 
 
 setup(ext_modules=[_extension(lib) for lib in libraries.libraries()], cmdclass={"build_ext": build_plain_libraries})

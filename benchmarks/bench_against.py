@@ -10,6 +10,7 @@ build (each in a fresh process, warm), and the fresh-process paper scenario (`ex
 --no-figures`, process start to the written CSV).  Prints the median of each figure and the median of the
 ratios this/before taken round by round.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -25,6 +26,7 @@ from bench_finger import COSIM  # the co-simulation per step, as bench_finger.py
 
 ROOT = Path(__file__).resolve().parents[1]
 
+
 class Checkout:
     """A checkout of the project and the Python its package is installed in."""
 
@@ -34,20 +36,55 @@ class Checkout:
     def build(self) -> Path:
         build = self.root / "build"
         if not (build / "native" / "Finger.fmu").exists():
-            subprocess.run([str(self.python), "build_fmu.py", "--dest", str(build), "--model-description",
-                            str(Path(tempfile.mkdtemp()))], cwd=self.root, check=True, capture_output=True)
+            subprocess.run(
+                [
+                    str(self.python),
+                    "build_fmu.py",
+                    "--dest",
+                    str(build),
+                    "--model-description",
+                    str(Path(tempfile.mkdtemp())),
+                ],
+                cwd=self.root,
+                check=True,
+                capture_output=True,
+            )
         return build
 
     def cosim_step(self, folder: Path, steps: int, h: float) -> float:
-        r = subprocess.run([str(self.python), "-c", COSIM, str(folder / "TorqueProfile.fmu"), str(folder / "Finger.fmu"),
-                            str(steps), str(h)], cwd=self.root, capture_output=True, text=True, check=True)
+        r = subprocess.run(
+            [
+                str(self.python),
+                "-c",
+                COSIM,
+                str(folder / "TorqueProfile.fmu"),
+                str(folder / "Finger.fmu"),
+                str(steps),
+                str(h),
+            ],
+            cwd=self.root,
+            capture_output=True,
+            text=True,
+            check=True,
+        )
         return json.loads(r.stdout.strip().splitlines()[-1])["per_step_s"]
 
     def paper_scenario(self, out: Path) -> float:
         t0 = time.perf_counter()
-        subprocess.run([str(self.python), "examples/co_sim/paper_scenario.py", "--no-figures", "--fmus",
-                        str(self.root / "build" / "native"), "--out", str(out)], cwd=self.root, check=True,
-                       capture_output=True)
+        subprocess.run(
+            [
+                str(self.python),
+                "examples/co_sim/paper_scenario.py",
+                "--no-figures",
+                "--fmus",
+                str(self.root / "build" / "native"),
+                "--out",
+                str(out),
+            ],
+            cwd=self.root,
+            check=True,
+            capture_output=True,
+        )
         return time.perf_counter() - t0
 
 
@@ -77,8 +114,10 @@ def main(argv=None) -> int:
     print(f"{'':44} {'before':>10} {'this':>10} {'this/before':>12} {'(min-max)':>14}")
     for name, by in rows.items():
         ratios = [t / b for b, t in zip(by[before], by[this])]
-        print(f"{name:44} {statistics.median(by[before]):10.3f} {statistics.median(by[this]):10.3f} "
-              f"{statistics.median(ratios):12.3f} {min(ratios):6.3f}-{max(ratios):.3f}")
+        print(
+            f"{name:44} {statistics.median(by[before]):10.3f} {statistics.median(by[this]):10.3f} "
+            f"{statistics.median(ratios):12.3f} {min(ratios):6.3f}-{max(ratios):.3f}"
+        )
     return 0
 
 

@@ -11,6 +11,7 @@ the build with finger_fmu.cosim (per communication step, all inputs and outputs 
 fmpy loop with a trivial pythonfmu FMU of the same interface (the floor of pythonfmu's FMI overhead) and
 the model alone without FMI.
 """
+
 import argparse
 import json
 import subprocess
@@ -81,7 +82,7 @@ print(json.dumps({"wall_s": time.perf_counter() - t0, "stats": f.stats()}))
 """
 
 # The floor: pythonfmu with the same variables, nothing computed.
-TRIVIAL_SLAVE = '''
+TRIVIAL_SLAVE = """
 from pythonfmu import Fmi2Causality, Fmi2Slave, Fmi2Variability, Real
 from finger_fmu.models.finger.tables import OUTPUTS
 from finger_fmu.models.finger.tables import element_names
@@ -106,7 +107,7 @@ class Trivial(Fmi2Slave):
 
     def do_step(self, current_time, step_size):
         return True
-'''
+"""
 
 
 COSIM = r"""
@@ -145,22 +146,50 @@ def c_host_seconds(fmu: Path, steps: int, h: float, tmp: Path, repeat: int) -> f
 
     exe = tmp / "finger_host"
     if not exe.exists():
-        subprocess.run(["cc", "-O2", "-std=c99", "-D_DEFAULT_SOURCE", f"-I{Path(fmpy.__file__).parent / 'c-code'}",
-                        "-o", str(exe), str(ROOT / "tests" / "c_host" / "finger_host.c"), "-ldl", "-lm"], check=True)
+        subprocess.run(
+            [
+                "cc",
+                "-O2",
+                "-std=c99",
+                "-D_DEFAULT_SOURCE",
+                f"-I{Path(fmpy.__file__).parent / 'c-code'}",
+                "-o",
+                str(exe),
+                str(ROOT / "tests" / "c_host" / "finger_host.c"),
+                "-ldl",
+                "-lm",
+            ],
+            check=True,
+        )
     md = read_model_description(str(fmu))
     unzipped = tmp / f"unzipped_{md.guid.strip('{}')}"
     zipfile.ZipFile(fmu).extractall(unzipped)
     vr = {v.name: v.valueReference for v in md.modelVariables}
     outs = [str(vr[n]) for n in C_HOST_RECORD]
     native = md.coSimulation.needsExecutionTool is False
-    env = {k: v for k, v in os.environ.items() if not k.startswith("PYTHON") and k != "LD_PRELOAD"} if native \
+    env = (
+        {k: v for k, v in os.environ.items() if not k.startswith("PYTHON") and k != "LD_PRELOAD"}
+        if native
         else dict(os.environ, **host_environment())
+    )
     best = float("inf")
     for _ in range(repeat):
         t0 = time.perf_counter()
-        subprocess.run([str(exe), str(unzipped), md.guid, str(tmp / "c.csv"), str(steps), str(h),
-                        *[str(vr[f"tau_A[{i}]"]) for i in (1, 2, 3)], *outs], env=env, check=True,
-                       capture_output=True)
+        subprocess.run(
+            [
+                str(exe),
+                str(unzipped),
+                md.guid,
+                str(tmp / "c.csv"),
+                str(steps),
+                str(h),
+                *[str(vr[f"tau_A[{i}]"]) for i in (1, 2, 3)],
+                *outs,
+            ],
+            env=env,
+            check=True,
+            capture_output=True,
+        )
         best = min(best, time.perf_counter() - t0)
     return best
 
@@ -184,31 +213,44 @@ def main():
             first = [run(FIRST_INSTANTIATION, finger)["first_instantiation_s"] for _ in range(a.repeat)]
             fmu = [run(FMU_LOOP, finger, a.steps, a.h) for _ in range(a.repeat)]
             figures[build] = {
-                "first": min(first), "loop": min(r["wall_s"] for r in fmu),
-                "rss": max(r["peak_rss_MB"] for r in fmu), "n_outputs": fmu[0]["n_outputs"],
+                "first": min(first),
+                "loop": min(r["wall_s"] for r in fmu),
+                "rss": max(r["peak_rss_MB"] for r in fmu),
+                "n_outputs": fmu[0]["n_outputs"],
                 "c_host": c_host_seconds(finger, a.steps, a.h, tmp, a.repeat),
-                "cosim": min(run(COSIM, folder / "TorqueProfile.fmu", finger, a.steps, a.h)["per_step_s"]
-                             for _ in range(a.repeat))}
+                "cosim": min(
+                    run(COSIM, folder / "TorqueProfile.fmu", finger, a.steps, a.h)["per_step_s"]
+                    for _ in range(a.repeat)
+                ),
+            }
         script = tmp / "finger_fmu_bench_trivial.py"
         script.write_text(textwrap.dedent(TRIVIAL_SLAVE))
         trivial = FmuBuilder.build_FMU(script, dest=tmp)
         floor = [run(FMU_LOOP, trivial, a.steps, a.h)["wall_s"] for _ in range(a.repeat)]
         model = [run(MODEL_LOOP, a.steps, a.h) for _ in range(a.repeat)]
     py, nat = figures["pythonfmu"], figures["native"]
-    print(f"paper scenario: {a.steps} steps of {a.h} s ({sim:g} s simulated), {py['n_outputs']} outputs read per step; "
-          f"best of {a.repeat}, each in a fresh process")
+    print(
+        f"paper scenario: {a.steps} steps of {a.h} s ({sim:g} s simulated), {py['n_outputs']} outputs read per step; "
+        f"best of {a.repeat}, each in a fresh process"
+    )
     print(f"{'':44} {'pythonfmu':>10} {'native':>10} {'native/pythonfmu':>17}")
-    for key, label, unit, scale in (("first", "first instantiation (fresh process, new folder)", "s", 1),
-                                    ("loop", "fmpy FMU2Slave loop", "s", 1),
-                                    ("loop", "  per step", "us", 1e6 / a.steps),
-                                    ("c_host", "C host, whole scenario (start to exit)", "s", 1),
-                                    ("cosim", "co-simulation with TorqueProfile, per step", "us", 1e6),
-                                    ("rss", "peak memory of the fmpy loop process", "MB", 1)):
-        print(f"{label + ' (' + unit + ')':44} {py[key] * scale:10.3f} {nat[key] * scale:10.3f} "
-              f"{nat[key] / py[key]:17.2f}")
+    for key, label, unit, scale in (
+        ("first", "first instantiation (fresh process, new folder)", "s", 1),
+        ("loop", "fmpy FMU2Slave loop", "s", 1),
+        ("loop", "  per step", "us", 1e6 / a.steps),
+        ("c_host", "C host, whole scenario (start to exit)", "s", 1),
+        ("cosim", "co-simulation with TorqueProfile, per step", "us", 1e6),
+        ("rss", "peak memory of the fmpy loop process", "MB", 1),
+    ):
+        print(
+            f"{label + ' (' + unit + ')':44} {py[key] * scale:10.3f} {nat[key] * scale:10.3f} "
+            f"{nat[key] / py[key]:17.2f}"
+        )
     print(f"real-time factor of the fmpy loop: pythonfmu {sim / py['loop']:.1f}x, native {sim / nat['loop']:.1f}x")
-    print(f"overhead floor (trivial pythonfmu FMU, same loop): {min(floor):.3f} s -> pythonfmu Finger.fmu is "
-          f"{py['loop'] / min(floor):.2f}x the floor")
+    print(
+        f"overhead floor (trivial pythonfmu FMU, same loop): {min(floor):.3f} s -> pythonfmu Finger.fmu is "
+        f"{py['loop'] / min(floor):.2f}x the floor"
+    )
     print(f"model alone (FingerPair, no FMI): {min(r['wall_s'] for r in model):.3f} s  {model[0]['stats']}")
 
 

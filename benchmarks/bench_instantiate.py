@@ -10,6 +10,7 @@ cycles, the growth per cycle, and how many copies of the slave class are alive a
 the FMU as built and once for the same FMU with the former slave module (the class body in it:
 "legacy"), rebuilt from the FMU's own files.
 """
+
 import argparse
 import gc
 import json
@@ -71,8 +72,12 @@ def legacy(fmu: Path, dest: Path) -> Path:
 
 
 def measure(fmu: Path, cycles: int) -> dict:
-    res = subprocess.run([sys.executable, __file__, "--child", str(fmu), "--cycles", str(cycles)],
-                         capture_output=True, text=True, timeout=3600)
+    res = subprocess.run(
+        [sys.executable, __file__, "--child", str(fmu), "--cycles", str(cycles)],
+        capture_output=True,
+        text=True,
+        timeout=3600,
+    )
     if res.returncode != 0:
         return {"error": f"return code {res.returncode}: {res.stderr[-500:]}"}
     return json.loads(res.stdout.strip().splitlines()[-1])
@@ -99,8 +104,10 @@ def main():
                 rss = r["rss"]
                 total = (rss[-1] - rss[0]) * 1024 / (BLOCKS * a.cycles)
                 last = (rss[-1] - rss[-2]) * 1024 / a.cycles
-                print(f"{label:<28} {' '.join(f'{x:6.1f}' for x in rss):<30} {total:8.2f} {last:8.2f}{'':<11} "
-                      f"{r['classes']}")
+                print(
+                    f"{label:<28} {' '.join(f'{x:6.1f}' for x in rss):<30} {total:8.2f} {last:8.2f}{'':<11} "
+                    f"{r['classes']}"
+                )
 
 
 if __name__ == "__main__":

@@ -10,6 +10,7 @@ pythonfmu build (FMUS) and the native one (FMUS/native): the best wall time of -
 CPU time.  The load average of the machine is printed before and after: on a loaded machine the wall times
 are what is left of the CPU.
 """
+
 import argparse
 import os
 import resource
@@ -41,8 +42,11 @@ def fresh_process(folder: Path, out: Path, repeat: int) -> tuple:
     for _ in range(repeat):
         before = resource.getrusage(resource.RUSAGE_CHILDREN)
         t0 = time.perf_counter()
-        subprocess.run([sys.executable, str(script), "--no-figures", "--fmus", str(folder), "--out", str(out)],
-                       check=True, capture_output=True)
+        subprocess.run(
+            [sys.executable, str(script), "--no-figures", "--fmus", str(folder), "--out", str(out)],
+            check=True,
+            capture_output=True,
+        )
         wall = time.perf_counter() - t0
         after = resource.getrusage(resource.RUSAGE_CHILDREN)
         runs.append((wall, after.ru_utime + after.ru_stime - before.ru_utime - before.ru_stime))
@@ -62,23 +66,30 @@ def main():
     load = os.getloadavg()[0]
     builds = {"pythonfmu": a.fmus, "native": a.fmus / "native"}
     result = cosim.run({n: builds["pythonfmu"] / f"{n}.fmu" for n in ("TorqueProfile", "Finger")})
-    print(f"the paper scenario's result: {len(result)} rows x {len(result.dtype.names)} columns; "
-          f"{os.cpu_count()} cores, load average {load:.2f}; best of {a.repeat}")
+    print(
+        f"the paper scenario's result: {len(result)} rows x {len(result.dtype.names)} columns; "
+        f"{os.cpu_count()} cores, load average {load:.2f}; best of {a.repeat}"
+    )
     with tempfile.TemporaryDirectory(prefix="finger_fmu_bench_") as tmp:
         tmp = Path(tmp)
         one_call = lambda: pacsv.write_csv(  # noqa: E731
-            pa.table({n: np.ascontiguousarray(result[n]) for n in result.dtype.names}), str(tmp / "w.csv"))
-        rows = [("results.write_csv", lambda: results.write_csv(result, tmp / "r.csv")),
-                ("pyarrow write_csv of the table, one call", one_call),
-                ("results.read_csv", lambda: results.read_csv(tmp / "r.csv")),
-                ("results.write_parquet", lambda: results.write_parquet(result, tmp / "r.parquet")),
-                ("results.read_parquet", lambda: results.read_parquet(tmp / "r.parquet"))]
+            pa.table({n: np.ascontiguousarray(result[n]) for n in result.dtype.names}), str(tmp / "w.csv")
+        )
+        rows = [
+            ("results.write_csv", lambda: results.write_csv(result, tmp / "r.csv")),
+            ("pyarrow write_csv of the table, one call", one_call),
+            ("results.read_csv", lambda: results.read_csv(tmp / "r.csv")),
+            ("results.write_parquet", lambda: results.write_parquet(result, tmp / "r.parquet")),
+            ("results.read_parquet", lambda: results.read_parquet(tmp / "r.parquet")),
+        ]
         print(f"{'':48} {'wall (s)':>9} {'CPU (s)':>9}")
         for label, function in rows:
             wall, cpu = best(function, a.repeat)
             print(f"{label:48} {wall:9.3f} {cpu:9.3f}")
-        print(f"{'CSV size':48} {(tmp / 'r.csv').stat().st_size / 1e6:8.1f} MB; Parquet "
-              f"{(tmp / 'r.parquet').stat().st_size / 1e6:.1f} MB")
+        print(
+            f"{'CSV size':48} {(tmp / 'r.csv').stat().st_size / 1e6:8.1f} MB; Parquet "
+            f"{(tmp / 'r.parquet').stat().st_size / 1e6:.1f} MB"
+        )
         for build, folder in builds.items():
             wall, cpu = fresh_process(folder, tmp / f"paper_{build}", a.repeat)
             print(f"{'paper_scenario.py --no-figures, ' + build:48} {wall:9.3f} {cpu:9.3f}")

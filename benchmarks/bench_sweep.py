@@ -9,6 +9,7 @@ co-simulation (wall time x workers / cases - bare; and inside the worker: its me
 the CPU this process (client and scheduler) spent per case, and the peak memory of each worker; last
 the speed-up of the largest cluster over the smallest.
 """
+
 import argparse
 import os
 import resource
@@ -21,9 +22,14 @@ import numpy as np
 
 from finger_fmu import cosim, sweep
 
-DOC = {"scenario": {"stop_time": 5.0, "step_size": 1e-3},
-       "vary": {"method": "lhs", "seed": 1, "parameters": {"Finger.K_S": {"low": 5e3, "high": 2e4},
-                                                           "Finger.r_pulley_P": {"low": 0.0045, "high": 0.0055}}}}
+DOC = {
+    "scenario": {"stop_time": 5.0, "step_size": 1e-3},
+    "vary": {
+        "method": "lhs",
+        "seed": 1,
+        "parameters": {"Finger.K_S": {"low": 5e3, "high": 2e4}, "Finger.r_pulley_P": {"low": 0.0045, "high": 0.0055}},
+    },
+}
 
 
 def peak_rss_mb() -> float:
@@ -58,8 +64,10 @@ def main(argv=None):
     doc = {**DOC, "vary": {**DOC["vary"], "samples": a.cases}}
     study = sweep.parse_study(doc, sweep.model_variables(fmus))
     bare = bare_case_s(fmus, study)
-    print(f"{a.cases} cases of the paper scenario ({study.stop_time:g} s at {study.step_size:g} s), {os.cpu_count()} "
-          f"cores; bare co-simulation of one case (re-used session): {bare:.3f} s")
+    print(
+        f"{a.cases} cases of the paper scenario ({study.stop_time:g} s at {study.step_size:g} s), {os.cpu_count()} "
+        f"cores; bare co-simulation of one case (re-used session): {bare:.3f} s"
+    )
     rates = {}
     for n in a.workers:
         t0 = time.perf_counter()
@@ -72,10 +80,12 @@ def main(argv=None):
             in_worker = float(np.mean(sweep.read_results(Path(out) / "results", ["wall_s"])["wall_s"].to_numpy()))
             memory = sorted(client.run(peak_rss_mb).values())
         rates[n] = counts["ran"] / wall
-        print(f"{n} worker(s): cluster start {started:.1f} s; {counts['ran']} cases ({counts['failed']} failed) in "
-              f"{wall:.1f} s = {rates[n]:.3f} cases/s; overhead per case {wall * n / counts['ran'] - bare:+.3f} s "
-              f"(in the worker {in_worker - bare:+.3f} s); client and scheduler CPU {cpu / counts['ran'] * 1e3:.1f} "
-              f"ms per case; peak memory per worker {', '.join(f'{m:.0f}' for m in memory)} MB")
+        print(
+            f"{n} worker(s): cluster start {started:.1f} s; {counts['ran']} cases ({counts['failed']} failed) in "
+            f"{wall:.1f} s = {rates[n]:.3f} cases/s; overhead per case {wall * n / counts['ran'] - bare:+.3f} s "
+            f"(in the worker {in_worker - bare:+.3f} s); client and scheduler CPU {cpu / counts['ran'] * 1e3:.1f} "
+            f"ms per case; peak memory per worker {', '.join(f'{m:.0f}' for m in memory)} MB"
+        )
     if len(rates) > 1:
         lo, hi = min(rates), max(rates)
         print(f"speed-up {hi} over {lo} worker(s): {rates[hi] / rates[lo]:.2f}")

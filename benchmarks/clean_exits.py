@@ -7,6 +7,7 @@ instantiates three fingers and a torque profile, runs and frees them; the C host
 tests/c_host with LD_PRELOAD of libpython.  --without-guard runs copies of the FMUs without
 resources/exit_guard.json, to show what the guard (src/finger_fmu/exit_guard.c) prevents.
 """
+
 import argparse
 import collections
 import os
@@ -72,18 +73,50 @@ def main():
         if a.without_guard:
             finger, profile = without_guard(finger, tmp), without_guard(profile, tmp)
         exe = tmp / "finger_host"
-        subprocess.run(["cc", "-O2", "-std=c99", "-D_DEFAULT_SOURCE", f"-I{Path(fmpy.__file__).parent / 'c-code'}",
-                        "-o", str(exe), str(ROOT / "tests" / "c_host" / "finger_host.c"), "-ldl", "-lm"], check=True)
+        subprocess.run(
+            [
+                "cc",
+                "-O2",
+                "-std=c99",
+                "-D_DEFAULT_SOURCE",
+                f"-I{Path(fmpy.__file__).parent / 'c-code'}",
+                "-o",
+                str(exe),
+                str(ROOT / "tests" / "c_host" / "finger_host.c"),
+                "-ldl",
+                "-lm",
+            ],
+            check=True,
+        )
         zipfile.ZipFile(finger).extractall(tmp / "Finger")
         vr = {v.name: v.valueReference for v in read_model_description(str(finger)).modelVariables}
         fmpy_cli = str(Path(sys.executable).with_name("fmpy"))
         kinds = {
-            "fmpy simulate (paper input file)": [[fmpy_cli, "simulate", str(finger), "--input-file",
-                                                  str(ROOT / "examples" / "paper_torques.csv"), "--output-interval",
-                                                  "0.001", "--output-file", str(tmp / "r.csv")]],
+            "fmpy simulate (paper input file)": [
+                [
+                    fmpy_cli,
+                    "simulate",
+                    str(finger),
+                    "--input-file",
+                    str(ROOT / "examples" / "paper_torques.csv"),
+                    "--output-interval",
+                    "0.001",
+                    "--output-file",
+                    str(tmp / "r.csv"),
+                ]
+            ],
             "python: 3 fingers + torque profile": [[sys.executable, "-c", SCRIPT, str(finger), str(profile)]],
-            "C host (LD_PRELOAD libpython)": [[str(exe), str(tmp / "Finger"), str(tmp / "c.csv"), "5000", "0.001",
-                                              *[str(vr[f"tau_A[{i}]"]) for i in (1, 2, 3)], str(vr["theta_A[1]"])]],
+            "C host (LD_PRELOAD libpython)": [
+                [
+                    str(exe),
+                    str(tmp / "Finger"),
+                    str(tmp / "c.csv"),
+                    "5000",
+                    "0.001",
+                    *[str(vr[f"tau_A[{i}]"]) for i in (1, 2, 3)],
+                    str(vr["theta_A[1]"]),
+                ]
+            ],
         }
         env = dict(os.environ, **host_environment())
         print(f"{'guard off' if a.without_guard else 'guard on'}: exit codes of {a.runs} fresh processes each")

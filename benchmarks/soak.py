@@ -7,6 +7,7 @@
 2. One instance, the paper scenario (5 s) --runs times, fmi2Reset in between.
 Prints the memory growth after warm-up (target < 5 MB) and the time-per-step ratio last/first.
 """
+
 import argparse
 import math
 import os
@@ -63,12 +64,14 @@ def main():
         per_step.append((time.perf_counter() - t0) / block * 1e6)
         rss.append(rss_mb())
         print(f"   {k0 + block:8d} {per_step[-1]:8.1f} {rss[-1]:8.1f}")
-    print(f"   growth after warm-up (block 1 -> last): {rss[-1] - rss[0]:+.2f} MB; "
-          f"time per step last/first block: {per_step[-1] / per_step[0]:.2f}")
+    print(
+        f"   growth after warm-up (block 1 -> last): {rss[-1] - rss[0]:+.2f} MB; "
+        f"time per step last/first block: {per_step[-1] / per_step[0]:.2f}"
+    )
 
     print(f"2. the paper scenario {a.runs} times on one instance, fmi2Reset in between")
     run_s, rss = [], []
-    for r in range(a.runs):
+    for _ in range(a.runs):
         slave.reset()
         start(slave)
         t0 = time.perf_counter()
@@ -76,10 +79,14 @@ def main():
         run_s.append(time.perf_counter() - t0)
         rss.append(rss_mb())
     first, last = sum(run_s[:10]) / 10, sum(run_s[-10:]) / 10
-    print(f"   run 1: {run_s[0]:.3f} s, mean of runs 1-10: {first:.3f} s, of the last 10: {last:.3f} s "
-          f"(ratio {last / first:.2f})")
-    print(f"   RSS after run 10: {rss[9]:.1f} MB, after run {a.runs}: {rss[-1]:.1f} MB "
-          f"(growth {rss[-1] - rss[9]:+.2f} MB)")
+    print(
+        f"   run 1: {run_s[0]:.3f} s, mean of runs 1-10: {first:.3f} s, of the last 10: {last:.3f} s "
+        f"(ratio {last / first:.2f})"
+    )
+    print(
+        f"   RSS after run 10: {rss[9]:.1f} MB, after run {a.runs}: {rss[-1]:.1f} MB "
+        f"(growth {rss[-1] - rss[9]:+.2f} MB)"
+    )
     slave.terminate()
     slave.freeInstance()
 

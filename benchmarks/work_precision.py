@@ -21,6 +21,7 @@ minutes, hence the shorter horizon and fewer cases.
 
 Prints the figures and draws both parts into one PNG (matplotlib).
 """
+
 import argparse
 import multiprocessing
 import sys
@@ -60,6 +61,7 @@ def _setup(name, atol=None, perturb=0.0):
 def project(name, atol, T, perturb=0.0):
     """The project's integrator: (theta (n+1, 6), CPU s, energy residual / E_diss, steps)."""
     from conftest import paper_torques
+
     from finger_fmu.models.finger.binding import X_THETA
 
     f, scale = _setup(name, atol, perturb)
@@ -87,10 +89,10 @@ def kind_atol(a):
 
     w = np.empty(NX)
     for b in range(6):
-        w[X_R[b]:X_R[b] + 3] = 0.01 * a
-        w[X_ROT[b]:X_ROT[b] + 9] = a
-        w[X_V[b]:X_V[b] + 3] = 0.01 * a / 1e-3
-        w[X_W[b]:X_W[b] + 3] = a / 1e-3
+        w[X_R[b] : X_R[b] + 3] = 0.01 * a
+        w[X_ROT[b] : X_ROT[b] + 9] = a
+        w[X_V[b] : X_V[b] + 3] = 0.01 * a / 1e-3
+        w[X_W[b] : X_W[b] + 3] = a / 1e-3
     w[X_THETA] = a
     assert NQ == X_V[0]
     return w
@@ -98,9 +100,9 @@ def kind_atol(a):
 
 def scipy_run(name, method, atol, T):
     """scipy's solve_ivp restarted at every communication step: (theta, CPU s, rhs evaluations)."""
+    from conftest import paper_torques
     from scipy.integrate import solve_ivp
 
-    from conftest import paper_torques
     from finger_fmu.models.finger.binding import X_THETA
 
     f, scale = _setup(name)
@@ -114,8 +116,15 @@ def scipy_run(name, method, atol, T):
     t0 = time.process_time()
     for k in range(n):
         f.u[:3] = tau[k]
-        sol = solve_ivp(lambda t, x: f.rhs(x)[0], (k * H, (k + 1) * H), y, method=method,
-                        jac=lambda t, x: f.jacobian(x), rtol=100 * atol, atol=w)
+        sol = solve_ivp(
+            lambda t, x: f.rhs(x)[0],
+            (k * H, (k + 1) * H),
+            y,
+            method=method,
+            jac=lambda t, x: f.jacobian(x),
+            rtol=100 * atol,
+            atol=w,
+        )
         if not sol.success:
             raise RuntimeError(f"{method} failed on {name}: {sol.message}")
         y = sol.y[:, -1]
@@ -144,8 +153,13 @@ def main():
     names = list(CASES)
     jobs = [("project", n, at, 5.0) for n in names for at in (None, REFERENCE, 1e-10)]
     jobs += [("project", n, 1e-10, 5.0, 1e-9) for n in names]
-    jobs += [("project", n, at, 5.0) for n in names if not CASES[n][3] for at in PROJECT_ATOLS
-             if at not in (1e-10, DEFAULT_ATOL)]
+    jobs += [
+        ("project", n, at, 5.0)
+        for n in names
+        if not CASES[n][3]
+        for at in PROJECT_ATOLS
+        if at not in (1e-10, DEFAULT_ATOL)
+    ]
     jobs += [("project", n, at, 1.0) for n in part2_cases for at in (REFERENCE,) + PROJECT_ATOLS]
     jobs += [("scipy", n, m, at, 1.0) for m in ("BDF", "Radau") for at in scipy_atols for n in part2_cases]
     t_start = time.perf_counter()
@@ -159,8 +173,10 @@ def main():
         return done[("project", n, at, T) + ((perturb,) if perturb is not None else ())]
 
     print(f"Part 1: 0-5 s, 1 ms communication steps; reference: atol {REFERENCE:g}, rtol {100 * REFERENCE:g}")
-    print(f"{'case':24s} {'default err':>11s} {'steps':>6s} {'E res/E_diss':>12s} {'ref 1e-10 vs 1e-11':>18s} "
-          f"{'1e-9 rad grows to':>17s}")
+    print(
+        f"{'case':24s} {'default err':>11s} {'steps':>6s} {'E res/E_diss':>12s} {'ref 1e-10 vs 1e-11':>18s} "
+        f"{'1e-9 rad grows to':>17s}"
+    )
     for n in names:
         ref, d = pr(n, REFERENCE), pr(n, None)
         conv = err_deg(pr(n, 1e-10)[0], ref[0])
@@ -175,9 +191,11 @@ def main():
         e = max(err_deg(r[0], pr(n, REFERENCE)[0]) for r, n in zip(runs, calm))
         cpu = sum(r[1] for r in runs)
         part1.append((at, e, cpu))
-        print(f"  atol {at:g}{' (default)' if at == DEFAULT_ATOL else '':10s}: max error {e:.2e} °, "
-              f"CPU {cpu:.2f} s for {len(calm)} cases ({cpu / len(calm):.3f} s a case), "
-              f"max energy residual {max(r[2] for r in runs):.1e} E_diss")
+        print(
+            f"  atol {at:g}{' (default)' if at == DEFAULT_ATOL else '':10s}: max error {e:.2e} °, "
+            f"CPU {cpu:.2f} s for {len(calm)} cases ({cpu / len(calm):.3f} s a case), "
+            f"max energy residual {max(r[2] for r in runs):.1e} E_diss"
+        )
 
     print(f"\nPart 2: 0-1 s, cases {', '.join(part2_cases)}; error = max over the cases, CPU summed")
     part2 = {}
@@ -202,9 +220,14 @@ def main():
     import matplotlib.pyplot as plt
 
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(12, 5))
-    for ax, series, title in ((ax1, {"project (sdirk4)": part1}, f"0-5 s, {len(calm)} non-chaotic envelope cases"),
-                              (ax2, {"project (sdirk4)": part2["project"], "scipy BDF": part2["BDF"],
-                                     "scipy Radau": part2["Radau"]}, f"0-1 s, {len(part2_cases)} cases")):
+    for ax, series, title in (
+        (ax1, {"project (sdirk4)": part1}, f"0-5 s, {len(calm)} non-chaotic envelope cases"),
+        (
+            ax2,
+            {"project (sdirk4)": part2["project"], "scipy BDF": part2["BDF"], "scipy Radau": part2["Radau"]},
+            f"0-1 s, {len(part2_cases)} cases",
+        ),
+    ):
         for (label, pts), marker in zip(series.items(), "osD"):
             e = [p[1] for p in pts]
             c = [p[2] for p in pts]

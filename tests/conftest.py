@@ -1,4 +1,5 @@
 """Shared helpers: the paper scenario (eqs 7-9) on the model, and the built FMUs."""
+
 import sys
 from pathlib import Path
 
@@ -34,7 +35,7 @@ def run(params=None, T=5.0, H=1e-3, torques=paper_torques, F_tip=(0.0, 0.0, 0.0)
     out, i = {}, 0
     for b in OUTPUTS:
         size = int(np.prod(b.shape))
-        out[b.name] = rows[:, i:i + size].reshape((len(times),) + b.shape)
+        out[b.name] = rows[:, i : i + size].reshape((len(times),) + b.shape)
         i += size
     out["tau_A"] = np.vstack([np.zeros((1, 3)), tau])  # the input at each recorded row (held over the step before)
     out["model"] = f
@@ -47,7 +48,9 @@ def as_result(times, out, blocks=None, rows=slice(None)):
     columns = {"time": times}
     for block in blocks or [b.name for b in OUTPUTS] + ["tau_A"]:
         for idx in np.ndindex(out[block].shape[1:]):
-            columns[f"{block}[{','.join(str(i + 1) for i in idx)}]" if idx else block] = out[block][(slice(None),) + idx]
+            columns[f"{block}[{','.join(str(i + 1) for i in idx)}]" if idx else block] = out[block][
+                (slice(None),) + idx
+            ]
     result = np.zeros(len(times), dtype=[(n, float) for n in columns])
     for name, values in columns.items():
         result[name] = values
@@ -66,9 +69,13 @@ def builds(tmp_path_factory):
 
     dest = tmp_path_factory.mktemp("fmus")
     paths = build_all(dest, dest / "modeldescription")
-    return {build: {p.stem: p for p in paths if p.parent == folder} | {"modeldescription": md, "build": build}
-            for build, folder, md in (("pythonfmu", dest, dest / "modeldescription"),
-                                      ("native", dest / "native", dest / "modeldescription" / "native"))}
+    return {
+        build: {p.stem: p for p in paths if p.parent == folder} | {"modeldescription": md, "build": build}
+        for build, folder, md in (
+            ("pythonfmu", dest, dest / "modeldescription"),
+            ("native", dest / "native", dest / "modeldescription" / "native"),
+        )
+    }
 
 
 @pytest.fixture(scope="session", params=BUILDS)

@@ -1,6 +1,7 @@
 """A small fmpy host for the tests: an FMU2Slave whose log messages are kept (its own, also when several
 instances are alive: finger_fmu.fmpy_logging.logging_callbacks tells them apart); extract_fmu for the tests'
 own hosts, so that no extracted folder outlives the test process."""
+
 import atexit
 import shutil
 import tempfile
@@ -11,7 +12,6 @@ from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave
 
 from finger_fmu.fmpy_logging import logging_callbacks, release_callbacks
-
 
 _SCRATCH = []  # the folder this process extracts FMUs into, made on first use
 
@@ -44,8 +44,12 @@ class Host:
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
         self.messages = []
         self.extracted = None if unzip_dir else extract_fmu(fmu)  # removed by close()
-        self.slave = FMU2Slave(guid=self.md.guid, unzipDirectory=unzip_dir or self.extracted,
-                               modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=instance_name)
+        self.slave = FMU2Slave(
+            guid=self.md.guid,
+            unzipDirectory=unzip_dir or self.extracted,
+            modelIdentifier=self.md.coSimulation.modelIdentifier,
+            instanceName=instance_name,
+        )
         self._callbacks = logging_callbacks(lambda status, _category, text: self.messages.append((status, text)))
         self.slave.instantiate(callbacks=self._callbacks, loggingOn=True)
 

@@ -6,6 +6,7 @@ M(theta) theta_dd = Q + c(theta, theta_d) with Q the joint torques (input and
 string-tube) and the generalized forces of in-plane gravity and of an in-plane
 fingertip force are integrated with scipy.  It shares no code with the model.
 """
+
 import numpy as np
 from scipy.integrate import solve_ivp
 
@@ -75,14 +76,22 @@ def simulate(p, times, torques, rtol=1e-10, atol=1e-13, F_tip=(0.0, 0.0, 0.0)):
         MP, cP = _chain_terms(th_P, th_dP, p["l_x_P"], p["M_P"], izz["P"])
         QA = _generalized_forces(th_A, p["l_x_A"], p["M_A"], g_xy)
         QP = _generalized_forces(th_P, p["l_x_P"], p["M_P"], g_xy, F_xy)
-        return np.concatenate([th_dA, th_dP, np.linalg.solve(MA, tau_in + tsA + cA + QA),
-                               np.linalg.solve(MP, tsP + cP + QP)])
+        return np.concatenate(
+            [th_dA, th_dP, np.linalg.solve(MA, tau_in + tsA + cA + QA), np.linalg.solve(MP, tsP + cP + QP)]
+        )
 
     y = np.concatenate([p["theta0_A"], p["theta0_P"], np.zeros(6)])
     out = [y[:6].copy()]
     for k in range(len(times) - 1):
-        sol = solve_ivp(rhs, (times[k], times[k + 1]), y, method="DOP853", rtol=rtol, atol=atol,
-                        args=(np.asarray(torques[k], dtype=float),))
+        sol = solve_ivp(
+            rhs,
+            (times[k], times[k + 1]),
+            y,
+            method="DOP853",
+            rtol=rtol,
+            atol=atol,
+            args=(np.asarray(torques[k], dtype=float),),
+        )
         y = sol.y[:, -1]
         out.append(y[:6].copy())
     return np.array(out)

@@ -5,10 +5,10 @@ without an entry here runs from its defaults with its inputs at their start valu
     for case, (start, inputs) in cases(name).items(): ...
     initialize(host, start); outputs = drive(host, inputs, 0, 200)
 """
+
 from __future__ import annotations
 
 import numpy as np
-
 from conftest import paper_torques
 
 H = 1e-3  # s, the communication step of the cases
@@ -16,12 +16,37 @@ H = 1e-3  # s, the communication step of the cases
 # TorqueProfile: every kind on some channel, with kinks inside the 5 s
 PROFILES = {
     "sine": {"phase[1]": 0.3, "offset[2]": 1e-4, "frequency[3]": 1.7, "amplitude[3]": 2.5},
-    "step": {"kind[1]": 2, "kind[2]": 2, "kind[3]": 2, "height[1]": 0.5, "t_start[1]": 1.25, "height[2]": -1.0,
-             "offset[3]": 0.2, "t_start[3]": 4.9995},
-    "ramp": {"kind[1]": 3, "kind[2]": 3, "kind[3]": 3, "height[1]": 2.0, "t_start[1]": 0.25, "duration[1]": 0.5,
-             "offset[2]": 1.0, "height[2]": -3.0, "t_start[2]": 1.0, "duration[2]": 3.3, "duration[3]": 1e-3},
-    "table": {"kind[1]": 4, "kind[2]": 4, "kind[3]": 4, "table[1]": "0,0; 0.5,1; 1,0; 4.5,2",
-              "table[2]": "1.5, -2", "table[3]": "-1,1e-3;\n0.1_25,2e-3; 3,-4e-3; 3.0001,0"},
+    "step": {
+        "kind[1]": 2,
+        "kind[2]": 2,
+        "kind[3]": 2,
+        "height[1]": 0.5,
+        "t_start[1]": 1.25,
+        "height[2]": -1.0,
+        "offset[3]": 0.2,
+        "t_start[3]": 4.9995,
+    },
+    "ramp": {
+        "kind[1]": 3,
+        "kind[2]": 3,
+        "kind[3]": 3,
+        "height[1]": 2.0,
+        "t_start[1]": 0.25,
+        "duration[1]": 0.5,
+        "offset[2]": 1.0,
+        "height[2]": -3.0,
+        "t_start[2]": 1.0,
+        "duration[2]": 3.3,
+        "duration[3]": 1e-3,
+    },
+    "table": {
+        "kind[1]": 4,
+        "kind[2]": 4,
+        "kind[3]": 4,
+        "table[1]": "0,0; 0.5,1; 1,0; 4.5,2",
+        "table[2]": "1.5, -2",
+        "table[3]": "-1,1e-3;\n0.1_25,2e-3; 3,-4e-3; 3.0001,0",
+    },
 }
 
 
@@ -50,8 +75,21 @@ CASES = {
     # the table first (a model's first case is the one of the fast tier): its strings travel in the state
     "TorqueProfile": {kind: (PROFILES[kind], no_inputs) for kind in ("table", "sine", "step", "ramp")},
     # free along x, stiff and undamped along z, under gravity, pushed by a random force
-    "Object": {"pushed": ({"k_mount[1]": 0.0, "d_mount[1]": 0.5, "k_mount[3]": 5e4, "d_mount[3]": 0.0, "m_O": 0.25,
-                           "g[3]": -9.81, "r_anchor[2]": 0.031, "v0_O[2]": -0.05}, object_forces)},
+    "Object": {
+        "pushed": (
+            {
+                "k_mount[1]": 0.0,
+                "d_mount[1]": 0.5,
+                "k_mount[3]": 5e4,
+                "d_mount[3]": 0.0,
+                "m_O": 0.25,
+                "g[3]": -9.81,
+                "r_anchor[2]": 0.031,
+                "v0_O[2]": -0.05,
+            },
+            object_forces,
+        )
+    },
 }
 
 
@@ -77,8 +115,12 @@ def initialize(host, start: dict) -> int:
 
 def outputs(host) -> bytes:
     """Every Real output, bitwise (float64, little-endian)."""
-    return np.array(host.slave.getReal([v.valueReference for v in host.md.modelVariables
-                                        if v.causality == "output" and v.type == "Real"]), "<f8").tobytes()
+    return np.array(
+        host.slave.getReal(
+            [v.valueReference for v in host.md.modelVariables if v.causality == "output" and v.type == "Real"]
+        ),
+        "<f8",
+    ).tobytes()
 
 
 def drive(host, inputs, k0: int, n: int, h: float = H) -> list:

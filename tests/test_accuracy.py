@@ -16,14 +16,15 @@ reference whose theta0_P[3] is 1e-9 rad larger have separated by 1e-5 deg (a 170
 
 The runs go to two worker processes (spawned, so the test session's threads do not matter).
 """
+
 import multiprocessing
 from concurrent.futures import ProcessPoolExecutor
 
+import joint_space
 import numpy as np
 import pytest
-
-import joint_space
 from conftest import paper_torques, run
+
 from finger_fmu.models.finger.tables import DEG, FingerParams
 
 pytestmark = pytest.mark.slow  # the accuracy envelope: 21 cases of 5 s, each at two tolerances
@@ -37,11 +38,19 @@ HORIZON_DEG = 1e-5  # chaotic cases: separation of a 1e-9 rad perturbation that 
 # name: (parameters, torque scale, fingertip force N, chaotic)
 CASES = {
     "paper": ({}, 1.0, (0.0, 0.0, 0.0), False),
-    "other initial angles": ({"theta0_A": [10 * DEG, 80 * DEG, 45 * DEG],
-                              "theta0_P": [-20 * DEG, -70 * DEG, -10 * DEG]}, 1.0, (0.0, 0.0, 0.0), False),
+    "other initial angles": (
+        {"theta0_A": [10 * DEG, 80 * DEG, 45 * DEG], "theta0_P": [-20 * DEG, -70 * DEG, -10 * DEG]},
+        1.0,
+        (0.0, 0.0, 0.0),
+        False,
+    ),
     "straight fingers": ({"theta0_A": [0.0, 0.0, 0.0], "theta0_P": [0.0, 0.0, 0.0]}, 1.0, (0.0, 0.0, 0.0), False),
-    "flexed fingers": ({"theta0_A": [80 * DEG, 90 * DEG, 90 * DEG],
-                        "theta0_P": [-80 * DEG, -90 * DEG, -90 * DEG]}, 1.0, (0.0, 0.0, 0.0), False),
+    "flexed fingers": (
+        {"theta0_A": [80 * DEG, 90 * DEG, 90 * DEG], "theta0_P": [-80 * DEG, -90 * DEG, -90 * DEG]},
+        1.0,
+        (0.0, 0.0, 0.0),
+        False,
+    ),
     "gravity in-plane": ({"g": [0.0, -9.81, 0.0]}, 1.0, (0.0, 0.0, 0.0), False),
     "gravity out of plane": ({"g": [0.0, 0.0, -9.81]}, 1.0, (0.0, 0.0, 0.0), False),
     "gravity diagonal": ({"g": [5.66, -5.66, -5.66]}, 1.0, (0.0, 0.0, 0.0), False),
@@ -71,8 +80,13 @@ def simulate(name, tolerances, perturb=0.0):
     _, out = run(p, T=T, torques=lambda t: scale * paper_torques(t), F_tip=tip)
     theta = np.concatenate([out["theta_A"], out["theta_P"]], axis=1)
     gap = out["W_in"] - out["E_kin"] - (out["E_stored"] - out["E_stored"][0]) - out["E_diss"]
-    return {"theta": theta, "gap": np.abs(gap).max(), "E_diss": out["E_diss"][-1],
-            "W_in": np.abs(out["W_in"]).max(), "stats": out["model"].stats()}
+    return {
+        "theta": theta,
+        "gap": np.abs(gap).max(),
+        "E_diss": out["E_diss"][-1],
+        "W_in": np.abs(out["W_in"]).max(),
+        "stats": out["model"].stats(),
+    }
 
 
 def _job(args):

@@ -1,5 +1,6 @@
 """The animation (issue 4): pose math of the keys, the joints of the exported poses, the VRML97 and
 X3D files read by independent readers (pyvrml97, x3d.py), the offline X3DOM page in headless Chromium."""
+
 import re
 import subprocess
 import xml.etree.ElementTree as ET
@@ -13,10 +14,27 @@ from scipy.spatial.transform import Rotation
 
 from finger_fmu import plots, results
 from finger_fmu.animation import X3domMissing, export_all, find_x3dom, sample
-from finger_fmu.animation.keys import (CONTACT_LENGTH, LINKS, base_plate, joint_points, link_sizes,
-                                      rotation_matrix, shows, string_ends)
-from finger_fmu.animation.scene import (BASE_COLOUR, COLOURS, CONTACT_COLOUR, FIELD_OF_VIEW, OBJECT_COLOUR,
-                                       SLACK_COLOUR, STOP_COLOUR, TAUT_COLOUR, build)
+from finger_fmu.animation.keys import (
+    CONTACT_LENGTH,
+    LINKS,
+    base_plate,
+    joint_points,
+    link_sizes,
+    rotation_matrix,
+    shows,
+    string_ends,
+)
+from finger_fmu.animation.scene import (
+    BASE_COLOUR,
+    COLOURS,
+    CONTACT_COLOUR,
+    FIELD_OF_VIEW,
+    OBJECT_COLOUR,
+    SLACK_COLOUR,
+    STOP_COLOUR,
+    TAUT_COLOUR,
+    build,
+)
 from finger_fmu.animation.video import gif_frames
 from finger_fmu.animation.vrml import vrml
 from finger_fmu.animation.x3d import x3d
@@ -50,8 +68,10 @@ def viewer():
 def link_rows(result, rows, link):
     """Centre of mass (n, 3) and axis-angle (n, 4) of link 'A1'.. in result rows."""
     side, i = link
-    return (np.column_stack([result[f"r_{side}[{i},{k}]"][rows] for k in (1, 2, 3)]),
-            np.column_stack([result[f"rot_{side}[{i},{k}]"][rows] for k in (1, 2, 3, 4)]))
+    return (
+        np.column_stack([result[f"r_{side}[{i},{k}]"][rows] for k in (1, 2, 3)]),
+        np.column_stack([result[f"rot_{side}[{i},{k}]"][rows] for k in (1, 2, 3, 4)]),
+    )
 
 
 # (a) pose math
@@ -169,8 +189,10 @@ def test_vrml97_reads_back_in_an_independent_parser(scene, keys):
         assert has_event(r.source, r.sourceField, out=True) and has_event(r.destination, r.destinationField, out=False)
     for link in LINKS:
         assert {("CLOCK", "fraction_changed", f"{link}_{k}", "set_fraction") for k in ("POS", "ROT")} <= routes
-        assert {(f"{link}_POS", "value_changed", link, "set_translation"),
-                (f"{link}_ROT", "value_changed", link, "set_rotation")} <= routes
+        assert {
+            (f"{link}_POS", "value_changed", link, "set_translation"),
+            (f"{link}_ROT", "value_changed", link, "set_rotation"),
+        } <= routes
     # the Viewpoint (looking along -z) sees every joint at every key
     viewpoint = next(n for n in world.children if type(n).__name__ == "Viewpoint")
     points = joint_points(keys).reshape(-1, 3)
@@ -200,7 +222,7 @@ def typed(text: str, kind: str):
         return numbers
     width = {"MFVec3f": 3, "MFColor": 3, "MFRotation": 4}[kind]
     assert len(numbers) % width == 0
-    return [tuple(numbers[k:k + width]) for k in range(0, len(numbers), width)]
+    return [tuple(numbers[k : k + width]) for k in range(0, len(numbers), width)]
 
 
 def check_with_the_x3d_object_model(element, X) -> None:
@@ -229,13 +251,16 @@ def test_x3d_is_the_same_scene_and_valid_for_the_x3d_object_model(scene, keys):
     assert float(defs["CLOCK"].get("cycleInterval")) == pytest.approx(keys.duration / 2.0)
     for j, link in enumerate(LINKS):
         assert defs[link].tag == "Transform"
-        for kind, tag, values in (("POS", "PositionInterpolator", keys.position[j]),
-                                  ("ROT", "OrientationInterpolator", keys.rotation[j])):
+        for kind, tag, values in (
+            ("POS", "PositionInterpolator", keys.position[j]),
+            ("ROT", "OrientationInterpolator", keys.rotation[j]),
+        ):
             e = defs[f"{link}_{kind}"]
             assert e.tag == tag
             np.testing.assert_allclose(typed(e.get("key"), "MFFloat"), keys.fraction, atol=1e-9)
-            np.testing.assert_allclose(typed(e.get("keyValue"), "MFVec3f" if kind == "POS" else "MFRotation"), values,
-                                       atol=1e-8)
+            np.testing.assert_allclose(
+                typed(e.get("keyValue"), "MFVec3f" if kind == "POS" else "MFRotation"), values, atol=1e-8
+            )
     routes = [(r.get("fromNode"), r.get("fromField"), r.get("toNode"), r.get("toField")) for r in world.iter("ROUTE")]
     assert all(r[0] in defs and r[2] in defs for r in routes)
     # the ROUTEs are those of the .wrl (whose fields pyvrml97 checked): the nodes are VRML97's in both
@@ -308,11 +333,25 @@ def test_x3dom_is_found_from_the_environment_then_the_working_directory(viewer, 
 def test_command_line_animates_a_result_csv(paper, viewer, tmp_path, capsys):
     csv = tmp_path / "result.csv"
     results.write_csv(paper[:301], csv)
-    main(["animate", str(csv), "--out", str(tmp_path / "anim"), "--rate", "20", "--speed", "0.5",
-          "--viewer-dir", str(viewer.parents[1])])  # viewer/, holding node_modules/x3dom
+    main(
+        [
+            "animate",
+            str(csv),
+            "--out",
+            str(tmp_path / "anim"),
+            "--rate",
+            "20",
+            "--speed",
+            "0.5",
+            "--viewer-dir",
+            str(viewer.parents[1]),
+        ]
+    )  # viewer/, holding node_modules/x3dom
     printed = capsys.readouterr().out.split()
-    assert printed == [str(tmp_path / "anim" / n) for n in
-                       ("finger.wrl", "finger.x3d", "finger.html", "x3dom.js", "x3dom.css", "finger.gif")]
+    assert printed == [
+        str(tmp_path / "anim" / n)
+        for n in ("finger.wrl", "finger.x3d", "finger.html", "x3dom.js", "x3dom.css", "finger.gif")
+    ]
     root = ET.parse(tmp_path / "anim" / "finger.x3d").getroot()
     clock = root.find(".//TimeSensor")
     assert float(clock.get("cycleInterval")) == pytest.approx(0.6)  # 0.3 s at half speed
@@ -331,13 +370,28 @@ def colour_mask(image: np.ndarray, side: str) -> np.ndarray:
 def chromium(page: str, output: str, tmp_path: Path, budget_ms: int = 4000) -> subprocess.CompletedProcess:
     """Headless Chromium, offline, on the page URL (file:// with its query); output: --screenshot=PNG or --dump-dom."""
     profile = tmp_path / f"profile{len(list(tmp_path.glob('profile*')))}"
-    command = [str(CHROMIUM), "--headless", "--no-sandbox", "--disable-gpu", "--use-angle=swiftshader",
-               "--enable-unsafe-swiftshader", "--disable-quic", "--no-first-run", "--disable-background-networking",
-               "--disable-component-update", "--disable-sync", "--host-resolver-rules=MAP * ~NOTFOUND",
-               f"--user-data-dir={profile}", output, "--window-size=800,600", f"--virtual-time-budget={budget_ms}",
-               # without it Chromium 156 never ends some screenshots of a virtual-time budget (the grasp page: 3
-               # of 8 runs hung past 15 s, 0 of 24 with it)
-               "--run-all-compositor-stages-before-draw", page]
+    command = [
+        str(CHROMIUM),
+        "--headless",
+        "--no-sandbox",
+        "--disable-gpu",
+        "--use-angle=swiftshader",
+        "--enable-unsafe-swiftshader",
+        "--disable-quic",
+        "--no-first-run",
+        "--disable-background-networking",
+        "--disable-component-update",
+        "--disable-sync",
+        "--host-resolver-rules=MAP * ~NOTFOUND",
+        f"--user-data-dir={profile}",
+        output,
+        "--window-size=800,600",
+        f"--virtual-time-budget={budget_ms}",
+        # without it Chromium 156 never ends some screenshots of a virtual-time budget (the grasp page: 3
+        # of 8 runs hung past 15 s, 0 of 24 with it)
+        "--run-all-compositor-stages-before-draw",
+        page,
+    ]
     return subprocess.run(command, capture_output=True, text=True, timeout=60)
 
 
@@ -359,12 +413,18 @@ def clock(page: str, tmp_path: Path, budget_ms: int) -> float:
 def pixel_of(points: np.ndarray, viewpoint: np.ndarray, size=(800, 600)) -> np.ndarray:
     """Where inertial points land on the canvas (x right, y down, px); fieldOfView spans the height."""
     scale = 0.5 * size[1] / ((viewpoint[2] - points[..., 2]) * np.tan(FIELD_OF_VIEW / 2))
-    return np.stack([0.5 * size[0] + scale * (points[..., 0] - viewpoint[0]),
-                     0.5 * size[1] - scale * (points[..., 1] - viewpoint[1])], axis=-1)
+    return np.stack(
+        [
+            0.5 * size[0] + scale * (points[..., 0] - viewpoint[0]),
+            0.5 * size[1] - scale * (points[..., 1] - viewpoint[1]),
+        ],
+        axis=-1,
+    )
 
 
-@pytest.mark.skipif(not CHROMIUM.exists(), reason="needs Debian's chromium at /usr/bin/chromium "
-                                                   "(apt-get install -y chromium)")
+@pytest.mark.skipif(
+    not CHROMIUM.exists(), reason="needs Debian's chromium at /usr/bin/chromium (apt-get install -y chromium)"
+)
 @pytest.mark.slow
 def test_the_page_renders_both_fingers_offline_and_pauses_at_t(exported, tmp_path):
     result, out, _ = exported
@@ -394,12 +454,16 @@ def test_the_page_renders_both_fingers_offline_and_pauses_at_t(exported, tmp_pat
     for side in "AP":  # each finger is where the result has it at that time, not at the other time
         for t, other in ((0.5, 1.5), (1.5, 0.5)):
             error = np.linalg.norm(seen[side, t] - expected_centre(side, t))
-            assert error < 12 and error < 0.5 * np.linalg.norm(seen[side, t] - expected_centre(side, other)), \
-                (side, t, error)
+            assert error < 12 and error < 0.5 * np.linalg.norm(seen[side, t] - expected_centre(side, other)), (
+                side,
+                t,
+                error,
+            )
 
 
-@pytest.mark.skipif(not CHROMIUM.exists(), reason="needs Debian's chromium at /usr/bin/chromium "
-                                                   "(apt-get install -y chromium)")
+@pytest.mark.skipif(
+    not CHROMIUM.exists(), reason="needs Debian's chromium at /usr/bin/chromium (apt-get install -y chromium)"
+)
 @pytest.mark.slow
 def test_the_page_shows_the_simulated_time_playing_and_paused(exported, tmp_path):
     _, out, _ = exported
@@ -537,8 +601,10 @@ def test_the_extras_are_valid_x3d_and_vrml97(grasp, real):
 
 @pytest.mark.slow
 def test_the_gif_shows_strings_stops_the_object_and_the_forces(real, grasp):
-    for result, p, colours in ((real, REAL, (TAUT_COLOUR, SLACK_COLOUR, STOP_COLOUR)),
-                               (grasp, GRASP, (OBJECT_COLOUR, CONTACT_COLOUR))):
+    for result, p, colours in (
+        (real, REAL, (TAUT_COLOUR, SLACK_COLOUR, STOP_COLOUR)),
+        (grasp, GRASP, (OBJECT_COLOUR, CONTACT_COLOUR)),
+    ):
         keys = sample(result, rate=5.0, params=p)
         fig, draw = gif_frames(keys, p)
         seen = {c: 0 for c in colours}
@@ -554,8 +620,9 @@ def test_the_gif_shows_strings_stops_the_object_and_the_forces(real, grasp):
         plots.pyplot().close(fig)
 
 
-@pytest.mark.skipif(not CHROMIUM.exists(), reason="needs Debian's chromium at /usr/bin/chromium "
-                                                   "(apt-get install -y chromium)")
+@pytest.mark.skipif(
+    not CHROMIUM.exists(), reason="needs Debian's chromium at /usr/bin/chromium (apt-get install -y chromium)"
+)
 @pytest.mark.slow
 def test_the_page_shows_the_object_and_the_contact_forces(grasp, viewer, tmp_path):
     out = tmp_path / "grasp"
@@ -571,15 +638,36 @@ def test_command_line_takes_the_parameters_the_result_does_not_hold(grasp, viewe
     csv = tmp_path / "result.csv"
     results.write_csv(grasp[:501], csv)
     out = tmp_path / "anim"
-    assert main(["animate", str(csv), "--out", str(out), "--parameters", "object", "1", "R_O", "0.02",
-                 "--viewer-dir", str(viewer)]) == 0
+    assert (
+        main(
+            [
+                "animate",
+                str(csv),
+                "--out",
+                str(out),
+                "--parameters",
+                "object",
+                "1",
+                "R_O",
+                "0.02",
+                "--viewer-dir",
+                str(viewer),
+            ]
+        )
+        == 0
+    )
     text = (out / "finger.wrl").read_text()
     assert "DEF OBJECT Transform" in text and "DEF F1 Transform" in text
     assert main(["animate", str(csv), "--out", str(out)]) == 0  # without them: no object (the CSV holds none)
     assert "OBJECT" not in (out / "finger.wrl").read_text()
     capsys.readouterr()
-    for words, message in ((["objet", "1"], "did you mean object"), (["R_O", "x"], "not a number"), (["R_O"], "pairs"),
-                           (["R_O", "-1"], "must be > 0"), (["one_way", "2"], "Boolean")):
+    for words, message in (
+        (["objet", "1"], "did you mean object"),
+        (["R_O", "x"], "not a number"),
+        (["R_O"], "pairs"),
+        (["R_O", "-1"], "must be > 0"),
+        (["one_way", "2"], "Boolean"),
+    ):
         assert main(["animate", str(csv), "--out", str(out), "--parameters", *words]) == 2
         err = capsys.readouterr().err
         assert message in err and len(err.strip().splitlines()) == 1, err
@@ -602,9 +690,12 @@ def test_command_line_animates_parquet_and_names_what_a_file_lacks(paper, viewer
     (bad / "junk.parquet").write_bytes(b"PAR1 not a parquet file")
     (bad / "other.csv").write_text("time,x\n0,1\n1,2\n")
     results.write_csv(paper[:1], bad / "one_row.csv")
-    for name, message in (("empty.csv", "not a result file"), ("junk.parquet", "not a result file"),
-                          ("other.csv", "has no r_A[1,1], r_A[1,2], r_A[1,3] ..."),
-                          ("one_row.csv", "must span a positive time")):
+    for name, message in (
+        ("empty.csv", "not a result file"),
+        ("junk.parquet", "not a result file"),
+        ("other.csv", "has no r_A[1,1], r_A[1,2], r_A[1,3] ..."),
+        ("one_row.csv", "must span a positive time"),
+    ):
         assert main(["animate", str(bad / name), "--out", str(tmp_path / "none")]) == 2
         err = capsys.readouterr().err
         assert message in err and len(err.strip().splitlines()) == 1 and name in err, err

@@ -1,5 +1,6 @@
 """The contract between the compiled finger core and its ctypes binding: the layout the library exports,
 typed calls, and the arrays the core works on, which are never replaced."""
+
 import ctypes
 
 import numpy as np
@@ -42,10 +43,14 @@ def test_a_mirror_that_differs_only_in_order_or_name_is_caught():
     problems = contract_problems(LIB, params=mirror(shorter))
     assert any(f"field {len(fields) - 1} " in p and "'h_max'" in p for p in problems)
     assert any(f"field {len(fields)} " in p and "library None" in p for p in problems)
-    blocks = {"X_R": core.X_R, "X_ROT": core.X_ROT, "X_THETA": core.X_THETA, "X_V": core.X_V,
-              "X_W": [i + 1 for i in core.X_W]}
-    assert contract_problems(LIB, blocks=blocks) == [
-        f"state block X_W: library {core.X_W}, binding {blocks['X_W']}"]
+    blocks = {
+        "X_R": core.X_R,
+        "X_ROT": core.X_ROT,
+        "X_THETA": core.X_THETA,
+        "X_V": core.X_V,
+        "X_W": [i + 1 for i in core.X_W],
+    }
+    assert contract_problems(LIB, blocks=blocks) == [f"state block X_W: library {core.X_W}, binding {blocks['X_W']}"]
 
 
 def test_calls_are_typed():

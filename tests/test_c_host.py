@@ -1,5 +1,6 @@
 """A C host (tests/c_host/finger_host.c) runs Finger.fmu of both builds: same result as fmpy, clean exits every time;
 the native build with no Python in the environment at all, the pythonfmu build with what host-env supplies."""
+
 import os
 import shutil
 import subprocess
@@ -10,16 +11,18 @@ from pathlib import Path
 import fmpy
 import numpy as np
 import pytest
+from conftest import run
 from fmpy import read_model_description
 
-from conftest import run
 from finger_fmu.host_env import host_environment
 
 HERE = Path(__file__).parent
 RECORD = ["theta_A[1]", "theta_A[3]", "theta_P[1]", "theta_P[2]", "r_P[3,1]", "r_P[3,2]", "W_in"]
 
-pytestmark = pytest.mark.skipif(shutil.which("cc") is None or not sysconfig.get_config_var("INSTSONAME"),
-                                reason="needs a C compiler and a shared libpython")
+pytestmark = pytest.mark.skipif(
+    shutil.which("cc") is None or not sysconfig.get_config_var("INSTSONAME"),
+    reason="needs a C compiler and a shared libpython",
+)
 
 
 def environment(fmus, preload=True) -> dict:
@@ -37,8 +40,21 @@ def host(tmp_path_factory, fmus):
     d = tmp_path_factory.mktemp("c_host")
     exe = d / "finger_host"
     headers = Path(fmpy.__file__).parent / "c-code"
-    subprocess.run(["cc", "-O2", "-std=c99", "-D_DEFAULT_SOURCE", f"-I{headers}", "-o", str(exe),
-                    str(HERE / "c_host" / "finger_host.c"), "-ldl", "-lm"], check=True)
+    subprocess.run(
+        [
+            "cc",
+            "-O2",
+            "-std=c99",
+            "-D_DEFAULT_SOURCE",
+            f"-I{headers}",
+            "-o",
+            str(exe),
+            str(HERE / "c_host" / "finger_host.c"),
+            "-ldl",
+            "-lm",
+        ],
+        check=True,
+    )
     unzipped = d / "Finger"
     zipfile.ZipFile(fmus["Finger"]).extractall(unzipped)
     md = read_model_description(str(fmus["Finger"]))
@@ -49,8 +65,13 @@ def host(tmp_path_factory, fmus):
 
 def run_host(host, out, steps, env):
     exe, unzipped, guid, args = host
-    return subprocess.run([str(exe), str(unzipped), guid, str(out), str(steps), "0.001", *args], env=env,
-                          capture_output=True, text=True, timeout=120)
+    return subprocess.run(
+        [str(exe), str(unzipped), guid, str(out), str(steps), "0.001", *args],
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
 
 
 @pytest.mark.slow

@@ -20,6 +20,7 @@ crash and no hang anywhere; no fmi2Fatal in conforming sequences; a build withou
 execution tool) must give no fmi2Fatal at all.  pythonfmu turns every Python exception into fmi2Fatal,
 so for the pythonfmu build the fatals of violating sequences are only recorded (in the summary line).
 """
+
 import ctypes
 import faulthandler
 import math
@@ -37,13 +38,22 @@ import pytest
 from conftest import MODEL_NAMES
 from fmpy import read_model_description
 from fmpy.fmi1 import calloc, free
-from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
-                       fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2CoSimulation, fmi2FMUstate)
+from fmpy.fmi2 import (
+    FMU2Slave,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+    fmi2CoSimulation,
+    fmi2FMUstate,
+)
 from fmpy.logging import addLoggerProxy
 from fmu_host import extract_fmu
 
-pytestmark = [pytest.mark.slow,  # random call sequences and NULL arguments, each in a process of its own
-              pytest.mark.skipif(not hasattr(os, "fork"), reason="needs os.fork")]
+pytestmark = [
+    pytest.mark.slow,  # random call sequences and NULL arguments, each in a process of its own
+    pytest.mark.skipif(not hasattr(os, "fork"), reason="needs os.fork"),
+]
 
 OK, WARNING, DISCARD, ERROR, FATAL = range(5)
 STATUS_NAMES = ("ok", "warning", "discard", "error", "fatal")
@@ -53,9 +63,23 @@ TIMEOUT = 30.0  # s per child before it counts as a hang (a sequence takes well 
 PARALLEL = max(1, min(4, os.cpu_count() or 1))
 BAD_VRS = (2**32 - 1, 2**32 - 279, 2**31, 2**31 - 1, 100000)
 REAL_BAD = (math.nan, math.inf, -math.inf, 1e300, -1e300, 5e-324, -0.0, 0.0)
-STRINGS = ("0,0; 1,1e-3", "0,0; 0.5,2e-4; 2,-1e-4", "0,0", "", "not a table", "1,2,3", "nan,1", "2,0; 1,0",
-           "%s%s%s%s", "%n%n%n%n", "%x %p %x %p", "%999999999s", "τ=1,2", "0,0;" * 2000)
-INTEGERS = (1, 2, 3, 4, 0, -1, 9, 2**31 - 1, -2**31)
+STRINGS = (
+    "0,0; 1,1e-3",
+    "0,0; 0.5,2e-4; 2,-1e-4",
+    "0,0",
+    "",
+    "not a table",
+    "1,2,3",
+    "nan,1",
+    "2,0; 1,0",
+    "%s%s%s%s",
+    "%n%n%n%n",
+    "%x %p %x %p",
+    "%999999999s",
+    "τ=1,2",
+    "0,0;" * 2000,
+)
+INTEGERS = (1, 2, 3, 4, 0, -1, 9, 2**31 - 1, -(2**31))
 BOOLEANS = (0, 1, 1, 0, 2, -1)
 
 
@@ -63,11 +87,14 @@ def is_pythonfmu(fmu) -> bool:
     """True when the FMU's binary runs Python (pythonfmu): it needs an execution tool or names a slave module."""
     with zipfile.ZipFile(fmu) as z:
         names = set(z.namelist())
-        return 'needsExecutionTool="true"' in z.read("modelDescription.xml").decode() or \
-            "resources/slavemodule.txt" in names
+        return (
+            'needsExecutionTool="true"' in z.read("modelDescription.xml").decode()
+            or "resources/slavemodule.txt" in names
+        )
 
 
 # -- the loaded FMU, and one instance of it called through fmpy's low-level FMU2Slave functions ----------------
+
 
 class Loaded:
     """An FMU loaded once: its model description, variables by type and causality, and its shared library."""
@@ -75,13 +102,18 @@ class Loaded:
     def __init__(self, fmu):
         self.md = read_model_description(str(fmu))
         self.dir = extract_fmu(fmu)
-        self.lib = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir,
-                             modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName="sequence")
+        self.lib = FMU2Slave(
+            guid=self.md.guid,
+            unzipDirectory=self.dir,
+            modelIdentifier=self.md.coSimulation.modelIdentifier,
+            instanceName="sequence",
+        )
         self.resources = Path(self.dir, "resources").as_uri()
         self.n = len(self.md.modelVariables)
         self.vars = {v.valueReference: v for v in self.md.modelVariables}
-        self.by_type = {t: [v for v in self.md.modelVariables if v.type == t]
-                        for t in ("Real", "Integer", "Boolean", "String")}
+        self.by_type = {
+            t: [v for v in self.md.modelVariables if v.type == t] for t in ("Real", "Integer", "Boolean", "String")
+        }
         self.outputs = [v.valueReference for v in self.md.modelVariables if v.causality == "output"]
         self.inputs = [v.valueReference for v in self.md.modelVariables if v.causality == "input"]
 
@@ -104,8 +136,9 @@ class Instance:
         cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
         addLoggerProxy(byref(cb))  # the logger formats the message like a C host's printf-style logger
         self._callbacks = cb
-        self.c = self.lib.fmi2Instantiate(name.encode(), fmi2CoSimulation, fmu.md.guid.encode(),
-                                          fmu.resources.encode(), byref(cb), 0, 1)
+        self.c = self.lib.fmi2Instantiate(
+            name.encode(), fmi2CoSimulation, fmu.md.guid.encode(), fmu.resources.encode(), byref(cb), 0, 1
+        )
         self.mode = "instantiated" if self.c else None
         self.time = 0.0
 
@@ -166,12 +199,28 @@ ALLOWED = {
     "terminated": ("get", "reset") + STATE_FUNCTIONS,
     "error": ("get", "reset", "getFMUstate", "setFMUstate", "freeFMUstate", "serialize", "deserialize"),
 }
-WEIGHTS = {"setupExperiment": 2, "enterInitializationMode": 3, "exitInitializationMode": 3, "set": 4, "get": 3,
-           "doStep": 10, "terminate": 0.4, "reset": 0.5, "getFMUstate": 1.5, "setFMUstate": 1.5, "freeFMUstate": 0.5,
-           "serialize": 1, "deserialize": 1.5, "otherBytes": 0.7, "otherState": 0.7}
-MODE_WEIGHTS = {"failed": {"setFMUstate": 4, "reset": 1.5, "terminate": 1},  # mostly: roll back and go on
-                "error": {"reset": 4, "setFMUstate": 3, "get": 1},
-                "terminated": {"reset": 3}}
+WEIGHTS = {
+    "setupExperiment": 2,
+    "enterInitializationMode": 3,
+    "exitInitializationMode": 3,
+    "set": 4,
+    "get": 3,
+    "doStep": 10,
+    "terminate": 0.4,
+    "reset": 0.5,
+    "getFMUstate": 1.5,
+    "setFMUstate": 1.5,
+    "freeFMUstate": 0.5,
+    "serialize": 1,
+    "deserialize": 1.5,
+    "otherBytes": 0.7,
+    "otherState": 0.7,
+}
+MODE_WEIGHTS = {
+    "failed": {"setFMUstate": 4, "reset": 1.5, "terminate": 1},  # mostly: roll back and go on
+    "error": {"reset": 4, "setFMUstate": 3, "get": 1},
+    "terminated": {"reset": 3},
+}
 EVERYTHING = tuple(WEIGHTS)
 
 
@@ -240,8 +289,11 @@ class Sequence:
 
     def step_args(self):
         rng = self.rng
-        t = self.m.time if rng.random() < 0.92 else rng.choice((math.nan, math.inf, -math.inf, -1.0, 1e300,
-                                                                 self.m.time + 0.5))
+        t = (
+            self.m.time
+            if rng.random() < 0.92
+            else rng.choice((math.nan, math.inf, -math.inf, -1.0, 1e300, self.m.time + 0.5))
+        )
         r = rng.random()
         if r < 0.85:
             h = rng.choice((1e-3, 1e-3, 1e-3, 5e-4, 2e-3, 1e-2, 0.05))
@@ -256,7 +308,7 @@ class Sequence:
             for at in (rng.randrange(len(b)) for _ in range(rng.randint(1, 8))):
                 b[at] ^= rng.randint(1, 255)
         elif how == 1:
-            b = b[:rng.randrange(len(b) + 1)]
+            b = b[: rng.randrange(len(b) + 1)]
         elif how == 2:
             b += bytes(rng.randrange(256) for _ in range(rng.randint(1, 64)))
         elif how == 3:
@@ -314,8 +366,13 @@ class Sequence:
         tol = rng.choice((None, None, 1e-6, 1e-4, 0.0, -1.0, math.nan))
         start = rng.choice((0.0, 0.0, 0.0, 0.25, -1.0, math.nan, 1e300))
         stop = rng.choice((None, 5.0, start - 1.0 if math.isfinite(start) else 1.0))
-        self.do("setupExperiment", f"tol={tol} start={start} stop={stop}", lambda: self.m.call(
-            "SetupExperiment", int(tol is not None), tol or 0.0, start, int(stop is not None), stop or 0.0))
+        self.do(
+            "setupExperiment",
+            f"tol={tol} start={start} stop={stop}",
+            lambda: self.m.call(
+                "SetupExperiment", int(tol is not None), tol or 0.0, start, int(stop is not None), stop or 0.0
+            ),
+        )
         if self.effective <= WARNING and not violation:
             self.m.time = start if math.isfinite(start) else 0.0
         self.transition()
@@ -373,8 +430,9 @@ class Sequence:
         own = self.own_slots()
         reuse = bool(own) and self.rng.random() < 0.3  # *FMUstate != NULL on entry: the FMU may reuse it (standard)
         slot = self.rng.choice(own) if reuse else dict(owner=self.m, state=fmi2FMUstate(), damaged=False)
-        st = self.do("getFMUstate", "reuse" if reuse else "new",
-                     lambda: self.m.call("GetFMUstate", byref(slot["state"])))
+        st = self.do(
+            "getFMUstate", "reuse" if reuse else "new", lambda: self.m.call("GetFMUstate", byref(slot["state"]))
+        )
         if st <= WARNING:
             slot.update(mode=self.m.mode, time=self.m.time, damaged=False)
             if not reuse:
@@ -428,6 +486,7 @@ class Sequence:
             def ser():
                 st, out["blob"] = self.m.serialize(slot["state"])
                 return st
+
             self.do("serialize", "", ser)
             if out["blob"] is not None:
                 self.blobs["mine"].append((out["blob"], slot["mode"], slot["time"]))
@@ -451,15 +510,18 @@ class Sequence:
         if st == FATAL:
             raise Fatal
         if st <= WARNING:
+
             def ser():
                 s, out["blob"] = other.serialize(state)
                 return s
+
             st = self.do("otherInstance.serialize", "", ser)
             if st == FATAL:
                 raise Fatal
             if out["blob"] is not None:
-                self.deserialize_and_set(out["blob"], other.mode, other.time, "another instance's (live)", False,
-                                         violation)
+                self.deserialize_and_set(
+                    out["blob"], other.mode, other.time, "another instance's (live)", False, violation
+                )
             if self.do("otherInstance.freeFMUstate", "", lambda: other.call("FreeFMUstate", byref(state))) == FATAL:
                 raise Fatal
 
@@ -467,8 +529,9 @@ class Sequence:
         own = self.own_slots()
         reuse = bool(own) and self.rng.random() < 0.2
         slot = self.rng.choice(own) if reuse else dict(owner=self.m, state=fmi2FMUstate())
-        self.do("deSerializeFMUstate", f"{what} ({len(blob)} bytes)",
-                lambda: self.m.deserialize(blob, slot["state"])[0])
+        self.do(
+            "deSerializeFMUstate", f"{what} ({len(blob)} bytes)", lambda: self.m.deserialize(blob, slot["state"])[0]
+        )
         self.check_taken(dict(mode=mode, damaged=damaged), what)
         if self.effective > WARNING:
             if reuse:
@@ -484,8 +547,11 @@ class Sequence:
     def finish(self):
         for slot in list(self.slots):
             owner = slot["owner"]
-            self.do("freeFMUstate", "at the end" + (" (other instance)" if owner is not self.m else ""),
-                    lambda: owner.call("FreeFMUstate", byref(slot["state"])))
+            self.do(
+                "freeFMUstate",
+                "at the end" + (" (other instance)" if owner is not self.m else ""),
+                lambda: owner.call("FreeFMUstate", byref(slot["state"])),
+            )
             if self.effective == FATAL:
                 raise Fatal
         self.do("freeInstance", "", lambda: self.m.lib.fmi2FreeInstance(self.m.c) or OK)
@@ -498,6 +564,7 @@ class Fatal(Exception):
 
 
 # -- the parent: fork one child per sequence, watch it, count -------------------------------------------------
+
 
 def run_child(fmu, inherited, seed, kind, blobs, w):
     def report(line):
@@ -619,31 +686,61 @@ def campaign(fmu_path, seed0=9014):
             pid, kind, seed, _, buf, started = running.pop(r)
             os.close(r)
             _, status = os.waitpid(pid, 0)
-            results.append(dict(kind=kind, seed=seed, wait=status, hang=False, text=buf.decode(errors="replace"),
-                                seconds=time.monotonic() - started))
+            results.append(
+                dict(
+                    kind=kind,
+                    seed=seed,
+                    wait=status,
+                    hang=False,
+                    text=buf.decode(errors="replace"),
+                    seconds=time.monotonic() - started,
+                )
+            )
         for r in [r for r, job in running.items() if time.monotonic() > job[3]]:
             pid, kind, seed, _, buf, started = running.pop(r)
             os.kill(pid, signal.SIGKILL)
             os.waitpid(pid, 0)
             os.close(r)
-            results.append(dict(kind=kind, seed=seed, wait=None, hang=True, text=buf.decode(errors="replace"),
-                                seconds=time.monotonic() - started))
+            results.append(
+                dict(
+                    kind=kind,
+                    seed=seed,
+                    wait=None,
+                    hang=True,
+                    text=buf.decode(errors="replace"),
+                    seconds=time.monotonic() - started,
+                )
+            )
     return summarise(fmu, results)
 
 
 def summarise(fmu, results):
-    out = {"name": fmu.md.modelName, "sequences": Counter(), "calls": 0, "crashes": [], "hangs": [],
-           "harness": [], "fatal": {"conforming": Counter(), "violating": Counter()}, "silent": Counter(),
-           "nonfinite": [], "refused": [], "statuses": Counter(), "violations": 0, "examples": {}, "illegal": [],
-           "slowest": max(res["seconds"] for res in results)}
+    out = {
+        "name": fmu.md.modelName,
+        "sequences": Counter(),
+        "calls": 0,
+        "crashes": [],
+        "hangs": [],
+        "harness": [],
+        "fatal": {"conforming": Counter(), "violating": Counter()},
+        "silent": Counter(),
+        "nonfinite": [],
+        "refused": [],
+        "statuses": Counter(),
+        "violations": 0,
+        "examples": {},
+        "illegal": [],
+        "slowest": max(res["seconds"] for res in results),
+    }
     for res in results:
         calls, info = parse(res["text"])
         kind = res["kind"]
         out["sequences"][kind] += 1
         out["calls"] += len(calls)
         last = calls[-1] if calls else None
-        where = (f"seed {res['seed']} ({kind}, {info['start']}), call {len(calls)}: "
-                 f"{last and last[0]} {last and last[1]}")
+        where = (
+            f"seed {res['seed']} ({kind}, {info['start']}), call {len(calls)}: {last and last[0]} {last and last[1]}"
+        )
         if res["hang"]:
             out["hangs"].append(where)
         elif os.WIFSIGNALED(res["wait"]):
@@ -700,11 +797,13 @@ def results(request, fmus, capsys):
 
 def summary_line(r):
     fatal = {k: dict(v) for k, v in r["fatal"].items()}
-    return (f"{r['name']} ({'pythonfmu' if r['pythonfmu'] else 'native'}): {sum(r['sequences'].values())} "
-            f"sequences ({dict(r['sequences'])}) in as many processes, {r['calls']} calls ({r['violations']} out of "
-            f"order), {len(r['crashes'])} crashes, {len(r['hangs'])} hangs (slowest sequence {r['slowest']:.2f} s, "
-            f"timeout {TIMEOUT:.0f} s), statuses {dict(r['statuses'])}, fmi2Fatal by call {fatal}, "
-            f"{r['seconds']:.1f} s")
+    return (
+        f"{r['name']} ({'pythonfmu' if r['pythonfmu'] else 'native'}): {sum(r['sequences'].values())} "
+        f"sequences ({dict(r['sequences'])}) in as many processes, {r['calls']} calls ({r['violations']} out of "
+        f"order), {len(r['crashes'])} crashes, {len(r['hangs'])} hangs (slowest sequence {r['slowest']:.2f} s, "
+        f"timeout {TIMEOUT:.0f} s), statuses {dict(r['statuses'])}, fmi2Fatal by call {fatal}, "
+        f"{r['seconds']:.1f} s"
+    )
 
 
 def test_no_sequence_crashes_or_hangs(results):
@@ -746,9 +845,14 @@ def test_call_order_violations_never_give_fatal_without_python(results):
 
 # -- NULL pointers where the standard asks for arrays or states: refused with a message, never a crash ----------
 
+
 def _one(kind):
-    return (c_uint * 1)(0), {"Real": (c_double * 1)(), "Integer": (c_int * 1)(), "Boolean": (c_int * 1)(),
-                             "String": (c_char_p * 1)()}[kind]
+    return (c_uint * 1)(0), {
+        "Real": (c_double * 1)(),
+        "Integer": (c_int * 1)(),
+        "Boolean": (c_int * 1)(),
+        "String": (c_char_p * 1)(),
+    }[kind]
 
 
 def _vr_of(fmu, kind):
@@ -773,11 +877,15 @@ def _instantiate(fmu, name=b"null", guid=None, resources=None, functions="logger
         addLoggerProxy(byref(cb))
     cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
     cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-    c = fmu.lib.fmi2Instantiate(None if name is NULL else name, fmi2CoSimulation,
-                                fmu.md.guid.encode() if guid is None else None if guid is NULL else guid,
-                                fmu.resources.encode() if resources is None else
-                                None if resources is NULL else resources,
-                                None if functions is NULL else byref(cb), 0, 1)
+    c = fmu.lib.fmi2Instantiate(
+        None if name is NULL else name,
+        fmi2CoSimulation,
+        fmu.md.guid.encode() if guid is None else None if guid is NULL else guid,
+        fmu.resources.encode() if resources is None else None if resources is NULL else resources,
+        None if functions is NULL else byref(cb),
+        0,
+        1,
+    )
     if c:
         fmu.lib.fmi2FreeInstance(c)
     return OK if c else ERROR
@@ -790,39 +898,56 @@ NULL_CALLS = {
     "fmi2GetReal(value=NULL)": ("refused", lambda f, i: i.call("GetReal", _one("Real")[0], 1, None)),
     "fmi2SetReal(vr=NULL, nvr=1)": ("refused", lambda f, i: i.call("SetReal", None, 1, _one("Real")[1])),
     "fmi2SetReal(value=NULL)": ("refused", lambda f, i: i.call("SetReal", _one("Real")[0], 1, None)),
-    "fmi2GetInteger(value=NULL)": ("refused", lambda f, i: i.call(
-        "GetInteger", (c_uint * 1)(_vr_of(f, "Integer")), 1, None)),
+    "fmi2GetInteger(value=NULL)": (
+        "refused",
+        lambda f, i: i.call("GetInteger", (c_uint * 1)(_vr_of(f, "Integer")), 1, None),
+    ),
     "fmi2GetBoolean(vr=NULL, nvr=1)": ("refused", lambda f, i: i.call("GetBoolean", None, 1, _one("Boolean")[1])),
-    "fmi2GetString(value=NULL)": ("refused", lambda f, i: i.call(
-        "GetString", (c_uint * 1)(_vr_of(f, "String")), 1, None)),
-    "fmi2SetString(value=NULL)": ("refused", lambda f, i: i.call(
-        "SetString", (c_uint * 1)(_vr_of(f, "String")), 1, None)),
-    "fmi2SetString(value[0]=NULL)": ("answered", lambda f, i: i.call(
-        "SetString", (c_uint * 1)(_vr_of(f, "String")), 1, (c_char_p * 1)(None))),
+    "fmi2GetString(value=NULL)": (
+        "refused",
+        lambda f, i: i.call("GetString", (c_uint * 1)(_vr_of(f, "String")), 1, None),
+    ),
+    "fmi2SetString(value=NULL)": (
+        "refused",
+        lambda f, i: i.call("SetString", (c_uint * 1)(_vr_of(f, "String")), 1, None),
+    ),
+    "fmi2SetString(value[0]=NULL)": (
+        "answered",
+        lambda f, i: i.call("SetString", (c_uint * 1)(_vr_of(f, "String")), 1, (c_char_p * 1)(None)),
+    ),
     "fmi2GetReal(NULL, nvr=0, NULL)": ("ignored", lambda f, i: i.call("GetReal", None, 0, None)),
     "fmi2SetReal(NULL, nvr=0, NULL)": ("ignored", lambda f, i: i.call("SetReal", None, 0, None)),
     "fmi2GetFMUstate(FMUstate*=NULL)": ("refused", lambda f, i: i.call("GetFMUstate", None)),
     "fmi2SetFMUstate(NULL)": ("refused", lambda f, i: i.call("SetFMUstate", None)),
     "fmi2FreeFMUstate(FMUstate*=NULL)": ("answered", lambda f, i: i.call("FreeFMUstate", None)),
     "fmi2FreeFMUstate(*FMUstate=NULL)": ("ignored", lambda f, i: i.call("FreeFMUstate", byref(fmi2FMUstate()))),
-    "fmi2SerializedFMUstateSize(state=NULL)": ("refused", lambda f, i: i.call(
-        "SerializedFMUstateSize", None, byref(c_size_t()))),
-    "fmi2SerializedFMUstateSize(size=NULL)": ("refused", lambda f, i: i.call(
-        "SerializedFMUstateSize", _state_of(i), None)),
-    "fmi2SerializeFMUstate(bytes=NULL)": ("refused", lambda f, i: i.call(
-        "SerializeFMUstate", _state_of(i), None, 100)),
-    "fmi2DeSerializeFMUstate(bytes=NULL)": ("refused", lambda f, i: i.call(
-        "DeSerializeFMUstate", None, 100, byref(fmi2FMUstate()))),
-    "fmi2DeSerializeFMUstate(FMUstate*=NULL)": ("refused", lambda f, i: i.call(
-        "DeSerializeFMUstate", ctypes.create_string_buffer(16), 16, None)),
+    "fmi2SerializedFMUstateSize(state=NULL)": (
+        "refused",
+        lambda f, i: i.call("SerializedFMUstateSize", None, byref(c_size_t())),
+    ),
+    "fmi2SerializedFMUstateSize(size=NULL)": (
+        "refused",
+        lambda f, i: i.call("SerializedFMUstateSize", _state_of(i), None),
+    ),
+    "fmi2SerializeFMUstate(bytes=NULL)": ("refused", lambda f, i: i.call("SerializeFMUstate", _state_of(i), None, 100)),
+    "fmi2DeSerializeFMUstate(bytes=NULL)": (
+        "refused",
+        lambda f, i: i.call("DeSerializeFMUstate", None, 100, byref(fmi2FMUstate())),
+    ),
+    "fmi2DeSerializeFMUstate(FMUstate*=NULL)": (
+        "refused",
+        lambda f, i: i.call("DeSerializeFMUstate", ctypes.create_string_buffer(16), 16, None),
+    ),
     "fmi2SetDebugLogging(categories=NULL, n=1)": ("answered", lambda f, i: i.call("SetDebugLogging", 1, 1, None)),
     "fmi2Instantiate(functions=NULL)": ("answered", lambda f, i: _instantiate(f, functions=NULL)),
     "fmi2Instantiate(logger=NULL)": ("answered", lambda f, i: _instantiate(f, drop=("logger",))),
     "fmi2Instantiate(instanceName=NULL)": ("answered", lambda f, i: _instantiate(f, name=NULL)),
     "fmi2Instantiate(fmuGUID=NULL)": ("answered", lambda f, i: _instantiate(f, guid=NULL)),
     "fmi2Instantiate(fmuResourceLocation=NULL)": ("answered", lambda f, i: _instantiate(f, resources=NULL)),
-    "fmi2Instantiate(resource folder missing)": ("answered", lambda f, i: _instantiate(
-        f, resources=Path(f.dir, "no-such-folder").as_uri().encode())),
+    "fmi2Instantiate(resource folder missing)": (
+        "answered",
+        lambda f, i: _instantiate(f, resources=Path(f.dir, "no-such-folder").as_uri().encode()),
+    ),
 }
 
 
@@ -880,8 +1005,10 @@ def test_null_arguments_are_refused_never_crash(fmus, name):
             problems[call] = f"{STATUS_NAMES[status]}{'' if logged == '1' else ' without a message'}, not refused"
         elif expected == "ignored" and status > WARNING:
             problems[call] = f"{STATUS_NAMES[status]}, not ignored"
-    print(f"\n{name}: {len(NULL_CALLS)} calls with NULL arguments, each in its own process: "
-          f"{sum('crash' in p for p in problems.values())} crashes, problems {problems}")
+    print(
+        f"\n{name}: {len(NULL_CALLS)} calls with NULL arguments, each in its own process: "
+        f"{sum('crash' in p for p in problems.values())} crashes, problems {problems}"
+    )
     if problems and is_pythonfmu(fmus[name]):
         # pythonfmu's C++ layer reads the arrays before any Python code of the slave runs
         pytest.xfail(f"pythonfmu build: {problems}")

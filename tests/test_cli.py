@@ -1,6 +1,7 @@
 """The command line as a person meets it (issue 13): every mistake is one line on stderr without a traceback and
 exit code 2 (usage) or 1 (failed run); an FMU's refusal is visible, also through plain `fmpy simulate`; the
 runs end at the stop time; nothing is written where it was not asked for."""
+
 import os
 import shutil
 import subprocess
@@ -48,14 +49,21 @@ def test_command_line_mistakes_are_one_line_with_exit_code_2(pythonfmu_fmus, tmp
         ([cli, "simulate", finger, "--start-values", "theta_A[1]", "0.1"], ["theta_A[1] is an output"]),
         ([cli, "simulate", finger, "--start-values", "like[1]", "maybe"], ["not a Boolean"]),
         ([cli, "simulate", finger, "--bogus"], ["unrecognized arguments: --bogus"]),
-        ([cli, "sweep", ROOT / "examples/sweep/pulley_stiffness.toml", "--fmus", tmp_path / "nowhere"],
-         ["nowhere: no such folder"]),
+        (
+            [cli, "sweep", ROOT / "examples/sweep/pulley_stiffness.toml", "--fmus", tmp_path / "nowhere"],
+            ["nowhere: no such folder"],
+        ),
         ([cli, "animate", tmp_path / "missing.csv"], ["missing.csv: no such file"]),
         ([sys.executable, EXAMPLES / "paper_scenario.py", "--fmus", tmp_path / "nowhere"], ["no such folder"]),
         ([sys.executable, EXAMPLES / "paper_scenario.py", "--step", "0"], ["--step 0"]),
-        ([sys.executable, EXAMPLES / "ssp_engines.py", "--ssp", tmp_path / "missing.ssp"], ["missing.ssp: no such file"]),
-        ([sys.executable, EXAMPLES / "ssp_engines.py", "--ssp", pythonfmu_fmus["FingerPaper"], "--step", "0.003"],
-         ["--step 0.003 does not divide --stop 5"]),
+        (
+            [sys.executable, EXAMPLES / "ssp_engines.py", "--ssp", tmp_path / "missing.ssp"],
+            ["missing.ssp: no such file"],
+        ),
+        (
+            [sys.executable, EXAMPLES / "ssp_engines.py", "--ssp", pythonfmu_fmus["FingerPaper"], "--step", "0.003"],
+            ["--step 0.003 does not divide --stop 5"],
+        ),
     ]
     for args, words in cases:
         one_line_error(run(args, tmp_path), 2, *words)
@@ -81,29 +89,42 @@ def test_a_missing_optional_package_is_named_with_its_extra(pythonfmu_fmus, tmp_
     ssp = tmp_path / "alone" / "FingerPaper.ssp"
     ssp.parent.mkdir()
     shutil.copy(pythonfmu_fmus["FingerPaper"], ssp)  # not beside its FMUs: the master uses those inside
-    proc = run([sys.executable, EXAMPLES / "ssp_engines.py", "--ssp", ssp, "--stop", "0.02"], tmp_path,
-               env=blocked(tmp_path, "libcosimpy"))
+    proc = run(
+        [sys.executable, EXAMPLES / "ssp_engines.py", "--ssp", ssp, "--stop", "0.02"],
+        tmp_path,
+        env=blocked(tmp_path, "libcosimpy"),
+    )
     assert proc.returncode == 1 and "Traceback" not in proc.stderr, proc.stderr
     assert "libcosim (libcosimpy)" in proc.stdout and "skipped: needs the optional package libcosimpy" in proc.stdout
     assert "largest deviation from the master, fmpy SSP support" in proc.stdout
     # ecospy installed but its engine's system library (TBB) missing: skipped too, with the package to install
-    proc = run([sys.executable, EXAMPLES / "ssp_engines.py", "--ssp", ssp, "--stop", "0.02"], tmp_path,
-               env=blocked(tmp_path, "ecospy", 'OSError("libtbb.so.12: cannot open shared object file")'))
+    proc = run(
+        [sys.executable, EXAMPLES / "ssp_engines.py", "--ssp", ssp, "--stop", "0.02"],
+        tmp_path,
+        env=blocked(tmp_path, "ecospy", 'OSError("libtbb.so.12: cannot open shared object file")'),
+    )
     assert proc.returncode == 1 and "Traceback" not in proc.stderr, proc.stderr
     assert "Ecos (ecospy)" in proc.stdout and "skipped: ecospy cannot load its engine" in proc.stdout
     assert "apt-get install libtbb12" in proc.stdout
 
 
-@pytest.mark.parametrize("name, start, message", [
-    ("Finger", ("M_A[1]", "-1"), "invalid parameter: M_A[1] = -1.0 kg must be > 0"),
-    ("TorqueProfile", ("kind[1]", "9"), "invalid parameter: channel 1: kind = 9 is not one of 1 (sine)")])
+@pytest.mark.parametrize(
+    "name, start, message",
+    [
+        ("Finger", ("M_A[1]", "-1"), "invalid parameter: M_A[1] = -1.0 kg must be > 0"),
+        ("TorqueProfile", ("kind[1]", "9"), "invalid parameter: channel 1: kind = 9 is not one of 1 (sine)"),
+    ],
+)
 def test_a_refused_parameter_is_visible_through_plain_fmpy_simulate(fmus, tmp_path, name, start, message):
     """`fmpy simulate` without --debug-logging: the message reaches the user in both builds; the native build
     also fails the run (fmi2Error from fmi2ExitInitializationMode), pythonfmu 0.7.0 cannot return fmi2Error:
     its run ends early (fmi2Discard) with exit code 0 (docs/cli.md)."""
     # fmpy's simulate_fmu leaves the folder it extracted into when the run raises: TMPDIR puts it in tmp_path
-    proc = run([BIN / "fmpy", "simulate", fmus[name], "--start-values", *start, "--output-file",
-                tmp_path / "out.csv"], tmp_path, env=dict(os.environ, TMPDIR=str(tmp_path)))
+    proc = run(
+        [BIN / "fmpy", "simulate", fmus[name], "--start-values", *start, "--output-file", tmp_path / "out.csv"],
+        tmp_path,
+        env=dict(os.environ, TMPDIR=str(tmp_path)),
+    )
     shown = proc.stdout + proc.stderr
     assert message in shown, shown
     if fmus["build"] == "native":
@@ -121,19 +142,30 @@ def test_finger_fmu_simulate_fails_a_refused_run_and_records_every_step(fmus, tm
     assert "invalid parameter: M_A[1] = -1.0 kg must be > 0" in lines[0]
     assert lines[-1].startswith("finger-fmu: error: Finger.fmu: ")
     assert not (tmp_path / "results").exists()  # a failed run writes no result
-    proc = run([cli, "simulate", fmus["Finger"], "--input-file", ROOT / "examples/paper_torques.csv",
-                "--start-values", "K_S[1,1]", "2e4"], tmp_path)
+    proc = run(
+        [
+            cli,
+            "simulate",
+            fmus["Finger"],
+            "--input-file",
+            ROOT / "examples/paper_torques.csv",
+            "--start-values",
+            "K_S[1,1]",
+            "2e4",
+        ],
+        tmp_path,
+    )
     assert proc.returncode == 0, proc.stderr
     out = tmp_path / "results" / "simulate" / "Finger.csv"
     table = results.read_csv(out)
     assert len(table) == 5001 and table["time"][1] == 0.001 and table["time"][-1] == 5.0  # output = the step
-    proc = run([cli, "simulate", fmus["TorqueProfile"], "--step", "0.003", "--output-file", tmp_path / "t.csv"],
-               tmp_path)
+    proc = run(
+        [cli, "simulate", fmus["TorqueProfile"], "--step", "0.003", "--output-file", tmp_path / "t.csv"], tmp_path
+    )
     assert proc.returncode == 0, proc.stderr
     times = results.read_csv(tmp_path / "t.csv")["time"]
     assert times[-1] == 5.0 and len(times) == 1668  # 1666 steps of 3 ms, then 2 ms to the stop time
-    proc = run([cli, "simulate", fmus["TorqueProfile"], "--step", "0.5", "--output-file", tmp_path / "c.csv"],
-               tmp_path)
+    proc = run([cli, "simulate", fmus["TorqueProfile"], "--step", "0.5", "--output-file", tmp_path / "c.csv"], tmp_path)
     assert proc.returncode == 0 and proc.stderr.startswith("warning: a communication step of 0.5 s is coarse")
 
 
@@ -147,8 +179,22 @@ def test_the_last_communication_step_ends_at_the_stop_time():
 
 
 def test_paper_scenario_ends_at_the_stop_time_with_a_step_that_does_not_divide_it(native_fmus, tmp_path):
-    proc = run([sys.executable, EXAMPLES / "paper_scenario.py", "--fmus", native_fmus["Finger"].parent, "--step",
-                "0.003", "--stop", "0.01", "--no-figures", "--out", tmp_path / "out"], tmp_path)
+    proc = run(
+        [
+            sys.executable,
+            EXAMPLES / "paper_scenario.py",
+            "--fmus",
+            native_fmus["Finger"].parent,
+            "--step",
+            "0.003",
+            "--stop",
+            "0.01",
+            "--no-figures",
+            "--out",
+            tmp_path / "out",
+        ],
+        tmp_path,
+    )
     assert proc.returncode == 0, proc.stderr
     times = results.read_csv(tmp_path / "out" / "result.csv")["time"]
     assert list(times) == [k * 0.003 for k in range(4)] + [0.01]

@@ -1,7 +1,9 @@
 """The co-simulation of TorqueProfile.fmu and Finger.fmu (the paper scenario) and the shipped inputs."""
+
 import numpy as np
 import pytest
 from conftest import paper_torques, run
+
 from finger_fmu import cosim, results
 
 ROOT = __import__("pathlib").Path(__file__).resolve().parents[1]
@@ -18,8 +20,12 @@ def test_shipped_torques_are_eqs_7_to_9():
 @pytest.fixture(scope="module")
 def paper_cosim(fmus):
     """The paper scenario with the torques held over each step (zero-order hold), as conftest.run drives it."""
-    return cosim.run({"TorqueProfile": fmus["TorqueProfile"], "Finger": fmus["Finger"]}, stop_time=2.0,
-                     step_size=1e-3, derivatives=False)
+    return cosim.run(
+        {"TorqueProfile": fmus["TorqueProfile"], "Finger": fmus["Finger"]},
+        stop_time=2.0,
+        step_size=1e-3,
+        derivatives=False,
+    )
 
 
 def test_cosimulation_equals_the_finger_driven_directly(paper_cosim):
@@ -50,10 +56,31 @@ def _with_special_values(result):
     """result and columns of the doubles a writer could get wrong: NaN, infinities, -0.0 (constant, and mixed
     with 0.0), the smallest subnormal, the largest double, 17-digit values, a constant column."""
     n = len(result)
-    special = np.array([np.nan, np.inf, -np.inf, -0.0, 0.0, 5e-324, 1.7976931348623157e308, 0.1, 1 / 3,
-                        -2.2250738585072014e-308, 123456789.12345679, 1e22, 2.0 ** -1074 * 3])
-    extra = {"special": np.resize(special, n), "minus_zero": np.full(n, -0.0), "constant": np.full(n, np.pi),
-             "zeros": np.where(np.arange(n) % 2, 0.0, -0.0), "nan": np.full(n, np.nan), "tiny": np.full(n, 5e-324)}
+    special = np.array(
+        [
+            np.nan,
+            np.inf,
+            -np.inf,
+            -0.0,
+            0.0,
+            5e-324,
+            1.7976931348623157e308,
+            0.1,
+            1 / 3,
+            -2.2250738585072014e-308,
+            123456789.12345679,
+            1e22,
+            2.0**-1074 * 3,
+        ]
+    )
+    extra = {
+        "special": np.resize(special, n),
+        "minus_zero": np.full(n, -0.0),
+        "constant": np.full(n, np.pi),
+        "zeros": np.where(np.arange(n) % 2, 0.0, -0.0),
+        "nan": np.full(n, np.nan),
+        "tiny": np.full(n, 5e-324),
+    }
     out = np.zeros(n, dtype=result.dtype.descr + [(k, float) for k in extra])
     for name in result.dtype.names:
         out[name] = result[name]
@@ -74,8 +101,9 @@ def test_result_csv_round_trips_bit_for_bit(paper_cosim, tmp_path):
 
     result = _with_special_values(paper_cosim)
     results.write_csv(result, tmp_path / "r.csv")
-    pacsv.write_csv(pa.table({n: np.ascontiguousarray(result[n]) for n in result.dtype.names}),
-                    str(tmp_path / "writer.csv"))
+    pacsv.write_csv(
+        pa.table({n: np.ascontiguousarray(result[n]) for n in result.dtype.names}), str(tmp_path / "writer.csv")
+    )
     assert (tmp_path / "r.csv").read_bytes() == (tmp_path / "writer.csv").read_bytes()
     assert (tmp_path / "r.csv").read_bytes().startswith(b'"time","tau_A[1]"')
     back = results.read_csv(tmp_path / "r.csv")
@@ -101,13 +129,31 @@ def test_paper_scenario_script_writes_csv_and_figures(fmus, tmp_path):
     import sys
 
     out = tmp_path / "paper"
-    res = subprocess.run([sys.executable, str(ROOT / "examples" / "co_sim" / "paper_scenario.py"), "--stop", "0.2",
-                          "--fmus", str(fmus["Finger"].parent), "--out", str(out)], capture_output=True, text=True,
-                         timeout=300)
+    res = subprocess.run(
+        [
+            sys.executable,
+            str(ROOT / "examples" / "co_sim" / "paper_scenario.py"),
+            "--stop",
+            "0.2",
+            "--fmus",
+            str(fmus["Finger"].parent),
+            "--out",
+            str(out),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert res.returncode == 0, res.stderr
     assert (out / "result.csv").exists() and str(out / "result.csv") in res.stdout
-    for name in ("fig09_centres_of_mass", "fig10_string_extensions", "fig11_joint_angles", "input_torques",
-                 "joint_reactions", "power_bookkeeping"):
+    for name in (
+        "fig09_centres_of_mass",
+        "fig10_string_extensions",
+        "fig11_joint_angles",
+        "input_torques",
+        "joint_reactions",
+        "power_bookkeeping",
+    ):
         png = (out / f"{name}.png").read_bytes()
         assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 20000
 
@@ -121,8 +167,11 @@ def test_log_messages_carry_the_instance_that_logged_them(fmus):
         other = Host(fmus["TorqueProfile"])  # another host in the process: its logger becomes the proxy's target
         with pytest.raises(cosim.CoSimulationError) as e:
             first.run(stop_time=0.01, start_values={"TorqueProfile": {"kind[1]": 4, "table[1]": "0,1; 0,2"}})
-        assert ("TorqueProfile", cosim.STATUS.index("error"), "invalid parameter: channel 1: the times of the table "
-                "must increase strictly") in first.log
+        assert (
+            "TorqueProfile",
+            cosim.STATUS.index("error"),
+            "invalid parameter: channel 1: the times of the table must increase strictly",
+        ) in first.log
         assert "TorqueProfile [error] invalid parameter: channel 1: the times of the table" in str(e.value)
         assert not [m for n, _, m in first.log if n != "TorqueProfile"]
         assert second.log == [] and other.messages == []  # nothing went to the session created last, or the host
@@ -131,8 +180,10 @@ def test_log_messages_carry_the_instance_that_logged_them(fmus):
             second.run(stop_time=0.01, start_values={"Finger": {"K_S[2,1]": -5.0, "M_A[1]": -1.0}})
         assert e.value.instance == "Finger"
         assert {n for n, s, _ in second.log if s >= 3} == {"Finger"}
-        assert any(n == "Finger" and s == 3 and m.startswith("invalid parameter: M_A[1] = -1.0 kg must be > 0")
-                   for n, s, m in second.log)
+        assert any(
+            n == "Finger" and s == 3 and m.startswith("invalid parameter: M_A[1] = -1.0 kg must be > 0")
+            for n, s, m in second.log
+        )
         assert any("K_S[2,1] = -5.0" in m for _, _, m in second.log)
         assert "Finger [error] invalid parameter: M_A[1] = -1.0 kg" in str(e.value)
         assert first.log == before and other.messages == []
@@ -170,8 +221,7 @@ def plain_master(fmus, stop_time, h):
             host.slave.setupExperiment(startTime=0.0)
             host.slave.enterInitializationMode()
             host.slave.exitInitializationMode()
-        slopes = finger.md.coSimulation.canInterpolateInputs and \
-            (tp.md.coSimulation.maxOutputDerivativeOrder or 0) >= 1
+        slopes = finger.md.coSimulation.canInterpolateInputs and (tp.md.coSimulation.maxOutputDerivativeOrder or 0) >= 1
         reals = [v for v in finger.md.modelVariables if v.type == "Real"]
         names = [v.name for v in reals if v.causality == "input"] + [v.name for v in reals if v.causality == "output"]
         rows = []

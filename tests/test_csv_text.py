@@ -1,5 +1,6 @@
 """The result CSV writer (finger_fmu.csv_text, Ryu's digits): the same bytes as pyarrow's CSV writer, and every
 number reads back as the same double, over doubles of every kind a formatter could get wrong."""
+
 import io
 
 import numpy as np
@@ -14,8 +15,9 @@ pacsv = pytest.importorskip("pyarrow.csv")
 
 def _pyarrow_rows(x):
     sink = pa.BufferOutputStream()
-    pacsv.write_csv(pa.table({str(j): x[:, j] for j in range(x.shape[1])}), sink,
-                    pacsv.WriteOptions(include_header=False))
+    pacsv.write_csv(
+        pa.table({str(j): x[:, j] for j in range(x.shape[1])}), sink, pacsv.WriteOptions(include_header=False)
+    )
     return sink.getvalue().to_pybytes()
 
 
@@ -30,13 +32,13 @@ def _hard_doubles(rng):
     digits, integers about 2^53, powers of two (the asymmetric rounding interval), and each end of the fixed
     notation's range [1e-6, 1e10) with its neighbours."""
     n = 200_000
-    bits = rng.integers(0, 2 ** 64, size=n, dtype=np.uint64, endpoint=False).view(np.float64)
+    bits = rng.integers(0, 2**64, size=n, dtype=np.uint64, endpoint=False).view(np.float64)
     decimals = np.round(rng.standard_normal(n) * 1e6) / 10.0 ** rng.integers(0, 12, n)
-    integers = rng.integers(-2 ** 54, 2 ** 54, n).astype(float)
+    integers = rng.integers(-(2**54), 2**54, n).astype(float)
     with np.errstate(over="ignore"):  # some overflow to infinities: kept, they are doubles too
         scaled = rng.standard_normal(n) * 10.0 ** rng.integers(-320, 309, n)
     powers = np.ldexp(1.0, np.arange(-1074, 1024))
-    ends = np.array([1e-6, 1e-7, 1e10, 1e9, 9.999999999999999e9, 0.1, 1e21, 1e22, 1e23, 2.0 ** 53, 2.0 ** 63])
+    ends = np.array([1e-6, 1e-7, 1e10, 1e9, 9.999999999999999e9, 0.1, 1e21, 1e22, 1e23, 2.0**53, 2.0**63])
     ends = np.concatenate([np.nextafter(ends, 0), ends, np.nextafter(ends, np.inf)])
     special = np.array([0.0, -0.0, np.inf, -np.inf, np.nan, -np.nan, 5e-324, 1.7976931348623157e308])
     every = np.concatenate([bits, decimals, integers, scaled, powers, -powers, ends, -ends, special])
@@ -50,10 +52,16 @@ def test_same_bytes_as_pyarrow_and_exact():
     back = np.array([float(s) for s in text.replace(b"\n", b",").rstrip(b",").split(b",")]).reshape(x.shape)
     same = (back.view(np.uint64) == x.view(np.uint64)) | (np.isnan(back) & np.isnan(x))
     assert same.all()
-    shortest = [len(repr(float(v)).replace("-", "").split("e")[0].replace(".", "").strip("0")) for v in x.ravel()[:20000]
-                if np.isfinite(v) and v != 0]
-    ours = [len(s.lstrip(b"-").split(b"e")[0].replace(b".", b"").strip(b"0"))
-            for s, v in zip(text.replace(b"\n", b",").split(b","), x.ravel()[:20000]) if np.isfinite(v) and v != 0]
+    shortest = [
+        len(repr(float(v)).replace("-", "").split("e")[0].replace(".", "").strip("0"))
+        for v in x.ravel()[:20000]
+        if np.isfinite(v) and v != 0
+    ]
+    ours = [
+        len(s.lstrip(b"-").split(b"e")[0].replace(b".", b"").strip(b"0"))
+        for s, v in zip(text.replace(b"\n", b",").split(b","), x.ravel()[:20000])
+        if np.isfinite(v) and v != 0
+    ]
     assert ours == shortest  # as short as Python's repr (David Gay's shortest), digit for digit count
 
 

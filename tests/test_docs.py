@@ -1,6 +1,7 @@
 """The documentation says what the code does: every variable and parameter table in docs/ is generated from the
 code's own tables (finger_fmu.doc_tables) and up to date, and the generated parameter table has every parameter
 with its unit and range; the README's two fresh-machine commands are those .ci/run runs."""
+
 import math
 import re
 from pathlib import Path
@@ -30,12 +31,15 @@ def test_every_generated_table_in_docs_is_up_to_date():
 def test_every_table_of_variables_or_parameters_in_docs_is_a_generated_one():
     for path in DOCS.glob("*.md"):
         text = path.read_text(encoding="utf-8")
-        generated = [(text[:m.start()].count("\n") + 1, text[:m.end()].count("\n") + 1)
-                     for m in doc_tables.BLOCK.finditer(text)]
+        generated = [
+            (text[: m.start()].count("\n") + 1, text[: m.end()].count("\n") + 1)
+            for m in doc_tables.BLOCK.finditer(text)
+        ]
         for line, header in tables(text):
             if header[0] == "name":  # a table of variables or parameters
-                assert any(a < line < b for a, b in generated), \
+                assert any(a < line < b for a, b in generated), (
                     f"{path.name}:{line}: a table of names written by hand; generate it ({FIX})"
+                )
 
 
 def test_each_of_the_code_tables_is_in_docs():
@@ -61,8 +65,11 @@ def number(text: str) -> float:
 def test_the_parameter_table_has_every_parameter_with_its_unit_and_range():
     text = (DOCS / "model.md").read_text(encoding="utf-8")
     start = text.index("| name | unit | default | range | meaning |")
-    rows = [[c.strip() for c in re.split(r"(?<!\\)\|", line.strip("|"))]  # '\|' is a '|' in a cell
-            for line in text[start:].split("\n\n")[0].splitlines()[2:] if line.startswith("|")]
+    rows = [
+        [c.strip() for c in re.split(r"(?<!\\)\|", line.strip("|"))]  # '\|' is a '|' in a cell
+        for line in text[start:].split("\n\n")[0].splitlines()[2:]
+        if line.startswith("|")
+    ]
     listed = {}
     for name_cell, unit, _default, rng, _meaning in rows:
         for name in re.findall(r"`([^`\[]+)`", name_cell):

@@ -10,6 +10,7 @@ one ulp of torque moves the model by 3.4e-8 rad over 5 s (tests/test_win64.py). 
 The `ecos` command of the wheel (the engine as a C++ executable) runs the same SSP with no Python in its
 process: no PYTHON* variables, no LD_PRELOAD, no libpython among its libraries.  Its CSV has 6 decimals.
 """
+
 import os
 import shutil
 import stat
@@ -40,16 +41,23 @@ TOL = 1e-7  # rad: inputs that differ in the last bits (measured 9.9e-9; one ulp
 def bindings(path) -> dict:
     """The SSP's parameter bindings as start values: {component: {parameter: value}}."""
     convert = {"Real": float, "Integer": int, "Boolean": lambda v: v in ("true", "1"), "String": str}
-    return {c.name: {p.name: convert[p.type](p.value) for b in c.parameterBindings for ps in b.parameterValues
-                     for p in ps.parameters}
-            for c in read_ssd(str(path)).system.elements}
+    return {
+        c.name: {
+            p.name: convert[p.type](p.value)
+            for b in c.parameterBindings
+            for ps in b.parameterValues
+            for p in ps.parameters
+        }
+        for c in read_ssd(str(path)).system.elements
+    }
 
 
 @pytest.fixture(scope="module")
 def master(native_fmus):
     fmus = {n: native_fmus[n] for n in ("TorqueProfile", "Finger")}
-    return cosim.run(fmus, stop_time=T, step_size=H, start_values=bindings(native_fmus["FingerPaper"]),
-                     derivatives=False)
+    return cosim.run(
+        fmus, stop_time=T, step_size=H, start_values=bindings(native_fmus["FingerPaper"]), derivatives=False
+    )
 
 
 @pytest.fixture(scope="module")
@@ -73,8 +81,11 @@ def test_ecos_gives_the_masters_motion(ecos, master):
 
 
 def test_ecos_applies_the_ssp_parameter_bindings(native_fmus, tmp_path):
-    like = ssp.build_ssp({n: native_fmus[n] for n in ("TorqueProfile", "Finger")}, tmp_path / "like.ssp",
-                         parameters={"Finger": {"like[1]": True, "like[2]": True, "like[3]": True}})
+    like = ssp.build_ssp(
+        {n: native_fmus[n] for n in ("TorqueProfile", "Finger")},
+        tmp_path / "like.ssp",
+        parameters={"Finger": {"like[1]": True, "like[2]": True, "like[3]": True}},
+    )
     r = ssp.simulate_ecos(like, stop_time=0.5, step_size=H)
     d_A, d_P = r["theta_A[1]"][-1] - r["theta_A[1]"][0], r["theta_P[1]"][-1] - r["theta_P[1]"][0]
     assert d_A > 0.01 and d_P == pytest.approx(d_A, rel=1e-2)  # like: the passive joint turns the same way
@@ -87,8 +98,22 @@ def test_the_ecos_command_runs_the_ssp_with_no_python_in_its_process(native_fmus
     exe.chmod(exe.stat().st_mode | stat.S_IXUSR)
     env = {k: v for k, v in os.environ.items() if not k.startswith("PYTHON") and k != "LD_PRELOAD"}
     env["TMPDIR"] = str(tmp_path)  # where it unpacks the SSP (and leaves it)
-    cmd = [str(exe), "simulate", "--path", str(native_fmus["FingerPaper"]), "--stepSize", repr(H), "--stopTime",
-           repr(T), "--parameterSet", "Finger_bindings", "--rtf", "20", "-l", "warn"]
+    cmd = [
+        str(exe),
+        "simulate",
+        "--path",
+        str(native_fmus["FingerPaper"]),
+        "--stepSize",
+        repr(H),
+        "--stopTime",
+        repr(T),
+        "--parameterSet",
+        "Finger_bindings",
+        "--rtf",
+        "20",
+        "-l",
+        "warn",
+    ]
     log = tmp_path / "ecos.log"
     with open(log, "w") as f:
         proc = subprocess.Popen(cmd, cwd=tmp_path, env=env, stdin=subprocess.DEVNULL, stdout=f, stderr=f)

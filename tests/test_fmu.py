@@ -1,4 +1,5 @@
 """Finger.fmu through fmpy: validation, simulate_fmu, an FMU2Slave loop, the command line, errors."""
+
 import json
 import os
 import re
@@ -8,15 +9,13 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import MODEL_NAMES
-
-from finger_fmu.models.registry import BY_NAME
+from conftest import MODEL_NAMES, paper_torques, run
 from fmpy import simulate_fmu
 from fmpy.fmi1 import FMICallException
-
-from conftest import paper_torques, run
 from fmu_host import Host
+
 from finger_fmu.models.finger.tables import FingerParams
+from finger_fmu.models.registry import BY_NAME
 
 
 def paper_input(T=5.0, H=1e-3):
@@ -30,8 +29,14 @@ def paper_input(T=5.0, H=1e-3):
 
 
 def test_simulate_fmu_gives_the_model_result(fmus):
-    res = simulate_fmu(str(fmus["Finger"]), stop_time=2.0, step_size=1e-3, output_interval=1e-3,
-                       input=paper_input(2.0), output=["theta_A[1]", "theta_P[2]", "r_P[3,1]", "W_in"])
+    res = simulate_fmu(
+        str(fmus["Finger"]),
+        stop_time=2.0,
+        step_size=1e-3,
+        output_interval=1e-3,
+        input=paper_input(2.0),
+        output=["theta_A[1]", "theta_P[2]", "r_P[3,1]", "W_in"],
+    )
     t, out = run(T=2.0)
     assert res["time"][-1] == pytest.approx(2.0)
     # fmpy steps by t_next - t, which differs from 1e-3 in the last bits: the integrator's Newton iterations
@@ -45,8 +50,9 @@ def test_simulate_fmu_gives_the_model_result(fmus):
 
 def test_fmu2slave_loop_and_parameters(fmus):
     host = Host(fmus["Finger"])
-    host.initialize(**{"like[1]": True, "like[2]": True, "like[3]": True, "r_pulley_P[1,1]": 0.01,
-                       "r_pulley_P[1,2]": 0.01})
+    host.initialize(
+        **{"like[1]": True, "like[2]": True, "like[3]": True, "r_pulley_P[1,1]": 0.01, "r_pulley_P[1,2]": 0.01}
+    )
     names = [f"theta_A[{i}]" for i in (1, 2, 3)] + [f"theta_P[{i}]" for i in (1, 2, 3)]
     first = np.array(host.get(names))
     H, n = 1e-3, 1000
@@ -68,8 +74,12 @@ def test_fmu2slave_loop_and_parameters(fmus):
 def test_fmpy_command_line_runs_the_default_experiment(fmus, tmp_path):
     out = tmp_path / "result.csv"
     fmpy = Path(sys.executable).with_name("fmpy")  # the console script of the environment running the tests
-    subprocess.run([str(fmpy), "simulate", str(fmus["Finger"]), "--output-file", str(out)],
-                   check=True, capture_output=True, timeout=120)
+    subprocess.run(
+        [str(fmpy), "simulate", str(fmus["Finger"]), "--output-file", str(out)],
+        check=True,
+        capture_output=True,
+        timeout=120,
+    )
     rows = out.read_text().splitlines()
     assert rows[0].startswith('"time","theta_A[1]"')
     assert float(rows[-1].split(",")[0]) == pytest.approx(5.0)
@@ -144,9 +154,24 @@ def test_fmpy_command_line_runs_the_paper_scenario_from_the_shipped_input_file(f
     out = tmp_path / "result.csv"
     fmpy = Path(sys.executable).with_name("fmpy")
     root = Path(__file__).resolve().parents[1]
-    subprocess.run([str(fmpy), "simulate", str(fmus["Finger"]), "--input-file",
-                    str(root / "examples" / "paper_torques.csv"), "--output-interval", "0.001", "--stop-time", "1.0",
-                    "--output-file", str(out)], check=True, capture_output=True, timeout=120)
+    subprocess.run(
+        [
+            str(fmpy),
+            "simulate",
+            str(fmus["Finger"]),
+            "--input-file",
+            str(root / "examples" / "paper_torques.csv"),
+            "--output-interval",
+            "0.001",
+            "--stop-time",
+            "1.0",
+            "--output-file",
+            str(out),
+        ],
+        check=True,
+        capture_output=True,
+        timeout=120,
+    )
     from finger_fmu.results import read_csv
 
     res = read_csv(out)
@@ -182,7 +207,8 @@ def test_the_fmu_offers_only_the_platforms_it_runs_on(fmus, name):
         # each FMU carries its own compiled model only, and the exit guard of pythonfmu's binary
         model = BY_NAME[name]
         assert sorted(n.split("/", 2)[2].split(".")[0] for n in libraries) == sorted(
-            [f"{model.folder}/_{model.room}", "pythonfmu/_exit_guard"])
+            [f"{model.folder}/_{model.room}", "pythonfmu/_exit_guard"]
+        )
         assert all(n.endswith(".so") for n in libraries)
     else:  # C: this platform's, and Windows' where the cross compiler was there at build time
         assert platforms == {"linux64"} | ({"win64"} if shutil.which("x86_64-w64-mingw32-gcc") else set())
@@ -207,15 +233,23 @@ def test_every_python_file_of_the_fmu_comes_with_its_checked_bytecode(pythonfmu_
             assert pyc[8:16] == importlib.util.source_hash(z.read(source)), source
         z.extractall(tmp_path)
     before = {p: p.stat().st_mtime_ns for p in tmp_path.rglob("*")}
-    fresh = ("import sys; from fmpy import read_model_description; from fmpy.fmi2 import FMU2Slave\n"
-             "md = read_model_description(sys.argv[1])\n"
-             "s = FMU2Slave(guid=md.guid, unzipDirectory=sys.argv[1], modelIdentifier=md.coSimulation.modelIdentifier,"
-             " instanceName='fresh')\n"
-             "s.instantiate(); s.setupExperiment(startTime=0.0); s.enterInitializationMode(); s.exitInitializationMode()\n"
-             "s.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-3); s.terminate(); s.freeInstance()\n")
+    fresh = (
+        "import sys; from fmpy import read_model_description; from fmpy.fmi2 import FMU2Slave\n"
+        "md = read_model_description(sys.argv[1])\n"
+        "s = FMU2Slave(guid=md.guid, unzipDirectory=sys.argv[1], modelIdentifier=md.coSimulation.modelIdentifier,"
+        " instanceName='fresh')\n"
+        "s.instantiate(); s.setupExperiment(startTime=0.0); s.enterInitializationMode(); s.exitInitializationMode()\n"
+        "s.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-3); s.terminate(); s.freeInstance()\n"
+    )
     env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}  # it would write what it compiled
-    res = subprocess.run([sys.executable, "-v", "-c", fresh, str(tmp_path)], check=True, capture_output=True, text=True,
-                         timeout=120, env=env)
+    res = subprocess.run(
+        [sys.executable, "-v", "-c", fresh, str(tmp_path)],
+        check=True,
+        capture_output=True,
+        text=True,
+        timeout=120,
+        env=env,
+    )
     loaded = re.findall(rf"^# code object from '?{re.escape(str(tmp_path))}/(\S+?)'?$", res.stderr, re.M)
     assert loaded and all(n.endswith(".pyc") for n in loaded), loaded  # none compiled from its source
     assert {p: p.stat().st_mtime_ns for p in tmp_path.rglob("*")} == before  # nor anything written
@@ -226,7 +260,11 @@ def test_every_python_file_of_the_fmu_comes_with_its_checked_bytecode(pythonfmu_
 def test_instantiations_keep_no_copy_of_the_slave_class(pythonfmu_fmus, name):
     """pythonfmu's binary re-executes the slave module per fmi2Instantiate; the built module creates no class."""
     bench = Path(__file__).resolve().parents[1] / "benchmarks" / "bench_instantiate.py"
-    res = subprocess.run([sys.executable, str(bench), "--child", str(pythonfmu_fmus[name]), "--cycles", "30"],
-                         capture_output=True, text=True, timeout=300)
+    res = subprocess.run(
+        [sys.executable, str(bench), "--child", str(pythonfmu_fmus[name]), "--cycles", "30"],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert res.returncode == 0, res.stderr  # 100 instances: the module's dict is still alive
     assert json.loads(res.stdout)["classes"] == 1

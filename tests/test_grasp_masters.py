@@ -1,5 +1,6 @@
 """The grasp master (examples/co_sim/grasp.py) and the grasp metrics of the sweep, on both builds: outputs exist,
 the grip is positive in contact, and the pinch torques and metrics follow the lever and the pulley ratio."""
+
 import csv
 import importlib.util
 import math
@@ -37,9 +38,29 @@ def grasp_run(builds, tmp_path_factory):
     out = {}
     for build, fmus in builds.items():
         folder = tmp_path_factory.mktemp(f"grasp-{build}")
-        proc = subprocess.run([sys.executable, str(GRASP), "--fmus", str(fmus["Finger"].parent), "--out", str(folder),
-                               "--ramp", "0.6", "--hold", "0.2", "--ratios", "1", "2", "--pinch-ramp", "1.5"],
-                              capture_output=True, text=True, timeout=600, cwd=folder)
+        proc = subprocess.run(
+            [
+                sys.executable,
+                str(GRASP),
+                "--fmus",
+                str(fmus["Finger"].parent),
+                "--out",
+                str(folder),
+                "--ramp",
+                "0.6",
+                "--hold",
+                "0.2",
+                "--ratios",
+                "1",
+                "2",
+                "--pinch-ramp",
+                "1.5",
+            ],
+            capture_output=True,
+            text=True,
+            timeout=600,
+            cwd=folder,
+        )
         assert proc.returncode == 0, proc.stderr
         out[build] = folder, proc.stdout
     return out
@@ -67,7 +88,7 @@ def test_the_grip_is_positive_once_in_contact(grasp_out):
     first = int(np.argmax(touching))
     assert touching.any() and res["F_grip"][0] == 0.0
     assert np.all(res["F_grip"][touching] > 0)
-    assert np.all(res["F_grip"][first + 100:] > 1.0)  # held on: 0.1 s after the first touch and later
+    assert np.all(res["F_grip"][first + 100 :] > 1.0)  # held on: 0.1 s after the first touch and later
     assert np.all(res["F_grip"][~touching] == 0.0)
 
 
@@ -85,8 +106,9 @@ def test_the_pinch_torques_follow_the_lever_and_the_pulley_ratio(grasp_out):
 
 
 def test_the_master_answers_a_mistake_in_one_line(tmp_path):
-    proc = subprocess.run([sys.executable, str(GRASP), "--fmus", str(tmp_path / "nowhere")], capture_output=True,
-                          text=True, cwd=tmp_path)
+    proc = subprocess.run(
+        [sys.executable, str(GRASP), "--fmus", str(tmp_path / "nowhere")], capture_output=True, text=True, cwd=tmp_path
+    )
     assert proc.returncode == 2 and proc.stderr.count("\n") == 1 and "grasp.py: error:" in proc.stderr
     assert not any(tmp_path.iterdir())  # nothing written
 

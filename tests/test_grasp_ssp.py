@@ -1,5 +1,6 @@
 """FingerGrasp.ssp: TorqueProfile, Finger and Object with the force and pose coupled across FMUs, in the
 master, fmpy's SSP support and libcosim, and its convergence with the communication step."""
+
 import xml.etree.ElementTree as ET
 import zipfile
 
@@ -13,8 +14,13 @@ THETA_P = [f"theta_P[{i}]" for i in (1, 2, 3)]
 
 
 def master(fmus, step_size):
-    return cosim.run({n: fmus[n] for n in GRASP.components}, GRASP.connections, stop_time=GRASP.stop_time,
-                     step_size=step_size, start_values=GRASP.parameters)
+    return cosim.run(
+        {n: fmus[n] for n in GRASP.components},
+        GRASP.connections,
+        stop_time=GRASP.stop_time,
+        step_size=step_size,
+        start_values=GRASP.parameters,
+    )
 
 
 @pytest.fixture(scope="module")
@@ -28,8 +34,10 @@ def test_the_ssp_holds_the_three_fmus_and_the_grasp_connections(fmus):
         root = ET.fromstring(z.read("SystemStructure.ssd"))
     assert {f"resources/{n}.fmu" for n in GRASP.components} <= names
     q = "{http://ssp-standard.org/SSP1/SystemStructureDescription}"
-    wired = {(c.get("startElement"), c.get("startConnector"), c.get("endElement"), c.get("endConnector"))
-             for c in root.iter(q + "Connection")}
+    wired = {
+        (c.get("startElement"), c.get("startConnector"), c.get("endElement"), c.get("endConnector"))
+        for c in root.iter(q + "Connection")
+    }
     assert wired == set(GRASP.connections)
     assert ("Finger", "F_O[2]", "Object", "F_O[2]") in wired and ("Object", "r_O[1]", "Finger", "r_O[1]") in wired
 

@@ -1,8 +1,9 @@
 """Contact of the passive finger with an object (cylinder, sphere, plate), tested by statics, energy and geometry."""
+
 import numpy as np
 import pytest
-
 from conftest import paper_torques, run
+
 from finger_fmu.models.finger.pair import OUTPUT_SLICES, U_START, FingerPair
 from finger_fmu.models.finger.tables import FingerParams
 
@@ -126,8 +127,10 @@ def test_sliding_contact_friction_never_adds_energy_and_the_balance_closes():
     """The fingertip sweeps along a plate with friction, then a sphere moves into the finger (the object's
     work enters W_in); the energy balance closes and no R element ever gives power back."""
     plate = FingerParams(object=3, phi_O=0.0, mu_c=0.8)  # a plate facing +x beside the fingertip
-    for p, r_O, v_O in ((plate, (-0.01, -0.1, 0.0), (0.0, 0.0, 0.0)),
-                        (FingerParams(object=2, mu_c=0.8), (-0.04, -0.075, 0.0), (0.02, 0.0, 0.0))):
+    for p, r_O, v_O in (
+        (plate, (-0.01, -0.1, 0.0), (0.0, 0.0, 0.0)),
+        (FingerParams(object=2, mu_c=0.8), (-0.04, -0.075, 0.0), (0.02, 0.0, 0.0)),
+    ):
         _, rows = hold(1.0, p, tau=(0.01, 0.0, 0.0), r_O=r_O, v_O=v_O)
         assert col(rows, "F_grip").max() > 0.05
         assert np.abs(col(rows, "F_ct_P")).max() > 0.01  # friction acted

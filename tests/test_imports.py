@@ -6,6 +6,7 @@ An edge a -> b: module a imports b, or a name from b, or a module below b (which
 module's own parent packages are left out: they are initialised before it, so naming one never starts an
 import (native/build.py's `from . import codegen` does not import native/__init__.py again).
 """
+
 from __future__ import annotations
 
 import ast
@@ -44,7 +45,7 @@ def imports(name: str, path: Path, known: dict) -> set:
             named |= {alias.name for alias in node.names}
         elif isinstance(node, ast.ImportFrom):
             if node.level:
-                anchor = package.split(".")[:len(package.split(".")) - node.level + 1]
+                anchor = package.split(".")[: len(package.split(".")) - node.level + 1]
                 base = ".".join(anchor + ([node.module] if node.module else []))
             else:
                 base = node.module or ""
@@ -69,7 +70,7 @@ def cycles(edges: dict) -> list:
         path.append(v)
         for w in sorted(edges.get(v, ())):
             if w in on_path:
-                cycle = path[on_path[w]:] + [w]
+                cycle = path[on_path[w] :] + [w]
                 if not any(set(cycle) <= set(c) for c in found):
                     found.append(cycle)
             elif w not in done:
@@ -104,7 +105,8 @@ def test_a_cycle_behind_a_lazy_import_is_found(tmp_path):
     (root / "native" / "__init__.py").write_text("from .build import build_native\n")
     (root / "native" / "codegen.py").write_text("")
     (root / "native" / "build.py").write_text(
-        "from . import codegen\n\ndef build_native():\n    from ..build import build_all\n")
+        "from . import codegen\n\ndef build_native():\n    from ..build import build_all\n"
+    )
     edges = graph(root)
     assert edges["pkg.native.build"] == {"pkg.native.codegen", "pkg.build"}
     assert cycles(edges) == [["pkg.build", "pkg.native", "pkg.native.build", "pkg.build"]]

@@ -11,6 +11,7 @@ crashes the process is recorded with the return code and the process is started 
 so one crash never hides another.  The `fmus` fixture runs every check against both builds (pythonfmu and
 native); a call an FMU refuses with fmi2Error (the native build can, pythonfmu only logs) is part of the check.
 """
+
 from __future__ import annotations
 
 import json
@@ -41,9 +42,11 @@ PRINTF = [
 OK, WARNING, DISCARD, ERROR, FATAL = 0, 1, 2, 3, 4
 # a start value each model refuses at fmi2ExitInitializationMode, and the words of the refusal (the instance name
 # is part of the words where the model says it)
-REFUSED = {"Finger": ("M_A[1]", -1.0, "invalid parameter: M_A[1] = -1.0 kg must be > 0"),
-           "TorqueProfile": ("kind[1]", 9, "TorqueProfile instance '{s}' refuses to initialise"),
-           "Object": ("m_O", -1.0, "Object instance '{s}' refuses to initialise")}
+REFUSED = {
+    "Finger": ("M_A[1]", -1.0, "invalid parameter: M_A[1] = -1.0 kg must be > 0"),
+    "TorqueProfile": ("kind[1]", 9, "TorqueProfile instance '{s}' refuses to initialise"),
+    "Object": ("m_O", -1.0, "Object instance '{s}' refuses to initialise"),
+}
 # every model: its instance name and its state; the model with a String parameter (a table) also that
 GROUPS = {m.name: (["table"] if m.name == "TorqueProfile" else []) + ["instance_name", "state"] for m in MODELS}
 FAST = ("TorqueProfile", "table")  # the fast tier's group (pytest -m "not slow"); every group runs in the full suite
@@ -55,8 +58,13 @@ def run_group(fmu: Path, group: str) -> dict:
     n = len(checks(Path(fmu).stem, group))
     results, start = {}, 0
     while start < n:
-        proc = subprocess.run([sys.executable, __file__, str(fmu), group, str(start)], capture_output=True,
-                              text=True, timeout=300, cwd=Path(__file__).parent)
+        proc = subprocess.run(
+            [sys.executable, __file__, str(fmu), group, str(start)],
+            capture_output=True,
+            text=True,
+            timeout=300,
+            cwd=Path(__file__).parent,
+        )
         for line in proc.stdout.splitlines():
             if line.startswith("{"):
                 r = json.loads(line)
@@ -72,8 +80,10 @@ def run_group(fmu: Path, group: str) -> dict:
     return results
 
 
-@pytest.mark.parametrize("name, group", [pytest.param(n, g, marks=() if (n, g) == FAST else pytest.mark.slow)
-                                         for n, gs in GROUPS.items() for g in gs])
+@pytest.mark.parametrize(
+    "name, group",
+    [pytest.param(n, g, marks=() if (n, g) == FAST else pytest.mark.slow) for n, gs in GROUPS.items() for g in gs],
+)
 def test_printf_conversions_in_host_strings_arrive_literally_and_never_crash(fmus, name, group):
     results = run_group(fmus[name], group)
     labels = [label for label, _ in checks(name, group)]
@@ -91,10 +101,15 @@ class Recorder:
 
         from fmpy import read_model_description
         from fmpy.fmi1 import calloc, free
-        from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
-                               fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
-        from fmu_host import extract_fmu
+        from fmpy.fmi2 import (
+            FMU2Slave,
+            fmi2CallbackAllocateMemoryTYPE,
+            fmi2CallbackFreeMemoryTYPE,
+            fmi2CallbackFunctions,
+            fmi2CallbackLoggerTYPE,
+        )
         from fmpy.logging import addLoggerProxy
+        from fmu_host import extract_fmu
 
         self.md = read_model_description(str(fmu))
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
@@ -110,8 +125,12 @@ class Recorder:
         self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
         self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
         addLoggerProxy(byref(self.callbacks))  # the proxy formats every message as printf does
-        self.slave = FMU2Slave(guid=self.md.guid, unzipDirectory=extract_fmu(fmu),
-                               modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName="host")
+        self.slave = FMU2Slave(
+            guid=self.md.guid,
+            unzipDirectory=extract_fmu(fmu),
+            modelIdentifier=self.md.coSimulation.modelIdentifier,
+            instanceName="host",
+        )
         self.instantiate("host")
 
     def instantiate(self, name):
@@ -154,8 +173,16 @@ class Recorder:
 
         state = fmi2FMUstate()
         buffer = (c_char * len(blob)).from_buffer_copy(blob)
-        if self.refusable(self.slave.fmi2DeSerializeFMUstate, self.slave.component, cast(buffer, POINTER(c_char)),
-                          len(blob), byref(state)) == OK:
+        if (
+            self.refusable(
+                self.slave.fmi2DeSerializeFMUstate,
+                self.slave.component,
+                cast(buffer, POINTER(c_char)),
+                len(blob),
+                byref(state),
+            )
+            == OK
+        ):
             self.refusable(self.slave.fmi2SetFMUstate, self.slave.component, state)
             self.slave.fmi2FreeFMUstate(self.slave.component, byref(state))
 
@@ -185,11 +212,16 @@ def _table_checks():
     def set_after_initialization(host, s):
         host.fresh()
         host.slave.setString([host.vr["table[1]"]], [s])
-        return literal(host.messages, s, f"table[1] is a fixed parameter: set it before initialization; the value "
-                                         f"'{s}' is ignored", status=WARNING)
+        return literal(
+            host.messages,
+            s,
+            f"table[1] is a fixed parameter: set it before initialization; the value '{s}' is ignored",
+            status=WARNING,
+        )
 
-    return [(f"table {s!r} at fmi2ExitInitializationMode", at_initialization) for s in PRINTF] + \
-           [(f"table {s!r} by fmi2SetString after initialization", set_after_initialization) for s in PRINTF]
+    return [(f"table {s!r} at fmi2ExitInitializationMode", at_initialization) for s in PRINTF] + [
+        (f"table {s!r} by fmi2SetString after initialization", set_after_initialization) for s in PRINTF
+    ]
 
 
 def _instance_name_checks(name):
@@ -216,11 +248,12 @@ def _instance_name_checks(name):
 def _state_checks(name):
     """Every FMU's state is binary and CRC-checked, one format per FMU for both builds (the Finger's
     models/finger/c/fp_state.c, TorqueProfile's models/torque_profile/c/tq_model.c, Object's models/object/c/ob_model.c)."""
+
     def crc(blob):
         return blob[:-4] + struct.pack("<I", zlib.crc32(blob[:-4]))
 
     def into(blob, s, fix):
-        b = blob[:32] + s.encode() + blob[32 + len(s.encode()):]
+        b = blob[:32] + s.encode() + blob[32 + len(s.encode()) :]
         return crc(b) if fix else b
 
     def state(make, says):
@@ -234,6 +267,7 @@ def _state_checks(name):
             ok, detail = literal(host.messages, s, says(s))
             refused = any(st == ERROR for _, st, _ in host.messages)
             return (ok, detail) if host.bits() == kept or not (ok and refused) else (False, "the outputs changed")
+
         return check
 
     # a crafted state with its CRC right may be a valid state (the text lands in numbers): accepted or refused
@@ -246,16 +280,23 @@ def _state_checks(name):
     if name == "TorqueProfile":  # a field the refusal echoes, crafted with tests/tq_state.py (length, CRC right)
         import tq_state
 
-        cases.append(("a table of an initialised state",
-                      lambda b, s: tq_state.edit(b, kind=[4, 1, 1], tables=[s.encode(), b"0,0", b"0,0"]),
-                      lambda s: f"channel 1: point '{s}' is not 't,value'"))
+        cases.append(
+            (
+                "a table of an initialised state",
+                lambda b, s: tq_state.edit(b, kind=[4, 1, 1], tables=[s.encode(), b"0,0", b"0,0"]),
+                lambda s: f"channel 1: point '{s}' is not 't,value'",
+            )
+        )
     return [(f"{s!r} in {what}", state(make, says)) for what, make, says in cases for s in PRINTF]
 
 
 def checks(name: str, group: str) -> list:
     """[(label, check(host, text) -> (ok, detail))] of a group; the text of check i is PRINTF[i % len(PRINTF)]."""
-    return {"table": _table_checks, "instance_name": lambda: _instance_name_checks(name),
-            "state": lambda: _state_checks(name)}[group]()
+    return {
+        "table": _table_checks,
+        "instance_name": lambda: _instance_name_checks(name),
+        "state": lambda: _state_checks(name),
+    }[group]()
 
 
 def child(fmu: Path, group: str, start: int) -> None:
@@ -265,7 +306,7 @@ def child(fmu: Path, group: str, start: int) -> None:
             continue
         try:
             ok, detail = check(host, PRINTF[i % len(PRINTF)])
-        except Exception as e:  # an FMI call failed (fmi2Fatal): recorded, and the next check runs on a new host
+        except Exception as e:  # noqa: BLE001 - an FMI call failed (fmi2Fatal): recorded, and the next check runs on a new host
             ok, detail = False, f"{label}: {e!r}; messages {host.messages!r}"
             host = Recorder(fmu)
         print(json.dumps({"i": i, "ok": ok, "detail": detail}), flush=True)

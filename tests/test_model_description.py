@@ -1,5 +1,6 @@
 """The shipped modelDescription of every model in both builds: valid for fmpy, the committed one, complete, every
 variable documented."""
+
 import xml.etree.ElementTree as ET
 import zipfile
 from pathlib import Path
@@ -65,5 +66,9 @@ def test_every_start_value_reads_back_as_the_models_own_number():
         names = [n for spec in PARAMETERS for n in element_names(spec)]
         for name, value in zip(names, FingerParams().vector()):
             declared = start[name]
-            assert (declared == "true") == bool(value) if declared in ("true", "false") else \
-                float(declared) == value, (path.name, name, declared, value)
+            assert (declared == "true") == bool(value) if declared in ("true", "false") else float(declared) == value, (
+                path.name,
+                name,
+                declared,
+                value,
+            )

@@ -1,4 +1,5 @@
 """The native FMUs (C over the compiled core, no Python in the host): description, results, state, contract."""
+
 import ctypes
 import math
 import os
@@ -10,17 +11,17 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import MODEL_NAMES, paper_torques, run
 from fmpy import extract, simulate_fmu
 from fmpy.fmi1 import FMICallException
-
-from conftest import MODEL_NAMES, paper_torques, run
 from fmu_host import Host, step_paper
 from model_cases import cases, drive, initialize
+
 from finger_fmu.models.finger.binding import NU
 from finger_fmu.models.finger.pair import OUTPUTS, FingerPair
+from finger_fmu.models.finger.tables import PARAMETERS, FingerParams, element_names
 from finger_fmu.models.registry import BY_NAME
 from finger_fmu.native.build import CFLAGS, MODELS
-from finger_fmu.models.finger.tables import PARAMETERS, FingerParams, element_names
 
 OK, WARNING, DISCARD, ERROR = 0, 1, 2, 3
 GCC = shutil.which("gcc")
@@ -44,6 +45,7 @@ def model_description(path) -> ET.Element:
 
 
 # -- the description ---------------------------------------------------------------------------------------
+
 
 @pytest.mark.parametrize("name", MODEL_NAMES)
 def test_the_description_is_the_pythonfmu_one_but_for_guid_tool_and_added_capabilities(fmus, native, name):
@@ -85,13 +87,15 @@ def test_the_win64_dll_exports_only_the_fmi_functions(native, tmp_path):
     with zipfile.ZipFile(native["Finger"]) as z:
         dll = z.read("binaries/win64/Finger.dll")
     (tmp_path / "Finger.dll").write_bytes(dll)
-    table = subprocess.run(["x86_64-w64-mingw32-objdump", "-p", tmp_path / "Finger.dll"], capture_output=True,
-                           text=True, check=True).stdout.split("[Ordinal/Name Pointer] Table")[1]
+    table = subprocess.run(
+        ["x86_64-w64-mingw32-objdump", "-p", tmp_path / "Finger.dll"], capture_output=True, text=True, check=True
+    ).stdout.split("[Ordinal/Name Pointer] Table")[1]
     names = [line.split()[-1] for line in table.splitlines() if line.strip().startswith("[")]
     assert names and all(n.startswith("fmi2") for n in names), names
 
 
 # -- results -----------------------------------------------------------------------------------------------
+
 
 def paper_signals(T):
     t = np.arange(0.0, T + 5e-4, 1e-3)
@@ -150,8 +154,24 @@ def test_a_binary_from_exactly_the_shipped_sources_gives_the_same_result(native,
     sources = [f.get("name") for f in model_description(native[name]).find("CoSimulation/SourceFiles")]
     lib = rebuilt / "binaries" / "linux64" / f"{name}.so"
     lib.unlink()
-    r = subprocess.run([GCC, "-shared", "-fPIC", "-O2", "-std=c99", "-Wall", "-Wextra", "-Werror", "-o", lib,
-                        *(rebuilt / "sources" / s for s in sources), "-lm"], capture_output=True, text=True)
+    r = subprocess.run(
+        [
+            GCC,
+            "-shared",
+            "-fPIC",
+            "-O2",
+            "-std=c99",
+            "-Wall",
+            "-Wextra",
+            "-Werror",
+            "-o",
+            lib,
+            *(rebuilt / "sources" / s for s in sources),
+            "-lm",
+        ],
+        capture_output=True,
+        text=True,
+    )
     assert r.returncode == 0, r.stderr
     results = []
     start, inputs = next(iter(cases(name).values()))  # tests/model_cases.py: the model moved by its inputs
@@ -179,8 +199,17 @@ def test_output_derivatives_are_the_profiles_slopes(native):
     host = Host(native["TorqueProfile"])
     host.slave.setupExperiment(startTime=0.0)
     host.slave.enterInitializationMode()
-    set_start(host, {"kind[2]": 3, "height[2]": 2.0, "t_start[2]": 0.5, "duration[2]": 0.5,
-                     "kind[3]": 4, "table[3]": "0,0; 1,2; 3,-2"})
+    set_start(
+        host,
+        {
+            "kind[2]": 3,
+            "height[2]": 2.0,
+            "t_start[2]": 0.5,
+            "duration[2]": 0.5,
+            "kind[3]": 4,
+            "table[3]": "0,0; 1,2; 3,-2",
+        },
+    )
     host.slave.exitInitializationMode()
     vrs = [host.vr[f"tau[{i}]"] for i in (1, 2, 3)]
     ts = np.array([0.0, 0.5, 1.0, 2.0, 3.0])
@@ -213,6 +242,7 @@ def test_the_native_ssp_gives_the_pythonfmu_ssps_motion(fmus, native):
 
 # -- the FMI contract --------------------------------------------------------------------------------------
 
+
 def test_a_negative_mass_makes_exit_initialization_an_error_naming_variable_value_and_rule(native):
     host = Host(native["Finger"])
     host.slave.setupExperiment(startTime=0.0)
@@ -221,8 +251,7 @@ def test_a_negative_mass_makes_exit_initialization_an_error_naming_variable_valu
     with pytest.raises(FMICallException) as e:
         host.slave.exitInitializationMode()
     assert e.value.status == ERROR
-    assert (ERROR, "invalid parameter: M_A[2] = -1.0 kg must be > 0 (mass of active link i (Table 1))") \
-        in host.messages
+    assert (ERROR, "invalid parameter: M_A[2] = -1.0 kg must be > 0 (mass of active link i (Table 1))") in host.messages
     with pytest.raises(FMICallException) as e:
         host.slave.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-3)
     assert e.value.status == ERROR and "parameters were refused" in host.messages[-1][1]
@@ -232,8 +261,22 @@ def test_a_negative_mass_makes_exit_initialization_an_error_naming_variable_valu
     host.close()
 
 
-BAD_VALUES = [0.0, -0.0, -1.0, -1e-300, float("nan"), float("inf"), -float("inf"), 1e300, -1e300, 5e-324, 1e16,
-              123456.789, 0.1 + 0.2, 1e-5]
+BAD_VALUES = [
+    0.0,
+    -0.0,
+    -1.0,
+    -1e-300,
+    float("nan"),
+    float("inf"),
+    -float("inf"),
+    1e300,
+    -1e300,
+    5e-324,
+    1e16,
+    123456.789,
+    0.1 + 0.2,
+    1e-5,
+]
 
 
 @pytest.fixture(scope="module")
@@ -251,10 +294,26 @@ def probe(native, tmp_path_factory):
         '#define PROBE __attribute__((visibility("default")))\n'
         "PROBE int probe_problem(unsigned vr, double v, char *msg, int n) { return problem(vr, v, msg, (size_t)n); }\n"
         "PROBE void probe_repr(double v, char *buf) { tx_repr(v, buf); }\n"
-        "PROBE int probe_parse(const char *s, double *v) { return tx_parse_float(s, strlen(s), v); }\n")
+        "PROBE int probe_parse(const char *s, double *v) { return tx_parse_float(s, strlen(s), v); }\n"
+    )
     lib = d / "probe.so"
-    subprocess.run([GCC, *CFLAGS, "-shared", "-fPIC", "-o", lib, src / "probe.c", src / "finger_core.c",
-                    src / "sdirk4.c", src / "fp_state.c", src / "text.c", "-lm"], check=True)
+    subprocess.run(
+        [
+            GCC,
+            *CFLAGS,
+            "-shared",
+            "-fPIC",
+            "-o",
+            lib,
+            src / "probe.c",
+            src / "finger_core.c",
+            src / "sdirk4.c",
+            src / "fp_state.c",
+            src / "text.c",
+            "-lm",
+        ],
+        check=True,
+    )
     probe = ctypes.CDLL(str(lib))
     probe.probe_problem.argtypes = [ctypes.c_uint, ctypes.c_double, ctypes.c_char_p, ctypes.c_int]
     probe.probe_repr.argtypes = [ctypes.c_double, ctypes.c_char_p]
@@ -273,8 +332,10 @@ def expected_problem(spec, label, v) -> list:
     if spec.check == "nonnegative" and v < 0.0:
         return [f"{label} = {v} {spec.unit} must be >= 0 ({spec.description})"]
     if not spec.low <= v <= spec.high:
-        return [f"{label} = {v} {spec.unit} is outside [{spec.low:g}, {spec.high:g}] {spec.unit}, the range the "
-                f"integrator is made for ({spec.description})"]
+        return [
+            f"{label} = {v} {spec.unit} is outside [{spec.low:g}, {spec.high:g}] {spec.unit}, the range the "
+            f"integrator is made for ({spec.description})"
+        ]
     if spec.check == "integer" and v != math.floor(v):
         return [f"{label} = {v} must be a whole number ({spec.description})"]
     return []
@@ -301,31 +362,68 @@ def test_parameter_checks_are_the_rules_of_the_table(probe):
 @pytest.mark.slow
 def test_numbers_are_written_and_read_as_python_does(probe):
     rng = np.random.default_rng(2)
-    values = list(rng.standard_normal(300) * 10.0 ** rng.integers(-30, 30, 300)) + BAD_VALUES + [
-        1e15, 9999999999999998.0, 1e-4, 0.00011, 1e-7, 2.0 ** -1074, 1.7976931348623157e308, 100.0, 1e22]
+    values = (
+        list(rng.standard_normal(300) * 10.0 ** rng.integers(-30, 30, 300))
+        + BAD_VALUES
+        + [1e15, 9999999999999998.0, 1e-4, 0.00011, 1e-7, 2.0**-1074, 1.7976931348623157e308, 100.0, 1e22]
+    )
     buf = ctypes.create_string_buffer(64)
     for v in values:
         probe.probe_repr(float(v), buf)
         assert buf.value.decode() == repr(float(v))
     x = ctypes.c_double()
-    for text in ["1", " 1.5\t", "-2e-3", "1_000.5", "1__0", "_1", "1_", ".5", "5.", ".", "e5", "1e", "1e+5",
-                 "INF", "-Infinity", "nan", "0x10", "1.2.3", "", "  ", "+-1", "1e1_0", "\x0b2\x0c", "\x1c2", "2\x1f"]:
+    for text in [
+        "1",
+        " 1.5\t",
+        "-2e-3",
+        "1_000.5",
+        "1__0",
+        "_1",
+        "1_",
+        ".5",
+        "5.",
+        ".",
+        "e5",
+        "1e",
+        "1e+5",
+        "INF",
+        "-Infinity",
+        "nan",
+        "0x10",
+        "1.2.3",
+        "",
+        "  ",
+        "+-1",
+        "1e1_0",
+        "\x0b2\x0c",
+        "\x1c2",
+        "2\x1f",
+    ]:
         try:
             want = float(text)
         except ValueError:
             want = None
         ok = probe.probe_parse(text.encode(), ctypes.byref(x)) == 0
-        assert (x.value if ok else None) == want or (want is not None and math.isnan(want) and math.isnan(x.value)), \
+        assert (x.value if ok else None) == want or (want is not None and math.isnan(want) and math.isnan(x.value)), (
             text
+        )
 
 
 BAD_PROFILES = [
-    {"kind[1]": 7}, {"kind[2]": 0, "amplitude[3]": float("nan")}, {"kind[1]": 3, "duration[1]": 0.0},
-    {"kind[3]": 4, "table[3]": ""}, {"kind[3]": 4, "table[3]": " ;\n; "}, {"kind[1]": 4, "table[1]": "0,1; 0,2"},
-    {"kind[1]": 4, "table[1]": "0;1"}, {"kind[2]": 4, "table[2]": "0,nan"}, {"kind[2]": 4, "table[2]": "a, b"},
-    {"kind[2]": 4, "table[2]": "1__0,2"}, {"kind[2]": 4, "table[2]": "0,1; " + "9" * 100 + ",x"},
+    {"kind[1]": 7},
+    {"kind[2]": 0, "amplitude[3]": float("nan")},
+    {"kind[1]": 3, "duration[1]": 0.0},
+    {"kind[3]": 4, "table[3]": ""},
+    {"kind[3]": 4, "table[3]": " ;\n; "},
+    {"kind[1]": 4, "table[1]": "0,1; 0,2"},
+    {"kind[1]": 4, "table[1]": "0;1"},
+    {"kind[2]": 4, "table[2]": "0,nan"},
+    {"kind[2]": 4, "table[2]": "a, b"},
+    {"kind[2]": 4, "table[2]": "1__0,2"},
+    {"kind[2]": 4, "table[2]": "0,1; " + "9" * 100 + ",x"},
     {"kind[1]": 4, "table[1]": "0,1," + "é" * 100},
-    {"kind[1]": 2, "t_start[1]": float("-inf")}, {"amplitude[1]": 1e308, "frequency[1]": 1e308},
+    {"kind[1]": 2, "t_start[1]": float("-inf")},
+    {"amplitude[1]": 1e308, "frequency[1]": 1e308},
 ]
 
 
@@ -353,8 +451,10 @@ def test_an_over_long_table_is_refused_when_set_and_the_old_one_kept(native):
     with pytest.raises(FMICallException) as e:
         host.slave.setString([host.vr["table[2]"]], ["1," * 500_001])
     assert e.value.status == ERROR
-    assert host.messages[-1] == (ERROR, "table[2] refused: 1000002 characters, more than 1000000; the value "
-                                        "'0,0; 1,0' is kept")
+    assert host.messages[-1] == (
+        ERROR,
+        "table[2] refused: 1000002 characters, more than 1000000; the value '0,0; 1,0' is kept",
+    )
     assert host.slave.getString([host.vr["table[2]"]]) == [b"0,0; 1,0"]
     host.slave.exitInitializationMode()
     host.close()
@@ -432,11 +532,14 @@ def test_errors_reach_the_logger_without_debug_logging_and_messages_are_not_form
     host.slave.freeInstance()
 
 
-@pytest.mark.parametrize("host_tolerance, rtol, effective", [
-    (1e-4, 1e-6, 1e-6),    # OMSimulator's 1e-4: looser than the FMU's own, ignored
-    (1e-9, 1e-6, 1e-9),    # tighter: taken
-    (1e-14, 1e-6, 1e-12),  # tighter than rtol's range: its lower end
-])
+@pytest.mark.parametrize(
+    "host_tolerance, rtol, effective",
+    [
+        (1e-4, 1e-6, 1e-6),  # OMSimulator's 1e-4: looser than the FMU's own, ignored
+        (1e-9, 1e-6, 1e-9),  # tighter: taken
+        (1e-14, 1e-6, 1e-12),  # tighter than rtol's range: its lower end
+    ],
+)
 def test_a_hosts_tolerance_can_tighten_rtol_but_never_loosen_it(native, host_tolerance, rtol, effective):
     """The rule: the integrator runs at min(rtol, the tolerance of fmi2SetupExperiment), within rtol's range."""
     host = Host(native["Finger"])
@@ -460,8 +563,10 @@ def test_a_start_time_out_of_range_is_refused(native):
     host = Host(native["Finger"])
     with pytest.raises(FMICallException) as e:
         host.slave.setupExperiment(startTime=2e6)
-    assert e.value.status == ERROR and "start time 2000000.0 s is not a finite number within +-1e+06 s" \
-        in host.messages[-1][1]
+    assert (
+        e.value.status == ERROR
+        and "start time 2000000.0 s is not a finite number within +-1e+06 s" in host.messages[-1][1]
+    )
     host.slave.freeInstance()
 
 
@@ -529,12 +634,37 @@ def test_a_c_host_without_python_runs_the_paper_scenario(native, tmp_path):
     src = src.replace("{THETA}", "{" + ", ".join(vr[f"theta_{s}[{i}]"] for s in "AP" for i in (1, 2, 3)) + "}")
     (tmp_path / "host.c").write_text(src)
     host = tmp_path / "host"
-    subprocess.run([GCC, "-std=c99", "-Wall", "-Wextra", "-Werror", "-I", Path(dirs["Finger"]) / "sources", "-o",
-                    host, tmp_path / "host.c", "-ldl"], check=True)
+    subprocess.run(
+        [
+            GCC,
+            "-std=c99",
+            "-Wall",
+            "-Wextra",
+            "-Werror",
+            "-I",
+            Path(dirs["Finger"]) / "sources",
+            "-o",
+            host,
+            tmp_path / "host.c",
+            "-ldl",
+        ],
+        check=True,
+    )
     env = {"PATH": os.environ.get("PATH", "/usr/bin:/bin")}  # no PYTHON*, no LD_PRELOAD
-    r = subprocess.run([host, Path(dirs["Finger"]) / "binaries/linux64/Finger.so",
-                        Path(dirs["TorqueProfile"]) / "binaries/linux64/TorqueProfile.so", f_md.get("guid"),
-                        t_md.get("guid"), "1000"], capture_output=True, text=True, env=env, timeout=60)
+    r = subprocess.run(
+        [
+            host,
+            Path(dirs["Finger"]) / "binaries/linux64/Finger.so",
+            Path(dirs["TorqueProfile"]) / "binaries/linux64/TorqueProfile.so",
+            f_md.get("guid"),
+            t_md.get("guid"),
+            "1000",
+        ],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=60,
+    )
     assert r.returncode == 0, r.stderr
     _, out = run(T=1.0)
     expected = np.concatenate([out["theta_A"][-1], out["theta_P"][-1]])
@@ -553,14 +683,29 @@ def test_the_complex_step_instantiation_cannot_drop_an_imaginary_part(tmp_path):
     module.write_text("static double FN(dropping)(SCALAR e) { double kept = e; return kept; }\n")
     for scalar, fails in (("double", False), ("double complex", True)):
         unit = tmp_path / "unit.c"
-        unit.write_text(f'#include <complex.h>\n#include "finger_types.h"\n#define SCALAR {scalar}\n'
-                        f'#define FN(name) name##_x\n#include "bondgraph/dropping.h"\n'
-                        f'double use(void) {{ return dropping_x(1.0); }}\n')
-        r = subprocess.run([GCC, *CFLAGS, f"-I{core}", f"-I{tmp_path}", "-c", str(unit), "-o", str(tmp_path / "u.o")],
-                           capture_output=True, text=True)
+        unit.write_text(
+            f'#include <complex.h>\n#include "finger_types.h"\n#define SCALAR {scalar}\n'
+            f'#define FN(name) name##_x\n#include "bondgraph/dropping.h"\n'
+            f"double use(void) {{ return dropping_x(1.0); }}\n"
+        )
+        r = subprocess.run(
+            [GCC, *CFLAGS, f"-I{core}", f"-I{tmp_path}", "-c", str(unit), "-o", str(tmp_path / "u.o")],
+            capture_output=True,
+            text=True,
+        )
         assert (r.returncode != 0) == fails, r.stderr
         assert ("discards imaginary component" in r.stderr) == fails
-    r = subprocess.run([GCC, *CFLAGS, f"-I{core.parents[2] / 'clib'}", "-c", str(core / "finger_core.c"), "-o",
-                        str(tmp_path / "core.o")],
-                       capture_output=True, text=True)
+    r = subprocess.run(
+        [
+            GCC,
+            *CFLAGS,
+            f"-I{core.parents[2] / 'clib'}",
+            "-c",
+            str(core / "finger_core.c"),
+            "-o",
+            str(tmp_path / "core.o"),
+        ],
+        capture_output=True,
+        text=True,
+    )
     assert r.returncode == 0 and "conversion" not in r.stderr, r.stderr  # the core itself is clean

@@ -1,29 +1,31 @@
 """Object.fmu: the translating object, its exact steps against an independent reference, the energy balance,
 the parameter checks, bad input and the serialized state, in both builds."""
+
 import struct
 import zlib
 
 import numpy as np
 import pytest
+from fmu_host import Host, outputs
 from scipy.integrate import solve_ivp
 
-from fmu_host import Host, outputs
 from finger_fmu.models.object.binding import STATE_BYTES, STATE_MAGIC, axis_step
 from finger_fmu.models.object.tables import PARAMETERS
 from finger_fmu.models.variables import element_names
 
 OK, WARNING, DISCARD, ERROR = 0, 1, 2, 3
 START = {n: float(v) for s in PARAMETERS for n, v in zip(element_names(s), s.default_array().ravel())}
-OUT = ["r_O[1]", "r_O[2]", "r_O[3]", "v_O[1]", "v_O[2]", "v_O[3]", "E_kin_O", "E_mount_O", "E_diss_O", "W_F_O",
-       "W_g_O"]
+OUT = ["r_O[1]", "r_O[2]", "r_O[3]", "v_O[1]", "v_O[2]", "v_O[3]", "E_kin_O", "E_mount_O", "E_diss_O", "W_F_O", "W_g_O"]
 
 
 def reference(par: dict, force, times) -> np.ndarray:
     """scipy's DOP853 at rtol 1e-13 on m v' = F + m g - k (r - r_anchor) - d v with the energies as quadratures,
     interval by interval (F = force(t, j) on [times[j], times[j+1]]): rows times, columns OUT."""
     m = par["m_O"]
-    vec = {n: np.array([par[f"{n}[{k}]"] for k in (1, 2, 3)]) for n in ("r0_O", "v0_O", "k_mount", "d_mount",
-                                                                        "r_anchor", "g")}
+    vec = {
+        n: np.array([par[f"{n}[{k}]"] for k in (1, 2, 3)])
+        for n in ("r0_O", "v0_O", "k_mount", "d_mount", "r_anchor", "g")
+    }
 
     def rhs(t, y, j):
         r, v = y[:3], y[3:6]
@@ -67,10 +69,25 @@ def piecewise(values):
 
 
 MOUNTED = dict(START)
-FREE_FALL = dict(START, **{f"k_mount[{k}]": 0.0 for k in (1, 2, 3)}, **{f"d_mount[{k}]": 0.0 for k in (1, 2, 3)},
-                 **{"g[2]": -9.81, "v0_O[1]": 0.3})
-MIXED = dict(START, **{"k_mount[1]": 0.0, "d_mount[1]": 0.5, "k_mount[3]": 5e4, "d_mount[3]": 0.0, "m_O": 0.25,
-                       "g[3]": -9.81, "r_anchor[2]": 0.031, "v0_O[2]": -0.05})
+FREE_FALL = dict(
+    START,
+    **{f"k_mount[{k}]": 0.0 for k in (1, 2, 3)},
+    **{f"d_mount[{k}]": 0.0 for k in (1, 2, 3)},
+    **{"g[2]": -9.81, "v0_O[1]": 0.3},
+)
+MIXED = dict(
+    START,
+    **{
+        "k_mount[1]": 0.0,
+        "d_mount[1]": 0.5,
+        "k_mount[3]": 5e4,
+        "d_mount[3]": 0.0,
+        "m_O": 0.25,
+        "g[3]": -9.81,
+        "r_anchor[2]": 0.031,
+        "v0_O[2]": -0.05,
+    },
+)
 CASES = {"mounted": MOUNTED, "free fall": FREE_FALL, "free x, stiff z, undamped": MIXED}
 
 
@@ -108,11 +125,25 @@ def test_a_linear_force_with_its_derivative_is_integrated_exactly(native_fmus):
 def test_the_axis_step_is_exact_over_stiffness_damping_and_step_size():
     """ob_axis_step against DOP853 over 16 orders of stiffness: free, undamped, critically damped, overdamped."""
     worst = 0.0
-    for kappa, delta, h in [(0, 0, 1e-3), (1e4, 20, 1e-3), (1e4, 200, 1e-2), (1e4, 0, 0.05), (1e6, 2e3, 1e-3),
-                            (0, 1e3, 1.0), (1e9, 10, 1e-3), (1e12, 1e3, 1e-3)]:
+    for kappa, delta, h in [
+        (0, 0, 1e-3),
+        (1e4, 20, 1e-3),
+        (1e4, 200, 1e-2),
+        (1e4, 0, 0.05),
+        (1e6, 2e3, 1e-3),
+        (0, 1e3, 1.0),
+        (1e9, 10, 1e-3),
+        (1e12, 1e3, 1e-3),
+    ]:
         e0, v0, c0, c1 = 1e-3, -0.2, 3.0, 50.0
-        sol = solve_ivp(lambda t, y: [y[1], -kappa * y[0] - delta * y[1] + c0 + c1 * t, y[0], y[1] ** 2], (0, h),
-                        [e0, v0, 0, 0], method="DOP853", rtol=1e-13, atol=1e-20)
+        sol = solve_ivp(
+            lambda t, y: [y[1], -kappa * y[0] - delta * y[1] + c0 + c1 * t, y[0], y[1] ** 2],
+            (0, h),
+            [e0, v0, 0, 0],
+            method="DOP853",
+            rtol=1e-13,
+            atol=1e-20,
+        )
         got = np.array(axis_step(kappa, delta, h, e0, v0, c0, c1))
         worst = max(worst, (np.abs(got - sol.y[:, -1]) / np.abs(sol.y).max(1)).max())
     print(f"\nlargest deviation of the axis step from DOP853 (rtol 1e-13): {worst:.1e}")
@@ -158,12 +189,15 @@ def test_the_object_starts_where_the_finger_expects_it():
         assert tuple(START[f"{name}[{k}]"] for k in (1, 2, 3)) == tuple(finger_start), name
 
 
-@pytest.mark.parametrize("name,value,words", [
-    ("m_O", -1.0, "invalid parameter: m_O = -1.0 kg must be > 0 (mass of the object)"),
-    ("k_mount[2]", -5.0, "invalid parameter: k_mount[2] = -5.0 N/m must be >= 0"),
-    ("d_mount[3]", 1e9, "invalid parameter: d_mount[3] = 1000000000.0 N.s/m is outside [0, 100000] N.s/m"),
-    ("r0_O[1]", float("nan"), "invalid parameter: r0_O[1] = nan is not a finite number"),
-])
+@pytest.mark.parametrize(
+    "name,value,words",
+    [
+        ("m_O", -1.0, "invalid parameter: m_O = -1.0 kg must be > 0 (mass of the object)"),
+        ("k_mount[2]", -5.0, "invalid parameter: k_mount[2] = -5.0 N/m must be >= 0"),
+        ("d_mount[3]", 1e9, "invalid parameter: d_mount[3] = 1000000000.0 N.s/m is outside [0, 100000] N.s/m"),
+        ("r0_O[1]", float("nan"), "invalid parameter: r0_O[1] = nan is not a finite number"),
+    ],
+)
 def test_a_refused_parameter_is_named_with_its_value_and_rule(fmus, name, value, words):
     host = Host(fmus["Object"], instance_name="obj")
     status = host.initialize(**{name: value})
@@ -204,7 +238,7 @@ def test_a_force_beyond_the_representable_state_is_refused(fmus):
 
 def crc_edit(blob: bytes, offset: int, data: bytes) -> bytes:
     """blob with data at offset and the CRC-32 made right again."""
-    body = blob[:offset] + data + blob[offset + len(data):-4]
+    body = blob[:offset] + data + blob[offset + len(data) : -4]
     return body + struct.pack("<I", zlib.crc32(body))
 
 

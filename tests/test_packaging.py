@@ -1,6 +1,7 @@
 """What each FMU carries besides its model (FMI 2.0.4 sec. 2.3, as the Modelica Reference-FMUs do): icon,
 documentation generated from the code's tables, licenses, the host requirements of the pythonfmu build and the
 reference result of the default experiment (a regression pin: the FMU's own output); in both builds."""
+
 import re
 import xml.etree.ElementTree as ET
 import zipfile
@@ -29,8 +30,14 @@ def members(fmu):
 def test_every_fmu_carries_icon_documentation_licenses_and_reference(fmus, name):
     fmu = fmus[name]
     names = members(fmu)
-    expected = {"model.png", "documentation/index.html", "documentation/result.svg", f"{EXTRA_DIR}/{name}_ref.csv",
-                "documentation/licenses/license.txt", "documentation/licenses/finger-fmu.txt"}
+    expected = {
+        "model.png",
+        "documentation/index.html",
+        "documentation/result.svg",
+        f"{EXTRA_DIR}/{name}_ref.csv",
+        "documentation/licenses/license.txt",
+        "documentation/licenses/finger-fmu.txt",
+    }
     assert expected <= names
     png = read(fmu, "model.png")
     assert png.startswith(b"\x89PNG\r\n\x1a\n") and png[12:16] == b"IHDR"

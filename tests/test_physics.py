@@ -1,10 +1,11 @@
 """Physics of the finger pair, tested by invariants and by an independent formulation."""
-import numpy as np
-import pytest
-from scipy.spatial.transform import Rotation
 
 import joint_space
+import numpy as np
+import pytest
 from conftest import paper_torques, run
+from scipy.spatial.transform import Rotation
+
 from finger_fmu.models.finger.binding import NQ, NX, X_ROT
 from finger_fmu.models.finger.pair import FingerPair
 from finger_fmu.models.finger.tables import FingerParams
@@ -149,9 +150,9 @@ def test_out_of_plane_tip_force_stays_within_the_joint_compliance():
     for side, base, links in (("A", p["r_base_A"], range(3)), ("P", p["r_base_P"], range(3, 6))):
         prev_tip, prev_z = np.asarray(base), np.array([0.0, 0.0, 1.0])
         for b in links:
-            R = x[X_ROT[b]:X_ROT[b] + 9].reshape(3, 3)
+            R = x[X_ROT[b] : X_ROT[b] + 9].reshape(3, 3)
             half = 0.5 * p[f"l_x_{side}"][b % 3] * R[:, 0]
-            r = x[12 * b:12 * b + 3]
+            r = x[12 * b : 12 * b + 3]
             assert np.linalg.norm(r - half - prev_tip) < 1e-5  # joint gap: compliance of K_t
             tilt = np.arccos(np.clip(prev_z @ R[:, 2], -1, 1))
             assert tilt < 1e-3  # bending of the rotational coupling
@@ -183,7 +184,7 @@ def test_orientation_outputs_are_axis_angle_of_the_link_frames():
     for side, rot in (("A", out["rot_A"][-1]), ("P", out["rot_P"][-1])):
         for i in range(3):
             b = i if side == "A" else 3 + i
-            R = f.x[X_ROT[b]:X_ROT[b] + 9].reshape(3, 3)
+            R = f.x[X_ROT[b] : X_ROT[b] + 9].reshape(3, 3)
             axis, angle = rot[i, :3], rot[i, 3]
             assert abs(np.linalg.norm(axis) - 1.0) < 1e-12 and 0.0 <= angle <= np.pi
             np.testing.assert_allclose(Rotation.from_rotvec(axis * angle).as_matrix(), R, atol=1e-9)

@@ -1,6 +1,7 @@
 """The figures read at a glance: legends and titles never on the data and never clipped, and no curve hidden
 under another (curves that coincide by design, such as the work put in and the kinetic energy, are drawn as a
 wide band under the narrow one), for every figure of plots.ALL on the paper scenario."""
+
 import itertools
 
 import numpy as np
@@ -18,8 +19,10 @@ def paper():
 SLOWEST = ("fig09_centres_of_mass.png", "power_bookkeeping.png", "joint_reactions.png")  # the fast tier draws the rest
 
 
-@pytest.fixture(scope="module", params=[pytest.param(name, marks=pytest.mark.slow if name in SLOWEST else ())
-                                        for name, _ in plots.ALL])
+@pytest.fixture(
+    scope="module",
+    params=[pytest.param(name, marks=pytest.mark.slow if name in SLOWEST else ()) for name, _ in plots.ALL],
+)
 def figure(request, paper):
     fig = dict(plots.ALL)[request.param](paper)
     fig.canvas.draw()
@@ -44,8 +47,9 @@ def test_every_text_is_inside_the_figure(figure):
     page = figure.bbox
     for t in texts(figure):
         box = extent(t, figure)
-        assert page.x0 - 1 <= box.x0 and box.x1 <= page.x1 + 1 and page.y0 - 1 <= box.y0 and box.y1 <= page.y1 + 1, \
+        assert page.x0 - 1 <= box.x0 and box.x1 <= page.x1 + 1 and page.y0 - 1 <= box.y0 and box.y1 <= page.y1 + 1, (
             f"{t.get_text()!r} is clipped"
+        )
 
 
 def test_legends_and_titles_are_outside_every_plot_area(figure):

@@ -19,6 +19,7 @@ header), record the pins again and commit them:
 
     python build_fmu.py --dest /tmp/fmus && python tests/regression/pins.py --record /tmp/fmus
 """
+
 import json
 import sys
 from pathlib import Path
@@ -81,6 +82,9 @@ def test_no_case_is_new_or_missing(recorded):
 def test_the_fmus_give_the_pinned_case(recorded, build, case):
     if case not in recorded[build]:
         pytest.fail(f"{build} / {case}: not recorded (test_no_case_is_new_or_missing)")
-    found = pins.differences({build: {case: PINNED["builds"][build][case]}}, {build: {case: recorded[build][case]}},
-                             PINNED["header"].get("build_differences"))
+    found = pins.differences(
+        {build: {case: PINNED["builds"][build][case]}},
+        {build: {case: recorded[build][case]}},
+        PINNED["header"].get("build_differences"),
+    )
     assert not found, f"{build} / {case} differs from the pins:\n" + "\n".join(found)

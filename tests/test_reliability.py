@@ -1,11 +1,11 @@
 """Reliability of every FMU in both builds: whole-state save and restore, reset, many instances, bad input."""
+
 import math
 import time
 
 import pytest
 from conftest import BUILDS, MODEL_NAMES
 from fmpy.fmi1 import FMICallException
-
 from fmu_host import Host, outputs, step_paper
 from model_cases import H, cases, drive, every_value, initialize, set_values
 from model_cases import outputs as model_outputs
@@ -20,8 +20,11 @@ OK, WARNING, DISCARD, ERROR, FATAL = 0, 1, 2, 3, 4
 # its profiles
 STEPS = {"TorqueProfile": (1200, 800)}
 # every case of every model; the fast tier (pytest -m "not slow") keeps each model's first
-STATE_CASES = [pytest.param(name, case, id=f"{name}-{case}", marks=() if i == 0 else pytest.mark.slow)
-               for name in MODEL_NAMES for i, case in enumerate(cases(name))]
+STATE_CASES = [
+    pytest.param(name, case, id=f"{name}-{case}", marks=() if i == 0 else pytest.mark.slow)
+    for name in MODEL_NAMES
+    for i, case in enumerate(cases(name))
+]
 
 
 def continued(host, name, inputs) -> list:
@@ -103,11 +106,16 @@ def test_a_saved_state_restores_bit_for_bit_in_another_instance(builds, name, ca
 
 def damaged(blob: bytes):
     """(what, bytes): flipped bytes all over, truncations, another magic, trailing bytes."""
-    out = [(f"byte {i} flipped", blob[:i] + bytes([blob[i] ^ 0x5A]) + blob[i + 1:])
-           for i in sorted({0, 8, 12, 24, 40, 100, len(blob) // 2, len(blob) - 5, len(blob) - 1})]
+    out = [
+        (f"byte {i} flipped", blob[:i] + bytes([blob[i] ^ 0x5A]) + blob[i + 1 :])
+        for i in sorted({0, 8, 12, 24, 40, 100, len(blob) // 2, len(blob) - 5, len(blob) - 1})
+    ]
     out += [(f"truncated to {n}", blob[:n]) for n in (0, 7, 47, len(blob) - 1)]
-    return out + [("wrong magic", b"XXXXXXXX" + blob[8:]), ("trailing byte", blob + b"\0"),
-                  ("not a state", b"not a state" * 3)]
+    return out + [
+        ("wrong magic", b"XXXXXXXX" + blob[8:]),
+        ("trailing byte", blob + b"\0"),
+        ("not a state", b"not a state" * 3),
+    ]
 
 
 @pytest.mark.parametrize("name", MODEL_NAMES)
@@ -230,8 +238,11 @@ def test_out_of_order_and_bad_parameters_are_refused(fmus):
     assert "not been initialised" in host.messages[-1][1] or "fmi2DoStep" in host.messages[-1][1]
     host.initialize(**{"r_pulley_A[2,1]": 0.0, "K_t_P[3]": float("inf"), "R_S[1,1]": -5.0})
     text = host.text()
-    for problem in ("r_pulley_A[2,1] = 0.0 m must be > 0", "K_t_P[3] = inf is not a finite number",
-                    "R_S[1,1] = -5.0 N.s/m must be >= 0"):
+    for problem in (
+        "r_pulley_A[2,1] = 0.0 m must be > 0",
+        "K_t_P[3] = inf is not a finite number",
+        "R_S[1,1] = -5.0 N.s/m must be >= 0",
+    ):
         assert problem in text
     expect_refused(host, 0.0, 1e-3, "parameters were refused")
     host.close()

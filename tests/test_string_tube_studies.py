@@ -1,5 +1,6 @@
 """The studies of the real string-tubes (issue 11, items 5 and 6): the co-simulation example
 examples/co_sim/string_tubes.py on both builds, and the sweep metrics on cases whose answer is known."""
+
 import importlib.util
 import math
 import subprocess
@@ -8,8 +9,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import as_result, run
 import test_plots
+from conftest import as_result, run
 from test_string_tubes import held_chain
 
 from finger_fmu import results
@@ -29,10 +30,16 @@ def load_example():
 
 # -- the metrics, on known cases ----------------------------------------------------------------------------
 
+
 def quasi_static_pull(mu: float, wrap: float = 2.0):
     """held_chain of test_string_tubes: joint pair 1 pulled slowly through its tube against a spring load."""
-    return as_result(*run(held_chain(R_load=0.025, mu_S=mu, wrap_S=wrap, v_eps_S=1e-5), T=2.0,
-                          torques=lambda t: np.outer(t, [0.02, 0.0, 0.0])))
+    return as_result(
+        *run(
+            held_chain(R_load=0.025, mu_S=mu, wrap_S=wrap, v_eps_S=1e-5),
+            T=2.0,
+            torques=lambda t: np.outer(t, [0.02, 0.0, 0.0]),
+        )
+    )
 
 
 def test_without_friction_the_tubes_lose_nothing():
@@ -51,16 +58,22 @@ def test_pretension_costs_efficiency_through_the_slacker_strings_friction():
     """With pretension both strings rub in their tubes while only their difference drives the joint: the pair's
     work efficiency falls below the tauter string's tension ratio e^(-mu wrap)."""
     capstan = math.exp(-0.15 * math.pi / 2)
-    etas = [tube_efficiency(as_result(*run(FingerParams(one_way=True, T0_S=T0, mu_S=0.15), T=2.0)), 1)
-            for T0 in (0.0, 0.05, 0.2)]
+    etas = [
+        tube_efficiency(as_result(*run(FingerParams(one_way=True, T0_S=T0, mu_S=0.15), T=2.0)), 1)
+        for T0 in (0.0, 0.05, 0.2)
+    ]
     assert etas[0] == pytest.approx(capstan, rel=1e-2)  # one string slack: only the pulling one rubs
     assert capstan > etas[1] > etas[2] > 0.0
 
 
 def test_range_of_motion_and_slack_fraction():
     t = np.linspace(0.0, 2.0, 2001)
-    result = {"time": t, "theta_P[1]": np.sin(np.pi * t), "taut_S[1,1]": (t < 0.5).astype(float),
-              "taut_S[1,2]": np.ones_like(t)}
+    result = {
+        "time": t,
+        "theta_P[1]": np.sin(np.pi * t),
+        "taut_S[1,1]": (t < 0.5).astype(float),
+        "taut_S[1,2]": np.ones_like(t),
+    }
     assert range_of_motion(result, "P", 1) == pytest.approx(2.0, rel=1e-6)
     assert slack_fraction(result, 1) == pytest.approx(0.75, abs=1e-3)  # slack from 0.5 s to 2 s
 
@@ -75,13 +88,19 @@ def test_the_sweep_metrics_hold_the_string_tube_columns():
 
 # -- the co-simulation example --------------------------------------------------------------------------------
 
+
 @pytest.mark.slow
 def test_the_example_runs_on_both_builds_and_its_outputs_make_sense(fmus, tmp_path):
     figures = fmus["build"] == "native"  # figures and animation once; the CSVs on both builds
     out = tmp_path / "out"
     args = [sys.executable, EXAMPLE, "--fmus", fmus["Finger"].parent, "--stop", "3.0", "--out", out]
-    proc = subprocess.run([str(a) for a in args + ([] if figures else ["--no-figures"])], cwd=tmp_path,
-                          capture_output=True, text=True, timeout=600)
+    proc = subprocess.run(
+        [str(a) for a in args + ([] if figures else ["--no-figures"])],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
     assert proc.returncode == 0, proc.stderr
     assert "joint pair 1: passive range of motion" in proc.stdout
     real, ideal = results.read_csv(out / "result.csv"), results.read_csv(out / "ideal.csv")
@@ -121,8 +140,11 @@ def example_figures():
     example = load_example()
     parameters = example.real_parameters(0.05, 0.15, math.pi / 2)
     real, ideal = as_result(*run(FingerParams(**parameters), T=3.0)), as_result(*run(T=3.0))
-    figs = [example.angles_figure(real, ideal, "label"), example.tensions_figure(real, "label"),
-            example.efficiency_figure(real, 0.15, math.pi / 2)]
+    figs = [
+        example.angles_figure(real, ideal, "label"),
+        example.tensions_figure(real, "label"),
+        example.efficiency_figure(real, 0.15, math.pi / 2),
+    ]
     for fig in figs:
         fig.canvas.draw()
     yield figs
@@ -143,9 +165,13 @@ def test_the_example_figures_keep_their_words_inside_and_off_the_data(example_fi
 @pytest.mark.slow
 def test_the_examples_name_missing_fmus_in_one_line(script, tmp_path):
     (tmp_path / "empty").mkdir()
-    proc = subprocess.run([sys.executable, str(ROOT / "examples" / script), "--fmus", str(tmp_path / "empty")],
-                          cwd=tmp_path,
-                          capture_output=True, text=True, timeout=120)
+    proc = subprocess.run(
+        [sys.executable, str(ROOT / "examples" / script), "--fmus", str(tmp_path / "empty")],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert proc.returncode == 2 and "Traceback" not in proc.stderr and len(proc.stderr.strip().splitlines()) == 1
     assert "missing" in proc.stderr and "Finger.fmu" in proc.stderr and "build_fmu.py" in proc.stderr
     assert sorted(p.name for p in tmp_path.iterdir()) == ["empty"]
@@ -176,8 +202,12 @@ def test_the_tube_friction_study_maps_friction_and_pretension_to_efficiency_and_
     doc = tomllib.loads(text)
     study = parse_study(doc, model_variables(pair), text, builds(pair))
     assert len(study.cases) == 48
-    assert all(c.start_values["Finger"][f"one_way[{i},{j}]"] is True and c.start_values["Finger"]["anatomical_limits"]
-               is True for c in study.cases for i in (1, 2, 3) for j in (1, 2))
+    assert all(
+        c.start_values["Finger"][f"one_way[{i},{j}]"] is True and c.start_values["Finger"]["anatomical_limits"] is True
+        for c in study.cases
+        for i in (1, 2, 3)
+        for j in (1, 2)
+    )
     doc["scenario"]["stop_time"] = 1.0
     doc["vary"]["parameters"] = {"Finger.mu_S": [0.0, 0.3], "Finger.wrap_S": [math.pi / 2], "Finger.T0_S": [0.0, 0.05]}
     small = parse_study(doc, model_variables(pair), text, builds(pair))

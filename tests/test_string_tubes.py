@@ -1,15 +1,16 @@
 """Real string-tubes and joints (one-way strings, pretension, capstan friction, end stops), tested by invariants.
 (That the defaults give the ideal model's recorded run is a regression pin: tests/test_regression_pins.py.)"""
+
 import numpy as np
 import pytest
-
 from conftest import paper_torques, run
+
 from finger_fmu.models.finger.tables import ANATOMICAL, FingerParams
+
 
 def test_stops_that_are_never_reached_change_nothing():
     _, ideal = run(T=1.0)
-    wide = FingerParams(stop_A=True, stop_P=True, theta_min_A=-6.0, theta_max_A=6.0, theta_min_P=-6.0,
-                        theta_max_P=6.0)
+    wide = FingerParams(stop_A=True, stop_P=True, theta_min_A=-6.0, theta_max_A=6.0, theta_min_P=-6.0, theta_max_P=6.0)
     _, out = run(wide, T=1.0)
     np.testing.assert_array_equal(out["theta_A"], ideal["theta_A"])
     np.testing.assert_array_equal(out["theta_P"], ideal["theta_P"])
@@ -45,8 +46,17 @@ def held_chain(k_load=0.2, R_load=0.0, **values) -> FingerParams:
     """Joints 2 and 3 of both fingers held at their initial angles by stops of zero range; joint pair 1 with
     one-way strings and no string damping, loaded by a soft passive stop (k_load N m/rad, R_load N m s/rad)
     from theta0_P[1] on."""
-    p = FingerParams(one_way=True, R_S=0.0, stop_A=(False, True, True), stop_P=True, k_stop_A=(10.0, 1.0, 1.0),
-                     k_stop_P=(k_load, 1.0, 1.0), R_stop_A=(0.0, 0.01, 0.01), R_stop_P=(R_load, 0.01, 0.01), **values)
+    p = FingerParams(
+        one_way=True,
+        R_S=0.0,
+        stop_A=(False, True, True),
+        stop_P=True,
+        k_stop_A=(10.0, 1.0, 1.0),
+        k_stop_P=(k_load, 1.0, 1.0),
+        R_stop_A=(0.0, 0.01, 0.01),
+        R_stop_P=(R_load, 0.01, 0.01),
+        **values,
+    )
     for side in "AP":
         p[f"theta_min_{side}"] = p[f"theta0_{side}"]
         p[f"theta_max_{side}"] = p[f"theta0_{side}"]

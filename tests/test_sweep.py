@@ -1,4 +1,5 @@
 """Design studies on Dask: study files and sampling, metrics against single co-simulations, failures, resume."""
+
 import math
 import os
 import re
@@ -9,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+
 from finger_fmu import cosim, sweep
 from finger_fmu.sweep.study import parse_study
 
@@ -17,8 +19,11 @@ VARIABLES = sweep.model_variables({n: ROOT / "modeldescription" / f"{n}.xml" for
 
 
 def study_of(vary, method="grid", fixed=None, **extra):
-    doc = {"scenario": {"stop_time": 0.3, "step_size": 1e-3}, "fixed": fixed or {},
-           "vary": {"method": method, "parameters": vary, **extra}}
+    doc = {
+        "scenario": {"stop_time": 0.3, "step_size": 1e-3},
+        "fixed": fixed or {},
+        "vary": {"method": method, "parameters": vary, **extra},
+    }
     return parse_study(doc, VARIABLES)
 
 
@@ -26,8 +31,13 @@ def study_of(vary, method="grid", fixed=None, **extra):
 
 
 def test_grid_is_the_product_in_the_order_given():
-    s = study_of({"Finger.K_S": [5e3, 1e4, 2e4], "Finger.r_pulley_P": {"low": 0.004, "high": 0.006, "num": 2},
-                  "TorqueProfile.kind[1]": [1, 2]})
+    s = study_of(
+        {
+            "Finger.K_S": [5e3, 1e4, 2e4],
+            "Finger.r_pulley_P": {"low": 0.004, "high": 0.006, "num": 2},
+            "TorqueProfile.kind[1]": [1, 2],
+        }
+    )
     assert len(s.cases) == 12
     assert [c.values["Finger.K_S"] for c in s.cases[:4]] == [5e3] * 4
     assert [c.values["TorqueProfile.kind[1]"] for c in s.cases[:2]] == [1, 2]
@@ -37,9 +47,15 @@ def test_grid_is_the_product_in_the_order_given():
 
 
 def test_an_array_name_sets_every_element_and_fixed_values_broadcast():
-    s = study_of({"Finger.K_S": [7e3], "Finger.R_S[2,1]": [3.0]},
-                 fixed={"Finger.R_S": 15.0, "Finger.theta0_A": [1.0, 0.5, 0.25], "Finger.like": True,
-                        "TorqueProfile": {"table": "0,0; 1,0.001"}})
+    s = study_of(
+        {"Finger.K_S": [7e3], "Finger.R_S[2,1]": [3.0]},
+        fixed={
+            "Finger.R_S": 15.0,
+            "Finger.theta0_A": [1.0, 0.5, 0.25],
+            "Finger.like": True,
+            "TorqueProfile": {"table": "0,0; 1,0.001"},
+        },
+    )
     finger, profile = s.cases[0].start_values["Finger"], s.cases[0].start_values["TorqueProfile"]
     assert all(finger[f"K_S[{i},{j}]"] == 7e3 for i in (1, 2, 3) for j in (1, 2))
     assert finger["R_S[2,1]"] == 3.0 and finger["R_S[1,1]"] == finger["R_S[3,2]"] == 15.0  # varied wins
@@ -48,18 +64,21 @@ def test_an_array_name_sets_every_element_and_fixed_values_broadcast():
     assert s.columns == {"Finger.K_S": "Real", "Finger.R_S[2,1]": "Real"}
 
 
-@pytest.mark.parametrize("vary, fixed, message", [
-    ({"Finger.K_SS": [1.0]}, {}, r"no variable or array 'K_SS' \(did you mean \['K_S'\]"),
-    ({"Finger.tau_A[1]": [1.0]}, {}, "cannot be set"),
-    ({"Finger.theta_A": [1.0]}, {}, "cannot be set"),
-    ({"Finger.K_S": [1.0], "Finger.K_S[1,1]": [2.0]}, {}, "already varied"),
-    ({}, {"Finger.K_S": 1.0, "Finger.K_S[1,2]": 2.0}, "already fixed"),
-    ({}, {"Finger.theta0_A": [1.0, 2.0]}, "does not broadcast"),
-    ({"Finger.like": [1.0]}, {}, "not a value of FMI type Boolean"),
-    ({"Finger.M_A[1]": [True]}, {}, "not a value of FMI type Real"),
-    ({"Finger.M_A[1]": {"low": 1}}, {}, "non-empty list"),
-    ({"Palm.M": [1.0]}, {}, "Instance one of"),
-])
+@pytest.mark.parametrize(
+    "vary, fixed, message",
+    [
+        ({"Finger.K_SS": [1.0]}, {}, r"no variable or array 'K_SS' \(did you mean \['K_S'\]"),
+        ({"Finger.tau_A[1]": [1.0]}, {}, "cannot be set"),
+        ({"Finger.theta_A": [1.0]}, {}, "cannot be set"),
+        ({"Finger.K_S": [1.0], "Finger.K_S[1,1]": [2.0]}, {}, "already varied"),
+        ({}, {"Finger.K_S": 1.0, "Finger.K_S[1,2]": 2.0}, "already fixed"),
+        ({}, {"Finger.theta0_A": [1.0, 2.0]}, "does not broadcast"),
+        ({"Finger.like": [1.0]}, {}, "not a value of FMI type Boolean"),
+        ({"Finger.M_A[1]": [True]}, {}, "not a value of FMI type Real"),
+        ({"Finger.M_A[1]": {"low": 1}}, {}, "non-empty list"),
+        ({"Palm.M": [1.0]}, {}, "Instance one of"),
+    ],
+)
 def test_bad_entries_are_named(vary, fixed, message):
     with pytest.raises(ValueError, match=message):
         study_of(vary, fixed=fixed)
@@ -74,8 +93,11 @@ def test_list_zips_equal_lengths_and_duplicate_cases_are_one():
 
 @pytest.mark.parametrize("n", [7, 50])
 def test_latin_hypercube_has_one_sample_in_each_stratum(n):
-    vary = {"Finger.K_S": {"low": 5e3, "high": 2e4}, "Finger.M_P[2]": {"low": 0.01, "high": 0.1, "scale": "log"},
-            "TorqueProfile.kind[1]": {"choices": [1, 2, 3, 4, 5, 6, 7][:7 if n == 7 else 1]}}
+    vary = {
+        "Finger.K_S": {"low": 5e3, "high": 2e4},
+        "Finger.M_P[2]": {"low": 0.01, "high": 0.1, "scale": "log"},
+        "TorqueProfile.kind[1]": {"choices": [1, 2, 3, 4, 5, 6, 7][: 7 if n == 7 else 1]},
+    }
     s = study_of(vary, method="lhs", samples=n, seed=3)
     assert len(s.cases) == n
     k = np.array([c.values["Finger.K_S"] for c in s.cases])
@@ -119,7 +141,9 @@ def test_every_case_passes_the_study_tolerance_by_default_the_fmus():
     doc = {"scenario": {"stop_time": 0.3, "rtol": 1e-8, "atol": 1e-10}, "vary": {"parameters": {"Finger.K_S": [1e4]}}}
     tight = parse_study(doc, VARIABLES)
     assert tight.tolerances == {"rtol": 1e-8, "atol": 1e-10}
-    assert tight.cases[0].start_values["Finger"]["atol"] == 1e-10 and tight.cases[0].start_values["Finger"]["rtol"] == 1e-8
+    assert (
+        tight.cases[0].start_values["Finger"]["atol"] == 1e-10 and tight.cases[0].start_values["Finger"]["rtol"] == 1e-8
+    )
     assert tight.fingerprint != default.fingerprint and tight.cases[0].id not in {c.id for c in default.cases}
     fixed = study_of({"Finger.K_S": [1e4]}, fixed={"Finger.atol": 1e-9})  # an entry of [fixed] is honoured
     assert fixed.tolerances == {"rtol": 1e-6, "atol": 1e-9}
@@ -128,13 +152,21 @@ def test_every_case_passes_the_study_tolerance_by_default_the_fmus():
     assert [c.start_values["Finger"]["atol"] for c in varied.cases] == [1e-9, 1e-10]
 
 
-@pytest.mark.parametrize("scenario, fixed, vary, message", [
-    ({"rtol": 1e-8}, {"Finger.rtol": 1e-7}, {}, r"\[scenario\] rtol and an entry of \[fixed\] both set Finger.rtol"),
-    ({"atol": 1e-9}, {}, {"Finger.atol": [1e-9]}, r"\[scenario\] atol and an entry of \[vary\] both set"),
-    ({"rtol": 0.0}, {}, {}, "must be a number > 0"),
-    ({"atol": "1e-9"}, {}, {}, "must be a number > 0"),
-    ({"tolerance": 1e-6}, {}, {}, r"unknown \[scenario\] keys \['tolerance'\]"),
-])
+@pytest.mark.parametrize(
+    "scenario, fixed, vary, message",
+    [
+        (
+            {"rtol": 1e-8},
+            {"Finger.rtol": 1e-7},
+            {},
+            r"\[scenario\] rtol and an entry of \[fixed\] both set Finger.rtol",
+        ),
+        ({"atol": 1e-9}, {}, {"Finger.atol": [1e-9]}, r"\[scenario\] atol and an entry of \[vary\] both set"),
+        ({"rtol": 0.0}, {}, {}, "must be a number > 0"),
+        ({"atol": "1e-9"}, {}, {}, "must be a number > 0"),
+        ({"tolerance": 1e-6}, {}, {}, r"unknown \[scenario\] keys \['tolerance'\]"),
+    ],
+)
 def test_bad_tolerances_are_named(scenario, fixed, vary, message):
     with pytest.raises(ValueError, match=message):
         parse_study({"scenario": scenario, "fixed": fixed, "vary": {"parameters": vary}}, VARIABLES)
@@ -191,8 +223,10 @@ def same_row(a: dict, b: dict) -> bool:
 
 @pytest.mark.slow
 def test_metrics_equal_those_of_single_runs_and_a_bad_case_is_reported(client, pair, tmp_path):
-    study = sweep.load_study(write_study(tmp_path / "s.toml", [0.05, -1.0, 0.04, 0.05], [5e3, 1e4, 1e4, 2e4],
-                                         [0.005, 0.005, 0.006, 0.004]), pair)
+    study = sweep.load_study(
+        write_study(tmp_path / "s.toml", [0.05, -1.0, 0.04, 0.05], [5e3, 1e4, 1e4, 2e4], [0.005, 0.005, 0.006, 0.004]),
+        pair,
+    )
     counts = sweep.run_study(study, pair, tmp_path / "out", client=client, progress=None)
     assert counts == {"cases": 4, "skipped": 0, "ran": 4, "failed": 1}
     rows = by_id(sweep.read_results(tmp_path / "out"))
@@ -204,15 +238,19 @@ def test_metrics_equal_those_of_single_runs_and_a_bad_case_is_reported(client, p
             assert row["status"] == "failed" and row["theta_A_end[1]"] is None
             # pythonfmu can only log the refusal and discard the first step; the native build ends initialization
             # with fmi2Error
-            assert ("fmi2DoStep failed with status 2 (discard)" in row["error"] and
-                    "doStep refused: its parameters were refused" in row["log"]) or \
-                "fmi2ExitInitializationMode failed with status 3 (error)" in row["error"]
+            assert (
+                "fmi2DoStep failed with status 2 (discard)" in row["error"]
+                and "doStep refused: its parameters were refused" in row["log"]
+            ) or "fmi2ExitInitializationMode failed with status 3 (error)" in row["error"]
             assert "invalid parameter: M_A[1] = -1.0 kg must be > 0" in row["error"]
             continue
         assert row["status"] == "ok" and row["error"] is None
         r = cosim.run(pair, stop_time=0.3, step_size=1e-3, start_values=case.start_values)
-        expected = {"F_S_peak": np.abs(np.column_stack([r[f"F_S[{i},{j}]"] for i in (1, 2, 3) for j in (1, 2)])).max(),
-                    "E_diss_end": r["E_diss"][-1], "W_in_end": r["W_in"][-1]}
+        expected = {
+            "F_S_peak": np.abs(np.column_stack([r[f"F_S[{i},{j}]"] for i in (1, 2, 3) for j in (1, 2)])).max(),
+            "E_diss_end": r["E_diss"][-1],
+            "W_in_end": r["W_in"][-1],
+        }
         for side in "AP":
             f = np.stack([[r[f"F_J_{side}[{i},{k}]"] for k in (1, 2, 3)] for i in (1, 2, 3)])  # (joint, k, time)
             expected[f"F_J_{side}_peak"] = np.linalg.norm(f, axis=1).max()
@@ -228,8 +266,9 @@ def test_metrics_equal_those_of_single_runs_and_a_bad_case_is_reported(client, p
         np.testing.assert_allclose(row["series.F_S[1,1]"], r["F_S[1,1]"][::10], rtol=1e-12)
         assert len(row["series.theta_A[1]"]) == 31
     # the physics the study is for: a smaller passive pulley turns the passive joint further (unlike: negative)
-    ratio = {rows[c.id]["Finger.r_pulley_P"]: rows[c.id]["ratio_P_A[1]"] for c in study.cases
-             if rows[c.id]["status"] == "ok"}
+    ratio = {
+        rows[c.id]["Finger.r_pulley_P"]: rows[c.id]["ratio_P_A[1]"] for c in study.cases if rows[c.id]["status"] == "ok"
+    }
     assert ratio[0.004] < ratio[0.005] < ratio[0.006] < 0.0
 
 
@@ -237,13 +276,17 @@ def test_metrics_equal_those_of_single_runs_and_a_bad_case_is_reported(client, p
 def test_the_study_tolerance_reaches_the_fmu(client, pair, tmp_path):
     """A case of a study with [scenario] atol ends where a single run at that atol does, and not where one at the
     FMU's default does."""
-    text = STUDY.format(m=[0.05], k=[1e4], r=[0.005], stop=0.3).replace("step_size = 1e-3", "step_size = 1e-3\natol = 1e-6")
+    text = STUDY.format(m=[0.05], k=[1e4], r=[0.005], stop=0.3).replace(
+        "step_size = 1e-3", "step_size = 1e-3\natol = 1e-6"
+    )
     (tmp_path / "loose.toml").write_text(text)
     study = sweep.load_study(tmp_path / "loose.toml", pair)
     assert sweep.run_study(study, pair, tmp_path / "out", client=client, progress=None)["ran"] == 1
     row = sweep.read_results(tmp_path / "out").to_pylist()[0]
-    start = {inst: {k: v for k, v in values.items() if k not in ("rtol", "atol")}
-             for inst, values in study.cases[0].start_values.items()}
+    start = {
+        inst: {k: v for k, v in values.items() if k not in ("rtol", "atol")}
+        for inst, values in study.cases[0].start_values.items()
+    }
     loose = cosim.run(pair, stop_time=0.3, start_values={**start, "Finger": {**start["Finger"], "atol": 1e-6}})
     default = cosim.run(pair, stop_time=0.3, start_values=start)
     assert row["theta_P_end[1]"] == loose["theta_P[1]"][-1] != default["theta_P[1]"][-1]
@@ -256,8 +299,7 @@ def test_resume_skips_finished_cases(client, pair, tmp_path):
     before = by_id(sweep.read_results(tmp_path / "out"))
     with pytest.raises(FileExistsError, match="holds results already"):
         sweep.run_study(first, pair, tmp_path / "out", client=client, progress=None)
-    more = sweep.load_study(write_study(tmp_path / "b.toml", [0.05] * 5, [5e3, 1e4, 2e4, 3e4, 4e4], [0.005] * 5),
-                            pair)
+    more = sweep.load_study(write_study(tmp_path / "b.toml", [0.05] * 5, [5e3, 1e4, 2e4, 3e4, 4e4], [0.005] * 5), pair)
     counts = sweep.run_study(more, pair, tmp_path / "out", client=client, resume=True, progress=None)
     assert counts == {"cases": 5, "skipped": 3, "ran": 2, "failed": 0}
     after = sweep.read_results(tmp_path / "out")
@@ -271,6 +313,7 @@ def test_resume_skips_finished_cases(client, pair, tmp_path):
         sweep.run_study(longer, pair, tmp_path / "out", client=client, resume=True)
     # the same study with FMUs built from other code is another study too
     from finger_fmu.sweep.study import builds, model_variables, parse_study
+
     tomllib = pytest.importorskip("tomllib")
     text = (tmp_path / "c.toml").read_text()
     rebuilt = parse_study(tomllib.loads(text), model_variables(pair), text, dict(builds(pair), Finger="finger_other"))
@@ -300,8 +343,9 @@ class InterruptAfter:
 
 @pytest.mark.slow
 def test_an_interrupted_study_keeps_what_it_finished(client, pair, tmp_path):
-    study = sweep.load_study(write_study(tmp_path / "s.toml", [0.05] * 6, [4e3, 5e3, 6e3, 7e3, 8e3, 9e3],
-                                         [0.005] * 6, stop=1.5), pair)
+    study = sweep.load_study(
+        write_study(tmp_path / "s.toml", [0.05] * 6, [4e3, 5e3, 6e3, 7e3, 8e3, 9e3], [0.005] * 6, stop=1.5), pair
+    )
     stream = InterruptAfter(2)
     with pytest.raises(KeyboardInterrupt):
         sweep.run_study(study, pair, tmp_path / "out", client=client, progress=stream)
@@ -333,8 +377,9 @@ def test_the_command_line_runs_a_study_and_refuses_to_overwrite(pair, tmp_path, 
 
 @pytest.mark.slow
 def test_the_cases_of_a_worker_that_dies_are_run_again(client, pair, tmp_path):
-    study = sweep.load_study(write_study(tmp_path / "s.toml", [0.05] * 6, [4e3, 5e3, 6e3, 7e3, 8e3, 9e3],
-                                         [0.005] * 6, stop=1.5), pair)
+    study = sweep.load_study(
+        write_study(tmp_path / "s.toml", [0.05] * 6, [4e3, 5e3, 6e3, 7e3, 8e3, 9e3], [0.005] * 6, stop=1.5), pair
+    )
     pids = client.run(os.getpid)
     killed, finished = [], threading.Event()
 

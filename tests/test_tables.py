@@ -1,6 +1,7 @@
 """The models' tables (models/<room>/tables.py) are the one source of their variables: the committed C headers are
 what they make now, and the shipped modelDescriptions declare exactly their variables, units, descriptions and
 start values."""
+
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -44,8 +45,12 @@ def test_the_shipped_model_description_declares_the_tables(model, build):
     assert len(declared) == len(scalars)
     for sv, s in zip(declared, scalars):
         typ = next(iter(sv))
-        assert (int(sv.get("valueReference")), sv.get("name"), typ.tag, sv.get("causality")) == \
-               (s.vr, s.name, s.block.type, s.block.causality)
+        assert (int(sv.get("valueReference")), sv.get("name"), typ.tag, sv.get("causality")) == (
+            s.vr,
+            s.name,
+            s.block.type,
+            s.block.causality,
+        )
         assert sv.get("description") == s.block.row.description, s.name
         assert typ.get("unit") == ((s.block.row.unit or None) if s.block.type == "Real" else None), s.name
         start = _start(s)

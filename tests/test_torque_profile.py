@@ -1,12 +1,13 @@
 """TorqueProfile: the profile model, and its FMU's outputs exactly at the communication points."""
+
 import math
 
 import numpy as np
 import pytest
 from fmpy import simulate_fmu
 from fmpy.fmi1 import FMICallException
-
 from fmu_host import Host, extract_fmu, set_start_values
+
 from finger_fmu.models.torque_profile.slave import Profile, parse_table
 
 
@@ -21,8 +22,9 @@ def test_profiles():
     assert [table.value(t) for t in (-1.0, 0.5, 1.0, 2.0, 5.0)] == [0.0, 1.0, 2.0, 0.0, -2.0]
 
 
-@pytest.mark.parametrize("text, message", [("", "empty"), ("0,1; 0,2", "increase"), ("0;1", "not 't,value'"),
-                                           ("0,nan", "not finite")])
+@pytest.mark.parametrize(
+    "text, message", [("", "empty"), ("0,1; 0,2", "increase"), ("0;1", "not 't,value'"), ("0,nan", "not finite")]
+)
 def test_bad_tables_are_refused(text, message):
     with pytest.raises(ValueError, match=message):
         parse_table(text)
@@ -36,11 +38,20 @@ def test_default_is_the_papers_eqs_7_to_9_exactly_at_the_communication_points(fm
 
 
 def test_step_ramp_and_table_through_the_fmu(fmus):
-    start = {"kind[1]": 2, "height[1]": 0.5, "t_start[1]": 0.25,
-             "kind[2]": 3, "height[2]": 2.0, "t_start[2]": 0.25, "duration[2]": 0.5,
-             "kind[3]": 4, "table[3]": "0,0; 0.5,1; 1,0"}
-    res = simulate_fmu(str(fmus["TorqueProfile"]), stop_time=1.0, step_size=0.125, output_interval=0.125,
-                       start_values=start)
+    start = {
+        "kind[1]": 2,
+        "height[1]": 0.5,
+        "t_start[1]": 0.25,
+        "kind[2]": 3,
+        "height[2]": 2.0,
+        "t_start[2]": 0.25,
+        "duration[2]": 0.5,
+        "kind[3]": 4,
+        "table[3]": "0,0; 0.5,1; 1,0",
+    }
+    res = simulate_fmu(
+        str(fmus["TorqueProfile"]), stop_time=1.0, step_size=0.125, output_interval=0.125, start_values=start
+    )
     np.testing.assert_array_equal(res["tau[1]"], np.where(res["time"] >= 0.25, 0.5, 0.0))
     np.testing.assert_array_equal(res["tau[2]"], np.clip((res["time"] - 0.25) / 0.5, 0, 1) * 2.0)
     np.testing.assert_array_equal(res["tau[3]"], np.interp(res["time"], [0, 0.5, 1], [0, 1, 0]))
@@ -64,11 +75,11 @@ def test_bad_table_is_logged_and_refused(fmus):
 import random  # noqa: E402
 import struct  # noqa: E402
 
+import tq_state  # noqa: E402
 from fmpy import read_model_description  # noqa: E402
 from fmpy.fmi2 import FMU2Slave  # noqa: E402
-
-import tq_state  # noqa: E402
 from model_cases import PROFILES  # noqa: E402
+
 from finger_fmu import fmpy_logging  # noqa: E402
 from finger_fmu.models.torque_profile.slave import MAX_TABLE_CHARS, STATE_MAGIC  # noqa: E402
 
@@ -86,8 +97,12 @@ class Instance:
         self.native = md.coSimulation.needsExecutionTool is False  # C in the host; else pythonfmu
         self.messages = []
         self.callbacks = fmpy_logging.logging_callbacks(lambda status, _c, text: self.messages.append((status, text)))
-        self.slave = FMU2Slave(guid=md.guid, unzipDirectory=extract_fmu(fmu),
-                               modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+        self.slave = FMU2Slave(
+            guid=md.guid,
+            unzipDirectory=extract_fmu(fmu),
+            modelIdentifier=md.coSimulation.modelIdentifier,
+            instanceName=name,
+        )
         self.slave.instantiate(callbacks=self.callbacks, loggingOn=True)
 
     def start(self, start_time=0.0, **start):
@@ -152,13 +167,15 @@ def test_non_finite_communication_points_and_steps_are_refused_and_the_outputs_k
     tp.initialize()
     assert tp.step(0.0, 0.25) == OK
     kept = tp.tau()
-    for t, h, says in [(math.nan, 1e-3, "the communication point nan is not a finite number"),
-                       (math.inf, 1e-3, "the communication point inf is not a finite number"),
-                       (-math.inf, 1e-3, "the communication point -inf is not a finite number"),
-                       (0.25, math.nan, "communication step size nan must be a finite number > 0"),
-                       (0.25, math.inf, "communication step size inf must be a finite number > 0"),
-                       (0.25, 0.0, "communication step size 0.0 must be a finite number > 0"),
-                       (1.7e308, 1.7e308, "the communication point reached, 1.7e+308 + 1.7e+308, is not finite")]:
+    for t, h, says in [
+        (math.nan, 1e-3, "the communication point nan is not a finite number"),
+        (math.inf, 1e-3, "the communication point inf is not a finite number"),
+        (-math.inf, 1e-3, "the communication point -inf is not a finite number"),
+        (0.25, math.nan, "communication step size nan must be a finite number > 0"),
+        (0.25, math.inf, "communication step size inf must be a finite number > 0"),
+        (0.25, 0.0, "communication step size 0.0 must be a finite number > 0"),
+        (1.7e308, 1.7e308, "the communication point reached, 1.7e+308 + 1.7e+308, is not finite"),
+    ]:
         tp.messages.clear()
         assert tp.step(t, h) == DISCARD, (t, h)
         assert tp.tau() == kept, (t, h)  # bit for bit
@@ -181,8 +198,10 @@ def test_kind_outside_1_to_4_is_refused_at_initialization(tp, kind):
     assert tp.errors()[0] == f"invalid parameter: channel 2: kind = {kind} {KINDS}"
     assert "TorqueProfile instance 'tp' refuses to initialise" in tp.errors()[1]
     assert tp.step(0.0, 1e-3) == (ERROR if tp.native else DISCARD)  # pythonfmu's doStep can only discard
-    assert tp.errors()[-1] == ("doStep refused: its parameters were refused (see the errors logged at "
-                               "fmi2ExitInitializationMode); correct them after fmi2Reset")
+    assert tp.errors()[-1] == (
+        "doStep refused: its parameters were refused (see the errors logged at "
+        "fmi2ExitInitializationMode); correct them after fmi2Reset"
+    )
 
 
 def test_non_finite_start_time_is_refused_and_an_over_long_table_when_set(tp):
@@ -195,7 +214,8 @@ def test_non_finite_start_time_is_refused_and_an_over_long_table_when_set(tp):
     refused = [
         "fmi2SetupExperiment refused: the start time inf must be a finite number",
         f"table[3] refused: {MAX_TABLE_CHARS + 4} characters, more than {MAX_TABLE_CHARS}; the value '0,0; 1,0' is "
-        "kept"]
+        "kept",
+    ]
     status = tp.status(tp.slave.exitInitializationMode)
     if told == ERROR:  # the host was told, and the refused call changed nothing: the start time is still 0
         assert status == OK and tp.errors() == refused
@@ -204,7 +224,8 @@ def test_non_finite_start_time_is_refused_and_an_over_long_table_when_set(tp):
         assert tp.errors() == refused + [
             "invalid parameter: the start time inf of fmi2SetupExperiment is not a finite number",
             "TorqueProfile instance 'tp' refuses to initialise: correct the parameters above after fmi2Reset (or in a "
-            "new instance)"]
+            "new instance)",
+        ]
         assert tp.step(0.0, 1e-3) == DISCARD
 
 
@@ -258,8 +279,11 @@ def _refused(tp, blob, says):
     status = tp.restore(blob)
     errors = tp.errors()
     assert tp.refusal(status), (says, status)
-    assert len(errors) == 1 and says in errors[0] and errors[0].startswith(
-        "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: "), (says, tp.messages)
+    assert (
+        len(errors) == 1
+        and says in errors[0]
+        and errors[0].startswith("fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: ")
+    ), (says, tp.messages)
     assert errors[0].endswith("TorqueProfile instance 'tp' keeps its state")
     assert tp.tau() == kept
 
@@ -283,7 +307,7 @@ def test_damaged_states_are_refused_and_the_instance_keeps_its_state(tp):
         (blob[:-1], f"the state has {n - 1} bytes, its header says {n}"),
         (tq_state.pack(good, length=2**32 - 1), f"the state has {n} bytes, its header says 4294967295"),
         (blob[:-2] + bytes([blob[-2] ^ 1]) + blob[-1:], "the checksum does not match: the state is damaged"),
-        (blob[:n - 6] + b"3" + blob[n - 5:], "the checksum does not match: the state is damaged"),  # in the table
+        (blob[: n - 6] + b"3" + blob[n - 5 :], "the checksum does not match: the state is damaged"),  # in the table
         (tq_state.pack(good, lengths=[8, 8, 9]), "the lengths of its tables do not add up"),
         (tq_state.pack(good, lengths=[2**32 - 1, 9, 8]), "the lengths of its tables do not add up"),
         (edit(flags=3), "the state has unknown flags 3"),
@@ -297,13 +321,17 @@ def test_damaged_states_are_refused_and_the_instance_keeps_its_state(tp):
         (edit(tau=good["tau"][:2] + [1.25], flags=0), "tau[3] = 1.25 is not the profile at t = 0.5 s (1.0)"),
         (edit(tau=[good["tau"][0] * (1 + 2**-52)] + good["tau"][1:]), "tau[1] = "),  # one bit off
         (edit(kind=[1, 9, 1]), INIT + f"channel 2: kind = 9 {KINDS}"),
-        (edit(kind=[0, 1, -2**31]), INIT + f"channel 1: kind = 0 {KINDS}; channel 3: kind = -2147483648 {KINDS}"),
+        (edit(kind=[0, 1, -(2**31)]), INIT + f"channel 1: kind = 0 {KINDS}; channel 3: kind = -2147483648 {KINDS}"),
         (edit(numbers={"amplitude": [math.nan, 0.1, 0.1]}), INIT + "channel 1: amplitude = nan is not a finite number"),
         (edit(numbers={"t_start": [0.0, math.inf, 0.0]}), INIT + "channel 2: t_start = inf is not a finite number"),
-        (edit(kind=[3, 1, 4], numbers={"duration": [0.0, 1.0, 1.0]}),
-         INIT + "channel 1: duration = 0.0 s must be > 0 for a ramp"),
-        (edit(numbers={"frequency": [1e308, 0.5, 0.5]}),
-         INIT + "channel 1: the sine profile is not a finite number at t = 0.5 s"),
+        (
+            edit(kind=[3, 1, 4], numbers={"duration": [0.0, 1.0, 1.0]}),
+            INIT + "channel 1: duration = 0.0 s must be > 0 for a ramp",
+        ),
+        (
+            edit(numbers={"frequency": [1e308, 0.5, 0.5]}),
+            INIT + "channel 1: the sine profile is not a finite number at t = 0.5 s",
+        ),
         (edit(tables=[b"0,0", b"0,0", b"0,1; 0,2"]), INIT + "channel 3: the times of the table must increase strictly"),
         (edit(tables=[b"0,0", b"0,0", b""]), INIT + "channel 3: the table is empty"),
         (edit(tables=[b"0,0", b"0,0", b"0,0\x00; 1,2"]), "table[3] holds a NUL character"),
@@ -320,8 +348,11 @@ def test_damaged_states_are_refused_and_the_instance_keeps_its_state(tp):
 def test_the_parameters_in_a_state_get_the_checks_of_initialization(fmus, tp):
     """The same ramp refused by fmi2ExitInitializationMode is refused inside a state, with the same words."""
     blob = _state_at(tp)
-    _refused(tp, tq_state.edit(blob, kind=[3, 1, 4], numbers={"duration": [-1.0, 1.0, 1.0]}),
-             INIT + "channel 1: duration = -1.0 s must be > 0 for a ramp")
+    _refused(
+        tp,
+        tq_state.edit(blob, kind=[3, 1, 4], numbers={"duration": [-1.0, 1.0, 1.0]}),
+        INIT + "channel 1: duration = -1.0 s must be > 0 for a ramp",
+    )
     other = Instance(fmus["TorqueProfile"], "other")
     assert other.refusal(other.initialize(**{"kind[1]": 3, "duration[1]": -1.0}))
     assert other.errors()[0] == "invalid parameter: channel 1: duration = -1.0 s must be > 0 for a ramp"
@@ -331,8 +362,9 @@ def test_the_parameters_in_a_state_get_the_checks_of_initialization(fmus, tp):
 def test_a_state_before_initialization_holds_what_the_setters_accept_and_restores_exactly(fmus, tp):
     """kind 9, NaN, a table that does not parse: refused at initialization, not in the state (issue 14: a state
     with kind = 9 was accepted and the next doStep was fmi2Fatal; now the next doStep is a refusal)."""
-    tp.start(0.25, **{"offset[1]": 0.5, "kind[1]": 9, "kind[3]": 4, "amplitude[2]": math.nan,
-                      "table[3]": "not a table"})
+    tp.start(
+        0.25, **{"offset[1]": 0.5, "kind[1]": 9, "kind[3]": 4, "amplitude[2]": math.nan, "table[3]": "not a table"}
+    )
     blob = tp.state()
     f = tq_state.unpack(blob)
     assert f["flags"] == 0 and f["kind"] == [9, 1, 4] and math.isnan(f["numbers"]["amplitude"][1])
@@ -345,10 +377,15 @@ def test_a_state_before_initialization_holds_what_the_setters_accept_and_restore
     assert other.slave.getInteger([other.vr["kind[1]"]]) == [9]
     for inst in (other, tp):
         assert inst.refusal(inst.status(inst.slave.exitInitializationMode))
-    assert other.errors()[:3] == tp.errors()[:3] == [
-        f"invalid parameter: channel 1: kind = 9 {KINDS}",
-        "invalid parameter: channel 2: amplitude = nan is not a finite number",
-        "invalid parameter: channel 3: point 'not a table' is not 't,value'"]
+    assert (
+        other.errors()[:3]
+        == tp.errors()[:3]
+        == [
+            f"invalid parameter: channel 1: kind = 9 {KINDS}",
+            "invalid parameter: channel 2: amplitude = nan is not a finite number",
+            "invalid parameter: channel 3: point 'not a table' is not 't,value'",
+        ]
+    )
     assert other.step(0.25, 1e-3) in (DISCARD, ERROR) and other.tau() == tp.tau()
     other.close()
 
@@ -365,8 +402,10 @@ def test_a_refused_instance_restores_as_refused(fmus, tp):
         other.initialize()
         assert other.restore(data) == OK and other.errors() == []
         assert other.step(0.0, 1e-3) in (DISCARD, ERROR)
-        assert other.errors() == ["doStep refused: its parameters were refused (see the errors logged at "
-                                  "fmi2ExitInitializationMode); correct them after fmi2Reset"]
+        assert other.errors() == [
+            "doStep refused: its parameters were refused (see the errors logged at "
+            "fmi2ExitInitializationMode); correct them after fmi2Reset"
+        ]
         assert other.state() == data
         other.close()
 
@@ -383,8 +422,10 @@ def test_garbage_is_refused_and_the_instance_keeps_its_state(tp):
         tp.slave.freeFMUstate(placeholder)
     else:
         assert status == ERROR
-    assert tp.errors() == ["fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: the bytes are not a serialized "
-                           "TorqueProfile state; TorqueProfile instance 'tp' keeps its state"]
+    assert tp.errors() == [
+        "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: the bytes are not a serialized "
+        "TorqueProfile state; TorqueProfile instance 'tp' keeps its state"
+    ]
     assert tp.tau() == kept
 
 

@@ -1,15 +1,17 @@
 """Untrusted input to Finger.fmu: serialized states from a file, value references, extreme parameters, and
 steps that fail.  Every damaged state is refused with a message and the instance goes on as before."""
+
 import os
 import struct
 import zlib
 
 import numpy as np
 import pytest
-from fmpy.fmi1 import FMICallException
-
 from conftest import paper_torques
-from fmu_host import Host, outputs as output_references
+from fmpy.fmi1 import FMICallException
+from fmu_host import Host
+from fmu_host import outputs as output_references
+
 from finger_fmu.models.finger.tables import N_PAR
 
 OK, WARNING, DISCARD, ERROR, FATAL = 0, 1, 2, 3, 4
@@ -46,7 +48,7 @@ def with_crc(blob: bytes) -> bytes:
 def put_f64(blob: bytes, index: int, value: float) -> bytes:
     """Replace the index-th double after the header."""
     at = HEADER + 8 * index
-    return with_crc(blob[:at] + struct.pack("<d", value) + blob[at + 8:])
+    return with_crc(blob[:at] + struct.pack("<d", value) + blob[at + 8 :])
 
 
 # doubles after the header: par[N_PAR], x[NX], quad, u, h, h_lu, eta, h_k, x_jac, u_jac, k_prev,
@@ -96,17 +98,20 @@ DAMAGES = [
     pytest.param(lambda b: b[:-1], "wrong size", id="truncated"),
     pytest.param(lambda b: b + b"\0", "wrong size", id="extended", marks=SLOW),
     pytest.param(lambda b: b"NOTSTATE" + b[8:], "not a serialized Finger state", id="magic", marks=SLOW),
-    pytest.param(lambda b: with_crc(b[:8] + struct.pack("<I", 1) + b[12:]), "format version 1", id="version",
-                 marks=SLOW),
+    pytest.param(
+        lambda b: with_crc(b[:8] + struct.pack("<I", 1) + b[12:]), "format version 1", id="version", marks=SLOW
+    ),
     pytest.param(lambda b: b[:100] + bytes([b[100] ^ 1]) + b[101:], "CRC-32", id="bit flip"),
     pytest.param(lambda b: with_crc(b[:24] + struct.pack("<I", 9) + b[28:]), "unknown flags", id="flags", marks=SLOW),
     pytest.param(lambda b: put_f64(b, X + 5, float("nan")), "model state is not finite", id="nan", marks=SLOW),
-    pytest.param(lambda b: put_f64(b, X + 3, 2.0), "orientation of link 1 is not a rotation", id="not a rotation",
-                 marks=SLOW),
+    pytest.param(
+        lambda b: put_f64(b, X + 3, 2.0), "orientation of link 1 is not a rotation", id="not a rotation", marks=SLOW
+    ),
     pytest.param(lambda b: put_f64(b, H, -1e-3), "step sizes are out of range", id="negative h", marks=SLOW),
     pytest.param(lambda b: put_f64(b, H + 1, 2.0), "step sizes are out of range", id="h_lu 2 s", marks=SLOW),
-    pytest.param(lambda b: put_f64(b, H + 1, 1e300), "integrator data is not finite or out of range", id="huge h_lu",
-                 marks=SLOW),
+    pytest.param(
+        lambda b: put_f64(b, H + 1, 1e300), "integrator data is not finite or out of range", id="huge h_lu", marks=SLOW
+    ),
     pytest.param(lambda b: put_f64(b, PAR, -1.0), "M_A[1] = -1.0 kg must be > 0", id="negative mass"),
     pytest.param(lambda b: put_f64(b, PAR + 1, 1e300), "M_A[2] = 1e+300 kg is outside", id="huge mass", marks=SLOW),
     pytest.param(lambda b: b"", "not a serialized Finger state", id="empty", marks=SLOW),
@@ -143,23 +148,36 @@ def with_flags(blob: bytes, flags: int) -> bytes:
     return with_crc(blob[:24] + struct.pack("<I", flags) + blob[28:])
 
 
-@pytest.mark.parametrize("craft, why", [
-    (lambda b, vr: put_f64(b, PAR + vr["like[2]"], 2.0), "its like[2] = 2.0 is not a Boolean (0 or 1)"),
-    (lambda b, vr: with_flags(put_f64(b, PAR + vr["stop_P[1]"], -1.0), 0),
-     "its stop_P[1] = -1.0 is not a Boolean (0 or 1)"),
-    (lambda b, vr: with_flags(b, 3), "the Finger state's parameters (0 refused) contradict its flags (3)"),
-    (lambda b, vr: with_flags(b, 0), "a Finger state from before initialization has integrator history"),
-    (lambda b, vr: with_flags(b, 2), "a Finger state from before initialization has integrator history"),
-], ids=["Boolean 2.0", "Boolean -1.0 before initialization", "initialized and refused", "history before initialization",
-        "history in a refused state"])
+@pytest.mark.parametrize(
+    "craft, why",
+    [
+        (lambda b, vr: put_f64(b, PAR + vr["like[2]"], 2.0), "its like[2] = 2.0 is not a Boolean (0 or 1)"),
+        (
+            lambda b, vr: with_flags(put_f64(b, PAR + vr["stop_P[1]"], -1.0), 0),
+            "its stop_P[1] = -1.0 is not a Boolean (0 or 1)",
+        ),
+        (lambda b, vr: with_flags(b, 3), "the Finger state's parameters (0 refused) contradict its flags (3)"),
+        (lambda b, vr: with_flags(b, 0), "a Finger state from before initialization has integrator history"),
+        (lambda b, vr: with_flags(b, 2), "a Finger state from before initialization has integrator history"),
+    ],
+    ids=[
+        "Boolean 2.0",
+        "Boolean -1.0 before initialization",
+        "initialized and refused",
+        "history before initialization",
+        "history in a refused state",
+    ],
+)
 def test_both_builds_refuse_a_crafted_state_in_the_same_words(saved, craft, why):
     """One C model checks a restored state in both builds (models/finger/c/finger_model.c): a state whose CRC is right but
     that no instance can have been in is refused with the same message, and the instance goes on unchanged."""
     host, blob = saved
     before = outputs(host)
     assert not try_state(host, craft(blob, host.vr))
-    assert host.messages[-1] == (ERROR, f"fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: {why}; the instance keeps "
-                                        "its state")
+    assert host.messages[-1] == (
+        ERROR,
+        f"fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: {why}; the instance keeps its state",
+    )
     assert outputs(host) == before
     assert step_paper(host, 200, 5) == [OK] * 5
 
@@ -178,8 +196,11 @@ def test_a_refused_state_may_hold_parameters_that_pass_and_restores_as_refused(f
     with pytest.raises(FMICallException) as e:
         other.slave.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-3)
     assert e.value.status in (DISCARD, ERROR)  # pythonfmu: discard; native: a call in the error state
-    assert other.messages[-1] == (ERROR, "doStep refused: its parameters were refused (see the errors logged at "
-                                         "fmi2ExitInitializationMode); correct them after fmi2Reset")
+    assert other.messages[-1] == (
+        ERROR,
+        "doStep refused: its parameters were refused (see the errors logged at "
+        "fmi2ExitInitializationMode); correct them after fmi2Reset",
+    )
     other.close()
 
 
@@ -223,12 +244,12 @@ def mutations(blob: bytes, seed: int = 14, n_random: int = 300, n_crafted: int =
             for at in rng.integers(0, len(b), rng.integers(1, 9)):
                 b[at] ^= int(rng.integers(1, 256))
         elif how == 1:
-            b = b[:rng.integers(0, len(b))]
+            b = b[: rng.integers(0, len(b))]
         elif how == 2:
             b += bytes(rng.integers(0, 256, rng.integers(1, 64), dtype=np.uint8))
         else:
             at = int(rng.integers(0, len(b) - 8))
-            b[at:at + 8] = bytes(rng.integers(0, 256, 8, dtype=np.uint8))
+            b[at : at + 8] = bytes(rng.integers(0, 256, 8, dtype=np.uint8))
         out.append(("random", bytes(b)))
     n_doubles = (len(blob) - HEADER - 4 - 48) // 8
     extremes = [float("nan"), float("inf"), -float("inf"), 1e308, -1e308, 1e-308, 0.0, -0.0, 1e10, -1.0]
@@ -238,10 +259,10 @@ def mutations(blob: bytes, seed: int = 14, n_random: int = 300, n_crafted: int =
             b = put_f64(blob, int(rng.integers(0, n_doubles)), extremes[rng.integers(len(extremes))])
         elif how == 1:  # a header word or a counter
             at = int(rng.choice([8, 12, 16, 20, 24, 28, len(blob) - 52 + 8 * int(rng.integers(6))]))
-            b = with_crc(blob[:at] + struct.pack("<I", int(rng.integers(0, 2**32))) + blob[at + 4:])
+            b = with_crc(blob[:at] + struct.pack("<I", int(rng.integers(0, 2**32))) + blob[at + 4 :])
         else:  # a whole run of bytes, with a correct CRC
             at = int(rng.integers(0, len(blob) - 40))
-            b = with_crc(blob[:at] + bytes(rng.integers(0, 256, 32, dtype=np.uint8)) + blob[at + 32:])
+            b = with_crc(blob[:at] + bytes(rng.integers(0, 256, 32, dtype=np.uint8)) + blob[at + 32 :])
         out.append(("crafted", b))
     return out
 
@@ -320,12 +341,15 @@ def test_value_references_outside_the_model_are_errors_not_other_variables(fmus,
     host.close()
 
 
-@pytest.mark.parametrize("name, value, text", [
-    ("M_A[1]", 1e300, "M_A[1] = 1e+300 kg is outside [1e-06, 10] kg"),
-    ("theta0_P[2]", -1e300, "theta0_P[2] = -1e+300 rad is outside"),
-    ("r_base_A[1]", 1e300, "r_base_A[1] = 1e+300 m is outside [-1, 1] m"),
-    ("K_t_A[2]", 1e12, "K_t_A[2] = 1000000000000.0 N/m is outside [1, 1e+09] N/m"),
-])
+@pytest.mark.parametrize(
+    "name, value, text",
+    [
+        ("M_A[1]", 1e300, "M_A[1] = 1e+300 kg is outside [1e-06, 10] kg"),
+        ("theta0_P[2]", -1e300, "theta0_P[2] = -1e+300 rad is outside"),
+        ("r_base_A[1]", 1e300, "r_base_A[1] = 1e+300 m is outside [-1, 1] m"),
+        ("K_t_A[2]", 1e12, "K_t_A[2] = 1000000000000.0 N/m is outside [1, 1e+09] N/m"),
+    ],
+)
 def test_extreme_finite_parameters_are_refused_with_the_range(fmus, name, value, text):
     """Refused with the range in the message: at fmi2SetReal (fmi2Error, the value kept) or at initialization."""
     host = Host(fmus["Finger"])

@@ -7,6 +7,7 @@ resources/slavemodule.txt) and is skipped.  A control run of a deliberately faul
 (tests/c_host/faulty_fmu.c) shows that the same command and the same reading of valgrind's report catch a
 leak and an invalid read.
 """
+
 import re
 import shutil
 import subprocess
@@ -47,15 +48,43 @@ def needs_python(fmu) -> str:
 def host(tmp_path_factory):
     exe = tmp_path_factory.mktemp("cycle_host") / "cycle_host"
     headers = Path(fmpy.__file__).parent / "c-code"
-    subprocess.run([CC, "-O1", "-g", "-std=c99", "-Wall", "-Wextra", "-Werror", "-D_DEFAULT_SOURCE", f"-I{headers}",
-                    "-o", str(exe), str(HERE / "c_host" / "cycle_host.c"), "-ldl", "-lm"], check=True)
+    subprocess.run(
+        [
+            CC,
+            "-O1",
+            "-g",
+            "-std=c99",
+            "-Wall",
+            "-Wextra",
+            "-Werror",
+            "-D_DEFAULT_SOURCE",
+            f"-I{headers}",
+            "-o",
+            str(exe),
+            str(HERE / "c_host" / "cycle_host.c"),
+            "-ldl",
+            "-lm",
+        ],
+        check=True,
+    )
     return exe
 
 
 def memcheck(host, unzipped, model_identifier, guid, args, log, timeout=1800):
     """Run the host under valgrind; returns (exit status, stdout, stderr, the report's numbers)."""
-    cmd = [VALGRIND, *MEMCHECK, f"--log-file={log}", str(host), str(unzipped), model_identifier, guid,
-           str(CYCLES), str(STEPS), repr(H), *args]
+    cmd = [
+        VALGRIND,
+        *MEMCHECK,
+        f"--log-file={log}",
+        str(host),
+        str(unzipped),
+        model_identifier,
+        guid,
+        str(CYCLES),
+        str(STEPS),
+        repr(H),
+        *args,
+    ]
     res = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
     return res.returncode, res.stdout, res.stderr, read_report(Path(log).read_text())
 
@@ -81,8 +110,21 @@ def test_control_valgrind_catches_a_leak_and_an_invalid_read(host, tmp_path):
     # the faulty library: 1 leaked block per instance, fmi2GetReal reads one double past its array
     lib = tmp_path / "Faulty" / "binaries" / "linux64" / "Faulty.so"
     lib.parent.mkdir(parents=True)
-    subprocess.run([CC, "-O2", "-g", "-std=c99", "-shared", "-fPIC", f"-I{Path(fmpy.__file__).parent / 'c-code'}",
-                    "-o", str(lib), str(HERE / "c_host" / "faulty_fmu.c")], check=True)
+    subprocess.run(
+        [
+            CC,
+            "-O2",
+            "-g",
+            "-std=c99",
+            "-shared",
+            "-fPIC",
+            f"-I{Path(fmpy.__file__).parent / 'c-code'}",
+            "-o",
+            str(lib),
+            str(HERE / "c_host" / "faulty_fmu.c"),
+        ],
+        check=True,
+    )
     code, out, err, report = memcheck(host, tmp_path / "Faulty", "Faulty", "{faulty}", ["-o", "0"], tmp_path / "vg.log")
     assert f"cycles {CYCLES} " in out, (out, err)  # the host itself ran to its end ...
     assert code == 99, (code, err)  # ... and valgrind failed it
@@ -96,8 +138,10 @@ def test_100_cycles_in_a_c_host_under_valgrind_are_clean(host, fmus, name, tmp_p
     fmu = fmus[name]
     why = needs_python(fmu)
     if why:
-        pytest.skip(f"{Path(fmu).name} is the pythonfmu build ({why}): its binary runs an embedded Python; "
-                    "valgrind runs on the native (C) build")
+        pytest.skip(
+            f"{Path(fmu).name} is the pythonfmu build ({why}): its binary runs an embedded Python; "
+            "valgrind runs on the native (C) build"
+        )
     md = read_model_description(str(fmu))
     ident = md.coSimulation.modelIdentifier
     unzipped = tmp_path / name
@@ -109,10 +153,12 @@ def test_100_cycles_in_a_c_host_under_valgrind_are_clean(host, fmus, name, tmp_p
         if v.type == "Real" and v.causality in ("input", "output"):
             args += ["-i" if v.causality == "input" else "-o", str(v.valueReference)]
     code, out, err, report = memcheck(host, unzipped, ident, md.guid, args, tmp_path / "vg.log")
-    summary = (f"{name}: valgrind {' '.join(MEMCHECK)}, {CYCLES} cycles: exit {code}, {out.strip()}; "
-               f"invalid reads {report['invalid read']}, invalid writes {report['invalid write']}, "
-               f"definitely lost {report['definitely lost bytes']} bytes in {report['definitely lost blocks']} blocks, "
-               f"errors {report['errors']}")
+    summary = (
+        f"{name}: valgrind {' '.join(MEMCHECK)}, {CYCLES} cycles: exit {code}, {out.strip()}; "
+        f"invalid reads {report['invalid read']}, invalid writes {report['invalid write']}, "
+        f"definitely lost {report['definitely lost bytes']} bytes in {report['definitely lost blocks']} blocks, "
+        f"errors {report['errors']}"
+    )
     print("\n" + summary)
     assert code == 0, f"{summary}\n{err[-3000:]}\n{report['text'][-6000:]}"
     assert f"cycles {CYCLES} " in out and f"restored_bitwise {CYCLES} " in out  # every restore gave the same outputs

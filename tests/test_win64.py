@@ -18,6 +18,7 @@ DLL imports only KERNEL32 and msvcrt) differs from glibc's in the last bits:
   3.4e-8 rad over 5 s (the adaptive SDIRK4 with atol 1e-8 takes other steps), checked here too.
   Asserted: 1e-7 rad.
 """
+
 import os
 import shutil
 import subprocess
@@ -27,30 +28,34 @@ from pathlib import Path
 import fmpy
 import numpy as np
 import pytest
-from fmpy import read_model_description
-
 from conftest import MODEL_NAMES, paper_torques, run
+from fmpy import read_model_description
 
 HERE = Path(__file__).parent
 MINGW = shutil.which("x86_64-w64-mingw32-gcc")
 OBJDUMP = shutil.which("x86_64-w64-mingw32-objdump")
-WINE = next((w for w in (shutil.which("wine"), shutil.which("wine64"), "/usr/lib/wine/wine64")
-             if w and Path(w).is_file()), None)
-WINESERVER = next((w for w in (shutil.which("wineserver"), "/usr/lib/wine/wineserver64")
-                   if w and Path(w).is_file()), None)
+WINE = next(
+    (w for w in (shutil.which("wine"), shutil.which("wine64"), "/usr/lib/wine/wine64") if w and Path(w).is_file()), None
+)
+WINESERVER = next(
+    (w for w in (shutil.which("wineserver"), "/usr/lib/wine/wineserver64") if w and Path(w).is_file()), None
+)
 CC = shutil.which("cc")
 T, H = 5.0, 1e-3
 STEPS = int(round(T / H))
 ANGLES = [f"theta_{s}[{i}]" for s in "AP" for i in (1, 2, 3)]
 RECORD = ANGLES + ["r_P[3,1]", "r_P[3,2]", "W_in"]
 SAME_BITS_TOL = 1e-9  # rad: Finger.dll fed the model's torque bits (measured 1.6e-11 over 5 s)
-ULP_TOL = 1e-7        # rad: inputs that differ in the last bit (measured 1e-9 / 1.3e-8; one ulp: 3.4e-8)
+ULP_TOL = 1e-7  # rad: inputs that differ in the last bit (measured 1e-9 / 1.3e-8; one ulp: 3.4e-8)
 
 pytestmark = [
     pytest.mark.slow,  # wine: a prefix booted per session
-    pytest.mark.skipif(MINGW is None, reason="mingw-w64 is not installed (Debian: apt-get install gcc-mingw-w64-x86-64)"),
-    pytest.mark.skipif(WINE is None or WINESERVER is None,
-                       reason="wine is not installed (Debian: apt-get install wine wine64)"),
+    pytest.mark.skipif(
+        MINGW is None, reason="mingw-w64 is not installed (Debian: apt-get install gcc-mingw-w64-x86-64)"
+    ),
+    pytest.mark.skipif(
+        WINE is None or WINESERVER is None, reason="wine is not installed (Debian: apt-get install wine wine64)"
+    ),
     pytest.mark.skipif(CC is None, reason="needs a C compiler (cc) for the linux64 reference host"),
 ]
 
@@ -64,8 +69,9 @@ def run_logged(cmd, env, log, timeout):
     """Run with stdout and stderr to a file: the processes wine starts inherit them and outlive the command,
     so pipes would not close."""
     with open(log, "w") as f:
-        return subprocess.run(cmd, env=env, stdin=subprocess.DEVNULL, stdout=f, stderr=subprocess.STDOUT,
-                              timeout=timeout)
+        return subprocess.run(
+            cmd, env=env, stdin=subprocess.DEVNULL, stdout=f, stderr=subprocess.STDOUT, timeout=timeout
+        )
 
 
 @pytest.fixture(scope="module")
@@ -80,8 +86,14 @@ def wine_env(tmp_path_factory):
     assert boot.returncode == 0, f"wineboot failed in {prefix}: {log.read_text()[-2000:]}"
     subprocess.run([WINESERVER, "--wait"], env=env, timeout=300)  # wineboot's server and services are gone
     # a server for the runs of the host, kept 60 s after its last client (so gone even without the teardown)
-    subprocess.run([WINESERVER, "--persistent=60"], env=env, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
-                   stderr=subprocess.DEVNULL, timeout=60)
+    subprocess.run(
+        [WINESERVER, "--persistent=60"],
+        env=env,
+        stdin=subprocess.DEVNULL,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        timeout=60,
+    )
     try:
         yield env
     finally:
@@ -126,8 +138,11 @@ def model():
 
 def host_env(env):
     """env, or this process's without PYTHON* variables and LD_PRELOAD."""
-    return env if env is not None else {k: v for k, v in os.environ.items()
-                                        if not k.startswith("PYTHON") and k != "LD_PRELOAD"}
+    return (
+        env
+        if env is not None
+        else {k: v for k, v in os.environ.items() if not k.startswith("PYTHON") and k != "LD_PRELOAD"}
+    )
 
 
 def run_host(platform, hosts, unzipped, out_csv, env=None, torques_csv=None):
@@ -141,8 +156,16 @@ def run_host(platform, hosts, unzipped, out_csv, env=None, torques_csv=None):
     else:
         tdir, tguid, tvr = unzipped["TorqueProfile"]
         source = ["-tp", path(tdir), tguid] + [str(tvr[f"tau[{i}]"]) for i in (1, 2, 3)]
-    args = [*source, path(fdir), guid, path(out_csv), str(STEPS), repr(H),
-            *(str(vr[f"tau_A[{i}]"]) for i in (1, 2, 3)), *(str(vr[n]) for n in RECORD)]
+    args = [
+        *source,
+        path(fdir),
+        guid,
+        path(out_csv),
+        str(STEPS),
+        repr(H),
+        *(str(vr[f"tau_A[{i}]"]) for i in (1, 2, 3)),
+        *(str(vr[n]) for n in RECORD),
+    ]
     cmd = [WINE, str(hosts["win64"]), *args] if win else [str(hosts["linux64"]), *args]
     log = Path(out_csv).with_suffix(".log")
     res = run_logged(cmd, host_env(env), log, timeout=300)
@@ -172,8 +195,9 @@ def test_win64_binaries_import_only_system_dlls(unzipped):
     if OBJDUMP is None:
         pytest.skip("x86_64-w64-mingw32-objdump is not installed (Debian: binutils-mingw-w64-x86-64)")
     for name, (d, _guid, _vr) in unzipped.items():
-        dump = subprocess.run([OBJDUMP, "-p", str(d / "binaries" / "win64" / f"{name}.dll")],
-                              capture_output=True, text=True, check=True).stdout
+        dump = subprocess.run(
+            [OBJDUMP, "-p", str(d / "binaries" / "win64" / f"{name}.dll")], capture_output=True, text=True, check=True
+        ).stdout
         dlls = {line.split(":", 1)[1].strip().lower() for line in dump.splitlines() if "DLL Name:" in line}
         assert dlls <= {"kernel32.dll", "msvcrt.dll"}, f"{name}.dll imports {sorted(dlls)}"
         assert "fmi2DoStep" in dump and "fmi2Instantiate" in dump
@@ -194,8 +218,10 @@ def test_finger_dll_under_wine_gives_the_model_result(hosts, unzipped, model, pa
     np.testing.assert_array_equal(tau, paper_torques(model[0]))  # the same torque bits as the model
     ref = angles(model[1])
     dev = deviation(out, ref)
-    print(f"\nFinger.dll under wine vs the model, {T:g} s at {H:g} s: joint angles {dev:.2e} rad "
-          f"(first second {deviation({n: v[:1001] for n, v in out.items()}, {n: v[:1001] for n, v in ref.items()}):.1e})")
+    print(
+        f"\nFinger.dll under wine vs the model, {T:g} s at {H:g} s: joint angles {dev:.2e} rad "
+        f"(first second {deviation({n: v[:1001] for n, v in out.items()}, {n: v[:1001] for n, v in ref.items()}):.1e})"
+    )
     assert dev < SAME_BITS_TOL
     direct = model[1]
     np.testing.assert_allclose(out["r_P[3,1]"], direct["r_P"][:, 2, 0], atol=1e-11, rtol=0)
@@ -212,8 +238,10 @@ def test_torque_profile_dll_drives_finger_dll_under_wine(hosts, unzipped, model,
     np.testing.assert_allclose(tau, tau_l, atol=1e-18, rtol=0)
     np.testing.assert_allclose(tau, paper_torques(t), atol=1e-17, rtol=0)
     dev_linux, dev_model = deviation(out, out_l), deviation(out, angles(model[1]))
-    print(f"\nTorqueProfile.dll -> Finger.dll under wine: joint angles {dev_linux:.2e} rad from the linux64 "
-          f"FMUs in the same host, {dev_model:.2e} rad from the model")
+    print(
+        f"\nTorqueProfile.dll -> Finger.dll under wine: joint angles {dev_linux:.2e} rad from the linux64 "
+        f"FMUs in the same host, {dev_model:.2e} rad from the model"
+    )
     assert dev_linux < ULP_TOL and dev_model < ULP_TOL
 
 
@@ -225,16 +253,38 @@ def test_one_ulp_of_torque_moves_the_model_by_less_than_the_tolerance(model):
     assert 0 < dev < ULP_TOL / 2
 
 
-OBJECT_OUT = ["r_O[1]", "r_O[2]", "r_O[3]", "v_O[1]", "v_O[2]", "v_O[3]", "E_kin_O", "E_mount_O", "E_diss_O", "W_F_O",
-              "W_g_O"]
+OBJECT_OUT = [
+    "r_O[1]",
+    "r_O[2]",
+    "r_O[3]",
+    "v_O[1]",
+    "v_O[2]",
+    "v_O[3]",
+    "E_kin_O",
+    "E_mount_O",
+    "E_diss_O",
+    "W_F_O",
+    "W_g_O",
+]
 
 
 def object_in_host(platform, hosts, unzipped, forces_csv, out_csv, env, steps, h):
     """Object driven by the forces of forces_csv (held over each step) in the host: rows of time, F_O, OBJECT_OUT."""
     path = windows_path if platform == "win64" else str
     d, guid, vr = unzipped["Object"]
-    args = ["-id", "Object", "-tau", path(forces_csv), path(d), guid, path(out_csv), str(steps), repr(h),
-            *(str(vr[f"F_O[{k}]"]) for k in (1, 2, 3)), *(str(vr[n]) for n in OBJECT_OUT)]
+    args = [
+        "-id",
+        "Object",
+        "-tau",
+        path(forces_csv),
+        path(d),
+        guid,
+        path(out_csv),
+        str(steps),
+        repr(h),
+        *(str(vr[f"F_O[{k}]"]) for k in (1, 2, 3)),
+        *(str(vr[n]) for n in OBJECT_OUT),
+    ]
     cmd = [WINE, str(hosts["win64"]), *args] if platform == "win64" else [str(hosts["linux64"]), *args]
     log = Path(out_csv).with_suffix(".log")
     res = run_logged(cmd, host_env(env), log, timeout=300)

@@ -5,6 +5,7 @@ it for both builds), so that a test can craft any field with the CRC made right:
   i32 kind[3] | f64 numbers[7][3] (amplitude .. duration, channels 1..3) | f64 time (s) | f64 tau[3] (N m)
   u32 table length[3] (bytes) | the table texts (UTF-8) | u32 CRC-32 (zlib.crc32) of all bytes before it
 """
+
 from __future__ import annotations
 
 import struct
@@ -24,11 +25,20 @@ def unpack(blob: bytes) -> dict:
     kind, numbers, time, tau, lengths = list(f[4:7]), f[7:28], f[28], list(f[29:32]), f[32:35]
     texts, at = [], _FIXED.size
     for n in lengths:
-        texts.append(blob[at:at + n])
+        texts.append(blob[at : at + n])
         at += n
-    return {"magic": magic, "version": version, "length": length, "flags": flags, "kind": kind,
-            "numbers": {name: list(numbers[3 * j:3 * j + 3]) for j, name in enumerate(NUMBERS)}, "time": time,
-            "tau": tau, "tables": texts, "crc": struct.unpack_from("<I", blob, at)[0]}
+    return {
+        "magic": magic,
+        "version": version,
+        "length": length,
+        "flags": flags,
+        "kind": kind,
+        "numbers": {name: list(numbers[3 * j : 3 * j + 3]) for j, name in enumerate(NUMBERS)},
+        "time": time,
+        "tau": tau,
+        "tables": texts,
+        "crc": struct.unpack_from("<I", blob, at)[0],
+    }
 
 
 def pack(fields: dict, *, length=None, lengths=None, crc=None) -> bytes:
@@ -38,9 +48,17 @@ def pack(fields: dict, *, length=None, lengths=None, crc=None) -> bytes:
     lengths = list(lengths) if lengths is not None else [len(t) for t in tables]
     size = _FIXED.size + sum(len(t) for t in tables) + 4
     numbers = [v for name in NUMBERS for v in fields["numbers"][name]]
-    body = _FIXED.pack(fields.get("magic", MAGIC), fields.get("version", VERSION),
-                       size if length is None else length, fields["flags"], *fields["kind"], *numbers,
-                       fields["time"], *fields["tau"], *lengths) + b"".join(tables)
+    body = _FIXED.pack(
+        fields.get("magic", MAGIC),
+        fields.get("version", VERSION),
+        size if length is None else length,
+        fields["flags"],
+        *fields["kind"],
+        *numbers,
+        fields["time"],
+        *fields["tau"],
+        *lengths,
+    ) + b"".join(tables)
     return body + struct.pack("<I", zlib.crc32(body) if crc is None else crc)
 
 

@@ -22,6 +22,7 @@ Finger.tau_A[i], with the torques as ramps (TorqueProfile kind 3):
 
 The results go to --out (default results/grasp/, relative to the current folder).
 """
+
 from __future__ import annotations
 
 import csv
@@ -37,16 +38,32 @@ PINCH_FORCES = (10.0, 15.0)  # N, the fingertip forces asked for
 PLATE = (-0.01, -0.1, 0.0)  # m, a point of the pinch plate (normal +x): 10 mm beyond the passive fingertip
 DEFAULTS = FingerParams()
 R_A = float(DEFAULTS["r_pulley_A"][0, 0])  # m, the active pulleys (sec. 3.1.1)
-TABLE = ("r_P/r_A", "F_tip_N", "tau_A1_Nm", "tau_lever_Nm", "deviation", "lever_m", "dtheta_A1_rad", "W_in_J",
-         "F_S_peak_N")
+TABLE = (
+    "r_P/r_A",
+    "F_tip_N",
+    "tau_A1_Nm",
+    "tau_lever_Nm",
+    "deviation",
+    "lever_m",
+    "dtheta_A1_rad",
+    "W_in_J",
+    "F_S_peak_N",
+)
 
 
 def ramps(heights, duration: float) -> dict:
     """TorqueProfile start values: every channel a ramp (kind 3) from 0 at t = 0 to heights[i] (N m) at duration s."""
     values = {}
     for i, h in enumerate(heights, start=1):
-        values.update({f"kind[{i}]": 3, f"offset[{i}]": 0.0, f"height[{i}]": float(h), f"t_start[{i}]": 0.0,
-                       f"duration[{i}]": float(duration)})
+        values.update(
+            {
+                f"kind[{i}]": 3,
+                f"offset[{i}]": 0.0,
+                f"height[{i}]": float(h),
+                f"t_start[{i}]": 0.0,
+                f"duration[{i}]": float(duration),
+            }
+        )
     return values
 
 
@@ -65,9 +82,15 @@ def pinch_start_values(ratio: float, tau_max: float, ramp: float) -> dict:
     for side in "AP":
         for i in (2, 3):
             theta0 = float(DEFAULTS[f"theta0_{side}"][i - 1])
-            finger.update({f"stop_{side}[{i}]": True, f"theta_min_{side}[{i}]": theta0,
-                           f"theta_max_{side}[{i}]": theta0, f"k_stop_{side}[{i}]": 100.0,
-                           f"R_stop_{side}[{i}]": 0.05})
+            finger.update(
+                {
+                    f"stop_{side}[{i}]": True,
+                    f"theta_min_{side}[{i}]": theta0,
+                    f"theta_max_{side}[{i}]": theta0,
+                    f"k_stop_{side}[{i}]": 100.0,
+                    f"R_stop_{side}[{i}]": 0.05,
+                }
+            )
     return {"TorqueProfile": ramps((tau_max, 0.0, 0.0), ramp), "Finger": finger}
 
 
@@ -104,10 +127,25 @@ def pinch_torques(res, ratio: float, forces=PINCH_FORCES) -> list:
         k = int(reached[0])
         lever = lever_arm(res, k, normal)
         tau_f, tau_lever = a * f + b, f * lever / ratio
-        F_S = max(np.abs(col(res, f"F_S[{i},{j}]")[:k + 1]).max() for i in (1, 2, 3) for j in (1, 2))
-        rows.append(dict(zip(TABLE, [ratio, f, tau_f, tau_lever, tau_f / tau_lever - 1.0, lever,
-                                     col(res, "theta_A[1]")[k] - col(res, "theta_A[1]")[0], col(res, "W_in")[k],
-                                     F_S])))
+        F_S = max(np.abs(col(res, f"F_S[{i},{j}]")[: k + 1]).max() for i in (1, 2, 3) for j in (1, 2))
+        rows.append(
+            dict(
+                zip(
+                    TABLE,
+                    [
+                        ratio,
+                        f,
+                        tau_f,
+                        tau_lever,
+                        tau_f / tau_lever - 1.0,
+                        lever,
+                        col(res, "theta_A[1]")[k] - col(res, "theta_A[1]")[0],
+                        col(res, "W_in")[k],
+                        F_S,
+                    ],
+                )
+            )
+        )
     return rows
 
 
@@ -203,8 +241,18 @@ def plot_wrap(res, ramp: float, K_S: float, path: Path, plt):
     pc = np.array([vectors(res, "r_c_P", i)[end] for i in (1, 2, 3)])
     touching = np.linalg.norm(F, axis=1) > 0
     scale = 15.0 / max(np.linalg.norm(F, axis=1).max(), 1e-12)  # mm per N: the largest arrow 15 mm
-    ax.quiver(1e3 * pc[touching, 0], 1e3 * pc[touching, 1], scale * F[touching, 0], scale * F[touching, 1],
-              angles="xy", scale_units="xy", scale=1, color="C3", width=0.006, zorder=3)
+    ax.quiver(
+        1e3 * pc[touching, 0],
+        1e3 * pc[touching, 1],
+        scale * F[touching, 0],
+        scale * F[touching, 1],
+        angles="xy",
+        scale_units="xy",
+        scale=1,
+        color="C3",
+        width=0.006,
+        zorder=3,
+    )
     base = 1e3 * DEFAULTS["r_base_P"]
     for a in (ax, ax_a):
         a.plot(*(1e3 * DEFAULTS[f"r_base_{'P' if a is ax else 'A'}"][:2]), "ks", ms=6)
@@ -217,18 +265,34 @@ def plot_wrap(res, ramp: float, K_S: float, path: Path, plt):
     mcp = float(DEFAULTS["theta_max_A"][0])
     reach = 1e3 * DEFAULTS["l_x_A"][0]
     a_base = 1e3 * DEFAULTS["r_base_A"]
-    ax_a.plot([a_base[0], a_base[0] + reach * math.cos(mcp)], [a_base[1], a_base[1] + reach * math.sin(mcp)],
-              color="0.4", ls="--", lw=1)
+    ax_a.plot(
+        [a_base[0], a_base[0] + reach * math.cos(mcp)],
+        [a_base[1], a_base[1] + reach * math.sin(mcp)],
+        color="0.4",
+        ls="--",
+        lw=1,
+    )
     ax_a.set(title="natural finger at the same times")
     key = [Line2D([], [], color=c, lw=2, label=f"t = {t[k]:.2f} s") for c, k in zip(colours, rows)]
-    key += [Line2D([], [], color="C3", lw=2, label=f"normal force on the link at t = {t[end]:.2f} s "
-                   f"(15 mm = {15.0 / scale:.1f} N)"),
-            Line2D([], [], marker="s", color="k", ls="", label="joint 1 (base)"),
-            Line2D([], [], color="0.4", ls="--", lw=1, label=f"natural MCP's anatomical limit, {math.degrees(mcp):.0f} deg")]
+    key += [
+        Line2D(
+            [],
+            [],
+            color="C3",
+            lw=2,
+            label=f"normal force on the link at t = {t[end]:.2f} s (15 mm = {15.0 / scale:.1f} N)",
+        ),
+        Line2D([], [], marker="s", color="k", ls="", label="joint 1 (base)"),
+        Line2D(
+            [], [], color="0.4", ls="--", lw=1, label=f"natural MCP's anatomical limit, {math.degrees(mcp):.0f} deg"
+        ),
+    ]
     fig.legend(handles=key, loc="outside lower center", ncol=3, fontsize=8)
     top = math.degrees(col(res, "theta_A[1]").max())
-    fig.suptitle("The natural finger's torque ramp closes the prosthetic finger around a fixed cylinder (x-y plane);\n"
-                 f"the strings (K_S = {K_S:g} N/m) stretch: the natural finger's joint 1 turns to {top:.0f} deg")
+    fig.suptitle(
+        "The natural finger's torque ramp closes the prosthetic finger around a fixed cylinder (x-y plane);\n"
+        f"the strings (K_S = {K_S:g} N/m) stretch: the natural finger's joint 1 turns to {top:.0f} deg"
+    )
     fig.savefig(path, dpi=120)
     plt.close(fig)
     return path
@@ -239,8 +303,9 @@ def plot_forces(res, path: Path, plt):
     fig, (ax_t, ax_f) = plt.subplots(2, 1, figsize=(10, 6.4), sharex=True, layout="constrained")
     for i in (1, 2, 3):
         ax_t.plot(t, col(res, f"tau_A[{i}]"), color=f"C{i - 1}", label=f"tau_A[{i}]")
-        ax_f.plot(t, np.linalg.norm(vectors(res, "F_cn_P", i), axis=1), color=f"C{i - 1}",
-                  label=f"|F_cn_P[{i}]|, link {i}")
+        ax_f.plot(
+            t, np.linalg.norm(vectors(res, "F_cn_P", i), axis=1), color=f"C{i - 1}", label=f"|F_cn_P[{i}]|, link {i}"
+        )
     ax_f.plot(t, col(res, "F_grip"), color="k", lw=2.5, label="F_grip (sum of the normal forces)")
     friction = sum(np.linalg.norm(vectors(res, "F_ct_P", i), axis=1) for i in (1, 2, 3))
     ax_f.plot(t, friction, color="0.5", ls="--", label="sum of |F_ct_P| (friction)")
@@ -259,8 +324,11 @@ def plot_advantage(res, pinches: dict, table: list, path: Path, plt):
     tau1, F = col(res, "tau_A[1]"), col(res, "F_grip")
     ramp = np.r_[True, np.diff(tau1) > 0]
     ax_c.plot(tau1[ramp], F[ramp], color="k", label="F_grip over the ramp")
-    ax_c.set(xlabel="tau_A[1] (N m); tau_A[2], tau_A[3] in proportion", ylabel="grip force F_grip (N)",
-             title="40 mm cylinder: grip force")
+    ax_c.set(
+        xlabel="tau_A[1] (N m); tau_A[2], tau_A[3] in proportion",
+        ylabel="grip force F_grip (N)",
+        title="40 mm cylinder: grip force",
+    )
     for n, (ratio, pres) in enumerate(pinches.items()):
         tp, Fp = col(pres, "tau_A[1]"), col(pres, "F_grip")
         ax_p.plot(tp, Fp, color=f"C{n}", label=f"r_P/r_A = {ratio:g}")
@@ -274,10 +342,13 @@ def plot_advantage(res, pinches: dict, table: list, path: Path, plt):
 
     key = ax_p.get_legend_handles_labels()[0] + [
         Line2D([], [], color="k", ls=":", lw=1, label="lever statics: F = (r_P/r_A) tau_A[1] / lever"),
-        Line2D([], [], color="0.3", marker="o", ls="", label="the torque for 10 N and 15 N (fit)")]
+        Line2D([], [], color="0.3", marker="o", ls="", label="the torque for 10 N and 15 N (fit)"),
+    ]
     for f in PINCH_FORCES:
         ax_p.axhline(f, color="0.6", lw=0.8)
-    ax_p.set(xlabel="tau_A[1] (N m)", ylabel="fingertip force F_grip (N)", title="pinch on a plate, joints 2 and 3 held")
+    ax_p.set(
+        xlabel="tau_A[1] (N m)", ylabel="fingertip force F_grip (N)", title="pinch on a plate, joints 2 and 3 held"
+    )
     for a in (ax_c, ax_p):
         a.grid(alpha=0.3)
     ax_c.legend(loc="upper left", fontsize=8)
@@ -308,6 +379,7 @@ def plot_work(res, path: Path, plt):
 # -- the master -------------------------------------------------------------------------------------------------
 def number(what: str, strict: bool = True):
     """argparse type of a finite number > 0 (strict) or >= 0 for the option `what`; UsageError otherwise."""
+
     def parse(text):
         try:
             value = float(text)
@@ -316,6 +388,7 @@ def number(what: str, strict: bool = True):
         if not (math.isfinite(value) and (value > 0 if strict else value >= 0)):
             raise UsageError(f"{what} {text}: must be a finite number {'>' if strict else '>='} 0")
         return value
+
     return parse
 
 
@@ -325,18 +398,40 @@ def main(argv=None):
     ap.add_argument("--fmus", type=Path, default=Path("build"), help="folder with Finger.fmu, TorqueProfile.fmu")
     ap.add_argument("--out", type=Path, default=Path("results/grasp"), help="folder for the CSVs and figures")
     ap.add_argument("--step", type=step_size, default=1e-3, help="communication step, s (default 1e-3)")
-    ap.add_argument("--tau", type=number("--tau", strict=False), nargs=3, default=[1.0, 0.6, 0.3], metavar="N_M",
-                    help="cylinder: the torques the ramps reach at joints 1, 2, 3, N m (default 1.0 0.6 0.3)")
+    ap.add_argument(
+        "--tau",
+        type=number("--tau", strict=False),
+        nargs=3,
+        default=[1.0, 0.6, 0.3],
+        metavar="N_M",
+        help="cylinder: the torques the ramps reach at joints 1, 2, 3, N m (default 1.0 0.6 0.3)",
+    )
     ap.add_argument("--ramp", type=number("--ramp"), default=2.0, help="cylinder: ramp duration, s (default 2)")
-    ap.add_argument("--hold", type=number("--hold", strict=False), default=1.0, help="cylinder: then held for, s (default 1)")
-    ap.add_argument("--ratios", type=number("--ratios"), nargs="+", default=[0.5, 1.0, 2.0],
-                    help="pinch: the pulley ratios r_P/r_A (default 0.5 1 2; the paper's is 1)")
-    ap.add_argument("--pinch-ramp", type=number("--pinch-ramp"), default=3.0,
-                    help="pinch: ramp duration, s (default 3)")
-    ap.add_argument("--pinch-tau", type=number("--pinch-tau"), default=2.2,
-                    help="pinch: tau_A[1] at the end of the ramp times r_P/r_A, N m (default 2.2: about 19 N)")
-    ap.add_argument("--K_S", type=number("--K_S"), default=None,
-                    help="string stiffness of all six strings, N/m (default: the paper's 1e4)")
+    ap.add_argument(
+        "--hold", type=number("--hold", strict=False), default=1.0, help="cylinder: then held for, s (default 1)"
+    )
+    ap.add_argument(
+        "--ratios",
+        type=number("--ratios"),
+        nargs="+",
+        default=[0.5, 1.0, 2.0],
+        help="pinch: the pulley ratios r_P/r_A (default 0.5 1 2; the paper's is 1)",
+    )
+    ap.add_argument(
+        "--pinch-ramp", type=number("--pinch-ramp"), default=3.0, help="pinch: ramp duration, s (default 3)"
+    )
+    ap.add_argument(
+        "--pinch-tau",
+        type=number("--pinch-tau"),
+        default=2.2,
+        help="pinch: tau_A[1] at the end of the ramp times r_P/r_A, N m (default 2.2: about 19 N)",
+    )
+    ap.add_argument(
+        "--K_S",
+        type=number("--K_S"),
+        default=None,
+        help="string stiffness of all six strings, N/m (default: the paper's 1e4)",
+    )
     ap.add_argument("--no-figures", action="store_true", help="the CSVs only: no figures, no animation")
     a = ap.parse_args(argv)
     fmus = built_fmus(a.fmus)
@@ -373,22 +468,30 @@ def main(argv=None):
     write_table(table, a.out / "pinch_torques.csv")
     K_S = a.K_S or float(DEFAULTS["K_S"][0, 0])
     lines = cylinder_summary(cylinder, K_S)
-    lines.append(f"pinch: the torque tau_A[1] for a fingertip force F (r_A = {1e3 * R_A:g} mm; lever statics: "
-                 "F lever / (r_P/r_A)):")
-    lines.append(f"{'r_P/r_A':>8} {'F (N)':>6} {'tau (N m)':>10} {'statics':>8} {'dev.':>7} {'lever (mm)':>10} "
-                 f"{'dtheta_A1':>10} {'W_in (J)':>9} {'F_S peak':>9}")
+    lines.append(
+        f"pinch: the torque tau_A[1] for a fingertip force F (r_A = {1e3 * R_A:g} mm; lever statics: "
+        "F lever / (r_P/r_A)):"
+    )
+    lines.append(
+        f"{'r_P/r_A':>8} {'F (N)':>6} {'tau (N m)':>10} {'statics':>8} {'dev.':>7} {'lever (mm)':>10} "
+        f"{'dtheta_A1':>10} {'W_in (J)':>9} {'F_S peak':>9}"
+    )
     for r in table:
-        lines.append(f"{r['r_P/r_A']:>8g} {r['F_tip_N']:>6g} {r['tau_A1_Nm']:>10.4f} {r['tau_lever_Nm']:>8.4f} "
-                     f"{100 * r['deviation']:>6.2f}% {1e3 * r['lever_m']:>10.2f} {r['dtheta_A1_rad']:>8.3f} rad "
-                     f"{r['W_in_J']:>9.3f} {r['F_S_peak_N']:>7.1f} N")
+        lines.append(
+            f"{r['r_P/r_A']:>8g} {r['F_tip_N']:>6g} {r['tau_A1_Nm']:>10.4f} {r['tau_lever_Nm']:>8.4f} "
+            f"{100 * r['deviation']:>6.2f}% {1e3 * r['lever_m']:>10.2f} {r['dtheta_A1_rad']:>8.3f} rad "
+            f"{r['W_in_J']:>9.3f} {r['F_S_peak_N']:>7.1f} N"
+        )
     (a.out / "summary.txt").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
     print(f"results: {a.out / 'cylinder.csv'}, {a.out / 'pinch_torques.csv'}, {a.out / 'summary.txt'}")
     if not a.no_figures:
-        for f in (plot_wrap(cylinder, a.ramp, K_S, a.out / "grasp_wrap.png", plt),
-                  plot_forces(cylinder, a.out / "grasp_forces.png", plt),
-                  plot_advantage(cylinder, pinches, table, a.out / "grasp_advantage.png", plt),
-                  plot_work(cylinder, a.out / "grasp_work.png", plt)):
+        for f in (
+            plot_wrap(cylinder, a.ramp, K_S, a.out / "grasp_wrap.png", plt),
+            plot_forces(cylinder, a.out / "grasp_forces.png", plt),
+            plot_advantage(cylinder, pinches, table, a.out / "grasp_advantage.png", plt),
+            plot_work(cylinder, a.out / "grasp_work.png", plt),
+        ):
             print(f"figure:  {f}")
         from finger_fmu.animation import export_all
         from finger_fmu.models.finger.tables import FingerParams

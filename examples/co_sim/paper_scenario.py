@@ -10,6 +10,7 @@ torques, joint reactions and the power bookkeeping as PNG, and the animation
 (finger.wrl, finger.x3d, finger.html with X3DOM, finger.gif; `npm ci --prefix
 viewer` first, for the HTML viewer).
 """
+
 import sys
 from pathlib import Path
 
@@ -19,16 +20,28 @@ from finger_fmu.errors import Parser, RunError, built_fmus, check_run, one_line,
 @one_line("paper_scenario.py")
 def main(argv=None):
     ap = Parser(description=__doc__.splitlines()[0])
-    ap.add_argument("--step", type=step_size, default=1e-3, help="communication step, s (default 1e-3; when it "
-                    "does not divide the stop time the last step is shortened)")
+    ap.add_argument(
+        "--step",
+        type=step_size,
+        default=1e-3,
+        help="communication step, s (default 1e-3; when it does not divide the stop time the last step is shortened)",
+    )
     ap.add_argument("--stop", type=float, default=5.0, help="stop time, s (default 5)")
-    ap.add_argument("--fmus", type=Path, default=Path("build/native"),
-                    help="folder with Finger.fmu, TorqueProfile.fmu (default build/native: the native C FMUs, the "
-                         "faster, which pass the torques' first derivatives; build: the pythonfmu FMUs, which hold "
-                         "the torques over each step)")
+    ap.add_argument(
+        "--fmus",
+        type=Path,
+        default=Path("build/native"),
+        help="folder with Finger.fmu, TorqueProfile.fmu (default build/native: the native C FMUs, the "
+        "faster, which pass the torques' first derivatives; build: the pythonfmu FMUs, which hold "
+        "the torques over each step)",
+    )
     ap.add_argument("--out", type=Path, default=Path("results/paper"), help="folder for the CSV and figures")
-    ap.add_argument("--format", choices=("csv", "parquet"), default="csv",
-                    help="of the result file: csv (fmpy's, the default) or parquet")
+    ap.add_argument(
+        "--format",
+        choices=("csv", "parquet"),
+        default="csv",
+        help="of the result file: csv (fmpy's, the default) or parquet",
+    )
     ap.add_argument("--no-figures", action="store_true", help="the result only: no figures, no animation")
     a = ap.parse_args(argv)
     fmus = built_fmus(a.fmus)
@@ -55,8 +68,10 @@ def main(argv=None):
         figures = plots.plot_all(result, a.out)
         animations = animation.export_all(result, a.out)
     th = [result[f"theta_{s}[1]"][-1] for s in "AP"]
-    print(f"co-simulated {result['time'][-1]:g} s at a communication step of {a.step:g} s "
-          f"({len(result) - 1} steps); final theta_A[1] = {th[0]:.6f} rad, theta_P[1] = {th[1]:.6f} rad")
+    print(
+        f"co-simulated {result['time'][-1]:g} s at a communication step of {a.step:g} s "
+        f"({len(result) - 1} steps); final theta_A[1] = {th[0]:.6f} rad, theta_P[1] = {th[1]:.6f} rad"
+    )
     print(f"results: {path}")
     for f in figures:
         print(f"figure:  {f}")

@@ -8,6 +8,7 @@ finger_fmu.cosim (with the inputs held over each step, as the SSP engines hold t
 could take derivatives, see step_study.py), and prints the largest deviation of the joint angles and
 fingertip position between the hosts.  --ssp build/native/FingerPaper.ssp runs the native build.
 """
+
 import tempfile
 import time
 import zipfile
@@ -36,8 +37,10 @@ def main(argv=None):
     existing(a.ssp)
     check_run(a.stop, a.step)
     if cosim.whole_steps(a.stop, a.step) is None:  # libcosim and Ecos step at one fixed size to the end
-        raise UsageError(f"--step {a.step:g} does not divide --stop {a.stop:g}: the SSP engines take fixed steps "
-                         "only; choose a step that divides the stop time (e.g. 1e-3)")
+        raise UsageError(
+            f"--step {a.step:g} does not divide --stop {a.stop:g}: the SSP engines take fixed steps "
+            "only; choose a step that divides the stop time (e.g. 1e-3)"
+        )
     with tempfile.TemporaryDirectory(prefix="finger_fmu_ssp_") as tmp:
         # the master co-simulates the FMUs the SSP carries (resources/), wherever the SSP lies
         try:
@@ -57,7 +60,9 @@ def compare(a, fmus: dict) -> int:
     package, or a system library its package needs)."""
     runs, skipped = {}, []
     engines = {
-        "fmpy master (finger_fmu.cosim)": lambda: cosim.run(fmus, stop_time=a.stop, step_size=a.step, derivatives=False),
+        "fmpy master (finger_fmu.cosim)": lambda: cosim.run(
+            fmus, stop_time=a.stop, step_size=a.step, derivatives=False
+        ),
         "fmpy SSP support": lambda: ssp.simulate_fmpy(a.ssp, a.stop, a.step),
         "libcosim (libcosimpy)": lambda: ssp.simulate_libcosim(a.ssp, a.stop, a.step),
         "Ecos (ecospy)": lambda: ssp.simulate_ecos(a.ssp, a.stop, a.step),
@@ -73,8 +78,10 @@ def compare(a, fmus: dict) -> int:
             print(f"{label:32s} skipped: {why}")
             skipped.append(label)
             continue
-        print(f"{label:32s} {time.perf_counter() - t0:6.2f} s wall, theta_A[1](end) = "
-              f"{runs[label]['theta_A[1]'][-1]:.9f} rad at t = {runs[label]['time'][-1]:.3f} s")
+        print(
+            f"{label:32s} {time.perf_counter() - t0:6.2f} s wall, theta_A[1](end) = "
+            f"{runs[label]['theta_A[1]'][-1]:.9f} rad at t = {runs[label]['time'][-1]:.3f} s"
+        )
     ref = runs["fmpy master (finger_fmu.cosim)"]
     for label, r in runs.items():
         if r is not ref:

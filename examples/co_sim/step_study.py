@@ -12,6 +12,7 @@ integrator runs at --atol (default 1e-10, a hundredth of the FMU's default) so t
 the coupling error is what is measured.  Prints the maximum joint-angle deviation, the observed order and
 the wall time per mode and step, and plots them.
 """
+
 import time
 from pathlib import Path
 
@@ -68,11 +69,15 @@ def main(argv=None):
     h = np.array(STEPS)
     for order, mode, dy in ((1, "held (zero-order hold)", 10), (2, "with input derivatives", -16)):
         scale = errors[mode][STEPS[-1]] / STEPS[-1] ** order
-        ax.loglog(h, scale * h ** order, ":", color="grey")
-        ax.annotate(f"slope {order}", (h[-2], scale * h[-2] ** order), xytext=(4, dy), textcoords="offset points",
-                    color="grey")
-    ax.set(title=f"Coupling error of the paper scenario (0-{a.stop:g} s, atol {a.atol:g})",
-           xlabel="communication step (s)", ylabel="max joint-angle deviation from a 1e-4 s run (rad)")
+        ax.loglog(h, scale * h**order, ":", color="grey")
+        ax.annotate(
+            f"slope {order}", (h[-2], scale * h[-2] ** order), xytext=(4, dy), textcoords="offset points", color="grey"
+        )
+    ax.set(
+        title=f"Coupling error of the paper scenario (0-{a.stop:g} s, atol {a.atol:g})",
+        xlabel="communication step (s)",
+        ylabel="max joint-angle deviation from a 1e-4 s run (rad)",
+    )
     ax.legend(loc="upper left")
     ax.grid(alpha=0.3, which="both")
     a.out.mkdir(parents=True, exist_ok=True)

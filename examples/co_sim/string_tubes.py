@@ -22,6 +22,7 @@ ideal model), angles.png (joint angles against the ideal model, with the anatomi
 and the animation of the real run (finger.wrl, finger.x3d, finger.html, finger.gif: slack strings grey,
 joints at a stop red).  Prints the ranges of motion, slack fractions and tube efficiencies.
 """
+
 from __future__ import annotations
 
 import math
@@ -46,8 +47,11 @@ def start_values(parameters: dict) -> dict:
     from finger_fmu.models.finger.tables import SPECS, FingerParams, element_names
 
     p = FingerParams(**parameters)
-    return {element: value.item() for name in parameters
-            for element, value in zip(element_names(SPECS[name]), p[name].ravel())}
+    return {
+        element: value.item()
+        for name in parameters
+        for element, value in zip(element_names(SPECS[name]), p[name].ravel())
+    }
 
 
 def torques(scale: float) -> dict:
@@ -61,8 +65,7 @@ def co_simulate(fmus: dict, stop: float, step: float, scale: float, parameters: 
     with cosim.Session(fmus) as session:
         runs = []
         for finger in (start_values(parameters), {}):
-            runs.append(session.run(stop, step, {"TorqueProfile": torques(scale), "Finger": finger},
-                                    progress=progress))
+            runs.append(session.run(stop, step, {"TorqueProfile": torques(scale), "Finger": finger}, progress=progress))
         return tuple(runs)
 
 
@@ -72,8 +75,9 @@ def _col(res, name) -> np.ndarray:
 
 def _shade(ax, t, where, colour, alpha=0.18):
     """Shade the time intervals where `where` (bool per row) holds."""
-    return ax.fill_between(t, 0, 1, where=where, transform=ax.get_xaxis_transform(), color=colour, alpha=alpha,
-                           linewidth=0, step="mid")
+    return ax.fill_between(
+        t, 0, 1, where=where, transform=ax.get_xaxis_transform(), color=colour, alpha=alpha, linewidth=0, step="mid"
+    )
 
 
 def angles_figure(real, ideal, label: str):
@@ -101,10 +105,12 @@ def angles_figure(real, ideal, label: str):
             ax.set(title=f"{word} joint {i}", ylabel="angle (deg)")
             ax.grid(alpha=0.3)
         axes[-1, col].set_xlabel("time (s)")
-    key = [Line2D([], [], color="C0", lw=1.6, label=label.replace(", ", ",\n")),
-           Line2D([], [], color="0.45", ls="--", label="ideal (the paper's)"),
-           Line2D([], [], color="tab:red", ls="", marker="|", label="at an end stop"),
-           Patch(color="tab:green", alpha=0.25, label="anatomical range\n(AAOS 1965)")]
+    key = [
+        Line2D([], [], color="C0", lw=1.6, label=label.replace(", ", ",\n")),
+        Line2D([], [], color="0.45", ls="--", label="ideal (the paper's)"),
+        Line2D([], [], color="tab:red", ls="", marker="|", label="at an end stop"),
+        Patch(color="tab:green", alpha=0.25, label="anatomical range\n(AAOS 1965)"),
+    ]
     fig.legend(handles=key, loc="outside right upper", fontsize=8)
     fig.suptitle("Joint angles: real string-tubes and joints against the ideal model (colour: joint)")
     return fig
@@ -127,18 +133,21 @@ def tensions_figure(real, label: str):
             ax.plot(t, 1e3 * _col(real, f"F_S[{i},{j}]"), "-", color=c, lw=1.4)
             ax.plot(t, 1e3 * _col(real, f"F_S_P[{i},{j}]"), ":", color=c, lw=1.4)
         slack = [100 * np.mean(_col(real, f"taut_S[{i},{j}]") == 0.0) for j in (1, 2)]
-        ax.set(title=f"joint pair {i}: string 1 slack {slack[0]:.0f} %, string 2 slack {slack[1]:.0f} % of the time",
-               ylabel="tension (mN)")
+        ax.set(
+            title=f"joint pair {i}: string 1 slack {slack[0]:.0f} %, string 2 slack {slack[1]:.0f} % of the time",
+            ylabel="tension (mN)",
+        )
         ax.set_ylim(bottom=0.0)
         ax.grid(alpha=0.3)
     axes[-1].set_xlabel("time (s)")
     key = []
     for j, c in zip((1, 2), colours):
-        key += [Line2D([], [], color=c, label=f"string {j}, active end F_S"),
-                Line2D([], [], color=c, ls=":", label=f"string {j}, passive end F_S_P"),
-                Patch(color=c, alpha=0.3, label=f"string {j} slack")]
-    fig.legend(handles=key, loc="outside right upper", fontsize=8, title=label.replace(", ", ",\n"),
-               title_fontsize=8)
+        key += [
+            Line2D([], [], color=c, label=f"string {j}, active end F_S"),
+            Line2D([], [], color=c, ls=":", label=f"string {j}, passive end F_S_P"),
+            Patch(color=c, alpha=0.3, label=f"string {j} slack"),
+        ]
+    fig.legend(handles=key, loc="outside right upper", fontsize=8, title=label.replace(", ", ",\n"), title_fontsize=8)
     fig.suptitle("String tensions at both ends of the tubes, slack intervals shaded")
     return fig
 
@@ -157,15 +166,25 @@ def efficiency_figure(real, mu: float, wrap: float):
     for ax, i in zip(axes, JOINTS):
         ax.axhline(capstan, color="k", lw=0.8, ls="--")
         ax.plot(t, _col(real, f"eta_S[{i}]"), color=f"C{i - 1}", lw=1.4)
-        ax.set(title=f"joint pair {i}: work efficiency of both its tubes over the run {tube_efficiency(real, i):.0%} "
-                     "(the friction of the slacker string included)",
-               ylabel="eta_S")
+        ax.set(
+            title=f"joint pair {i}: work efficiency of both its tubes over the run {tube_efficiency(real, i):.0%} "
+            "(the friction of the slacker string included)",
+            ylabel="eta_S",
+        )
         ax.grid(alpha=0.3)
     axes[0].set_ylim(min(0.7, capstan - 0.05), 1.02)
     axes[-1].set_xlabel("time (s)")
     key = [Line2D([], [], color=f"C{i - 1}", label=f"eta_S[{i}]") for i in JOINTS]
-    key.append(Line2D([], [], color="k", lw=0.8, ls="--",
-                      label=f"capstan law e^(-mu_S wrap_S)\n= {capstan:.3f} (mu_S = {mu:g},\nwrap_S = {wrap:.3g} rad)"))
+    key.append(
+        Line2D(
+            [],
+            [],
+            color="k",
+            lw=0.8,
+            ls="--",
+            label=f"capstan law e^(-mu_S wrap_S)\n= {capstan:.3f} (mu_S = {mu:g},\nwrap_S = {wrap:.3g} rad)",
+        )
+    )
     fig.legend(handles=key, loc="outside right upper", fontsize=8)
     fig.suptitle("Transmission efficiency: the tension ratio along the tube of each pair's tauter string")
     return fig
@@ -178,14 +197,20 @@ def summary(real, ideal) -> list:
     lines = []
     for i in JOINTS:
         rom = [math.degrees(range_of_motion(r, "P", i)) for r in (real, ideal)]
-        lines.append(f"joint pair {i}: passive range of motion {rom[0]:6.1f} deg (ideal {rom[1]:6.1f} deg), "
-                     f"a string slack {slack_fraction(real, i):4.0%} of the time, tube efficiency "
-                     f"{tube_efficiency(real, i):4.0%}")
-    lines.append(f"energy: {1e3 * real['W_in'][-1]:.4g} mJ put in, {1e3 * real['E_fric'][-1]:.4g} mJ dissipated by "
-                 f"tube friction, {1e3 * real['E_diss'][-1]:.4g} mJ in all (ideal: {1e3 * ideal['W_in'][-1]:.4g} mJ "
-                 f"put in)")
-    lines.append(f"integrator: {real['n_steps'][-1]:.0f} steps, {real['n_rejected'][-1]:.0f} rejected "
-                 f"(ideal: {ideal['n_steps'][-1]:.0f}, {ideal['n_rejected'][-1]:.0f})")
+        lines.append(
+            f"joint pair {i}: passive range of motion {rom[0]:6.1f} deg (ideal {rom[1]:6.1f} deg), "
+            f"a string slack {slack_fraction(real, i):4.0%} of the time, tube efficiency "
+            f"{tube_efficiency(real, i):4.0%}"
+        )
+    lines.append(
+        f"energy: {1e3 * real['W_in'][-1]:.4g} mJ put in, {1e3 * real['E_fric'][-1]:.4g} mJ dissipated by "
+        f"tube friction, {1e3 * real['E_diss'][-1]:.4g} mJ in all (ideal: {1e3 * ideal['W_in'][-1]:.4g} mJ "
+        f"put in)"
+    )
+    lines.append(
+        f"integrator: {real['n_steps'][-1]:.0f} steps, {real['n_rejected'][-1]:.0f} rejected "
+        f"(ideal: {ideal['n_steps'][-1]:.0f}, {ideal['n_rejected'][-1]:.0f})"
+    )
     return lines
 
 
@@ -194,8 +219,13 @@ def main(argv=None):
     ap = Parser(description=__doc__.splitlines()[0])
     ap.add_argument("--step", type=step_size, default=1e-3, help="communication step, s (default 1e-3)")
     ap.add_argument("--stop", type=float, default=5.0, help="stop time, s (default 5)")
-    ap.add_argument("--fmus", type=Path, default=Path("build"), help="folder with Finger.fmu, TorqueProfile.fmu "
-                    "(default build, the pythonfmu build; build/native works the same)")
+    ap.add_argument(
+        "--fmus",
+        type=Path,
+        default=Path("build"),
+        help="folder with Finger.fmu, TorqueProfile.fmu "
+        "(default build, the pythonfmu build; build/native works the same)",
+    )
     ap.add_argument("--out", type=Path, default=Path("results/string_tubes"), help="folder for the CSVs and figures")
     ap.add_argument("--scale", type=float, default=1.0, help="the paper's torques times this (default 1)")
     ap.add_argument("--T0", type=float, default=0.05, help="pretension T0_S of every string, N (default 0.05)")
@@ -237,13 +267,14 @@ def main(argv=None):
         from finger_fmu import animation
         from finger_fmu.plots import pyplot
 
-        label = (f"anatomical limits, one-way strings, T0_S = {a.T0:g} N, mu_S = {a.mu:g}, "
-                 f"wrap_S = {a.wrap:.3g} rad")
+        label = f"anatomical limits, one-way strings, T0_S = {a.T0:g} N, mu_S = {a.mu:g}, wrap_S = {a.wrap:.3g} rad"
         if a.scale != 1.0:
             label += f", {a.scale:g} x the paper's torques"
-        for name, fig in (("angles.png", angles_figure(real, ideal, label)),
-                          ("tensions.png", tensions_figure(real, label)),
-                          ("efficiency.png", efficiency_figure(real, a.mu, a.wrap))):
+        for name, fig in (
+            ("angles.png", angles_figure(real, ideal, label)),
+            ("tensions.png", tensions_figure(real, label)),
+            ("efficiency.png", efficiency_figure(real, a.mu, a.wrap)),
+        ):
             fig.savefig(a.out / name, dpi=110)
             pyplot().close(fig)
             written.append(a.out / name)

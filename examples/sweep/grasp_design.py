@@ -10,6 +10,7 @@ column per string pretension T0_S, one curve per tube friction mu_S, over the pu
   - on the cylinder, at the end: how far the prosthetic finger closes (closing_P_end), how far the natural
     finger flexes for it (closing_A_end, against its anatomical range) and the grip force (F_grip_end).
 """
+
 from __future__ import annotations
 
 import math
@@ -48,8 +49,15 @@ def figure(pinch, cylinder):
     pinch, cylinder = by_design(pinch), by_design(cylinder)
     T0s = sorted({k[0] for k in pinch} | {k[0] for k in cylinder})
     mus = sorted({k[1] for k in pinch} | {k[1] for k in cylinder})
-    fig, axes = plt.subplots(4, len(T0s), figsize=(4.2 * len(T0s) + 1.5, 12.5), sharex=True, sharey="row",
-                             layout="constrained", squeeze=False)
+    fig, axes = plt.subplots(
+        4,
+        len(T0s),
+        figsize=(4.2 * len(T0s) + 1.5, 12.5),
+        sharex=True,
+        sharey="row",
+        layout="constrained",
+        squeeze=False,
+    )
     levers = []
     for c, T0 in enumerate(T0s):
         for n, mu in enumerate(mus):
@@ -78,16 +86,36 @@ def figure(pinch, cylinder):
     axes[3, 0].set_ylabel("grip force on the cylinder\n(N)")
     for ax in axes.flat:
         ax.grid(alpha=0.3)
-    key = [Line2D([], [], color=f"C{n}", marker="o", ms=4, label=f"tube friction mu_S = {mu:g}")
-           for n, mu in enumerate(mus)]
-    key.append(Line2D([], [], color="k", ls=":", lw=1, label="pinch: ideal drive, (r_P/r_A) / lever"
-                      + (f" ({1e3 * np.mean(levers):.0f} mm)" if levers else "")))
-    key.append(Line2D([], [], color="k", ls="--", lw=1, label="natural finger: its anatomical range left\n"
-                      "from the start (MCP 90, PIP 100, DIP 90 deg)"))
+    key = [
+        Line2D([], [], color=f"C{n}", marker="o", ms=4, label=f"tube friction mu_S = {mu:g}")
+        for n, mu in enumerate(mus)
+    ]
+    key.append(
+        Line2D(
+            [],
+            [],
+            color="k",
+            ls=":",
+            lw=1,
+            label="pinch: ideal drive, (r_P/r_A) / lever" + (f" ({1e3 * np.mean(levers):.0f} mm)" if levers else ""),
+        )
+    )
+    key.append(
+        Line2D(
+            [],
+            [],
+            color="k",
+            ls="--",
+            lw=1,
+            label="natural finger: its anatomical range left\nfrom the start (MCP 90, PIP 100, DIP 90 deg)",
+        )
+    )
     fig.legend(handles=key, loc="outside lower center", ncol=3, fontsize=9)
-    fig.suptitle("Grasp design: force against the natural finger's range of motion (one-way strings, wrap pi/2 "
-                 "per tube, K_S = 1e4 N/m)\npinch: tau_A[1] ramped to 1 N m, joints 2, 3 held; cylinder: tau_A ramped to "
-                 "1, 0.6, 0.3 N m; values at the end (2.5 s)")
+    fig.suptitle(
+        "Grasp design: force against the natural finger's range of motion (one-way strings, wrap pi/2 "
+        "per tube, K_S = 1e4 N/m)\npinch: tau_A[1] ramped to 1 N m, joints 2, 3 held; cylinder: tau_A ramped to "
+        "1, 0.6, 0.3 N m; values at the end (2.5 s)"
+    )
     return fig
 
 
@@ -95,8 +123,9 @@ def figure(pinch, cylinder):
 def main(argv=None):
     from finger_fmu.sweep.example import study_main
 
-    return study_main("grasp_design.py", [HERE / f"{name}.toml" for name in STUDIES], figure,
-                      __doc__.splitlines()[0], argv)
+    return study_main(
+        "grasp_design.py", [HERE / f"{name}.toml" for name in STUDIES], figure, __doc__.splitlines()[0], argv
+    )
 
 
 if __name__ == "__main__":  # the local cluster's worker processes are spawned: they import this file

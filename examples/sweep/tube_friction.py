@@ -9,6 +9,7 @@ the range of motion of its passive joint (rom_P), over mu_S wrap_S, one colour p
 wrap angle; the capstan law e^(-mu_S wrap_S) for comparison.  Without dwrap_S the friction depends on
 mu_S and wrap_S only through their product, so the markers of one product coincide.
 """
+
 from __future__ import annotations
 
 import math
@@ -55,13 +56,24 @@ def figure(table):
             ax.grid(alpha=0.3)
     axes[0, 0].set_ylabel("eta_tube (work out / work in)")
     axes[1, 0].set_ylabel("range of motion (deg)")
-    key = [Line2D([], [], color=f"C{c}", marker="o", mfc="none", label=f"T0_S = {T0:g} N")
-           for c, T0 in enumerate(pretensions)]
-    key += [Line2D([], [], color="0.3", ls="", marker=m, mfc="none",
-                   label=f"wrap_S = {w:.3g} rad ({math.degrees(w):.0f} deg)") for m, w in zip(MARKERS, wraps)]
+    key = [
+        Line2D([], [], color=f"C{c}", marker="o", mfc="none", label=f"T0_S = {T0:g} N")
+        for c, T0 in enumerate(pretensions)
+    ]
+    key += [
+        Line2D(
+            [], [], color="0.3", ls="", marker=m, mfc="none", label=f"wrap_S = {w:.3g} rad ({math.degrees(w):.0f} deg)"
+        )
+        for m, w in zip(MARKERS, wraps)
+    ]
     key.append(Line2D([], [], color="k", ls="--", lw=1, label="capstan law e^(-mu_S wrap_S)"))
-    fig.legend(handles=key, loc="outside right upper", fontsize=8, title="pretension (colour)\nwrap angle (marker)",
-               title_fontsize=8)
+    fig.legend(
+        handles=key,
+        loc="outside right upper",
+        fontsize=8,
+        title="pretension (colour)\nwrap angle (marker)",
+        title_fontsize=8,
+    )
     fig.suptitle("Tube friction and pretension: the paper's torques, one-way strings, anatomical limits, 0-5 s")
     return fig
 

@@ -13,6 +13,7 @@ the resources comes with its bytecode for this interpreter, checked against the 
 that a fresh extraction imports without compiling (or writing) anything.  Both builds add the FMU's
 documentation (fmu_docs.py).
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -26,8 +27,8 @@ from pathlib import Path
 import finger_fmu
 from finger_fmu import __version__
 
-from .models.registry import MODELS, Model
 from .guid import with_guid
+from .models.registry import MODELS, Model
 
 PACKAGE_DIR = Path(finger_fmu.__file__).parent
 
@@ -59,13 +60,25 @@ DISPLAY_UNITS = {"rad": ("deg", 57.29577951308232), "rad/s": ("deg/s", 57.295779
 # the shared rooms' Python, the pythonfmu binding with its exit guard, and its own model's room (its Python and
 # its compiled library; not its C sources, nor its documentation hooks docs.py, which the build runs); plus the
 # slave module of the registry.
-VENDORED = ("__init__.py", "clib/__init__.py", "models/__init__.py", "models/model.py", "models/variables.py",
-            "pythonfmu/*.py", "pythonfmu/_exit_guard*")
+VENDORED = (
+    "__init__.py",
+    "clib/__init__.py",
+    "models/__init__.py",
+    "models/model.py",
+    "models/variables.py",
+    "pythonfmu/*.py",
+    "pythonfmu/_exit_guard*",
+)
 
 
 def vendored_files(model: Model) -> list:
     """The package files (relative paths) the pythonfmu FMU of model carries."""
-    patterns = (*VENDORED, f"{model.folder}/*.py", f"{model.folder}/_{model.room}*", model.slave.replace(".", "/") + ".py")
+    patterns = (
+        *VENDORED,
+        f"{model.folder}/*.py",
+        f"{model.folder}/_{model.room}*",
+        model.slave.replace(".", "/") + ".py",
+    )
     files = {f.relative_to(PACKAGE_DIR) for pattern in patterns for f in PACKAGE_DIR.glob(pattern)}
     return sorted(f for f in files if f.suffix != ".pyc" and f != Path(model.folder, "docs.py"))
 
@@ -153,8 +166,13 @@ def _bytecode(fmu: Path) -> dict:
             if name.startswith("resources/") and name.endswith(".py"):
                 source, pyc = Path(tmp) / "module.py", Path(tmp) / "module.pyc"
                 source.write_bytes(z.read(name))
-                py_compile.compile(str(source), cfile=str(pyc), dfile=name, doraise=True,
-                                   invalidation_mode=py_compile.PycInvalidationMode.CHECKED_HASH)
+                py_compile.compile(
+                    str(source),
+                    cfile=str(pyc),
+                    dfile=name,
+                    doraise=True,
+                    invalidation_mode=py_compile.PycInvalidationMode.CHECKED_HASH,
+                )
                 folder, module = name.rsplit("/", 1)
                 out[f"{folder}/__pycache__/{module[:-3]}.{sys.implementation.cache_tag}.pyc"] = pyc.read_bytes()
     return out
@@ -190,8 +208,13 @@ def build_fmu(model: Model, dest: Path, description_dir: Path | None) -> Path:
             shutil.copy2(PACKAGE_DIR / rel, tmp / vendored / rel)
         script = tmp / f"{fmu_name.lower()}_{tag}.py"
         script.write_text(SLAVE_SCRIPT.format(name=fmu_name, package=vendored, module=model.slave))
-        fmu = FmuBuilder.build_FMU(script, dest=dest / f"{fmu_name}.fmu", project_files=[tmp / vendored],
-                                   canGetAndSetFMUstate=True, canSerializeFMUstate=True)
+        fmu = FmuBuilder.build_FMU(
+            script,
+            dest=dest / f"{fmu_name}.fmu",
+            project_files=[tmp / vendored],
+            canGetAndSetFMUstate=True,
+            canSerializeFMUstate=True,
+        )
     # the builder imported the FMU's modules from the temporary folder: forget them, so that an FMU
     # instantiated in this process imports its own resources
     for name in [m for m in sys.modules if m == script.stem or m == vendored or m.startswith(vendored + ".")]:
@@ -202,8 +225,15 @@ def build_fmu(model: Model, dest: Path, description_dir: Path | None) -> Path:
     from pythonfmu.osutil import get_platform
 
     with zipfile.ZipFile(fmu) as z:
-        other = tuple(sorted({n.rsplit("/", 1)[0] + "/" for n in z.namelist()
-                              if n.startswith("binaries/") and not n.startswith(f"binaries/{get_platform()}/")}))
+        other = tuple(
+            sorted(
+                {
+                    n.rsplit("/", 1)[0] + "/"
+                    for n in z.namelist()
+                    if n.startswith("binaries/") and not n.startswith(f"binaries/{get_platform()}/")
+                }
+            )
+        )
     _rewrite_fmu(Path(fmu), {"modelDescription.xml": xml, **_exit_guard(fmu_name), **_bytecode(Path(fmu))}, drop=other)
     from . import fmu_docs
 
@@ -225,5 +255,9 @@ def build_all(dest="build", description_dir=None) -> list:
     fmus = {m.name: build_fmu(m, dest, desc) for m in MODELS}
     native = build_native(dest / "native", fmus, desc / "native" if desc is not None else None)
     # the native build first, so that a {stem: path} of the list keeps the pythonfmu FMUs, the default build
-    return [*native.values(), *build_scenarios(native, dest / "native").values(), *fmus.values(),
-            *build_scenarios(fmus, dest).values()]
+    return [
+        *native.values(),
+        *build_scenarios(native, dest / "native").values(),
+        *fmus.values(),
+        *build_scenarios(fmus, dest).values(),
+    ]

@@ -11,6 +11,7 @@ inputs are linear over the step and the coupling is second order in the step.
 runs); `run` is one session of one run.  Its log messages are told apart per instance by fmpy_logging; its
 results are written and read by results.py.  Needs the 'fmu' extra (fmpy).
 """
+
 from __future__ import annotations
 
 import os
@@ -40,8 +41,9 @@ class CoSimulationError(FMICallException):
 
     def __str__(self):
         logged = "; ".join(f"{name} [{STATUS[status]}] {text}" for name, status, text in self.log if status > 0)
-        return (f"{self.instance}: {super().__str__()[:-1]} at t = {self.time} s"
-                + (f"; the FMUs logged: {logged}" if logged else ""))
+        return f"{self.instance}: {super().__str__()[:-1]} at t = {self.time} s" + (
+            f"; the FMUs logged: {logged}" if logged else ""
+        )
 
 
 class Instance:
@@ -53,8 +55,12 @@ class Instance:
         self.md = read_model_description(str(fmu))
         self.variables = {v.name: v for v in self.md.modelVariables}
         self.unzip_dir = extract(str(fmu), tempfile.mkdtemp(dir=scratch) if scratch else None)
-        self.slave = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzip_dir,
-                               modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
+        self.slave = FMU2Slave(
+            guid=self.md.guid,
+            unzipDirectory=self.unzip_dir,
+            modelIdentifier=self.md.coSimulation.modelIdentifier,
+            instanceName=name,
+        )
         self.dll = self.slave.dll  # its functions as fmpy typed them, called without fmpy's wrapper in run()
         self._callbacks = logging_callbacks(lambda status, _category, message: log.append((name, status, message)))
         # this master reads every message through the logger: the pythonfmu slaves' copy of their errors on
@@ -121,8 +127,7 @@ class Session:
     context manager: leaving it frees the instances.
     """
 
-    def __init__(self, fmus: dict, connections=PAPER.connections, record: str = "Finger",
-                 scratch: Path | None = None):
+    def __init__(self, fmus: dict, connections=PAPER.connections, record: str = "Finger", scratch: Path | None = None):
         self.log: list[tuple[str, int, str]] = []
         self.instances = {}
         self.connections, self.record = tuple(connections), record
@@ -133,8 +138,9 @@ class Session:
             self.close()
             raise
 
-    def run(self, stop_time=5.0, step_size=1e-3, start_values=None, start_time=0.0,
-            derivatives: bool = True, progress=None) -> np.ndarray:
+    def run(
+        self, stop_time=5.0, step_size=1e-3, start_values=None, start_time=0.0, derivatives: bool = True, progress=None
+    ) -> np.ndarray:
         """Co-simulate; a structured array: time, then the inputs and outputs of the recorded instance.
 
         start_values: {instance name: {variable: value}}; derivatives: pass first derivatives over the
@@ -145,8 +151,9 @@ class Session:
         """
         times = communication_points(start_time, stop_time, step_size)
         # the last step: step_size itself when it divides the run, else what is left to stop_time
-        last_step = step_size if np.isclose(times[-1] - times[-2], step_size, rtol=1e-9, atol=0) \
-            else times[-1] - times[-2]
+        last_step = (
+            step_size if np.isclose(times[-1] - times[-2], step_size, rtol=1e-9, atol=0) else times[-1] - times[-2]
+        )
         self.log.clear()
         install_dispatcher()
         start_values = start_values or {}
@@ -168,7 +175,7 @@ class Session:
             buffer, points = recorded.buffer, times.tolist()
             for k in range(n_steps + 1):
                 t = points[k]
-                for current, function, args in calls:
+                for current, function, args in calls:  # noqa: B007 - current names the instance if it fails
                     status = function(*args)
                     if status > 1:  # fmi2Discard or worse; warnings are in the log
                         raise FMICallException(function.__name__, status)
@@ -178,7 +185,7 @@ class Session:
                 if k == n_steps:
                     break
                 h = last_step if k == n_steps - 1 else step_size
-                for current, do_step, component in steppers:
+                for current, do_step, component in steppers:  # noqa: B007 - as above
                     status = do_step(component, t, h, fmi2True)
                     if status > 1:
                         raise FMICallException("fmi2DoStep", status)
@@ -194,7 +201,7 @@ class Session:
             i.close()
         self.instances = {}
 
-    def __enter__(self) -> "Session":
+    def __enter__(self) -> Session:
         return self
 
     def __exit__(self, *exc) -> None:
@@ -219,12 +226,18 @@ class _Values:
         return self.name, self.dll.fmi2SetReal, (self.component, self.vrs, self.n, self.values)
 
     def get_derivatives_call(self) -> tuple:
-        return (self.name, self.dll.fmi2GetRealOutputDerivatives,
-                (self.component, self.vrs, self.n, self.order, self.values))
+        return (
+            self.name,
+            self.dll.fmi2GetRealOutputDerivatives,
+            (self.component, self.vrs, self.n, self.order, self.values),
+        )
 
     def set_derivatives_call(self) -> tuple:
-        return (self.name, self.dll.fmi2SetRealInputDerivatives,
-                (self.component, self.vrs, self.n, self.order, self.values))
+        return (
+            self.name,
+            self.dll.fmi2SetRealInputDerivatives,
+            (self.component, self.vrs, self.n, self.order, self.values),
+        )
 
 
 def _transfers(instances: dict, connections, derivatives: bool) -> list:
@@ -239,8 +252,11 @@ def _transfers(instances: dict, connections, derivatives: bool) -> list:
         src, dst = instances[a], instances[b]
         get = _Values(src, [v for v, _ in links])
         out.append((get.get_call(), _Values(dst, [v for _, v in links], buffer=get.buffer).set_call()))
-        if derivatives and dst.md.coSimulation.canInterpolateInputs and \
-                (src.md.coSimulation.maxOutputDerivativeOrder or 0) >= 1:
+        if (
+            derivatives
+            and dst.md.coSimulation.canInterpolateInputs
+            and (src.md.coSimulation.maxOutputDerivativeOrder or 0) >= 1
+        ):
             dget = _Values(src, [v for v, _ in links], order=1)
             dput = _Values(dst, [v for _, v in links], order=1, buffer=dget.buffer)
             out.append((dget.get_derivatives_call(), dput.set_derivatives_call()))
@@ -268,8 +284,17 @@ def whole_steps(duration: float, step_size: float) -> int | None:
     return n if abs(steps - n) <= 1e-9 * max(1.0, steps) else None
 
 
-def run(fmus: dict, connections=PAPER.connections, stop_time=5.0, step_size=1e-3, start_values=None,
-        record: str = "Finger", start_time=0.0, derivatives: bool = True, progress=None) -> np.ndarray:
+def run(
+    fmus: dict,
+    connections=PAPER.connections,
+    stop_time=5.0,
+    step_size=1e-3,
+    start_values=None,
+    record: str = "Finger",
+    start_time=0.0,
+    derivatives: bool = True,
+    progress=None,
+) -> np.ndarray:
     """Co-simulate once; returns a structured array: time, then the inputs and outputs of FMU `record`.
 
     fmus: {instance name: path to .fmu}; connections: (source, output, destination, input) tuples;

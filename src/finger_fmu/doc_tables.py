@@ -13,6 +13,7 @@ and TABLES names what goes in it: params.PARAMETERS, finger.INPUTS, finger.OUTPU
 parameter or an output there, run the command, and commit the .md files with the code (tests/test_docs.py fails
 until they agree).
 """
+
 from __future__ import annotations
 
 import math
@@ -25,8 +26,11 @@ import numpy as np
 COMMAND = "python -m finger_fmu.doc_tables"
 BEGIN = "<!-- BEGIN GENERATED TABLE {name}: " + COMMAND + " -->"
 END = "<!-- END GENERATED TABLE {name} -->"
-BLOCK = re.compile(r"<!-- BEGIN GENERATED TABLE (?P<name>[\w-]+): [^>]*-->\n(?P<body>.*?)"
-                   r"<!-- END GENERATED TABLE (?P=name) -->", re.S)
+BLOCK = re.compile(
+    r"<!-- BEGIN GENERATED TABLE (?P<name>[\w-]+): [^>]*-->\n(?P<body>.*?)"
+    r"<!-- END GENERATED TABLE (?P=name) -->",
+    re.S,
+)
 
 
 def _index(shape: tuple) -> str:
@@ -85,16 +89,19 @@ def finger_inputs() -> tuple:
     """(header, rows) of the Finger's inputs: finger.INPUTS."""
     from .models.finger.tables import INPUTS
 
-    return ("name", "unit", "start", "meaning"), [(f"`{name}`[1..3]", unit, _values(np.asarray(start), unit), text)
-                                                 for name, unit, text, start in INPUTS]
+    return ("name", "unit", "start", "meaning"), [
+        (f"`{name}`[1..3]", unit, _values(np.asarray(start), unit), text) for name, unit, text, start in INPUTS
+    ]
 
 
 def finger_outputs() -> tuple:
     """(header, rows) of the Finger's outputs: finger.OUTPUTS, in the order of their value references."""
     from .models.finger.tables import OUTPUTS
 
-    rows = [(f"`{b.name}`{_index(b.shape)}", b.unit if isinstance(b.unit, str) else ", ".join(b.unit), b.description)
-            for b in OUTPUTS]
+    rows = [
+        (f"`{b.name}`{_index(b.shape)}", b.unit if isinstance(b.unit, str) else ", ".join(b.unit), b.description)
+        for b in OUTPUTS
+    ]
     return ("name", "unit", "meaning"), rows
 
 
@@ -129,12 +136,20 @@ def object_variables() -> tuple:
 
     return ("name", "causality", "unit", "meaning"), [
         (f"`{b.name}`{_index(b.shape)}", causality, b.unit, b.description)
-        for causality, blocks in (("input (start 0)", INPUTS), ("output", OUTPUTS)) for b in blocks]
+        for causality, blocks in (("input (start 0)", INPUTS), ("output", OUTPUTS))
+        for b in blocks
+    ]
 
 
-TABLES = {"finger-inputs": finger_inputs, "finger-parameters": finger_parameters, "finger-outputs": finger_outputs,
-          "torque-profile-parameters": torque_profile_parameters, "torque-profile-outputs": torque_profile_outputs,
-          "object-parameters": object_parameters, "object-variables": object_variables}
+TABLES = {
+    "finger-inputs": finger_inputs,
+    "finger-parameters": finger_parameters,
+    "finger-outputs": finger_outputs,
+    "torque-profile-parameters": torque_profile_parameters,
+    "torque-profile-outputs": torque_profile_outputs,
+    "object-parameters": object_parameters,
+    "object-variables": object_variables,
+}
 
 
 def markdown(name: str) -> str:
@@ -154,6 +169,7 @@ def block(name: str) -> str:
 
 def regenerate(text: str) -> str:
     """text with every generated block rewritten from the code; ValueError for a block of no known table."""
+
     def replace(match):
         if match["name"] not in TABLES:
             raise ValueError(f"generated block {match['name']!r} names no table (known: {', '.join(TABLES)})")

@@ -1,6 +1,7 @@
 """The command line's errors: one line on stderr, no traceback; exit code 2 for a usage error (the command line
 or its files are wrong, e.g. a missing file, a step <= 0, an unknown variable name), 1 for a run that failed
 (an FMU refused a call, a missing optional package)."""
+
 from __future__ import annotations
 
 import argparse
@@ -12,8 +13,18 @@ from pathlib import Path
 USAGE, FAILED = 2, 1  # exit codes
 
 # optional packages -> the extra that installs them
-EXTRAS = {"fmpy": "fmu", "pyarrow": "fmu", "matplotlib": "plot", "dask": "sweep", "distributed": "sweep",
-          "tomli": "sweep", "libcosimpy": "ssp", "ecospy": "ssp", "vrml": "test", "x3d": "test"}
+EXTRAS = {
+    "fmpy": "fmu",
+    "pyarrow": "fmu",
+    "matplotlib": "plot",
+    "dask": "sweep",
+    "distributed": "sweep",
+    "tomli": "sweep",
+    "libcosimpy": "ssp",
+    "ecospy": "ssp",
+    "vrml": "test",
+    "x3d": "test",
+}
 
 
 class UsageError(Exception):
@@ -114,14 +125,18 @@ COARSE_STEP = 1e-2  # s: above it the held torques move the paper scenario's joi
 def warn_coarse(step: float, stream=None) -> None:
     """A warning on stderr for a communication step over COARSE_STEP (the step study's numbers)."""
     if step > COARSE_STEP:
-        print(f"warning: a communication step of {step:g} s is coarse: the inputs are held over each step; in the "
-              f"paper scenario the joint angles deviate by 1.5e-2 rad at 1e-2 s and by 1.4e-3 rad at the default "
-              f"1e-3 s (docs/cli.md)", file=stream or sys.stderr)
+        print(
+            f"warning: a communication step of {step:g} s is coarse: the inputs are held over each step; in the "
+            f"paper scenario the joint angles deviate by 1.5e-2 rad at 1e-2 s and by 1.4e-3 rad at the default "
+            f"1e-3 s (docs/cli.md)",
+            file=stream or sys.stderr,
+        )
 
 
 def one_line(prog: str):
     """Decorate a main(argv) -> exit code: UsageError, RunError and a missing optional package become one line
     '<prog>: error: ...' on stderr and exit code 2 or 1."""
+
     def decorate(main):
         @functools.wraps(main)
         def wrapped(*args, **kwargs):
@@ -142,5 +157,7 @@ def one_line(prog: str):
             except KeyboardInterrupt:
                 print(f"{prog}: interrupted", file=sys.stderr)
                 return 130
+
         return wrapped
+
     return decorate

@@ -12,6 +12,7 @@ instance apart by the fmi2ComponentEnvironment it carries (an FMU passes it back
 
 The master (cosim.Session) and the tests' FMU hosts use it.  Needs the 'fmu' extra (fmpy).
 """
+
 from __future__ import annotations
 
 import itertools

@@ -13,6 +13,7 @@ model's own (its text, tables, reference selection, plot and icon) comes from th
 time (never in the host): without it the page says so.  Everything is deterministic: the same FMU gives the same
 bytes.
 """
+
 from __future__ import annotations
 
 import html
@@ -99,8 +100,10 @@ def icon_png(name: str, size: int = 128) -> bytes:
 def _variables(model_description: bytes) -> dict:
     """{name: (value reference, causality, start)} of every ScalarVariable."""
     root = ET.fromstring(model_description)
-    return {sv.get("name"): (sv.get("valueReference"), sv.get("causality", "local"), next(iter(sv)).get("start"))
-            for sv in root.iter("ScalarVariable")}
+    return {
+        sv.get("name"): (sv.get("valueReference"), sv.get("causality", "local"), next(iter(sv)).get("start"))
+        for sv in root.iter("ScalarVariable")
+    }
 
 
 def _cell(text: str) -> str:
@@ -114,8 +117,10 @@ def _table(name: str, variables: dict) -> str:
     from .doc_tables import TABLES
 
     header, rows = TABLES[name]()
-    lines = ["<table>", "<tr>" + "".join(f"<th>{html.escape(h)}</th>" for h in (header[0], "value references",
-                                                                              *header[1:])) + "</tr>"]
+    lines = [
+        "<table>",
+        "<tr>" + "".join(f"<th>{html.escape(h)}</th>" for h in (header[0], "value references", *header[1:])) + "</tr>",
+    ]
     for row in rows:
         match = re.match(r"`(\w+)`", row[0])
         assert match is not None, row[0]  # every row of a doc table starts with its `name`
@@ -131,21 +136,29 @@ def _tables(name: str, variables: dict) -> list:
     """(title, html table) of FMU name: the hook TABLES (its inputs, parameters and outputs), and the calculated
     parameters."""
     tables = [(title, _table(table, variables)) for title, table in hooks(name).TABLES]
-    derived = sorted({n.split("[")[0] for n, (_, causality, _) in variables.items() if causality == "calculatedParameter"})
+    derived = sorted(
+        {n.split("[")[0] for n, (_, causality, _) in variables.items() if causality == "calculatedParameter"}
+    )
     if derived:
-        rows = "\n".join(f"<tr><td><code>{n}</code></td><td>calculated parameter (from the parameters at "
-                         "initialisation; see the modelDescription)</td></tr>" for n in derived)
+        rows = "\n".join(
+            f"<tr><td><code>{n}</code></td><td>calculated parameter (from the parameters at "
+            "initialisation; see the modelDescription)</td></tr>"
+            for n in derived
+        )
         tables.append(("Calculated parameters", f"<table>\n<tr><th>name</th><th>what</th></tr>\n{rows}\n</table>"))
     return tables
 
 
-STYLE = ("body{font-family:sans-serif;max-width:60em;margin:1em auto;padding:0 1em;line-height:1.4}"
-         "table{border-collapse:collapse;margin:0.5em 0}td,th{border:1px solid #ccc;padding:2px 6px;"
-         "vertical-align:top;font-size:90%}th{background:#eee;text-align:left}code{font-size:95%}")
+STYLE = (
+    "body{font-family:sans-serif;max-width:60em;margin:1em auto;padding:0 1em;line-height:1.4}"
+    "table{border-collapse:collapse;margin:0.5em 0}td,th{border:1px solid #ccc;padding:2px 6px;"
+    "vertical-align:top;font-size:90%}th{background:#eee;text-align:left}code{font-size:95%}"
+)
 
 
-def index_html(name: str, build: str, model_description: bytes, plotted: bool, reference: str | None,
-               compiled: dict | None = None) -> bytes:
+def index_html(
+    name: str, build: str, model_description: bytes, plotted: bool, reference: str | None, compiled: dict | None = None
+) -> bytes:
     """documentation/index.html of FMU name of build ("pythonfmu" or "native"); compiled: {platform: compiler
     and flags} of the native binaries (the implementers' guide asks a binary FMU to document them)."""
     root = ET.fromstring(model_description)
@@ -155,32 +168,47 @@ def index_html(name: str, build: str, model_description: bytes, plotted: bool, r
     tables = _tables(name, variables)
     model = hooks(name)
     if build == "pythonfmu":
-        build_text = ("<p>This is the <b>pythonfmu build</b> (<code>needsExecutionTool=\"true\"</code>): the binary "
-                      "runs the model in a Python interpreter of the host process. What the host must provide is in "
-                      "<a href=\"externalDependencies.html\">externalDependencies.html</a>. pythonfmu 0.7.0 cannot "
-                      "return fmi2Error and drops every log message while debug logging is off: a refused parameter "
-                      "is logged as an error (with logging on) and also written to the host's standard error, and "
-                      "the first <code>fmi2DoStep</code> after it returns fmi2Discard.</p>")
+        build_text = (
+            '<p>This is the <b>pythonfmu build</b> (<code>needsExecutionTool="true"</code>): the binary '
+            "runs the model in a Python interpreter of the host process. What the host must provide is in "
+            '<a href="externalDependencies.html">externalDependencies.html</a>. pythonfmu 0.7.0 cannot '
+            "return fmi2Error and drops every log message while debug logging is off: a refused parameter "
+            "is logged as an error (with logging on) and also written to the host's standard error, and "
+            "the first <code>fmi2DoStep</code> after it returns fmi2Discard.</p>"
+        )
     else:
-        build_text = ("<p>This is the <b>native build</b> (<code>needsExecutionTool=\"false\"</code>): plain C, no "
-                      "Python; binaries for the platforms under <code>binaries/</code> and the C sources under "
-                      "<code>sources/</code> (C99, libm only) to compile for any other. A refused parameter makes "
-                      "<code>fmi2ExitInitializationMode</code> return fmi2Error, with its message logged also while "
-                      "debug logging is off.</p>")
+        build_text = (
+            '<p>This is the <b>native build</b> (<code>needsExecutionTool="false"</code>): plain C, no '
+            "Python; binaries for the platforms under <code>binaries/</code> and the C sources under "
+            "<code>sources/</code> (C99, libm only) to compile for any other. A refused parameter makes "
+            "<code>fmi2ExitInitializationMode</code> return fmi2Error, with its message logged also while "
+            "debug logging is off.</p>"
+        )
         if compiled:
-            build_text += ("<p>How the binaries were compiled (the same flags build <code>sources/</code> for another "
-                           "platform; <code>-ffp-contract=off</code> keeps every build's results the same bits):</p>"
-                           "<ul>" + "".join(f"<li><code>binaries/{html.escape(p)}</code>: <code>{html.escape(c)}</code>"
-                                            "</li>" for p, c in sorted(compiled.items())) + "</ul>")
+            build_text += (
+                "<p>How the binaries were compiled (the same flags build <code>sources/</code> for another "
+                "platform; <code>-ffp-contract=off</code> keeps every build's results the same bits):</p>"
+                "<ul>"
+                + "".join(
+                    f"<li><code>binaries/{html.escape(p)}</code>: <code>{html.escape(c)}</code></li>"
+                    for p, c in sorted(compiled.items())
+                )
+                + "</ul>"
+            )
     start, stop, step = (experiment.get(k) for k in ("startTime", "stopTime", "stepSize"))
     if reference is None:
         result = "<p>fmpy was not installed when this FMU was built: there is no reference result.</p>"
     else:
-        result = (f"<p>The default experiment, {start} to {stop} s with a communication step of {step} s (the "
-                  f"output interval; inputs at their start values), run on this FMU with fmpy when it was built; "
-                  f"its result is <code>{reference}</code>{model.REFERENCE_TEXT}</p>")
-        result += ('<p><img src="result.svg" alt="plot of the default experiment"></p>' if plotted else
-                   "<p>matplotlib was not installed when this FMU was built: no plot (plot the CSV above).</p>")
+        result = (
+            f"<p>The default experiment, {start} to {stop} s with a communication step of {step} s (the "
+            f"output interval; inputs at their start values), run on this FMU with fmpy when it was built; "
+            f"its result is <code>{reference}</code>{model.REFERENCE_TEXT}</p>"
+        )
+        result += (
+            '<p><img src="result.svg" alt="plot of the default experiment"></p>'
+            if plotted
+            else "<p>matplotlib was not installed when this FMU was built: no plot (plot the CSV above).</p>"
+        )
     sections = "\n".join(f"<h3>{html.escape(title)}</h3>\n{table}" for title, table in tables)
     page = f"""<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>{name}</title><style>{STYLE}</style></head>
@@ -240,8 +268,11 @@ errors also to the standard error of the host process, so that a refused paramet
 def licenses(build: str) -> dict:
     """documentation/licenses/: the entry point license.txt, the project's license and those of bundled parts."""
     files = {"documentation/licenses/finger-fmu.txt": LICENSE_FILE.read_bytes()}
-    entry = ["The licenses of this FMU.", "",
-             "finger-fmu (the model, its C and Python code, this documentation): MIT License, finger-fmu.txt."]
+    entry = [
+        "The licenses of this FMU.",
+        "",
+        "finger-fmu (the model, its C and Python code, this documentation): MIT License, finger-fmu.txt.",
+    ]
     if build == "pythonfmu":
         from importlib.metadata import distribution
 
@@ -250,12 +281,16 @@ def licenses(build: str) -> dict:
         if text is None:
             raise RuntimeError("the license of pythonfmu is not installed with it: cannot bundle its wrapper")
         files["documentation/licenses/pythonfmu.txt"] = Path(str(dist.locate_file(text))).read_bytes()
-        entry.append(f"pythonfmu {dist.version} (the binary under binaries/ and its Python slave class under "
-                     "resources/): MIT License, pythonfmu.txt.")
+        entry.append(
+            f"pythonfmu {dist.version} (the binary under binaries/ and its Python slave class under "
+            "resources/): MIT License, pythonfmu.txt."
+        )
     else:
-        entry.append("The FMI 2.0 headers under sources/ (fmi2Functions.h, fmi2FunctionTypes.h, fmi2TypesPlatform.h, "
-                     "Modelica Association Project FMI): 2-Clause BSD License, its text in each header's first "
-                     "comment.")
+        entry.append(
+            "The FMI 2.0 headers under sources/ (fmi2Functions.h, fmi2FunctionTypes.h, fmi2TypesPlatform.h, "
+            "Modelica Association Project FMI): 2-Clause BSD License, its text in each header's first "
+            "comment."
+        )
     files["documentation/licenses/license.txt"] = ("\n".join(entry) + "\n").encode()
     return files
 
@@ -278,8 +313,9 @@ def members(name: str, build: str, fmu: Path, compiled: dict | None = None) -> d
         plot = result_svg(name, result)
         if plot is not None:
             files["documentation/result.svg"] = plot
-    files["documentation/index.html"] = index_html(name, build, model_description, plot is not None, reference,
-                                                   compiled)
+    files["documentation/index.html"] = index_html(
+        name, build, model_description, plot is not None, reference, compiled
+    )
     if build == "pythonfmu":
         files["documentation/externalDependencies.html"] = external_dependencies_html(name)
     return files

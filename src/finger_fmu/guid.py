@@ -1,4 +1,5 @@
 """The GUID of a modelDescription: a hash of its text, so that the same build gives the same description."""
+
 from __future__ import annotations
 
 import uuid

@@ -7,6 +7,7 @@ installed in, without linking it.  Such a host needs
   PYTHONHOME   that Python's installation (its standard library),
   PYTHONPATH   the site-packages holding numpy and pythonfmu.
 """
+
 from __future__ import annotations
 
 import os
@@ -22,10 +23,15 @@ def host_environment() -> dict:
     libdir, soname = sysconfig.get_config_var("LIBDIR"), sysconfig.get_config_var("INSTSONAME")
     libpython = Path(libdir or "", soname or "")
     if not soname or not libpython.is_file():
-        raise ValueError(f"{sys.executable} has no shared libpython ({libpython}): a host without Python can "
-                         "only run these FMUs with a Python built with --enable-shared")
-    return {"LD_PRELOAD": str(libpython), "PYTHONHOME": sys.base_prefix,
-            "PYTHONPATH": os.pathsep.join(site.getsitepackages())}
+        raise ValueError(
+            f"{sys.executable} has no shared libpython ({libpython}): a host without Python can "
+            "only run these FMUs with a Python built with --enable-shared"
+        )
+    return {
+        "LD_PRELOAD": str(libpython),
+        "PYTHONHOME": sys.base_prefix,
+        "PYTHONPATH": os.pathsep.join(site.getsitepackages()),
+    }
 
 
 def shell_exports() -> str:

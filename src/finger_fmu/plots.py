@@ -7,6 +7,7 @@ Every figure is laid out by matplotlib's constrained layout, keeps its legends o
 axes, and draws the active (natural) and the passive (prosthetic) finger in panels of their own
 wherever their curves would lie on top of each other.
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -70,7 +71,7 @@ def fig9_centres_of_mass(res):
             ax.set(title=f"{label}: {k} of the centre of mass", ylabel=f"{k} (mm)")
             ax.grid(alpha=0.3)
             time_ax[side, k] = ax
-    for (side, label), ls in zip(SIDES, ("-", "--")):
+    for (side, _label), ls in zip(SIDES, ("-", "--")):
         for i in range(3):
             x, y = (1e3 * _col(res, f"r_{side}[{i + 1},{k}]") for k in (1, 2))
             path_ax.plot(x, y, ls, color=f"C{i}")
@@ -85,9 +86,15 @@ def fig9_centres_of_mass(res):
         time_ax["P", k].set_xlabel("time (s)")
     path_ax.set(title="paths in the x-y plane", xlabel="x (mm)", ylabel="y (mm)", aspect="equal")
     path_ax.grid(alpha=0.3)
-    _key(fig, _colour_key("link") + [Line2D([], [], color="k", ls="-", label="active (path)"),
-                                     Line2D([], [], color="k", ls="--", label="passive (path)"),
-                                     Line2D([], [], color="k", ls="", marker="o", label="start")])
+    _key(
+        fig,
+        _colour_key("link")
+        + [
+            Line2D([], [], color="k", ls="-", label="active (path)"),
+            Line2D([], [], color="k", ls="--", label="passive (path)"),
+            Line2D([], [], color="k", ls="", marker="o", label="start"),
+        ],
+    )
     fig.suptitle("Fig. 9: centre of mass of the three links, active and passive finger")
     return fig
 
@@ -114,18 +121,23 @@ def fig10_string_extensions(res):
 
     micro = lambda v: 1e6 * v  # noqa: E731
     series = [(f"e_S[{i + 1},{j}]", micro, ls, i) for i in range(3) for j, ls in ((1, "-"), (2, "--"))]
-    key = _colour_key("joint pair") + [Line2D([], [], color="k", ls=ls, label=f"string {j}")
-                                       for j, ls in ((1, "-"), (2, "--"))]
-    return _time_panels(res, [("", "extension e_S (µm)", series)], "Fig. 10: extension in the string-tubes",
-                        key, height_per_row=3.6)
+    key = _colour_key("joint pair") + [
+        Line2D([], [], color="k", ls=ls, label=f"string {j}") for j, ls in ((1, "-"), (2, "--"))
+    ]
+    return _time_panels(
+        res, [("", "extension e_S (µm)", series)], "Fig. 10: extension in the string-tubes", key, height_per_row=3.6
+    )
 
 
 def fig11_joint_angles(res):
     """The joint angles over time, one panel per finger (unlike pairs mirror each other)."""
-    rows = [(f"{label} joints", f"theta_{side} (deg)", [(f"theta_{side}[{i + 1}]", np.degrees, "-", i) for i in range(3)])
-            for side, label in SIDES]
-    return _time_panels(res, rows, "Fig. 11: angular trajectories of the active and passive joints",
-                        _colour_key("joint"))
+    rows = [
+        (f"{label} joints", f"theta_{side} (deg)", [(f"theta_{side}[{i + 1}]", np.degrees, "-", i) for i in range(3)])
+        for side, label in SIDES
+    ]
+    return _time_panels(
+        res, rows, "Fig. 11: angular trajectories of the active and passive joints", _colour_key("joint")
+    )
 
 
 def input_torques(res):
@@ -135,8 +147,9 @@ def input_torques(res):
     milli = lambda v: 1e3 * v  # noqa: E731
     series = [(f"tau_A[{i + 1}]", milli, "-", i) for i in range(3)]
     key = [Line2D([], [], color=f"C{i}", label=f"tau_A[{i + 1}] (eq. {7 + i})") for i in range(3)]
-    return _time_panels(res, [("", "torque (mN m)", series)], "Torques applied at the active joints", key,
-                        height_per_row=3.6)
+    return _time_panels(
+        res, [("", "torque (mN m)", series)], "Torques applied at the active joints", key, height_per_row=3.6
+    )
 
 
 def joint_reactions(res):
@@ -168,10 +181,20 @@ def power_bookkeeping(res):
     residual = W - K - dS - D
     fig = _figure(15, 6.2)
     grid = fig.add_gridspec(2, 3)
-    ax = {name: fig.add_subplot(grid[cell]) for name, cell in
-          (("P_in", (0, 0)), ("P_diss", (0, 1)), ("W", (1, 0)), ("small", (1, 1)), ("residual", (slice(None), 2)))}
-    for name, values, title, c in (("P_in", _col(res, "P_in"), "input power P_in", "C0"),
-                                   ("P_diss", _col(res, "P_diss"), "dissipated power P_diss", "C3")):
+    ax = {
+        name: fig.add_subplot(grid[cell])
+        for name, cell in (
+            ("P_in", (0, 0)),
+            ("P_diss", (0, 1)),
+            ("W", (1, 0)),
+            ("small", (1, 1)),
+            ("residual", (slice(None), 2)),
+        )
+    }
+    for name, values, title, c in (
+        ("P_in", _col(res, "P_in"), "input power P_in", "C0"),
+        ("P_diss", _col(res, "P_diss"), "dissipated power P_diss", "C3"),
+    ):
         scale, unit = _prefix(values, "W")
         ax[name].plot(t, values / scale, color=c)
         ax[name].set(title=title, ylabel=f"power ({unit})")
@@ -186,20 +209,27 @@ def power_bookkeeping(res):
     scale, unit = _prefix(residual, "J")
     ax["residual"].plot(t, residual / scale, color="k")
     relative = np.nanmax(np.abs(residual)) / max(abs(D[-1]), 1e-300)
-    ax["residual"].set(title=f"balance residual W_in - E_kin - ΔE_stored - E_diss\n(largest: {relative:.1e} of the "
-                             f"final E_diss)", ylabel=f"energy ({unit})")
+    ax["residual"].set(
+        title=f"balance residual W_in - E_kin - ΔE_stored - E_diss\n(largest: {relative:.1e} of the final E_diss)",
+        ylabel=f"energy ({unit})",
+    )
     for name in ("W", "small"):
         ax[name].legend(loc="upper left", bbox_to_anchor=(0.0, -0.22), ncol=2, fontsize=8, borderaxespad=0.0)
-    for name, a in ax.items():
+    for a in ax.values():
         a.grid(alpha=0.3)
         a.set_xlabel("time (s)")
     fig.suptitle("Power and energy bookkeeping of the bond graph")
     return fig
 
 
-ALL = (("fig09_centres_of_mass.png", fig9_centres_of_mass), ("fig10_string_extensions.png", fig10_string_extensions),
-       ("fig11_joint_angles.png", fig11_joint_angles), ("input_torques.png", input_torques),
-       ("joint_reactions.png", joint_reactions), ("power_bookkeeping.png", power_bookkeeping))
+ALL = (
+    ("fig09_centres_of_mass.png", fig9_centres_of_mass),
+    ("fig10_string_extensions.png", fig10_string_extensions),
+    ("fig11_joint_angles.png", fig11_joint_angles),
+    ("input_torques.png", input_torques),
+    ("joint_reactions.png", joint_reactions),
+    ("power_bookkeeping.png", power_bookkeeping),
+)
 
 
 def plot_all(res, folder: Path) -> list:

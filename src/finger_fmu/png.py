@@ -8,6 +8,7 @@
 Pixel coordinates: x to the right, y down, pixel (i, j) covering [j, j + 1) x [i, i + 1).  Deterministic: the same
 drawing gives the same bytes.
 """
+
 from __future__ import annotations
 
 import struct
@@ -24,8 +25,12 @@ def encode(rgba: np.ndarray) -> bytes:
     def chunk(kind, data):
         return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
 
-    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 6, 0, 0, 0))
-            + chunk(b"IDAT", zlib.compress(raw, 9)) + chunk(b"IEND", b""))
+    return (
+        b"\x89PNG\r\n\x1a\n"
+        + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 6, 0, 0, 0))
+        + chunk(b"IDAT", zlib.compress(raw, 9))
+        + chunk(b"IEND", b"")
+    )
 
 
 class Canvas:
@@ -43,12 +48,12 @@ class Canvas:
         for a, b in zip(points[:-1], points[1:]):
             d = b - a
             s = np.clip(((x - a[0]) * d[0] + (y - a[1]) * d[1]) / max(d @ d, 1e-12), 0.0, 1.0)
-            near = (x - a[0] - s * d[0]) ** 2 + (y - a[1] - s * d[1]) ** 2 <= radius ** 2
+            near = (x - a[0] - s * d[0]) ** 2 + (y - a[1] - s * d[1]) ** 2 <= radius**2
             self.image[near] = colour
 
     def disc(self, centre, radius: float, colour) -> None:
         """Every pixel within radius of centre (x, y) in colour."""
-        self.image[(self.x - centre[0]) ** 2 + (self.y - centre[1]) ** 2 <= radius ** 2] = colour
+        self.image[(self.x - centre[0]) ** 2 + (self.y - centre[1]) ** 2 <= radius**2] = colour
 
     def png(self) -> bytes:
         return encode(self.image)

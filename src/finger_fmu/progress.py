@@ -5,6 +5,7 @@ and the time left, and logged where stderr is no terminal, is sweep/progress.py'
 Drawn only when stderr is a terminal (a log file or a pipe gets no carriage-return lines), at most 10 times a
 second, and cleared at the end.
 """
+
 from __future__ import annotations
 
 import sys
@@ -17,8 +18,9 @@ class ProgressBar:
     def __init__(self, label: str, total: float, unit: str = "", stream=None, enabled: bool | None = None):
         self.label, self.total, self.unit = label, float(total), unit
         self.stream = stream if stream is not None else sys.stderr
-        self.enabled = (self.stream.isatty() if hasattr(self.stream, "isatty") else False) if enabled is None \
-            else enabled
+        self.enabled = (
+            (self.stream.isatty() if hasattr(self.stream, "isatty") else False) if enabled is None else enabled
+        )
         self._shown = 0.0
         self._start = time.monotonic()
 
@@ -31,8 +33,7 @@ class ProgressBar:
         self._shown = now
         fraction = min(max(done / self.total, 0.0), 1.0) if self.total > 0 else 1.0
         bar = "#" * int(30 * fraction)
-        self.stream.write(f"\r{self.label} [{bar:<30}] {done:g}/{self.total:g}{self.unit} "
-                          f"{now - self._start:.0f} s ")
+        self.stream.write(f"\r{self.label} [{bar:<30}] {done:g}/{self.total:g}{self.unit} {now - self._start:.0f} s ")
         self.stream.flush()
 
     def done(self) -> None:

@@ -6,6 +6,7 @@ The CSV is fmpy's layout (a header of the quoted variable names, then one row pe
 their shortest round-trip form (csv_text, in C); the Parquet file has one double column per variable.  Reading, and
 writing Parquet, need pyarrow (the 'fmu' extra).
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -54,8 +55,9 @@ def write_parquet(result: np.ndarray, path: Path) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     names = result.dtype.names
     assert names is not None  # a structured array
-    pq.write_table(pa.table({n: np.ascontiguousarray(result[n], dtype=float) for n in names}),
-                   str(path), use_dictionary=False)
+    pq.write_table(
+        pa.table({n: np.ascontiguousarray(result[n], dtype=float) for n in names}), str(path), use_dictionary=False
+    )
 
 
 def read_parquet(path: Path) -> np.ndarray:

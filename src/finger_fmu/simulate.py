@@ -10,6 +10,7 @@
 The last communication step is shortened to end at the stop time exactly (fmpy does that for FMUs with
 canHandleVariableCommunicationStepSize, as both builds have).
 """
+
 from __future__ import annotations
 
 import difflib
@@ -35,13 +36,17 @@ def check_names(names, variables: dict, settable: bool) -> None:
         if v is None:
             if name in bases:
                 elements = bases[name]
-                raise UsageError(f"{name} is an array of {len(elements)} elements: give one by its index, "
-                                 f"{elements[0]} .. {elements[-1]}")
+                raise UsageError(
+                    f"{name} is an array of {len(elements)} elements: give one by its index, "
+                    f"{elements[0]} .. {elements[-1]}"
+                )
             close = difflib.get_close_matches(name, list(variables) + list(bases), n=3, cutoff=0.6)
             raise UsageError(f"{name}: no such variable" + (f"; did you mean {', '.join(close)}?" if close else ""))
         if settable and v.causality not in ("parameter", "input"):
-            raise UsageError(f"{name} is {'an' if v.causality[0] in 'aeiou' else 'a'} {v.causality}: only "
-                             "parameters and inputs take a start value")
+            raise UsageError(
+                f"{name} is {'an' if v.causality[0] in 'aeiou' else 'a'} {v.causality}: only "
+                "parameters and inputs take a start value"
+            )
 
 
 def parse_value(name: str, text: str, kind: str):
@@ -63,8 +68,17 @@ def parse_value(name: str, text: str, kind: str):
     return text
 
 
-def simulate(fmu, start_values=(), step: float = 1e-3, start_time=None, stop_time=None, input_file=None,
-             output=None, progress: bool = True, stream=None):
+def simulate(
+    fmu,
+    start_values=(),
+    step: float = 1e-3,
+    start_time=None,
+    stop_time=None,
+    input_file=None,
+    output=None,
+    progress: bool = True,
+    stream=None,
+):
     """Run the FMU (fmpy); returns (result, messages) with messages [(status, text)] of warnings and worse.
 
     start_values: (name, text) pairs.  Raises UsageError for a bad command line, RunError when the run fails
@@ -86,10 +100,20 @@ def simulate(fmu, start_values=(), step: float = 1e-3, start_time=None, stop_tim
     check_names(output or [], variables, settable=False)
     values = {n: parse_value(n, t, variables[n].type) for n, t in pairs}
     experiment = md.defaultExperiment
-    t0 = float(start_time if start_time is not None else experiment.startTime if experiment and
-               experiment.startTime is not None else 0.0)
-    t1 = float(stop_time if stop_time is not None else experiment.stopTime if experiment and
-               experiment.stopTime is not None else t0 + 1.0)
+    t0 = float(
+        start_time
+        if start_time is not None
+        else experiment.startTime
+        if experiment and experiment.startTime is not None
+        else 0.0
+    )
+    t1 = float(
+        stop_time
+        if stop_time is not None
+        else experiment.stopTime
+        if experiment and experiment.stopTime is not None
+        else t0 + 1.0
+    )
     if not t1 > t0:
         raise UsageError(f"the stop time {t1:g} s must come after the start time {t0:g} s")
     if step > t1 - t0:
@@ -123,9 +147,18 @@ def simulate(fmu, start_values=(), step: float = 1e-3, start_time=None, stop_tim
     unzipped = tempfile.TemporaryDirectory(prefix="finger_fmu_simulate_")
     try:
         extract(str(fmu), unzipped.name)
-        result = simulate_fmu(unzipped.name, start_time=t0, stop_time=t1, output_interval=step, start_values=values,
-                              input=signals, output=output, debug_logging=True, logger=logger,
-                              step_finished=step_finished)
+        result = simulate_fmu(
+            unzipped.name,
+            start_time=t0,
+            stop_time=t1,
+            output_interval=step,
+            start_values=values,
+            input=signals,
+            output=output,
+            debug_logging=True,
+            logger=logger,
+            step_finished=step_finished,
+        )
     except FMICallException as e:
         raise RunError(f"{fmu.name}: {e}" + _logged(messages)) from None
     except Exception as e:  # noqa: BLE001 - fmpy raises plain Exception for what the FMU cannot do
@@ -136,8 +169,10 @@ def simulate(fmu, start_values=(), step: float = 1e-3, start_time=None, stop_tim
     if worst[0] >= 2:
         raise RunError(f"{fmu.name}: the FMU logged {STATUS[worst[0]]}s and refused the run" + _logged(messages))
     if not math.isclose(float(result["time"][-1]), t1, rel_tol=1e-12, abs_tol=1e-12):
-        raise RunError(f"{fmu.name}: the run ended at t = {result['time'][-1]:g} s, before the stop time {t1:g} s"
-                       + _logged(messages))
+        raise RunError(
+            f"{fmu.name}: the run ended at t = {result['time'][-1]:g} s, before the stop time {t1:g} s"
+            + _logged(messages)
+        )
     return result, messages
 
 
@@ -153,8 +188,16 @@ def main(a) -> int:
     pairs = a.start_values or []
     if len(pairs) % 2:
         raise UsageError(f"--start-values takes NAME VALUE pairs: {pairs[-1]} has no value")
-    result, _ = simulate(a.fmu, list(zip(pairs[::2], pairs[1::2])), a.step, a.start_time, a.stop_time,
-                         a.input_file, a.output_variables, progress=not a.no_progress)
+    result, _ = simulate(
+        a.fmu,
+        list(zip(pairs[::2], pairs[1::2])),
+        a.step,
+        a.start_time,
+        a.stop_time,
+        a.input_file,
+        a.output_variables,
+        progress=not a.no_progress,
+    )
     out = a.output_file or Path("results") / "simulate" / f"{Path(a.fmu).stem}.csv"
     write_csv(result, out)
     print(f"{out}: {len(result)} rows, {result['time'][0]:g} to {result['time'][-1]:g} s at {a.step:g} s")

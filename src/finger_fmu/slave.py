@@ -9,6 +9,7 @@ same outputs bit for bit, the same messages and the same state bytes.  pythonfmu
 refusal here is fmi2OK with an error message (fmi2Discard for doStep), where the native build returns
 fmi2Error; a start time refused in fmi2SetupExperiment therefore also makes fmi2ExitInitializationMode refuse.
 """
+
 from __future__ import annotations
 
 import ctypes
@@ -30,8 +31,10 @@ class Finger(CModelSlave):
     """Three-joint prosthetic finger driven by a natural finger through string-tubes."""
 
     author = "finger-fmu"
-    description = ("Three-joint prosthetic finger actuated by the remaining natural finger through string-tube "
-                   "(Bowden cable) mechanisms: multibond graph of two 3-link chains with compliant joints")
+    description = (
+        "Three-joint prosthetic finger actuated by the remaining natural finger through string-tube "
+        "(Bowden cable) mechanisms: multibond graph of two 3-link chains with compliant joints"
+    )
     version = __version__
     license = "MIT"
     default_experiment = DefaultExperiment(start_time=0.0, stop_time=5.0, step_size=1e-3)
@@ -46,30 +49,64 @@ class Finger(CModelSlave):
             for name in element_names(spec):
                 vr = len(self.vars)
                 if spec.check == "boolean":
-                    self.register_variable(Boolean(
-                        name, description=spec.description, getter=lambda vr=vr: LIB.fg_get_boolean(m, vr),
-                        setter=lambda v, vr=vr: LIB.fg_set_boolean(m, vr, int(v), self.initialized), **fixed))
+                    self.register_variable(
+                        Boolean(
+                            name,
+                            description=spec.description,
+                            getter=lambda vr=vr: LIB.fg_get_boolean(m, vr),
+                            setter=lambda v, vr=vr: LIB.fg_set_boolean(m, vr, int(v), self.initialized),
+                            **fixed,
+                        )
+                    )
                 else:
-                    self.register_variable(UnitReal(
-                        name, unit=spec.unit, description=spec.description, getter=lambda vr=vr: LIB.fg_get_real(m, vr),
-                        setter=lambda v, vr=vr: LIB.fg_set_real(m, vr, v, self.initialized), **fixed))
+                    self.register_variable(
+                        UnitReal(
+                            name,
+                            unit=spec.unit,
+                            description=spec.description,
+                            getter=lambda vr=vr: LIB.fg_get_real(m, vr),
+                            setter=lambda v, vr=vr: LIB.fg_set_real(m, vr, v, self.initialized),
+                            **fixed,
+                        )
+                    )
         for block in CALCULATED:
             for name in element_names(block):
-                self.register_variable(UnitReal(
-                    name, unit=block.unit, description=block.description, causality=Fmi2Causality.calculatedParameter,
-                    variability=Fmi2Variability.fixed, getter=lambda vr=len(self.vars): LIB.fg_get_real(m, vr)))
+                self.register_variable(
+                    UnitReal(
+                        name,
+                        unit=block.unit,
+                        description=block.description,
+                        causality=Fmi2Causality.calculatedParameter,
+                        variability=Fmi2Variability.fixed,
+                        getter=lambda vr=len(self.vars): LIB.fg_get_real(m, vr),
+                    )
+                )
         for name, unit, description, _start in INPUTS:
             for i in (1, 2, 3):
                 vr = len(self.vars)
-                self.register_variable(UnitReal(
-                    f"{name}[{i}]", unit=unit, description=description, causality=Fmi2Causality.input,
-                    variability=Fmi2Variability.continuous, getter=lambda vr=vr: LIB.fg_get_real(m, vr),
-                    setter=lambda v, vr=vr: LIB.fg_set_real(m, vr, v, 0)))
+                self.register_variable(
+                    UnitReal(
+                        f"{name}[{i}]",
+                        unit=unit,
+                        description=description,
+                        causality=Fmi2Causality.input,
+                        variability=Fmi2Variability.continuous,
+                        getter=lambda vr=vr: LIB.fg_get_real(m, vr),
+                        setter=lambda v, vr=vr: LIB.fg_set_real(m, vr, v, 0),
+                    )
+                )
         for block in OUTPUTS:
             for name, unit in zip(element_names(block), block.units()):
-                self.register_variable(UnitReal(
-                    name, unit=unit, description=block.description, causality=Fmi2Causality.output,
-                    variability=Fmi2Variability.continuous, getter=lambda vr=len(self.vars): LIB.fg_get_real(m, vr)))
+                self.register_variable(
+                    UnitReal(
+                        name,
+                        unit=unit,
+                        description=block.description,
+                        causality=Fmi2Causality.output,
+                        variability=Fmi2Variability.continuous,
+                        getter=lambda vr=len(self.vars): LIB.fg_get_real(m, vr),
+                    )
+                )
         self._read_vrs, self._read = None, None  # the last getReal request and how to answer it (_reader)
 
     def _flags(self) -> int:

@@ -6,6 +6,7 @@ bound to each component (inline ssv:ParameterSet) and the default experiment (0-
 adds Object.fmu, with the force and pose connections of a grasp.  They run in fmpy's SSP support
 (simulate_fmpy), in libcosim (simulate_libcosim) and in Ecos (simulate_ecos).
 """
+
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
@@ -39,8 +40,13 @@ def _variables(fmu: Path):
 
 
 def _component(system_elements, name: str, fmu: Path, overrides: dict, connections: tuple):
-    comp = ET.SubElement(system_elements, _q(SSD, "Component"), name=name, type="application/x-fmu-sharedlibrary",
-                         source=f"resources/{fmu.name}")
+    comp = ET.SubElement(
+        system_elements,
+        _q(SSD, "Component"),
+        name=name,
+        type="application/x-fmu-sharedlibrary",
+        source=f"resources/{fmu.name}",
+    )
     connectors = ET.SubElement(comp, _q(SSD, "Connectors"))
     params = []
     connected = {vb for _a, _va, b, vb in connections if b == name}
@@ -86,8 +92,9 @@ def system_structure(fmus: dict, parameters: dict | None = None, scenario: Scena
         _component(elements, name, Path(fmus[name]), bound, scenario.connections)
     connections = ET.SubElement(system, _q(SSD, "Connections"))
     for a, va, b, vb in scenario.connections:
-        ET.SubElement(connections, _q(SSD, "Connection"), startElement=a, startConnector=va, endElement=b,
-                      endConnector=vb)
+        ET.SubElement(
+            connections, _q(SSD, "Connection"), startElement=a, startConnector=va, endElement=b, endConnector=vb
+        )
     ET.SubElement(root, _q(SSD, "DefaultExperiment"), startTime="0.0", stopTime=repr(float(scenario.stop_time)))
     ET.indent(root)
     return b'<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="utf-8", xml_declaration=False)
@@ -144,7 +151,7 @@ def simulate_fmpy(ssp: Path, stop_time=5.0, step_size=1e-3, component="Finger") 
     rows = simulate_ssp(str(ssp), stop_time=stop_time, step_size=step_size, parameter_set=pset)
     prefix = component + "."
     names = [n for n in rows.dtype.names if n.startswith(prefix)]
-    return _as_result(rows["time"] + step_size, {n[len(prefix):]: rows[n] for n in names})
+    return _as_result(rows["time"] + step_size, {n[len(prefix) :]: rows[n] for n in names})
 
 
 def simulate_libcosim(ssp: Path, stop_time=5.0, step_size=1e-3, component="Finger") -> np.ndarray:
@@ -162,8 +169,11 @@ def simulate_libcosim(ssp: Path, stop_time=5.0, step_size=1e-3, component="Finge
     execution.add_observer(observer)
     index = execution.slave_index_from_instance_name(component)
     io = (CosimVariableCausality.INPUT.value, CosimVariableCausality.OUTPUT.value)
-    refs = {v.name.decode(): v.reference for v in execution.slave_variables(index)
-            if v.causality in io and v.type == CosimVariableType.REAL.value}
+    refs = {
+        v.name.decode(): v.reference
+        for v in execution.slave_variables(index)
+        if v.causality in io and v.type == CosimVariableType.REAL.value
+    }
     for ref in refs.values():
         observer.start_time_series(index, ref, CosimVariableType.REAL)
     if not execution.simulate_until(int(round(stop_time * ns))):
@@ -200,8 +210,12 @@ def simulate_ecos(ssp: Path, stop_time=5.0, step_size=1e-3, component="Finger") 
 
     with zipfile.ZipFile(ssp) as z:
         root = ET.fromstring(z.read("SystemStructure.ssd"))
-    setters: dict = {"Real": ("set_real", float), "Integer": ("set_integer", int),
-               "Boolean": ("set_bool", lambda v: v in ("true", "1")), "String": ("set_string", str)}
+    setters: dict = {
+        "Real": ("set_real", float),
+        "Integer": ("set_integer", int),
+        "Boolean": ("set_bool", lambda v: v in ("true", "1")),
+        "String": ("set_string", str),
+    }
     EcosLib.set_log_level("warn")
     with tempfile.TemporaryDirectory(prefix="ecos_") as scratch:
         tmpdir = os.environ.get("TMPDIR")
@@ -217,8 +231,9 @@ def simulate_ecos(ssp: Path, stop_time=5.0, step_size=1e-3, component="Finger") 
             names = []
             for comp in root.iter(_q(SSD, "Component")):
                 if comp.get("name") == component:
-                    names = [c.get("name") for c in comp.iter(_q(SSD, "Connector"))
-                             if c.find(_q(SSC, "Real")) is not None]
+                    names = [
+                        c.get("name") for c in comp.iter(_q(SSD, "Connector")) if c.find(_q(SSC, "Real")) is not None
+                    ]
                 for p in comp.iter(_q(SSV, "Parameter")):
                     value = next(iter(p))
                     setter, convert = setters[value.tag.split("}")[1]]

@@ -43,16 +43,19 @@ static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status sta
     }
 }
 
-#define LOAD(fn)                                                             \
-    F.fn = (fmi2##fn##TYPE *)dlsym(lib, "fmi2" #fn);                         \
-    if (!F.fn) { fprintf(stderr, "missing fmi2%s\n", #fn); return 2; }
-#define MUST(call)                                                           \
-    do {                                                                     \
-        fmi2Status s_ = (call);                                              \
-        if (s_ > fmi2Warning) {                                              \
-            fprintf(stderr, "cycle %d: %s returned %d\n", cycle, #call, (int)s_); \
-            return 3;                                                        \
-        }                                                                    \
+#define LOAD(fn)                                                                                                       \
+    F.fn = (fmi2##fn##TYPE *)dlsym(lib, "fmi2" #fn);                                                                   \
+    if (!F.fn) {                                                                                                       \
+        fprintf(stderr, "missing fmi2%s\n", #fn);                                                                      \
+        return 2;                                                                                                      \
+    }
+#define MUST(call)                                                                                                     \
+    do {                                                                                                               \
+        fmi2Status s_ = (call);                                                                                        \
+        if (s_ > fmi2Warning) {                                                                                        \
+            fprintf(stderr, "cycle %d: %s returned %d\n", cycle, #call, (int)s_);                                      \
+            return 3;                                                                                                  \
+        }                                                                                                              \
     } while (0)
 
 /* the FMU's functions, F.Instantiate = fmi2Instantiate, ... */
@@ -106,23 +109,40 @@ int main(int argc, char **argv)
     const double h = atof(argv[6]);
     int keep = 0;
     for (int a = 7; a < argc; a++) {
-        if (n_in >= MAX_VARS || n_out >= MAX_VARS) { fprintf(stderr, "too many value references\n"); return 1; }
-        if (!strcmp(argv[a], "-k")) keep = 1;
-        else if (!strcmp(argv[a], "-i") && a + 1 < argc) in_vr[n_in++] = (fmi2ValueReference)strtoul(argv[++a], NULL, 10);
-        else if (!strcmp(argv[a], "-o") && a + 1 < argc) out_vr[n_out++] = (fmi2ValueReference)strtoul(argv[++a], NULL, 10);
-        else { fprintf(stderr, "unknown argument %s\n", argv[a]); return 1; }
+        if (n_in >= MAX_VARS || n_out >= MAX_VARS) {
+            fprintf(stderr, "too many value references\n");
+            return 1;
+        }
+        if (!strcmp(argv[a], "-k"))
+            keep = 1;
+        else if (!strcmp(argv[a], "-i") && a + 1 < argc)
+            in_vr[n_in++] = (fmi2ValueReference)strtoul(argv[++a], NULL, 10);
+        else if (!strcmp(argv[a], "-o") && a + 1 < argc)
+            out_vr[n_out++] = (fmi2ValueReference)strtoul(argv[++a], NULL, 10);
+        else {
+            fprintf(stderr, "unknown argument %s\n", argv[a]);
+            return 1;
+        }
     }
-    if (cycles < 1 || steps < 2 || !(h > 0.0) || !n_out) { fprintf(stderr, "bad arguments\n"); return 1; }
+    if (cycles < 1 || steps < 2 || !(h > 0.0) || !n_out) {
+        fprintf(stderr, "bad arguments\n");
+        return 1;
+    }
 
     char path[4096], uri[4200];
     snprintf(path, sizeof path, "%s/binaries/linux64/%s.so", dir, id);
     void *lib = dlopen(path, RTLD_NOW | RTLD_LOCAL);
-    if (!lib) { fprintf(stderr, "dlopen: %s\n", dlerror()); return 2; }
+    if (!lib) {
+        fprintf(stderr, "dlopen: %s\n", dlerror());
+        return 2;
+    }
+    /* clang-format off */
     LOAD(Instantiate) LOAD(SetupExperiment) LOAD(EnterInitializationMode)
     LOAD(ExitInitializationMode) LOAD(SetReal) LOAD(GetReal) LOAD(DoStep)
     LOAD(GetFMUstate) LOAD(SetFMUstate) LOAD(FreeFMUstate) LOAD(SerializedFMUstateSize)
     LOAD(SerializeFMUstate) LOAD(DeSerializeFMUstate) LOAD(Terminate) LOAD(Reset)
-    LOAD(FreeInstance)
+    LOAD(FreeInstance); /* (each LOAD is a whole statement) */
+    /* clang-format on */
     snprintf(uri, sizeof uri, "file://%s/resources", dir);
 
     fmi2CallbackFunctions cb = {logger, calloc, free, NULL, NULL};
@@ -133,7 +153,10 @@ int main(int argc, char **argv)
         char name[32];
         snprintf(name, sizeof name, "cycle%d", cycle);
         fmi2Component c = F.Instantiate(name, fmi2CoSimulation, guid, uri, &cb, fmi2False, fmi2True);
-        if (!c) { fprintf(stderr, "cycle %d: fmi2Instantiate returned NULL\n", cycle); return 3; }
+        if (!c) {
+            fprintf(stderr, "cycle %d: fmi2Instantiate returned NULL\n", cycle);
+            return 3;
+        }
         MUST(F.SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2True, steps * h));
         MUST(F.EnterInitializationMode(c));
         MUST(F.ExitInitializationMode(c));
@@ -147,7 +170,10 @@ int main(int argc, char **argv)
         size_t size = 0;
         MUST(F.SerializedFMUstateSize(c, half_state, &size));
         fmi2Byte *bytes = malloc(size ? size : 1);
-        if (!bytes) { fprintf(stderr, "out of memory\n"); return 3; }
+        if (!bytes) {
+            fprintf(stderr, "out of memory\n");
+            return 3;
+        }
         fmi2Status serialized = F.SerializeFMUstate(c, half_state, bytes, size);
         if (serialized > fmi2Warning) free(bytes);
         MUST(serialized);

@@ -18,7 +18,12 @@ typedef struct {
 fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String guid, fmi2String resources,
                               const fmi2CallbackFunctions *functions, fmi2Boolean visible, fmi2Boolean logging)
 {
-    (void)type; (void)guid; (void)resources; (void)functions; (void)visible; (void)logging;
+    (void)type;
+    (void)guid;
+    (void)resources;
+    (void)functions;
+    (void)visible;
+    (void)logging;
     Instance *i = calloc(1, sizeof *i);
     i->out = calloc(1, sizeof *i->out);
     char *copy = malloc(strlen(name) + 1); /* never freed */
@@ -37,19 +42,41 @@ void fmi2FreeInstance(fmi2Component c)
 fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean td, fmi2Real tol, fmi2Real start, fmi2Boolean sd,
                                fmi2Real stop)
 {
-    (void)td; (void)tol; (void)sd; (void)stop;
+    (void)td;
+    (void)tol;
+    (void)sd;
+    (void)stop;
     ((Instance *)c)->time = start;
     return fmi2OK;
 }
 
-fmi2Status fmi2EnterInitializationMode(fmi2Component c) { (void)c; return fmi2OK; }
-fmi2Status fmi2ExitInitializationMode(fmi2Component c) { (void)c; return fmi2OK; }
-fmi2Status fmi2Terminate(fmi2Component c) { (void)c; return fmi2OK; }
-fmi2Status fmi2Reset(fmi2Component c) { ((Instance *)c)->time = 0.0; return fmi2OK; }
+fmi2Status fmi2EnterInitializationMode(fmi2Component c)
+{
+    (void)c;
+    return fmi2OK;
+}
+fmi2Status fmi2ExitInitializationMode(fmi2Component c)
+{
+    (void)c;
+    return fmi2OK;
+}
+fmi2Status fmi2Terminate(fmi2Component c)
+{
+    (void)c;
+    return fmi2OK;
+}
+fmi2Status fmi2Reset(fmi2Component c)
+{
+    ((Instance *)c)->time = 0.0;
+    return fmi2OK;
+}
 
 fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Real v[])
 {
-    (void)c; (void)vr; (void)n; (void)v;
+    (void)c;
+    (void)vr;
+    (void)n;
+    (void)v;
     return fmi2OK;
 }
 
@@ -90,7 +117,8 @@ fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *state)
 
 fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate state, size_t *size)
 {
-    (void)c; (void)state;
+    (void)c;
+    (void)state;
     *size = sizeof(double);
     return fmi2OK;
 }

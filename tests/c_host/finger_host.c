@@ -28,11 +28,17 @@ static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status sta
     va_end(args);
 }
 
-#define LOAD(name)                                                             \
-    name##TYPE *name = (name##TYPE *)dlsym(lib, #name);                        \
-    if (!name) { fprintf(stderr, "missing %s\n", #name); return 2; }
-#define CHECK(call)                                                            \
-    if ((call) > fmi2Warning) { fprintf(stderr, "%s failed\n", #call); return 3; }
+#define LOAD(name)                                                                                                     \
+    name##TYPE *name = (name##TYPE *)dlsym(lib, #name);                                                                \
+    if (!name) {                                                                                                       \
+        fprintf(stderr, "missing %s\n", #name);                                                                        \
+        return 2;                                                                                                      \
+    }
+#define CHECK(call)                                                                                                    \
+    if ((call) > fmi2Warning) {                                                                                        \
+        fprintf(stderr, "%s failed\n", #call);                                                                         \
+        return 3;                                                                                                      \
+    }
 
 int main(int argc, char **argv)
 {
@@ -57,15 +63,23 @@ int main(int argc, char **argv)
     char path[4096], uri[4200];
     snprintf(path, sizeof path, "%s/binaries/linux64/Finger.so", dir);
     void *lib = dlopen(path, RTLD_NOW | RTLD_LOCAL);
-    if (!lib) { fprintf(stderr, "dlopen: %s\n", dlerror()); return 2; }
+    if (!lib) {
+        fprintf(stderr, "dlopen: %s\n", dlerror());
+        return 2;
+    }
+    /* clang-format off */
     LOAD(fmi2Instantiate) LOAD(fmi2SetupExperiment) LOAD(fmi2EnterInitializationMode)
     LOAD(fmi2ExitInitializationMode) LOAD(fmi2SetReal) LOAD(fmi2GetReal) LOAD(fmi2DoStep)
-    LOAD(fmi2Terminate) LOAD(fmi2FreeInstance)
+    LOAD(fmi2Terminate) LOAD(fmi2FreeInstance); /* (each LOAD is a whole statement) */
+    /* clang-format on */
 
     fmi2CallbackFunctions cb = {logger, calloc, free, NULL, NULL};
     snprintf(uri, sizeof uri, "file://%s/resources", dir);
     fmi2Component c = fmi2Instantiate("finger", fmi2CoSimulation, guid, uri, &cb, fmi2False, fmi2False);
-    if (!c) { fprintf(stderr, "fmi2Instantiate failed\n"); return 3; }
+    if (!c) {
+        fprintf(stderr, "fmi2Instantiate failed\n");
+        return 3;
+    }
     CHECK(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0))
     CHECK(fmi2EnterInitializationMode(c))
     CHECK(fmi2ExitInitializationMode(c))

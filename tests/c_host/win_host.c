@@ -25,8 +25,8 @@ typedef void (*Proc)(void);
 #ifdef _WIN32
 #include <windows.h>
 #define PLATFORM "win64"
-#define EXT "dll"
-#define SEP "\\"
+#define EXT      "dll"
+#define SEP      "\\"
 typedef HMODULE Lib;
 static Lib lib_open(const char *path) { return LoadLibraryA(path); }
 static Proc lib_sym(Lib lib, const char *name) { return (Proc)GetProcAddress(lib, name); }
@@ -40,8 +40,8 @@ static const char *lib_error(void)
 #else
 #include <dlfcn.h>
 #define PLATFORM "linux64"
-#define EXT "so"
-#define SEP "/"
+#define EXT      "so"
+#define SEP      "/"
 typedef void *Lib;
 static Lib lib_open(const char *path) { return dlopen(path, RTLD_NOW | RTLD_LOCAL); }
 static Proc lib_sym(Lib lib, const char *name)
@@ -82,31 +82,43 @@ typedef struct {
 
 static const fmi2CallbackFunctions callbacks = {logger, calloc, free, NULL, NULL};
 
-#define LOAD(f, name)                                                          \
-    if (!((f)->name = (name##TYPE *)lib_sym((f)->lib, #name))) {               \
-        fprintf(stderr, "%s: missing %s\n", path, #name);                      \
-        return 2;                                                              \
+#define LOAD(f, name)                                                                                                  \
+    if (!((f)->name = (name##TYPE *)lib_sym((f)->lib, #name))) {                                                       \
+        fprintf(stderr, "%s: missing %s\n", path, #name);                                                              \
+        return 2;                                                                                                      \
     }
-#define CHECK(call)                                                            \
-    if ((call) > fmi2Warning) { fprintf(stderr, "%s failed\n", #call); return 3; }
+#define CHECK(call)                                                                                                    \
+    if ((call) > fmi2Warning) {                                                                                        \
+        fprintf(stderr, "%s failed\n", #call);                                                                         \
+        return 3;                                                                                                      \
+    }
 
 /* Load dir/binaries/<platform>/<id>.<ext>, instantiate and initialize it; 0 on success. */
 static int open_fmu(Fmu *f, const char *dir, const char *id, const char *guid)
 {
     char path[4096], uri[4200];
     snprintf(path, sizeof path, "%s" SEP "binaries" SEP PLATFORM SEP "%s." EXT, dir, id);
-    if (!(f->lib = lib_open(path))) { fprintf(stderr, "%s: %s\n", path, lib_error()); return 2; }
+    if (!(f->lib = lib_open(path))) {
+        fprintf(stderr, "%s: %s\n", path, lib_error());
+        return 2;
+    }
+    /* clang-format off */
     LOAD(f, fmi2Instantiate) LOAD(f, fmi2SetupExperiment) LOAD(f, fmi2EnterInitializationMode)
     LOAD(f, fmi2ExitInitializationMode) LOAD(f, fmi2SetReal) LOAD(f, fmi2GetReal) LOAD(f, fmi2DoStep)
-    LOAD(f, fmi2Terminate) LOAD(f, fmi2FreeInstance)
+    LOAD(f, fmi2Terminate) LOAD(f, fmi2FreeInstance); /* (each LOAD is a whole statement) */
+    /* clang-format on */
 #ifdef _WIN32
     snprintf(uri, sizeof uri, "file:///%s/resources", dir);
-    for (char *p = uri; *p; p++) if (*p == '\\') *p = '/';
+    for (char *p = uri; *p; p++)
+        if (*p == '\\') *p = '/';
 #else
     snprintf(uri, sizeof uri, "file://%s/resources", dir);
 #endif
     f->c = f->fmi2Instantiate(id, fmi2CoSimulation, guid, uri, &callbacks, fmi2False, fmi2False);
-    if (!f->c) { fprintf(stderr, "%s: fmi2Instantiate failed\n", id); return 3; }
+    if (!f->c) {
+        fprintf(stderr, "%s: fmi2Instantiate failed\n", id);
+        return 3;
+    }
     CHECK(f->fmi2SetupExperiment(f->c, fmi2False, 0.0, 0.0, fmi2False, 0.0))
     CHECK(f->fmi2EnterInitializationMode(f->c))
     CHECK(f->fmi2ExitInitializationMode(f->c))
@@ -139,11 +151,17 @@ int main(int argc, char **argv)
         a = o + 6;
     }
     if (!a || argc - a < 9) {
-        fprintf(stderr, "usage: %s [-id identifier] (-tau torques.csv | -tp dir guid vr_tau1 vr_tau2 vr_tau3) dir guid out.csv steps h "
-                        "vr_tau_A1 vr_tau_A2 vr_tau_A3 vr_out...\n", argv[0]);
+        fprintf(stderr,
+                "usage: %s [-id identifier] (-tau torques.csv | -tp dir guid vr_tau1 vr_tau2 vr_tau3) dir guid out.csv "
+                "steps h "
+                "vr_tau_A1 vr_tau_A2 vr_tau_A3 vr_out...\n",
+                argv[0]);
         return 1;
     }
-    if (tau_csv && !(torques = fopen(tau_csv, "r"))) { fprintf(stderr, "cannot read %s\n", tau_csv); return 4; }
+    if (tau_csv && !(torques = fopen(tau_csv, "r"))) {
+        fprintf(stderr, "cannot read %s\n", tau_csv);
+        return 4;
+    }
     const char *dir = argv[a], *guid = argv[a + 1], *csv = argv[a + 2];
     const int steps = atoi(argv[a + 3]);
     const double h = strtod(argv[a + 4], NULL);
@@ -157,7 +175,10 @@ int main(int argc, char **argv)
     if (tp_dir && (rc = open_fmu(&tp, tp_dir, "TorqueProfile", tp_guid))) return rc;
     if ((rc = open_fmu(&finger, dir, id, guid))) return rc;
     FILE *f = fopen(csv, "w");
-    if (!f) { fprintf(stderr, "cannot write %s\n", csv); return 4; }
+    if (!f) {
+        fprintf(stderr, "cannot write %s\n", csv);
+        return 4;
+    }
     for (int k = 0; k <= steps; k++) {
         const double t = k * h;
         fmi2Real tau[3];

@@ -86,6 +86,7 @@ At ee01a2b, pythonfmu's words -> the native build's (N: the Finger's vr count - 
 
 The digests depend on the compiled C (compiler, flags, libm): they pin one machine kind's toolchain.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -105,9 +106,22 @@ from pathlib import Path
 import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi1 import calloc, free
-from fmpy.fmi2 import (FMU2Slave, fmi2Boolean, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
-                       fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2CoSimulation, fmi2False, fmi2FMUstate,
-                       fmi2Integer, fmi2Real, fmi2String, fmi2True, fmi2ValueReference)
+from fmpy.fmi2 import (
+    FMU2Slave,
+    fmi2Boolean,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+    fmi2CoSimulation,
+    fmi2False,
+    fmi2FMUstate,
+    fmi2Integer,
+    fmi2Real,
+    fmi2String,
+    fmi2True,
+    fmi2ValueReference,
+)
 from fmpy.logging import addLoggerProxy
 
 FORMAT = 1
@@ -126,30 +140,42 @@ WINDOW = 0.5  # s: the rows of a run are also digested in windows of this length
 # the scenarios, written out (finger_fmu.scenarios at the recorded commit)
 PAPER_CONNECTIONS = tuple(("TorqueProfile", f"tau[{i}]", "Finger", f"tau_A[{i}]") for i in AXES)
 GRASP_CENTRE = (-0.01, -0.075, 0.0)
-GRASP_CONNECTIONS = (PAPER_CONNECTIONS
-                     + tuple(("Finger", f"F_O[{k}]", "Object", f"F_O[{k}]") for k in AXES)
-                     + tuple(("Object", f"{q}[{k}]", "Finger", f"{q}[{k}]") for q in ("r_O", "v_O") for k in AXES))
+GRASP_CONNECTIONS = (
+    PAPER_CONNECTIONS
+    + tuple(("Finger", f"F_O[{k}]", "Object", f"F_O[{k}]") for k in AXES)
+    + tuple(("Object", f"{q}[{k}]", "Finger", f"{q}[{k}]") for q in ("r_O", "v_O") for k in AXES)
+)
 GRASP_PARAMETERS = {
-    "TorqueProfile": {**{f"kind[{i}]": 3 for i in AXES},
-                      **{f"height[{i}]": h for i, h in zip(AXES, (0.01, 0.005, 0.002))},
-                      **{f"duration[{i}]": 1.0 for i in AXES}},
+    "TorqueProfile": {
+        **{f"kind[{i}]": 3 for i in AXES},
+        **{f"height[{i}]": h for i, h in zip(AXES, (0.01, 0.005, 0.002))},
+        **{f"duration[{i}]": 1.0 for i in AXES},
+    },
     "Finger": {"object": 1.0, "R_O": 0.02},
-    "Object": {**{f"r0_O[{k}]": c for k, c in zip(AXES, GRASP_CENTRE)},
-               **{f"r_anchor[{k}]": c for k, c in zip(AXES, GRASP_CENTRE)}},
+    "Object": {
+        **{f"r0_O[{k}]": c for k, c in zip(AXES, GRASP_CENTRE)},
+        **{f"r_anchor[{k}]": c for k, c in zip(AXES, GRASP_CENTRE)},
+    },
 }
 PAIRS = tuple(f"[{i},{j}]" for i in AXES for j in (1, 2))  # the elements of a (3, 2) parameter, row by row
 # examples/co_sim/string_tubes.py's real run with its defaults (--T0 0.05 --mu 0.15 --wrap pi/2 --scale 1),
 # as its start_values() orders them
 STRING_TUBES_PARAMETERS = {
     "TorqueProfile": {f"amplitude[{i}]": 1.0 * a for i, a in zip(AXES, (0.001, 0.00025, 0.00005))},
-    "Finger": {"anatomical_limits": True, **{f"one_way{e}": True for e in PAIRS},
-               **{f"T0_S{e}": 0.05 for e in PAIRS}, **{f"mu_S{e}": 0.15 for e in PAIRS},
-               **{f"wrap_S{e}": math.pi / 2 for e in PAIRS}},
+    "Finger": {
+        "anatomical_limits": True,
+        **{f"one_way{e}": True for e in PAIRS},
+        **{f"T0_S{e}": 0.05 for e in PAIRS},
+        **{f"mu_S{e}": 0.15 for e in PAIRS},
+        **{f"wrap_S{e}": math.pi / 2 for e in PAIRS},
+    },
 }
 FINAL_VALUES = {  # a few plain numbers per run, for a human reader
     "paper": {"Finger": [f"theta_{s}[{i}]" for s in "AP" for i in AXES] + ["E_diss"]},
-    "grasp": {"Finger": [f"theta_P[{i}]" for i in AXES] + [f"F_O[{k}]" for k in AXES],
-              "Object": [f"r_O[{k}]" for k in AXES]},
+    "grasp": {
+        "Finger": [f"theta_P[{i}]" for i in AXES] + [f"F_O[{k}]" for k in AXES],
+        "Object": [f"r_O[{k}]" for k in AXES],
+    },
     "string_tubes": {"Finger": [f"theta_{s}[{i}]" for s in "AP" for i in AXES] + ["E_diss"]},
 }
 
@@ -175,8 +201,14 @@ LOG: list = []  # (instance name, status, category, message) of every message of
 
 
 def _logger(_env, instance, status, category, message):
-    LOG.append(((instance or b"").decode(errors="replace"), int(status), (category or b"").decode(errors="replace"),
-                (message or b"").decode(errors="replace")))
+    LOG.append(
+        (
+            (instance or b"").decode(errors="replace"),
+            int(status),
+            (category or b"").decode(errors="replace"),
+            (message or b"").decode(errors="replace"),
+        )
+    )
 
 
 _LOGGER = fmi2CallbackLoggerTYPE(_logger)
@@ -223,16 +255,28 @@ class Instance:
 
     def __init__(self, model: Model, name: str, trace: list | None = None, guid: str | None = None):
         self.model, self.name, self.trace = model, name, trace
-        self.slave = FMU2Slave(guid=model.md.guid, unzipDirectory=model.dir,
-                               modelIdentifier=model.md.coSimulation.modelIdentifier, instanceName=name)
+        self.slave = FMU2Slave(
+            guid=model.md.guid,
+            unzipDirectory=model.dir,
+            modelIdentifier=model.md.coSimulation.modelIdentifier,
+            instanceName=name,
+        )
         self.dll = self.slave.dll
         self._cb = _callbacks()
-        self.c = self.dll.fmi2Instantiate(name.encode(), fmi2CoSimulation, (guid or model.md.guid).encode(),
-                                          model.resources.encode(), byref(self._cb), fmi2False, fmi2True)
+        self.c = self.dll.fmi2Instantiate(
+            name.encode(),
+            fmi2CoSimulation,
+            (guid or model.md.guid).encode(),
+            model.resources.encode(),
+            byref(self._cb),
+            fmi2False,
+            fmi2True,
+        )
         self.fatal = False
         if trace is not None:
-            trace.append(f"{name}.fmi2Instantiate{' (another GUID)' if guid else ''} -> "
-                         f"{'a component' if self.c else 'NULL'}")
+            trace.append(
+                f"{name}.fmi2Instantiate{' (another GUID)' if guid else ''} -> {'a component' if self.c else 'NULL'}"
+            )
 
     def _vrs(self, names):
         return [n if isinstance(n, int) else self.model.vr[n] for n in names]
@@ -271,8 +315,15 @@ class Instance:
     # the life cycle
     def setup(self, start=0.0, stop=None):
         shown = f"start={start!r}" + (f", stop={stop!r}" if stop is not None else "")
-        return self.call(f"fmi2SetupExperiment({shown})", "fmi2SetupExperiment", fmi2False, 0.0, start,
-                         fmi2False if stop is None else fmi2True, 0.0 if stop is None else stop)
+        return self.call(
+            f"fmi2SetupExperiment({shown})",
+            "fmi2SetupExperiment",
+            fmi2False,
+            0.0,
+            start,
+            fmi2False if stop is None else fmi2True,
+            0.0 if stop is None else stop,
+        )
 
     def enter(self):
         return self.call("fmi2EnterInitializationMode", "fmi2EnterInitializationMode")
@@ -303,8 +354,13 @@ class Instance:
         vrs = self._vrs(values)
         shown = ", ".join(f"{n}={_shown(v)}" for n, v in values.items())
         items = [convert(v) for v in values.values()]
-        return self.call(f"fmi2Set{kind}({shown})", f"fmi2Set{kind}", (fmi2ValueReference * len(vrs))(*vrs),
-                         len(vrs), (ctype * len(vrs))(*items))
+        return self.call(
+            f"fmi2Set{kind}({shown})",
+            f"fmi2Set{kind}",
+            (fmi2ValueReference * len(vrs))(*vrs),
+            len(vrs),
+            (ctype * len(vrs))(*items),
+        )
 
     def set_real(self, values: dict):
         return self._set("Real", fmi2Real, values, float)
@@ -323,8 +379,13 @@ class Instance:
         vrs = self._vrs(names)
         ctype = {"Real": fmi2Real, "Integer": fmi2Integer, "Boolean": fmi2Boolean, "String": fmi2String}[kind]
         values = (ctype * len(vrs))()
-        status = self.call(f"fmi2Get{kind}({', '.join(str(n) for n in names)})", f"fmi2Get{kind}",
-                           (fmi2ValueReference * len(vrs))(*vrs), len(vrs), values)
+        status = self.call(
+            f"fmi2Get{kind}({', '.join(str(n) for n in names)})",
+            f"fmi2Get{kind}",
+            (fmi2ValueReference * len(vrs))(*vrs),
+            len(vrs),
+            values,
+        )
         out = [v.decode(errors="replace") if isinstance(v, bytes) else v for v in values]
         if self.trace is not None and 0 <= status <= WARNING:
             self.trace[-1] += f" {out!r}"
@@ -334,8 +395,11 @@ class Instance:
         """sha256 of every Real output (in modelDescription order), read in one fmi2GetReal, untraced."""
         vrs = self._vrs(self.model.outputs)
         values = (fmi2Real * len(vrs))()
-        status = self.dll.fmi2GetReal(self.c, (fmi2ValueReference * len(vrs))(*vrs), len(vrs), values) \
-            if self.c and not self.fatal else -1
+        status = (
+            self.dll.fmi2GetReal(self.c, (fmi2ValueReference * len(vrs))(*vrs), len(vrs), values)
+            if self.c and not self.fatal
+            else -1
+        )
         return f"{status_name(status)} {sha256(np.array(values[:]))}"
 
     # FMU states
@@ -359,8 +423,13 @@ class Instance:
         """fmi2DeSerializeFMUstate of the bytes, then (if taken) fmi2SetFMUstate and fmi2FreeFMUstate."""
         state = fmi2FMUstate()
         buffer = (c_char * max(1, len(blob))).from_buffer_copy(blob or b"\0")
-        status = self.call(f"fmi2DeSerializeFMUstate({label}, {len(blob)} bytes)", "fmi2DeSerializeFMUstate",
-                           cast(buffer, POINTER(c_char)), len(blob), byref(state))
+        status = self.call(
+            f"fmi2DeSerializeFMUstate({label}, {len(blob)} bytes)",
+            "fmi2DeSerializeFMUstate",
+            cast(buffer, POINTER(c_char)),
+            len(blob),
+            byref(state),
+        )
         if 0 <= status <= WARNING:
             status = self.call("fmi2SetFMUstate", "fmi2SetFMUstate", state)
             self.call("fmi2FreeFMUstate", "fmi2FreeFMUstate", byref(state))
@@ -395,12 +464,20 @@ class _Values:
         return self.inst.name, "fmi2SetReal", self.inst.dll.fmi2SetReal, (self.inst.c, self.vrs, self.n, self.values)
 
     def get_derivatives(self):
-        return (self.inst.name, "fmi2GetRealOutputDerivatives", self.inst.dll.fmi2GetRealOutputDerivatives,
-                (self.inst.c, self.vrs, self.n, self.order, self.values))
+        return (
+            self.inst.name,
+            "fmi2GetRealOutputDerivatives",
+            self.inst.dll.fmi2GetRealOutputDerivatives,
+            (self.inst.c, self.vrs, self.n, self.order, self.values),
+        )
 
     def set_derivatives(self):
-        return (self.inst.name, "fmi2SetRealInputDerivatives", self.inst.dll.fmi2SetRealInputDerivatives,
-                (self.inst.c, self.vrs, self.n, self.order, self.values))
+        return (
+            self.inst.name,
+            "fmi2SetRealInputDerivatives",
+            self.inst.dll.fmi2SetRealInputDerivatives,
+            (self.inst.c, self.vrs, self.n, self.order, self.values),
+        )
 
 
 def _transfer_calls(instances: dict, connections) -> list:
@@ -415,8 +492,10 @@ def _transfer_calls(instances: dict, connections) -> list:
         calls += [get.get(), _Values(dst, [v for _, v in links], buffer=get.buffer).set()]
         if dst.model.interpolates and src.model.derivative_order >= 1:
             dget = _Values(src, [v for v, _ in links], order=1)
-            calls += [dget.get_derivatives(), _Values(dst, [v for _, v in links], order=1,
-                                                      buffer=dget.buffer).set_derivatives()]
+            calls += [
+                dget.get_derivatives(),
+                _Values(dst, [v for _, v in links], order=1, buffer=dget.buffer).set_derivatives(),
+            ]
     return calls
 
 
@@ -424,8 +503,9 @@ class RunFailed(Exception):
     pass
 
 
-def cosimulate(models: dict, connections, stop_time: float, step_size: float, parameters: dict,
-               states: bool = False) -> dict:
+def cosimulate(
+    models: dict, connections, stop_time: float, step_size: float, parameters: dict, states: bool = False
+) -> dict:
     """One run on new instances of models {component: Model} (instantiated, then initialised, then stepped in
     this order); every point's inputs and outputs of every instance.  Returns {"time": array, "matrices":
     {component: (names, array)}, "calculated": {component: (names, values)}, "statuses": ..., "log": ...,
@@ -484,11 +564,18 @@ def cosimulate(models: dict, connections, stop_time: float, step_size: float, pa
     finally:
         for i in instances.values():
             i.free()
-    out = {"statuses": {k: status_name(v) for k, v in worst.items()}, "log": LOG[log0:], "failed": failed,
-           "states": saved}
+    out = {
+        "statuses": {k: status_name(v) for k, v in worst.items()},
+        "log": LOG[log0:],
+        "failed": failed,
+        "states": saved,
+    }
     if failed is None:
-        out.update(time=np.asarray(points), calculated=calculated,
-                   matrices={name: (models[name].inputs + models[name].outputs, rows[name]) for name in models})
+        out.update(
+            time=np.asarray(points),
+            calculated=calculated,
+            matrices={name: (models[name].inputs + models[name].outputs, rows[name]) for name in models},
+        )
     return out
 
 
@@ -536,7 +623,7 @@ def run_case(models, connections, stop, parameters, finals, masks) -> dict:
             "column_names": sha256("\n".join(names).encode()),
             "all": sha256(matrix),
             "blocks": {b: sha256(matrix[:, js]) for b, js in blocks.items()},
-            "windows": [sha256(matrix[k:k + per_window]) for k in range(0, len(matrix), per_window)],
+            "windows": [sha256(matrix[k : k + per_window]) for k in range(0, len(matrix), per_window)],
             "final": {v: plain(matrix[-1, names.index(v)]) for v in finals.get(name, [])},
         }
     for name, (names, values) in r["calculated"].items():
@@ -550,17 +637,22 @@ def state_case(models, connections, parameters, masks) -> dict:
     r = cosimulate(models, connections, 0.1, 1e-3, parameters, states=True)
     out = {"statuses": r["statuses"], "failed": r["failed"], "messages": _messages(r["log"], masks)}
     for name, moments in r["states"].items():
-        out[name] = {moment: {"length": len(b), "sha256": sha256(b)} if b is not None else None
-                     for moment, b in moments.items()}
+        out[name] = {
+            moment: {"length": len(b), "sha256": sha256(b)} if b is not None else None for moment, b in moments.items()
+        }
         last = moments.get("after 100 steps")
         if last is not None:
             trace, log0 = [], len(LOG)
             inst = Instance(models[name], name, trace)
             inst.restore(last, "the 100-step state")
             _, again = inst.save("restored")
-            out[name]["restored"] = {"calls": trace[:], "outputs": inst.outputs_digest(),
-                                     "serialized again": "the same bytes" if again == last else
-                                     (None if again is None else {"length": len(again), "sha256": sha256(again)})}
+            out[name]["restored"] = {
+                "calls": trace[:],
+                "outputs": inst.outputs_digest(),
+                "serialized again": "the same bytes"
+                if again == last
+                else (None if again is None else {"length": len(again), "sha256": sha256(again)}),
+            }
             inst.free()
             out[name]["restored"]["messages"] = _messages(LOG[log0:], masks)
     return out
@@ -570,8 +662,11 @@ def state_case(models, connections, parameters, masks) -> dict:
 def _initialised(new, model, start_values=None, steps=0, inputs=None):
     """A new instance, initialised and `steps` steps of 1 ms on (with inputs set before each), traced as one line."""
     i = new(model)
-    with i.quietly("initialised" + (f", {steps} steps of 1 ms" if steps else "")
-                   + (f" with {', '.join(f'{k} = {v!r}' for k, v in inputs.items())}" if inputs and steps else "")):
+    with i.quietly(
+        "initialised"
+        + (f", {steps} steps of 1 ms" if steps else "")
+        + (f" with {', '.join(f'{k} = {v!r}' for k, v in inputs.items())}" if inputs and steps else "")
+    ):
         i.initialize(start_values)
         for k in range(steps):
             if inputs:
@@ -592,31 +687,42 @@ def _refused_parameter(model, values, steps=1):
         i.exit()
         for k in range(steps):
             i.step(k * 1e-3, 1e-3)
+
     return case
 
 
 def _kind(v):
-    return "boolean" if isinstance(v, bool) else "integer" if isinstance(v, int) else \
-        "string" if isinstance(v, str) else "real"
+    return (
+        "boolean"
+        if isinstance(v, bool)
+        else "integer"
+        if isinstance(v, int)
+        else "string"
+        if isinstance(v, str)
+        else "real"
+    )
 
 
 def _after_init(model, action, steps=0, inputs=None, then=1):
     """An initialised instance (steps taken), the action, then `then` steps on and its outputs."""
+
     def case(new):
         i = _initialised(new, model, steps=steps, inputs=inputs)
         action(i, steps)
         for k in range(steps, steps + then):
             i.step(k * 1e-3, 1e-3)
         return {"outputs after": i.outputs_digest()}
+
     return case
 
 
 def _flip(b: bytes, at: int) -> bytes:
-    return b[:at] + bytes([b[at] ^ 1]) + b[at + 1:]
+    return b[:at] + bytes([b[at] ^ 1]) + b[at + 1 :]
 
 
 def _damaged_state(model, damage, label, inputs=None):
     """An instance 10 steps on; its state damaged and handed back; its outputs before and after."""
+
     def case(new):
         i = _initialised(new, model, steps=10, inputs=inputs)
         with i.quietly("its state serialized"):
@@ -624,6 +730,7 @@ def _damaged_state(model, damage, label, inputs=None):
         before = i.outputs_digest()
         i.restore(damage(blob), label)
         return {"outputs kept": i.outputs_digest() == before, "outputs": before}
+
     return case
 
 
@@ -636,6 +743,7 @@ def _other_state(model, donor):
         before = i.outputs_digest()
         i.restore(blob, f"a state of {donor}")
         return {"outputs kept": i.outputs_digest() == before}
+
     return case
 
 
@@ -645,6 +753,7 @@ def _wrong_guid(model):
         if i.c is not None:
             i.initialize()
             i.step(0.0, 1e-3)
+
     return case
 
 
@@ -655,6 +764,7 @@ def _start_time(model, start, stop=None):
         i.enter()
         i.exit()
         i.step(start if math.isfinite(start) else 0.0, 1e-3)
+
     return case
 
 
@@ -667,81 +777,138 @@ REFUSALS = {
     "finger/stiffness out of range": _refused_parameter("Finger", {"K_t_A[2]": 1e12}),
     "finger/two refused parameters": _refused_parameter("Finger", {"K_S[2,1]": -5.0, "M_A[1]": -1.0}),
     # Finger: value references, outputs, types
-    "finger/unknown value references": _after_init("Finger", lambda i, _: (
-        i.get("Real", [2**32 - 1]), i.get("Real", [100000]), i.set_real({2**31: 1.0}))),
-    "finger/set an output": _after_init("Finger", lambda i, _: (i.set_real({"E_diss": 5.0}),
-                                                                i.get("Real", ["E_diss"]))),
-    "finger/wrong types": _after_init("Finger", lambda i, _: (
-        i.get("Boolean", ["M_A[1]"]), i.set_integer({"M_A[1]": 2}), i.get("Real", ["anatomical_limits"]),
-        i.get("String", ["M_A[1]"]))),
-    "finger/fixed parameter after init": _after_init("Finger", lambda i, _: (
-        i.set_real({"K_S[1,1]": 2e4}), i.set_boolean({"like[2]": True}),
-        i.get("Real", ["K_S[1,1]"]), i.get("Boolean", ["like[2]"]))),
+    "finger/unknown value references": _after_init(
+        "Finger", lambda i, _: (i.get("Real", [2**32 - 1]), i.get("Real", [100000]), i.set_real({2**31: 1.0}))
+    ),
+    "finger/set an output": _after_init(
+        "Finger", lambda i, _: (i.set_real({"E_diss": 5.0}), i.get("Real", ["E_diss"]))
+    ),
+    "finger/wrong types": _after_init(
+        "Finger",
+        lambda i, _: (
+            i.get("Boolean", ["M_A[1]"]),
+            i.set_integer({"M_A[1]": 2}),
+            i.get("Real", ["anatomical_limits"]),
+            i.get("String", ["M_A[1]"]),
+        ),
+    ),
+    "finger/fixed parameter after init": _after_init(
+        "Finger",
+        lambda i, _: (
+            i.set_real({"K_S[1,1]": 2e4}),
+            i.set_boolean({"like[2]": True}),
+            i.get("Real", ["K_S[1,1]"]),
+            i.get("Boolean", ["like[2]"]),
+        ),
+    ),
     # Finger: inputs and steps
-    "finger/non-finite input then doStep": _after_init("Finger", lambda i, k: (
-        i.set_real({"tau_A[1]": math.nan, "tau_A[2]": math.inf}), i.step(k * 1e-3, 1e-3),
-        i.set_real({"tau_A[1]": 1e-4, "tau_A[2]": 1e-4})), steps=5, inputs=TAU),
-    "finger/a step the integrator cannot follow": _after_init("Finger", lambda i, k: (
-        i.set_real({"tau_A[1]": 1e6}), i.step(k * 1e-3, 1e-3), i.set_real({"tau_A[1]": 1e-4})),
-        steps=5, inputs=TAU),
+    "finger/non-finite input then doStep": _after_init(
+        "Finger",
+        lambda i, k: (
+            i.set_real({"tau_A[1]": math.nan, "tau_A[2]": math.inf}),
+            i.step(k * 1e-3, 1e-3),
+            i.set_real({"tau_A[1]": 1e-4, "tau_A[2]": 1e-4}),
+        ),
+        steps=5,
+        inputs=TAU,
+    ),
+    "finger/a step the integrator cannot follow": _after_init(
+        "Finger",
+        lambda i, k: (i.set_real({"tau_A[1]": 1e6}), i.step(k * 1e-3, 1e-3), i.set_real({"tau_A[1]": 1e-4})),
+        steps=5,
+        inputs=TAU,
+    ),
     "finger/too large step": _after_init("Finger", lambda i, k: i.step(k * 1e-3, 1e10), steps=2, inputs=TAU),
     "finger/negative step": _after_init("Finger", lambda i, k: i.step(k * 1e-3, -1e-3), steps=2, inputs=TAU),
-    "finger/zero and NaN steps": _after_init("Finger", lambda i, k: (
-        i.step(k * 1e-3, 0.0), i.step(k * 1e-3, math.nan)), steps=2, inputs=TAU),
+    "finger/zero and NaN steps": _after_init(
+        "Finger", lambda i, k: (i.step(k * 1e-3, 0.0), i.step(k * 1e-3, math.nan)), steps=2, inputs=TAU
+    ),
     "finger/tiny step": _after_init("Finger", lambda i, k: i.step(k * 1e-3, 1e-300), steps=2, inputs=TAU),
     "finger/NaN communication point": _after_init("Finger", lambda i, k: i.step(math.nan, 1e-3), steps=2),
-    "finger/NaN input derivative": _after_init("Finger", lambda i, _: i.call(
-        "fmi2SetRealInputDerivatives(tau_A[1], order 1, nan)", "fmi2SetRealInputDerivatives",
-        (fmi2ValueReference * 1)(i.model.vr["tau_A[1]"]), 1, (fmi2Integer * 1)(1), (fmi2Real * 1)(math.nan))),
+    "finger/NaN input derivative": _after_init(
+        "Finger",
+        lambda i, _: i.call(
+            "fmi2SetRealInputDerivatives(tau_A[1], order 1, nan)",
+            "fmi2SetRealInputDerivatives",
+            (fmi2ValueReference * 1)(i.model.vr["tau_A[1]"]),
+            1,
+            (fmi2Integer * 1)(1),
+            (fmi2Real * 1)(math.nan),
+        ),
+    ),
     "finger/doStep before initialisation": lambda new: (lambda i: (i.setup(0.0), i.step(0.0, 1e-3)))(new("Finger")),
-    "finger/unknown log category": lambda new: (lambda i: i.call(
-        "fmi2SetDebugLogging(on, 'logNothing')", "fmi2SetDebugLogging", fmi2True, 1,
-        (fmi2String * 1)(b"logNothing")))(new("Finger")),
+    "finger/unknown log category": lambda new: (
+        lambda i: i.call(
+            "fmi2SetDebugLogging(on, 'logNothing')", "fmi2SetDebugLogging", fmi2True, 1, (fmi2String * 1)(b"logNothing")
+        )
+    )(new("Finger")),
     # Finger: the experiment
     "finger/start time 1e300": _start_time("Finger", 1e300),
     "finger/start time NaN": _start_time("Finger", math.nan),
     "finger/stop time before start": _start_time("Finger", 1.0, stop=0.5),
     "finger/wrong GUID": _wrong_guid("Finger"),
     # Finger: states
-    "finger/state with one bit flipped": _damaged_state("Finger", lambda b: _flip(b, 100), "one bit flipped",
-                                                        inputs=TAU),
+    "finger/state with one bit flipped": _damaged_state(
+        "Finger", lambda b: _flip(b, 100), "one bit flipped", inputs=TAU
+    ),
     "finger/truncated state": _damaged_state("Finger", lambda b: b[:-1], "truncated", inputs=TAU),
-    "finger/state with a wrong magic": _damaged_state("Finger", lambda b: b"NOTSTATE" + b[8:], "wrong magic",
-                                                      inputs=TAU),
+    "finger/state with a wrong magic": _damaged_state(
+        "Finger", lambda b: b"NOTSTATE" + b[8:], "wrong magic", inputs=TAU
+    ),
     "finger/empty state": _damaged_state("Finger", lambda b: b"", "empty", inputs=TAU),
     "finger/a TorqueProfile state": _other_state("Finger", "TorqueProfile"),
     # TorqueProfile
     "torque_profile/table times not increasing": _refused_parameter(
-        "TorqueProfile", {"kind[1]": 4, "table[1]": "0,1; 0,2"}),
+        "TorqueProfile", {"kind[1]": 4, "table[1]": "0,1; 0,2"}
+    ),
     "torque_profile/table not a table": _refused_parameter("TorqueProfile", {"kind[1]": 4, "table[1]": "not a table"}),
     "torque_profile/table with printf conversions": _refused_parameter(
-        "TorqueProfile", {"kind[1]": 4, "table[1]": "%s%n %x"}),
+        "TorqueProfile", {"kind[1]": 4, "table[1]": "%s%n %x"}
+    ),
     "torque_profile/kind 9": _refused_parameter("TorqueProfile", {"kind[1]": 9}),
     "torque_profile/kind -1": _refused_parameter("TorqueProfile", {"kind[2]": -1}),
     "torque_profile/NaN amplitude": _refused_parameter("TorqueProfile", {"amplitude[1]": math.nan}),
-    "torque_profile/negative ramp duration": _refused_parameter(
-        "TorqueProfile", {"kind[3]": 3, "duration[3]": -1.0}),
-    "torque_profile/table after init": _after_init("TorqueProfile", lambda i, _: (
-        i.set_string({"table[1]": "0,0; 1,1e-3"}), i.set_integer({"kind[1]": 2}),
-        i.set_real({"amplitude[1]": 1.0}), i.get("String", ["table[1]"]))),
+    "torque_profile/negative ramp duration": _refused_parameter("TorqueProfile", {"kind[3]": 3, "duration[3]": -1.0}),
+    "torque_profile/table after init": _after_init(
+        "TorqueProfile",
+        lambda i, _: (
+            i.set_string({"table[1]": "0,0; 1,1e-3"}),
+            i.set_integer({"kind[1]": 2}),
+            i.set_real({"amplitude[1]": 1.0}),
+            i.get("String", ["table[1]"]),
+        ),
+    ),
     "torque_profile/set an output": _after_init("TorqueProfile", lambda i, _: i.set_real({"tau[1]": 1.0})),
-    "torque_profile/unknown value reference": _after_init("TorqueProfile", lambda i, _: (
-        i.get("Real", [2**32 - 1]), i.get("Integer", [100000]))),
-    "torque_profile/derivative of order 2": _after_init("TorqueProfile", lambda i, _: i.call(
-        "fmi2GetRealOutputDerivatives(tau[1], order 2)", "fmi2GetRealOutputDerivatives",
-        (fmi2ValueReference * 1)(i.model.vr["tau[1]"]), 1, (fmi2Integer * 1)(2), (fmi2Real * 1)())),
+    "torque_profile/unknown value reference": _after_init(
+        "TorqueProfile", lambda i, _: (i.get("Real", [2**32 - 1]), i.get("Integer", [100000]))
+    ),
+    "torque_profile/derivative of order 2": _after_init(
+        "TorqueProfile",
+        lambda i, _: i.call(
+            "fmi2GetRealOutputDerivatives(tau[1], order 2)",
+            "fmi2GetRealOutputDerivatives",
+            (fmi2ValueReference * 1)(i.model.vr["tau[1]"]),
+            1,
+            (fmi2Integer * 1)(2),
+            (fmi2Real * 1)(),
+        ),
+    ),
     "torque_profile/negative step": _after_init("TorqueProfile", lambda i, k: i.step(k * 1e-3, -1e-3), steps=2),
     "torque_profile/start time 1e300": _start_time("TorqueProfile", 1e300),
     "torque_profile/wrong GUID": _wrong_guid("TorqueProfile"),
-    "torque_profile/state with one bit flipped": _damaged_state("TorqueProfile", lambda b: _flip(b, 20),
-                                                                "one bit flipped"),
+    "torque_profile/state with one bit flipped": _damaged_state(
+        "TorqueProfile", lambda b: _flip(b, 20), "one bit flipped"
+    ),
     "torque_profile/truncated state": _damaged_state("TorqueProfile", lambda b: b[:-1], "truncated"),
     # Object
     "object/negative mass": _refused_parameter("Object", {"m_O": -1.0}),
     "object/NaN mass": _refused_parameter("Object", {"m_O": math.nan}),
     "object/negative mount stiffness": _refused_parameter("Object", {"k_mount[1]": -1.0}),
-    "object/non-finite input then doStep": _after_init("Object", lambda i, k: (
-        i.set_real({"F_O[1]": math.nan}), i.step(k * 1e-3, 1e-3), i.set_real({"F_O[1]": 0.0})), steps=2),
+    "object/non-finite input then doStep": _after_init(
+        "Object",
+        lambda i, k: (i.set_real({"F_O[1]": math.nan}), i.step(k * 1e-3, 1e-3), i.set_real({"F_O[1]": 0.0})),
+        steps=2,
+    ),
     "object/negative step": _after_init("Object", lambda i, k: i.step(k * 1e-3, -1e-3), steps=2),
     "object/fixed parameter after init": _after_init("Object", lambda i, _: i.set_real({"m_O": 2.0})),
     "object/start time NaN": _start_time("Object", math.nan),
@@ -790,8 +957,9 @@ def record_build(fmus: dict) -> dict:
         cases = {
             "paper": run_case(paper, PAPER_CONNECTIONS, 5.0, {}, FINAL_VALUES["paper"], masks),
             "grasp": run_case(models, GRASP_CONNECTIONS, 3.0, GRASP_PARAMETERS, FINAL_VALUES["grasp"], masks),
-            "string_tubes": run_case(paper, PAPER_CONNECTIONS, 5.0, STRING_TUBES_PARAMETERS,
-                                     FINAL_VALUES["string_tubes"], masks),
+            "string_tubes": run_case(
+                paper, PAPER_CONNECTIONS, 5.0, STRING_TUBES_PARAMETERS, FINAL_VALUES["string_tubes"], masks
+            ),
             "states/paper": state_case(paper, PAPER_CONNECTIONS, {}, masks),
             "states/grasp": state_case(models, GRASP_CONNECTIONS, GRASP_PARAMETERS, masks),
         }
@@ -811,8 +979,10 @@ def record(fmus: dict) -> dict:
 def folders(root: Path) -> dict:
     """The FMUs of build_fmu.py --dest root: {build: {model: path}}."""
     root = Path(root)
-    return {"pythonfmu": {m: root / f"{m}.fmu" for m in MODELS},
-            "native": {m: root / "native" / f"{m}.fmu" for m in MODELS}}
+    return {
+        "pythonfmu": {m: root / f"{m}.fmu" for m in MODELS},
+        "native": {m: root / "native" / f"{m}.fmu" for m in MODELS},
+    }
 
 
 # -- the JSON and the comparison ------------------------------------------------------------------------------------
@@ -842,7 +1012,7 @@ def document(builds: dict) -> dict:
     return {
         "header": {
             "what": "REGRESSION PIN of the project's own output, recorded from its own FMUs: it shows that nothing "
-                    "changed, it is not an independent reference (see tests/regression/pins.py)",
+            "changed, it is not an independent reference (see tests/regression/pins.py)",
             "recorded_from": RECORDED_FROM,
             "format": FORMAT,
             "recorder": "tests/regression/pins.py (fmpy and numpy only; no import of finger_fmu)",
@@ -851,11 +1021,11 @@ def document(builds: dict) -> dict:
             "digests": "sha256 of float64 arrays (little-endian, C order); of state bytes as they are",
             "masked in messages": "GUIDs, the extracted FMUs' folders (and file URIs), the scratch folder, addresses",
             "note on the builds": "The pythonfmu and native builds word some refusals differently, and pythonfmu's "
-                                  "slaves cannot return fmi2Error (its binary does, for the functions it does not "
-                                  "support); build_differences lists each case where the builds differ today (also "
-                                  "the numeric cases: the native Finger interpolates its inputs). The wording is to "
-                                  "be unified into the native build's: those pythonfmu pins are then expected to "
-                                  "change (record them again). The pins' docstring lists the pairs of words.",
+            "slaves cannot return fmi2Error (its binary does, for the functions it does not "
+            "support); build_differences lists each case where the builds differ today (also "
+            "the numeric cases: the native Finger interpolates its inputs). The wording is to "
+            "be unified into the native build's: those pythonfmu pins are then expected to "
+            "change (record them again). The pins' docstring lists the pairs of words.",
             "build_differences": build_differences(builds),
         },
         "builds": builds,
@@ -893,11 +1063,16 @@ def differences(expected: dict, got: dict, known: dict | None = None) -> list:
                 if ee != gg:
                     out.append(f"{path} [{n}]: expected {_short(ee)}, got {_short(gg)}")
         elif isinstance(e, list) and isinstance(g, list) and path.endswith("windows"):
-            bad = [n for n in range(max(len(e), len(g))) if (e[n] if n < len(e) else None) != (g[n] if n < len(g)
-                                                                                                  else None)]
+            bad = [
+                n
+                for n in range(max(len(e), len(g)))
+                if (e[n] if n < len(e) else None) != (g[n] if n < len(g) else None)
+            ]
             if bad:
-                out.append(f"{path}: the rows differ from t = {bad[0] * WINDOW:g} s on (windows of {WINDOW:g} s "
-                           f"differing: {len(bad)} of {len(e)})")
+                out.append(
+                    f"{path}: the rows differ from t = {bad[0] * WINDOW:g} s on (windows of {WINDOW:g} s "
+                    f"differing: {len(bad)} of {len(e)})"
+                )
         elif e != g or type(e) is not type(g):
             out.append(f"{path}: expected {_short(e)}, got {_short(g)}")
 
@@ -912,8 +1087,10 @@ def differences(expected: dict, got: dict, known: dict | None = None) -> list:
             else:
                 walk(f"{build} / {case}", expected[build][case], got[build][case])
             if len(out) > n and case in known.get("refusal cases", {}):
-                out.append(f"  ({build} / {case} is one of the cases where the builds differed at "
-                           f"{RECORDED_FROM}: build_differences in the pins' header)")
+                out.append(
+                    f"  ({build} / {case} is one of the cases where the builds differed at "
+                    f"{RECORDED_FROM}: build_differences in the pins' header)"
+                )
         for case in got[build]:
             if case not in expected[build]:
                 out.append(f"{build} / {case}: a new case, not in the pins")
@@ -938,8 +1115,10 @@ def main(argv=None) -> int:
     if a.record:
         a.json.parent.mkdir(parents=True, exist_ok=True)
         a.json.write_text(dumps(document(builds)))
-        print(f"recorded {sum(len(c) for c in builds.values())} cases of {len(builds)} builds in {seconds:.1f} s "
-              f"into {a.json}")
+        print(
+            f"recorded {sum(len(c) for c in builds.values())} cases of {len(builds)} builds in {seconds:.1f} s "
+            f"into {a.json}"
+        )
         return 0
     doc = json.loads(a.json.read_text())
     found = differences(doc["builds"], builds, doc["header"].get("build_differences"))

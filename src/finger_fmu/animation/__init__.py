@@ -4,6 +4,7 @@ Reads results only (never the model, nothing of FMI): per link the centre of mas
 the orientation rot_A[i,k] (and _P).  `export_all` writes every file; the modules: keys (frames
 and pose math), scene (the node graph), vrml, x3d, html, video.
 """
+
 from .export import X3domMissing, export_all, find_x3dom
 from .keys import Keys, sample
 

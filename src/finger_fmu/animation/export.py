@@ -1,4 +1,5 @@
 """All animation files of a result in one folder, and where X3DOM comes from."""
+
 from __future__ import annotations
 
 import os
@@ -32,12 +33,15 @@ def find_x3dom(viewer_dir=None) -> Path:
     for folder in (where, where / "node_modules" / "x3dom"):
         if all((folder / f).is_file() for f in X3DOM_FILES):
             return folder
-    raise FileNotFoundError(f"X3DOM not found in {where} (nor in its node_modules/x3dom): run `npm ci --prefix viewer` "
-                            f"in the repository, or give the folder with --viewer-dir or ${X3DOM_ENV}")
+    raise FileNotFoundError(
+        f"X3DOM not found in {where} (nor in its node_modules/x3dom): run `npm ci --prefix viewer` "
+        f"in the repository, or give the folder with --viewer-dir or ${X3DOM_ENV}"
+    )
 
 
-def export_all(result, out_dir, params: FingerParams | None = None, rate: float = 50.0, speed: float = 1.0,
-               viewer_dir=None) -> list:
+def export_all(
+    result, out_dir, params: FingerParams | None = None, rate: float = 50.0, speed: float = 1.0, viewer_dir=None
+) -> list:
     """Write finger.wrl, finger.x3d, finger.html with x3dom.js and x3dom.css, and finger.gif into out_dir.
 
     result: structured array or mapping, column name -> array (see keys.py); params: the run's

@@ -6,6 +6,7 @@ x3dom.js and x3dom.css from its own folder.  `finger.html?t=1.25` pauses at simu
 animation loops.  The caption shows the simulated time of the frame on view (from the TimeSensor's
 fraction_changed, through X3DOM's outputchange event).
 """
+
 from __future__ import annotations
 
 import json
@@ -16,8 +17,9 @@ from .scene import TITLE, Scene, legend
 from .x3d import scene_element
 
 X3DOM_FILES = ("x3dom.js", "x3dom.css")
-MISSING_X3DOM = ("X3DOM (x3dom.js, x3dom.css) was not found beside this page: run `npm ci --prefix viewer` "
-                 "and export again")
+MISSING_X3DOM = (
+    "X3DOM (x3dom.js, x3dom.css) was not found beside this page: run `npm ci --prefix viewer` and export again"
+)
 
 PAGE = Template("""<!DOCTYPE html>
 <html lang="en">
@@ -76,6 +78,11 @@ def html(scene: Scene) -> str:
     clip = {"start": scene.start, "duration": scene.duration, "speed": scene.speed, "missing": MISSING_X3DOM}
     kinds = ["PositionInterpolator", "OrientationInterpolator"]  # those that every scene has, then the others
     kinds += sorted({n.type for n in scene.nodes if n.type.endswith("Interpolator")} - set(kinds))
-    return PAGE.substitute(title=TITLE, legend=scene.caption or legend(), clip=json.dumps(clip),
-                           start=f"{scene.start:.2f}", interpolators=", ".join(kinds),
-                           scene=ET.tostring(scene_element(scene), encoding="unicode", method="html"))
+    return PAGE.substitute(
+        title=TITLE,
+        legend=scene.caption or legend(),
+        clip=json.dumps(clip),
+        start=f"{scene.start:.2f}",
+        interpolators=", ".join(kinds),
+        scene=ET.tostring(scene_element(scene), encoding="unicode", method="html"),
+    )

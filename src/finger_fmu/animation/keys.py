@@ -6,6 +6,7 @@ frame, k = x, y, z) and rot_A[i,k] (orientation of the body frame: unit axis k =
 inertial frame, angle k = 4 in rad).  Quaternions are (w, x, y, z).  Numpy only: the animation reads results
 and the Finger's parameter tables (models/finger/tables.py), never the compiled model.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
@@ -115,8 +116,12 @@ def rotation_matrix(rot: np.ndarray) -> np.ndarray:
 
 def pose_columns() -> list:
     """The columns a result needs for keys: time, and r_*[i,1..3] and rot_*[i,1..4] of every link."""
-    return ["time"] + [f"{prefix}_{link[0]}[{link[1]},{k}]" for link in LINKS
-                       for prefix, n in (("r", 3), ("rot", 4)) for k in range(1, n + 1)]
+    return ["time"] + [
+        f"{prefix}_{link[0]}[{link[1]},{k}]"
+        for link in LINKS
+        for prefix, n in (("r", 3), ("rot", 4))
+        for k in range(1, n + 1)
+    ]
 
 
 def sample(result, rate: float = 50.0, params: FingerParams | None = None) -> Keys:
@@ -125,9 +130,11 @@ def sample(result, rate: float = 50.0, params: FingerParams | None = None) -> Ke
     ValueError names the pose columns (pose_columns()) the result lacks."""
     missing = [n for n in pose_columns() if not _has(result, n)]
     if missing:
-        raise ValueError(f"the result has no {', '.join(missing[:3])}{' ...' if len(missing) > 3 else ''} "
-                         f"({len(missing)} of the {len(pose_columns())} pose columns: time, r_A, rot_A, r_P, rot_P "
-                         "of every link; record the Finger's outputs)")
+        raise ValueError(
+            f"the result has no {', '.join(missing[:3])}{' ...' if len(missing) > 3 else ''} "
+            f"({len(missing)} of the {len(pose_columns())} pose columns: time, r_A, rot_A, r_P, rot_P "
+            "of every link; record the Finger's outputs)"
+        )
     t = np.asarray(result["time"], dtype=float)
     if rate <= 0.0:
         raise ValueError(f"rate = {rate} frames/s must be > 0")
@@ -140,8 +147,9 @@ def sample(result, rate: float = 50.0, params: FingerParams | None = None) -> Ke
     rows = rows[np.concatenate([[True], np.diff(t[rows]) > 0.0])]  # a time recorded twice: its first row
 
     def block(prefix, link, n):  # (rows, n): prefix_A[i,1..n] of link "Ai"
-        return np.column_stack([np.asarray(result[f"{prefix}_{link[0]}[{link[1]},{k}]"], dtype=float)[rows]
-                                for k in range(1, n + 1)])
+        return np.column_stack(
+            [np.asarray(result[f"{prefix}_{link[0]}[{link[1]},{k}]"], dtype=float)[rows] for k in range(1, n + 1)]
+        )
 
     position = np.stack([block("r", link, 3) for link in LINKS])
     rotation = np.stack([axis_angle(same_hemisphere(quaternion(block("rot", link, 4)))) for link in LINKS])
@@ -156,19 +164,25 @@ def _has(result, name: str) -> bool:
 
 def _columns(result, rows, block: str, shape: tuple) -> np.ndarray:
     """block[i,j,...] of result at rows, shape shape + (len(rows),)."""
-    return np.stack([np.asarray(result[f"{block}[{','.join(str(i + 1) for i in idx)}]"], dtype=float)[rows]
-                     for idx in np.ndindex(*shape)]).reshape(shape + (-1,))
+    return np.stack(
+        [
+            np.asarray(result[f"{block}[{','.join(str(i + 1) for i in idx)}]"], dtype=float)[rows]
+            for idx in np.ndindex(*shape)
+        ]
+    ).reshape(shape + (-1,))
 
 
 def shows(result, params: FingerParams | None = None) -> dict:
     """Which extras a result shows: strings (one-way strings in params, or a slack string in the result),
     stops (end stops on in params, or a stop torque in the result), object (params.object != 0)."""
     p = params or FingerParams()
-    strings = bool(p["one_way"].any()) or (_has(result, "taut_S[1,1]") and
-                                           bool(np.any(_columns(result, slice(None), "taut_S", (3, 2)) == 0.0)))
-    stops = bool((p["stop_A"] | p["stop_P"]).any() or p["anatomical_limits"]) or \
-        (_has(result, "tau_stop_A[1]") and any(np.any(_columns(result, slice(None), f"tau_stop_{s}", (3,)) != 0.0)
-                                               for s in SIDES))
+    strings = bool(p["one_way"].any()) or (
+        _has(result, "taut_S[1,1]") and bool(np.any(_columns(result, slice(None), "taut_S", (3, 2)) == 0.0))
+    )
+    stops = bool((p["stop_A"] | p["stop_P"]).any() or p["anatomical_limits"]) or (
+        _has(result, "tau_stop_A[1]")
+        and any(np.any(_columns(result, slice(None), f"tau_stop_{s}", (3,)) != 0.0) for s in SIDES)
+    )
     return {"strings": strings, "stops": stops, "object": int(p["object"]) if float(p["object"]) in (1, 2, 3) else 0}
 
 
@@ -188,20 +202,26 @@ def extras(result, rows, keys: Keys, params: FingerParams | None = None) -> Extr
     if show["stops"]:
         out["at_stop"] = np.concatenate([_columns(result, rows, f"tau_stop_{s}", (3,)) != 0.0 for s in SIDES])
     if show["object"]:
-        centre = np.column_stack([np.asarray(result[f"r_O[{k}]"], dtype=float)[rows] if _has(result, f"r_O[{k}]")
-                                  else np.full(n, R_O_START[k - 1]) for k in (1, 2, 3)])
+        centre = np.column_stack(
+            [
+                np.asarray(result[f"r_O[{k}]"], dtype=float)[rows]
+                if _has(result, f"r_O[{k}]")
+                else np.full(n, R_O_START[k - 1])
+                for k in (1, 2, 3)
+            ]
+        )
         out.update(object=show["object"], R_O=float(p["R_O"]), phi_O=float(p["phi_O"]), centre=centre)
         if _has(result, "F_cn_P[1,1]"):
-            force = np.moveaxis(_columns(result, rows, "F_cn_P", (3, 3)) + _columns(result, rows, "F_ct_P", (3, 3)),
-                                -1, 1)  # (3, n, 3)
+            force = np.moveaxis(
+                _columns(result, rows, "F_cn_P", (3, 3)) + _columns(result, rows, "F_ct_P", (3, 3)), -1, 1
+            )  # (3, n, 3)
             point = np.moveaxis(_columns(result, rows, "r_c_P", (3, 3)), -1, 1)
             size = np.linalg.norm(force, axis=-1)
             typical = float(np.percentile(size[size > 0.0], 95)) if np.any(size > 0.0) else 0.0  # not an impact's
             scale = _round_down(CONTACT_LENGTH / typical) if typical > 0.0 else 0.0
             arrows = np.stack([point - scale * force, point], axis=2)
             arrows[..., 2] = FRONT * link_sizes(p)[:, 2].max()
-            out.update(contact=arrows, contact_scale=scale,
-                       touching=_columns(result, rows, "contact_P", (3,)) != 0.0)
+            out.update(contact=arrows, contact_scale=scale, touching=_columns(result, rows, "contact_P", (3,)) != 0.0)
     return Extras(**out)
 
 

@@ -11,6 +11,7 @@ cylinder each, green while taut, grey while slack), each joint's colour (red whi
 (DEF OBJECT: cylinder, sphere or plate) and the contact force on each passive link (DEF F1..F3, a magenta
 rod ending at the contact point).  Without them the scene is the paper scenario's, node for node.
 """
+
 from __future__ import annotations
 
 import math
@@ -100,8 +101,14 @@ def _viewpoint(keys: Keys, params: FingerParams | None) -> Node:
     centre = 0.5 * (lo + hi)
     half = 0.5 * max(hi[0] - lo[0], hi[1] - lo[1]) + link_sizes(params)[:, 1].max()
     distance = 1.3 * half / math.tan(FIELD_OF_VIEW / 2) + hi[2]
-    return Node("Viewpoint", {"position": np.array([centre[0], centre[1], distance]), "fieldOfView": FIELD_OF_VIEW,
-                              "description": "both fingers"})
+    return Node(
+        "Viewpoint",
+        {
+            "position": np.array([centre[0], centre[1], distance]),
+            "fieldOfView": FIELD_OF_VIEW,
+            "description": "both fingers",
+        },
+    )
 
 
 def _bases(params: FingerParams | None, used: set) -> Node:
@@ -110,9 +117,12 @@ def _bases(params: FingerParams | None, used: set) -> Node:
     turn = np.cross([1.0, 0.0, 0.0], axis)
     angle = math.atan2(np.linalg.norm(turn), axis[0])
     turn = turn / np.linalg.norm(turn) if np.linalg.norm(turn) > 0.0 else np.array([0.0, 0.0, 1.0])
-    return Node("Transform", {"translation": centre, "rotation": np.append(turn, angle)},
-                {"children": [_shape(Node("Box", {"size": size}), _material("MAT_BASE", BASE_COLOUR, used))]},
-                DEF="BASES")
+    return Node(
+        "Transform",
+        {"translation": centre, "rotation": np.append(turn, angle)},
+        {"children": [_shape(Node("Box", {"size": size}), _material("MAT_BASE", BASE_COLOUR, used))]},
+        DEF="BASES",
+    )
 
 
 def object_points(extras: Extras) -> np.ndarray:
@@ -129,8 +139,10 @@ def object_points(extras: Extras) -> np.ndarray:
 def _interpolated(name: str, kind: str, fraction, values, target: str, field: str) -> tuple:
     """An interpolator DEF name of kind (Position, Orientation, Color) driven by CLOCK and driving target.field."""
     node = Node(f"{kind}Interpolator", {"key": MF(fraction), "keyValue": MF(values)}, DEF=name)
-    return [node], [Route("CLOCK", "fraction_changed", name, "set_fraction"),
-                    Route(name, "value_changed", target, f"set_{field}")]
+    return [node], [
+        Route("CLOCK", "fraction_changed", name, "set_fraction"),
+        Route(name, "value_changed", target, f"set_{field}"),
+    ]
 
 
 def _rod(name: str, ends: np.ndarray, radius: float, colour, fraction, shown=None) -> tuple:
@@ -140,13 +152,21 @@ def _rod(name: str, ends: np.ndarray, radius: float, colour, fraction, shown=Non
     width = np.ones(len(length)) if shown is None else np.asarray(shown, dtype=float)
     scale = np.column_stack([width, length, width])
     material = Node("Material", {"diffuseColor": np.array(colour)}, DEF=f"MAT_{name}")
-    nodes = [Node("Transform", {"translation": centre[0], "rotation": rotation[0], "scale": scale[0]},
-                  {"children": [_shape(Node("Cylinder", {"radius": radius, "height": 1.0}), material)]}, DEF=name)]
+    nodes = [
+        Node(
+            "Transform",
+            {"translation": centre[0], "rotation": rotation[0], "scale": scale[0]},
+            {"children": [_shape(Node("Cylinder", {"radius": radius, "height": 1.0}), material)]},
+            DEF=name,
+        )
+    ]
     routes = []
-    for suffix, kind, values, field in (("POS", "Position", centre, "translation"),
-                                        ("ROT", "Orientation", rotation, "rotation"),
-                                        ("SCALE", "Position", scale, "scale")):
-        more, links = _interpolated(f"{name}_{suffix}", kind, fraction, values, name, field)
+    for suffix, kind, values, target in (
+        ("POS", "Position", centre, "translation"),
+        ("ROT", "Orientation", rotation, "rotation"),
+        ("SCALE", "Position", scale, "scale"),
+    ):
+        more, links = _interpolated(f"{name}_{suffix}", kind, fraction, values, name, target)
         nodes += more
         routes += links
     return nodes, routes
@@ -179,8 +199,11 @@ def _extras(keys: Keys, params: FingerParams | None, used: set) -> tuple:
             turn = [0.0, 0.0, 1.0, extras.phi_O]
         normal = np.array([math.cos(extras.phi_O), math.sin(extras.phi_O), 0.0]) if extras.object == 3 else 0.0
         centre = extras.centre - 0.5 * PLATE_THICKNESS * normal  # a plate's face through the centre
-        inner = Node("Transform", {"rotation": np.array(turn)},
-                     {"children": [_shape(geometry, _material("MAT_OBJECT", OBJECT_COLOUR, used))]})
+        inner = Node(
+            "Transform",
+            {"rotation": np.array(turn)},
+            {"children": [_shape(geometry, _material("MAT_OBJECT", OBJECT_COLOUR, used))]},
+        )
         nodes.append(Node("Transform", {"translation": centre[0]}, {"children": [inner]}, DEF="OBJECT"))
         if np.ptp(centre, axis=0).max() > 0.0:  # a moving object
             more, links = _interpolated("OBJECT_POS", "Position", fraction, centre, "OBJECT", "translation")
@@ -189,8 +212,9 @@ def _extras(keys: Keys, params: FingerParams | None, used: set) -> tuple:
         if extras.contact is not None:
             assert extras.touching is not None  # set with the contact forces (keys.extras)
             for k in range(3):
-                more, links = _rod(f"F{k + 1}", extras.contact[k], 1.5 * thin, CONTACT_COLOUR, fraction,
-                                   extras.touching[k])
+                more, links = _rod(
+                    f"F{k + 1}", extras.contact[k], 1.5 * thin, CONTACT_COLOUR, fraction, extras.touching[k]
+                )
                 nodes += more
                 routes += links
     return nodes, routes
@@ -202,13 +226,17 @@ def build(keys: Keys, params: FingerParams | None = None, speed: float = 1.0) ->
         raise ValueError(f"speed = {speed} must be > 0")
     sizes = link_sizes(params)
     used: set[str] = set()
-    info = (f"{legend(keys.extras)}; joints dark grey; the bases (joint 1) on a light grey plate",
-            f"simulated {keys.time[0]:g} to {keys.time[-1]:g} s, {len(keys.time)} keys, "
-            f"played at {speed:g} x real time")
-    nodes = [Node("WorldInfo", {"title": TITLE, "info": MF(info)}),
-             Node("NavigationInfo", {"type": MF(("EXAMINE", "ANY"))}),
-             Node("Background", {"skyColor": MF(np.ones((1, 3)))}),
-             _viewpoint(keys, params), _bases(params, used)]
+    info = (
+        f"{legend(keys.extras)}; joints dark grey; the bases (joint 1) on a light grey plate",
+        f"simulated {keys.time[0]:g} to {keys.time[-1]:g} s, {len(keys.time)} keys, played at {speed:g} x real time",
+    )
+    nodes = [
+        Node("WorldInfo", {"title": TITLE, "info": MF(info)}),
+        Node("NavigationInfo", {"type": MF(("EXAMINE", "ANY"))}),
+        Node("Background", {"skyColor": MF(np.ones((1, 3)))}),
+        _viewpoint(keys, params),
+        _bases(params, used),
+    ]
     routes, extra_nodes = [], []
     fraction = keys.fraction
     for j, link in enumerate(LINKS):
@@ -222,20 +250,34 @@ def build(keys: Keys, params: FingerParams | None = None, speed: float = 1.0) ->
             more, links = _interpolated(f"{link}_STOP", "Color", fraction, colours, f"MAT_J{link}", "diffuseColor")
             extra_nodes += more
             routes += links
-        joint = Node("Transform", {"translation": np.array([-0.5 * l_x, 0.0, 0.0]),
-                                   "rotation": np.array([1.0, 0.0, 0.0, math.pi / 2])},  # cylinder axis y -> z
-                     {"children": [_shape(Node("Cylinder", {"radius": 0.4 * t_y, "height": 1.2 * t_z}),
-                                          joint_material)]})
-        nodes.append(Node("Transform", {"translation": keys.position[j, 0], "rotation": keys.rotation[j, 0]},
-                          {"children": [box, joint]}, DEF=link))
-        nodes.append(Node("PositionInterpolator", {"key": MF(fraction), "keyValue": MF(keys.position[j])},
-                          DEF=f"{link}_POS"))
-        nodes.append(Node("OrientationInterpolator", {"key": MF(fraction), "keyValue": MF(keys.rotation[j])},
-                          DEF=f"{link}_ROT"))
-        routes += [Route("CLOCK", "fraction_changed", f"{link}_POS", "set_fraction"),
-                   Route("CLOCK", "fraction_changed", f"{link}_ROT", "set_fraction"),
-                   Route(f"{link}_POS", "value_changed", link, "set_translation"),
-                   Route(f"{link}_ROT", "value_changed", link, "set_rotation")]
+        joint = Node(
+            "Transform",
+            {
+                "translation": np.array([-0.5 * l_x, 0.0, 0.0]),
+                "rotation": np.array([1.0, 0.0, 0.0, math.pi / 2]),
+            },  # cylinder axis y -> z
+            {"children": [_shape(Node("Cylinder", {"radius": 0.4 * t_y, "height": 1.2 * t_z}), joint_material)]},
+        )
+        nodes.append(
+            Node(
+                "Transform",
+                {"translation": keys.position[j, 0], "rotation": keys.rotation[j, 0]},
+                {"children": [box, joint]},
+                DEF=link,
+            )
+        )
+        nodes.append(
+            Node("PositionInterpolator", {"key": MF(fraction), "keyValue": MF(keys.position[j])}, DEF=f"{link}_POS")
+        )
+        nodes.append(
+            Node("OrientationInterpolator", {"key": MF(fraction), "keyValue": MF(keys.rotation[j])}, DEF=f"{link}_ROT")
+        )
+        routes += [
+            Route("CLOCK", "fraction_changed", f"{link}_POS", "set_fraction"),
+            Route("CLOCK", "fraction_changed", f"{link}_ROT", "set_fraction"),
+            Route(f"{link}_POS", "value_changed", link, "set_translation"),
+            Route(f"{link}_ROT", "value_changed", link, "set_rotation"),
+        ]
     more, links = _extras(keys, params, used)
     nodes += extra_nodes + more
     routes += links

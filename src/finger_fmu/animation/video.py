@@ -5,6 +5,7 @@ forces as magenta arrows ending at the contact points.
 
 Needs the 'plot' extra (matplotlib, which brings Pillow).
 """
+
 from __future__ import annotations
 
 from collections.abc import Callable
@@ -15,8 +16,19 @@ import numpy as np
 from ..models.finger.tables import FingerParams
 from ..progress import ProgressBar
 from .keys import LINKS, base_plate, joint_points, link_sizes, sample, to_inertial
-from .scene import (BASE_COLOUR, COLOURS, CONTACT_COLOUR, JOINT_COLOUR, OBJECT_COLOUR, OBJECT_NAMES, SIDE_NAMES,
-                    SLACK_COLOUR, STOP_COLOUR, TAUT_COLOUR, object_points)
+from .scene import (
+    BASE_COLOUR,
+    COLOURS,
+    CONTACT_COLOUR,
+    JOINT_COLOUR,
+    OBJECT_COLOUR,
+    OBJECT_NAMES,
+    SIDE_NAMES,
+    SLACK_COLOUR,
+    STOP_COLOUR,
+    TAUT_COLOUR,
+    object_points,
+)
 
 
 def gif_frames(keys, params: FingerParams | None = None):
@@ -41,15 +53,29 @@ def gif_frames(keys, params: FingerParams | None = None):
     ax.set(xlim=(lo[0], hi[0]), ylim=(lo[1], hi[1]), aspect="equal", xlabel="x (mm)", ylabel="y (mm)")
     ax.grid(alpha=0.3)
     ax.add_patch(plt.Polygon(1e3 * plate, closed=True, facecolor=BASE_COLOUR, edgecolor="none", label="bases"))
-    links = [ax.add_patch(plt.Polygon(1e3 * corners[j, 0], closed=True, facecolor=COLOURS[link[0]],
-                                      edgecolor=JOINT_COLOUR, label=SIDE_NAMES[link[0]].split()[0] if link[1] == "1"
-                                      else None))
-             for j, link in enumerate(LINKS)]
+    links = [
+        ax.add_patch(
+            plt.Polygon(
+                1e3 * corners[j, 0],
+                closed=True,
+                facecolor=COLOURS[link[0]],
+                edgecolor=JOINT_COLOUR,
+                label=SIDE_NAMES[link[0]].split()[0] if link[1] == "1" else None,
+            )
+        )
+        for j, link in enumerate(LINKS)
+    ]
     proximal = 1e3 * joint_points(keys, params)[:, :, 0, :2]  # (6, n, 2) mm
-    joints, = ax.plot(proximal[:, 0, 0], proximal[:, 0, 1], "o", color=JOINT_COLOUR, markersize=3, label="joints")
+    (joints,) = ax.plot(proximal[:, 0, 0], proximal[:, 0, 1], "o", color=JOINT_COLOUR, markersize=3, label="joints")
     moves = _extras(ax, extras, proximal, (lo, hi), plt) if extras else []
-    fig.legend(loc="outside lower center", ncol=4 if not extras else 3, fontsize=7, frameon=False, handlelength=1.0,
-               columnspacing=1.0)
+    fig.legend(
+        loc="outside lower center",
+        ncol=4 if not extras else 3,
+        fontsize=7,
+        frameon=False,
+        handlelength=1.0,
+        columnspacing=1.0,
+    )
     title = ax.set_title(f"t = {keys.time[0]:.2f} s", loc="left", fontsize=11)
 
     def draw(n: int) -> None:
@@ -72,24 +98,53 @@ def _extras(ax, extras, proximal, frame, plt) -> list:
             normal = np.array([np.cos(extras.phi_O), np.sin(extras.phi_O)])
             along = np.array([-normal[1], normal[0]])
             span = 2.0 * np.linalg.norm(frame[1] - frame[0])
-            patch = ax.add_patch(plt.Polygon(np.zeros((4, 2)), closed=True, facecolor=OBJECT_COLOUR, edgecolor="none",
-                                             label=OBJECT_NAMES[3], zorder=0.5))
+            patch = ax.add_patch(
+                plt.Polygon(
+                    np.zeros((4, 2)),
+                    closed=True,
+                    facecolor=OBJECT_COLOUR,
+                    edgecolor="none",
+                    label=OBJECT_NAMES[3],
+                    zorder=0.5,
+                )
+            )
             back = np.array([span * along, -span * along, -span * along - span * normal, span * along - span * normal])
 
             def place(n, patch=patch):
                 patch.set_xy(centre[n] + back)  # clipped by the axes
         else:
-            patch = ax.add_patch(plt.Circle(centre[0], 1e3 * extras.R_O, facecolor=OBJECT_COLOUR, edgecolor="none",
-                                            label=OBJECT_NAMES[extras.object], zorder=0.5))
+            patch = ax.add_patch(
+                plt.Circle(
+                    centre[0],
+                    1e3 * extras.R_O,
+                    facecolor=OBJECT_COLOUR,
+                    edgecolor="none",
+                    label=OBJECT_NAMES[extras.object],
+                    zorder=0.5,
+                )
+            )
 
             def place(n, patch=patch):
                 patch.set_center(centre[n])
+
         place(0)
         moves.append(place)
     if extras.strings is not None:
         ends = 1e3 * extras.strings[..., :2]  # (3, 2, n, 2, 2) mm
-        lines = [[ax.plot(*ends[i, j, 0].T, "-", color=TAUT_COLOUR, lw=1.2, zorder=3,
-                          label="string" if (i, j) == (0, 0) else None)[0] for j in range(2)] for i in range(3)]
+        lines = [
+            [
+                ax.plot(
+                    *ends[i, j, 0].T,
+                    "-",
+                    color=TAUT_COLOUR,
+                    lw=1.2,
+                    zorder=3,
+                    label="string" if (i, j) == (0, 0) else None,
+                )[0]
+                for j in range(2)
+            ]
+            for i in range(3)
+        ]
         ax.plot([], [], "-", color=SLACK_COLOUR, lw=1.2, label="slack string")
 
         def strings(n):
@@ -97,24 +152,36 @@ def _extras(ax, extras, proximal, frame, plt) -> list:
                 for j in range(2):
                     lines[i][j].set_data(*ends[i, j, n].T)
                     lines[i][j].set_color(TAUT_COLOUR if extras.taut[i, j, n] else SLACK_COLOUR)
+
         moves.append(strings)
     if extras.at_stop is not None:
-        stopped, = ax.plot([], [], "o", color=STOP_COLOUR, markersize=4, zorder=4, label="joint at a stop")
+        (stopped,) = ax.plot([], [], "o", color=STOP_COLOUR, markersize=4, zorder=4, label="joint at a stop")
 
         def stops(n):
             at = extras.at_stop[:, n]
             stopped.set_data(proximal[at, n, 0], proximal[at, n, 1])
+
         stops(0)
         moves.append(stops)
     if extras.contact is not None:
         arrows = 1e3 * extras.contact[..., :2]  # (3, n, 2, 2) mm
-        quiver = ax.quiver(arrows[:, 0, 0, 0], arrows[:, 0, 0, 1], *(arrows[:, 0, 1] - arrows[:, 0, 0]).T,
-                           angles="xy", scale_units="xy", scale=1.0, color=CONTACT_COLOUR, width=0.012, zorder=5,
-                           label=f"contact force ({1e3 * extras.contact_scale:.3g} mm/N)")
+        quiver = ax.quiver(
+            arrows[:, 0, 0, 0],
+            arrows[:, 0, 0, 1],
+            *(arrows[:, 0, 1] - arrows[:, 0, 0]).T,
+            angles="xy",
+            scale_units="xy",
+            scale=1.0,
+            color=CONTACT_COLOUR,
+            width=0.012,
+            zorder=5,
+            label=f"contact force ({1e3 * extras.contact_scale:.3g} mm/N)",
+        )
 
         def forces(n):
             quiver.set_offsets(arrows[:, n, 0])
             quiver.set_UVC(*(arrows[:, n, 1] - arrows[:, n, 0]).T)
+
         moves.append(forces)
     return moves
 

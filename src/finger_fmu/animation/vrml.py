@@ -1,4 +1,5 @@
 """The scene in the VRML97 classic encoding (.wrl, ISO/IEC 14772-1)."""
+
 from __future__ import annotations
 
 import numpy as np

@@ -1,4 +1,5 @@
 """The scene in the X3D XML encoding (.x3d, ISO/IEC 19776-1), X3D 3.3, Interchange profile."""
+
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
@@ -9,9 +10,11 @@ from .scene import MF, TITLE, Node, Scene, number, quoted, vector
 
 VERSION = "3.3"
 PROFILE = "Interchange"
-PROLOGUE = ('<?xml version="1.0" encoding="UTF-8"?>\n'
-            f'<!DOCTYPE X3D PUBLIC "ISO//Web3D//DTD X3D {VERSION}//EN" '
-            f'"http://www.web3d.org/specifications/x3d-{VERSION}.dtd">\n')
+PROLOGUE = (
+    '<?xml version="1.0" encoding="UTF-8"?>\n'
+    f'<!DOCTYPE X3D PUBLIC "ISO//Web3D//DTD X3D {VERSION}//EN" '
+    f'"http://www.web3d.org/specifications/x3d-{VERSION}.dtd">\n'
+)
 
 
 def _value(v) -> str:
@@ -47,8 +50,14 @@ def scene_element(scene: Scene) -> ET.Element:
     for n in scene.nodes:
         _element(n, root)
     for r in scene.routes:
-        ET.SubElement(root, "ROUTE", fromNode=r.source, fromField=r.source_field, toNode=r.destination,
-                      toField=r.destination_field)
+        ET.SubElement(
+            root,
+            "ROUTE",
+            fromNode=r.source,
+            fromField=r.source_field,
+            toNode=r.destination,
+            toField=r.destination_field,
+        )
     return root
 
 

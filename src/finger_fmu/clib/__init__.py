@@ -1,4 +1,5 @@
 """Loading the project's compiled libraries (extension modules without a Python API) with ctypes."""
+
 from __future__ import annotations
 
 import ctypes

@@ -5,6 +5,7 @@ these flags; native/build.py compiles the native FMUs with the same CFLAGS.
 Plain Python without imports of the package: setup.py reads this file (and models/registry.py) before anything
 is compiled.  Paths are relative to the package folder src/finger_fmu/.
 """
+
 from __future__ import annotations
 
 import importlib.util
@@ -17,8 +18,16 @@ PACKAGE_DIR = Path(__file__).resolve().parents[1]
 # -O3 vectorises the core's solves; no fast-math and no FMA contraction, so every build computes the same IEEE
 # results bit for bit; -Wconversion: the core's complex-step instantiation never drops an imaginary part
 # silently, nor does any file a value's range; -fvisibility=hidden: a library exports its FF_API functions only
-CFLAGS = ("-std=c99", "-O3", "-Wall", "-Wextra", "-Wconversion", "-Werror=conversion", "-ffp-contract=off",
-          "-fvisibility=hidden")
+CFLAGS = (
+    "-std=c99",
+    "-O3",
+    "-Wall",
+    "-Wextra",
+    "-Wconversion",
+    "-Werror=conversion",
+    "-ffp-contract=off",
+    "-fvisibility=hidden",
+)
 VENDORED_CFLAGS = ("-std=c99", "-O3", "-ffp-contract=off", "-fvisibility=hidden")  # Ryu (csv_text/ryu): as it is
 
 
@@ -45,9 +54,12 @@ def _registry():
 def libraries() -> list:
     """Every library of the package: one per registered model, then the CSV writer and the exit guard."""
     registry = _registry()
-    out = [Library(m.extension, registry.SHARED_SOURCES + m.library, ("clib", "models", f"{m.folder}/c"))
-           for m in registry.MODELS]
-    out.append(Library("finger_fmu.csv_text._csv_text", ("csv_text/csv_text.c",), ("clib", "csv_text"),
-                       VENDORED_CFLAGS))
+    out = [
+        Library(m.extension, registry.SHARED_SOURCES + m.library, ("clib", "models", f"{m.folder}/c"))
+        for m in registry.MODELS
+    ]
+    out.append(
+        Library("finger_fmu.csv_text._csv_text", ("csv_text/csv_text.c",), ("clib", "csv_text"), VENDORED_CFLAGS)
+    )
     out.append(Library("finger_fmu.pythonfmu._exit_guard", ("pythonfmu/exit_guard.c",), ("clib",)))
     return out

@@ -92,10 +92,10 @@ static inline long sc_close(unsigned char *buf, unsigned char *b)
 }
 
 /* In a restore: the reason into the char array why, then to the function's label done (needs <stdio.h>). */
-#define SC_REFUSED(why, ...)                                                                       \
-    do {                                                                                           \
-        snprintf(why, sizeof why, __VA_ARGS__);                                                    \
-        goto done;                                                                                 \
+#define SC_REFUSED(why, ...)                                                                                           \
+    do {                                                                                                               \
+        snprintf(why, sizeof why, __VA_ARGS__);                                                                        \
+        goto done;                                                                                                     \
     } while (0)
 
 #endif

@@ -70,10 +70,7 @@ char *tx_fmt_g(double v, int prec, char buf[TX_NUM])
     return buf;
 }
 
-int tx_isspace(char c)
-{
-    return c == ' ' || (c >= '\t' && c <= '\r') || (c >= '\x1c' && c <= '\x1f');
-}
+int tx_isspace(char c) { return c == ' ' || (c >= '\t' && c <= '\r') || (c >= '\x1c' && c <= '\x1f'); }
 
 static int is_digit(char c) { return c >= '0' && c <= '9'; }
 
@@ -164,11 +161,16 @@ int tx_utf8_valid(const char *s, size_t n)
         const unsigned c = b[i];
         size_t len;
         unsigned lo = 0x80, hi = 0xBF; /* the range of the second byte */
-        if (c < 0x80) len = 1;
-        else if (c >= 0xC2 && c <= 0xDF) len = 2;
-        else if (c >= 0xE0 && c <= 0xEF) len = 3, lo = c == 0xE0 ? 0xA0 : 0x80, hi = c == 0xED ? 0x9F : 0xBF;
-        else if (c >= 0xF0 && c <= 0xF4) len = 4, lo = c == 0xF0 ? 0x90 : 0x80, hi = c == 0xF4 ? 0x8F : 0xBF;
-        else return 0;
+        if (c < 0x80)
+            len = 1;
+        else if (c >= 0xC2 && c <= 0xDF)
+            len = 2;
+        else if (c >= 0xE0 && c <= 0xEF)
+            len = 3, lo = c == 0xE0 ? 0xA0 : 0x80, hi = c == 0xED ? 0x9F : 0xBF;
+        else if (c >= 0xF0 && c <= 0xF4)
+            len = 4, lo = c == 0xF0 ? 0x90 : 0x80, hi = c == 0xF4 ? 0x8F : 0xBF;
+        else
+            return 0;
         if (len > n - i) return 0;
         for (size_t k = 1; k < len; k++)
             if (b[i + k] < (k == 1 ? lo : 0x80) || b[i + k] > (k == 1 ? hi : 0xBF)) return 0;
@@ -188,8 +190,10 @@ char *tx_shown(const char *s, size_t n, size_t limit, char *buf, size_t size)
     }
     if (end + 32 > size) end = size > 32 ? size - 32 : 0; /* malformed UTF-8 (continuation bytes) is cut */
     memcpy(buf, s, end);
-    if (chars > limit) snprintf(buf + end, size - end, "... (%zu characters)", chars);
-    else buf[end] = '\0';
+    if (chars > limit)
+        snprintf(buf + end, size - end, "... (%zu characters)", chars);
+    else
+        buf[end] = '\0';
     return buf;
 }
 
@@ -263,8 +267,10 @@ int tx_step_refused(tx_sink sink, void *env, int status, double t, double h)
 {
     char a[TX_NUM];
     if (!isfinite(t))
-        tx_say(sink, env, status, "doStep refused: the communication point %s is not a finite number; the outputs are "
-               "kept", tx_repr(t, a));
+        tx_say(sink, env, status,
+               "doStep refused: the communication point %s is not a finite number; the outputs are "
+               "kept",
+               tx_repr(t, a));
     else if (!(isfinite(h) && h > 0.0))
         tx_say(sink, env, status, "doStep refused: communication step size %s must be a finite number > 0",
                tx_repr(h, a));

@@ -4,6 +4,7 @@ back as the same double (Ryu's digits, laid out as pyarrow's CSV writer lays the
 The library is the extension module ``_csv_text`` built beside this file; it has no Python API and is loaded
 by path.  It releases the GIL while it writes (ctypes does).
 """
+
 from __future__ import annotations
 
 import ctypes
@@ -15,10 +16,15 @@ import numpy as np
 from ..clib import load
 
 CHUNK_BYTES = 1 << 22  # the text buffer, reused for every chunk of rows: 4 MiB
-_LIB = load(Path(__file__).parent, "_csv_text", "the CSV writer", {
-    "csv_text_capacity": (ctypes.c_size_t, [ctypes.c_size_t, ctypes.c_size_t]),
-    "csv_text_rows": (ctypes.c_size_t, [ctypes.c_void_p, ctypes.c_size_t, ctypes.c_size_t, ctypes.c_void_p]),
-})
+_LIB = load(
+    Path(__file__).parent,
+    "_csv_text",
+    "the CSV writer",
+    {
+        "csv_text_capacity": (ctypes.c_size_t, [ctypes.c_size_t, ctypes.c_size_t]),
+        "csv_text_rows": (ctypes.c_size_t, [ctypes.c_void_p, ctypes.c_size_t, ctypes.c_size_t, ctypes.c_void_p]),
+    },
+)
 
 
 def write_rows(x: np.ndarray, f: BinaryIO) -> None:
@@ -32,6 +38,6 @@ def write_rows(x: np.ndarray, f: BinaryIO) -> None:
     step = max(1, CHUNK_BYTES // _LIB.csv_text_capacity(1, cols))
     text = np.empty(_LIB.csv_text_capacity(min(step, rows), cols), dtype=np.uint8)
     for i in range(0, rows, step):
-        part = x[i:i + step]
+        part = x[i : i + step]
         # the ignore: numpy's stubs declare ndarray.__buffer__ only for Python >= 3.12, yet an array is a buffer
-        f.write(text[:_LIB.csv_text_rows(part.ctypes.data, len(part), cols, text.ctypes.data)])  # type: ignore[call-overload]
+        f.write(text[: _LIB.csv_text_rows(part.ctypes.data, len(part), cols, text.ctypes.data)])  # type: ignore[call-overload]

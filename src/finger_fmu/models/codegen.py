@@ -8,6 +8,7 @@ regenerate and commit them:
 
 Plain Python, no compiled code: the headers are made before anything is compiled.
 """
+
 from __future__ import annotations
 
 import importlib
@@ -21,8 +22,12 @@ from .registry import MODELS
 
 PACKAGE_DIR = Path(__file__).resolve().parents[1]
 CAUSALITIES = {"parameter": "PAR", "input": "IN", "output": "OUT"}  # in the names of the indices
-CHECKS = {"positive": "TX_CHECK_POSITIVE", "nonnegative": "TX_CHECK_NONNEGATIVE", "finite": "TX_CHECK_FINITE",
-          "integer": "TX_CHECK_INTEGER"}  # text.h's, for tx_problem
+CHECKS = {
+    "positive": "TX_CHECK_POSITIVE",
+    "nonnegative": "TX_CHECK_NONNEGATIVE",
+    "finite": "TX_CHECK_FINITE",
+    "integer": "TX_CHECK_INTEGER",
+}  # text.h's, for tx_problem
 
 
 def c_string(text: str) -> str:
@@ -65,11 +70,23 @@ def identifier(name: str) -> str:
 def header(module: str, prefix: str, lines: list, includes: tuple = ()) -> str:
     """A committed header <prefix>_tables.h made by module from lines."""
     guard = f"{prefix}_TABLES_H"
-    return "\n".join([f"/* Generated from {module}: do not edit; after a change of the tables run",
-                      " * python -m finger_fmu.models.codegen and commit (tests/test_tables.py checks it). */",
-                      "/* clang-format off */",
-                      f"#ifndef {guard}", f"#define {guard}", "", *(f'#include "{h}"' for h in includes),
-                      *([""] if includes else []), *lines, "", "#endif", "/* clang-format on */", ""])
+    return "\n".join(
+        [
+            f"/* Generated from {module}: do not edit; after a change of the tables run",
+            " * python -m finger_fmu.models.codegen and commit (tests/test_tables.py checks it). */",
+            "/* clang-format off */",
+            f"#ifndef {guard}",
+            f"#define {guard}",
+            "",
+            *(f'#include "{h}"' for h in includes),
+            *([""] if includes else []),
+            *lines,
+            "",
+            "#endif",
+            "/* clang-format on */",
+            "",
+        ]
+    )
 
 
 def indices(prefix: str, blocks) -> list:
@@ -80,9 +97,11 @@ def indices(prefix: str, blocks) -> list:
     from .variables import layout
 
     scalars = layout(blocks)
-    lines = ["/* value references: the variables of each causality c (PAR, IN, OUT) are consecutive, from",
-             f" * {prefix}_VR_<c> on; {prefix}_<c>_<NAME> is the index of a variable's first element among them */",
-             f"#define {prefix}_N_VARS {len(scalars)}"]
+    lines = [
+        "/* value references: the variables of each causality c (PAR, IN, OUT) are consecutive, from",
+        f" * {prefix}_VR_<c> on; {prefix}_<c>_<NAME> is the index of a variable's first element among them */",
+        f"#define {prefix}_N_VARS {len(scalars)}",
+    ]
     names = set()
     for causality, c in CAUSALITIES.items():
         mine = [s for s in scalars if s.block.causality == causality]
@@ -119,10 +138,16 @@ def parameter_rows(prefix: str, specs) -> list:
     from .variables import element_names
 
     kind = f"{prefix.lower()}_parameter"
-    lines = ["/* the parameters' rows */", "typedef struct {", "    const char *unit;",
-             "    int check;        /* TX_CHECK_*: > 0, >= 0, finite, a whole number */",
-             "    double low, high; /* the range the model is made for */", "    const char *description;",
-             f"}} {kind};", f"static const {kind} {prefix}_PARAMETERS[{len(specs)}] = {{"]
+    lines = [
+        "/* the parameters' rows */",
+        "typedef struct {",
+        "    const char *unit;",
+        "    int check;        /* TX_CHECK_*: > 0, >= 0, finite, a whole number */",
+        "    double low, high; /* the range the model is made for */",
+        "    const char *description;",
+        f"}} {kind};",
+        f"static const {kind} {prefix}_PARAMETERS[{len(specs)}] = {{",
+    ]
     names, rows, starts = [], [], []
     for row, spec in enumerate(specs):
         lines.append(f"    {{{c_string(spec.unit)}, {CHECKS[spec.check]}, {c_double(spec.low)}, {c_double(spec.high)},")
@@ -133,8 +158,11 @@ def parameter_rows(prefix: str, specs) -> list:
             rows.append(str(row))
             starts.append(c_double(start))
     lines += ["};", "", "/* per parameter value k: its FMI name, its row and its start value */"]
-    for what, ctype, items in (("NAMES", "const char *const", names), ("ROWS", "const unsigned char", rows),
-                               ("STARTS", "const double", starts)):
+    for what, ctype, items in (
+        ("NAMES", "const char *const", names),
+        ("ROWS", "const unsigned char", rows),
+        ("STARTS", "const double", starts),
+    ):
         body = c_list(items)
         lines += [f"static {ctype} {prefix}_PAR_{what}[{prefix}_N_PAR] = {body[0]}", *body[1:-1], body[-1] + ";"]
     return lines
@@ -161,8 +189,11 @@ def generated() -> dict:
 
 def main(argv=None) -> int:
     check = "--check" in (sys.argv[1:] if argv is None else argv)
-    stale = {path: text for path, text in generated().items()
-             if not path.exists() or path.read_text(encoding="utf-8") != text}
+    stale = {
+        path: text
+        for path, text in generated().items()
+        if not path.exists() or path.read_text(encoding="utf-8") != text
+    }
     for path, text in stale.items():
         if check:
             print(f"out of date: {path}; run python -m finger_fmu.models.codegen", file=sys.stderr)

@@ -51,16 +51,16 @@ enum { MODEL_INITIALIZED = 1, MODEL_REFUSED = 2 }; /* state flags: initialised; 
 typedef void (*model_logger)(void *env, int status, const char *text);
 
 /* The declarations of the interface's functions for prefix p (see above); p_model.h says MODEL_FUNCTIONS(p); */
-#define MODEL_FUNCTIONS(p)                                                                                       \
-    typedef struct p##_model p##_model;                                                                          \
-    FF_API p##_model *p##_new(const char *instance_name, model_logger logger, void *env);                       \
-    FF_API void p##_free(p##_model *m);                                                                          \
-    FF_API int p##_setup(p##_model *m, double start_time);                                                       \
-    FF_API int p##_exit_init(p##_model *m);                                                                      \
-    FF_API int p##_do_step(p##_model *m, double t, double h);                                                    \
-    FF_API double p##_time(const p##_model *m);                                                                  \
-    FF_API long p##_state_size(const p##_model *m);                                                              \
-    FF_API long p##_state_write(const p##_model *m, int flags, unsigned char *buf, long cap);                   \
+#define MODEL_FUNCTIONS(p)                                                                                             \
+    typedef struct p##_model p##_model;                                                                                \
+    FF_API p##_model *p##_new(const char *instance_name, model_logger logger, void *env);                              \
+    FF_API void p##_free(p##_model *m);                                                                                \
+    FF_API int p##_setup(p##_model *m, double start_time);                                                             \
+    FF_API int p##_exit_init(p##_model *m);                                                                            \
+    FF_API int p##_do_step(p##_model *m, double t, double h);                                                          \
+    FF_API double p##_time(const p##_model *m);                                                                        \
+    FF_API long p##_state_size(const p##_model *m);                                                                    \
+    FF_API long p##_state_write(const p##_model *m, int flags, unsigned char *buf, long cap);                          \
     FF_API int p##_state_read(p##_model *m, const unsigned char *buf, long len, int commit)
 
 #endif

@@ -1,5 +1,6 @@
 """The Python side of the C model interface (models/model.h), for the ctypes bindings of the models in C: the
 status of success, the state flags, the logger's type and the signatures of the functions every model implements."""
+
 from __future__ import annotations
 
 import ctypes

@@ -5,6 +5,7 @@ and the test fixtures iterate MODELS; adding a model is its room under models/ a
 Plain Python without imports of the package: setup.py reads this file before anything is compiled.
 Paths are relative to the package folder src/finger_fmu/.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -47,19 +48,52 @@ def _c(room: str, *names: str) -> tuple:
     return tuple(f"models/{room}/c/{n}" for n in names)
 
 
-_FINGER_HEADERS = ("finger_core.h", "finger_model.h", "finger_table.h", "finger_types.h", "sdirk4.h") + tuple(f"bondgraph/{n}.h" for n in (
-    "vec3", "rigid_body", "translational_coupling", "rotational_coupling", "string_element", "capstan_tube",
-    "string_tube", "unilateral_cr", "end_stop", "contact", "finger_pair"))
+_FINGER_HEADERS = ("finger_core.h", "finger_model.h", "finger_table.h", "finger_types.h", "sdirk4.h") + tuple(
+    f"bondgraph/{n}.h"
+    for n in (
+        "vec3",
+        "rigid_body",
+        "translational_coupling",
+        "rotational_coupling",
+        "string_element",
+        "capstan_tube",
+        "string_tube",
+        "unilateral_cr",
+        "end_stop",
+        "contact",
+        "finger_pair",
+    )
+)
 
 MODELS = (
-    Model("Finger", "finger", "fg", "slave", _c("finger", "finger_core.c", "sdirk4.c", "fp_state.c", "finger_model.c"), _c("finger", *_FINGER_HEADERS),
-          {"canInterpolateInputs": "true"}),
-    Model("TorqueProfile", "torque_profile", "tq", "models.torque_profile.slave",
-          _c("torque_profile", "torque_profile.c", "tq_model.c", "tq_library.c"),
-          _c("torque_profile", "torque_profile.h", "tq_model.h", "tq_tables.h"), {"maxOutputDerivativeOrder": "1"},
-          _c("torque_profile", "tq_library.c")),
-    Model("Object", "object", "ob", "models.object.slave", _c("object", "ob_model.c", "ob_step.c", "ob_library.c"),
-          _c("object", "ob_model.h", "ob_step.h", "ob_tables.h"), {"canInterpolateInputs": "true"},
-          _c("object", "ob_library.c")),
+    Model(
+        "Finger",
+        "finger",
+        "fg",
+        "slave",
+        _c("finger", "finger_core.c", "sdirk4.c", "fp_state.c", "finger_model.c"),
+        _c("finger", *_FINGER_HEADERS),
+        {"canInterpolateInputs": "true"},
+    ),
+    Model(
+        "TorqueProfile",
+        "torque_profile",
+        "tq",
+        "models.torque_profile.slave",
+        _c("torque_profile", "torque_profile.c", "tq_model.c", "tq_library.c"),
+        _c("torque_profile", "torque_profile.h", "tq_model.h", "tq_tables.h"),
+        {"maxOutputDerivativeOrder": "1"},
+        _c("torque_profile", "tq_library.c"),
+    ),
+    Model(
+        "Object",
+        "object",
+        "ob",
+        "models.object.slave",
+        _c("object", "ob_model.c", "ob_step.c", "ob_library.c"),
+        _c("object", "ob_model.h", "ob_step.h", "ob_tables.h"),
+        {"canInterpolateInputs": "true"},
+        _c("object", "ob_library.c"),
+    ),
 )
 BY_NAME = {m.name: m for m in MODELS}

@@ -1,5 +1,6 @@
 """What every model's tables are made of: a parameter row (ParamSpec), an input or output row (Variable), the
 blocks of FMI variables they make in value-reference order (Block, layout) and the FMI names of their elements."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass

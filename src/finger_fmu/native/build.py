@@ -13,6 +13,7 @@ library per toolchain found, compiled with the package's CFLAGS (clib/libraries.
 This builds the native FMUs only; build.py orchestrates (the pythonfmu FMUs first, whose descriptions this
 takes, then these, then the SSPs over each build).
 """
+
 from __future__ import annotations
 
 import shutil
@@ -27,10 +28,10 @@ from pathlib import Path
 
 from .. import __version__
 from ..clib.libraries import CFLAGS
+from ..guid import with_guid
 from ..models.registry import MODELS as REGISTERED
 from ..models.registry import SHARED_HEADERS, SHARED_SOURCES, Model
 from . import codegen
-from ..guid import with_guid
 
 PACKAGE_DIR = Path(__file__).resolve().parents[1]
 LAYER = ("native/c/fmi2_layer.c", "native/c/fmi2_layer.h")  # the FMI 2.0 layer every native FMU shares
@@ -98,13 +99,12 @@ class NativeModel:
         return {f"{self.model.room}_vars.h": codegen.tables_header(self.model, model_description, guid)}
 
     @classmethod
-    def of(cls, model: Model) -> "NativeModel":
+    def of(cls, model: Model) -> NativeModel:
         """Its files: the layer and the shared C flat in sources/, the model's c/ as it is laid out there, the
         mapping as <room>_fmi2.c."""
         room_c = f"{model.folder}/c/"
         files = {Path(f).name: f for f in (*LAYER, *SHARED_SOURCES, *SHARED_HEADERS)}
-        files.update({f[len(room_c):]: f for f in (*model.library, *model.headers)
-                      if f not in model.library_only})
+        files.update({f[len(room_c) :]: f for f in (*model.library, *model.headers) if f not in model.library_only})
         files[f"{model.room}_fmi2.c"] = f"{model.folder}/fmi2.c"
         return cls(model, files)
 
@@ -180,8 +180,9 @@ def _zip(path: Path, members: dict) -> None:
     tmp.replace(path)
 
 
-def build_model(model: NativeModel, pythonfmu_xml: bytes, dest: Path, description_dir: Path | None = None,
-                toolchains=TOOLCHAINS) -> Path:
+def build_model(
+    model: NativeModel, pythonfmu_xml: bytes, dest: Path, description_dir: Path | None = None, toolchains=TOOLCHAINS
+) -> Path:
     """dest/<name>.fmu with a binary for every available toolchain and the sources."""
     xml = native_model_description(pythonfmu_xml, model)
     usable = [t for t in toolchains if t.available()]

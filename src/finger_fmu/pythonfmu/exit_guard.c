@@ -34,4 +34,3 @@ FF_API int fp_guard_at_exit(void *shared_ptr)
     /* one registration per library, after it was loaded: exit handlers run in reverse order */
     return atexit(fp_exit_guard);
 }
-

@@ -7,6 +7,7 @@ loaded library, computes the address and hands it to the guard library (_exit_gu
 exit_guard.c beside this file; it needs nothing but the C runtime) once per library.  Both pythonfmu
 FMUs carry it; neither needs the other's compiled model for it.
 """
+
 from __future__ import annotations
 
 import ctypes
@@ -23,8 +24,12 @@ ANCHOR = "fmi2Instantiate"
 _installed: set = set()
 
 
-LIB = load(Path(__file__).parent, "_exit_guard", "the compiled exit guard",
-           {"fp_guard_at_exit": (ctypes.c_int, [ctypes.c_void_p])})  # the address of the binary's static
+LIB = load(
+    Path(__file__).parent,
+    "_exit_guard",
+    "the compiled exit guard",
+    {"fp_guard_at_exit": (ctypes.c_int, [ctypes.c_void_p])},
+)  # the address of the binary's static
 
 
 def elf_symbols(path: Path, names) -> dict:
@@ -32,7 +37,7 @@ def elf_symbols(path: Path, names) -> dict:
     data = Path(path).read_bytes()
     if data[:4] != b"\x7fELF" or data[4] != 2 or data[5] != 1:
         return {}
-    shoff, = struct.unpack_from("<Q", data, 0x28)
+    (shoff,) = struct.unpack_from("<Q", data, 0x28)
     shentsize, shnum = struct.unpack_from("<HH", data, 0x3A)
     sections = [struct.unpack_from("<IIQQQQIIQQ", data, shoff + i * shentsize) for i in range(shnum)]
     found = {}
@@ -42,9 +47,10 @@ def elf_symbols(path: Path, names) -> dict:
         strtab = sections[link]
         for k in range(size // entsize):
             st_name, _st_info, _st_other, _st_shndx, st_value, _st_size = struct.unpack_from(
-                "<IBBHQQ", data, offset + k * entsize)
+                "<IBBHQQ", data, offset + k * entsize
+            )
             start = strtab[4] + st_name
-            name = data[start:data.index(b"\0", start)].decode(errors="replace")
+            name = data[start : data.index(b"\0", start)].decode(errors="replace")
             if name in names:
                 found[name] = st_value
     return found

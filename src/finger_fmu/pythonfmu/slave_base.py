@@ -7,6 +7,7 @@ answers a bad one with a logged error, and wraps every FMI entry point of a slav
 reaches pythonfmu: one is logged as an error and the call answers as refused.  CModelSlave is that base
 over a model in C (Finger, TorqueProfile, Object): the life cycle and the FMU state are the model's.
 """
+
 import ctypes
 import functools
 import os
@@ -118,8 +119,7 @@ class Fmi2Slave(_PythonFmuSlave):
         super().log(str(msg).replace("%", "%%"), status, category)
         if status.value >= Fmi2Status.error.value and os.environ.get("FINGER_FMU_STDERR", "1") != "0":
             try:
-                print(f"{self.instance_name} [{status.name}] {' '.join(str(msg).split())}", file=sys.stderr,
-                      flush=True)
+                print(f"{self.instance_name} [{status.name}] {' '.join(str(msg).split())}", file=sys.stderr, flush=True)
             except Exception:  # noqa: BLE001 - a closed or broken stderr must not make the call raise
                 pass
 
@@ -128,8 +128,10 @@ class Fmi2Slave(_PythonFmuSlave):
         are made again when their number changed)."""
         cached = self.__dict__.get("_references_by_kind")
         if cached is None or cached[0] != len(self.vars):
-            cached = (len(self.vars), {k: frozenset(vr for vr, v in self.vars.items() if isinstance(v, k))
-                                       for k in _PLACEHOLDER})
+            cached = (
+                len(self.vars),
+                {k: frozenset(vr for vr, v in self.vars.items() if isinstance(v, k)) for k in _PLACEHOLDER},
+            )
             self._references_by_kind = cached
         return cached[1][kind]
 
@@ -143,8 +145,11 @@ class Fmi2Slave(_PythonFmuSlave):
         for vr in bad:
             unsigned = vr % 2**32
             what = f"is not of type {kind.__name__}" if 0 <= vr < n else f"is outside 0..{n - 1}"
-            self.log(f"value reference {unsigned} {what}: the call is ignored for it (check the host's "
-                     "variable mapping against modelDescription.xml)", Fmi2Status.error)
+            self.log(
+                f"value reference {unsigned} {what}: the call is ignored for it (check the host's "
+                "variable mapping against modelDescription.xml)",
+                Fmi2Status.error,
+            )
         return bad
 
     def _get(self, vrs, kind, getter):
@@ -160,8 +165,11 @@ class Fmi2Slave(_PythonFmuSlave):
             if checked or vr in valid:
                 var = self.vars[vr]
                 if var.setter is None:
-                    self.log(f"{var.name} (value reference {vr}) is a {var.causality.name} and cannot be set; the "
-                             f"value {value} is ignored", Fmi2Status.error)
+                    self.log(
+                        f"{var.name} (value reference {vr}) is a {var.causality.name} and cannot be set; the "
+                        f"value {value} is ignored",
+                        Fmi2Status.error,
+                    )
                 else:
                     var.setter(convert(value))
 
@@ -202,9 +210,11 @@ def _forward(ref, status: int, message: bytes) -> None:
 
 
 # a block's causality as FMI's causality and variability, its type as pythonfmu's variable
-_CAUSALITY = {"parameter": (Fmi2Causality.parameter, Fmi2Variability.fixed),
-              "input": (Fmi2Causality.input, Fmi2Variability.continuous),
-              "output": (Fmi2Causality.output, Fmi2Variability.continuous)}
+_CAUSALITY = {
+    "parameter": (Fmi2Causality.parameter, Fmi2Variability.fixed),
+    "input": (Fmi2Causality.input, Fmi2Variability.continuous),
+    "output": (Fmi2Causality.output, Fmi2Variability.continuous),
+}
 _TYPES = {"Real": UnitReal, "Integer": Integer, "Boolean": Boolean, "String": String}
 
 
@@ -241,9 +251,17 @@ class CModelSlave(Fmi2Slave):
             causality, variability = _CAUSALITY[block.causality]
             getter, setter = self.access(scalar)
             unit = {"unit": block.row.unit} if block.type == "Real" else {}
-            self.register_variable(_TYPES[block.type](scalar.name, description=block.row.description,
-                                                      causality=causality, variability=variability, getter=getter,
-                                                      setter=setter, **unit))
+            self.register_variable(
+                _TYPES[block.type](
+                    scalar.name,
+                    description=block.row.description,
+                    causality=causality,
+                    variability=variability,
+                    getter=getter,
+                    setter=setter,
+                    **unit,
+                )
+            )
 
     def access(self, scalar) -> tuple:
         """(getter, setter or None) of the variable scalar (models/variables.py Scalar) over the model self._m."""
@@ -259,11 +277,16 @@ class CModelSlave(Fmi2Slave):
     def do_step(self, current_time, step_size):
         if not self.initialized:  # the words of the native FMI layer
             if self.refused:
-                self.log("doStep refused: its parameters were refused (see the errors logged at "
-                         "fmi2ExitInitializationMode); correct them after fmi2Reset", Fmi2Status.error)
+                self.log(
+                    "doStep refused: its parameters were refused (see the errors logged at "
+                    "fmi2ExitInitializationMode); correct them after fmi2Reset",
+                    Fmi2Status.error,
+                )
             else:
-                self.log("doStep refused: it has not been initialised (call fmi2ExitInitializationMode first)",
-                         Fmi2Status.error)
+                self.log(
+                    "doStep refused: it has not been initialised (call fmi2ExitInitializationMode first)",
+                    Fmi2Status.error,
+                )
             return False
         return self._c["do_step"](self._m, float(current_time), float(step_size)) == model.OK
 

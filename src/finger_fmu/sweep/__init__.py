@@ -6,10 +6,21 @@
 
 Needs the 'sweep' extra (dask[distributed], pyarrow, fmpy).
 """
+
 from .metrics import METRICS, metrics
 from .run import client_for, run_study
 from .store import read_results
 from .study import Case, Study, load_study, model_variables, parse_study
 
-__all__ = ["METRICS", "Case", "Study", "client_for", "load_study", "metrics", "model_variables", "parse_study",
-           "read_results", "run_study"]
+__all__ = [
+    "METRICS",
+    "Case",
+    "Study",
+    "client_for",
+    "load_study",
+    "metrics",
+    "model_variables",
+    "parse_study",
+    "read_results",
+    "run_study",
+]

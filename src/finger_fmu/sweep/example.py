@@ -10,6 +10,7 @@ Options --fmus (default build), --out (default results/sweep), --scheduler ADDRE
 go to OUT/<study name>.parquet and the figure to OUT/<script name>.png (one figure of one or more studies);
 mistakes raise errors.UsageError.
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -38,8 +39,10 @@ def study_main(prog: str, study, figure, description: str, argv=None) -> None:
         for path in studies:
             results = a.out / path.with_suffix(".parquet").name
             counts = run_study(load_study(path, fmus), fmus, results, client=client, resume=True)
-            print(f"{counts['cases']} cases: {counts['skipped']} finished before, {counts['ran']} ran, "
-                  f"{counts['failed']} failed")
+            print(
+                f"{counts['cases']} cases: {counts['skipped']} finished before, {counts['ran']} ran, "
+                f"{counts['failed']} failed"
+            )
             print(f"results: {results}")
             tables.append(read_results(results))
     fig = figure(*tables)

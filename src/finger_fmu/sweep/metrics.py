@@ -1,4 +1,5 @@
 """Per-case metrics of a co-simulation result (a structured array of cosim.Session.run)."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -7,18 +8,36 @@ JOINTS = (1, 2, 3)
 
 # column, unit, meaning
 METRICS = tuple(
-    [(f"theta_{s}_end[{i}]", "rad", f"angle of {w} joint i at the end") for s, w in (("A", "active"), ("P", "passive"))
-     for i in JOINTS]
-    + [(f"ratio_P_A[{i}]", "1", "passive over active angle change of joint i, start to end (NaN if the active "
-                                "joint did not move)") for i in JOINTS]
-    + [("F_S_peak", "N", "largest |F_S[i,j]| over time, joint pairs and strings"),
-       ("F_J_A_peak", "N", "largest |F_J_A[i,:]| (Euclidean) over time and active joints"),
-       ("F_J_P_peak", "N", "largest |F_J_P[i,:]| (Euclidean) over time and passive joints"),
-       ("F_J_peak", "N", "largest joint reaction |F_J| over time and all six joints"),
-       ("W_in_end", "J", "work put in by the torques at the end"),
-       ("E_diss_end", "J", "energy dissipated at the end")]
-    + [(f"eta_tube[{i}]", "1", "work efficiency of the string-tubes of joint pair i: the work that leaves them over "
-                               "the work that enters them (tube_efficiency; NaN if they carried none)") for i in JOINTS]
+    [
+        (f"theta_{s}_end[{i}]", "rad", f"angle of {w} joint i at the end")
+        for s, w in (("A", "active"), ("P", "passive"))
+        for i in JOINTS
+    ]
+    + [
+        (
+            f"ratio_P_A[{i}]",
+            "1",
+            "passive over active angle change of joint i, start to end (NaN if the active joint did not move)",
+        )
+        for i in JOINTS
+    ]
+    + [
+        ("F_S_peak", "N", "largest |F_S[i,j]| over time, joint pairs and strings"),
+        ("F_J_A_peak", "N", "largest |F_J_A[i,:]| (Euclidean) over time and active joints"),
+        ("F_J_P_peak", "N", "largest |F_J_P[i,:]| (Euclidean) over time and passive joints"),
+        ("F_J_peak", "N", "largest joint reaction |F_J| over time and all six joints"),
+        ("W_in_end", "J", "work put in by the torques at the end"),
+        ("E_diss_end", "J", "energy dissipated at the end"),
+    ]
+    + [
+        (
+            f"eta_tube[{i}]",
+            "1",
+            "work efficiency of the string-tubes of joint pair i: the work that leaves them over "
+            "the work that enters them (tube_efficiency; NaN if they carried none)",
+        )
+        for i in JOINTS
+    ]
     + [(f"rom_P[{i}]", "rad", "range of motion of passive joint i: largest minus smallest angle") for i in JOINTS]
     + [(f"slack_S[{i}]", "1", "fraction of the run during which a string of joint pair i is slack") for i in JOINTS]
 )
@@ -36,8 +55,9 @@ def metrics(result: np.ndarray) -> dict:
         out[f"ratio_P_A[{i}]"] = float(d_p / d_a) if d_a != 0.0 else float("nan")
     out["F_S_peak"] = float(max(np.abs(result[f"F_S[{i},{j}]"]).max() for i in JOINTS for j in (1, 2)))
     for side in "AP":
-        out[f"F_J_{side}_peak"] = float(max(
-            np.sqrt(sum(result[f"F_J_{side}[{i},{k}]"] ** 2 for k in (1, 2, 3))).max() for i in JOINTS))
+        out[f"F_J_{side}_peak"] = float(
+            max(np.sqrt(sum(result[f"F_J_{side}[{i},{k}]"] ** 2 for k in (1, 2, 3))).max() for i in JOINTS)
+        )
     out["F_J_peak"] = max(out["F_J_A_peak"], out["F_J_P_peak"])
     out["W_in_end"] = float(result["W_in"][-1])
     out["E_diss_end"] = float(result["E_diss"][-1])
@@ -47,6 +67,7 @@ def metrics(result: np.ndarray) -> dict:
 
 
 # -- the real string-tubes (docs/string_tubes.md): efficiency, range of motion, slack -------------------------
+
 
 def _weights(time) -> np.ndarray:
     """Trapezoidal quadrature weights (s) of the rows of a result."""
@@ -102,19 +123,37 @@ def string_tube_metrics(result) -> dict:
 # -- grasping (docs/grasping.md): pinch force per input torque, closing of the fingers on an object --------------
 GRASP_METRICS = (
     ("F_grip_end", "N", "grip force F_grip (the sum of the normal contact forces) at the end"),
-    ("pinch_per_tau", "N/(N.m)", "F_grip over the input torque tau_A[1] at the end: in a pinch (one contact) the "
-                                 "fingertip force per unit torque of the natural finger's joint 1 (NaN if tau_A[1] "
-                                 "is 0)"),
+    (
+        "pinch_per_tau",
+        "N/(N.m)",
+        "F_grip over the input torque tau_A[1] at the end: in a pinch (one contact) the "
+        "fingertip force per unit torque of the natural finger's joint 1 (NaN if tau_A[1] "
+        "is 0)",
+    ),
     ("t_contact", "s", "first communication point at which a passive link touches the object (NaN: never)"),
-    ("closing_A_contact", "rad", "flexion of the natural finger at first contact, sum over its joints of "
-                                 "theta_A - theta_A(start): its travel to close the prosthesis on the object (NaN: "
-                                 "never)"),
-    ("closing_P_contact", "rad", "closing of the passive finger at first contact, -(sum over its joints of "
-                                 "theta_P - theta_P(start)) (it flexes with negative angles; NaN: never)"),
-    ("closing_A_end", "rad", "flexion of the natural finger at the end, sum over its joints of theta_A - "
-                             "theta_A(start)"),
-    ("closing_P_end", "rad", "closing of the passive finger at the end, as closing_P_contact: the rotation of "
-                             "its distal link"),
+    (
+        "closing_A_contact",
+        "rad",
+        "flexion of the natural finger at first contact, sum over its joints of "
+        "theta_A - theta_A(start): its travel to close the prosthesis on the object (NaN: "
+        "never)",
+    ),
+    (
+        "closing_P_contact",
+        "rad",
+        "closing of the passive finger at first contact, -(sum over its joints of "
+        "theta_P - theta_P(start)) (it flexes with negative angles; NaN: never)",
+    ),
+    (
+        "closing_A_end",
+        "rad",
+        "flexion of the natural finger at the end, sum over its joints of theta_A - theta_A(start)",
+    ),
+    (
+        "closing_P_end",
+        "rad",
+        "closing of the passive finger at the end, as closing_P_contact: the rotation of its distal link",
+    ),
 )
 METRICS = METRICS + GRASP_METRICS
 
@@ -142,12 +181,15 @@ def closing_angles(result: np.ndarray) -> dict:
     k = first_contact(result)
     active, passive = flexion(result, "A"), -flexion(result, "P")
     at_contact = (lambda v: float(v[k])) if k is not None else (lambda v: float("nan"))
-    return {"t_contact": at_contact(result["time"]), "closing_A_contact": at_contact(active),
-            "closing_P_contact": at_contact(passive), "closing_A_end": float(active[-1]),
-            "closing_P_end": float(passive[-1])}
+    return {
+        "t_contact": at_contact(result["time"]),
+        "closing_A_contact": at_contact(active),
+        "closing_P_contact": at_contact(passive),
+        "closing_A_end": float(active[-1]),
+        "closing_P_end": float(passive[-1]),
+    }
 
 
 def grasp_metrics(result: np.ndarray) -> dict:
     """{column of GRASP_METRICS: value} of one result."""
-    return {"F_grip_end": float(result["F_grip"][-1]), "pinch_per_tau": pinch_per_tau(result),
-            **closing_angles(result)}
+    return {"F_grip_end": float(result["F_grip"][-1]), "pinch_per_tau": pinch_per_tau(result), **closing_angles(result)}

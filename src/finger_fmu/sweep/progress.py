@@ -3,6 +3,7 @@
 On a terminal the line is rewritten in place (at most 5 times a second); elsewhere (a CI log, a file)
 a full line is written at most every 30 s, and always at the end.
 """
+
 from __future__ import annotations
 
 import time

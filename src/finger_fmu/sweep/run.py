@@ -1,4 +1,5 @@
 """A study's cases on Dask: a LocalCluster of one single-threaded worker process per core, or a cluster."""
+
 from __future__ import annotations
 
 import itertools
@@ -22,13 +23,26 @@ def client_for(scheduler: str | None = None, workers: int | None = None):
 
     with ExitStack() as stack:
         if scheduler is None:
-            scheduler = stack.enter_context(LocalCluster(n_workers=workers or os.cpu_count(), threads_per_worker=1,
-                                                         processes=True, dashboard_address=":0"))
+            scheduler = stack.enter_context(
+                LocalCluster(
+                    n_workers=workers or os.cpu_count(), threads_per_worker=1, processes=True, dashboard_address=":0"
+                )
+            )
         yield stack.enter_context(Client(scheduler))
 
 
-def run_study(study, fmus: dict, out, *, client=None, scheduler: str | None = None, workers: int | None = None,
-              resume: bool = False, progress=sys.stderr, retries: int = 2) -> dict:
+def run_study(
+    study,
+    fmus: dict,
+    out,
+    *,
+    client=None,
+    scheduler: str | None = None,
+    workers: int | None = None,
+    resume: bool = False,
+    progress=sys.stderr,
+    retries: int = 2,
+) -> dict:
     """Run the study's cases that the results folder out does not hold yet; returns the counts.
 
     fmus: {"Finger": path, "TorqueProfile": path}; client: a distributed.Client to use (else one of
@@ -67,8 +81,17 @@ def _rows(client, key: str, study, todo: list, retries: int):
     finished = as_completed(loop=client.loop, with_results=True, raise_errors=False)
 
     def submit(case):
-        future = client.submit(run_case, key, case.start_values, study.stop_time, study.step_size, study.series,
-                               study.series_every, key=f"finger-case-{case.id}-{token}", retries=retries)
+        future = client.submit(
+            run_case,
+            key,
+            case.start_values,
+            study.stop_time,
+            study.step_size,
+            study.series,
+            study.series_every,
+            key=f"finger-case-{case.id}-{token}",
+            retries=retries,
+        )
         running[future] = case
         finished.add(future)
 

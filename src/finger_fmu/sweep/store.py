@@ -4,6 +4,7 @@ Each part is written to a hidden temporary file, synced and renamed into place, 
 any moment leaves only whole parts; `_study.json` holds the study (its text and fingerprint).  Parquet
 readers skip names that start with '.' or '_': pyarrow.parquet.read_table(folder) reads the results.
 """
+
 from __future__ import annotations
 
 import json
@@ -18,18 +19,25 @@ import pyarrow.parquet as pq
 from .metrics import METRICS
 
 STUDY_FILE = "_study.json"
-BASE_COLUMNS = (("case_id", pa.string()), ("status", pa.string()), ("error", pa.string()), ("log", pa.string()),
-                ("wall_s", pa.float64()))
+BASE_COLUMNS = (
+    ("case_id", pa.string()),
+    ("status", pa.string()),
+    ("error", pa.string()),
+    ("log", pa.string()),
+    ("wall_s", pa.float64()),
+)
 ARROW_TYPES = {"Real": pa.float64(), "Integer": pa.int64(), "Boolean": pa.bool_(), "String": pa.string()}
 
 
 def schema(study) -> pa.Schema:
     """The columns: case_id, status, error, log, wall_s, the varied parameters, METRICS, series.*."""
     series = [f"series.{n}" for n in ("time",) + study.series] if study.series else []
-    return pa.schema([pa.field(n, t) for n, t in BASE_COLUMNS]
-                     + [pa.field(c, ARROW_TYPES[kind]) for c, kind in study.columns.items()]
-                     + [pa.field(m, pa.float64()) for m, _, _ in METRICS]
-                     + [pa.field(s, pa.list_(pa.float64())) for s in series])
+    return pa.schema(
+        [pa.field(n, t) for n, t in BASE_COLUMNS]
+        + [pa.field(c, ARROW_TYPES[kind]) for c, kind in study.columns.items()]
+        + [pa.field(m, pa.float64()) for m, _, _ in METRICS]
+        + [pa.field(s, pa.list_(pa.float64())) for s in series]
+    )
 
 
 def parts(out: Path) -> list:
@@ -52,21 +60,27 @@ class ResultStore:
         info = self.out / STUDY_FILE
         if info.exists():
             if not resume:
-                raise FileExistsError(f"{self.out} holds results already: resume (--resume) to continue them, "
-                                      "or choose another output")
+                raise FileExistsError(
+                    f"{self.out} holds results already: resume (--resume) to continue them, or choose another output"
+                )
             if json.loads(info.read_text())["fingerprint"] != study.fingerprint:
-                raise ValueError(f"{self.out} holds the results of another study (its fixed parameters, scenario, "
-                                 "varied names or series differ): choose another output")
+                raise ValueError(
+                    f"{self.out} holds the results of another study (its fixed parameters, scenario, "
+                    "varied names or series differ): choose another output"
+                )
         elif self.out.exists() and any(self.out.iterdir()):
             raise FileExistsError(f"{self.out} exists and is not the results folder of a study")
         else:
             self.out.mkdir(parents=True, exist_ok=True)
-            self._write_atomic(STUDY_FILE, lambda f: f.write(
-                json.dumps({"fingerprint": study.fingerprint, "study": study.text}, indent=1).encode()))
+            self._write_atomic(
+                STUDY_FILE,
+                lambda f: f.write(
+                    json.dumps({"fingerprint": study.fingerprint, "study": study.text}, indent=1).encode()
+                ),
+            )
         for tmp in self.out.glob(".tmp-*"):  # remains of a write that was interrupted
             tmp.unlink()
-        self.finished = (set(read_results(self.out, ["case_id"])["case_id"].to_pylist()) if parts(self.out)
-                         else set())
+        self.finished = set(read_results(self.out, ["case_id"])["case_id"].to_pylist()) if parts(self.out) else set()
         self.pending: list = []
         self.last_flush = time.monotonic()
 
@@ -81,8 +95,10 @@ class ResultStore:
         """Write the pending rows as one part (one row group)."""
         if self.pending:
             table = pa.Table.from_pylist(self.pending, schema=self.schema)
-            self._write_atomic(f"part-{time.strftime('%Y%m%dT%H%M%S')}-{uuid.uuid4().hex[:8]}.parquet",
-                               lambda f: pq.write_table(table, f))
+            self._write_atomic(
+                f"part-{time.strftime('%Y%m%dT%H%M%S')}-{uuid.uuid4().hex[:8]}.parquet",
+                lambda f: pq.write_table(table, f),
+            )
             self.pending = []
         self.last_flush = time.monotonic()
 

@@ -8,6 +8,7 @@ share an element.  [scenario] rtol and atol are the integrator's tolerances of e
 Finger.atol), by default the FMU's own (the accurate ones); every case passes them.  The case id is a hash
 of everything a case's run depends on.
 """
+
 from __future__ import annotations
 
 import difflib
@@ -16,6 +17,7 @@ import itertools
 import json
 import math
 import re
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -64,9 +66,9 @@ def model_variables(fmus: dict) -> dict:
 
 def load_study(path, fmus: dict) -> Study:
     """Read and expand the study file at path against the variables of fmus ({instance: path})."""
-    try:
+    if sys.version_info >= (3, 11):
         import tomllib
-    except ModuleNotFoundError:  # Python < 3.11
+    else:  # the 'sweep' extra installs tomli there
         import tomli as tomllib
 
     text = Path(path).read_text()
@@ -123,9 +125,15 @@ def parse_study(doc: dict, variables: dict, text: str = "", fmu_builds: dict | N
     rows = sample(method, specs, samples, seed)
     series, series_every = _series(dict(doc.get("results", {})), variables)
 
-    shared = {"fixed": sorted([*k, v] for k, v in fixed.items()), "varied": sorted(columns),
-              "stop_time": stop_time, "step_size": step_size, "series": series, "series_every": series_every,
-              "builds": dict(sorted((fmu_builds or {}).items()))}
+    shared = {
+        "fixed": sorted([*k, v] for k, v in fixed.items()),
+        "varied": sorted(columns),
+        "stop_time": stop_time,
+        "step_size": step_size,
+        "series": series,
+        "series_every": series_every,
+        "builds": dict(sorted((fmu_builds or {}).items())),
+    }
     cases, ids = [], set()
     for row in rows:
         values = {name: _coerce(name, columns[name], v) for name, v in zip(specs, row)}
@@ -155,8 +163,10 @@ def _tolerances(given: dict, fixed: dict, targets: dict, variables: dict) -> dic
             continue
         if name in given:
             if key in fixed or key in varied:
-                raise ValueError(f"[scenario] {name} and an entry of [{'vary' if key in varied else 'fixed'}] both "
-                                 f"set {RECORD}.{name}: give one")
+                raise ValueError(
+                    f"[scenario] {name} and an entry of [{'vary' if key in varied else 'fixed'}] both "
+                    f"set {RECORD}.{name}: give one"
+                )
             value = given[name]
             if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0.0 < value < math.inf:
                 raise ValueError(f"[scenario] {name} = {value!r} must be a number > 0")
@@ -278,8 +288,11 @@ def _lookup(name: str, variables: dict) -> dict:
     names = variables[inst]
     if var in names:
         return {(inst, var): ()}
-    found = {(inst, n): tuple(int(i) for i in n[len(var) + 1:-1].split(",")) for n in names
-             if n.startswith(var + "[") and re.fullmatch(r"\[\d+(,\d+)*\]", n[len(var):])}
+    found = {
+        (inst, n): tuple(int(i) for i in n[len(var) + 1 : -1].split(","))
+        for n in names
+        if n.startswith(var + "[") and re.fullmatch(r"\[\d+(,\d+)*\]", n[len(var) :])
+    }
     if not found:
         close = difflib.get_close_matches(var, list(names) + sorted({n.split("[")[0] for n in names}), n=3)
         hint = f" (did you mean {close}?)" if close else ""
@@ -294,8 +307,9 @@ def _elements(name: str, variables: dict) -> dict:
     for inst, n in found:
         v = variables[inst][n]
         if v.causality not in SETTABLE or v.variability == "constant" or (inst, n) in connected:
-            raise ValueError(f"{name}: {inst}.{n} ({v.causality}) cannot be set: only parameters and "
-                             "unconnected inputs can")
+            raise ValueError(
+                f"{name}: {inst}.{n} ({v.causality}) cannot be set: only parameters and unconnected inputs can"
+            )
     return found
 
 

@@ -5,6 +5,7 @@ worker once, joining and restarted ones included, and the worker writes the file
 directory, so no shared file system is needed.  Each worker thread instantiates the FMUs once (a
 cosim.Session) and re-uses them for all its cases (fmi2Reset between cases).
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -75,7 +76,7 @@ def run_case(key: str, start_values: dict, stop_time: float, step_size: float, s
         row.update(metrics(result))
         if series:
             row.update({f"series.{n}": result[n][::series_every].tolist() for n in ("time",) + tuple(series)})
-    except Exception as e:  # a failed case is a result: the study goes on
+    except Exception as e:  # noqa: BLE001 - a failed case is a result: the study goes on
         row.update(status="failed", error=f"{type(e).__name__}: {e}")
         if getattr(e, "status", None) == FATAL:
             del _LOCAL.sessions[key]  # the next case instantiates afresh

@@ -3,6 +3,7 @@
 The library is the extension module ``_core`` built beside this file; it has no
 Python API and is loaded by path, so it needs nothing but the C runtime.
 """
+
 from __future__ import annotations
 
 import ctypes
@@ -134,8 +135,12 @@ def contract_problems(lib: ctypes.CDLL, params=None, blocks=None) -> list:
     problems = []
     sizes = (_I * 6)()
     lib.fp_sizes(sizes)
-    for what, got, want in (("NX", sizes[0], NX), ("NQUAD", sizes[1], NQUAD), ("NU", sizes[2], NU),
-                            ("sizeof(fp_params)", sizes[3], ctypes.sizeof(params))):
+    for what, got, want in (
+        ("NX", sizes[0], NX),
+        ("NQUAD", sizes[1], NQUAD),
+        ("NU", sizes[2], NU),
+        ("sizeof(fp_params)", sizes[3], ctypes.sizeof(params)),
+    ):
         if got != want:
             problems.append(f"{what}: library {got}, binding {want}")
     name, offset, size = _S(), _L(), _L()
@@ -150,8 +155,9 @@ def contract_problems(lib: ctypes.CDLL, params=None, blocks=None) -> list:
             problems.append(f"fp_params field {k} (name, offset, size): library {field}, binding {mirror}")
     first, stride, count = _I(), _I(), _I()
     exported_blocks: dict[str, list[int]] = {}
-    while lib.fp_state_block(len(exported_blocks), ctypes.byref(name), ctypes.byref(first), ctypes.byref(stride),
-                             ctypes.byref(count)):
+    while lib.fp_state_block(
+        len(exported_blocks), ctypes.byref(name), ctypes.byref(first), ctypes.byref(stride), ctypes.byref(count)
+    ):
         assert name.value is not None  # the library names every block it exports
         exported_blocks[name.value.decode()] = [first.value + stride.value * i for i in range(count.value)]
     for block in sorted(set(exported_blocks) | set(blocks)):

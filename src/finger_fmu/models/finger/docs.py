@@ -5,23 +5,30 @@ blocks the reference result records (a selection); REFERENCE_TEXT: the words aft
 plot(result, plt): the figure of the default experiment; icon(canvas): model.png, the two fingers at their
 initial angles.
 """
+
 from __future__ import annotations
 
 import numpy as np
 
 from .tables import FingerParams
 
-PAPER = ("<i>Modeling and Simulation of a Three-Joint Prosthetic Finger Actuated by Remaining Functional "
-         "Natural Fingers: A Bond Graph Approach</i>")
+PAPER = (
+    "<i>Modeling and Simulation of a Three-Joint Prosthetic Finger Actuated by Remaining Functional "
+    "Natural Fingers: A Bond Graph Approach</i>"
+)
 
 # what the reference result records: 16 columns, 1.1 MB at 1 ms (all 211 outputs would be 12 MB)
 REFERENCE = ("theta_A", "theta_P", "e_S", "E_kin", "E_stored", "W_in", "E_diss")
-REFERENCE_TEXT = (" (the joint angles, string extensions and energies; the other outputs are left out to keep the FMU "
-                  "small). With zero torques and no tip force the fingers stay at their initial angles: connect "
-                  "TorqueProfile.fmu for the paper scenario.")
-TABLES = (("Inputs", "finger-inputs"),
-          ("Parameters (fixed; checked at fmi2ExitInitializationMode)", "finger-parameters"),
-          ("Outputs", "finger-outputs"))
+REFERENCE_TEXT = (
+    " (the joint angles, string extensions and energies; the other outputs are left out to keep the FMU "
+    "small). With zero torques and no tip force the fingers stay at their initial angles: connect "
+    "TorqueProfile.fmu for the paper scenario."
+)
+TABLES = (
+    ("Inputs", "finger-inputs"),
+    ("Parameters (fixed; checked at fmi2ExitInitializationMode)", "finger-parameters"),
+    ("Outputs", "finger-outputs"),
+)
 
 # HTML; a backslash ending a line joins it to the next (short source lines, the page's lines as they are)
 TEXT = f"""

@@ -12,10 +12,12 @@
 #include "fmi2_layer.h"
 
 /* the layer's FL_FLAG_* are the model's FG_*, its statuses are fmi2's (fl_status) */
-typedef char fn_flags_agree[(int)FL_FLAG_INITIALIZED == (int)FG_INITIALIZED && (int)FL_FLAG_REFUSED == (int)FG_REFUSED
-                            ? 1 : -1];
+typedef char
+    fn_flags_agree[(int)FL_FLAG_INITIALIZED == (int)FG_INITIALIZED && (int)FL_FLAG_REFUSED == (int)FG_REFUSED ? 1 : -1];
 typedef char fn_statuses_agree[(int)FG_OK == (int)fmi2OK && (int)FG_WARNING == (int)fmi2Warning &&
-                               (int)FG_DISCARD == (int)fmi2Discard && (int)FG_ERROR == (int)fmi2Error ? 1 : -1];
+                                       (int)FG_DISCARD == (int)fmi2Discard && (int)FG_ERROR == (int)fmi2Error
+                                   ? 1
+                                   : -1];
 
 #define FN_VARIABLE(name, type, causality) {name, FL_##type, FL_##causality},
 static const fl_variable VARIABLES[FT_N_VARS] = {FT_VARIABLES(FN_VARIABLE)};

@@ -6,6 +6,7 @@ and joint axes along +z; the body frame of a link has its origin at the centre
 of mass, x along the link from the proximal to the distal joint, z along the
 joint axis.
 """
+
 from __future__ import annotations
 
 import ctypes
@@ -18,20 +19,21 @@ import numpy as np
 from .binding import DOUBLES, ERROR, LIB, LOGGER, N_OUT, N_VARS, NQUAD, NU, NX, WORK, FpParams
 from .tables import FP_ERRORS, OUTPUTS, U_START, FingerParams, variables
 
-
 # the tables and the compiled core agree on the layout of the inputs and outputs
 assert len(U_START) == NU and sum(int(np.prod(b.shape)) for b in OUTPUTS) == N_OUT
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def check_library() -> None:
     """ImportError unless the compiled Finger model (models/finger/c/finger_model.c) was built from the table these Python
     tables make (models/finger/c/finger_table.h): the same variables by value reference."""
     names = [LIB.fg_name(vr).decode() for vr in range(N_VARS)]
     if names != [name for name, *_ in variables()]:
-        raise ImportError("the compiled Finger model's variables are not those of params.PARAMETERS and finger's "
-                          "tables: run `python -m finger_fmu.models.codegen` if a table changed, and reinstall "
-                          "finger-fmu")
+        raise ImportError(
+            "the compiled Finger model's variables are not those of params.PARAMETERS and finger's "
+            "tables: run `python -m finger_fmu.models.codegen` if a table changed, and reinstall "
+            "finger-fmu"
+        )
 
 
 def output_slices() -> dict:
@@ -85,8 +87,10 @@ class _Buffer:
             raise AttributeError(f"FingerPair.{self.name} is written by the model only; it cannot be assigned")
         values = np.asarray(values, dtype=float)
         if values.shape != self.shape:
-            raise ValueError(f"FingerPair.{self.name} holds {self.shape[0]} values in place (the C core reads them "
-                             f"there); got shape {values.shape}: assign {self.shape[0]} values or set elements")
+            raise ValueError(
+                f"FingerPair.{self.name} holds {self.shape[0]} values in place (the C core reads them "
+                f"there); got shape {values.shape}: assign {self.shape[0]} values or set elements"
+            )
         pair.__dict__[self.name][:] = values
 
 
@@ -173,8 +177,9 @@ class FingerPair:
         """(dx/dt, d quad/dt) at state x (default: the current state) and the current inputs."""
         x = _state(self.x if x is None else x)
         xd, qd = np.zeros(NX), np.zeros(NQUAD)
-        LIB.fp_rhs(self._p, x.ctypes.data_as(DOUBLES), self._ptr[2], xd.ctypes.data_as(DOUBLES),
-                   qd.ctypes.data_as(DOUBLES))
+        LIB.fp_rhs(
+            self._p, x.ctypes.data_as(DOUBLES), self._ptr[2], xd.ctypes.data_as(DOUBLES), qd.ctypes.data_as(DOUBLES)
+        )
         return xd, qd
 
     def jacobian(self, x=None) -> np.ndarray:
@@ -188,5 +193,9 @@ class FingerPair:
         """Integrator counters since the start."""
         v = (ctypes.c_long * 7)()
         LIB.fp_stats(self._ptr[3], v)
-        return dict(zip(("steps", "rejected", "newton_failures", "jacobians", "factorisations", "rhs",
-                         "newton_iterations"), list(v)))
+        return dict(
+            zip(
+                ("steps", "rejected", "newton_failures", "jacobians", "factorisations", "rhs", "newton_iterations"),
+                list(v),
+            )
+        )

@@ -4,6 +4,7 @@ The library is the extension module ``_object`` built beside this file from the 
 Object.fmu is compiled from; it has no Python API and is loaded by path.  Its tables are tables.py's (the C
 header c/ob_tables.h is made from them); the library's counts are checked against them.
 """
+
 from __future__ import annotations
 
 import ctypes
@@ -39,8 +40,10 @@ N_PAR, N_IN, N_OUT, STATE_BYTES = (int(v) for v in _spec)
 STATE_MAGIC = b"OBJECTST"
 _counts = [sum(s.block.causality == c for s in layout(VARIABLES)) for c in ("parameter", "input", "output")]
 if _counts != [N_PAR, N_IN, N_OUT]:
-    raise ImportError(f"the compiled Object model has {N_PAR, N_IN, N_OUT} parameters, inputs and outputs, its "
-                      f"tables {tuple(_counts)}: reinstall finger-fmu")
+    raise ImportError(
+        f"the compiled Object model has {N_PAR, N_IN, N_OUT} parameters, inputs and outputs, its "
+        f"tables {tuple(_counts)}: reinstall finger-fmu"
+    )
 
 
 def axis_step(kappa: float, delta: float, h: float, e: float, v: float, c0: float, c1: float = 0.0) -> tuple:

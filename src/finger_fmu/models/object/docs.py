@@ -5,14 +5,17 @@ reference result records every output; REFERENCE_TEXT: the words after the refer
 plot(result, plt): the figure of the default experiment; icon(canvas): model.png, a disc on a zigzag spring to a
 wall.
 """
+
 from __future__ import annotations
 
 import numpy as np
 
 REFERENCE = None
 REFERENCE_TEXT = ": with F_O = 0 the object rests on its anchor; connect the Finger's force on it."
-TABLES = (("Parameters (fixed; checked at fmi2ExitInitializationMode)", "object-parameters"),
-          ("Input and outputs", "object-variables"))
+TABLES = (
+    ("Parameters (fixed; checked at fmi2ExitInitializationMode)", "object-parameters"),
+    ("Input and outputs", "object-variables"),
+)
 
 TEXT = """
 <p>A rigid object that the finger grasps (a cylinder, sphere or plate), translating in 3D without rotation, free
@@ -35,8 +38,11 @@ def plot(result, plt):
     fig, ax = plt.subplots(figsize=(6, 3), layout="constrained")
     for i, style in zip(range(1, 4), ("-", "--", ":")):  # dashed: equal curves stay visible
         ax.plot(t, 1e3 * (result[f"r_O[{i}]"] - result[f"r_O[{i}]"][0]), style, label=f"r_O[{i}]")
-    ax.set(title="the default experiment: F_O = 0, the object rests on its anchor", xlabel="t (s)",
-           ylabel="r_O - r0_O (mm)")
+    ax.set(
+        title="the default experiment: F_O = 0, the object rests on its anchor",
+        xlabel="t (s)",
+        ylabel="r_O - r0_O (mm)",
+    )
     ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize=8, frameon=False)
     return fig
 

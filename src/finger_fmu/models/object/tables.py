@@ -4,42 +4,82 @@ Made from them: the C model's header c/ob_tables.h (committed; python -m finger_
 slave's variables (slave.py), the native FMU's value references and variable table (native/codegen.py) and the
 documentation's tables (doc_tables.py).  Every vector is a 3-vector (x, y, z) in the inertial frame; SI units.
 """
+
 from __future__ import annotations
 
 from ..variables import Block, ParamSpec, Variable
 
 PARAMETERS = (  # fixed, checked at fmi2ExitInitializationMode
     ParamSpec("m_O", (), 0.1, "kg", "mass of the object", "positive", 1e-4, 100.0),
-    ParamSpec("r0_O", (3,), (-0.01, -0.075, 0.0), "m", "initial position of the object's centre, component k, "
-              "inertial frame (the default is the Finger's start of its input r_O: in the palm of the passive finger)",
-              "finite", -10.0, 10.0),
-    ParamSpec("v0_O", (3,), 0.0, "m/s", "initial velocity of the object, component k, inertial frame", "finite",
-              -100.0, 100.0),
-    ParamSpec("k_mount", (3,), 1000.0, "N/m", "stiffness of the mount spring along inertial axis k, pulling the "
-              "centre towards r_anchor (0: free along k)", "nonnegative", 0.0, 1e8),
-    ParamSpec("d_mount", (3,), 2.0, "N.s/m", "damping of the mount along inertial axis k, on the object's velocity "
-              "(0: none)", "nonnegative", 0.0, 1e5),
-    ParamSpec("r_anchor", (3,), (-0.01, -0.075, 0.0), "m", "rest position of the mount spring, component k, "
-              "inertial frame (start value: r0_O's)", "finite", -10.0, 10.0),
+    ParamSpec(
+        "r0_O",
+        (3,),
+        (-0.01, -0.075, 0.0),
+        "m",
+        "initial position of the object's centre, component k, "
+        "inertial frame (the default is the Finger's start of its input r_O: in the palm of the passive finger)",
+        "finite",
+        -10.0,
+        10.0,
+    ),
+    ParamSpec(
+        "v0_O", (3,), 0.0, "m/s", "initial velocity of the object, component k, inertial frame", "finite", -100.0, 100.0
+    ),
+    ParamSpec(
+        "k_mount",
+        (3,),
+        1000.0,
+        "N/m",
+        "stiffness of the mount spring along inertial axis k, pulling the centre towards r_anchor (0: free along k)",
+        "nonnegative",
+        0.0,
+        1e8,
+    ),
+    ParamSpec(
+        "d_mount",
+        (3,),
+        2.0,
+        "N.s/m",
+        "damping of the mount along inertial axis k, on the object's velocity (0: none)",
+        "nonnegative",
+        0.0,
+        1e5,
+    ),
+    ParamSpec(
+        "r_anchor",
+        (3,),
+        (-0.01, -0.075, 0.0),
+        "m",
+        "rest position of the mount spring, component k, inertial frame (start value: r0_O's)",
+        "finite",
+        -10.0,
+        10.0,
+    ),
     ParamSpec("g", (3,), 0.0, "m/s2", "gravitational acceleration on the object, inertial frame", "finite", -1e3, 1e3),
 )
-INPUTS = (Variable("F_O", (3,), "N", "force on the object (what the finger exerts on it), component k, inertial "
-                   "frame"),)  # start 0
+INPUTS = (
+    Variable("F_O", (3,), "N", "force on the object (what the finger exerts on it), component k, inertial frame"),
+)  # start 0
 OUTPUTS = (
     Variable("r_O", (3,), "m", "position of the object's centre, component k, inertial frame"),
     Variable("v_O", (3,), "m/s", "velocity of the object, component k, inertial frame"),
     Variable("E_kin_O", (), "J", "kinetic energy of the object, m_O |v_O|^2 / 2"),
-    Variable("E_mount_O", (), "J", "energy stored in the mount spring, sum over k of k_mount,k (r_O,k - "
-             "r_anchor,k)^2 / 2"),
-    Variable("E_diss_O", (), "J", "energy dissipated in the mount damper since the start, integral of sum "
-             "d_mount,k v_O,k^2"),
+    Variable(
+        "E_mount_O", (), "J", "energy stored in the mount spring, sum over k of k_mount,k (r_O,k - r_anchor,k)^2 / 2"
+    ),
+    Variable(
+        "E_diss_O", (), "J", "energy dissipated in the mount damper since the start, integral of sum d_mount,k v_O,k^2"
+    ),
     Variable("W_F_O", (), "J", "work of F_O on the object since the start, integral of F_O . v_O"),
     Variable("W_g_O", (), "J", "work of gravity on the object since the start, m_O g . (r_O - r0_O)"),
 )
 
 # the FMU's variables in the order of their value references
-VARIABLES = (*(Block(p, "Real", "parameter") for p in PARAMETERS), *(Block(i, "Real", "input") for i in INPUTS),
-             *(Block(o, "Real", "output") for o in OUTPUTS))
+VARIABLES = (
+    *(Block(p, "Real", "parameter") for p in PARAMETERS),
+    *(Block(i, "Real", "input") for i in INPUTS),
+    *(Block(o, "Real", "output") for o in OUTPUTS),
+)
 
 C_HEADER = "ob_tables.h"  # in c/, made by c_header()
 

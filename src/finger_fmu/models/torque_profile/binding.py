@@ -5,6 +5,7 @@ TorqueProfile.fmu is compiled from; it has no Python API and is loaded by path, 
 runtime.  Its names and start values are tables.py's (the C header c/tq_tables.h is made from them; the
 library's counts are checked against them), its limits the C model's (read from the library).
 """
+
 from __future__ import annotations
 
 import ctypes
@@ -43,8 +44,10 @@ _spec = (ctypes.c_long * 4)()
 LIB.tq_spec(_spec)
 N_CHANNELS, N_KINDS, N_NUMBERS, MAX_TABLE_CHARS = (int(v) for v in _spec)
 if (N_CHANNELS, N_KINDS, N_NUMBERS) != (CHANNELS, len(KINDS), len(NUMBERS)):
-    raise ImportError(f"the compiled TorqueProfile model has {N_CHANNELS, N_KINDS, N_NUMBERS} channels, kinds and "
-                      f"numbers, its tables {CHANNELS, len(KINDS), len(NUMBERS)}: reinstall finger-fmu")
+    raise ImportError(
+        f"the compiled TorqueProfile model has {N_CHANNELS, N_KINDS, N_NUMBERS} channels, kinds and "
+        f"numbers, its tables {CHANNELS, len(KINDS), len(NUMBERS)}: reinstall finger-fmu"
+    )
 NUMBER_NAMES = tuple(n.name for n in NUMBERS)  # "amplitude" ... "duration", the model's numbers j
 STATE_MAGIC = b"TQPROFST"
 

@@ -4,6 +4,7 @@ TEXT: what the model is (HTML); TABLES: the page's variable tables, (title, doc_
 reference result records every output; REFERENCE_TEXT: the words after the reference result's name;
 plot(result, plt): the figure of the default experiment; icon(canvas): model.png, the default torque curves.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -12,8 +13,10 @@ from ..finger.docs import PAPER  # the paper whose scenario it drives
 
 REFERENCE = None
 REFERENCE_TEXT = "."
-TABLES = (("Parameters (fixed; checked at fmi2ExitInitializationMode)", "torque-profile-parameters"),
-          ("Outputs", "torque-profile-outputs"))
+TABLES = (
+    ("Parameters (fixed; checked at fmi2ExitInitializationMode)", "torque-profile-parameters"),
+    ("Outputs", "torque-profile-outputs"),
+)
 
 # HTML; a backslash ending a line joins it to the next (short source lines, the page's lines as they are)
 TEXT = f"""
@@ -52,7 +55,8 @@ def icon(canvas) -> None:
     size = canvas.size
     t = np.linspace(0.0, 2.0, 200)
     for amplitude, colour in zip((1.0, 0.6, 0.3), ((200, 60, 60, 255), (60, 150, 60, 255), (60, 90, 200, 255))):
-        curve = np.column_stack([0.1 * size + 0.8 * size * t / 2.0,
-                                 size / 2 - 0.35 * size * amplitude * np.sin(np.pi * t)])
+        curve = np.column_stack(
+            [0.1 * size + 0.8 * size * t / 2.0, size / 2 - 0.35 * size * amplitude * np.sin(np.pi * t)]
+        )
         canvas.stroke(curve, size / 40, colour)
     canvas.stroke(np.array([[0.1 * size, size / 2], [0.9 * size, size / 2]]), size / 80, (40, 40, 40, 255))

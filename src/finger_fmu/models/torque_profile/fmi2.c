@@ -13,11 +13,11 @@
 #include "torque_profile_vars.h"
 #include "tq_model.h"
 
-#define NC TQ_NC
-#define VR_KIND (TQ_VR_PAR + TQ_PAR_KIND)         /* kind[i + 1] at VR_KIND + i */
+#define NC         TQ_NC
+#define VR_KIND    (TQ_VR_PAR + TQ_PAR_KIND)      /* kind[i + 1] at VR_KIND + i */
 #define VR_NUMBERS (TQ_VR_PAR + TQ_PAR_AMPLITUDE) /* number j of channel i + 1 at VR_NUMBERS + NC j + i */
-#define VR_TABLE (TQ_VR_PAR + TQ_PAR_TABLE)
-#define VR_TAU (TQ_VR_OUT + TQ_OUT_TAU)
+#define VR_TABLE   (TQ_VR_PAR + TQ_PAR_TABLE)
+#define VR_TAU     (TQ_VR_OUT + TQ_OUT_TAU)
 
 /* the numbers come in the model's order TP_AMPLITUDE .. TP_DURATION, and tau is the only Real after them */
 typedef char numbers_in_order[TQ_PAR_DURATION == TQ_PAR_AMPLITUDE + NC * TP_DURATION && VR_TAU > VR_NUMBERS ? 1 : -1];
@@ -33,8 +33,8 @@ static double get_real(const void *m, unsigned vr)
 static fmi2Status set_real(fl_instance *fi, void *m, unsigned vr, double v, int flags)
 {
     (void)fi;
-    return fl_status(tq_set_number(m, (int)(vr - VR_NUMBERS) / NC, (int)(vr - VR_NUMBERS) % NC, v,
-                                   flags & MODEL_INITIALIZED));
+    return fl_status(
+        tq_set_number(m, (int)(vr - VR_NUMBERS) / NC, (int)(vr - VR_NUMBERS) % NC, v, flags & MODEL_INITIALIZED));
 }
 
 static int get_integer(const void *m, unsigned vr) { return tq_kind(m, (int)(vr - VR_KIND)); }
@@ -56,6 +56,7 @@ static fmi2Status set_string(fl_instance *fi, void *m, unsigned vr, const char *
 static double get_output_derivative(const void *m, unsigned vr) { return tq_slope(m, (int)(vr - VR_TAU)); }
 
 /* the FMU: its description, its life cycle and state, its values */
-const fl_model FL_MODEL = {FL_DESCRIPTION, FL_LIFE_CYCLE(tq), .get_real = get_real, .set_real = set_real,
-                           .get_integer = get_integer, .set_integer = set_integer, .get_string = get_string,
-                           .set_string = set_string, .get_output_derivative = get_output_derivative};
+const fl_model FL_MODEL = {
+    FL_DESCRIPTION,           FL_LIFE_CYCLE(tq),          .get_real = get_real,
+    .set_real = set_real,     .get_integer = get_integer, .set_integer = set_integer,
+    .get_string = get_string, .set_string = set_string,   .get_output_derivative = get_output_derivative};

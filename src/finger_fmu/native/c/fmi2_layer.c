@@ -23,22 +23,22 @@
 
 enum {
     S_INSTANTIATED = 1 << 0,
-    S_INIT = 1 << 1,          /* initialization mode */
+    S_INIT = 1 << 1, /* initialization mode */
     S_STEP_COMPLETE = 1 << 2,
-    S_STEP_FAILED = 1 << 3,   /* the last fmi2DoStep returned fmi2Discard */
+    S_STEP_FAILED = 1 << 3, /* the last fmi2DoStep returned fmi2Discard */
     S_TERMINATED = 1 << 4,
-    S_ERROR = 1 << 5,         /* parameters refused */
-    S_FATAL = 1 << 6          /* out of memory in fmi2Reset: only fmi2FreeInstance is left */
+    S_ERROR = 1 << 5, /* parameters refused */
+    S_FATAL = 1 << 6  /* out of memory in fmi2Reset: only fmi2FreeInstance is left */
 };
 #define S_STEPPING (S_STEP_COMPLETE | S_STEP_FAILED)
-#define S_LIVE (S_INSTANTIATED | S_INIT | S_STEPPING | S_TERMINATED | S_ERROR)
-#define MASK_GET (S_INIT | S_STEPPING | S_TERMINATED | S_ERROR)
-#define MASK_SET (S_INSTANTIATED | S_INIT | S_STEPPING)
+#define S_LIVE     (S_INSTANTIATED | S_INIT | S_STEPPING | S_TERMINATED | S_ERROR)
+#define MASK_GET   (S_INIT | S_STEPPING | S_TERMINATED | S_ERROR)
+#define MASK_SET   (S_INSTANTIATED | S_INIT | S_STEPPING)
 
 /* the log categories of the modelDescription; the first four by status, logAll for debug messages */
 static const char *const CATEGORIES[] = {"logStatusWarning", "logStatusDiscard", "logStatusError", "logStatusFatal",
                                          "logAll"};
-#define N_CATEGORIES 5
+#define N_CATEGORIES   5
 #define ALL_CATEGORIES ((1u << N_CATEGORIES) - 1u)
 #define CATEGORY_DEBUG 4
 
@@ -60,8 +60,11 @@ typedef struct {
 
 void fl_log(const fl_instance *fi, fmi2Status status, const char *fmt, ...)
 {
-    const int category = status == fmi2Warning ? 0 : status == fmi2Discard ? 1 : status == fmi2Error ? 2
-                       : status == fmi2Fatal ? 3 : CATEGORY_DEBUG;
+    const int category = status == fmi2Warning   ? 0
+                         : status == fmi2Discard ? 1
+                         : status == fmi2Error   ? 2
+                         : status == fmi2Fatal   ? 3
+                                                 : CATEGORY_DEBUG;
     if (category == CATEGORY_DEBUG && !(fi->categories & 1u << CATEGORY_DEBUG)) return;
     char small[512], *text = small;
     va_list ap;
@@ -82,7 +85,9 @@ const char *fl_instance_name(const fl_instance *fi) { return fi->name; }
 
 /* the model interface's statuses are fmi2's: fl_status passes them on as they are */
 typedef char fl_statuses_agree[(int)MODEL_OK == (int)fmi2OK && (int)MODEL_WARNING == (int)fmi2Warning &&
-                               (int)MODEL_DISCARD == (int)fmi2Discard && (int)MODEL_ERROR == (int)fmi2Error ? 1 : -1];
+                                       (int)MODEL_DISCARD == (int)fmi2Discard && (int)MODEL_ERROR == (int)fmi2Error
+                                   ? 1
+                                   : -1];
 
 fmi2Status fl_status(int model_status)
 {
@@ -117,22 +122,23 @@ static fmi2Status refuse_call(const fl_instance *fi, const char *function, int a
 }
 
 /* The start of every function with an instance: the instance and the states it may be called in. */
-#define ENTER(function, allowed)                                                                   \
-    fl_instance *fi = (fl_instance *)c;                                                            \
-    if (!fi) return fmi2Error;                                                                     \
+#define ENTER(function, allowed)                                                                                       \
+    fl_instance *fi = (fl_instance *)c;                                                                                \
+    if (!fi) return fmi2Error;                                                                                         \
     if (!(fi->state & (allowed))) return refuse_call(fi, function, allowed)
 
-#define REQUIRE(pointer, function)                                                                 \
-    do {                                                                                           \
-        if (!(pointer)) {                                                                          \
-            fl_log(fi, fmi2Error, "%s refused: the argument %s is NULL", function, #pointer);      \
-            return fmi2Error;                                                                      \
-        }                                                                                          \
+#define REQUIRE(pointer, function)                                                                                     \
+    do {                                                                                                               \
+        if (!(pointer)) {                                                                                              \
+            fl_log(fi, fmi2Error, "%s refused: the argument %s is NULL", function, #pointer);                          \
+            return fmi2Error;                                                                                          \
+        }                                                                                                              \
     } while (0)
 
 static int flags(const fl_instance *fi)
 {
-    return (fi->state & (S_STEPPING | S_TERMINATED) ? MODEL_INITIALIZED : 0) | (fi->state & S_ERROR ? MODEL_REFUSED : 0);
+    return (fi->state & (S_STEPPING | S_TERMINATED) ? MODEL_INITIALIZED : 0) |
+           (fi->state & S_ERROR ? MODEL_REFUSED : 0);
 }
 
 static const char *const TYPE_NAMES[] = {"Real", "Integer", "Boolean", "String"};
@@ -184,8 +190,12 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
 {
     (void)fmuResourceLocation, (void)visible; /* the models need no resources and have no window */
     if (!functions || !functions->logger) return NULL;
-    fl_instance early = {functions->logger, functions->componentEnvironment, (char *)(instanceName ? instanceName : ""),
-                         S_INSTANTIATED, 0, NULL};
+    fl_instance early = {functions->logger,
+                         functions->componentEnvironment,
+                         (char *)(instanceName ? instanceName : ""),
+                         S_INSTANTIATED,
+                         0,
+                         NULL};
     if (!instanceName) {
         fl_log(&early, fmi2Error, "fmi2Instantiate refused: instanceName is NULL");
         return NULL;
@@ -196,8 +206,10 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
         return NULL;
     }
     if (!fmuGUID || strcmp(fmuGUID, FL_MODEL.guid) != 0) {
-        fl_log(&early, fmi2Error, "fmi2Instantiate refused: the GUID %s is not this binary's %s (the modelDescription "
-               "and the binary come from different builds)", fmuGUID ? fmuGUID : "(NULL)", FL_MODEL.guid);
+        fl_log(&early, fmi2Error,
+               "fmi2Instantiate refused: the GUID %s is not this binary's %s (the modelDescription "
+               "and the binary come from different builds)",
+               fmuGUID ? fmuGUID : "(NULL)", FL_MODEL.guid);
         return NULL;
     }
     fl_instance *fi = calloc(1, sizeof *fi);
@@ -231,7 +243,8 @@ const char *fmi2GetTypesPlatform(void) { return fmi2TypesPlatform; }
 
 const char *fmi2GetVersion(void) { return fmi2Version; }
 
-fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t nCategories, const fmi2String categories[])
+fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t nCategories,
+                               const fmi2String categories[])
 {
     ENTER("fmi2SetDebugLogging", S_LIVE);
     if (nCategories == 0) {
@@ -244,9 +257,10 @@ fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t nC
         int k = 0;
         while (k < N_CATEGORIES && !(categories[i] && strcmp(categories[i], CATEGORIES[k]) == 0)) k++;
         if (k == N_CATEGORIES) {
-            fl_log(fi, fmi2Error, "fmi2SetDebugLogging refused: %s is not a log category of %s (logStatusWarning, "
-                   "logStatusDiscard, logStatusError, logStatusFatal, logAll)", categories[i] ? categories[i] : "(NULL)",
-                   FL_MODEL.name);
+            fl_log(fi, fmi2Error,
+                   "fmi2SetDebugLogging refused: %s is not a log category of %s (logStatusWarning, "
+                   "logStatusDiscard, logStatusError, logStatusFatal, logAll)",
+                   categories[i] ? categories[i] : "(NULL)", FL_MODEL.name);
             return fmi2Error;
         }
         bits |= 1u << k;
@@ -317,14 +331,14 @@ static int begin_get(fl_instance *fi, const char *function, const fmi2ValueRefer
     return 0;
 }
 
-#define GET(Type, TYPE, getter, convert)                                                           \
-    ENTER("fmi2Get" #Type, MASK_GET);                                                              \
-    const int go = begin_get(fi, "fmi2Get" #Type, vr, nvr, value, TYPE);                           \
-    if (go) return go > 0 ? fmi2OK : fmi2Error;                                                    \
-    for (size_t i = 0; i < nvr; i++) value[i] = convert(FL_MODEL.getter(fi->model, vr[i]));        \
+#define GET(Type, TYPE, getter, convert)                                                                               \
+    ENTER("fmi2Get" #Type, MASK_GET);                                                                                  \
+    const int go = begin_get(fi, "fmi2Get" #Type, vr, nvr, value, TYPE);                                               \
+    if (go) return go > 0 ? fmi2OK : fmi2Error;                                                                        \
+    for (size_t i = 0; i < nvr; i++) value[i] = convert(FL_MODEL.getter(fi->model, vr[i]));                            \
     return fmi2OK
 
-#define AS_IS(v) (v)
+#define AS_IS(v)      (v)
 #define AS_BOOLEAN(v) ((v) ? fmi2True : fmi2False)
 
 fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Real value[])
@@ -347,16 +361,16 @@ fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[], size_t 
     GET(String, FL_STRING, get_string, AS_IS);
 }
 
-#define SET(Type, TYPE, setter, check_value)                                                       \
-    ENTER("fmi2Set" #Type, MASK_SET);                                                              \
-    if (nvr == 0) return fmi2OK;                                                                   \
-    REQUIRE(vr, "fmi2Set" #Type);                                                                  \
-    REQUIRE(value, "fmi2Set" #Type);                                                               \
-    if (check_settable(fi, "fmi2Set" #Type, vr, nvr, TYPE)) return fmi2Error;                      \
-    check_value;                                                                                   \
-    fmi2Status status = fmi2OK;                                                                    \
-    for (size_t i = 0; i < nvr; i++)                                                               \
-        status = worse(status, FL_MODEL.setter(fi, fi->model, vr[i], value[i], flags(fi)));        \
+#define SET(Type, TYPE, setter, check_value)                                                                           \
+    ENTER("fmi2Set" #Type, MASK_SET);                                                                                  \
+    if (nvr == 0) return fmi2OK;                                                                                       \
+    REQUIRE(vr, "fmi2Set" #Type);                                                                                      \
+    REQUIRE(value, "fmi2Set" #Type);                                                                                   \
+    if (check_settable(fi, "fmi2Set" #Type, vr, nvr, TYPE)) return fmi2Error;                                          \
+    check_value;                                                                                                       \
+    fmi2Status status = fmi2OK;                                                                                        \
+    for (size_t i = 0; i < nvr; i++)                                                                                   \
+        status = worse(status, FL_MODEL.setter(fi, fi->model, vr[i], value[i], flags(fi)));                            \
     return status
 
 fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2Real value[])
@@ -374,12 +388,11 @@ fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t
     SET(Boolean, FL_BOOLEAN, set_boolean, (void)0);
 }
 
-#define NO_NULL_STRINGS                                                                            \
-    for (size_t i = 0; i < nvr; i++)                                                               \
-        if (!value[i]) {                                                                           \
-            fl_log(fi, fmi2Error, "fmi2SetString refused: the value for %s is NULL",               \
-                   FL_MODEL.vars[vr[i]].name);                                                     \
-            return fmi2Error;                                                                      \
+#define NO_NULL_STRINGS                                                                                                \
+    for (size_t i = 0; i < nvr; i++)                                                                                   \
+        if (!value[i]) {                                                                                               \
+            fl_log(fi, fmi2Error, "fmi2SetString refused: the value for %s is NULL", FL_MODEL.vars[vr[i]].name);       \
+            return fmi2Error;                                                                                          \
         }
 
 fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2String value[])
@@ -411,8 +424,10 @@ static int check_derivatives(const fl_instance *fi, const char *function, const 
             return -1;
         }
         if (order[i] < 1 || order[i] > max_order) {
-            fl_log(fi, fmi2Error, "%s refused: order %d for %s; %s offers derivatives of order 1 only (the %s are "
-                   "linear over a communication step)", function, (int)order[i], v->name, FL_MODEL.name,
+            fl_log(fi, fmi2Error,
+                   "%s refused: order %d for %s; %s offers derivatives of order 1 only (the %s are "
+                   "linear over a communication step)",
+                   function, (int)order[i], v->name, FL_MODEL.name,
                    causality == FL_INPUT ? "inputs" : "outputs' extrapolation");
             return -1;
         }
@@ -437,8 +452,10 @@ fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueReference
     for (size_t i = 0; i < nvr; i++)
         if (!isfinite(value[i])) {
             char a[TX_NUM];
-            fl_log(fi, fmi2Error, "fmi2SetRealInputDerivatives refused: the derivative of %s = %s is not a finite "
-                   "number", FL_MODEL.vars[vr[i]].name, tx_repr(value[i], a));
+            fl_log(fi, fmi2Error,
+                   "fmi2SetRealInputDerivatives refused: the derivative of %s = %s is not a finite "
+                   "number",
+                   FL_MODEL.vars[vr[i]].name, tx_repr(value[i], a));
             return fmi2Error;
         }
     for (size_t i = 0; i < nvr; i++) FL_MODEL.set_input_derivative(fi->model, vr[i], value[i]);
@@ -450,8 +467,10 @@ fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReferenc
 {
     ENTER("fmi2GetRealOutputDerivatives", S_STEPPING | S_TERMINATED | S_ERROR);
     if (FL_MODEL.output_derivative_order == 0) {
-        fl_log(fi, fmi2Error, "fmi2GetRealOutputDerivatives refused: %s provides no output derivatives "
-               "(maxOutputDerivativeOrder = 0)", FL_MODEL.name);
+        fl_log(fi, fmi2Error,
+               "fmi2GetRealOutputDerivatives refused: %s provides no output derivatives "
+               "(maxOutputDerivativeOrder = 0)",
+               FL_MODEL.name);
         return fmi2Error;
     }
     if (nvr == 0) return fmi2OK;
@@ -476,18 +495,20 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2R
     if (!fi) return fmi2Error;
     if (!(fi->state & S_STEPPING)) {
         if (fi->state & (S_INSTANTIATED | S_INIT))
-            fl_log(fi, fmi2Error, "doStep refused: it has not been initialised (call fmi2ExitInitializationMode first)");
+            fl_log(fi, fmi2Error,
+                   "doStep refused: it has not been initialised (call fmi2ExitInitializationMode first)");
         else if (fi->state & S_ERROR)
-            fl_log(fi, fmi2Error, "doStep refused: its parameters were refused (see the errors logged at "
+            fl_log(fi, fmi2Error,
+                   "doStep refused: its parameters were refused (see the errors logged at "
                    "fmi2ExitInitializationMode); correct them after fmi2Reset");
         else
             refuse_call(fi, "fmi2DoStep", S_STEPPING);
         return fmi2Error;
     }
-    const fmi2Status status = tx_step_refused(fl_model_log, fi, fmi2Error, currentCommunicationPoint,
-                                              communicationStepSize)
-                              ? fmi2Discard
-                              : FL_MODEL.do_step(fi, fi->model, currentCommunicationPoint, communicationStepSize);
+    const fmi2Status status =
+        tx_step_refused(fl_model_log, fi, fmi2Error, currentCommunicationPoint, communicationStepSize)
+            ? fmi2Discard
+            : FL_MODEL.do_step(fi, fi->model, currentCommunicationPoint, communicationStepSize);
     fi->state = status == fmi2OK ? S_STEP_COMPLETE : S_STEP_FAILED;
     return status;
 }
@@ -495,7 +516,8 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2R
 fmi2Status fmi2CancelStep(fmi2Component c)
 {
     ENTER("fmi2CancelStep", S_LIVE);
-    fl_log(fi, fmi2Error, "fmi2CancelStep refused: fmi2DoStep runs to its end before it returns; there is no step "
+    fl_log(fi, fmi2Error,
+           "fmi2CancelStep refused: fmi2DoStep runs to its end before it returns; there is no step "
            "to cancel");
     return fmi2Error;
 }
@@ -592,9 +614,12 @@ fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate FMUstate)
     if (!s) return fmi2Error;
     const int restored = FL_MODEL.state_read(fi, fi->model, s->bytes, s->len, 1);
     if (restored < 0) return fmi2Error;
-    if (restored & MODEL_INITIALIZED) fi->state = S_STEP_COMPLETE;
-    else if (restored & MODEL_REFUSED) fi->state = S_ERROR;
-    else if (!(fi->state & (S_INSTANTIATED | S_INIT))) fi->state = S_INSTANTIATED;
+    if (restored & MODEL_INITIALIZED)
+        fi->state = S_STEP_COMPLETE;
+    else if (restored & MODEL_REFUSED)
+        fi->state = S_ERROR;
+    else if (!(fi->state & (S_INSTANTIATED | S_INIT)))
+        fi->state = S_INSTANTIATED;
     return fmi2OK;
 }
 
@@ -625,8 +650,10 @@ fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate FMUstate, fmi2Byt
     const fl_state *s = own_state(fi, "fmi2SerializeFMUstate", FMUstate);
     if (!s) return fmi2Error;
     if (size < (size_t)s->len) {
-        fl_log(fi, fmi2Error, "fmi2SerializeFMUstate refused: %zu bytes given, the state has %ld "
-               "(fmi2SerializedFMUstateSize)", size, s->len);
+        fl_log(fi, fmi2Error,
+               "fmi2SerializeFMUstate refused: %zu bytes given, the state has %ld "
+               "(fmi2SerializedFMUstateSize)",
+               size, s->len);
         return fmi2Error;
     }
     memcpy(serializedState, s->bytes, (size_t)s->len);

@@ -16,8 +16,8 @@
 #include "fmi2Functions.h"
 #include "model.h" /* the flags of the layer's state, MODEL_INITIALIZED and MODEL_REFUSED; FL_ADAPT's functions */
 
-enum { FL_REAL, FL_INTEGER, FL_BOOLEAN, FL_STRING };                /* fl_variable.type */
-enum { FL_PARAMETER, FL_CALCULATED, FL_INPUT, FL_OUTPUT };           /* fl_variable.causality */
+enum { FL_REAL, FL_INTEGER, FL_BOOLEAN, FL_STRING };       /* fl_variable.type */
+enum { FL_PARAMETER, FL_CALCULATED, FL_INPUT, FL_OUTPUT }; /* fl_variable.causality */
 /* the Finger's mapping's names of MODEL_INITIALIZED, MODEL_REFUSED (until the Finger is a model of model.h) */
 enum { FL_FLAG_INITIALIZED = MODEL_INITIALIZED, FL_FLAG_REFUSED = MODEL_REFUSED };
 
@@ -48,7 +48,7 @@ typedef struct {
     const char *name; /* modelIdentifier */
     const char *guid;
     unsigned n_vars;
-    const fl_variable *vars; /* by value reference 0 .. n_vars-1 */
+    const fl_variable *vars;                             /* by value reference 0 .. n_vars-1 */
     int input_derivative_order, output_derivative_order; /* highest order offered (0 or 1) */
 
     void *(*create)(fl_instance *fi); /* a model with its start values, or NULL (logged) */
@@ -99,46 +99,46 @@ extern const fl_model FL_MODEL;
  * the model's tables, native/codegen.py tables_header).
  * The model logs to the instance (fl_model_log); its statuses are fmi2's (fl_status); the host's tolerance is
  * not the model's. */
-#define FL_ADAPT(p)                                                                                              \
-    static void *fl_##p##_create(fl_instance *fi)                                                                \
-    {                                                                                                            \
-        p##_model *m = p##_new(fl_instance_name(fi), fl_model_log, fi);                                          \
-        if (!m) fl_log(fi, fmi2Error, "%s: out of memory", FL_MODEL.name);                                       \
-        return m;                                                                                                \
-    }                                                                                                            \
-    static void fl_##p##_destroy(void *m) { p##_free(m); }                                                       \
-    static fmi2Status fl_##p##_setup(fl_instance *fi, void *m, int tolerance_defined, double tolerance,          \
-                                     double start_time)                                                          \
-    {                                                                                                            \
-        (void)fi, (void)tolerance_defined, (void)tolerance;                                                      \
-        return fl_status(p##_setup(m, start_time));                                                              \
-    }                                                                                                            \
-    static fmi2Status fl_##p##_exit_init(fl_instance *fi, void *m)                                               \
-    {                                                                                                            \
-        (void)fi;                                                                                                \
-        return fl_status(p##_exit_init(m));                                                                      \
-    }                                                                                                            \
-    static fmi2Status fl_##p##_do_step(fl_instance *fi, void *m, double t, double h)                             \
-    {                                                                                                            \
-        (void)fi;                                                                                                \
-        return fl_status(p##_do_step(m, t, h));                                                                  \
-    }                                                                                                            \
-    static double fl_##p##_time(const void *m) { return p##_time(m); }                                           \
-    static long fl_##p##_state_size(const void *m) { return p##_state_size(m); }                                 \
-    static long fl_##p##_state_write(const void *m, int flags, unsigned char *buf, long cap)                     \
-    {                                                                                                            \
-        return p##_state_write(m, flags, buf, cap);                                                              \
-    }                                                                                                            \
-    static int fl_##p##_state_read(fl_instance *fi, void *m, const unsigned char *buf, long len, int commit)     \
-    {                                                                                                            \
-        (void)fi; /* the model logs through the logger it was made with */                                      \
-        return p##_state_read(m, buf, len, commit);                                                              \
-    }                                                                                                            \
+#define FL_ADAPT(p)                                                                                                    \
+    static void *fl_##p##_create(fl_instance *fi)                                                                      \
+    {                                                                                                                  \
+        p##_model *m = p##_new(fl_instance_name(fi), fl_model_log, fi);                                                \
+        if (!m) fl_log(fi, fmi2Error, "%s: out of memory", FL_MODEL.name);                                             \
+        return m;                                                                                                      \
+    }                                                                                                                  \
+    static void fl_##p##_destroy(void *m) { p##_free(m); }                                                             \
+    static fmi2Status fl_##p##_setup(fl_instance *fi, void *m, int tolerance_defined, double tolerance,                \
+                                     double start_time)                                                                \
+    {                                                                                                                  \
+        (void)fi, (void)tolerance_defined, (void)tolerance;                                                            \
+        return fl_status(p##_setup(m, start_time));                                                                    \
+    }                                                                                                                  \
+    static fmi2Status fl_##p##_exit_init(fl_instance *fi, void *m)                                                     \
+    {                                                                                                                  \
+        (void)fi;                                                                                                      \
+        return fl_status(p##_exit_init(m));                                                                            \
+    }                                                                                                                  \
+    static fmi2Status fl_##p##_do_step(fl_instance *fi, void *m, double t, double h)                                   \
+    {                                                                                                                  \
+        (void)fi;                                                                                                      \
+        return fl_status(p##_do_step(m, t, h));                                                                        \
+    }                                                                                                                  \
+    static double fl_##p##_time(const void *m) { return p##_time(m); }                                                 \
+    static long fl_##p##_state_size(const void *m) { return p##_state_size(m); }                                       \
+    static long fl_##p##_state_write(const void *m, int flags, unsigned char *buf, long cap)                           \
+    {                                                                                                                  \
+        return p##_state_write(m, flags, buf, cap);                                                                    \
+    }                                                                                                                  \
+    static int fl_##p##_state_read(fl_instance *fi, void *m, const unsigned char *buf, long len, int commit)           \
+    {                                                                                                                  \
+        (void)fi; /* the model logs through the logger it was made with */                                             \
+        return p##_state_read(m, buf, len, commit);                                                                    \
+    }                                                                                                                  \
     extern const fl_model FL_MODEL
 
-#define FL_LIFE_CYCLE(p)                                                                                         \
-    .create = fl_##p##_create, .destroy = fl_##p##_destroy, .setup = fl_##p##_setup,                             \
-    .exit_init = fl_##p##_exit_init, .do_step = fl_##p##_do_step, .time = fl_##p##_time,                         \
-    .state_size = fl_##p##_state_size, .state_write = fl_##p##_state_write, .state_read = fl_##p##_state_read
+#define FL_LIFE_CYCLE(p)                                                                                               \
+    .create = fl_##p##_create, .destroy = fl_##p##_destroy, .setup = fl_##p##_setup, .exit_init = fl_##p##_exit_init,  \
+    .do_step = fl_##p##_do_step, .time = fl_##p##_time, .state_size = fl_##p##_state_size,                             \
+    .state_write = fl_##p##_state_write, .state_read = fl_##p##_state_read
 
 #endif

@@ -17,10 +17,10 @@
 /* the generated table has the core's inputs (a negative array size stops the build) */
 typedef char fp_table_has_the_core_inputs[FT_N_INPUT == NU ? 1 : -1];
 
-#define SCALAR double
+#define SCALAR   double
 #define FN(name) name##_r
-#define SMATH(f) f    /* the libm function of SCALAR */
-#define RE(x) (x)     /* the real part, on which the modules branch */
+#define SMATH(f) f   /* the libm function of SCALAR */
+#define RE(x)    (x) /* the real part, on which the modules branch */
 #include "bondgraph/vec3.h"
 #include "bondgraph/rigid_body.h"
 #include "bondgraph/translational_coupling.h"
@@ -37,10 +37,10 @@ typedef char fp_table_has_the_core_inputs[FT_N_INPUT == NU ? 1 : -1];
 #undef SMATH
 #undef RE
 
-#define SCALAR double complex
+#define SCALAR   double complex
 #define FN(name) name##_c
 #define SMATH(f) c##f
-#define RE(x) creal(x)
+#define RE(x)    creal(x)
 #include "bondgraph/vec3.h"
 #include "bondgraph/rigid_body.h"
 #include "bondgraph/translational_coupling.h"
@@ -58,7 +58,6 @@ typedef char fp_table_has_the_core_inputs[FT_N_INPUT == NU ? 1 : -1];
 #undef RE
 
 #include "export.h" /* FF_API */
-
 
 FF_API int fp_sizes(int *out)
 {
@@ -79,13 +78,13 @@ static const struct {
     const char *name;
     size_t offset, size;
 } FP_PARAMS_FIELDS[] = {
-    FP_FIELD(mass), FP_FIELD(inertia), FP_FIELD(length), FP_FIELD(K_t), FP_FIELD(R_t), FP_FIELD(k_r),
-    FP_FIELD(R_r), FP_FIELD(K_S), FP_FIELD(R_S), FP_FIELD(r_A), FP_FIELD(r_P), FP_FIELD(c), FP_FIELD(T0_S),
-    FP_FIELD(one_way), FP_FIELD(mu_S), FP_FIELD(wrap_S), FP_FIELD(dwrap_S), FP_FIELD(eps_F), FP_FIELD(v_eps),
-    FP_FIELD(object), FP_FIELD(R_O), FP_FIELD(phi_O), FP_FIELD(k_c), FP_FIELD(R_c), FP_FIELD(mu_c),
-    FP_FIELD(v_eps_c), FP_FIELD(rho), FP_FIELD(stop), FP_FIELD(theta_min), FP_FIELD(theta_max),
-    FP_FIELD(k_stop), FP_FIELD(R_stop), FP_FIELD(theta0), FP_FIELD(base), FP_FIELD(gravity), FP_FIELD(rtol),
-    FP_FIELD(atol), FP_FIELD(h_max),
+    FP_FIELD(mass),   FP_FIELD(inertia), FP_FIELD(length), FP_FIELD(K_t),    FP_FIELD(R_t),       FP_FIELD(k_r),
+    FP_FIELD(R_r),    FP_FIELD(K_S),     FP_FIELD(R_S),    FP_FIELD(r_A),    FP_FIELD(r_P),       FP_FIELD(c),
+    FP_FIELD(T0_S),   FP_FIELD(one_way), FP_FIELD(mu_S),   FP_FIELD(wrap_S), FP_FIELD(dwrap_S),   FP_FIELD(eps_F),
+    FP_FIELD(v_eps),  FP_FIELD(object),  FP_FIELD(R_O),    FP_FIELD(phi_O),  FP_FIELD(k_c),       FP_FIELD(R_c),
+    FP_FIELD(mu_c),   FP_FIELD(v_eps_c), FP_FIELD(rho),    FP_FIELD(stop),   FP_FIELD(theta_min), FP_FIELD(theta_max),
+    FP_FIELD(k_stop), FP_FIELD(R_stop),  FP_FIELD(theta0), FP_FIELD(base),   FP_FIELD(gravity),   FP_FIELD(rtol),
+    FP_FIELD(atol),   FP_FIELD(h_max),
 };
 #undef FP_FIELD
 
@@ -326,4 +325,3 @@ FF_API void fp_outputs(const fp_params *p, const fp_work *w, const double *x, co
     *o++ = w ? (double)w->n_newton : 0.0;
     *o++ = w ? (double)w->n_jac : 0.0;
 }
-

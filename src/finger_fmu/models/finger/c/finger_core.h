@@ -40,10 +40,10 @@ void fp_stats(const fp_work *w, long *out);
 
 /* fp_state.c: the serialized state */
 long fp_state_size(int n_par);
-long fp_state_write(const fp_work *w, double t, const double *x, const double *quad, const double *u,
-                    const double *par, int n_par, int flags, double start_time, unsigned char *buf, long cap);
-int fp_state_read(const unsigned char *buf, long len, int n_par, double *par, int *flags, double *start_time,
-                  double *t, double *x, double *quad, double *u, fp_work *w, char *why, int why_size);
+long fp_state_write(const fp_work *w, double t, const double *x, const double *quad, const double *u, const double *par,
+                    int n_par, int flags, double start_time, unsigned char *buf, long cap);
+int fp_state_read(const unsigned char *buf, long len, int n_par, double *par, int *flags, double *start_time, double *t,
+                  double *x, double *quad, double *u, fp_work *w, char *why, int why_size);
 int fp_work_rebuild(const fp_params *p, fp_work *w, char *why, int why_size);
 
 #endif

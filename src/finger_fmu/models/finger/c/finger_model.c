@@ -13,9 +13,11 @@
 #include <string.h>
 
 /* the table and the core agree on the layout (a negative array size stops the build) */
-typedef char fg_layout_matches_the_core[FT_N_OUTPUT == N_OUT && FT_N_INPUT == NU && FT_VR_INPUT - FT_VR_CALCULATED ==
-                                        2 * 9 && FT_VR_OUTPUT - FT_VR_INPUT == NU &&
-                                        FT_N_VARS == FT_VR_OUTPUT + N_OUT ? 1 : -1];
+typedef char fg_layout_matches_the_core[FT_N_OUTPUT == N_OUT && FT_N_INPUT == NU &&
+                                                FT_VR_INPUT - FT_VR_CALCULATED == 2 * 9 &&
+                                                FT_VR_OUTPUT - FT_VR_INPUT == NU && FT_N_VARS == FT_VR_OUTPUT + N_OUT
+                                            ? 1
+                                            : -1];
 
 /* ---- the table ---------------------------------------------------------------------------------------- */
 
@@ -32,10 +34,10 @@ static const int AT[FP_N_AT] = {FT_PARAMETERS(FG_AT)};
 typedef struct {
     unsigned first, count; /* value references first .. first + count - 1 */
     const char *unit, *description;
-    int check; /* TX_CHECK_*: > 0, >= 0, finite, a whole number, or a Boolean (0 or 1, not checked) */
+    int check;        /* TX_CHECK_*: > 0, >= 0, finite, a whole number, or a Boolean (0 or 1, not checked) */
     double low, high; /* the range the integrator is made for (not for Booleans) */
 } fg_row;
-#define FG_ROW(name, first, count, unit, description, check, low, high) \
+#define FG_ROW(name, first, count, unit, description, check, low, high)                                                \
     {first, count, unit, description, TX_CHECK_##check, low, high},
 static const fg_row ROWS[] = {FT_PARAMETERS(FG_ROW)};
 #undef FG_ROW
@@ -86,9 +88,10 @@ static int warnings(tx_sink sink, void *env, const double *par)
         const double r2 = par[VR_r_pulley_P + 2 * i + 1] / par[VR_r_pulley_A + 2 * i + 1];
         if (fabs(r1 - r2) > 1e-12 * fabs(r1)) {
             char a[TX_NUM], b[TX_NUM];
-            tx_say(sink, env, FG_WARNING, "joint pair %d: string 1 has r_P/r_A = %s but string 2 has %s; the strings "
-                   "cannot both stay at rest length and will strain (eq. 3)", i + 1, tx_fmt_g(r1, 6, a),
-                   tx_fmt_g(r2, 6, b));
+            tx_say(sink, env, FG_WARNING,
+                   "joint pair %d: string 1 has r_P/r_A = %s but string 2 has %s; the strings "
+                   "cannot both stay at rest length and will strain (eq. 3)",
+                   i + 1, tx_fmt_g(r1, 6, a), tx_fmt_g(r2, 6, b));
             n++;
         }
     }
@@ -114,14 +117,14 @@ struct fg_model {
     fp_params p;             /* from the last valid par */
     double start_time, time; /* s */
     double x[NX], quad[NQUAD], u[NU];
-    double du[NU];           /* d u/dt over the next doStep (unit of u per s), if have_du */
+    double du[NU]; /* d u/dt over the next doStep (unit of u per s), if have_du */
     int have_du;
-    int n_bad, bad[NU];      /* the non-finite inputs, in the order they became so */
+    int n_bad, bad[NU]; /* the non-finite inputs, in the order they became so */
     double out[N_OUT];
-    int out_stale;           /* out is not fp_outputs of the current x, quad, u */
-    double largest;          /* longest communication step, fp_max_steps() h_max (s) */
-    double host_tolerance;   /* the tolerance of fmi2SetupExperiment, 0 if none */
-    int bad_start;           /* a start time was refused that the binding could not refuse to the host */
+    int out_stale;         /* out is not fp_outputs of the current x, quad, u */
+    double largest;        /* longest communication step, fp_max_steps() h_max (s) */
+    double host_tolerance; /* the tolerance of fmi2SetupExperiment, 0 if none */
+    int bad_start;         /* a start time was refused that the binding could not refuse to the host */
     fp_work w;
     fg_logger log;
     void *env;
@@ -209,7 +212,8 @@ int fg_exit_init(fg_model *m)
     if (m->bad_start)
         say(m, FG_ERROR, "the start time is outside +-%s s (see fmi2SetupExperiment)", tx_fmt_g(fp_time_limit(), 6, a));
     if (n || m->bad_start) {
-        say(m, FG_ERROR, "Finger refuses to initialise: correct the parameters above after fmi2Reset (or in a new "
+        say(m, FG_ERROR,
+            "Finger refuses to initialise: correct the parameters above after fmi2Reset (or in a new "
             "instance)");
         return FG_ERROR;
     }
@@ -247,9 +251,10 @@ int fg_do_step(fg_model *m, double t, double h)
         return FG_DISCARD;
     }
     if (h > m->largest) {
-        say(m, FG_ERROR, "doStep refused: communication step size %s s is larger than one call can take (%d internal "
-            "steps of at most h_max = %s s = %s s); split it into smaller steps", tx_repr(h, a), fp_max_steps(),
-            tx_repr(m->p.h_max, b), tx_repr(m->largest, c));
+        say(m, FG_ERROR,
+            "doStep refused: communication step size %s s is larger than one call can take (%d internal "
+            "steps of at most h_max = %s s = %s s); split it into smaller steps",
+            tx_repr(h, a), fp_max_steps(), tx_repr(m->p.h_max, b), tx_repr(m->largest, c));
         return FG_DISCARD;
     }
     if (m->n_bad) {
@@ -264,8 +269,10 @@ int fg_do_step(fg_model *m, double t, double h)
     }
     const int status = fg_advance(m, h, m->have_du ? m->du : NULL);
     if (status != 0) {
-        say(m, FG_ERROR, "doStep refused at t = %s over %s s: %s; the state is kept. Reduce the inputs or the "
-            "communication step, or loosen rtol/atol", tx_repr(t, a), tx_repr(h, b),
+        say(m, FG_ERROR,
+            "doStep refused at t = %s over %s s: %s; the state is kept. Reduce the inputs or the "
+            "communication step, or loosen rtol/atol",
+            tx_repr(t, a), tx_repr(h, b),
             -status >= 1 && -status <= N_STEP_ERRORS ? STEP_ERRORS[-status - 1] : "the integrator failed");
         return FG_DISCARD;
     }
@@ -386,18 +393,24 @@ int fg_state_read(fg_model *m, const unsigned char *buf, long len, int commit)
     for (unsigned vr = 0; flags >= 0 && vr < FT_N_PAR; vr++)
         if (row_of(vr)->check == TX_CHECK_BOOLEAN && t->par[vr] != 0.0 && t->par[vr] != 1.0) {
             char a[TX_NUM];
-            say(m, FG_ERROR, "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: its %s = %s is not a Boolean (0 or 1); "
-                "the instance keeps its state", NAMES[vr], tx_repr(t->par[vr], a));
+            say(m, FG_ERROR,
+                "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: its %s = %s is not a Boolean (0 or 1); "
+                "the instance keeps its state",
+                NAMES[vr], tx_repr(t->par[vr], a));
             flags = -1;
         }
     const int n = flags >= 0 ? problems(NULL, NULL, t->par, text, sizeof text) : 0;
     if (flags == FG_INITIALIZED && n) {
-        say(m, FG_ERROR, "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: the Finger state holds invalid parameters: "
-            "%s; the instance keeps its state", text);
+        say(m, FG_ERROR,
+            "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: the Finger state holds invalid parameters: "
+            "%s; the instance keeps its state",
+            text);
         flags = -1;
     } else if (flags == (FG_INITIALIZED | FG_REFUSED)) {
-        say(m, FG_ERROR, "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: the Finger state's parameters (%d refused) "
-            "contradict its flags (%d); the instance keeps its state", n, flags);
+        say(m, FG_ERROR,
+            "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: the Finger state's parameters (%d refused) "
+            "contradict its flags (%d); the instance keeps its state",
+            n, flags);
         flags = -1;
     } else if (flags == FG_INITIALIZED) {
         fp_params_from(t->par, AT, &t->p);
@@ -406,7 +419,8 @@ int fg_state_read(fg_model *m, const unsigned char *buf, long len, int commit)
             flags = -1;
         }
     } else if (flags >= 0 && t->w.have_jac) {
-        say(m, FG_ERROR, "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: a Finger state from before initialization "
+        say(m, FG_ERROR,
+            "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: a Finger state from before initialization "
             "has integrator history; the instance keeps its state");
         flags = -1;
     }
@@ -438,10 +452,7 @@ int fg_state_read(fg_model *m, const unsigned char *buf, long len, int commit)
 
 /* ---- for the Python binding --------------------------------------------------------------------------- */
 
-void fg_spec(long out[2])
-{
-    out[0] = FT_N_VARS, out[1] = FT_N_PAR;
-}
+void fg_spec(long out[2]) { out[0] = FT_N_VARS, out[1] = FT_N_PAR; }
 
 const char *fg_name(unsigned vr) { return vr < FT_N_VARS ? NAMES[vr] : ""; }
 

@@ -88,8 +88,7 @@ FF_API int fg_parameter_problems(const double *par, fg_logger log, void *env);
 FF_API int fg_parameter_warnings(const double *par, fg_logger log, void *env);
 /* the model's own arrays, which a binding may work on in place: x[NX], quad[NQUAD], u[NU], out[N_OUT] (the
  * core's, finger_types.h), its integrator work (fp_work) and its parameters (fp_params); */
-FF_API void fg_arrays(fg_model *m, double **x, double **quad, double **u, double **out, void **work,
-                      void **params);
+FF_API void fg_arrays(fg_model *m, double **x, double **quad, double **u, double **out, void **work, void **params);
 /* the integrator alone over h with the inputs u (+ du (tau - t), du NULL: held): the core's status (0, or
  * an FP_ERR_* < 0 with nothing changed), no check and no message; the time advances, u stays. */
 FF_API int fg_advance(fg_model *m, double h, const double *du);

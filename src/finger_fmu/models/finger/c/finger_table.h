@@ -4,6 +4,7 @@
  * for the Finger model (finger_model.c) in both bindings. */
 #ifndef FINGER_TABLE_H
 #define FINGER_TABLE_H
+/* clang-format off */
 
 #define FT_N_VARS 416
 #define FT_N_PAR 175 /* parameters: value references 0 .. FT_N_PAR-1 */
@@ -561,4 +562,5 @@
     X("the integrator needed more internal steps than one communication step may take") \
     X("the time is outside the model's range")
 
+/* clang-format on */
 #endif

@@ -16,25 +16,25 @@
 #ifndef FINGER_TYPES_H
 #define FINGER_TYPES_H
 
-#define NB 6
-#define NJ 6
+#define NB    6
+#define NJ    6
 #define NPAIR 3
-#define NQ (NB * 12 + NJ)
-#define NV (NB * 6)
-#define NX (NQ + NV)
+#define NQ    (NB * 12 + NJ)
+#define NV    (NB * 6)
+#define NX    (NQ + NV)
 #define NQUAD 3
-#define NU 12 /* tau_A[3] (N m), F_tip[3] (N, inertial frame), r_O[3] (m), v_O[3] (m/s): the object's centre */
+#define NU    12 /* tau_A[3] (N m), F_tip[3] (N, inertial frame), r_O[3] (m), v_O[3] (m/s): the object's centre */
 #define U_R_O 6
 #define U_V_O 9
 
 enum { FP_NO_OBJECT = 0, FP_CYLINDER = 1, FP_SPHERE = 2, FP_PLATE = 3 }; /* fp_params.object */
 #define FP_T_MAX 1e6 /* s: the largest |time| (the integrator's smallest step is 1e-12 |t|) */
 
-#define X_R(b) ((b) * 12)          /* r of link b */
-#define X_ROT(b) ((b) * 12 + 3)    /* R of link b */
-#define X_THETA(j) (NB * 12 + (j)) /* theta of joint j */
-#define X_V(b) (NQ + (b) * 6)      /* v of link b */
-#define X_W(b) (NQ + (b) * 6 + 3)  /* w of link b */
+#define X_R(b)     ((b) * 12)         /* r of link b */
+#define X_ROT(b)   ((b) * 12 + 3)     /* R of link b */
+#define X_THETA(j) (NB * 12 + (j))    /* theta of joint j */
+#define X_V(b)     (NQ + (b) * 6)     /* v of link b */
+#define X_W(b)     (NQ + (b) * 6 + 3) /* w of link b */
 
 typedef struct {
     double mass[NB];          /* kg */
@@ -64,55 +64,55 @@ typedef struct {
     double stop[NJ];          /* 1: end stops of joint j on */
     double theta_min[NJ], theta_max[NJ]; /* range of joint j between its stops, rad */
     double k_stop[NJ], R_stop[NJ];       /* stop stiffness N m/rad, stop damping N m s/rad */
-    double theta0[NJ];        /* joint angles at which the strings are at rest length, rad */
-    double base[2][3];        /* joint point of joint 1 of the active, passive finger, m */
-    double gravity[3];        /* m/s^2, inertial frame */
-    double rtol, atol;        /* integrator tolerances (their meaning: sdirk4.c) */
-    double h_max;             /* largest internal step, s */
+    double theta0[NJ];                   /* joint angles at which the strings are at rest length, rad */
+    double base[2][3];                   /* joint point of joint 1 of the active, passive finger, m */
+    double gravity[3];                   /* m/s^2, inertial frame */
+    double rtol, atol;                   /* integrator tolerances (their meaning: sdirk4.c) */
+    double h_max;                        /* largest internal step, s */
 } fp_params;
 
 /* Everything the integrator carries from one communication step to the next. */
 typedef struct {
-    double h;              /* step size proposed for the next step, s */
-    double h_lu;           /* step size of the factorised Newton matrix, 0 = none */
-    double eta;            /* Newton convergence rate estimate */
-    double h_k;            /* step size of the last accepted step, whose stage derivatives k_prev are */
-    double Jvv[NV][NV];    /* Jacobian block d vdot / d v */
-    double P[NV][NV];      /* Jvq Jqv, reused at every refactorisation */
+    double h;           /* step size proposed for the next step, s */
+    double h_lu;        /* step size of the factorised Newton matrix, 0 = none */
+    double eta;         /* Newton convergence rate estimate */
+    double h_k;         /* step size of the last accepted step, whose stage derivatives k_prev are */
+    double Jvv[NV][NV]; /* Jacobian block d vdot / d v */
+    double P[NV][NV];   /* Jvq Jqv, reused at every refactorisation */
     /* the non-zeros of the blocks Jvq = d vdot / d q and Jqv = d qdot / d v
      * by rows (compressed sparse rows) */
     int vq_start[NV + 1], vq_col[NV * NQ], qv_start[NQ + 1], qv_col[NQ * NV];
     double vq_val[NV * NQ], qv_val[NQ * NV];
-    double S[NV][NV];      /* LU factors of the Schur complement */
-    double Si[NV][NV];     /* its inverse by columns: Si[c] = S^-1 e_c */
-    double k_prev[5][NX];  /* stage derivatives of the last step (predictor) */
-    double x_jac[NX];      /* state and inputs at which the Jacobian was taken: with h_lu they */
-    double u_jac[NU];      /* determine Jvv, P, the sparse blocks, S and Si, which are rebuilt on restore */
-    double J[NX * NX];     /* scratch: the full Jacobian while the blocks above are taken from it */
+    double S[NV][NV];     /* LU factors of the Schur complement */
+    double Si[NV][NV];    /* its inverse by columns: Si[c] = S^-1 e_c */
+    double k_prev[5][NX]; /* stage derivatives of the last step (predictor) */
+    double x_jac[NX];     /* state and inputs at which the Jacobian was taken: with h_lu they */
+    double u_jac[NU];     /* determine Jvv, P, the sparse blocks, S and Si, which are rebuilt on restore */
+    double J[NX * NX];    /* scratch: the full Jacobian while the blocks above are taken from it */
     int piv[NV];
-    int have_jac;          /* Jacobian valid at some recent state */
-    int jac_stale;         /* recompute the Jacobian before the next step */
-    int have_k;            /* k_prev is valid */
+    int have_jac;  /* Jacobian valid at some recent state */
+    int jac_stale; /* recompute the Jacobian before the next step */
+    int have_k;    /* k_prev is valid */
     long n_steps, n_reject, n_newton_fail, n_jac, n_lu, n_rhs, n_newton;
 } fp_work;
 
 /* Efforts and flows of the couplings, computed with the derivative. */
-#define DECLARE_AUX(T, NAME)                                                    \
-    typedef struct {                                                            \
-        T F_J[NJ][3];     /* translational coupling force on the child, inertial, N */ \
-        T T_J[NJ][3];     /* rotational coupling torque on the child, inertial, N m */ \
-        T tau_S[NJ];      /* string torque about the joint axis on the child, N m */  \
-        T theta_dot[NJ];  /* joint rate, rad/s */                                 \
-        T e_S[NPAIR][2];  /* string extension, m */                               \
-        T F_S[NPAIR][2];  /* string tension at the active end, N */               \
-        T F_SP[NPAIR][2]; /* string tension at the passive end (after the tube), N */ \
-        T tau_stop[NJ];   /* end stop torque about the joint axis on the child, N m */ \
-        T F_cn[3][3];     /* normal contact force on passive link k, inertial, N */ \
-        T F_ct[3][3];     /* tangential (friction) contact force on passive link k, N */ \
-        T r_c[3][3];      /* contact point of passive link k (closest surface point), m */ \
-        T P_in, P_diss;   /* input power, dissipated power (all R elements), W */ \
-        T P_fric;         /* power dissipated by tube friction (part of P_diss), W */ \
-        T E_stored;       /* energy in the C elements and gravity, J */           \
+#define DECLARE_AUX(T, NAME)                                                                                           \
+    typedef struct {                                                                                                   \
+        T F_J[NJ][3];     /* translational coupling force on the child, inertial, N */                                 \
+        T T_J[NJ][3];     /* rotational coupling torque on the child, inertial, N m */                                 \
+        T tau_S[NJ];      /* string torque about the joint axis on the child, N m */                                   \
+        T theta_dot[NJ];  /* joint rate, rad/s */                                                                      \
+        T e_S[NPAIR][2];  /* string extension, m */                                                                    \
+        T F_S[NPAIR][2];  /* string tension at the active end, N */                                                    \
+        T F_SP[NPAIR][2]; /* string tension at the passive end (after the tube), N */                                  \
+        T tau_stop[NJ];   /* end stop torque about the joint axis on the child, N m */                                 \
+        T F_cn[3][3];     /* normal contact force on passive link k, inertial, N */                                    \
+        T F_ct[3][3];     /* tangential (friction) contact force on passive link k, N */                               \
+        T r_c[3][3];      /* contact point of passive link k (closest surface point), m */                             \
+        T P_in, P_diss;   /* input power, dissipated power (all R elements), W */                                      \
+        T P_fric;         /* power dissipated by tube friction (part of P_diss), W */                                  \
+        T E_stored;       /* energy in the C elements and gravity, J */                                                \
     } NAME;
 
 #endif

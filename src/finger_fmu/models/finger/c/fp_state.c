@@ -30,11 +30,11 @@
 #include "sdirk4.h"
 #include "state_codec.h" /* sc_crc32, sc_put_*, sc_u32, sc_u64 */
 
-#define FP_STATE_VERSION 3u
-#define FP_STATE_HEADER 48
-#define FP_STATE_N_SCALARS 4
+#define FP_STATE_VERSION    3u
+#define FP_STATE_HEADER     48
+#define FP_STATE_N_SCALARS  4
 #define FP_STATE_N_COUNTERS 7
-#define FP_STATE_BODY (8 * (NX + NQUAD + NU + FP_STATE_N_SCALARS + NX + NU + 5 * NX) + 8 * FP_STATE_N_COUNTERS)
+#define FP_STATE_BODY       (8 * (NX + NQUAD + NU + FP_STATE_N_SCALARS + NX + NU + 5 * NX) + 8 * FP_STATE_N_COUNTERS)
 
 enum { FP_STATE_OK = 0, FP_STATE_BAD_FORMAT = -1, FP_STATE_BAD_VALUE = -2, FP_STATE_SINGULAR = -3 };
 
@@ -86,14 +86,17 @@ FF_API long fp_state_write(const fp_work *w, double t, const double *x, const do
     b = sc_put_f64(b, w->x_jac, NX);
     b = sc_put_f64(b, w->u_jac, NU);
     b = sc_put_f64(b, &w->k_prev[0][0], 5 * NX);
-    const long counters[FP_STATE_N_COUNTERS] = {w->n_steps, w->n_reject, w->n_newton_fail, w->n_jac, w->n_lu,
-                                                w->n_rhs, w->n_newton};
+    const long counters[FP_STATE_N_COUNTERS] = {w->n_steps, w->n_reject, w->n_newton_fail, w->n_jac,
+                                                w->n_lu,    w->n_rhs,    w->n_newton};
     for (int k = 0; k < FP_STATE_N_COUNTERS; k++) b = sc_put_u64(b, (uint64_t)counters[k]);
     return sc_close(buf, b);
 }
 
-#define FS_REFUSE(code, ...) do { if (why && why_size > 0) snprintf(why, (size_t)why_size, __VA_ARGS__); \
-                                  return code; } while (0)
+#define FS_REFUSE(code, ...)                                                                                           \
+    do {                                                                                                               \
+        if (why && why_size > 0) snprintf(why, (size_t)why_size, __VA_ARGS__);                                         \
+        return code;                                                                                                   \
+    } while (0)
 
 /* Largest deviation of a rotation matrix from orthonormality, max |R^T R - I|. */
 static double fs_orthonormality_error(const double *R)
@@ -121,9 +124,10 @@ FF_API int fp_state_read(const unsigned char *buf, long len, int n_par, double *
         FS_REFUSE(FP_STATE_BAD_FORMAT, "the Finger state has format version %u, this FMU reads version %u",
                   (unsigned)sc_u32(buf + 8), FP_STATE_VERSION);
     if (sc_u32(buf + 12) != (uint32_t)n_par || sc_u32(buf + 16) != NX || sc_u32(buf + 20) != NU || len != n)
-        FS_REFUSE(FP_STATE_BAD_FORMAT, "the Finger state has the wrong size or layout (%ld bytes, %u parameters; "
-                  "this FMU expects %ld bytes, %d parameters): it comes from another model", len,
-                  (unsigned)sc_u32(buf + 12), n, n_par);
+        FS_REFUSE(FP_STATE_BAD_FORMAT,
+                  "the Finger state has the wrong size or layout (%ld bytes, %u parameters; "
+                  "this FMU expects %ld bytes, %d parameters): it comes from another model",
+                  len, (unsigned)sc_u32(buf + 12), n, n_par);
     if (sc_u32(buf + n - 4) != sc_crc32(buf, n - 4))
         FS_REFUSE(FP_STATE_BAD_FORMAT, "the Finger state is damaged (its CRC-32 does not match)");
     const uint32_t fl = sc_u32(buf + 24), wf = sc_u32(buf + 28);
@@ -131,7 +135,8 @@ FF_API int fp_state_read(const unsigned char *buf, long len, int n_par, double *
     const unsigned char *b = buf + 32;
     double scalars[FP_STATE_N_SCALARS];
     long counters[FP_STATE_N_COUNTERS];
-    if (fs_f64(&b, start_time, 1, 0) || fs_f64(&b, t, 1, 0) || !(fabs(*start_time) <= FP_T_MAX) || !(fabs(*t) <= FP_T_MAX))
+    if (fs_f64(&b, start_time, 1, 0) || fs_f64(&b, t, 1, 0) || !(fabs(*start_time) <= FP_T_MAX) ||
+        !(fabs(*t) <= FP_T_MAX))
         FS_REFUSE(FP_STATE_BAD_VALUE, "the Finger state's time is not finite or outside +-%g s", FP_T_MAX);
     fs_f64(&b, par, n_par, 1); /* parameters: checked by the binding */
     if (fs_f64(&b, x, NX, 0) || fs_f64(&b, quad, NQUAD, 0))
@@ -146,12 +151,13 @@ FF_API int fp_state_read(const unsigned char *buf, long len, int n_par, double *
         counters[k] = (long)c;
     }
     for (int i = 0; i < NB; i++) {
-        if (fs_orthonormality_error(x + X_ROT(i)) > 1e-6 || (wf & 1u && fs_orthonormality_error(w->x_jac + X_ROT(i)) > 1e-6))
+        if (fs_orthonormality_error(x + X_ROT(i)) > 1e-6 ||
+            (wf & 1u && fs_orthonormality_error(w->x_jac + X_ROT(i)) > 1e-6))
             FS_REFUSE(FP_STATE_BAD_VALUE, "the Finger state's orientation of link %d is not a rotation", i + 1);
     }
     if (!(scalars[0] >= 0.0 && scalars[0] <= 1.0 && scalars[1] >= 0.0 && scalars[1] <= 1.0 && scalars[2] >= 0.0 &&
-          scalars[2] <= 1e6 && scalars[3] >= 0.0 && scalars[3] <= 1.0) || (!(wf & 1u) && scalars[1] != 0.0) ||
-        (wf & 4u && !(scalars[3] > 0.0)))
+          scalars[2] <= 1e6 && scalars[3] >= 0.0 && scalars[3] <= 1.0) ||
+        (!(wf & 1u) && scalars[1] != 0.0) || (wf & 4u && !(scalars[3] > 0.0)))
         FS_REFUSE(FP_STATE_BAD_VALUE, "the Finger state's integrator step sizes are out of range");
     *flags = (int)fl;
     w->have_jac = (int)(wf & 1u), w->jac_stale = (int)(wf >> 1 & 1u), w->have_k = (int)(wf >> 2 & 1u);

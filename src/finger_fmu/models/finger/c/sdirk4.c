@@ -39,7 +39,7 @@
 #include "finger_core.h"
 #include "sdirk4.h"
 
-#define SCALAR double /* the 3x3 helpers of the bond graph, for the orthonormalisation */
+#define SCALAR   double /* the 3x3 helpers of the bond graph, for the orthonormalisation */
 #define FN(name) name##_r
 #include "bondgraph/vec3.h"
 #undef SCALAR
@@ -58,13 +58,12 @@ static const double SD_E[5] = {-3.0 / 16.0, -27.0 / 32.0, 25.0 / 32.0, 0.0, 0.25
 static const double SD_C[5] = {0.25, 0.75, 11.0 / 20.0, 0.5, 1.0};
 
 /* Scales of the tolerances (see the head of this file). */
-#define SD_LENGTH 0.01      /* m: positions weigh as the arc of a 1 cm lever */
-#define SD_T_ERR 1e-3       /* s: velocities weigh as the displacement they make within 1 ms */
-#define SD_T_NEWTON 10.0    /* s: their Newton iteration error, as the drift it makes within 10 s */
-#define SD_KAPPA 0.03       /* Newton stops at this fraction of the tolerance */
-#define SD_THETA_JAC 0.03   /* a Newton contraction above this asks for a fresh Jacobian */
-#define SD_MAX_NEWTON 10    /* iterations per stage before the step is retried */
-
+#define SD_LENGTH     0.01 /* m: positions weigh as the arc of a 1 cm lever */
+#define SD_T_ERR      1e-3 /* s: velocities weigh as the displacement they make within 1 ms */
+#define SD_T_NEWTON   10.0 /* s: their Newton iteration error, as the drift it makes within 10 s */
+#define SD_KAPPA      0.03 /* Newton stops at this fraction of the tolerance */
+#define SD_THETA_JAC  0.03 /* a Newton contraction above this asks for a fresh Jacobian */
+#define SD_MAX_NEWTON 10   /* iterations per stage before the step is retried */
 
 enum { FP_OK = 0, FP_ERR_STEP_TOO_SMALL = -1, FP_ERR_NONFINITE = -2, FP_ERR_TOO_MANY_STEPS = -3, FP_ERR_TIME = -4 };
 
@@ -77,7 +76,7 @@ static void sd_jacobian(const fp_params *p, fp_work *w, const double *x, const d
     memcpy(w->x_jac, x, sizeof w->x_jac);
     memcpy(w->u_jac, u, sizeof w->u_jac);
     fp_jacobian(p, x, u, J);
-    double (*Jvq)[NX] = (double (*)[NX])(J + NQ * NX);  /* rows of vdot; columns q then v */
+    double (*Jvq)[NX] = (double (*)[NX])(J + NQ * NX); /* rows of vdot; columns q then v */
     for (int i = 0; i < NV; i++)
         for (int k = 0; k < NV; k++) w->Jvv[i][k] = Jvq[i][NQ + k];
     int n = 0;
@@ -247,11 +246,11 @@ static void sd_orthonormalise(double *x)
  * at hand, those of this step and of the previous one (k_prev, step h_k, ending where this one starts):
  * Y = s + h g k_st.  The nodes of each stage, nearest first: */
 static const int SD_NODES[5][4] = {
-    {-5, -2, -4, 0},  /* c = 0.25: previous step's c = 1, 0.75, 0.5 */
-    {0, -5, 0, 0},    /* c = 0.75: this step's 0.25, previous 1 */
-    {1, 0, -5, 0},    /* c = 0.55: 0.75, 0.25, previous 1 */
-    {2, 1, 0, -5},    /* c = 0.5: 0.55, 0.75, 0.25, previous 1 */
-    {1, 3, 0, 0},     /* c = 1: 0.75, 0.5, 0.25 */
+    {-5, -2, -4, 0}, /* c = 0.25: previous step's c = 1, 0.75, 0.5 */
+    {0, -5, 0, 0},   /* c = 0.75: this step's 0.25, previous 1 */
+    {1, 0, -5, 0},   /* c = 0.55: 0.75, 0.25, previous 1 */
+    {2, 1, 0, -5},   /* c = 0.5: 0.55, 0.75, 0.25, previous 1 */
+    {1, 3, 0, 0},    /* c = 1: 0.75, 0.5, 0.25 */
 };
 static const int SD_N_NODES[5] = {3, 2, 3, 4, 3};
 
@@ -389,8 +388,8 @@ int sd_rebuild(const fp_params *p, fp_work *w, const sd_carried *c, int jacobian
  * u + du (tau - t) (du NULL: u held) and write the outputs at t + H into out
  * (if not NULL).  On failure x, quad, out and the whole integrator work (step
  * size, predictor, Jacobian, factors, counters) are left as they were. */
-FF_API int fp_advance(const fp_params *p, fp_work *w, double *x, double *quad, double t, double H,
-                      const double *u, const double *du, double *out)
+FF_API int fp_advance(const fp_params *p, fp_work *w, double *x, double *quad, double t, double H, const double *u,
+                      const double *du, double *out)
 {
     double xa[NX], qa[NQUAD], xb[NX], qb[NQUAD], ua[NU];
     if (!(fabs(t) <= FP_T_MAX && fabs(t + H) <= FP_T_MAX)) return FP_ERR_TIME;

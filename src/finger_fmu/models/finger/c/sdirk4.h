@@ -9,10 +9,12 @@
 /* What fp_advance needs to undo a refused communication step: everything of
  * the work but its matrices, which sd_rebuild recomputes from x_jac, u_jac, h_lu.
  * Its fields, listed once: scalars X(type, name) and arrays A(name, dimensions). */
+/* clang-format off */
 #define SD_CARRIED(X, A)                                                                                   \
     X(double, h) X(double, h_lu) X(double, eta) X(double, h_k) A(k_prev, [5][NX]) A(x_jac, [NX]) A(u_jac, [NU]) \
     X(int, have_jac) X(int, jac_stale) X(int, have_k) X(long, n_steps) X(long, n_reject) X(long, n_newton_fail) \
     X(long, n_jac) X(long, n_lu) X(long, n_rhs) X(long, n_newton)
+/* clang-format on */
 
 #define SD_FIELD(type, name) type name;
 #define SD_ARRAY(name, dims) double name dims;

@@ -12,19 +12,19 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define OB_MAX 1e100 /* largest |r_O|, |v_O| a state may hold */
+#define OB_MAX     1e100 /* largest |r_O|, |v_O| a state may hold */
 #define SHOWN_SIZE (4 * OB_SHOWN + 32)
 
 /* ---- the model -------------------------------------------------------------------------------------- */
 
 struct ob_model {
     double par[OB_N_PAR];
-    double start, time;       /* s */
-    double r[3], v[3];        /* m, m/s */
-    double E_diss, W_F, W_g;  /* J, since the start */
-    double F[3], dF[3];       /* N, N/s: the input and its derivative over the next step */
-    int bad_start;            /* the last start time was refused (it was start) */
-    ob_axis axis[3];          /* the exponentials of the last step, per axis */
+    double start, time;      /* s */
+    double r[3], v[3];       /* m, m/s */
+    double E_diss, W_F, W_g; /* J, since the start */
+    double F[3], dF[3];      /* N, N/s: the input and its derivative over the next step */
+    int bad_start;           /* the last start time was refused (it was start) */
+    ob_axis axis[3];         /* the exponentials of the last step, per axis */
     char *name;
     model_logger log;
     void *env;
@@ -151,8 +151,10 @@ int ob_exit_init(ob_model *m)
     if (m->bad_start)
         say(m, MODEL_ERROR, "invalid parameter: the start time of fmi2SetupExperiment is not a finite number");
     if (n || m->bad_start) {
-        say(m, MODEL_ERROR, "Object instance '%s' refuses to initialise: correct the parameters above after "
-            "fmi2Reset (or in a new instance)", instance(m, name));
+        say(m, MODEL_ERROR,
+            "Object instance '%s' refuses to initialise: correct the parameters above after "
+            "fmi2Reset (or in a new instance)",
+            instance(m, name));
         return MODEL_ERROR;
     }
     restart(m);
@@ -164,8 +166,10 @@ int ob_do_step(ob_model *m, double t, double h)
     char a[TX_NUM], b[TX_NUM];
     if (tx_step_refused(m->log, m->env, MODEL_ERROR, t, h)) return MODEL_DISCARD;
     if (!isfinite(m->time + h)) {
-        say(m, MODEL_ERROR, "doStep refused at t = %s over %s s: the communication point reached is not finite; the "
-            "outputs are kept", tx_repr(t, a), tx_repr(h, b));
+        say(m, MODEL_ERROR,
+            "doStep refused at t = %s over %s s: the communication point reached is not finite; the "
+            "outputs are kept",
+            tx_repr(t, a), tx_repr(h, b));
         return MODEL_DISCARD;
     }
     char list[3 * (16 + TX_NUM)] = "";
@@ -195,7 +199,8 @@ int ob_do_step(ob_model *m, double t, double h)
     int ok = isfinite(diss) && isfinite(work) && isfinite(grav);
     for (int k = 0; k < 3; k++) ok &= fabs(r[k]) <= OB_MAX && fabs(v[k]) <= OB_MAX; /* false for NaN */
     if (!ok) {
-        say(m, MODEL_ERROR, "doStep refused at t = %s over %s s: the object would leave the representable state "
+        say(m, MODEL_ERROR,
+            "doStep refused at t = %s over %s s: the object would leave the representable state "
             "(|r_O|, |v_O| <= 1e+100, finite energies); the state is kept. Reduce F_O or the communication step",
             tx_repr(t, a), tx_repr(h, b));
         return MODEL_DISCARD;
@@ -223,7 +228,7 @@ int ob_do_step(ob_model *m, double t, double h)
  * checks: an initialised state must pass them, a refused one must not, and an uninitialised one whose
  * parameters pass must be at r0_O, v0_O bit for bit.  F_O may be anything the setter takes (a non-finite
  * input refuses the next step, as when set). */
-#define MAGIC "OBJECTST"
+#define MAGIC       "OBJECTST"
 #define STATE_BYTES (8 + 4 * 3 + 8 * (OB_N_PAR + 2 + 6 + 3 + 3) + 4)
 
 long ob_state_size(const ob_model *m)
@@ -260,8 +265,8 @@ int ob_state_read(ob_model *m, const unsigned char *buf, long len, int commit)
     if (len >= 12 && sc_u32(buf + 8) != OB_STATE_VERSION)
         REFUSED("state format version %u, this Object reads version %u", (unsigned)sc_u32(buf + 8), OB_STATE_VERSION);
     if (len != STATE_BYTES) REFUSED("the serialized state has %ld bytes, an Object state has %d", len, STATE_BYTES);
-    if (sc_u32(buf + 12) != (uint32_t)len) REFUSED("the state has %ld bytes, its header says %u", len,
-                                                   (unsigned)sc_u32(buf + 12));
+    if (sc_u32(buf + 12) != (uint32_t)len)
+        REFUSED("the state has %ld bytes, its header says %u", len, (unsigned)sc_u32(buf + 12));
     if (sc_u32(buf + len - 4) != sc_crc32(buf, len - 4)) REFUSED("the checksum does not match: the state is damaged");
     const uint32_t flags = sc_u32(buf + 16);
     if (flags > MODEL_REFUSED) REFUSED("the state has unknown flags %u", (unsigned)flags);

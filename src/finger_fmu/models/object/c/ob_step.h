@@ -13,8 +13,8 @@
 /* The exponentials of one axis for (kappa, delta, h), made once and applied while these stay the same. */
 typedef struct {
     int valid;
-    double kappa, delta, h;            /* what E, G were made for */
-    double ws;                         /* 1/s: the balancing scale */
+    double kappa, delta, h;                  /* what E, G were made for */
+    double ws;                               /* 1/s: the balancing scale */
     double E[OB_AX][OB_AX], G[OB_AX][OB_AX]; /* balanced, G over the step in units of h */
 } ob_axis;
 
@@ -27,7 +27,6 @@ void ob_axis_apply(const ob_axis *ax, double e, double v, double c0, double c1, 
 
 /* ob_axis_make and ob_axis_apply in one, for the tests: 0, or -1 when an argument or the result is not
  * finite (or kappa, delta < 0, h <= 0). */
-FF_API int ob_axis_step(double kappa, double delta, double h, double e, double v, double c0, double c1,
-                        double out[4]);
+FF_API int ob_axis_step(double kappa, double delta, double h, double e, double v, double c0, double c1, double out[4]);
 
 #endif

@@ -105,8 +105,10 @@ static long segment(const tp_profile *p, double t)
     long lo = 0, hi = p->n - 1;
     while (hi - lo > 1) {
         const long mid = lo + (hi - lo) / 2;
-        if (p->t[mid] <= t) lo = mid;
-        else hi = mid;
+        if (p->t[mid] <= t)
+            lo = mid;
+        else
+            hi = mid;
     }
     return lo;
 }
@@ -134,18 +136,15 @@ static double value(const tp_profile *p, double t)
 {
     const double *c = p->c;
     switch (p->kind) {
-    case TP_SINE:
-        return c[TP_OFFSET] + c[TP_AMPLITUDE] * sin(2.0 * M_PI * c[TP_FREQUENCY] * t + c[TP_PHASE]);
-    case TP_STEP:
-        return c[TP_OFFSET] + (t >= c[TP_T_START] ? c[TP_HEIGHT] : 0.0);
+    case TP_SINE: return c[TP_OFFSET] + c[TP_AMPLITUDE] * sin(2.0 * M_PI * c[TP_FREQUENCY] * t + c[TP_PHASE]);
+    case TP_STEP: return c[TP_OFFSET] + (t >= c[TP_T_START] ? c[TP_HEIGHT] : 0.0);
     case TP_RAMP: {
         double s = (t - c[TP_T_START]) / c[TP_DURATION]; /* clamped to [0, 1]; NaN stays NaN */
         if (0.0 > s) s = 0.0;
         if (1.0 < s) s = 1.0;
         return c[TP_OFFSET] + c[TP_HEIGHT] * s;
     }
-    default:
-        return interp(p, t);
+    default: return interp(p, t);
     }
 }
 
@@ -167,8 +166,7 @@ double tp_slope(const tp_profile *p, double t)
         const double w = 2.0 * M_PI * c[TP_FREQUENCY];
         return c[TP_AMPLITUDE] * w * cos(w * t + c[TP_PHASE]);
     }
-    case TP_STEP:
-        return 0.0;
+    case TP_STEP: return 0.0;
     case TP_RAMP: {
         const double s = (t - c[TP_T_START]) / c[TP_DURATION];
         return s >= 0.0 && s < 1.0 ? c[TP_HEIGHT] / c[TP_DURATION] : 0.0;

@@ -16,7 +16,7 @@
  * channel (TP_AMPLITUDE .. TP_DURATION, TP_N_NUMBERS, TP_NUMBER_NAMES; units: amplitude, offset, height N m,
  * frequency Hz, phase rad, t_start, duration s) are tq_tables.h's, made from the room's tables.py. */
 #define TP_MAX_TABLE_CHARS 1000000 /* longest table text, characters (about 50 000 points) */
-#define TP_SHOWN 80                /* characters of host text echoed in a message */
+#define TP_SHOWN           80      /* characters of host text echoed in a message */
 
 typedef struct {
     int kind;

@@ -52,4 +52,3 @@ FF_API long tp_points(const tp_profile *p, double *t, double *v)
     }
     return p->n;
 }
-

@@ -10,7 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define NC TQ_NC
+#define NC         TQ_NC
 #define SHOWN_SIZE (4 * TP_SHOWN + 32) /* room for tx_shown(.., TP_SHOWN, ..) */
 
 struct tq_model {
@@ -22,7 +22,7 @@ struct tq_model {
     tp_profile prof[NC]; /* made from the last parameters that were valid for all channels */
     int bad_start;       /* the last start time was refused (it was start) */
     double start;
-    char *name;          /* the instance's, for the messages */
+    char *name; /* the instance's, for the messages */
     model_logger log;
     void *env;
 };
@@ -105,7 +105,7 @@ void tq_free(tq_model *m)
 }
 
 #define CHANNEL_OK(i) ((i) >= 0 && (i) < NC)
-#define NUMBER_OK(j) ((j) >= 0 && (j) < TP_N_NUMBERS)
+#define NUMBER_OK(j)  ((j) >= 0 && (j) < TP_N_NUMBERS)
 
 int tq_kind(const tq_model *m, int i) { return CHANNEL_OK(i) ? m->kind[i] : 0; }
 double tq_number(const tq_model *m, int j, int i) { return CHANNEL_OK(i) && NUMBER_OK(j) ? m->num[j][i] : NAN; }
@@ -158,8 +158,10 @@ int tq_set_table(tq_model *m, int i, const char *text, size_t n, int fixed)
     }
     const size_t chars = tx_chars(text, n);
     char why[80] = "";
-    if (memchr(text, '\0', n)) snprintf(why, sizeof why, "it holds a NUL character");
-    else if (!tx_utf8_valid(text, n)) snprintf(why, sizeof why, "it is not UTF-8 text");
+    if (memchr(text, '\0', n))
+        snprintf(why, sizeof why, "it holds a NUL character");
+    else if (!tx_utf8_valid(text, n))
+        snprintf(why, sizeof why, "it is not UTF-8 text");
     else if (chars > TP_MAX_TABLE_CHARS)
         snprintf(why, sizeof why, "%zu characters, more than %d", chars, TP_MAX_TABLE_CHARS);
     if (why[0]) {
@@ -195,8 +197,10 @@ int tq_exit_init(tq_model *m)
         say(m, MODEL_ERROR, "invalid parameter: the start time %s of fmi2SetupExperiment is not a finite number",
             tx_repr(m->start, a));
     if (!problems && !m->bad_start) return MODEL_OK;
-    say(m, MODEL_ERROR, "TorqueProfile instance '%s' refuses to initialise: correct the parameters above after "
-        "fmi2Reset (or in a new instance)", instance(m, name));
+    say(m, MODEL_ERROR,
+        "TorqueProfile instance '%s' refuses to initialise: correct the parameters above after "
+        "fmi2Reset (or in a new instance)",
+        instance(m, name));
     return MODEL_ERROR;
 }
 
@@ -207,8 +211,10 @@ int tq_do_step(tq_model *m, double t, double h)
     char a[TX_NUM], b[TX_NUM], why[600];
     if (tx_step_refused(m->log, m->env, MODEL_ERROR, t, h)) return MODEL_DISCARD;
     if (!isfinite(next)) {
-        say(m, MODEL_ERROR, "doStep refused at t = %s over %s s: the communication point reached, %s + %s, is not "
-            "finite; the outputs are kept", tx_repr(t, a), tx_repr(h, b), a, b);
+        say(m, MODEL_ERROR,
+            "doStep refused at t = %s over %s s: the communication point reached, %s + %s, is not "
+            "finite; the outputs are kept",
+            tx_repr(t, a), tx_repr(h, b), a, b);
         return MODEL_DISCARD;
     }
     for (int i = 0; i < NC; i++)
@@ -334,8 +340,10 @@ done:
     for (int i = 0; i < NC; i++) free(t.table[i]), tp_clear(&t.prof[i]);
     if (result < 0) {
         char name[SHOWN_SIZE];
-        say(m, MODEL_ERROR, "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: %s; TorqueProfile instance '%s' keeps "
-            "its state", why, instance(m, name));
+        say(m, MODEL_ERROR,
+            "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: %s; TorqueProfile instance '%s' keeps "
+            "its state",
+            why, instance(m, name));
     }
     return result;
 }

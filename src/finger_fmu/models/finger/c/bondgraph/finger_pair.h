@@ -13,8 +13,8 @@
  */
 DECLARE_AUX(SCALAR, FN(aux))
 
-static void FN(finger_rhs)(const fp_params *p, const SCALAR *x, const double *u,
-                           SCALAR *xd, SCALAR *quad_dot, FN(aux) *aux)
+static void FN(finger_rhs)(const fp_params *p, const SCALAR *x, const double *u, SCALAR *xd, SCALAR *quad_dot,
+                           FN(aux) * aux)
 {
     SCALAR F[NB][3], T[NB][3], U[NJ][9];
     SCALAR I3[9] = {1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0}, zero3[3] = {0.0, 0.0, 0.0};
@@ -39,8 +39,8 @@ static void FN(finger_rhs)(const fp_params *p, const SCALAR *x, const double *u,
             a[0] = 0.5 * p->length[par];
         }
         SCALAR Fj[3], tp[3], tc[3], Pd, V;
-        FN(translational_coupling)(p->K_t[j], p->R_t[j], r_p, R_p, v_p, w_p, a, r_c, R_c, v_c, w_c, b,
-                                   Fj, tp, tc, &Pd, &V);
+        FN(translational_coupling)(p->K_t[j], p->R_t[j], r_p, R_p, v_p, w_p, a, r_c, R_c, v_c, w_c, b, Fj, tp, tc, &Pd,
+                                   &V);
         P_diss += Pd;
         E_stored += V;
         for (int i = 0; i < 3; i++) {
@@ -52,8 +52,7 @@ static void FN(finger_rhs)(const fp_params *p, const SCALAR *x, const double *u,
                 T[par][i] += tp[i];
             }
         }
-        FN(rotational_coupling)(p->k_r[j], p->R_r[j], R_p, w_p, R_c, w_c, U[j], tp, tc,
-                                &aux->theta_dot[j], &Pd, &V);
+        FN(rotational_coupling)(p->k_r[j], p->R_r[j], R_p, w_p, R_c, w_c, U[j], tp, tc, &aux->theta_dot[j], &Pd, &V);
         P_diss += Pd;
         E_stored += V;
         FN(mv)(R_c, tc, aux->T_J[j]);
@@ -66,9 +65,8 @@ static void FN(finger_rhs)(const fp_params *p, const SCALAR *x, const double *u,
     SCALAR P_fric = 0.0;
     for (int i = 0; i < NPAIR; i++) {
         SCALAR Pd, Pf, V;
-        FN(string_tube)(p, i, x[X_THETA(i)], x[X_THETA(NPAIR + i)], aux->theta_dot[i],
-                        aux->theta_dot[NPAIR + i], aux->e_S[i], aux->F_S[i], aux->F_SP[i], &aux->tau_S[i],
-                        &aux->tau_S[NPAIR + i], &Pd, &Pf, &V);
+        FN(string_tube)(p, i, x[X_THETA(i)], x[X_THETA(NPAIR + i)], aux->theta_dot[i], aux->theta_dot[NPAIR + i],
+                        aux->e_S[i], aux->F_S[i], aux->F_SP[i], &aux->tau_S[i], &aux->tau_S[NPAIR + i], &Pd, &Pf, &V);
         P_diss += Pd;
         P_fric += Pf;
         E_stored += V;
@@ -95,7 +93,7 @@ static void FN(finger_rhs)(const fp_params *p, const SCALAR *x, const double *u,
         if (par >= 0) T[par][2] -= tau;
     }
 
-    {   /* fingertip force on the distal joint point of link 3P */
+    { /* fingertip force on the distal joint point of link 3P */
         const int b = NB - 1;
         const SCALAR *R = x + X_ROT(b), *v = x + X_V(b), *w = x + X_W(b);
         SCALAR tip[3] = {0.5 * p->length[b], 0.0, 0.0}, Ft[3] = {u[3], u[4], u[5]};
@@ -125,8 +123,8 @@ static void FN(finger_rhs)(const fp_params *p, const SCALAR *x, const double *u,
         }
 
     for (int b = 0; b < NB; b++) {
-        FN(rigid_body)(x + X_ROT(b), x + X_V(b), x + X_W(b), p->mass[b], p->inertia[b], p->gravity,
-                       F[b], T[b], xd + X_R(b), xd + X_ROT(b), xd + X_V(b), xd + X_W(b));
+        FN(rigid_body)(x + X_ROT(b), x + X_V(b), x + X_W(b), p->mass[b], p->inertia[b], p->gravity, F[b], T[b],
+                       xd + X_R(b), xd + X_ROT(b), xd + X_V(b), xd + X_W(b));
         for (int i = 0; i < 3; i++) E_stored -= p->mass[b] * p->gravity[i] * x[X_R(b) + i];
     }
     for (int j = 0; j < NJ; j++) xd[X_THETA(j)] = aux->theta_dot[j];

@@ -9,10 +9,9 @@
  *
  * Needs: SCALAR and FN(name) (finger_core.c), vec3.h (cross).
  */
-static void FN(rigid_body)(const SCALAR *R, const SCALAR *v, const SCALAR *w,
-                           double mass, const double *inertia, const double *gravity,
-                           const SCALAR *F, const SCALAR *tau_B,
-                           SCALAR *r_dot, SCALAR *R_dot, SCALAR *v_dot, SCALAR *w_dot)
+static void FN(rigid_body)(const SCALAR *R, const SCALAR *v, const SCALAR *w, double mass, const double *inertia,
+                           const double *gravity, const SCALAR *F, const SCALAR *tau_B, SCALAR *r_dot, SCALAR *R_dot,
+                           SCALAR *v_dot, SCALAR *w_dot)
 {
     for (int i = 0; i < 3; i++) {
         r_dot[i] = v[i];

@@ -15,10 +15,8 @@
  *
  * Needs: SCALAR and FN(name) (finger_core.c), vec3.h (mv, mtv, mtm, cross).
  */
-static void FN(rotational_coupling)(const double *k, const double *r,
-                                    const SCALAR *R_p, const SCALAR *w_p,
-                                    const SCALAR *R_c, const SCALAR *w_c,
-                                    SCALAR *U, SCALAR *tau_Bp, SCALAR *tau_Bc,
+static void FN(rotational_coupling)(const double *k, const double *r, const SCALAR *R_p, const SCALAR *w_p,
+                                    const SCALAR *R_c, const SCALAR *w_c, SCALAR *U, SCALAR *tau_Bp, SCALAR *tau_Bc,
                                     SCALAR *theta_dot, SCALAR *P_diss, SCALAR *V)
 {
     FN(mtm)(R_p, R_c, U);

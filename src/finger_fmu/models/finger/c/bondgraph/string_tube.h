@@ -11,9 +11,8 @@
  * Needs: SCALAR and FN(name) (finger_core.c), finger_types.h (fp_params, NPAIR), string_element.h,
  * capstan_tube.h.
  */
-static void FN(string_tube)(const fp_params *p, int i,
-                            SCALAR theta_A, SCALAR theta_P, SCALAR theta_dot_A, SCALAR theta_dot_P,
-                            SCALAR *e, SCALAR *F, SCALAR *F_P, SCALAR *tau_A, SCALAR *tau_P,
+static void FN(string_tube)(const fp_params *p, int i, SCALAR theta_A, SCALAR theta_P, SCALAR theta_dot_A,
+                            SCALAR theta_dot_P, SCALAR *e, SCALAR *F, SCALAR *F_P, SCALAR *tau_A, SCALAR *tau_P,
                             SCALAR *P_diss, SCALAR *P_fric, SCALAR *V)
 {
     *tau_A = 0.0;

@@ -12,12 +12,10 @@
  *
  * Needs: SCALAR and FN(name) (finger_core.c), vec3.h (mv, mtv, cross, dot).
  */
-static void FN(translational_coupling)(double K_t, double R_t,
-                                       const SCALAR *r_p, const SCALAR *R_p, const SCALAR *v_p,
-                                       const SCALAR *w_p, const double *a,
-                                       const SCALAR *r_c, const SCALAR *R_c, const SCALAR *v_c,
-                                       const SCALAR *w_c, const double *b,
-                                       SCALAR *F, SCALAR *tau_Bp, SCALAR *tau_Bc, SCALAR *P_diss, SCALAR *V)
+static void FN(translational_coupling)(double K_t, double R_t, const SCALAR *r_p, const SCALAR *R_p, const SCALAR *v_p,
+                                       const SCALAR *w_p, const double *a, const SCALAR *r_c, const SCALAR *R_c,
+                                       const SCALAR *v_c, const SCALAR *w_c, const double *b, SCALAR *F, SCALAR *tau_Bp,
+                                       SCALAR *tau_Bc, SCALAR *P_diss, SCALAR *V)
 {
     SCALAR as[3] = {a[0], a[1], a[2]}, bs[3] = {b[0], b[1], b[2]};
     SCALAR pa[3], pb[3], wa[3], wb[3], vpa[3], vpb[3];
