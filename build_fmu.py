@@ -3,7 +3,7 @@
     python build_fmu.py [--dest build] [--model-description modeldescription]
 
 Also writes the shipped modelDescription of each FMU into modeldescription/
-(tests/test_model_description.py fails when the committed one differs).
+(tests/fmi/test_model_description.py fails when the committed one differs).
 Same as `finger-fmu build --model-description <this folder>/modeldescription` (without the option `finger-fmu
 build` writes no modelDescription files).
 """

@@ -128,7 +128,7 @@ def run(code, *args):
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
-# what the C host records at every communication point (as tests/test_c_host.py): a host's CSV of all 154
+# what the C host records at every communication point (as tests/bindings/test_c_host.py): a host's CSV of all 154
 # outputs would time fprintf, not the FMU
 C_HOST_RECORD = ["theta_A[1]", "theta_A[3]", "theta_P[1]", "theta_P[2]", "r_P[3,1]", "r_P[3,2]", "W_in"]
 

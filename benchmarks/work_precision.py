@@ -2,7 +2,7 @@
 
     python benchmarks/work_precision.py [--out results/work_precision.png] [--workers 2] [--quick]
 
-Every run is a case of tests/test_accuracy.py (the paper scenario with one change over the envelope; the
+Every run is a case of tests/models/test_accuracy.py (the paper scenario with one change over the envelope; the
 eqs 7-9 torques held over each 1 ms communication step) stepped communication step by communication step,
 as a co-simulation master does.  Its error is the largest joint-angle difference from a reference, the
 project's integrator at atol 1e-11 (rtol 1e-9); its cost is the CPU time of the stepping loop alone.

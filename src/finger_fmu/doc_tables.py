@@ -10,7 +10,7 @@ A generated block in a Markdown file is everything between the two lines
 
 and TABLES names what goes in it: params.PARAMETERS, finger.INPUTS, finger.OUTPUTS, TorqueProfile's tables
 (models/torque_profile/tables.py) and Object's (models/object/tables.py). Add a
-parameter or an output there, run the command, and commit the .md files with the code (tests/test_docs.py fails
+parameter or an output there, run the command, and commit the .md files with the code (tests/tools/test_docs.py fails
 until they agree).
 """
 

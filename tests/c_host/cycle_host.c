@@ -1,5 +1,5 @@
 /* A plain C FMI 2.0 co-simulation host that instantiates, steps and frees an FMU many times, for valgrind
- * (built and run by tests/test_valgrind.py).
+ * (built and run by tests/bindings/test_valgrind.py).
  *
  *   cycle_host <unzipped FMU dir> <modelIdentifier> <GUID> <cycles> <steps> <h> [-i VR]... [-o VR]... [-k]
  *

@@ -1,4 +1,4 @@
-/* A deliberately faulty FMI 2.0 co-simulation library: the control of tests/test_valgrind.py, which must
+/* A deliberately faulty FMI 2.0 co-simulation library: the control of tests/bindings/test_valgrind.py, which must
  * see valgrind report what this does wrong in cycle_host.  Each instance leaks its name buffer
  * (definitely lost) and fmi2GetReal reads one double past the end of its array (invalid read).
  * Everything else is the least an FMU needs for cycle_host's calls: one Real output, a state of one double.

@@ -1,4 +1,4 @@
-/* A minimal FMI 2.0 co-simulation host in C for Finger.fmu (built and run by tests/test_c_host.py).
+/* A minimal FMI 2.0 co-simulation host in C for Finger.fmu (built and run by tests/bindings/test_c_host.py).
  *
  *   finger_host <unzipped FMU dir> <GUID> <out.csv> <steps> <h> <vr tau_A[1..3]> <vr of each output to record...>
  *

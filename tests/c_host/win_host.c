@@ -1,5 +1,5 @@
 /* A portable FMI 2.0 co-simulation host in C for the native Finger.fmu (and TorqueProfile.fmu, Object.fmu), built by
- * tests/test_win64.py twice from this one file: with mingw-w64 for win64 (LoadLibrary, run under wine on
+ * tests/bindings/test_win64.py twice from this one file: with mingw-w64 for win64 (LoadLibrary, run under wine on
  * binaries/win64/<id>.dll) and with cc for linux64 (dlopen on binaries/linux64/<id>.so), the reference.
  *
  *   win_host [-id <identifier>] (-tau <torques.csv> | -tp <TorqueProfile dir> <TP GUID> <vr tau[1..3]>)

@@ -6,14 +6,14 @@ to give the same, bit for bit.
     python tests/regression/pins.py --check DIR    # compare with the pins; exit 1 on a difference
 
 DIR is what `python build_fmu.py --dest DIR` writes.  The pins go to tests/data/regression_pins.json (--json
-to write or read another file).  tests/test_regression_pins.py runs the same comparison on the FMUs of the test
+to write or read another file).  tests/fmi/test_regression_pins.py runs the same comparison on the FMUs of the test
 session.
 
 This is a REGRESSION PIN of the project's own output (recorded from the commit named in the JSON header), not an
 independent reference: it says that nothing changed, not that anything is right.  It is independent of the
 package's layout on purpose: it imports nothing of finger_fmu, only fmpy (FMU2Slave, extract,
 read_model_description) and numpy, and drives the FMUs with its own fixed-step master, the same sequence of
-FMI calls as finger_fmu.cosim.Session.run (the lean master that tests/test_cosim.py shows equal to a plain fmpy
+FMI calls as finger_fmu.cosim.Session.run (the lean master that tests/tools/test_cosim.py shows equal to a plain fmpy
 master bit for bit): at each communication point, per (source, destination) pair of instances in the order of
 the connections, one fmi2GetReal of the source and one fmi2SetReal of the destination (then, where the
 destination can interpolate its inputs and the source gives first output derivatives, one

@@ -4,7 +4,7 @@ bindings.  A room's tables.py makes its header (c_header(), from the helpers her
 regenerate and commit them:
 
     python -m finger_fmu.models.codegen            rewrites the headers that are out of date
-    python -m finger_fmu.models.codegen --check    exits 1, naming them (tests/test_tables.py checks the same)
+    python -m finger_fmu.models.codegen --check    exits 1, naming them (tests/models/test_tables.py checks the same)
 
 Plain Python, no compiled code: the headers are made before anything is compiled.
 """
@@ -73,7 +73,7 @@ def header(module: str, prefix: str, lines: list, includes: tuple = ()) -> str:
     return "\n".join(
         [
             f"/* Generated from {module}: do not edit; after a change of the tables run",
-            " * python -m finger_fmu.models.codegen and commit (tests/test_tables.py checks it). */",
+            " * python -m finger_fmu.models.codegen and commit (tests/models/test_tables.py checks it). */",
             "/* clang-format off */",
             f"#ifndef {guard}",
             f"#define {guard}",

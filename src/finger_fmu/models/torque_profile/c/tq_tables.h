@@ -1,5 +1,5 @@
 /* Generated from finger_fmu.models.torque_profile.tables: do not edit; after a change of the tables run
- * python -m finger_fmu.models.codegen and commit (tests/test_tables.py checks it). */
+ * python -m finger_fmu.models.codegen and commit (tests/models/test_tables.py checks it). */
 /* clang-format off */
 #ifndef TQ_TABLES_H
 #define TQ_TABLES_H

@@ -11,7 +11,7 @@ from finger_fmu.models.codegen import committed, generated, tables_of
 from finger_fmu.models.registry import MODELS
 from finger_fmu.models.variables import ParamSpec, layout
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 TABLED = [m for m in MODELS if committed(m) is not None]  # the models whose C is made from their tables
 # the models whose tables are Blocks of models/variables.py (the Finger's variables() is checked by the native build)
 BLOCKS = [m for m in TABLED if hasattr(tables_of(m), "VARIABLES")]

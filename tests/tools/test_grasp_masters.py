@@ -15,7 +15,7 @@ from finger_fmu import cosim, results
 from finger_fmu.models.finger.tables import FingerParams
 from finger_fmu.sweep.metrics import GRASP_METRICS, METRICS, grasp_metrics, metrics
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 GRASP = ROOT / "examples" / "co_sim" / "grasp.py"
 FIGURES = ("grasp_wrap.png", "grasp_forces.png", "grasp_advantage.png", "grasp_work.png")
 J1 = FingerParams()["r_base_P"]  # m, passive joint 1

@@ -5,7 +5,7 @@ Ecos holds the inputs over each step: the master runs with derivatives=False, fr
 bindings (finger_fmu.ssp.simulate_ecos sets them; Ecos would apply only one named parameter set).  The two
 agree to 1e-8 rad over 5 s at 1 ms (measured 9.9e-9), not bit for bit: Ecos's time is the sum of its steps
 (5.000000000000004 s at the end), so TorqueProfile's torques differ from the master's by up to 1e-15 N.m, and
-one ulp of torque moves the model by 3.4e-8 rad over 5 s (tests/test_win64.py).  Asserted: 1e-7 rad.
+one ulp of torque moves the model by 3.4e-8 rad over 5 s (tests/bindings/test_win64.py).  Asserted: 1e-7 rad.
 
 The `ecos` command of the wheel (the engine as a C++ executable) runs the same SSP with no Python in its
 process: no PYTHON* variables, no LD_PRELOAD, no libpython among its libraries.  Its CSV has 6 decimals.

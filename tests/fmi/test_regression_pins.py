@@ -10,7 +10,7 @@ test_grasping.py, test_accuracy.py, test_object.py).  Two of them:
   with them in 98d5e6a), to 1e-12.
 
 (The reference result each FMU carries, extra/finger-fmu/<Name>_ref.csv, is a pin of the same kind, recorded
-when the FMU is built: tests/test_packaging.py.)
+when the FMU is built: tests/tools/test_packaging.py.)
 
 Of the FMUs' pins, each case of each build is a test of its own; a difference names the case, the part (an output
 block and the time from which the rows differ, a state, a call and its status, a message) and both values.  When a
@@ -30,13 +30,13 @@ from conftest import MODEL_NAMES, run
 
 from finger_fmu.models.registry import MODELS
 
-sys.path.insert(0, str(Path(__file__).parent / "regression"))
+sys.path.insert(0, str(Path(__file__).parents[1] / "regression"))
 
 import pins  # noqa: E402
 
 PINNED = json.loads(pins.PINS.read_text())
 CASES = [(build, case) for build in pins.BUILDS for case in PINNED["builds"].get(build, {})]
-IDEAL_MODEL = Path(__file__).parent / "data" / "regression_pin_paper_scenario_ideal_model.npz"
+IDEAL_MODEL = Path(__file__).parents[1] / "data" / "regression_pin_paper_scenario_ideal_model.npz"
 
 
 def test_the_paper_scenario_of_the_model_is_the_ideal_models_pinned_run():

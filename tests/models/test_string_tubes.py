@@ -1,5 +1,5 @@
 """Real string-tubes and joints (one-way strings, pretension, capstan friction, end stops), tested by invariants.
-(That the defaults give the ideal model's recorded run is a regression pin: tests/test_regression_pins.py.)"""
+(That the defaults give the ideal model's recorded run is a regression pin: tests/fmi/test_regression_pins.py.)"""
 
 import numpy as np
 import pytest

@@ -314,4 +314,5 @@ def child(fmu: Path, group: str, start: int) -> None:
 
 
 if __name__ == "__main__":
+    sys.path.insert(0, str(Path(__file__).parents[1]))  # tests/: fmu_host, tq_state (conftest's path, for the child)
     child(Path(sys.argv[1]), sys.argv[2], int(sys.argv[3]))

@@ -17,7 +17,7 @@ from finger_fmu import results
 from finger_fmu.models.finger.tables import FingerParams
 from finger_fmu.sweep.metrics import METRICS, metrics, range_of_motion, slack_fraction, tube_efficiency
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 EXAMPLE = ROOT / "examples" / "co_sim" / "string_tubes.py"
 
 

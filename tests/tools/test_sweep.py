@@ -14,7 +14,7 @@ import pytest
 from finger_fmu import cosim, sweep
 from finger_fmu.sweep.study import parse_study
 
-ROOT = __import__("pathlib").Path(__file__).resolve().parents[1]
+ROOT = __import__("pathlib").Path(__file__).resolve().parents[2]
 VARIABLES = sweep.model_variables({n: ROOT / "modeldescription" / f"{n}.xml" for n in ("Finger", "TorqueProfile")})
 
 

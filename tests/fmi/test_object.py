@@ -243,7 +243,7 @@ def crc_edit(blob: bytes, offset: int, data: bytes) -> bytes:
 
 
 def test_the_state_has_the_documented_size_and_magic(fmus):
-    """One format for both builds and its restore (every model): tests/test_reliability.py."""
+    """One format for both builds and its restore (every model): tests/fmi/test_reliability.py."""
     host = Host(fmus["Object"])
     assert host.initialize(**MIXED) == OK
     host.slave.doStep(0.0, 1e-3)

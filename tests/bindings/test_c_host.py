@@ -16,7 +16,7 @@ from fmpy import read_model_description
 
 from finger_fmu.host_env import host_environment
 
-HERE = Path(__file__).parent
+HERE = Path(__file__).parents[1]  # tests/
 RECORD = ["theta_A[1]", "theta_A[3]", "theta_P[1]", "theta_P[2]", "r_P[3,1]", "r_P[3,2]", "W_in"]
 
 pytestmark = pytest.mark.skipif(

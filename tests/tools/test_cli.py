@@ -13,7 +13,7 @@ import pytest
 
 from finger_fmu import cosim, results
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 BIN = Path(sys.executable).parent
 EXAMPLES = ROOT / "examples" / "co_sim"
 

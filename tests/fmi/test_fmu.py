@@ -153,7 +153,7 @@ def test_bad_step_size_is_refused(fmus, h):
 def test_fmpy_command_line_runs_the_paper_scenario_from_the_shipped_input_file(fmus, tmp_path):
     out = tmp_path / "result.csv"
     fmpy = Path(sys.executable).with_name("fmpy")
-    root = Path(__file__).resolve().parents[1]
+    root = Path(__file__).resolve().parents[2]
     subprocess.run(
         [
             str(fmpy),
@@ -259,7 +259,7 @@ def test_every_python_file_of_the_fmu_comes_with_its_checked_bytecode(pythonfmu_
 @pytest.mark.slow
 def test_instantiations_keep_no_copy_of_the_slave_class(pythonfmu_fmus, name):
     """pythonfmu's binary re-executes the slave module per fmi2Instantiate; the built module creates no class."""
-    bench = Path(__file__).resolve().parents[1] / "benchmarks" / "bench_instantiate.py"
+    bench = Path(__file__).resolve().parents[2] / "benchmarks" / "bench_instantiate.py"
     res = subprocess.run(
         [sys.executable, str(bench), "--child", str(pythonfmu_fmus[name]), "--cycles", "30"],
         capture_output=True,

@@ -41,7 +41,7 @@ from finger_fmu.animation.x3d import x3d
 from finger_fmu.cli import main
 from finger_fmu.models.finger.tables import FingerParams
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 CHROMIUM = Path("/usr/bin/chromium")
 POSE_BLOCKS = ("r_A", "r_P", "rot_A", "rot_P")
 

@@ -78,8 +78,8 @@ def test_documentation_tables_list_every_variable_with_its_value_references(fmus
 def test_regression_pin_the_reference_result_is_this_fmus_own_default_experiment(fmus, name):
     """REGRESSION PIN, not a physics check: the CSV is the FMU's own default experiment at its 1 ms step, recorded
     by the build; run again, the FMU gives it to the last bit.  It shows that the FMU is deterministic and
-    carries its own result, not that the result is right (the physics: tests/test_physics.py and the other
-    invariants; the pins of every output across commits: tests/test_regression_pins.py)."""
+    carries its own result, not that the result is right (the physics: tests/models/test_physics.py and the other
+    invariants; the pins of every output across commits: tests/fmi/test_regression_pins.py)."""
     fmu = fmus[name]
     text = read(fmu, f"{EXTRA_DIR}/{name}_ref.csv").decode().splitlines()
     header = text[0].split(",") if name == "TorqueProfile" else None

@@ -9,7 +9,7 @@ from pathlib import Path
 from finger_fmu import doc_tables
 from finger_fmu.models.finger.tables import PARAMETERS
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 DOCS = ROOT / "docs"
 FIX = f"run `{doc_tables.COMMAND}` in the repository's root and commit the docs/ it rewrites"
 

@@ -677,7 +677,7 @@ def test_the_complex_step_instantiation_cannot_drop_an_imaginary_part(tmp_path):
     """The core is compiled (here and by setup.py) with -Werror=conversion: a bond graph module that assigned a
     SCALAR to a double, harmless for the model, would silently zero its part of the complex-step Jacobian;
     the build refuses it."""
-    core = Path(__file__).resolve().parents[1] / "src" / "finger_fmu" / "models" / "finger" / "c"
+    core = Path(__file__).resolve().parents[2] / "src" / "finger_fmu" / "models" / "finger" / "c"
     module = tmp_path / "bondgraph" / "dropping.h"
     module.parent.mkdir()
     module.write_text("static double FN(dropping)(SCALAR e) { double kept = e; return kept; }\n")

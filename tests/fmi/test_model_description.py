@@ -9,7 +9,7 @@ import pytest
 from conftest import MODEL_NAMES
 from fmpy.validation import validate_fmu
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 
 @pytest.mark.parametrize("name", MODEL_NAMES)

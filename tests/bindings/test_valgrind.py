@@ -19,7 +19,7 @@ import pytest
 from conftest import MODEL_NAMES
 from fmpy import read_model_description
 
-HERE = Path(__file__).parent
+HERE = Path(__file__).parents[1]  # tests/
 VALGRIND = shutil.which("valgrind") or ("/usr/bin/valgrind" if Path("/usr/bin/valgrind").is_file() else None)
 CC = shutil.which("cc")
 CYCLES, STEPS, H = 100, 10, 1e-3

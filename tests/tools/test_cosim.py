@@ -6,7 +6,7 @@ from conftest import paper_torques, run
 
 from finger_fmu import cosim, results
 
-ROOT = __import__("pathlib").Path(__file__).resolve().parents[1]
+ROOT = __import__("pathlib").Path(__file__).resolve().parents[2]
 
 
 def test_shipped_torques_are_eqs_7_to_9():

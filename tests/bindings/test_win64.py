@@ -31,7 +31,7 @@ import pytest
 from conftest import MODEL_NAMES, paper_torques, run
 from fmpy import read_model_description
 
-HERE = Path(__file__).parent
+HERE = Path(__file__).parents[1]  # tests/
 MINGW = shutil.which("x86_64-w64-mingw32-gcc")
 OBJDUMP = shutil.which("x86_64-w64-mingw32-objdump")
 WINE = next(
