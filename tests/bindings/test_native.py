@@ -292,6 +292,9 @@ def probe(native, tmp_path_factory):
     (src / "probe.c").write_text(
         '#include <string.h>\n#include "finger_model.c"\n'
         '#define PROBE __attribute__((visibility("default")))\n'
+        "PROBE int probe_problem(unsigned vr, double v, char *msg, int n);\n"
+        "PROBE void probe_repr(double v, char *buf);\n"
+        "PROBE int probe_parse(const char *s, double *v);\n"
         "PROBE int probe_problem(unsigned vr, double v, char *msg, int n) { return problem(vr, v, msg, (size_t)n); }\n"
         "PROBE void probe_repr(double v, char *buf) { tx_repr(v, buf); }\n"
         "PROBE int probe_parse(const char *s, double *v) { return tx_parse_float(s, strlen(s), v); }\n"
@@ -686,7 +689,7 @@ def test_the_complex_step_instantiation_cannot_drop_an_imaginary_part(tmp_path):
         unit.write_text(
             f'#include <complex.h>\n#include "finger_types.h"\n#define SCALAR {scalar}\n'
             f'#define FN(name) name##_x\n#include "bondgraph/dropping.h"\n'
-            f"double use(void) {{ return dropping_x(1.0); }}\n"
+            f"double use(void);\ndouble use(void) {{ return dropping_x(1.0); }}\n"
         )
         r = subprocess.run(
             [GCC, *CFLAGS, f"-I{core}", f"-I{tmp_path}", "-c", str(unit), "-o", str(tmp_path / "u.o")],

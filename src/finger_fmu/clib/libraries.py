@@ -17,18 +17,22 @@ PACKAGE_DIR = Path(__file__).resolve().parents[1]
 
 # -O3 vectorises the core's solves; no fast-math and no FMA contraction, so every build computes the same IEEE
 # results bit for bit; -Wconversion: the core's complex-step instantiation never drops an imaginary part
-# silently, nor does any file a value's range; -fvisibility=hidden: a library exports its FF_API functions only
+# silently, nor does any file a value's range (and every warning is an error); -fvisibility=hidden: a library exports its FF_API functions only
 CFLAGS = (
     "-std=c99",
     "-O3",
     "-Wall",
     "-Wextra",
+    "-Wpedantic",
+    "-Wshadow",
     "-Wconversion",
-    "-Werror=conversion",
+    "-Wmissing-prototypes",
+    "-Werror",  # on the project's own C; Ryu keeps VENDORED_CFLAGS
     "-ffp-contract=off",
     "-fvisibility=hidden",
 )
-VENDORED_CFLAGS = ("-std=c99", "-O3", "-ffp-contract=off", "-fvisibility=hidden")  # Ryu (csv_text/ryu): as it is
+# the CSV writer includes Ryu's d2s.c (csv_text/ryu), which is kept as it is: the default warnings
+VENDORED_CFLAGS = ("-std=c99", "-O3", "-ffp-contract=off", "-fvisibility=hidden")
 
 
 @dataclass(frozen=True)

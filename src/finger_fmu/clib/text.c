@@ -52,10 +52,10 @@ char *tx_repr(double v, char buf[TX_NUM])
             *out++ = '.';
             for (int i = 1; i < nd; i++) *out++ = digits[i];
         }
-        const int e = abs(exp10); /* at least two digits, as Python */
+        const int magnitude = abs(exp10); /* at least two digits, as Python */
         *out++ = 'e', *out++ = exp10 < 0 ? '-' : '+';
-        if (e >= 100) *out++ = (char)('0' + e / 100);
-        *out++ = (char)('0' + e / 10 % 10), *out++ = (char)('0' + e % 10), *out = '\0';
+        if (magnitude >= 100) *out++ = (char)('0' + magnitude / 100);
+        *out++ = (char)('0' + magnitude / 10 % 10), *out++ = (char)('0' + magnitude % 10), *out = '\0';
     }
     return buf;
 }

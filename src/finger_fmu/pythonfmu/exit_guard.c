@@ -15,6 +15,8 @@
 
 #include "export.h" /* FF_API */
 
+FF_API int fp_guard_at_exit(void *shared_ptr); /* called through ctypes only (exit_guard.py) */
+
 #define FP_MAX_GUARDS 32
 static void *fp_guarded[FP_MAX_GUARDS];
 static int fp_n_guarded;

@@ -308,9 +308,9 @@ FF_API void fp_outputs(const fp_params *p, const fp_work *w, const double *x, co
     *o++ = F_grip;
     double E_kin = 0.0;
     for (int b = 0; b < NB; b++) {
-        const double *v = x + X_V(b), *w = x + X_W(b), *I3 = p->inertia[b];
+        const double *v = x + X_V(b), *omega = x + X_W(b), *I3 = p->inertia[b];
         E_kin += 0.5 * p->mass[b] * dot_r(v, v);
-        E_kin += 0.5 * (I3[0] * w[0] * w[0] + I3[1] * w[1] * w[1] + I3[2] * w[2] * w[2]);
+        E_kin += 0.5 * (I3[0] * omega[0] * omega[0] + I3[1] * omega[1] * omega[1] + I3[2] * omega[2] * omega[2]);
     }
     *o++ = aux.P_in;
     *o++ = aux.P_diss;

@@ -3,6 +3,8 @@
 #include "text.h"
 #include "ob_model.h"
 
+FF_API void ob_spec(long out[4]); /* the library's export, called through ctypes only (binding.py) */
+
 /* counts: parameter values, inputs, outputs, state bytes */
 FF_API void ob_spec(long out[4])
 {

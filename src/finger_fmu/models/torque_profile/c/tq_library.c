@@ -9,6 +9,14 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* the library's exports, called through ctypes only (models/torque_profile/binding.py) */
+FF_API void tq_spec(long out[4]);
+FF_API tp_profile *tp_new(int kind, const double *numbers, const char *table, char *why, size_t why_size);
+FF_API void tp_free(tp_profile *p);
+FF_API int tp_eval(const tp_profile *p, double t, double *v, char *why, size_t why_size);
+FF_API double tp_derivative(const tp_profile *p, double t);
+FF_API long tp_points(const tp_profile *p, double *t, double *v);
+
 /* counts: channels, kinds, numbers, longest table (characters) */
 FF_API void tq_spec(long out[4])
 {
