@@ -20,7 +20,7 @@ def test_the_binding_matches_the_library_field_by_field():
     assert contract_problems(LIB) == []
     name, offset, size = ctypes.c_char_p(), ctypes.c_long(), ctypes.c_long()
     names = []
-    while LIB.fp_param_field(len(names), ctypes.byref(name), ctypes.byref(offset), ctypes.byref(size)):
+    while LIB.fp_param_field(len(names), ctypes.byref(name), ctypes.byref(offset), ctypes.byref(size), None):
         names.append(name.value.decode())
         assert (offset.value, size.value) == (getattr(FpParams, names[-1]).offset, getattr(FpParams, names[-1]).size)
     assert names == [n for n, _ in FpParams._fields_] and len(names) > 30

@@ -29,57 +29,42 @@ X_W = [NQ + 6 * b + 3 for b in range(NB)]
 _d = ctypes.c_double
 
 
-class FpParams(ctypes.Structure):
-    """Mirror of fp_params in finger_types.h, checked at import field by field (name, offset, size) against
-    the library's fp_param_field table and its sizeof."""
+_FIELD = (_d, ctypes.c_int)  # a field's element type, by the library's is_int
+_PARAM_FIELD = (
+    ctypes.c_int,
+    [
+        ctypes.c_int,
+        ctypes.POINTER(ctypes.c_char_p),
+        ctypes.POINTER(ctypes.c_long),
+        ctypes.POINTER(ctypes.c_long),
+        ctypes.POINTER(ctypes.c_int),
+    ],
+)
 
-    _fields_ = [
-        ("mass", _d * NB),
-        ("inertia", (_d * 3) * NB),
-        ("length", _d * NB),
-        ("K_t", _d * NJ),
-        ("R_t", _d * NJ),
-        ("k_r", (_d * 2) * NJ),
-        ("R_r", (_d * 2) * NJ),
-        ("K_S", (_d * 2) * NPAIR),
-        ("R_S", (_d * 2) * NPAIR),
-        ("r_A", (_d * 2) * NPAIR),
-        ("r_P", (_d * 2) * NPAIR),
-        ("c", _d * NPAIR),
-        ("T0_S", (_d * 2) * NPAIR),
-        ("one_way", (_d * 2) * NPAIR),
-        ("mu_S", (_d * 2) * NPAIR),
-        ("wrap_S", (_d * 2) * NPAIR),
-        ("dwrap_S", (_d * 2) * NPAIR),
-        ("eps_F", _d),
-        ("v_eps", _d),
-        ("object", ctypes.c_int),
-        ("R_O", _d),
-        ("phi_O", _d),
-        ("k_c", _d),
-        ("R_c", _d),
-        ("mu_c", _d),
-        ("v_eps_c", _d),
-        ("rho", _d * NB),
-        ("stop", _d * NJ),
-        ("theta_min", _d * NJ),
-        ("theta_max", _d * NJ),
-        ("k_stop", _d * NJ),
-        ("R_stop", _d * NJ),
-        ("theta0", _d * NJ),
-        ("base", (_d * 3) * 2),
-        ("gravity", _d * 3),
-        ("rtol", _d),
-        ("atol", _d),
-        ("h_max", _d),
-    ]
+
+def _mirror() -> Any:
+    """fp_params (finger_types.h) as a ctypes structure, field by field as the library lays it out
+    (fp_param_field: name, rows, columns, int or double), so that the layout is written once, in C."""
+    lib = load(Path(__file__).parent, "_finger", "the compiled finger core", {"fp_param_field": _PARAM_FIELD})
+    fields: list = []
+    name, offset, size, shape = ctypes.c_char_p(), ctypes.c_long(), ctypes.c_long(), (ctypes.c_int * 3)()
+    while lib.fp_param_field(len(fields), ctypes.byref(name), ctypes.byref(offset), ctypes.byref(size), shape):
+        assert name.value is not None  # the library names every field it exports
+        rows, cols, is_int = shape
+        element = _FIELD[is_int]
+        kind = element if rows == cols == 1 else element * rows if cols == 1 else (element * cols) * rows
+        fields.append((name.value.decode(), kind))
+    return type(
+        "FpParams", (ctypes.Structure,), {"_fields_": fields, "__doc__": "fp_params, as the library lays it out"}
+    )
 
 
 class FpWork(ctypes.Structure):
     """fp_work, opaque here: a buffer of the library's size (fp_sizes) that only the library reads."""
 
 
-PARAMS = ctypes.POINTER(FpParams)
+FpParams: Any = _mirror()  # fp_params, as the library lays it out
+PARAMS: Any = ctypes.POINTER(FpParams)
 WORK = ctypes.POINTER(FpWork)
 DOUBLES = ctypes.POINTER(_d)
 _I, _L, _S = ctypes.c_int, ctypes.c_long, ctypes.c_char_p
@@ -89,7 +74,7 @@ LOGGER = ctypes.CFUNCTYPE(None, ctypes.c_void_p, _I, _S)  # fg_logger(env, statu
 _P, _U = ctypes.c_void_p, ctypes.c_uint
 SIGNATURES = {  # the C prototypes (finger_core.h, finger_model.h)
     "fp_sizes": (_I, [ctypes.POINTER(_I)]),
-    "fp_param_field": (_I, [_I, ctypes.POINTER(_S), ctypes.POINTER(_L), ctypes.POINTER(_L)]),
+    "fp_param_field": _PARAM_FIELD,
     "fp_state_block": (_I, [_I, ctypes.POINTER(_S), ctypes.POINTER(_I), ctypes.POINTER(_I), ctypes.POINTER(_I)]),
     "fp_at_name": (ctypes.c_char_p, [_I]),
     "fp_params_from": (None, [DOUBLES, ctypes.POINTER(_I), PARAMS]),
@@ -128,8 +113,9 @@ SIGNATURES = {  # the C prototypes (finger_core.h, finger_model.h)
 
 def contract_problems(lib: ctypes.CDLL, params=None, blocks=None) -> list:
     """Where a binding and the library disagree: the sizes, every field of fp_params (name, offset and size,
-    in order) and the state vector's index blocks, each as the library exports them.  params: the binding's
-    mirror of fp_params (default FpParams); blocks: {name: indices} of the state (default X_R ... X_W)."""
+    in order) and the state vector's index blocks, each as the library exports them.  params: a mirror of
+    fp_params (default FpParams, made from the library's table); blocks: {name: indices} of the state (default
+    X_R ... X_W)."""
     params = params or FpParams
     blocks = blocks or {"X_R": X_R, "X_ROT": X_ROT, "X_THETA": X_THETA, "X_V": X_V, "X_W": X_W}
     problems = []
@@ -145,7 +131,7 @@ def contract_problems(lib: ctypes.CDLL, params=None, blocks=None) -> list:
             problems.append(f"{what}: library {got}, binding {want}")
     name, offset, size = _S(), _L(), _L()
     exported: list[tuple[str, int, int]] = []
-    while lib.fp_param_field(len(exported), ctypes.byref(name), ctypes.byref(offset), ctypes.byref(size)):
+    while lib.fp_param_field(len(exported), ctypes.byref(name), ctypes.byref(offset), ctypes.byref(size), None):
         assert name.value is not None  # the library names every field it exports
         exported.append((name.value.decode(), offset.value, size.value))
     mirrored = [(n, getattr(params, n).offset, getattr(params, n).size) for n, *_ in params._fields_]

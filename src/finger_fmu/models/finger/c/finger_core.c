@@ -70,30 +70,35 @@ FF_API int fp_sizes(int *out)
     return 6;
 }
 
-/* The contract of a binding's mirror of fp_params (finger_fmu.models.finger.binding.FpParams), field by field: the name,
- * byte offset and byte size of field k; 0 for k past the last field.  With sizeof(fp_params) (fp_sizes) it
- * catches a field added, removed, reordered, resized or renamed on one side only. */
-#define FP_FIELD(f) {#f, offsetof(fp_params, f), sizeof(((fp_params *)0)->f)}
+/* The layout of fp_params, field by field, for a binding's mirror of it (finger_fmu.models.finger.binding.FpParams
+ * is made from it): the name, byte offset and byte size of field k, its rows and columns (a scalar 1 x 1, a
+ * vector n x 1) and whether it is an int (else doubles); 0 for k past the last field. */
 static const struct {
     const char *name;
     size_t offset, size;
+    int rows, cols, is_int;
 } FP_PARAMS_FIELDS[] = {
-    FP_FIELD(mass),   FP_FIELD(inertia), FP_FIELD(length), FP_FIELD(K_t),    FP_FIELD(R_t),       FP_FIELD(k_r),
-    FP_FIELD(R_r),    FP_FIELD(K_S),     FP_FIELD(R_S),    FP_FIELD(r_A),    FP_FIELD(r_P),       FP_FIELD(c),
-    FP_FIELD(T0_S),   FP_FIELD(one_way), FP_FIELD(mu_S),   FP_FIELD(wrap_S), FP_FIELD(dwrap_S),   FP_FIELD(eps_F),
-    FP_FIELD(v_eps),  FP_FIELD(object),  FP_FIELD(R_O),    FP_FIELD(phi_O),  FP_FIELD(k_c),       FP_FIELD(R_c),
-    FP_FIELD(mu_c),   FP_FIELD(v_eps_c), FP_FIELD(rho),    FP_FIELD(stop),   FP_FIELD(theta_min), FP_FIELD(theta_max),
-    FP_FIELD(k_stop), FP_FIELD(R_stop),  FP_FIELD(theta0), FP_FIELD(base),   FP_FIELD(gravity),   FP_FIELD(rtol),
-    FP_FIELD(atol),   FP_FIELD(h_max),
-};
+#define FP_FIELD(f, rows, cols, is_int) {#f, offsetof(fp_params, f), sizeof(((fp_params *)0)->f), rows, cols, is_int},
+#define FP_FIELD_S(f)                   FP_FIELD(f, 1, 1, 0)
+#define FP_FIELD_V(f, n)                FP_FIELD(f, n, 1, 0)
+#define FP_FIELD_M(f, rows, cols)       FP_FIELD(f, rows, cols, 0)
+#define FP_FIELD_I(f)                   FP_FIELD(f, 1, 1, 1)
+    FP_PARAMS(FP_FIELD_S, FP_FIELD_V, FP_FIELD_M, FP_FIELD_I)
 #undef FP_FIELD
+#undef FP_FIELD_S
+#undef FP_FIELD_V
+#undef FP_FIELD_M
+#undef FP_FIELD_I
+};
 
-FF_API int fp_param_field(int k, const char **name, long *offset, long *size)
+FF_API int fp_param_field(int k, const char **name, long *offset, long *size, int *shape)
 {
     if (k < 0 || k >= (int)(sizeof FP_PARAMS_FIELDS / sizeof FP_PARAMS_FIELDS[0])) return 0;
     *name = FP_PARAMS_FIELDS[k].name;
     *offset = (long)FP_PARAMS_FIELDS[k].offset;
     *size = (long)FP_PARAMS_FIELDS[k].size;
+    if (shape)
+        shape[0] = FP_PARAMS_FIELDS[k].rows, shape[1] = FP_PARAMS_FIELDS[k].cols, shape[2] = FP_PARAMS_FIELDS[k].is_int;
     return 1;
 }
 

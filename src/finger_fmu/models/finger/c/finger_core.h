@@ -20,7 +20,7 @@ enum { FT_PARAMETERS(FP_AT_ENUM) FP_N_AT };
 
 /* finger_core.c */
 int fp_sizes(int *out);
-int fp_param_field(int k, const char **name, long *offset, long *size);
+int fp_param_field(int k, const char **name, long *offset, long *size, int *shape);
 const char *fp_at_name(int k);
 void fp_params_from(const double *par, const int *at, fp_params *p);
 int fp_state_block(int k, const char **name, int *first, int *stride, int *count);

@@ -36,40 +36,61 @@ enum { FP_NO_OBJECT = 0, FP_CYLINDER = 1, FP_SPHERE = 2, FP_PLATE = 3 }; /* fp_p
 #define X_V(b)     (NQ + (b) * 6)     /* v of link b */
 #define X_W(b)     (NQ + (b) * 6 + 3) /* w of link b */
 
+/* clang-format off */
+/* The fields of fp_params, listed once (the struct below and the table a binding reads its layout from,
+ * fp_param_field): S(name) a double, V(name, n) double[n], M(name, rows, cols) double[rows][cols], I(name) int. */
+#define FP_PARAMS(S, V, M, I)                                                                                          \
+    V(mass, NB)          /* kg */                                                                                      \
+    M(inertia, NB, 3)    /* principal moments about the centre of mass, body axes, kg m^2 */                           \
+    V(length, NB)        /* l_x, distance proximal -> distal joint, m */                                               \
+    V(K_t, NJ)           /* translational coupling stiffness per inertial axis, N/m */                                 \
+    V(R_t, NJ)           /* translational coupling damping per inertial axis, N s/m */                                 \
+    M(k_r, NJ, 2)        /* rotational coupling stiffness about joint x, y, N m/rad */                                 \
+    M(R_r, NJ, 2)        /* rotational coupling damping about joint x, y, N m s/rad */                                 \
+    M(K_S, NPAIR, 2)     /* string stiffness, N/m */                                                                   \
+    M(R_S, NPAIR, 2)     /* string damping, N s/m */                                                                   \
+    M(r_A, NPAIR, 2)     /* pulley radius of string s on the active joint, m */                                        \
+    M(r_P, NPAIR, 2)     /* pulley radius of string s on the passive joint, m */                                       \
+    V(c, NPAIR)          /* configuration: +1 like, -1 unlike */                                                       \
+    M(T0_S, NPAIR, 2)    /* string pretension, N */                                                                    \
+    M(one_way, NPAIR, 2) /* 1: the string only pulls (goes slack), 0: it also pushes (the paper's) */                  \
+    M(mu_S, NPAIR, 2)    /* friction coefficient of the string in its tube (capstan law) */                            \
+    M(wrap_S, NPAIR, 2)  /* wrap angle of the string in its tube at theta_A0, rad */                                   \
+    M(dwrap_S, NPAIR, 2) /* growth of the wrap angle with |theta_A - theta_A0|, rad/rad */                             \
+    S(eps_F)             /* width of the rounded corner of a one-way string's tension, N */                            \
+    S(v_eps)             /* slip velocity over which tube friction builds up, m/s */                                   \
+    I(object)            /* the object the passive links touch: FP_NO_OBJECT, FP_CYLINDER, ... (contact.h) */          \
+    S(R_O)               /* radius of the cylinder or sphere, m */                                                     \
+    S(phi_O)             /* plate normal (cos phi_O, sin phi_O, 0), rad */                                             \
+    S(k_c)               /* contact stiffness (the fingertip pad), N/m */                                              \
+    S(R_c)               /* contact damping, N s/m */                                                                  \
+    S(mu_c)              /* contact friction coefficient */                                                            \
+    S(v_eps_c)           /* contact friction regularisation speed, m/s */                                              \
+    V(rho, NB)           /* capsule radius of link b, m */                                                             \
+    V(stop, NJ)          /* 1: end stops of joint j on */                                                              \
+    V(theta_min, NJ)     /* lower end of the range of joint j between its stops, rad */                                \
+    V(theta_max, NJ)     /* upper end, rad */                                                                          \
+    V(k_stop, NJ)        /* stop stiffness, N m/rad */                                                                 \
+    V(R_stop, NJ)        /* stop damping, N m s/rad */                                                                 \
+    V(theta0, NJ)        /* joint angles at which the strings are at rest length, rad */                               \
+    M(base, 2, 3)        /* joint point of joint 1 of the active, passive finger, m */                                 \
+    V(gravity, 3)        /* m/s^2, inertial frame */                                                                   \
+    S(rtol)              /* integrator tolerances (their meaning: sdirk4.c) */                                         \
+    S(atol)                                                                                                            \
+    S(h_max)             /* largest internal step, s */
+
+#define FP_DECLARE_S(name) double name;
+#define FP_DECLARE_V(name, n) double name[n];
+#define FP_DECLARE_M(name, rows, cols) double name[rows][cols];
+#define FP_DECLARE_I(name) int name;
 typedef struct {
-    double mass[NB];          /* kg */
-    double inertia[NB][3];    /* principal moments about the centre of mass, body axes, kg m^2 */
-    double length[NB];        /* l_x, distance proximal -> distal joint, m */
-    double K_t[NJ], R_t[NJ];  /* translational coupling, N/m and N s/m per inertial axis */
-    double k_r[NJ][2];        /* rotational coupling stiffness about joint x, y, N m/rad */
-    double R_r[NJ][2];        /* rotational coupling damping about joint x, y, N m s/rad */
-    double K_S[NPAIR][2];     /* string stiffness, N/m */
-    double R_S[NPAIR][2];     /* string damping, N s/m */
-    double r_A[NPAIR][2];     /* pulley radius of string s on the active joint, m */
-    double r_P[NPAIR][2];     /* pulley radius of string s on the passive joint, m */
-    double c[NPAIR];          /* configuration: +1 like, -1 unlike */
-    double T0_S[NPAIR][2];    /* string pretension, N */
-    double one_way[NPAIR][2]; /* 1: the string only pulls (goes slack), 0: it also pushes (the paper's) */
-    double mu_S[NPAIR][2];    /* friction coefficient of the string in its tube (capstan law) */
-    double wrap_S[NPAIR][2];  /* wrap angle of the string in its tube at theta_A0, rad */
-    double dwrap_S[NPAIR][2]; /* growth of the wrap angle with |theta_A - theta_A0|, rad/rad */
-    double eps_F;             /* width of the rounded corner of a one-way string's tension, N */
-    double v_eps;             /* slip velocity over which tube friction builds up, m/s */
-    int object;               /* the object the passive links touch: FP_NO_OBJECT, FP_CYLINDER, ... (contact.h) */
-    double R_O;               /* radius of the cylinder or sphere, m */
-    double phi_O;             /* plate normal (cos phi_O, sin phi_O, 0), rad */
-    double k_c, R_c;          /* contact stiffness N/m, damping N s/m (the fingertip pad) */
-    double mu_c, v_eps_c;     /* contact friction coefficient, regularisation speed m/s */
-    double rho[NB];           /* capsule radius of link b, m */
-    double stop[NJ];          /* 1: end stops of joint j on */
-    double theta_min[NJ], theta_max[NJ]; /* range of joint j between its stops, rad */
-    double k_stop[NJ], R_stop[NJ];       /* stop stiffness N m/rad, stop damping N m s/rad */
-    double theta0[NJ];                   /* joint angles at which the strings are at rest length, rad */
-    double base[2][3];                   /* joint point of joint 1 of the active, passive finger, m */
-    double gravity[3];                   /* m/s^2, inertial frame */
-    double rtol, atol;                   /* integrator tolerances (their meaning: sdirk4.c) */
-    double h_max;                        /* largest internal step, s */
+    FP_PARAMS(FP_DECLARE_S, FP_DECLARE_V, FP_DECLARE_M, FP_DECLARE_I)
 } fp_params;
+#undef FP_DECLARE_S
+#undef FP_DECLARE_V
+#undef FP_DECLARE_M
+#undef FP_DECLARE_I
+/* clang-format on */
 
 /* Everything the integrator carries from one communication step to the next. */
 typedef struct {
