@@ -17,7 +17,7 @@ import tempfile
 import zipfile
 from pathlib import Path
 
-import fmpy
+from bench_finger import compile_c_host  # the same C host, compiled as the benchmark compiles it
 from fmpy import read_model_description
 
 from finger_fmu.host_env import host_environment
@@ -73,21 +73,7 @@ def main():
         if a.without_guard:
             finger, profile = without_guard(finger, tmp), without_guard(profile, tmp)
         exe = tmp / "finger_host"
-        subprocess.run(
-            [
-                "cc",
-                "-O2",
-                "-std=c99",
-                "-D_DEFAULT_SOURCE",
-                f"-I{Path(fmpy.__file__).parent / 'c-code'}",
-                "-o",
-                str(exe),
-                str(ROOT / "tests" / "c_host" / "finger_host.c"),
-                "-ldl",
-                "-lm",
-            ],
-            check=True,
-        )
+        compile_c_host(exe)
         zipfile.ZipFile(finger).extractall(tmp / "Finger")
         vr = {v.name: v.valueReference for v in read_model_description(str(finger)).modelVariables}
         fmpy_cli = str(Path(sys.executable).with_name("fmpy"))

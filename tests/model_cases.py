@@ -68,6 +68,18 @@ def object_forces(k: int) -> dict:
     return dict(zip((f"F_O[{i}]" for i in (1, 2, 3)), _FORCES[k]))
 
 
+# the Object free along x, stiff and undamped along z, under gravity (tests/fmi/test_object.py's mixed case too)
+OBJECT_MIXED = {
+    "k_mount[1]": 0.0,
+    "d_mount[1]": 0.5,
+    "k_mount[3]": 5e4,
+    "d_mount[3]": 0.0,
+    "m_O": 0.25,
+    "g[3]": -9.81,
+    "r_anchor[2]": 0.031,
+    "v0_O[2]": -0.05,
+}
+
 # {model: {case: (start values, inputs of step k)}}
 CASES = {
     # the paper scenario with a stiffer string and a like pair
@@ -77,16 +89,7 @@ CASES = {
     # free along x, stiff and undamped along z, under gravity, pushed by a random force
     "Object": {
         "pushed": (
-            {
-                "k_mount[1]": 0.0,
-                "d_mount[1]": 0.5,
-                "k_mount[3]": 5e4,
-                "d_mount[3]": 0.0,
-                "m_O": 0.25,
-                "g[3]": -9.81,
-                "r_anchor[2]": 0.031,
-                "v0_O[2]": -0.05,
-            },
+            OBJECT_MIXED,
             object_forces,
         )
     },

@@ -7,6 +7,7 @@ import zlib
 import numpy as np
 import pytest
 from fmu_host import Host, outputs
+from model_cases import OBJECT_MIXED
 from scipy.integrate import solve_ivp
 
 from finger_fmu.models.object.binding import STATE_BYTES, STATE_MAGIC, axis_step
@@ -75,19 +76,7 @@ FREE_FALL = dict(
     **{f"d_mount[{k}]": 0.0 for k in (1, 2, 3)},
     **{"g[2]": -9.81, "v0_O[1]": 0.3},
 )
-MIXED = dict(
-    START,
-    **{
-        "k_mount[1]": 0.0,
-        "d_mount[1]": 0.5,
-        "k_mount[3]": 5e4,
-        "d_mount[3]": 0.0,
-        "m_O": 0.25,
-        "g[3]": -9.81,
-        "r_anchor[2]": 0.031,
-        "v0_O[2]": -0.05,
-    },
-)
+MIXED = dict(START, **OBJECT_MIXED)
 CASES = {"mounted": MOUNTED, "free fall": FREE_FALL, "free x, stiff z, undamped": MIXED}
 
 
