@@ -75,7 +75,8 @@ def main():
         exe = tmp / "finger_host"
         compile_c_host(exe)
         zipfile.ZipFile(finger).extractall(tmp / "Finger")
-        vr = {v.name: v.valueReference for v in read_model_description(str(finger)).modelVariables}
+        md = read_model_description(str(finger))
+        vr = {v.name: v.valueReference for v in md.modelVariables}
         fmpy_cli = str(Path(sys.executable).with_name("fmpy"))
         kinds = {
             "fmpy simulate (paper input file)": [
@@ -96,6 +97,7 @@ def main():
                 [
                     str(exe),
                     str(tmp / "Finger"),
+                    md.guid,  # the host's argument order: dir guid out.csv steps h vr_tau1..3 vr_out...
                     str(tmp / "c.csv"),
                     "5000",
                     "0.001",
