@@ -133,27 +133,6 @@ def run(code, *args):
 C_HOST_RECORD = ["theta_A[1]", "theta_A[3]", "theta_P[1]", "theta_P[2]", "r_P[3,1]", "r_P[3,2]", "W_in"]
 
 
-def compile_c_host(exe: Path) -> None:
-    """tests/c_host/finger_host.c compiled into exe (fmpy's FMI 2.0 headers)."""
-    import fmpy
-
-    subprocess.run(
-        [
-            "cc",
-            "-O2",
-            "-std=c99",
-            "-D_DEFAULT_SOURCE",
-            f"-I{Path(fmpy.__file__).parent / 'c-code'}",
-            "-o",
-            str(exe),
-            str(ROOT / "tests" / "c_host" / "finger_host.c"),
-            "-ldl",
-            "-lm",
-        ],
-        check=True,
-    )
-
-
 def c_host_seconds(fmu: Path, steps: int, h: float, tmp: Path, repeat: int) -> float:
     """Best wall time of the whole paper scenario in tests/c_host/finger_host.c (start to exit), s."""
     import os
@@ -164,9 +143,12 @@ def c_host_seconds(fmu: Path, steps: int, h: float, tmp: Path, repeat: int) -> f
 
     from finger_fmu.host_env import host_environment
 
+    sys.path.insert(0, str(ROOT / "tests"))
+    from c_hosts import compile_host  # the tests' build of their C hosts
+
     exe = tmp / "finger_host"
     if not exe.exists():
-        compile_c_host(exe)
+        compile_host("finger_host.c", exe, "-O2")
     md = read_model_description(str(fmu))
     unzipped = tmp / f"unzipped_{md.guid.strip('{}')}"
     zipfile.ZipFile(fmu).extractall(unzipped)

@@ -8,9 +8,9 @@ import sysconfig
 import zipfile
 from pathlib import Path
 
-import fmpy
 import numpy as np
 import pytest
+from c_hosts import compile_host
 from conftest import run
 from fmpy import read_model_description
 
@@ -38,23 +38,7 @@ def environment(fmus, preload=True) -> dict:
 @pytest.fixture(scope="module")
 def host(tmp_path_factory, fmus):
     d = tmp_path_factory.mktemp("c_host")
-    exe = d / "finger_host"
-    headers = Path(fmpy.__file__).parent / "c-code"
-    subprocess.run(
-        [
-            "cc",
-            "-O2",
-            "-std=c99",
-            "-D_DEFAULT_SOURCE",
-            f"-I{headers}",
-            "-o",
-            str(exe),
-            str(HERE / "c_host" / "finger_host.c"),
-            "-ldl",
-            "-lm",
-        ],
-        check=True,
-    )
+    exe = compile_host("finger_host.c", d / "finger_host", "-O2")
     unzipped = d / "Finger"
     zipfile.ZipFile(fmus["Finger"]).extractall(unzipped)
     md = read_model_description(str(fmus["Finger"]))

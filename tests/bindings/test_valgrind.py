@@ -16,6 +16,7 @@ from pathlib import Path
 
 import fmpy
 import pytest
+from c_hosts import compile_host
 from conftest import MODEL_NAMES
 from fmpy import read_model_description
 
@@ -46,28 +47,7 @@ def needs_python(fmu) -> str:
 
 @pytest.fixture(scope="module")
 def host(tmp_path_factory):
-    exe = tmp_path_factory.mktemp("cycle_host") / "cycle_host"
-    headers = Path(fmpy.__file__).parent / "c-code"
-    subprocess.run(
-        [
-            CC,
-            "-O1",
-            "-g",
-            "-std=c99",
-            "-Wall",
-            "-Wextra",
-            "-Werror",
-            "-D_DEFAULT_SOURCE",
-            f"-I{headers}",
-            "-o",
-            str(exe),
-            str(HERE / "c_host" / "cycle_host.c"),
-            "-ldl",
-            "-lm",
-        ],
-        check=True,
-    )
-    return exe
+    return compile_host("cycle_host.c", tmp_path_factory.mktemp("cycle_host") / "cycle_host", "-O1", "-g", cc=CC)
 
 
 def memcheck(host, unzipped, model_identifier, guid, args, log, timeout=1800):

@@ -15,14 +15,11 @@
  * Exit status: 0 clean; 1 usage; 2 library or symbol missing; 3 a call that must succeed failed;
  * 4 the restored state did not reproduce the outputs.  On stdout one summary line.
  */
-#include <dlfcn.h>
 #include <math.h>
-#include <stdarg.h>
-#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "fmi2Functions.h"
+#include "host.h"
 
 static unsigned long n_messages, n_errors;
 
@@ -129,13 +126,9 @@ int main(int argc, char **argv)
         return 1;
     }
 
-    char path[4096], uri[4200];
-    snprintf(path, sizeof path, "%s/binaries/linux64/%s.so", dir, id);
-    void *lib = dlopen(path, RTLD_NOW | RTLD_LOCAL);
-    if (!lib) {
-        fprintf(stderr, "dlopen: %s\n", dlerror());
-        return 2;
-    }
+    char uri[4200];
+    void *lib = host_open(dir, id);
+    if (!lib) return 2;
     /* clang-format off */
     LOAD(Instantiate) LOAD(SetupExperiment) LOAD(EnterInitializationMode)
     LOAD(ExitInitializationMode) LOAD(SetReal) LOAD(GetReal) LOAD(DoStep)

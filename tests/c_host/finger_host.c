@@ -7,26 +7,11 @@
  * provide the Python C API to the pythonfmu library (see `finger-fmu host-env`): either preloaded
  * (LD_PRELOAD) or, if the environment names it in FINGER_FMU_LIBPYTHON, loaded here globally.
  */
-#include <dlfcn.h>
 #include <math.h>
-#include <stdarg.h>
-#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "fmi2Functions.h"
-
-static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status status, fmi2String category,
-                   fmi2String message, ...)
-{
-    (void)env;
-    va_list args;
-    va_start(args, message);
-    fprintf(stderr, "[%s|%d|%s] ", name, (int)status, category);
-    vfprintf(stderr, message, args);
-    fputc('\n', stderr);
-    va_end(args);
-}
+#include "host.h"
 
 #define LOAD(name)                                                                                                     \
     name##TYPE *name = (name##TYPE *)dlsym(lib, #name);                                                                \
@@ -60,20 +45,16 @@ int main(int argc, char **argv)
         fprintf(stderr, "dlopen %s: %s\n", libpython, dlerror());
         return 2;
     }
-    char path[4096], uri[4200];
-    snprintf(path, sizeof path, "%s/binaries/linux64/Finger.so", dir);
-    void *lib = dlopen(path, RTLD_NOW | RTLD_LOCAL);
-    if (!lib) {
-        fprintf(stderr, "dlopen: %s\n", dlerror());
-        return 2;
-    }
+    char uri[4200];
+    void *lib = host_open(dir, "Finger");
+    if (!lib) return 2;
     /* clang-format off */
     LOAD(fmi2Instantiate) LOAD(fmi2SetupExperiment) LOAD(fmi2EnterInitializationMode)
     LOAD(fmi2ExitInitializationMode) LOAD(fmi2SetReal) LOAD(fmi2GetReal) LOAD(fmi2DoStep)
     LOAD(fmi2Terminate) LOAD(fmi2FreeInstance); /* (each LOAD is a whole statement) */
     /* clang-format on */
 
-    fmi2CallbackFunctions cb = {logger, calloc, free, NULL, NULL};
+    fmi2CallbackFunctions cb = {host_logger, calloc, free, NULL, NULL};
     snprintf(uri, sizeof uri, "file://%s/resources", dir);
     fmi2Component c = fmi2Instantiate("finger", fmi2CoSimulation, guid, uri, &cb, fmi2False, fmi2False);
     if (!c) {

@@ -14,12 +14,10 @@
  * Finger.tau_A[i]).  Writes per communication point: time, the torques fed to the finger and the recorded
  * outputs, each as %.17g (exact round trip).
  */
-#include <stdarg.h>
-#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "fmi2Functions.h"
+#include "host.h"
 
 typedef void (*Proc)(void);
 #ifdef _WIN32
@@ -38,7 +36,6 @@ static const char *lib_error(void)
     return buf;
 }
 #else
-#include <dlfcn.h>
 #define PLATFORM "linux64"
 #define EXT      "so"
 #define SEP      "/"
@@ -54,18 +51,6 @@ static void lib_close(Lib lib) { dlclose(lib); }
 static const char *lib_error(void) { return dlerror(); }
 #endif
 
-static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status status, fmi2String category,
-                   fmi2String message, ...)
-{
-    (void)env;
-    va_list args;
-    va_start(args, message);
-    fprintf(stderr, "[%s|%d|%s] ", name, (int)status, category);
-    vfprintf(stderr, message, args);
-    fputc('\n', stderr);
-    va_end(args);
-}
-
 typedef struct {
     Lib lib;
     fmi2Component c;
@@ -80,7 +65,7 @@ typedef struct {
     fmi2FreeInstanceTYPE *fmi2FreeInstance;
 } Fmu;
 
-static const fmi2CallbackFunctions callbacks = {logger, calloc, free, NULL, NULL};
+static const fmi2CallbackFunctions callbacks = {host_logger, calloc, free, NULL, NULL};
 
 #define LOAD(f, name)                                                                                                  \
     if (!((f)->name = (name##TYPE *)lib_sym((f)->lib, #name))) {                                                       \

@@ -658,6 +658,11 @@ def campaign(fmu_path, seed0=9014):
         assert status <= WARNING
         blobs["other FMU"] = [blob]
 
+    def finished(kind, seed, buf, started, wait):
+        """The result of a child: its exit status (None: killed as hung) and what it wrote."""
+        text = buf.decode(errors="replace")
+        return dict(kind=kind, seed=seed, wait=wait, hang=wait is None, text=text, seconds=time.monotonic() - started)
+
     jobs = [(kind, seed0 + 1000 * i + j) for i, (kind, n) in enumerate(SEQUENCES.items()) for j in range(n)]
     results, running = [], {}
     while jobs or running:
@@ -686,31 +691,13 @@ def campaign(fmu_path, seed0=9014):
             pid, kind, seed, _, buf, started = running.pop(r)
             os.close(r)
             _, status = os.waitpid(pid, 0)
-            results.append(
-                dict(
-                    kind=kind,
-                    seed=seed,
-                    wait=status,
-                    hang=False,
-                    text=buf.decode(errors="replace"),
-                    seconds=time.monotonic() - started,
-                )
-            )
+            results.append(finished(kind, seed, buf, started, wait=status))
         for r in [r for r, job in running.items() if time.monotonic() > job[3]]:
             pid, kind, seed, _, buf, started = running.pop(r)
             os.kill(pid, signal.SIGKILL)
             os.waitpid(pid, 0)
             os.close(r)
-            results.append(
-                dict(
-                    kind=kind,
-                    seed=seed,
-                    wait=None,
-                    hang=True,
-                    text=buf.decode(errors="replace"),
-                    seconds=time.monotonic() - started,
-                )
-            )
+            results.append(finished(kind, seed, buf, started, wait=None))
     return summarise(fmu, results)
 
 

@@ -716,6 +716,13 @@ def _after_init(model, action, steps=0, inputs=None, then=1):
     return case
 
 
+def _derivative(i, function, name, order, value=None):
+    """fmi2SetRealInputDerivatives (of value) or fmi2GetRealOutputDerivatives (value None) of name, one order."""
+    label = f"{function}({name}, order {order}" + ("" if value is None else f", {value}") + ")"
+    values = (fmi2Real * 1)() if value is None else (fmi2Real * 1)(value)
+    return i.call(label, function, (fmi2ValueReference * 1)(i.model.vr[name]), 1, (fmi2Integer * 1)(order), values)
+
+
 def _flip(b: bytes, at: int) -> bytes:
     return b[:at] + bytes([b[at] ^ 1]) + b[at + 1 :]
 
@@ -827,14 +834,7 @@ REFUSALS = {
     "finger/NaN communication point": _after_init("Finger", lambda i, k: i.step(math.nan, 1e-3), steps=2),
     "finger/NaN input derivative": _after_init(
         "Finger",
-        lambda i, _: i.call(
-            "fmi2SetRealInputDerivatives(tau_A[1], order 1, nan)",
-            "fmi2SetRealInputDerivatives",
-            (fmi2ValueReference * 1)(i.model.vr["tau_A[1]"]),
-            1,
-            (fmi2Integer * 1)(1),
-            (fmi2Real * 1)(math.nan),
-        ),
+        lambda i, _: _derivative(i, "fmi2SetRealInputDerivatives", "tau_A[1]", 1, math.nan),
     ),
     "finger/doStep before initialisation": lambda new: (lambda i: (i.setup(0.0), i.step(0.0, 1e-3)))(new("Finger")),
     "finger/unknown log category": lambda new: (
@@ -884,14 +884,7 @@ REFUSALS = {
     ),
     "torque_profile/derivative of order 2": _after_init(
         "TorqueProfile",
-        lambda i, _: i.call(
-            "fmi2GetRealOutputDerivatives(tau[1], order 2)",
-            "fmi2GetRealOutputDerivatives",
-            (fmi2ValueReference * 1)(i.model.vr["tau[1]"]),
-            1,
-            (fmi2Integer * 1)(2),
-            (fmi2Real * 1)(),
-        ),
+        lambda i, _: _derivative(i, "fmi2GetRealOutputDerivatives", "tau[1]", 2),
     ),
     "torque_profile/negative step": _after_init("TorqueProfile", lambda i, k: i.step(k * 1e-3, -1e-3), steps=2),
     "torque_profile/start time 1e300": _start_time("TorqueProfile", 1e300),
