@@ -9,6 +9,7 @@ import pytest
 sys.path.insert(0, str(Path(__file__).parent))
 
 from finger_fmu.models.finger.pair import OUTPUTS, FingerPair  # noqa: E402
+from finger_fmu.models.finger.tables import FingerParams  # noqa: E402
 from finger_fmu.models.registry import MODELS  # noqa: E402
 
 AMPLITUDES = np.array([0.001, 0.00025, 0.00005])  # N m, eqs 7-9
@@ -40,6 +41,28 @@ def run(params=None, T=5.0, H=1e-3, torques=paper_torques, F_tip=(0.0, 0.0, 0.0)
     out["tau_A"] = np.vstack([np.zeros((1, 3)), tau])  # the input at each recorded row (held over the step before)
     out["model"] = f
     return times, out
+
+
+def held_chain(k_load=0.2, R_load=0.0, **values) -> FingerParams:
+    """Joints 2 and 3 of both fingers held at their initial angles by stops of zero range; joint pair 1 with
+    one-way strings and no string damping, loaded by a soft passive stop (k_load N m/rad, R_load N m s/rad)
+    from theta0_P[1] on."""
+    p = FingerParams(
+        one_way=True,
+        R_S=0.0,
+        stop_A=(False, True, True),
+        stop_P=True,
+        k_stop_A=(10.0, 1.0, 1.0),
+        k_stop_P=(k_load, 1.0, 1.0),
+        R_stop_A=(0.0, 0.01, 0.01),
+        R_stop_P=(R_load, 0.01, 0.01),
+        **values,
+    )
+    for side in "AP":
+        p[f"theta_min_{side}"] = p[f"theta0_{side}"]
+        p[f"theta_max_{side}"] = p[f"theta0_{side}"]
+    p["theta_max_P"] = np.array([6.0, p["theta0_P"][1], p["theta0_P"][2]])  # pair 1 (unlike) turns theta_P down
+    return p
 
 
 def as_result(times, out, blocks=None, rows=slice(None)):

@@ -31,8 +31,10 @@ from pathlib import Path
 
 import numpy as np
 
-from finger_fmu.errors import Parser, RunError, UsageError, built_fmus, one_line, step_size, warn_coarse
+from finger_fmu.errors import Parser, RunError, UsageError, built_fmus, one_line, warn_coarse
 from finger_fmu.models.finger.tables import FingerParams
+
+ROOT = Path(__file__).resolve().parents[2]  # the repository: the default folders are its build/, results/
 
 PINCH_FORCES = (10.0, 15.0)  # N, the fingertip forces asked for
 PLATE = (-0.01, -0.1, 0.0)  # m, a point of the pinch plate (normal +x): 10 mm beyond the passive fingertip
@@ -395,9 +397,7 @@ def number(what: str, strict: bool = True):
 @one_line("grasp.py")
 def main(argv=None):
     ap = Parser(description=__doc__.splitlines()[0])
-    ap.add_argument("--fmus", type=Path, default=Path("build"), help="folder with Finger.fmu, TorqueProfile.fmu")
-    ap.add_argument("--out", type=Path, default=Path("results/grasp"), help="folder for the CSVs and figures")
-    ap.add_argument("--step", type=step_size, default=1e-3, help="communication step, s (default 1e-3)")
+    ap.add_run_options(ROOT, "results/grasp", fmus="build", stop=False)
     ap.add_argument(
         "--tau",
         type=number("--tau", strict=False),

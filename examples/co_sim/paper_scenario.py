@@ -14,28 +14,15 @@ viewer` first, for the HTML viewer).
 import sys
 from pathlib import Path
 
-from finger_fmu.errors import Parser, RunError, built_fmus, check_run, one_line, step_size, warn_coarse
+from finger_fmu.errors import Parser, RunError, built_fmus, check_run, one_line, warn_coarse
+
+ROOT = Path(__file__).resolve().parents[2]  # the repository: the default folders are its build/, results/
 
 
 @one_line("paper_scenario.py")
 def main(argv=None):
     ap = Parser(description=__doc__.splitlines()[0])
-    ap.add_argument(
-        "--step",
-        type=step_size,
-        default=1e-3,
-        help="communication step, s (default 1e-3; when it does not divide the stop time the last step is shortened)",
-    )
-    ap.add_argument("--stop", type=float, default=5.0, help="stop time, s (default 5)")
-    ap.add_argument(
-        "--fmus",
-        type=Path,
-        default=Path("build/native"),
-        help="folder with Finger.fmu, TorqueProfile.fmu (default build/native: the native C FMUs, the "
-        "faster, which pass the torques' first derivatives; build: the pythonfmu FMUs, which hold "
-        "the torques over each step)",
-    )
-    ap.add_argument("--out", type=Path, default=Path("results/paper"), help="folder for the CSV and figures")
+    ap.add_run_options(ROOT, "results/paper")
     ap.add_argument(
         "--format",
         choices=("csv", "parquet"),

@@ -19,8 +19,10 @@ from pathlib import Path
 import numpy as np
 
 from finger_fmu import cosim
-from finger_fmu.errors import Parser, existing, one_line
+from finger_fmu.errors import Parser, built_fmus, one_line
 from finger_fmu.progress import ProgressBar
+
+ROOT = Path(__file__).resolve().parents[2]  # the repository: the default folders are its build/, results/
 
 STEPS = (2e-2, 1e-2, 5e-3, 2e-3, 1e-3)
 REFERENCE_STEP = 1e-4
@@ -37,12 +39,10 @@ def deviation(res, ref) -> float:
 @one_line("step_study.py")
 def main(argv=None):
     ap = Parser(description=__doc__.splitlines()[0])
-    ap.add_argument("--fmus", type=Path, default=Path("build/native"))
-    ap.add_argument("--out", type=Path, default=Path("results/step_study"))
-    ap.add_argument("--stop", type=float, default=5.0)
+    ap.add_run_options(ROOT, "results/step_study", step=False)
     ap.add_argument("--atol", type=float, default=1e-10, help="the finger's integrator tolerance (default 1e-10)")
     a = ap.parse_args(argv)
-    fmus = {name: existing(existing(a.fmus, "folder") / f"{name}.fmu") for name in ("TorqueProfile", "Finger")}
+    fmus = built_fmus(a.fmus)
     start = {"Finger": {"atol": a.atol}}
     errors = {mode: {} for mode in MODES}
     with cosim.Session(fmus) as session:

@@ -30,7 +30,9 @@ from pathlib import Path
 
 import numpy as np
 
-from finger_fmu.errors import Parser, RunError, UsageError, built_fmus, check_run, one_line, step_size, warn_coarse
+from finger_fmu.errors import Parser, RunError, UsageError, built_fmus, check_run, one_line, warn_coarse
+
+ROOT = Path(__file__).resolve().parents[2]  # the repository: the default folders are its build/, results/
 
 AMPLITUDES = (0.001, 0.00025, 0.00005)  # N m, eqs 7-9 (TorqueProfile's defaults)
 JOINTS = (1, 2, 3)
@@ -217,16 +219,7 @@ def summary(real, ideal) -> list:
 @one_line("string_tubes.py")
 def main(argv=None):
     ap = Parser(description=__doc__.splitlines()[0])
-    ap.add_argument("--step", type=step_size, default=1e-3, help="communication step, s (default 1e-3)")
-    ap.add_argument("--stop", type=float, default=5.0, help="stop time, s (default 5)")
-    ap.add_argument(
-        "--fmus",
-        type=Path,
-        default=Path("build"),
-        help="folder with Finger.fmu, TorqueProfile.fmu "
-        "(default build, the pythonfmu build; build/native works the same)",
-    )
-    ap.add_argument("--out", type=Path, default=Path("results/string_tubes"), help="folder for the CSVs and figures")
+    ap.add_run_options(ROOT, "results/string_tubes", fmus="build")
     ap.add_argument("--scale", type=float, default=1.0, help="the paper's torques times this (default 1)")
     ap.add_argument("--T0", type=float, default=0.05, help="pretension T0_S of every string, N (default 0.05)")
     ap.add_argument("--mu", type=float, default=0.15, help="tube friction coefficient mu_S (default 0.15)")

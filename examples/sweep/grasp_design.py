@@ -18,8 +18,8 @@ from pathlib import Path
 
 import numpy as np
 
-from finger_fmu.errors import one_line
 from finger_fmu.models.finger.tables import FingerParams
+from finger_fmu.sweep.example import study_script
 
 HERE = Path(__file__).parent
 STUDIES = ("grasp_pinch", "grasp_cylinder")
@@ -119,14 +119,7 @@ def figure(pinch, cylinder):
     return fig
 
 
-@one_line("grasp_design.py")
-def main(argv=None):
-    from finger_fmu.sweep.example import study_main
-
-    return study_main(
-        "grasp_design.py", [HERE / f"{name}.toml" for name in STUDIES], figure, __doc__.splitlines()[0], argv
-    )
-
+main = study_script(__file__, [HERE / f"{name}.toml" for name in STUDIES], figure, __doc__)
 
 if __name__ == "__main__":  # the local cluster's worker processes are spawned: they import this file
     raise SystemExit(main())

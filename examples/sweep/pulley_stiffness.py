@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from finger_fmu.errors import one_line
+from finger_fmu.sweep.example import study_script
 
 STUDY = Path(__file__).with_name("pulley_stiffness.toml")
 R_A = 0.005  # m, "Finger.r_pulley_A" of the study
@@ -47,12 +47,7 @@ def figure(table):
     return fig
 
 
-@one_line("pulley_stiffness.py")
-def main(argv=None):
-    from finger_fmu.sweep.example import study_main
-
-    return study_main("pulley_stiffness.py", STUDY, figure, __doc__.splitlines()[0], argv)
-
+main = study_script(__file__, STUDY, figure, __doc__)
 
 if __name__ == "__main__":  # the local cluster's worker processes are spawned: they import this file
     raise SystemExit(main())

@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-from finger_fmu.errors import one_line
+from finger_fmu.sweep.example import study_script
 
 STUDY = Path(__file__).with_name("tube_friction.toml")
 MARKERS = ("o", "s", "^", "D", "v")
@@ -78,12 +78,7 @@ def figure(table):
     return fig
 
 
-@one_line("tube_friction.py")
-def main(argv=None):
-    from finger_fmu.sweep.example import study_main
-
-    return study_main("tube_friction.py", STUDY, figure, __doc__.splitlines()[0], argv)
-
+main = study_script(__file__, STUDY, figure, __doc__)
 
 if __name__ == "__main__":  # the local cluster's worker processes are spawned: they import this file
     raise SystemExit(main())

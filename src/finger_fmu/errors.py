@@ -64,6 +64,26 @@ class Parser(argparse.ArgumentParser):
                 i += 1
         return super().parse_known_args(merged, namespace)
 
+    def add_run_options(self, root: Path, out: str, fmus: str = "build/native", step=True, stop=True) -> None:
+        """The options of an example's run: --step (s) and --stop (s) unless False, --fmus (the folder with the
+        FMUs) and --out (the results folder), their defaults relative to the repository root, not the current
+        folder.  fmus: "build/native" (the native C FMUs, which report every refusal and pass the torques'
+        first derivatives) or "build" (the pythonfmu FMUs)."""
+        if step:
+            self.add_argument("--step", type=step_size, default=1e-3, help="communication step, s (default 1e-3)")
+        if stop:
+            self.add_argument("--stop", type=float, default=5.0, help="stop time, s (default 5)")
+        build = "the native C FMUs" if fmus == "build/native" else "the pythonfmu FMUs"
+        self.add_argument(
+            "--fmus",
+            type=Path,
+            default=root / fmus,
+            help=f"folder with the FMUs (default {fmus} of the repository: {build}; `python build_fmu.py` makes both)",
+        )
+        self.add_argument(
+            "--out", type=Path, default=root / out, help=f"folder for the results (default {out} of the repository)"
+        )
+
 
 def _negative_number(text: str) -> bool:
     try:
@@ -92,11 +112,12 @@ def existing(path, what: str = "file") -> Path:
 
 def built_fmus(folder, names=("TorqueProfile", "Finger")) -> dict:
     """{name: folder/name.fmu} of FMUs that build_fmu.py made; UsageError naming the missing folder or FMUs."""
-    folder = existing(folder, "folder")
+    folder = Path(folder)
     fmus = {name: folder / f"{name}.fmu" for name in names}
     missing = [str(p) for p in fmus.values() if not p.is_file()]
     if missing:
-        raise UsageError(f"missing {', '.join(missing)}: run `python build_fmu.py` first")
+        what = f"{folder}: no such folder" if not folder.is_dir() else f"missing {', '.join(missing)}"
+        raise UsageError(f"{what}: run `python build_fmu.py` in the repository first, or pass --fmus FOLDER")
     return fmus
 
 

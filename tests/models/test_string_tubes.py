@@ -3,7 +3,7 @@
 
 import numpy as np
 import pytest
-from conftest import paper_torques, run
+from conftest import held_chain, paper_torques, run
 
 from finger_fmu.models.finger.tables import ANATOMICAL, FingerParams
 
@@ -40,28 +40,6 @@ def test_energy_balance_closes_with_slack_friction_and_stops():
     assert out["P_fric"].min() >= 0.0 and np.all(np.diff(out["E_fric"]) >= 0.0)
     gap = out["W_in"] - out["E_kin"] - (out["E_stored"] - out["E_stored"][0]) - out["E_diss"]
     assert np.abs(gap).max() < 1e-4 * out["E_diss"][-1]
-
-
-def held_chain(k_load=0.2, R_load=0.0, **values) -> FingerParams:
-    """Joints 2 and 3 of both fingers held at their initial angles by stops of zero range; joint pair 1 with
-    one-way strings and no string damping, loaded by a soft passive stop (k_load N m/rad, R_load N m s/rad)
-    from theta0_P[1] on."""
-    p = FingerParams(
-        one_way=True,
-        R_S=0.0,
-        stop_A=(False, True, True),
-        stop_P=True,
-        k_stop_A=(10.0, 1.0, 1.0),
-        k_stop_P=(k_load, 1.0, 1.0),
-        R_stop_A=(0.0, 0.01, 0.01),
-        R_stop_P=(R_load, 0.01, 0.01),
-        **values,
-    )
-    for side in "AP":
-        p[f"theta_min_{side}"] = p[f"theta0_{side}"]
-        p[f"theta_max_{side}"] = p[f"theta0_{side}"]
-    p["theta_max_P"] = np.array([6.0, p["theta0_P"][1], p["theta0_P"][2]])  # pair 1 (unlike) turns theta_P down
-    return p
 
 
 def test_quasi_static_pull_through_the_tube_loses_exp_minus_mu_theta():

@@ -10,8 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import test_plots
-from conftest import as_result, run
-from test_string_tubes import held_chain
+from conftest import as_result, held_chain, run
 
 from finger_fmu import results
 from finger_fmu.models.finger.tables import FingerParams

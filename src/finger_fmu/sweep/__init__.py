@@ -7,10 +7,21 @@
 Needs the 'sweep' extra (dask[distributed], pyarrow, fmpy).
 """
 
-from .metrics import METRICS, metrics
-from .run import client_for, run_study
-from .store import read_results
-from .study import Case, Study, load_study, model_variables, parse_study
+import importlib
+
+# each name from its module, imported at first use: finger_fmu.sweep.example can be imported without the extra
+_MODULES = {
+    "METRICS": "metrics",
+    "metrics": "metrics",
+    "client_for": "run",
+    "run_study": "run",
+    "read_results": "store",
+    "Case": "study",
+    "Study": "study",
+    "load_study": "study",
+    "model_variables": "study",
+    "parse_study": "study",
+}
 
 __all__ = [
     "METRICS",
@@ -24,3 +35,9 @@ __all__ = [
     "read_results",
     "run_study",
 ]
+
+
+def __getattr__(name: str):
+    if name not in _MODULES:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    return getattr(importlib.import_module(f".{_MODULES[name]}", __name__), name)

@@ -1,12 +1,8 @@
 """The command line of a study script (examples/sweep/*.py): run its TOML on Dask, resuming, then plot it.
 
-    @one_line("pulley_stiffness.py")          # errors.one_line: mistakes and missing extras as one line
-    def main(argv=None):
-        from finger_fmu.sweep.example import study_main
+    main = study_script(__file__, STUDY, figure, __doc__)   # the script's main(argv=None) -> exit code
 
-        return study_main("pulley_stiffness.py", STUDY, figure, description, argv)
-
-Options --fmus (default build), --out (default results/sweep), --scheduler ADDRESS | --workers N; the results
+Options --fmus (default build of the repository), --out (default results/sweep of the repository), --scheduler ADDRESS | --workers N; the results
 go to OUT/<study name>.parquet and the figure to OUT/<script name>.png (one figure of one or more studies);
 mistakes raise errors.UsageError.
 """
@@ -15,20 +11,29 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ..errors import Parser, built_fmus
-from ..plots import pyplot
-from .run import client_for, run_study
-from .store import read_results
-from .study import load_study
+from ..errors import Parser, built_fmus, one_line
 
 
-def study_main(prog: str, study, figure, description: str, argv=None) -> None:
+def study_script(script: str, study, figure, doc: str):
+    """The main(argv=None) of the study script at path script (in examples/sweep/ of the repository): mistakes
+    and a missing extra as one line (errors.one_line); study_main with the script's name and docstring."""
+    prog = Path(script).name
+    root = Path(script).resolve().parents[2]
+    return one_line(prog)(lambda argv=None: study_main(prog, root, study, figure, doc.splitlines()[0], argv))
+
+
+def study_main(prog: str, root: Path, study, figure, description: str, argv=None) -> None:
     """Parse argv, run `study` (a TOML file, or a sequence of them on one cluster) with resume, print the counts
-    and save figure(results table, ...), one table per study, as OUT/<the script's name>.png."""
+    and save figure(results table, ...), one table per study, as OUT/<the script's name>.png; the default folders
+    are root's build/ and results/sweep/."""
+    from ..plots import pyplot
+    from .run import client_for, run_study
+    from .store import read_results
+    from .study import load_study
+
     studies = [Path(study)] if isinstance(study, (str, Path)) else [Path(s) for s in study]
     ap = Parser(prog=prog, description=description)
-    ap.add_argument("--fmus", type=Path, default=Path("build"), help="folder with Finger.fmu, TorqueProfile.fmu")
-    ap.add_argument("--out", type=Path, default=Path("results/sweep"), help="folder for the results and the plot")
+    ap.add_run_options(root, "results/sweep", fmus="build", step=False, stop=False)
     where = ap.add_mutually_exclusive_group()
     where.add_argument("--scheduler", help="address of a running Dask scheduler (default: a local cluster)")
     where.add_argument("--workers", type=int, help="worker processes of the local cluster (default: one per core)")
