@@ -457,27 +457,26 @@ class _Values:
         self.values = self.buffer.ctypes.data_as(POINTER(fmi2Real))
         self.order = (fmi2Integer * self.n)(*[order] * self.n)
 
+    def _call(self, function: str, *order):
+        """(instance name, function name, the function, its arguments): a call of the master's step."""
+        return (
+            self.inst.name,
+            function,
+            getattr(self.inst.dll, function),
+            (self.inst.c, self.vrs, self.n, *order, self.values),
+        )
+
     def get(self):
-        return self.inst.name, "fmi2GetReal", self.inst.dll.fmi2GetReal, (self.inst.c, self.vrs, self.n, self.values)
+        return self._call("fmi2GetReal")
 
     def set(self):
-        return self.inst.name, "fmi2SetReal", self.inst.dll.fmi2SetReal, (self.inst.c, self.vrs, self.n, self.values)
+        return self._call("fmi2SetReal")
 
     def get_derivatives(self):
-        return (
-            self.inst.name,
-            "fmi2GetRealOutputDerivatives",
-            self.inst.dll.fmi2GetRealOutputDerivatives,
-            (self.inst.c, self.vrs, self.n, self.order, self.values),
-        )
+        return self._call("fmi2GetRealOutputDerivatives", self.order)
 
     def set_derivatives(self):
-        return (
-            self.inst.name,
-            "fmi2SetRealInputDerivatives",
-            self.inst.dll.fmi2SetRealInputDerivatives,
-            (self.inst.c, self.vrs, self.n, self.order, self.values),
-        )
+        return self._call("fmi2SetRealInputDerivatives", self.order)
 
 
 def _transfer_calls(instances: dict, connections) -> list:

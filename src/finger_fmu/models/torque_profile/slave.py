@@ -41,27 +41,13 @@ class Profile:
     """The torque profile of one channel, made by the C model; value(t) in N m, slope(t) in N m/s.
     ValueError (the model's words) for parameters it refuses, or a value that is not finite at t."""
 
-    def __init__(
-        self,
-        kind=1,
-        amplitude=0.0,
-        frequency=0.5,
-        phase=0.0,
-        offset=0.0,
-        height=0.0,
-        t_start=0.0,
-        duration=1.0,
-        table="0,0",
-    ):
-        given = dict(
-            amplitude=amplitude,
-            frequency=frequency,
-            phase=phase,
-            offset=offset,
-            height=height,
-            t_start=t_start,
-            duration=duration,
-        )
+    def __init__(self, kind=1, table="0,0", **numbers):
+        """numbers by name (NUMBER_NAMES, as the FMU's parameters without [i]); those not given: 0, but a
+        frequency of 0.5 Hz and a duration of 1 s."""
+        unknown = sorted(set(numbers) - set(NUMBER_NAMES))
+        if unknown:
+            raise TypeError(f"Profile: unknown numbers {unknown}; the numbers are {list(NUMBER_NAMES)}")
+        given = {**dict.fromkeys(NUMBER_NAMES, 0.0), "frequency": 0.5, "duration": 1.0, **numbers}
         numbers = (ctypes.c_double * N_NUMBERS)(*(float(given[n]) for n in NUMBER_NAMES))
         why = ctypes.create_string_buffer(1024)
         self._p = LIB.tp_new(int(kind), numbers, str(table).encode("utf-8", "surrogatepass"), why, len(why))
