@@ -151,16 +151,17 @@ def test_bad_step_size_is_refused(fmus, h):
 
 @pytest.mark.slow
 def test_fmpy_command_line_runs_the_paper_scenario_from_the_shipped_input_file(fmus, tmp_path):
+    """The README's fmpy command, from the repository root: no warning, the paper scenario."""
     out = tmp_path / "result.csv"
     fmpy = Path(sys.executable).with_name("fmpy")
     root = Path(__file__).resolve().parents[2]
-    subprocess.run(
+    r = subprocess.run(
         [
             str(fmpy),
             "simulate",
             str(fmus["Finger"]),
             "--input-file",
-            str(root / "examples" / "paper_torques.csv"),
+            "examples/paper_torques.csv",
             "--output-interval",
             "0.001",
             "--stop-time",
@@ -168,10 +169,13 @@ def test_fmpy_command_line_runs_the_paper_scenario_from_the_shipped_input_file(f
             "--output-file",
             str(out),
         ],
+        cwd=root,
         check=True,
         capture_output=True,
+        text=True,
         timeout=120,
     )
+    assert "arning" not in r.stdout + r.stderr, r.stdout + r.stderr
     from finger_fmu.results import read_csv
 
     res = read_csv(out)

@@ -5,6 +5,7 @@ import pytest
 from conftest import paper_torques, run
 
 from finger_fmu import cosim, results
+from finger_fmu.models.finger.tables import INPUTS, U_START
 
 ROOT = __import__("pathlib").Path(__file__).resolve().parents[2]
 
@@ -15,6 +16,11 @@ def test_shipped_torques_are_eqs_7_to_9():
     tau = paper_torques(table["time"])
     for i in range(3):
         np.testing.assert_allclose(table[f"tau_A[{i + 1}]"], tau[:, i], rtol=1e-15, atol=1e-20)
+    # every other input of the Finger has a column (fmpy warns of an input without one), at its start value
+    names = [f"{name}[{i}]" for name, *_ in INPUTS[1:] for i in (1, 2, 3)]
+    assert list(table.dtype.names) == ["time", *[f"tau_A[{i}]" for i in (1, 2, 3)], *names]
+    for name, start in zip(names, U_START[3:]):
+        assert np.all(table[name] == start), name
 
 
 @pytest.fixture(scope="module")
