@@ -93,11 +93,16 @@ def _negative_number(text: str) -> bool:
 
 
 def missing_extra(e: ModuleNotFoundError) -> str | None:
-    """'needs pyarrow: pip install 'finger-fmu[fmu]'' for an optional package, None for anything else."""
+    """What to install for an optional package (its extra, in the form for a clone and for an index), None for
+    anything else."""
     top = (e.name or "").split(".")[0]
     if top not in EXTRAS:
         return None
-    return f"needs the optional package {top}: pip install 'finger-fmu[{EXTRAS[top]}]'"
+    extra = EXTRAS[top]
+    return (
+        f"needs the optional package {top} of the '{extra}' extra: in the repository `.venv/bin/pip install "
+        f"'.[{extra}]'` (or pip install 'finger-fmu[{extra}]')"
+    )
 
 
 def existing(path, what: str = "file") -> Path:

@@ -84,7 +84,18 @@ def test_a_missing_optional_package_is_named_with_its_extra(pythonfmu_fmus, tmp_
     csv = tmp_path / "result.csv"
     csv.write_text("time,theta_A[1]\n0,0\n")
     proc = run([BIN / "finger-fmu", "animate", csv], tmp_path, env=blocked(tmp_path, "pyarrow"))
-    one_line_error(proc, 1, "pyarrow", "pip install 'finger-fmu[fmu]'")
+    one_line_error(proc, 1, "pyarrow", "`.venv/bin/pip install '.[fmu]'`", "pip install 'finger-fmu[fmu]'")
+    # the string-tube example needs no Dask; a study does, and says so
+    no_dask = blocked(tmp_path, "distributed")
+    proc = run(
+        [sys.executable, EXAMPLES / "string_tubes.py", "--stop", "0.02", "--no-figures", "--out", tmp_path / "st"],
+        tmp_path,
+        env=no_dask,
+    )
+    assert proc.returncode == 0, proc.stderr
+    study = ROOT / "examples/sweep/pulley_stiffness.toml"
+    proc = run([BIN / "finger-fmu", "sweep", study, "--fmus", pythonfmu_fmus["Finger"].parent], tmp_path, env=no_dask)
+    one_line_error(proc, 1, "distributed", "'sweep' extra", "`.venv/bin/pip install '.[sweep]'`")
     # an SSP engine without its package is skipped with the same words; the others run; exit code 1
     ssp = tmp_path / "alone" / "FingerPaper.ssp"
     ssp.parent.mkdir()
