@@ -105,6 +105,19 @@ def missing_extra(e: ModuleNotFoundError) -> str | None:
     )
 
 
+SSP_TOOLS = "examples/co_sim/ssp_engines.py --ssp FILE (the project's master, fmpy's SSP support, libcosim, Ecos)"
+
+
+def not_an_ssp(path: Path, wanted: str) -> None:
+    """UsageError for an SSP (a .ssp archive with SystemStructure.ssd) given where wanted is asked for."""
+    import zipfile
+
+    if path.is_file() and zipfile.is_zipfile(path):
+        with zipfile.ZipFile(path) as z:
+            if "SystemStructure.ssd" in z.namelist():
+                raise UsageError(f"{path}: an SSP, not {wanted}; an SSP runs in {SSP_TOOLS}")
+
+
 def existing(path, what: str = "file") -> Path:
     """path as a Path if it exists; UsageError naming it otherwise."""
     path = Path(path)
@@ -118,6 +131,7 @@ def existing(path, what: str = "file") -> Path:
 def built_fmus(folder, names=("TorqueProfile", "Finger")) -> dict:
     """{name: folder/name.fmu} of FMUs that build_fmu.py made; UsageError naming the missing folder or FMUs."""
     folder = Path(folder)
+    not_an_ssp(folder, "a folder of FMUs (--fmus build/native)")
     fmus = {name: folder / f"{name}.fmu" for name in names}
     missing = [str(p) for p in fmus.values() if not p.is_file()]
     if missing:

@@ -20,7 +20,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from .errors import RunError, UsageError, existing, warn_coarse
+from .errors import RunError, UsageError, existing, not_an_ssp, warn_coarse
 from .progress import ProgressBar
 
 STATUS = ("ok", "warning", "discard", "error", "fatal", "pending")
@@ -90,6 +90,7 @@ def simulate(
     fmu = existing(fmu)
     if not math.isfinite(step) or step <= 0:
         raise UsageError(f"--step {step:g}: the communication step must be a finite number > 0 s")
+    not_an_ssp(fmu, "an FMU")
     try:
         md = read_model_description(str(fmu))
     except Exception as e:  # noqa: BLE001 - fmpy raises plain Exception for a file that is not an FMU

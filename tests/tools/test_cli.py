@@ -56,6 +56,15 @@ def test_command_line_mistakes_are_one_line_with_exit_code_2(pythonfmu_fmus, tmp
         ([cli, "animate", tmp_path / "missing.csv"], ["missing.csv: no such file"]),
         ([sys.executable, EXAMPLES / "paper_scenario.py", "--fmus", tmp_path / "nowhere"], ["no such folder"]),
         ([sys.executable, EXAMPLES / "paper_scenario.py", "--step", "0"], ["--step 0"]),
+        ([cli, "simulate", pythonfmu_fmus["FingerPaper"]], ["an SSP, not an FMU", "ssp_engines.py --ssp"]),
+        (
+            [sys.executable, EXAMPLES / "paper_scenario.py", "--fmus", pythonfmu_fmus["FingerPaper"]],
+            ["an SSP, not a folder of FMUs", "ssp_engines.py --ssp"],
+        ),
+        (
+            [sys.executable, EXAMPLES / "paper_scenario.py", "--fmus", tmp_path / "nowhere"],
+            ["run `python build_fmu.py` in the repository first, or pass --fmus"],
+        ),
         (
             [sys.executable, EXAMPLES / "ssp_engines.py", "--ssp", tmp_path / "missing.ssp"],
             ["missing.ssp: no such file"],
