@@ -1,6 +1,6 @@
 """Grasping, co-simulated: TorqueProfile.fmu ramps the natural finger's torques, Finger.fmu closes the prosthetic finger.
 
-    python examples/co_sim/grasp.py [--fmus build] [--out results/grasp] [--step 1e-3] [--tau 1.0 0.6 0.3]
+    python examples/co_sim/grasp.py [--fmus build/native] [--out results/grasp] [--step 1e-3] [--tau 1.0 0.6 0.3]
                                     [--ramp 2] [--hold 1] [--ratios 0.5 1 2] [--pinch-ramp 3] [--pinch-tau 2.2]
                                     [--K_S 1e4] [--no-figures]
 
@@ -20,7 +20,7 @@ Finger.tau_A[i], with the torques as ramps (TorqueProfile kind 3):
    a least-squares line tau(F) through the ramp (F from 5 N up), and compared with the statics of the
    lever: tau = F lever / (r_P/r_A). Writes pinch_<ratio>.csv and pinch_torques.csv, the table.
 
-The results go to --out (default results/grasp/, relative to the current folder).
+The results go to --out (default results/grasp/ of the repository, wherever the script is run from).
 """
 
 from __future__ import annotations
@@ -396,8 +396,8 @@ def number(what: str, strict: bool = True):
 
 @one_line("grasp.py")
 def main(argv=None):
-    ap = Parser(description=__doc__.splitlines()[0])
-    ap.add_run_options(ROOT, "results/grasp", fmus="build", stop=False)
+    ap = Parser(doc=__doc__)
+    ap.add_run_options(ROOT, "results/grasp", stop=False)
     ap.add_argument(
         "--tau",
         type=number("--tau", strict=False),

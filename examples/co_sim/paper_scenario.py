@@ -11,6 +11,7 @@ torques, joint reactions and the power bookkeeping as PNG, and the animation
 viewer` first, for the HTML viewer).
 """
 
+import math
 import sys
 from pathlib import Path
 
@@ -21,7 +22,7 @@ ROOT = Path(__file__).resolve().parents[2]  # the repository: the default folder
 
 @one_line("paper_scenario.py")
 def main(argv=None):
-    ap = Parser(description=__doc__.splitlines()[0])
+    ap = Parser(doc=__doc__)
     ap.add_run_options(ROOT, "results/paper")
     ap.add_argument(
         "--format",
@@ -44,6 +45,12 @@ def main(argv=None):
         raise RunError(str(e)) from None
     finally:
         bar.done()
+    turned = {s: result[f"theta_{s}[1]"][-1] - result[f"theta_{s}[1]"][0] for s in "AP"}
+    print(
+        f"co-simulated {result['time'][-1]:g} s at a communication step of {a.step:g} s ({len(result) - 1} steps): "
+        f"joint 1 turned by {math.degrees(turned['A']):.1f} deg (active) and {math.degrees(turned['P']):.1f} deg "
+        f"(passive), a ratio of {turned['P'] / turned['A']:.4f} (eq. 3: -r_A/r_P for an unlike pair, -1 with equal pulleys)"
+    )
     a.out.mkdir(parents=True, exist_ok=True)
     path = a.out / f"result.{a.format}"
     results.write_result(result, path)
@@ -54,11 +61,6 @@ def main(argv=None):
         print(f"writing the figures and the animation into {a.out} ...", file=sys.stderr, flush=True)
         figures = plots.plot_all(result, a.out)
         animations = animation.export_all(result, a.out)
-    th = [result[f"theta_{s}[1]"][-1] for s in "AP"]
-    print(
-        f"co-simulated {result['time'][-1]:g} s at a communication step of {a.step:g} s "
-        f"({len(result) - 1} steps); final theta_A[1] = {th[0]:.6f} rad, theta_P[1] = {th[1]:.6f} rad"
-    )
     print(f"results: {path}")
     for f in figures:
         print(f"figure:  {f}")

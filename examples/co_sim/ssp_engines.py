@@ -29,7 +29,7 @@ def deviation(result, reference):
 
 @one_line("ssp_engines.py")
 def main(argv=None):
-    ap = Parser(description=__doc__.splitlines()[0])
+    ap = Parser(doc=__doc__)
     ap.add_argument("--ssp", type=Path, default=Path("build/FingerPaper.ssp"))
     ap.add_argument("--step", type=step_size, default=1e-3)
     ap.add_argument("--stop", type=float, default=5.0)

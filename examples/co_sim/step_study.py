@@ -38,7 +38,7 @@ def deviation(res, ref) -> float:
 
 @one_line("step_study.py")
 def main(argv=None):
-    ap = Parser(description=__doc__.splitlines()[0])
+    ap = Parser(doc=__doc__)
     ap.add_run_options(ROOT, "results/step_study", step=False)
     ap.add_argument("--atol", type=float, default=1e-10, help="the finger's integrator tolerance (default 1e-10)")
     a = ap.parse_args(argv)

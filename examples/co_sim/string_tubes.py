@@ -1,7 +1,7 @@
 """Real string-tubes and joints: the paper scenario with anatomical limits, pretensioned one-way strings and tube
 friction, next to the paper's ideal model, co-simulated with fmpy (TorqueProfile.fmu drives Finger.fmu).
 
-    python examples/co_sim/string_tubes.py [--step 1e-3] [--stop 5] [--fmus build] [--out results/string_tubes]
+    python examples/co_sim/string_tubes.py [--step 1e-3] [--stop 5] [--fmus build/native] [--out results/string_tubes]
                                            [--scale 1] [--T0 0.05] [--mu 0.15] [--wrap 1.5708] [--no-figures]
 
 The settings (docs/string_tubes.md, "Examples"):
@@ -218,8 +218,8 @@ def summary(real, ideal) -> list:
 
 @one_line("string_tubes.py")
 def main(argv=None):
-    ap = Parser(description=__doc__.splitlines()[0])
-    ap.add_run_options(ROOT, "results/string_tubes", fmus="build")
+    ap = Parser(doc=__doc__)
+    ap.add_run_options(ROOT, "results/string_tubes")
     ap.add_argument("--scale", type=float, default=1.0, help="the paper's torques times this (default 1)")
     ap.add_argument("--T0", type=float, default=0.05, help="pretension T0_S of every string, N (default 0.05)")
     ap.add_argument("--mu", type=float, default=0.15, help="tube friction coefficient mu_S (default 0.15)")

@@ -42,6 +42,12 @@ class Parser(argparse.ArgumentParser):
     """argparse with a mistake as one line ('prog: error: ...', exit code 2, the usage left to --help), and a
     negative number after an option taken as its value (--step -1e-3 is refused as a step, not as an option)."""
 
+    def __init__(self, *args, doc: str | None = None, **kwargs):
+        """doc: a script's docstring, whose first paragraph (its first sentence or more) becomes the description."""
+        if doc is not None:
+            kwargs["description"] = " ".join(doc.strip().split("\n\n")[0].split())
+        super().__init__(*args, **kwargs)
+
     def error(self, message):
         self.exit(USAGE, f"{self.prog}: error: {message} (see --help)\n")
 

@@ -19,10 +19,10 @@ def study_script(script: str, study, figure, doc: str):
     and a missing extra as one line (errors.one_line); study_main with the script's name and docstring."""
     prog = Path(script).name
     root = Path(script).resolve().parents[2]
-    return one_line(prog)(lambda argv=None: study_main(prog, root, study, figure, doc.splitlines()[0], argv))
+    return one_line(prog)(lambda argv=None: study_main(prog, root, study, figure, doc, argv))
 
 
-def study_main(prog: str, root: Path, study, figure, description: str, argv=None) -> None:
+def study_main(prog: str, root: Path, study, figure, doc: str, argv=None) -> None:
     """Parse argv, run `study` (a TOML file, or a sequence of them on one cluster) with resume, print the counts
     and save figure(results table, ...), one table per study, as OUT/<the script's name>.png; the default folders
     are root's build/ and results/sweep/."""
@@ -32,7 +32,7 @@ def study_main(prog: str, root: Path, study, figure, description: str, argv=None
     from .study import load_study
 
     studies = [Path(study)] if isinstance(study, (str, Path)) else [Path(s) for s in study]
-    ap = Parser(prog=prog, description=description)
+    ap = Parser(prog=prog, doc=doc)
     ap.add_run_options(root, "results/sweep", fmus="build", step=False, stop=False)
     where = ap.add_mutually_exclusive_group()
     where.add_argument("--scheduler", help="address of a running Dask scheduler (default: a local cluster)")
