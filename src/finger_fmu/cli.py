@@ -8,7 +8,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from .errors import Parser, RunError, UsageError, existing, one_line, step_size
+from .errors import FAILED, Parser, RunError, UsageError, existing, one_line, step_size
 from .models.registry import MODELS
 
 # "Finger.fmu, TorqueProfile.fmu and Object.fmu": every registered model's FMU
@@ -160,6 +160,10 @@ def main(argv=None):
             f"{out}: {counts['cases']} cases: {counts['skipped']} finished before, {counts['ran']} ran, "
             f"{counts['failed']} of them failed"
         )
+        if counts["failed"]:
+            for why, n in counts["why"].items():
+                print(f"  {n} failed: {why}", file=sys.stderr)
+            return FAILED
 
 
 def finger_parameters(words):

@@ -67,7 +67,7 @@ def test_an_array_name_sets_every_element_and_fixed_values_broadcast():
 @pytest.mark.parametrize(
     "vary, fixed, message",
     [
-        ({"Finger.K_SS": [1.0]}, {}, r"no variable or array 'K_SS' \(did you mean \['K_S'\]"),
+        ({"Finger.K_SS": [1.0]}, {}, r"no variable or array 'K_SS' \(did you mean K_S\?\)"),
         ({"Finger.tau_A[1]": [1.0]}, {}, "cannot be set"),
         ({"Finger.theta_A": [1.0]}, {}, "cannot be set"),
         ({"Finger.K_S": [1.0], "Finger.K_S[1,1]": [2.0]}, {}, "already varied"),
@@ -221,29 +221,46 @@ def same_row(a: dict, b: dict) -> bool:
     return a.keys() == b.keys() and all(a[k] == b[k] or nan(a[k]) and nan(b[k]) for k in a)
 
 
+def test_a_case_the_fmus_refuse_stops_the_study_before_any_case_runs(pair, tmp_path):
+    study = sweep.load_study(write_study(tmp_path / "s.toml", [0.05, -1.0], [5e3, 1e4], [0.005, 0.005]), pair)
+    with pytest.raises(
+        ValueError,
+        match=r"case 2 \(Finger.M_A\[1\] = -1.0, .*\): Finger: invalid parameter: M_A\[1\] = -1.0 kg must be > 0",
+    ):
+        sweep.run_study(study, pair, tmp_path / "out", progress=None)
+    assert not (tmp_path / "out").exists()
+
+
 @pytest.mark.slow
-def test_metrics_equal_those_of_single_runs_and_a_bad_case_is_reported(client, pair, tmp_path):
+def test_a_case_that_fails_in_its_run_is_reported_and_the_command_exits_1(pair, tmp_path, capsys):
+    """A torque table that reaches 1e6 N m at 0.1 s: initialisation passes, the integrator cannot follow."""
+    from finger_fmu.cli import main
+
+    study = tmp_path / "s.toml"
+    study.write_text(
+        '[scenario]\nstop_time = 0.2\n[fixed]\n"TorqueProfile.kind[1]" = 4\n[vary]\nmethod = "list"\n'
+        '[vary.parameters]\n"TorqueProfile.table[1]" = ["0,0; 1,0.001", "0,0; 0.1,1e6"]\n'
+    )
+    args = ["sweep", str(study), "--fmus", str(pair["Finger"].parent), "--workers", "1", "--out", str(tmp_path / "o")]
+    assert main(args) == 1
+    captured = capsys.readouterr()
+    assert "2 cases: 0 finished before, 2 ran, 1 of them failed" in captured.out
+    assert "1 failed: " in captured.err and "fmi2DoStep" in captured.err
+
+
+@pytest.mark.slow
+def test_metrics_equal_those_of_single_runs(client, pair, tmp_path):
     study = sweep.load_study(
-        write_study(tmp_path / "s.toml", [0.05, -1.0, 0.04, 0.05], [5e3, 1e4, 1e4, 2e4], [0.005, 0.005, 0.006, 0.004]),
+        write_study(tmp_path / "s.toml", [0.05, 0.03, 0.04, 0.05], [5e3, 1e4, 1e4, 2e4], [0.005, 0.005, 0.006, 0.004]),
         pair,
     )
     counts = sweep.run_study(study, pair, tmp_path / "out", client=client, progress=None)
-    assert counts == {"cases": 4, "skipped": 0, "ran": 4, "failed": 1}
+    assert counts == {"cases": 4, "skipped": 0, "ran": 4, "failed": 0, "why": {}}
     rows = by_id(sweep.read_results(tmp_path / "out"))
     assert len(rows) == 4
     for case in study.cases:
         row = rows[case.id]
         assert row["Finger.M_A[1]"] == case.values["Finger.M_A[1]"]
-        if case.values["Finger.M_A[1]"] < 0:
-            assert row["status"] == "failed" and row["theta_A_end[1]"] is None
-            # pythonfmu can only log the refusal and discard the first step; the native build ends initialization
-            # with fmi2Error
-            assert (
-                "fmi2DoStep failed with status 2 (discard)" in row["error"]
-                and "doStep refused: its parameters were refused" in row["log"]
-            ) or "fmi2ExitInitializationMode failed with status 3 (error)" in row["error"]
-            assert "invalid parameter: M_A[1] = -1.0 kg must be > 0" in row["error"]
-            continue
         assert row["status"] == "ok" and row["error"] is None
         r = cosim.run(pair, stop_time=0.3, step_size=1e-3, start_values=case.start_values)
         expected = {
@@ -301,7 +318,7 @@ def test_resume_skips_finished_cases(client, pair, tmp_path):
         sweep.run_study(first, pair, tmp_path / "out", client=client, progress=None)
     more = sweep.load_study(write_study(tmp_path / "b.toml", [0.05] * 5, [5e3, 1e4, 2e4, 3e4, 4e4], [0.005] * 5), pair)
     counts = sweep.run_study(more, pair, tmp_path / "out", client=client, resume=True, progress=None)
-    assert counts == {"cases": 5, "skipped": 3, "ran": 2, "failed": 0}
+    assert counts == {"cases": 5, "skipped": 3, "ran": 2, "failed": 0, "why": {}}
     after = sweep.read_results(tmp_path / "out")
     assert sorted(after["case_id"].to_pylist()) == sorted(c.id for c in more.cases)  # each case once
     for case_id, row in before.items():
@@ -352,7 +369,7 @@ def test_an_interrupted_study_keeps_what_it_finished(client, pair, tmp_path):
     kept = sweep.read_results(tmp_path / "out")
     assert kept.num_rows == stream.done >= 2 and set(kept["status"].to_pylist()) == {"ok"}
     counts = sweep.run_study(study, pair, tmp_path / "out", client=client, resume=True, progress=None)
-    assert counts == {"cases": 6, "skipped": stream.done, "ran": 6 - stream.done, "failed": 0}
+    assert counts == {"cases": 6, "skipped": stream.done, "ran": 6 - stream.done, "failed": 0, "why": {}}
     assert sweep.read_results(tmp_path / "out").num_rows == 6
 
 
@@ -396,7 +413,7 @@ def test_the_cases_of_a_worker_that_dies_are_run_again(client, pair, tmp_path):
     counts = sweep.run_study(study, pair, tmp_path / "out", client=client, progress=None)
     finished.set()
     killer.join()
-    assert killed and counts == {"cases": 6, "skipped": 0, "ran": 6, "failed": 0}
+    assert killed and counts == {"cases": 6, "skipped": 0, "ran": 6, "failed": 0, "why": {}}
     rows = sweep.read_results(tmp_path / "out").to_pylist()
     assert all(math.isfinite(r["theta_P_end[1]"]) for r in rows)
 

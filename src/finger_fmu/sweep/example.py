@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ..errors import Parser, built_fmus, one_line
+from ..errors import Parser, RunError, UsageError, built_fmus, one_line
 
 
 def study_script(script: str, study, figure, doc: str):
@@ -39,15 +39,19 @@ def study_main(prog: str, root: Path, study, figure, doc: str, argv=None) -> Non
     where.add_argument("--workers", type=int, help="worker processes of the local cluster (default: one per core)")
     a = ap.parse_args(argv)
     fmus = built_fmus(a.fmus, ("Finger", "TorqueProfile"))
-    tables = []
+    tables, failed = [], {}
     with client_for(a.scheduler, a.workers) as client:
         for path in studies:
             results = a.out / path.with_suffix(".parquet").name
-            counts = run_study(load_study(path, fmus), fmus, results, client=client, resume=True)
+            try:
+                counts = run_study(load_study(path, fmus), fmus, results, client=client, resume=True)
+            except (ValueError, FileExistsError) as e:
+                raise UsageError(str(e)) from None
             print(
                 f"{counts['cases']} cases: {counts['skipped']} finished before, {counts['ran']} ran, "
                 f"{counts['failed']} failed"
             )
+            failed.update(counts["why"])
             print(f"results: {results}")
             tables.append(read_results(results))
     fig = figure(*tables)
@@ -55,3 +59,5 @@ def study_main(prog: str, root: Path, study, figure, doc: str, argv=None) -> Non
     fig.savefig(png, dpi=120)
     pyplot().close(fig)
     print(f"figure:  {png}")
+    if failed:
+        raise RunError("cases failed: " + "; ".join(f"{n}: {why}" for why, n in failed.items()))

@@ -8,6 +8,7 @@ import sys
 import uuid
 from contextlib import ExitStack, contextmanager
 from pathlib import Path
+from typing import Any
 
 from .progress import SweepProgress
 from .store import ResultStore
@@ -43,15 +44,21 @@ def run_study(
     progress=sys.stderr,
     retries: int = 2,
 ) -> dict:
-    """Run the study's cases that the results folder out does not hold yet; returns the counts.
+    """Run the study's cases that the results folder out does not hold yet; returns the counts {cases, skipped,
+    ran, failed, why: {the first line of a failed case's error: cases}}.  ValueError before any case runs if the
+    FMUs refuse the start values of one (refused_cases).
 
     fmus: {"Finger": path, "TorqueProfile": path}; client: a distributed.Client to use (else one of
     client_for(scheduler, workers)); resume: continue the results already in out (else out must be new).
     Rows are written as cases finish, also when the study is interrupted.
     """
+    refused = refused_cases(study, fmus)
+    if refused:
+        raise ValueError("the FMUs refuse the start values of a case (nothing ran): " + "; ".join(refused))
     store = ResultStore(out, study, resume)
     todo = [c for c in study.cases if c.id not in store.finished]
-    counts = {"cases": len(study.cases), "skipped": len(study.cases) - len(todo), "ran": 0, "failed": 0}
+    counts: dict[str, Any] = {"cases": len(study.cases), "skipped": len(study.cases) - len(todo), "ran": 0}
+    counts.update(failed=0, why={})  # why: {the first line of a failed case's error: how many cases}
     if not todo:
         return counts
     bar = SweepProgress(len(todo), progress, counts["skipped"])
@@ -63,12 +70,47 @@ def run_study(
             for row in _rows(client, plugin.key, study, todo, retries):
                 store.add(row)
                 counts["ran"] += 1
-                counts["failed"] += row["status"] != "ok"
+                if row["status"] != "ok":
+                    counts["failed"] += 1
+                    why = (row.get("error") or row["status"]).splitlines()[0]
+                    counts["why"][why] = counts["why"].get(why, 0) + 1
                 bar.update(row["status"] == "ok")
         finally:
             store.flush()
             bar.close()
     return counts
+
+
+def refused_cases(study, fmus: dict, most: int = 3) -> list:
+    """What the FMUs refuse of the start values of the study's cases, checked before any case runs:
+    each instance initialised once per case with its start values (fmi2Reset in between), as a case's run
+    does.  Returns at most `most` lines 'case k (its varied values): Instance: the FMU's message'."""
+    from fmpy.fmi1 import FMICallException
+
+    from ..cosim import Instance
+
+    found: list[str] = []
+    log: list = []
+    instances = {name: Instance(name, Path(fmus[name]), log) for name in INSTANCES}
+    try:
+        for k, case in enumerate(study.cases, start=1):
+            for name, instance in instances.items():
+                log.clear()
+                try:
+                    instance.initialize(0.0, case.start_values.get(name, {}))
+                except FMICallException:
+                    pass  # the native build refuses with fmi2Error; the pythonfmu build logs the error only
+                errors = [text for _, status, text in log if status >= 3]
+                if errors:
+                    values = ", ".join(f"{column} = {value!r}" for column, value in case.values.items())
+                    found.append(f"case {k} ({values}): {name}: {errors[0]}")
+                    break
+            if len(found) >= most:
+                break
+    finally:
+        for instance in instances.values():
+            instance.close()
+    return found
 
 
 def _rows(client, key: str, study, todo: list, retries: int):

@@ -72,7 +72,10 @@ def load_study(path, fmus: dict) -> Study:
         import tomli as tomllib
 
     text = Path(path).read_text()
-    return parse_study(tomllib.loads(text), model_variables(fmus), text, builds(fmus))
+    try:
+        return parse_study(tomllib.loads(text), model_variables(fmus), text, builds(fmus))
+    except ValueError as e:  # tomllib's TOMLDecodeError too
+        raise ValueError(f"{path}: {e}") from None
 
 
 def builds(fmus: dict) -> dict:
@@ -100,8 +103,8 @@ def parse_study(doc: dict, variables: dict, text: str = "", fmu_builds: dict | N
     if unknown:
         raise ValueError(f"unknown tables {sorted(unknown)}: a study has [scenario], [fixed], [vary], [results]")
     scenario = dict(doc.get("scenario", {}))
-    stop_time = float(scenario.pop("stop_time", 5.0))
-    step_size = float(scenario.pop("step_size", 1e-3))
+    stop_time = _seconds("stop_time", scenario.pop("stop_time", 5.0))
+    step_size = _seconds("step_size", scenario.pop("step_size", 1e-3))
     given = {key: scenario.pop(key) for key in TOLERANCES if key in scenario}
     if scenario:
         raise ValueError(f"unknown [scenario] keys {sorted(scenario)}: it has stop_time, step_size, rtol and atol")
@@ -148,6 +151,13 @@ def parse_study(doc: dict, variables: dict, text: str = "", fmu_builds: dict | N
             ids.add(case_id)
             cases.append(Case(case_id, values, start_values))
     return Study(text, stop_time, step_size, tolerances, columns, series, series_every, tuple(cases), _hash(shared))
+
+
+def _seconds(key: str, value) -> float:
+    """A time of [scenario] (s) as a float; ValueError naming the key for anything but a number."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ValueError(f"[scenario] {key} = {value!r} is not a number (s)")
+    return float(value)
 
 
 def _tolerances(given: dict, fixed: dict, targets: dict, variables: dict) -> dict:
@@ -295,7 +305,7 @@ def _lookup(name: str, variables: dict) -> dict:
     }
     if not found:
         close = difflib.get_close_matches(var, list(names) + sorted({n.split("[")[0] for n in names}), n=3)
-        hint = f" (did you mean {close}?)" if close else ""
+        hint = f" (did you mean {' or '.join(close)}?)" if close else ""
         raise ValueError(f"{name}: {inst} has no variable or array {var!r}{hint}")
     return found
 

@@ -48,9 +48,9 @@ class Profile:
         if unknown:
             raise TypeError(f"Profile: unknown numbers {unknown}; the numbers are {list(NUMBER_NAMES)}")
         given = {**dict.fromkeys(NUMBER_NAMES, 0.0), "frequency": 0.5, "duration": 1.0, **numbers}
-        numbers = (ctypes.c_double * N_NUMBERS)(*(float(given[n]) for n in NUMBER_NAMES))
+        values = (ctypes.c_double * N_NUMBERS)(*(float(given[n]) for n in NUMBER_NAMES))
         why = ctypes.create_string_buffer(1024)
-        self._p = LIB.tp_new(int(kind), numbers, str(table).encode("utf-8", "surrogatepass"), why, len(why))
+        self._p = LIB.tp_new(int(kind), values, str(table).encode("utf-8", "surrogatepass"), why, len(why))
         if not self._p:
             raise ValueError(text(why.value))
         self._free = weakref.finalize(self, LIB.tp_free, self._p)
