@@ -110,3 +110,25 @@ def test_every_relative_link_in_the_readme_and_docs_leads_somewhere():
             if fragment and linked.suffix == ".md":
                 headings = re.findall(r"^#+ (.+)$", linked.read_text(encoding="utf-8"), re.M)
                 assert fragment in {anchor(h) for h in headings}, f"{page.name}: no heading #{fragment} in {path}"
+
+
+def test_the_readme_names_every_input_of_the_finger_and_only_real_outputs():
+    """The README's 'Connecting Finger.fmu' tables: every input is in the input table; every name in the
+    output table (its first column, `a_*` for the A and P twins) is an output of the Finger."""
+    from finger_fmu.models.finger.tables import INPUTS, OUTPUTS
+
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
+    section = text[text.index("## Connecting Finger.fmu") :]
+    section = section[: section.index("\n## ", 1)]
+    inputs_table, outputs_table = section.split("Outputs (", 1)
+    named = lambda table: {  # noqa: E731 - the names in `backticks` of the first column, indices dropped
+        re.sub(r"\[.*", "", n)
+        for line in table.splitlines()
+        if line.startswith("| `")
+        for n in re.findall(r"`([^`]+)`", line.split("|")[1])
+    }
+    assert named(inputs_table) == {name for name, *_ in INPUTS}
+    outputs = {o.name for o in OUTPUTS}
+    for name in named(outputs_table):
+        want = {name.replace("*", s) for s in "AP"} if "*" in name else {name}
+        assert want <= outputs, name
