@@ -2,7 +2,7 @@
 
     python examples/co_sim/grasp.py [--fmus build/native] [--out results/grasp] [--step 1e-3] [--tau 1.0 0.6 0.3]
                                     [--ramp 2] [--hold 1] [--ratios 0.5 1 2] [--pinch-ramp 3] [--pinch-tau 2.2]
-                                    [--K_S 1e4] [--no-figures]
+                                    [--K_S 1e4] [--anatomical-limits] [--no-figures]
 
 Two scenarios, each a fixed-step fmpy co-simulation (finger_fmu.cosim) of TorqueProfile.tau[i] ->
 Finger.tau_A[i], with the torques as ramps (TorqueProfile kind 3):
@@ -69,9 +69,11 @@ def ramps(heights, duration: float) -> dict:
     return values
 
 
-def cylinder_start_values(tau, ramp: float) -> dict:
-    """The fixed 40 mm cylinder (object 1 at r_O's start) and the three torque ramps."""
-    return {"TorqueProfile": ramps(tau, ramp), "Finger": {"object": 1}}
+def cylinder_start_values(tau, ramp: float, anatomical_limits: bool = False) -> dict:
+    """The fixed 40 mm cylinder (object 1 at r_O's start) and the three torque ramps; with anatomical_limits the
+    end stops of all six joints at their anatomical ranges."""
+    finger = {"object": 1, **({"anatomical_limits": True} if anatomical_limits else {})}
+    return {"TorqueProfile": ramps(tau, ramp), "Finger": finger}
 
 
 def pinch_start_values(ratio: float, tau_max: float, ramp: float) -> dict:
@@ -158,9 +160,9 @@ def write_table(rows: list, path: Path) -> None:
         w.writerows({k: f"{v:.6g}" for k, v in r.items()} for r in rows)
 
 
-def cylinder_summary(res, K_S: float) -> list:
-    """Lines: when and which links touch, the grip force and its ratio to tau_A[1], the natural finger's travel,
-    the string stretch and the work."""
+def cylinder_summary(res, K_S: float, limits: bool = False) -> list:
+    """Lines: when and which links touch, the grip force and its ratio to tau_A[1], the natural finger's travel
+    (limits: the anatomical end stops were on), the string stretch and the work."""
     t, F, tau1 = col(res, "time"), col(res, "F_grip"), col(res, "tau_A[1]")
     contact = np.column_stack([col(res, f"contact_P[{i}]") for i in (1, 2, 3)]) > 0
     first = np.flatnonzero(contact.any(axis=1))
@@ -181,7 +183,15 @@ def cylinder_summary(res, K_S: float) -> list:
         f"cylinder: F_grip = {F[-1]:.2f} N at tau_A = {torques} N m; F_grip / tau_A[1] = {F[-1] / tau1[-1]:.1f} N per N m (slope over the ramp {slope:.1f})",
         f"cylinder: the passive finger closed by {math.degrees(closing_P):.1f} deg; the natural finger's joint 1 "
         f"turned to {math.degrees(theta_A1.max()):.0f} deg"
-        + (f", past its anatomical 90 deg at tau_A[1] = {tau1[beyond[0]]:.3f} N m" if beyond.size else ""),
+        + (
+            ""
+            if not beyond.size
+            else ", held by its anatomical end stop at 90 deg (a stiff spring: a few degrees past it)"
+            if limits
+            else f", past its anatomical 90 deg at tau_A[1] = {tau1[beyond[0]]:.3f} N m: the paper's soft strings "
+            f"(K_S = {K_S:g} N/m) stretch and the model has no stops on it; --anatomical-limits stops it there, "
+            "--K_S 1e5 keeps it within range (docs/grasping.md)"
+        ),
         f"cylinder: largest string extension {1e3 * stretch:.1f} mm (K_S = {K_S:g} N/m); "
         f"W_in = {col(res, 'W_in')[-1]:.3f} J, of it stored {col(res, 'E_stored')[-1] - col(res, 'E_stored')[0]:.3f} J, "
         f"dissipated {col(res, 'E_diss')[-1]:.3f} J",
@@ -432,6 +442,11 @@ def main(argv=None):
         default=None,
         help="string stiffness of all six strings, N/m (default: the paper's 1e4)",
     )
+    ap.add_argument(
+        "--anatomical-limits",
+        action="store_true",
+        help="cylinder: end stops of all six joints at their anatomical ranges (default off, as in the paper)",
+    )
     ap.add_argument("--no-figures", action="store_true", help="the CSVs only: no figures, no animation")
     a = ap.parse_args(argv)
     fmus = built_fmus(a.fmus)
@@ -448,7 +463,7 @@ def main(argv=None):
 
     a.out.mkdir(parents=True, exist_ok=True)
     strings = {} if a.K_S is None else {f"K_S[{i},{j}]": a.K_S for i in (1, 2, 3) for j in (1, 2)}
-    runs = [("cylinder", a.ramp + a.hold, cylinder_start_values(a.tau, a.ramp))]
+    runs = [("cylinder", a.ramp + a.hold, cylinder_start_values(a.tau, a.ramp, a.anatomical_limits))]
     runs += [(r, a.pinch_ramp, pinch_start_values(r, a.pinch_tau / r, a.pinch_ramp)) for r in a.ratios]
     results = {}
     try:
@@ -467,7 +482,7 @@ def main(argv=None):
         table += pinch_torques(res, ratio)
     write_table(table, a.out / "pinch_torques.csv")
     K_S = a.K_S or float(DEFAULTS["K_S"][0, 0])
-    lines = cylinder_summary(cylinder, K_S)
+    lines = cylinder_summary(cylinder, K_S, a.anatomical_limits)
     lines.append(
         f"pinch: the torque tau_A[1] for a fingertip force F (r_A = {1e3 * R_A:g} mm; lever statics: "
         "F lever / (r_P/r_A)):"

@@ -164,3 +164,20 @@ def test_the_design_study_files_are_studies_of_the_built_fmus(pythonfmu_fmus, na
     case = study.cases[0].start_values
     assert case["Finger"]["one_way[1,1]"] is True and case["Finger"]["object"] in (1, 3)
     assert {case["TorqueProfile"][f"kind[{i}]"] for i in (1, 2, 3)} == {3}
+
+
+@pytest.mark.slow
+def test_with_anatomical_limits_the_natural_finger_stays_in_its_range(native_fmus, tmp_path):
+    """The cylinder at the maximal torques: without stops the natural MCP turns past 90 deg and the summary says
+    why; with --anatomical-limits its end stop holds it (a few degrees into the compliant stop)."""
+    args = [sys.executable, str(GRASP), "--fmus", str(native_fmus["Finger"].parent), "--no-figures"]
+    args += ["--ramp", "1.0", "--hold", "0.2", "--ratios", "1", "--pinch-ramp", "0.2"]
+    free = subprocess.run([*args, "--out", str(tmp_path / "free")], capture_output=True, text=True, timeout=600)
+    held = subprocess.run(
+        [*args, "--out", str(tmp_path / "held"), "--anatomical-limits"], capture_output=True, text=True, timeout=600
+    )
+    assert free.returncode == held.returncode == 0, free.stderr + held.stderr
+    assert "past its anatomical 90 deg" in free.stdout and "--anatomical-limits stops it there" in free.stdout
+    assert "held by its anatomical end stop" in held.stdout
+    theta = results.read_csv(tmp_path / "held" / "cylinder.csv")["theta_A[1]"]
+    assert np.degrees(theta.max()) < 95.0
