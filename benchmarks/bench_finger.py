@@ -85,7 +85,7 @@ print(json.dumps({"wall_s": time.perf_counter() - t0, "stats": f.stats()}))
 TRIVIAL_SLAVE = """
 from pythonfmu import Fmi2Causality, Fmi2Slave, Fmi2Variability, Real
 from finger_fmu.models.finger.tables import OUTPUTS
-from finger_fmu.models.finger.tables import element_names
+from finger_fmu.models.variables import element_names
 
 
 class Trivial(Fmi2Slave):

@@ -44,7 +44,8 @@ def real_parameters(T0: float, mu: float, wrap: float) -> dict:
 
 def start_values(parameters: dict) -> dict:
     """{FMI variable: value} of parameters given by name, an array name set on all its elements."""
-    from finger_fmu.models.finger.tables import SPECS, FingerParams, element_names
+    from finger_fmu.models.finger.tables import SPECS, FingerParams
+    from finger_fmu.models.variables import element_names
 
     p = FingerParams(**parameters)
     return {

@@ -170,7 +170,8 @@ def finger_parameters(words):
 
     import numpy as np
 
-    from .models.finger.tables import SPECS, FingerParams, element_names
+    from .models.finger.tables import SPECS, FingerParams
+    from .models.variables import element_names
 
     if len(words) % 2:
         raise UsageError(f"--parameters takes NAME VALUE pairs, got {len(words)} words")

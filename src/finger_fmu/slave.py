@@ -1,7 +1,7 @@
 """Finger.fmu: the pythonfmu facade of the finger pair (FMI 2.0 co-simulation).
 
-A thin adapter, as torque_profile.py and grasp_object.py are: every variable is declared once from the tables
-(params.PARAMETERS, finger.CALCULATED, finger.INPUTS, finger.OUTPUTS, in the order of finger.variables()); the
+A thin adapter, as the TorqueProfile's and the Object's slaves are: the variables are declared from the model's
+tables (tables.VARIABLES) by the shared base class (pythonfmu/slave_base.py CModelSlave); the
 parameters' checks and warnings, initialization, the steps and their refusals, the inputs, the outputs and the
 serialized state are the C model models/finger/c/finger_model.h (through pythonfmu.slave_base.CModelSlave: messages with '%'
 escaped, every entry point guarded), the same code as the native Finger.fmu's, so that the two builds give the
@@ -14,15 +14,14 @@ from __future__ import annotations
 
 import ctypes
 
-from pythonfmu import Boolean, DefaultExperiment, Fmi2Causality, Fmi2Variability, Real
+from pythonfmu import DefaultExperiment, Real
 
 from . import __version__
 from .models.finger import binding as core
 from .models.finger.binding import LIB
 from .models.finger.pair import check_library
-from .models.finger.tables import CALCULATED, INPUTS, OUTPUTS, PARAMETERS
-from .models.variables import element_names
-from .pythonfmu.slave_base import CModelSlave, UnitReal
+from .models.finger.tables import VARIABLES
+from .pythonfmu.slave_base import CModelSlave
 
 check_library()  # the compiled model's variables are the ones declared here
 
@@ -39,75 +38,21 @@ class Finger(CModelSlave):
     license = "MIT"
     default_experiment = DefaultExperiment(start_time=0.0, stop_time=5.0, step_size=1e-3)
 
-    binding, prefix = core, "fg"  # the C model: life cycle, checks, messages, values and FMU state
+    binding, prefix, variables = core, "fg", VARIABLES  # the C model and its tables
 
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
-        m = self._m
-        fixed = dict(causality=Fmi2Causality.parameter, variability=Fmi2Variability.fixed)
-        for spec in PARAMETERS:
-            for name in element_names(spec):
-                vr = len(self.vars)
-                if spec.check == "boolean":
-                    self.register_variable(
-                        Boolean(
-                            name,
-                            description=spec.description,
-                            getter=lambda vr=vr: LIB.fg_get_boolean(m, vr),
-                            setter=lambda v, vr=vr: LIB.fg_set_boolean(m, vr, int(v), self.initialized),
-                            **fixed,
-                        )
-                    )
-                else:
-                    self.register_variable(
-                        UnitReal(
-                            name,
-                            unit=spec.unit,
-                            description=spec.description,
-                            getter=lambda vr=vr: LIB.fg_get_real(m, vr),
-                            setter=lambda v, vr=vr: LIB.fg_set_real(m, vr, v, self.initialized),
-                            **fixed,
-                        )
-                    )
-        for block in CALCULATED:
-            for name in element_names(block):
-                self.register_variable(
-                    UnitReal(
-                        name,
-                        unit=block.unit,
-                        description=block.description,
-                        causality=Fmi2Causality.calculatedParameter,
-                        variability=Fmi2Variability.fixed,
-                        getter=lambda vr=len(self.vars): LIB.fg_get_real(m, vr),
-                    )
-                )
-        for name, unit, description, _start in INPUTS:
-            for i in (1, 2, 3):
-                vr = len(self.vars)
-                self.register_variable(
-                    UnitReal(
-                        f"{name}[{i}]",
-                        unit=unit,
-                        description=description,
-                        causality=Fmi2Causality.input,
-                        variability=Fmi2Variability.continuous,
-                        getter=lambda vr=vr: LIB.fg_get_real(m, vr),
-                        setter=lambda v, vr=vr: LIB.fg_set_real(m, vr, v, 0),
-                    )
-                )
-        for block in OUTPUTS:
-            for name, unit in zip(element_names(block), block.units()):
-                self.register_variable(
-                    UnitReal(
-                        name,
-                        unit=unit,
-                        description=block.description,
-                        causality=Fmi2Causality.output,
-                        variability=Fmi2Variability.continuous,
-                        getter=lambda vr=len(self.vars): LIB.fg_get_real(m, vr),
-                    )
-                )
         self._read_vrs, self._read = None, None  # the last getReal request and how to answer it (_reader)
+
+    def access(self, scalar) -> tuple:
+        m, vr = self._m, scalar.vr  # the model's variable vr (c/finger_table.h)
+        if scalar.block.type == "Boolean":
+            return (lambda: LIB.fg_get_boolean(m, vr)), (lambda v: LIB.fg_set_boolean(m, vr, int(v), self.initialized))
+        setter = {
+            "parameter": lambda v: LIB.fg_set_real(m, vr, v, self.initialized),
+            "input": lambda v: LIB.fg_set_real(m, vr, v, 0),
+        }.get(scalar.block.causality)
+        return (lambda: LIB.fg_get_real(m, vr)), setter
 
     def _flags(self) -> int:
         return 1 * self.initialized | 2 * self.refused

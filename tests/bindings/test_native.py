@@ -19,8 +19,9 @@ from model_cases import cases, drive, initialize
 
 from finger_fmu.models.finger.binding import NU
 from finger_fmu.models.finger.pair import OUTPUTS, FingerPair
-from finger_fmu.models.finger.tables import PARAMETERS, FingerParams, element_names
+from finger_fmu.models.finger.tables import PARAMETERS, FingerParams
 from finger_fmu.models.registry import BY_NAME
+from finger_fmu.models.variables import element_names
 from finger_fmu.native.build import CFLAGS, MODELS
 
 OK, WARNING, DISCARD, ERROR = 0, 1, 2, 3

@@ -58,7 +58,8 @@ def test_paper_defaults_are_the_start_values():
 def test_every_start_value_reads_back_as_the_models_own_number():
     """pythonfmu writes 16 digits; pi/3 needs 17: a host applying the declared starts must start where the model
     does, bit for bit."""
-    from finger_fmu.models.finger.tables import PARAMETERS, FingerParams, element_names
+    from finger_fmu.models.finger.tables import PARAMETERS, FingerParams
+    from finger_fmu.models.variables import element_names
 
     for path in (ROOT / "modeldescription" / "Finger.xml", ROOT / "modeldescription" / "native" / "Finger.xml"):
         root = ET.parse(path).getroot()

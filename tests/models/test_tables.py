@@ -9,12 +9,10 @@ import pytest
 
 from finger_fmu.models.codegen import committed, generated, tables_of
 from finger_fmu.models.registry import MODELS
-from finger_fmu.models.variables import ParamSpec, layout
+from finger_fmu.models.variables import layout
 
 ROOT = Path(__file__).resolve().parents[2]
 TABLED = [m for m in MODELS if committed(m) is not None]  # the models whose C is made from their tables
-# the models whose tables are Blocks of models/variables.py (the Finger's variables() is checked by the native build)
-BLOCKS = [m for m in TABLED if hasattr(tables_of(m), "VARIABLES")]
 
 
 def test_every_model_has_its_c_header_made_from_its_tables():
@@ -29,14 +27,20 @@ def test_the_committed_c_header_is_what_the_tables_make(model):
 
 
 def _start(scalar):
-    row = scalar.block.row
-    if not isinstance(row, ParamSpec):
-        return None
-    value = row.default_array().ravel()[scalar.i]
-    return value if scalar.block.type == "String" else float(value)
+    """The tables' start value of scalar as a number (Booleans 0.0 and 1.0), a String's as itself, or None."""
+    value = scalar.start
+    return value if value is None or scalar.block.type == "String" else float(value)
 
 
-@pytest.mark.parametrize("model", BLOCKS, ids=[m.name for m in BLOCKS])
+def _declared(typ):
+    """The start value a modelDescription declares in typ (its Real, Integer, Boolean or String), as _start."""
+    text = typ.get("start")
+    if text is None or typ.tag == "String":
+        return text
+    return float(text == "true") if typ.tag == "Boolean" else float(text)
+
+
+@pytest.mark.parametrize("model", MODELS, ids=[m.name for m in MODELS])
 @pytest.mark.parametrize("build", ["", "native"])
 def test_the_shipped_model_description_declares_the_tables(model, build):
     root = ET.parse(ROOT / "modeldescription" / build / f"{model.name}.xml").getroot()
@@ -52,8 +56,5 @@ def test_the_shipped_model_description_declares_the_tables(model, build):
             s.block.causality,
         )
         assert sv.get("description") == s.block.row.description, s.name
-        assert typ.get("unit") == ((s.block.row.unit or None) if s.block.type == "Real" else None), s.name
-        start = _start(s)
-        if start is not None:
-            got = typ.get("start")
-            assert (got if isinstance(start, str) else float(got)) == start, s.name
+        assert typ.get("unit") == (s.unit or None), s.name
+        assert _declared(typ) == _start(s), s.name

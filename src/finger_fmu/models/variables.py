@@ -1,5 +1,6 @@
 """What every model's tables are made of: a parameter row (ParamSpec), an input or output row (Variable), the
-blocks of FMI variables they make in value-reference order (Block, layout) and the FMI names of their elements."""
+blocks of FMI variables they make in value-reference order (Block, layout), the FMI names and units of their
+elements and the text of a start value in a modelDescription."""
 
 from __future__ import annotations
 
@@ -33,17 +34,24 @@ class ParamSpec:
 
 
 class Variable(NamedTuple):
-    """An input or output: FMI name, shape (() or (3,)), unit, description (its element names: element_names)."""
+    """An input, output or calculated parameter: FMI name, shape, unit (or one unit per last index: element_units),
+    description and, of an input, its start value (one for every element, or one per element)."""
 
     name: str
     shape: tuple
-    unit: str
+    unit: str | tuple
     description: str
+    start: Any = 0.0
+
+
+# the FMI variability of a block's causality
+VARIABILITY = {"parameter": "fixed", "calculatedParameter": "fixed", "input": "continuous", "output": "continuous"}
 
 
 class Block(NamedTuple):
     """The FMI variables of one row (ParamSpec or Variable), consecutive in value-reference order: their FMI type
-    ("Real", "Integer", "Boolean", "String") and causality ("parameter", "input", "output")."""
+    ("Real", "Integer", "Boolean", "String") and causality ("parameter", "calculatedParameter", "input",
+    "output"; VARIABILITY gives the variability)."""
 
     row: ParamSpec | Variable
     type: str
@@ -59,6 +67,21 @@ class Scalar(NamedTuple):
     block: Block
     i: int
     n: int
+
+    @property
+    def unit(self) -> str:
+        """Its unit ("" for none, and for every type but Real)."""
+        return element_units(self.block.row)[self.i] if self.block.type == "Real" else ""
+
+    @property
+    def start(self):
+        """Its start value: a parameter's default, an input's start; None for the others."""
+        row, causality = self.block.row, self.block.causality
+        if causality == "parameter" and isinstance(row, ParamSpec):
+            return row.default_array().ravel()[self.i]
+        if causality == "input" and isinstance(row, Variable):
+            return np.broadcast_to(np.asarray(row.start, dtype=float), row.shape).ravel()[self.i]
+        return None
 
 
 def layout(blocks) -> list:
@@ -78,3 +101,25 @@ def element_names(spec: ParamSpec | Variable) -> list:
     if spec.shape == ():
         return [spec.name]
     return [f"{spec.name}[{','.join(str(i + 1) for i in idx)}]" for idx in np.ndindex(*spec.shape)]
+
+
+def element_units(spec: ParamSpec | Variable) -> list:
+    """The unit of every scalar element, in the order of element_names (a tuple of units repeats over the last
+    index)."""
+    n = int(np.prod(spec.shape))
+    if isinstance(spec.unit, str):
+        return [spec.unit] * n
+    return list(spec.unit) * (n // len(spec.unit))
+
+
+def start_text(fmi_type: str, value) -> str:
+    """A start value of an FMI type as a modelDescription writes it: a Real in 16 significant digits, or 17 where 16
+    do not read back as the same double (pi/3); an Integer as a whole number; a Boolean "true" or "false"."""
+    if fmi_type == "Real":
+        value = float(value)
+        return f"{value:.16g}" if float(f"{value:.16g}") == value else f"{value:.17g}"
+    if fmi_type == "Integer":
+        return str(int(value))
+    if fmi_type == "Boolean":
+        return "true" if value else "false"
+    return str(value)

@@ -21,7 +21,7 @@ from pythonfmu.enums import Fmi2Status
 
 from .. import __version__
 from ..models import model
-from ..models.variables import layout
+from ..models.variables import VARIABILITY, layout, start_text
 
 # what a get of a bad value reference answers, per type
 _PLACEHOLDER = {Real: float("nan"), Integer: 0, Boolean: False, String: ""}
@@ -40,8 +40,7 @@ class UnitReal(Real):
         if self.unit:
             real.set("unit", self.unit)
         if self.start is not None:  # pythonfmu writes 16 digits: pi/3 needs 17 to read back as itself
-            value = float(self.start)
-            real.set("start", f"{value:.16g}" if float(f"{value:.16g}") == value else f"{value:.17g}")
+            real.set("start", start_text("Real", self.start))
         return node
 
 
@@ -209,13 +208,7 @@ def _forward(ref, status: int, message: bytes) -> None:
         pass
 
 
-# a block's causality as FMI's causality and variability, its type as pythonfmu's variable
-_CAUSALITY = {
-    "parameter": (Fmi2Causality.parameter, Fmi2Variability.fixed),
-    "input": (Fmi2Causality.input, Fmi2Variability.continuous),
-    "output": (Fmi2Causality.output, Fmi2Variability.continuous),
-}
-_TYPES = {"Real": UnitReal, "Integer": Integer, "Boolean": Boolean, "String": String}
+_TYPES = {"Real": UnitReal, "Integer": Integer, "Boolean": Boolean, "String": String}  # a block's type in pythonfmu
 
 
 class CModelSlave(Fmi2Slave):
@@ -248,15 +241,14 @@ class CModelSlave(Fmi2Slave):
         self._free = weakref.finalize(self, self._c["free"], self._m)
         for scalar in layout(self.variables):
             block = scalar.block
-            causality, variability = _CAUSALITY[block.causality]
             getter, setter = self.access(scalar)
-            unit = {"unit": block.row.unit} if block.type == "Real" else {}
+            unit = {"unit": scalar.unit} if block.type == "Real" else {}
             self.register_variable(
                 _TYPES[block.type](
                     scalar.name,
                     description=block.row.description,
-                    causality=causality,
-                    variability=variability,
+                    causality=Fmi2Causality[block.causality],
+                    variability=Fmi2Variability[VARIABILITY[block.causality]],
                     getter=getter,
                     setter=setter,
                     **unit,

@@ -1,4 +1,5 @@
-"""The paper's parameters (Tables 1-3, sec. 3.1.1) as data: names, shapes, units, checks.
+"""The Finger's variables as data: the paper's parameters (Tables 1-3, sec. 3.1.1; names, shapes, units, checks),
+the calculated parameters, the inputs and the outputs (VARIABLES).
 
 Indices follow the paper: link/joint i = 1..3 from the palm outwards, string
 j = 1..2 of a joint pair, k = 1..3 the x, y, z axes.  Angles are in rad.
@@ -7,11 +8,10 @@ j = 1..2 of a joint pair, k = 1..3 the x, y, z axes.  Angles are in rad.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 
-from ..variables import ParamSpec, element_names
+from ..variables import Block, ParamSpec, Variable, layout
 
 DEG = math.pi / 180.0
 
@@ -419,26 +419,9 @@ class FingerParams:
         return parameter_messages(self.vector(), warnings=True)
 
 
-@dataclass(frozen=True)
-class OutputBlock:
-    """One (array) output: FMI name, shape, unit (or one unit per last index), description."""
-
-    name: str
-    shape: tuple
-    unit: str | tuple[str, ...]
-    description: str
-
-    def units(self) -> list:
-        """The unit of every element, in the order of params.element_names."""
-        n = int(np.prod(self.shape))
-        if isinstance(self.unit, str):
-            return [self.unit] * n
-        return list(self.unit) * (n // len(self.unit))
-
-
 _LINK = "link i (1 = proximal)"
 CALCULATED: tuple = tuple(  # calculated parameters: Table 1's cuboid inertias of the current parameters
-    OutputBlock(
+    Variable(
         f"I_{side}",
         (3, 3),
         "kg.m2",
@@ -467,131 +450,125 @@ INPUTS: tuple = (  # name, unit, description, start: 3-vectors, in the order of 
 U_START = np.concatenate([start for *_, start in INPUTS])
 
 OUTPUTS: tuple = (
-    OutputBlock(
+    Variable(
         "theta_A",
         (3,),
         "rad",
         "angle of active joint i (Denavit-Hartenberg, relative to the previous "
         "link; joint 1 to the base x axis), continuous",
     ),
-    OutputBlock("theta_P", (3,), "rad", "angle of passive joint i, as theta_A"),
-    OutputBlock("dtheta_A", (3,), "rad/s", "rate of active joint i"),
-    OutputBlock("dtheta_P", (3,), "rad/s", "rate of passive joint i"),
-    OutputBlock("r_A", (3, 3), "m", f"centre of mass of active {_LINK}, component k, inertial frame"),
-    OutputBlock("r_P", (3, 3), "m", f"centre of mass of passive {_LINK}, component k, inertial frame"),
-    OutputBlock(
+    Variable("theta_P", (3,), "rad", "angle of passive joint i, as theta_A"),
+    Variable("dtheta_A", (3,), "rad/s", "rate of active joint i"),
+    Variable("dtheta_P", (3,), "rad/s", "rate of passive joint i"),
+    Variable("r_A", (3, 3), "m", f"centre of mass of active {_LINK}, component k, inertial frame"),
+    Variable("r_P", (3, 3), "m", f"centre of mass of passive {_LINK}, component k, inertial frame"),
+    Variable(
         "rot_A",
         (3, 4),
         ("1", "1", "1", "rad"),
         f"orientation of active {_LINK} as VRML/X3D rotation: unit axis "
         "(k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])",
     ),
-    OutputBlock(
+    Variable(
         "rot_P",
         (3, 4),
         ("1", "1", "1", "rad"),
         f"orientation of passive {_LINK} as VRML/X3D rotation: unit axis "
         "(k = 1..3, inertial frame) and angle (k = 4, rad, in [0, pi])",
     ),
-    OutputBlock("v_A", (3, 3), "m/s", f"velocity of the centre of mass of active {_LINK}, inertial frame"),
-    OutputBlock("v_P", (3, 3), "m/s", f"velocity of the centre of mass of passive {_LINK}, inertial frame"),
-    OutputBlock("omega_A", (3, 3), "rad/s", f"angular velocity of active {_LINK}, inertial frame"),
-    OutputBlock("omega_P", (3, 3), "rad/s", f"angular velocity of passive {_LINK}, inertial frame"),
-    OutputBlock("e_S", (3, 2), "m", "extension of string j of joint pair i (0 at the initial angles)"),
-    OutputBlock(
+    Variable("v_A", (3, 3), "m/s", f"velocity of the centre of mass of active {_LINK}, inertial frame"),
+    Variable("v_P", (3, 3), "m/s", f"velocity of the centre of mass of passive {_LINK}, inertial frame"),
+    Variable("omega_A", (3, 3), "rad/s", f"angular velocity of active {_LINK}, inertial frame"),
+    Variable("omega_P", (3, 3), "rad/s", f"angular velocity of passive {_LINK}, inertial frame"),
+    Variable("e_S", (3, 2), "m", "extension of string j of joint pair i (0 at the initial angles)"),
+    Variable(
         "F_S",
         (3, 2),
         "N",
         "tension of string j of joint pair i at the active end: T0_S + K_S e + "
         "R_S de/dt (one-way strings: never below 0)",
     ),
-    OutputBlock(
+    Variable(
         "F_S_P",
         (3, 2),
         "N",
         "tension of string j of joint pair i at the passive end, after the tube's "
         "capstan friction (= F_S when mu_S = 0)",
     ),
-    OutputBlock(
+    Variable(
         "taut_S",
         (3, 2),
         "1",
         "1 while string j of joint pair i carries tension (always for a two-way "
         "string), 0 while a one-way string is slack",
     ),
-    OutputBlock(
+    Variable(
         "eta_S",
         (3,),
         "1",
         "transmission efficiency of joint pair i: the tension ratio along the tube of "
         "its tauter string, in the direction it transmits (1 without friction)",
     ),
-    OutputBlock(
+    Variable(
         "F_J_A",
         (3, 3),
         "N",
         "force of the translational coupling of active joint i on link i "
         "(reaction from the previous link or the base), inertial frame",
     ),
-    OutputBlock(
-        "F_J_P", (3, 3), "N", "force of the translational coupling of passive joint i on link i, inertial frame"
-    ),
-    OutputBlock(
-        "T_J_A", (3, 3), "N.m", "torque of the rotational coupling of active joint i on link i, inertial frame"
-    ),
-    OutputBlock(
-        "T_J_P", (3, 3), "N.m", "torque of the rotational coupling of passive joint i on link i, inertial frame"
-    ),
-    OutputBlock("tau_S_A", (3,), "N.m", "torque of the string-tubes about active joint i on link i"),
-    OutputBlock("tau_S_P", (3,), "N.m", "torque of the string-tubes about passive joint i on link i"),
-    OutputBlock(
+    Variable("F_J_P", (3, 3), "N", "force of the translational coupling of passive joint i on link i, inertial frame"),
+    Variable("T_J_A", (3, 3), "N.m", "torque of the rotational coupling of active joint i on link i, inertial frame"),
+    Variable("T_J_P", (3, 3), "N.m", "torque of the rotational coupling of passive joint i on link i, inertial frame"),
+    Variable("tau_S_A", (3,), "N.m", "torque of the string-tubes about active joint i on link i"),
+    Variable("tau_S_P", (3,), "N.m", "torque of the string-tubes about passive joint i on link i"),
+    Variable(
         "tau_stop_A",
         (3,),
         "N.m",
         "torque of the end stops about active joint i on link i (0 within its range or with its stops off)",
     ),
-    OutputBlock("tau_stop_P", (3,), "N.m", "torque of the end stops about passive joint i on link i"),
-    OutputBlock(
+    Variable("tau_stop_P", (3,), "N.m", "torque of the end stops about passive joint i on link i"),
+    Variable(
         "F_cn_P",
         (3, 3),
         "N",
         "normal contact force of the object on passive link i, component k, inertial frame (docs/grasping.md)",
     ),
-    OutputBlock(
+    Variable(
         "F_ct_P", (3, 3), "N", "tangential (friction) contact force of the object on passive link i, inertial frame"
     ),
-    OutputBlock(
+    Variable(
         "r_c_P",
         (3, 3),
         "m",
         "contact point of passive link i: its surface point closest to the object "
         "(force-weighted over the two ends on a plate), inertial frame; 0 without an object",
     ),
-    OutputBlock("contact_P", (3,), "1", "1 while passive link i touches the object, else 0"),
-    OutputBlock("F_O", (3,), "N", "total force of the finger on the object, inertial frame (for an object model)"),
-    OutputBlock("F_grip", (), "N", "grip force: the sum of the magnitudes of the normal contact forces"),
-    OutputBlock("P_in", (), "W", "power put in by tau_A, F_tip and a moving object (-F_O . v_O)"),
-    OutputBlock("P_diss", (), "W", "power dissipated in all R elements (couplings, strings, tube friction, end stops)"),
-    OutputBlock("P_fric", (), "W", "power dissipated by the capstan friction of the tubes (part of P_diss)"),
-    OutputBlock("E_kin", (), "J", "kinetic energy of the six links"),
-    OutputBlock(
+    Variable("contact_P", (3,), "1", "1 while passive link i touches the object, else 0"),
+    Variable("F_O", (3,), "N", "total force of the finger on the object, inertial frame (for an object model)"),
+    Variable("F_grip", (), "N", "grip force: the sum of the magnitudes of the normal contact forces"),
+    Variable("P_in", (), "W", "power put in by tau_A, F_tip and a moving object (-F_O . v_O)"),
+    Variable("P_diss", (), "W", "power dissipated in all R elements (couplings, strings, tube friction, end stops)"),
+    Variable("P_fric", (), "W", "power dissipated by the capstan friction of the tubes (part of P_diss)"),
+    Variable("E_kin", (), "J", "kinetic energy of the six links"),
+    Variable(
         "E_stored",
         (),
         "J",
         "energy stored in all C elements (couplings, strings, end stops) plus the gravitational potential -sum m g.r_C",
     ),
-    OutputBlock("W_in", (), "J", "work put in since the start, integral of P_in"),
-    OutputBlock("E_diss", (), "J", "energy dissipated since the start, integral of P_diss"),
-    OutputBlock("E_fric", (), "J", "energy dissipated by tube friction since the start, integral of P_fric"),
-    OutputBlock("n_steps", (), "1", "integrator: internal steps accepted since the start (what a setting costs)"),
-    OutputBlock("n_rejected", (), "1", "integrator: internal steps rejected by its error control since the start"),
-    OutputBlock(
+    Variable("W_in", (), "J", "work put in since the start, integral of P_in"),
+    Variable("E_diss", (), "J", "energy dissipated since the start, integral of P_diss"),
+    Variable("E_fric", (), "J", "energy dissipated by tube friction since the start, integral of P_fric"),
+    Variable("n_steps", (), "1", "integrator: internal steps accepted since the start (what a setting costs)"),
+    Variable("n_rejected", (), "1", "integrator: internal steps rejected by its error control since the start"),
+    Variable(
         "n_newton",
         (),
         "1",
         "integrator: Newton iterations since the start (one right-hand side evaluation and one linear solve each)",
     ),
-    OutputBlock(
+    Variable(
         "n_jacobians",
         (),
         "1",
@@ -600,20 +577,20 @@ OUTPUTS: tuple = (
 )
 
 
+# the FMU's variables in the order of their value references (the order of the core's parameters, u and outputs)
+VARIABLES = (
+    *(Block(spec, "Boolean" if spec.check == "boolean" else "Real", "parameter") for spec in PARAMETERS),
+    *(Block(block, "Real", "calculatedParameter") for block in CALCULATED),
+    *(Block(Variable(name, (3,), unit, text, start), "Real", "input") for name, unit, text, start in INPUTS),
+    *(Block(block, "Real", "output") for block in OUTPUTS),
+)
+
+
 def variables() -> list:
-    """(name, type, causality) of every variable of Finger.fmu by value reference, in the order slave.Finger
-    declares them: the parameters (params.PARAMETERS; type "Boolean" or "Real"), the calculated parameters
-    (CALCULATED), the inputs (INPUTS) and the outputs (OUTPUTS), arrays row-major; the C table
-    models/finger/c/finger_table.h is generated from it (c_header)."""
-    rows = [
-        (name, "Boolean" if spec.check == "boolean" else "Real", "parameter")
-        for spec in PARAMETERS
-        for name in element_names(spec)
-    ]
-    rows += [(name, "Real", "calculatedParameter") for block in CALCULATED for name in element_names(block)]
-    rows += [(f"{name}[{i}]", "Real", "input") for name, *_ in INPUTS for i in (1, 2, 3)]
-    rows += [(name, "Real", "output") for block in OUTPUTS for name in element_names(block)]
-    return rows
+    """(name, type, causality) of every variable of Finger.fmu by value reference (VARIABLES: the parameters, the
+    calculated parameters, the inputs and the outputs, arrays row-major); the C table models/finger/c/finger_table.h
+    is generated from it (c_header)."""
+    return [(s.name, s.block.type, s.block.causality) for s in layout(VARIABLES)]
 
 
 # the integrator's refusals (fp_advance's negative statuses, sdirk4.c FP_ERR_*), in the words of both builds
