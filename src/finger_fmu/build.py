@@ -1,12 +1,12 @@
 """Build the FMUs from the installed package: build_all, the orchestration of every binding of every registered
 model (models/registry.py) and the SSPs; build_fmu, the pythonfmu FMU of one model.
 
-build_all builds the pythonfmu FMUs, then the native ones from their descriptions (native/build.py), then the
-SSPs of the scenarios (scenarios.py, ssp.py) over each build.  For the pythonfmu FMU, pythonfmu writes the
-variables; this adds what FMI 2.0 asks for and pythonfmu leaves out (unit definitions,
-ModelStructure/InitialUnknowns), makes the GUID a hash of the description so that a build is reproducible, and
-vendors the package into the FMU's resources under a name unique to the FMU and its contents, so that different
-FMUs and builds, and the host's own finger_fmu, never share a module.  Each FMU carries only what its slave
+build_all builds the pythonfmu FMUs, then the native ones (native/build.py), then the SSPs of the scenarios
+(scenarios.py, ssp.py) over each build.  Both builds ship the modelDescription that
+model_description.py writes from the model's tables; the pythonfmu FMU's only once pythonfmu's own, written from
+the variables the slave registers, is checked to declare the same variables (check_variables).  The pythonfmu
+build vendors the package into the FMU's resources under a name unique to the FMU and its contents, so that
+different FMUs and builds, and the host's own finger_fmu, never share a module.  Each FMU carries only what its slave
 imports (VENDORED, an allow-list): the package's and the shared rooms' Python, the pythonfmu binding with the
 exit guard of the pythonfmu binary, and its own model's room with its compiled library.  Every Python file of
 the resources comes with its bytecode for this interpreter, checked against the source's hash (PEP 552), so
@@ -25,36 +25,11 @@ import zipfile
 from pathlib import Path
 
 import finger_fmu
-from finger_fmu import __version__
 
-from .guid import with_guid
+from .model_description import model_description
 from .models.registry import MODELS, Model
 
 PACKAGE_DIR = Path(finger_fmu.__file__).parent
-
-# unit -> SI base unit exponents (FMI 2.0 BaseUnit attributes)
-UNITS = {
-    "1": {},
-    "kg": {"kg": 1},
-    "m": {"m": 1},
-    "s": {"s": 1},
-    "rad": {"rad": 1},
-    "kg.m2": {"kg": 1, "m": 2},
-    "m/s": {"m": 1, "s": -1},
-    "m/s2": {"m": 1, "s": -2},
-    "Hz": {"s": -1},
-    "rad/s": {"rad": 1, "s": -1},
-    "N": {"kg": 1, "m": 1, "s": -2},
-    "N/m": {"kg": 1, "s": -2},
-    "N.s/m": {"kg": 1, "s": -1},
-    "N.m": {"kg": 1, "m": 2, "s": -2},
-    "N.m/rad": {"kg": 1, "m": 2, "s": -2, "rad": -1},
-    "N.m.s/rad": {"kg": 1, "m": 2, "s": -1, "rad": -1},
-    "J": {"kg": 1, "m": 2, "s": -2},
-    "W": {"kg": 1, "m": 2, "s": -3},
-}
-DISPLAY_UNITS = {"rad": ("deg", 57.29577951308232), "rad/s": ("deg/s", 57.29577951308232)}
-
 
 # What a pythonfmu FMU carries of the package (an allow-list, relative to the package folder): the package's and
 # the shared rooms' Python, the pythonfmu binding with its exit guard, and its own model's room (its Python and
@@ -107,41 +82,24 @@ def content_tag(root: Path) -> str:
     return h.hexdigest()[:8]
 
 
-def complete_model_description(xml: bytes) -> bytes:
-    """Add UnitDefinitions and InitialUnknowns, fix the generation info, derive the GUID."""
-    root = ET.fromstring(xml)
-    root.attrib.pop("generationDateAndTime", None)
-    root.set("generationTool", f"finger-fmu {__version__} (PythonFMU)")
-    variables = root.find("ModelVariables")
-    assert variables is not None  # pythonfmu writes it, as it writes CoSimulation and ModelStructure
-    used = sorted({r.attrib["unit"] for r in variables.iter("Real") if r.get("unit")})
-    unknown = [u for u in used if u not in UNITS]
-    if unknown:
-        raise ValueError(f"units without a definition: {unknown}")
-    if used:
-        defs = ET.Element("UnitDefinitions")
-        for name in used:
-            unit = ET.SubElement(defs, "Unit", name=name)
-            ET.SubElement(unit, "BaseUnit", {k: str(v) for k, v in UNITS[name].items()})
-            if name in DISPLAY_UNITS:
-                display, factor = DISPLAY_UNITS[name]
-                ET.SubElement(unit, "DisplayUnit", name=display, factor=repr(factor))
-        cosim = root.find("CoSimulation")
-        assert cosim is not None
-        root.insert(list(root).index(cosim) + 1, defs)
-    structure = root.find("ModelStructure")
-    assert structure is not None
-    for child in list(structure):
-        if child.tag == "InitialUnknowns":
-            structure.remove(child)
-    initial = ET.SubElement(structure, "InitialUnknowns")
-    for index, sv in enumerate(variables, start=1):
-        causality = sv.get("causality", "local")
-        if causality in ("output", "calculatedParameter") and sv.get("initial", "calculated") != "exact":
-            ET.SubElement(initial, "Unknown", index=str(index))
-    if len(initial) == 0:
-        structure.remove(initial)
-    return with_guid(root, "finger-fmu:")
+def _declared(xml: bytes) -> list:
+    """(attributes, type, type's attributes) of every ScalarVariable of a modelDescription, in its order."""
+    return [
+        (sv.attrib, t.tag, t.attrib) for sv in ET.fromstring(xml).iterfind("ModelVariables/ScalarVariable") for t in sv
+    ]
+
+
+def check_variables(pythonfmu_xml: bytes, xml: bytes, name: str) -> None:
+    """ValueError unless pythonfmu's own modelDescription of the slave declares the variables of xml (the tables'):
+    the same names, value references, descriptions, causalities, variabilities, types, units and start values."""
+    got, want = _declared(pythonfmu_xml), _declared(xml)
+    if got != want:
+        k = next((k for k, (a, b) in enumerate(zip(got, want)) if a != b), min(len(got), len(want)))
+        raise ValueError(
+            f"the pythonfmu slave of {name} does not declare the variables of its tables: {len(got)} variables, "
+            f"{len(want)} in the tables; value reference {k} is {got[k] if k < len(got) else None} in the slave, "
+            f"{want[k] if k < len(want) else None} in the tables (model_description.py)"
+        )
 
 
 def _rewrite_fmu(fmu: Path, files: dict, drop: tuple = ()) -> None:
@@ -208,19 +166,14 @@ def build_fmu(model: Model, dest: Path, description_dir: Path | None) -> Path:
             shutil.copy2(PACKAGE_DIR / rel, tmp / vendored / rel)
         script = tmp / f"{fmu_name.lower()}_{tag}.py"
         script.write_text(SLAVE_SCRIPT.format(name=fmu_name, package=vendored, module=model.slave))
-        fmu = FmuBuilder.build_FMU(
-            script,
-            dest=dest / f"{fmu_name}.fmu",
-            project_files=[tmp / vendored],
-            canGetAndSetFMUstate=True,
-            canSerializeFMUstate=True,
-        )
+        fmu = FmuBuilder.build_FMU(script, dest=dest / f"{fmu_name}.fmu", project_files=[tmp / vendored])
     # the builder imported the FMU's modules from the temporary folder: forget them, so that an FMU
     # instantiated in this process imports its own resources
     for name in [m for m in sys.modules if m == script.stem or m == vendored or m.startswith(vendored + ".")]:
         del sys.modules[name]
+    xml = model_description(model, "pythonfmu")
     with zipfile.ZipFile(fmu) as z:
-        xml = complete_model_description(z.read("modelDescription.xml"))
+        check_variables(z.read("modelDescription.xml"), xml, fmu_name)
     # the vendored core is compiled for this platform only: the FMU must not offer pythonfmu's other binaries
     from pythonfmu.osutil import get_platform
 

@@ -14,9 +14,8 @@ from __future__ import annotations
 
 import ctypes
 
-from pythonfmu import DefaultExperiment, Real
+from pythonfmu import Real
 
-from . import __version__
 from .models.finger import binding as core
 from .models.finger.binding import LIB
 from .models.finger.pair import check_library
@@ -28,15 +27,6 @@ check_library()  # the compiled model's variables are the ones declared here
 
 class Finger(CModelSlave):
     """Three-joint prosthetic finger driven by a natural finger through string-tubes."""
-
-    author = "finger-fmu"
-    description = (
-        "Three-joint prosthetic finger actuated by the remaining natural finger through string-tube "
-        "(Bowden cable) mechanisms: multibond graph of two 3-link chains with compliant joints"
-    )
-    version = __version__
-    license = "MIT"
-    default_experiment = DefaultExperiment(start_time=0.0, stop_time=5.0, step_size=1e-3)
 
     binding, prefix, variables = core, "fg", VARIABLES  # the C model and its tables
 

@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 # the C model interface (models/model.h)
 SHARED_SOURCES = ("clib/text.c",)
 SHARED_HEADERS = ("clib/text.h", "clib/state_codec.h", "clib/export.h", "models/model.h")
+NATIVE_LAYER = ("native/c/fmi2_layer.c", "native/c/fmi2_layer.h")  # the FMI 2.0 layer every native FMU shares
 
 
 @dataclass(frozen=True)
@@ -23,7 +24,7 @@ class Model:
     prefix under which its C model implements models/model.h (<prefix>_new, _free, _setup, _exit_init, ...);
     slave: the module of its pythonfmu slave class `name`; library: the C sources of the library the Python
     binding loads (_<room>), beside the shared ones; headers: the C headers they include; capabilities: the
-    <CoSimulation> attributes the native FMI layer adds to the pythonfmu description."""
+    <CoSimulation> attributes of its native FMU beyond those both builds have (model_description.py)."""
 
     name: str
     room: str
@@ -42,6 +43,21 @@ class Model:
     def extension(self) -> str:
         """The library's module name (setuptools' Extension), loaded with ctypes by models/<room>/binding.py."""
         return f"finger_fmu.models.{self.room}._{self.room}"
+
+    @property
+    def native_files(self) -> dict:
+        """The C of its native FMU, {name in sources/: path}: the FMI layer and the shared C flat, its c/ as it is
+        laid out there (but library_only), its value-reference mapping fmi2.c as <room>_fmi2.c."""
+        room_c = f"{self.folder}/c/"
+        files = {f.rsplit("/", 1)[-1]: f for f in (*NATIVE_LAYER, *SHARED_SOURCES, *SHARED_HEADERS)}
+        files.update({f[len(room_c) :]: f for f in (*self.library, *self.headers) if f not in self.library_only})
+        files[f"{self.room}_fmi2.c"] = f"{self.folder}/fmi2.c"
+        return files
+
+    @property
+    def native_sources(self) -> tuple:
+        """What its native binary is compiled from, as named in sources/ (its modelDescription's SourceFiles)."""
+        return tuple(n for n in self.native_files if n.endswith(".c"))
 
 
 def _c(room: str, *names: str) -> tuple:

@@ -19,7 +19,6 @@ from pythonfmu import Boolean, Fmi2Causality, Fmi2Variability, Integer, Real, St
 from pythonfmu import Fmi2Slave as _PythonFmuSlave
 from pythonfmu.enums import Fmi2Status
 
-from .. import __version__
 from ..models import model
 from ..models.variables import VARIABILITY, layout, start_text
 
@@ -94,12 +93,7 @@ _ENTRY_POINTS = {
 
 class Fmi2Slave(_PythonFmuSlave):
     """A pythonfmu slave whose log text is data, whose value references are checked, and none of whose FMI
-    entry points (_ENTRY_POINTS, also those a subclass defines) raises into pythonfmu.  The project's author,
-    version and license are its modelDescription's."""
-
-    author = "finger-fmu"
-    version = __version__
-    license = "MIT"
+    entry points (_ENTRY_POINTS, also those a subclass defines) raises into pythonfmu."""
 
     def __init_subclass__(cls, **kwargs):
         super().__init_subclass__(**kwargs)

@@ -1,5 +1,5 @@
 """The Finger's variables as data: the paper's parameters (Tables 1-3, sec. 3.1.1; names, shapes, units, checks),
-the calculated parameters, the inputs and the outputs (VARIABLES).
+the calculated parameters, the inputs and the outputs (VARIABLES), and the FMU's description and default experiment.
 
 Indices follow the paper: link/joint i = 1..3 from the palm outwards, string
 j = 1..2 of a joint pair, k = 1..3 the x, y, z axes.  Angles are in rad.
@@ -584,6 +584,11 @@ VARIABLES = (
     *(Block(Variable(name, (3,), unit, text, start), "Real", "input") for name, unit, text, start in INPUTS),
     *(Block(block, "Real", "output") for block in OUTPUTS),
 )
+DESCRIPTION = (
+    "Three-joint prosthetic finger actuated by the remaining natural finger through string-tube "
+    "(Bowden cable) mechanisms: multibond graph of two 3-link chains with compliant joints"
+)
+DEFAULT_EXPERIMENT = {"startTime": 0.0, "stopTime": 5.0, "stepSize": 1e-3}  # the paper's scenario at 1 ms
 
 
 def variables() -> list:

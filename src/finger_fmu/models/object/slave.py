@@ -19,8 +19,6 @@ doStep), where the native build returns fmi2Error.
 
 from __future__ import annotations
 
-from pythonfmu import DefaultExperiment
-
 from ...pythonfmu.slave_base import CModelSlave
 from . import binding as object_model
 from .binding import LIB
@@ -31,12 +29,6 @@ __all__ = ["Object"]
 
 class Object(CModelSlave):
     """A rigid object translating in 3D under the finger's force F_O, free or spring-mounted per axis."""
-
-    description = (
-        "Rigid object for grasping: translates in 3D (no rotation) under the force F_O of the finger, "
-        "free or on a spring-damper mount per axis; exact steps"
-    )
-    default_experiment = DefaultExperiment(start_time=0.0, stop_time=5.0, step_size=1e-3)
 
     binding, prefix, variables = object_model, "ob", VARIABLES  # the C model and its tables
 

@@ -1,8 +1,9 @@
-"""Object's variables: the one source of their names, order, units, descriptions, checks, ranges and start values.
+"""Object's variables: the one source of their names, order, units, descriptions, checks, ranges and start values,
+and of the FMU's description and default experiment.
 
 Made from them: the C model's header c/ob_tables.h (committed; python -m finger_fmu.models.codegen), the pythonfmu
-slave's variables (slave.py), the native FMU's value references and variable table (native/codegen.py) and the
-documentation's tables (doc_tables.py).  Every vector is a 3-vector (x, y, z) in the inertial frame; SI units.
+slave's variables (slave.py), the modelDescription of both builds (model_description.py), the native FMU's
+variable table (native/codegen.py) and the documentation's tables (doc_tables.py).  Every vector is a 3-vector (x, y, z) in the inertial frame; SI units.
 """
 
 from __future__ import annotations
@@ -59,7 +60,7 @@ PARAMETERS = (  # fixed, checked at fmi2ExitInitializationMode
 )
 INPUTS = (
     Variable("F_O", (3,), "N", "force on the object (what the finger exerts on it), component k, inertial frame"),
-)  # start 0
+)
 OUTPUTS = (
     Variable("r_O", (3,), "m", "position of the object's centre, component k, inertial frame"),
     Variable("v_O", (3,), "m/s", "velocity of the object, component k, inertial frame"),
@@ -80,6 +81,11 @@ VARIABLES = (
     *(Block(i, "Real", "input") for i in INPUTS),
     *(Block(o, "Real", "output") for o in OUTPUTS),
 )
+DESCRIPTION = (
+    "Rigid object for grasping: translates in 3D (no rotation) under the force F_O of the finger, "
+    "free or on a spring-damper mount per axis; exact steps"
+)
+DEFAULT_EXPERIMENT = {"startTime": 0.0, "stopTime": 5.0, "stepSize": 1e-3}
 
 C_HEADER = "ob_tables.h"  # in c/, made by c_header()
 

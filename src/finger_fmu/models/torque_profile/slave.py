@@ -26,7 +26,6 @@ import ctypes
 import weakref
 
 import numpy as np
-from pythonfmu import DefaultExperiment
 
 from ...pythonfmu.slave_base import CModelSlave
 from . import binding as profile
@@ -101,9 +100,6 @@ def parse_table(text: str) -> np.ndarray:
 # -- the FMU -----------------------------------------------------------------------------------------------
 class TorqueProfile(CModelSlave):
     """Prescribed active-joint torques for the finger: sine (the paper's eqs 7-9), step, ramp or table."""
-
-    description = "Prescribed joint torques tau[1..3]: sine (default: the paper's eqs 7-9), step, ramp or table"
-    default_experiment = DefaultExperiment(start_time=0.0, stop_time=5.0, step_size=1e-3)
 
     binding, prefix, variables = profile, "tq", VARIABLES  # the C model and its tables
 

@@ -1,9 +1,9 @@
-"""TorqueProfile's variables: the one source of their names, order, units, descriptions and start values, and of
-the kinds of profile.
+"""TorqueProfile's variables: the one source of their names, order, units, descriptions and start values, of
+the kinds of profile, and of the FMU's description and default experiment.
 
 Made from them: the C model's header c/tq_tables.h (committed; python -m finger_fmu.models.codegen), the pythonfmu
-slave's variables (slave.py), the native FMU's value references and variable table (native/codegen.py) and the
-documentation's tables (doc_tables.py).  Every variable is per channel i = 1..3; the model (C) checks the values.
+slave's variables (slave.py), the modelDescription of both builds (model_description.py), the native FMU's
+variable table (native/codegen.py) and the documentation's tables (doc_tables.py).  Every variable is per channel i = 1..3; the model (C) checks the values.
 """
 
 from __future__ import annotations
@@ -56,6 +56,8 @@ VARIABLES = (
     Block(TABLE, "String", "parameter"),
     Block(TAU, "Real", "output"),
 )
+DESCRIPTION = "Prescribed joint torques tau[1..3]: sine (default: the paper's eqs 7-9), step, ramp or table"
+DEFAULT_EXPERIMENT = {"startTime": 0.0, "stopTime": 5.0, "stepSize": 1e-3}  # the paper's scenario at 1 ms
 
 C_HEADER = "tq_tables.h"  # in c/, made by c_header()
 
