@@ -1,9 +1,10 @@
 """Build the project's FMUs into build/ from the installed finger_fmu package.
 
-    python build_fmu.py [--dest build] [--model-description modeldescription]
+    python build_fmu.py [--dest build] [--model-description modeldescription] [--native-only]
 
 Also writes the shipped modelDescription of each FMU into modeldescription/
-(tests/fmi/test_model_description.py fails when the committed one differs).
+(tests/fmi/test_model_description.py fails when the committed one differs); --native-only builds the native FMUs
+and their SSPs alone, without pythonfmu.
 Same as `finger-fmu build --model-description <this folder>/modeldescription` (without the option `finger-fmu
 build` writes no modelDescription files).
 """

@@ -1,8 +1,8 @@
 """Build the FMUs from the installed package: build_all, the orchestration of every binding of every registered
 model (models/registry.py) and the SSPs; build_fmu, the pythonfmu FMU of one model.
 
-build_all builds the pythonfmu FMUs, then the native ones (native/build.py), then the SSPs of the scenarios
-(scenarios.py, ssp.py) over each build.  Both builds ship the modelDescription that
+build_all builds the native FMUs (native/build.py, which need no pythonfmu), then the pythonfmu ones, and the SSPs
+of the scenarios (scenarios.py, ssp.py) over each build.  Both builds ship the modelDescription that
 model_description.py writes from the model's tables; the pythonfmu FMU's only once pythonfmu's own, written from
 the variables the slave registers, is checked to declare the same variables (check_variables).  The pythonfmu
 build vendors the package into the FMU's resources under a name unique to the FMU and its contents, so that
@@ -197,20 +197,27 @@ def build_fmu(model: Model, dest: Path, description_dir: Path | None) -> Path:
     return Path(fmu)
 
 
-def build_all(dest="build", description_dir=None) -> list:
-    """Build every FMU of the project, both builds, and the SSPs of the scenarios (scenarios.py) over each build
-    into dest (pythonfmu) and dest/native; returns their paths."""
+BUILDS = ("pythonfmu", "native")  # the two builds of every FMU
+
+
+def build_all(dest="build", description_dir=None, builds=BUILDS) -> list:
+    """Build every FMU of the project in each of builds (default both) and the SSPs of the scenarios (scenarios.py)
+    over each build, into dest (pythonfmu) and dest/native; returns their paths.  The native build alone
+    (builds=("native",)) needs no pythonfmu."""
     from .native import build_native
     from .ssp import build_scenarios
 
     dest = Path(dest)
     desc = Path(description_dir) if description_dir is not None else None
-    fmus = {m.name: build_fmu(m, dest, desc) for m in MODELS}
-    native = build_native(dest / "native", fmus, desc / "native" if desc is not None else None)
+    unknown = set(builds) - set(BUILDS)
+    if unknown:
+        raise ValueError(f"no such build: {sorted(unknown)} (the builds are {', '.join(BUILDS)})")
+    paths = []
     # the native build first, so that a {stem: path} of the list keeps the pythonfmu FMUs, the default build
-    return [
-        *native.values(),
-        *build_scenarios(native, dest / "native").values(),
-        *fmus.values(),
-        *build_scenarios(fmus, dest).values(),
-    ]
+    if "native" in builds:
+        native = build_native(dest / "native", desc / "native" if desc is not None else None)
+        paths += [*native.values(), *build_scenarios(native, dest / "native").values()]
+    if "pythonfmu" in builds:
+        fmus = {m.name: build_fmu(m, dest, desc) for m in MODELS}
+        paths += [*fmus.values(), *build_scenarios(fmus, dest).values()]
+    return paths

@@ -27,6 +27,11 @@ def main(argv=None):
         help="also write the modelDescription files into this folder (build_fmu.py: the repository's "
         "modeldescription/; default: none)",
     )
+    b.add_argument(
+        "--native-only",
+        action="store_true",
+        help="build the native FMUs and their SSPs only (into DEST/native), which needs no pythonfmu",
+    )
     si = sub.add_parser(
         "simulate",
         help="simulate one FMU with fmpy: names checked, output at every communication "
@@ -110,11 +115,13 @@ def main(argv=None):
             return run_host(a.host_command)
         print(shell_exports())
     elif a.command == "build":
-        from .build import build_all
+        from .build import BUILDS, build_all
 
-        print(f"building {FMUS}, pythonfmu and native C, into {a.dest} (about 10 s) ...", file=sys.stderr, flush=True)
+        builds = ("native",) if a.native_only else BUILDS
+        which = "native C" if a.native_only else "pythonfmu and native C"
+        print(f"building {FMUS}, {which}, into {a.dest} (about 10 s) ...", file=sys.stderr, flush=True)
         try:
-            paths = build_all(a.dest, a.model_description)
+            paths = build_all(a.dest, a.model_description, builds)
         except RuntimeError as e:  # no C compiler, no fmpy for the FMI headers, a compiler error
             raise RunError(str(e)) from None
         for path in paths:

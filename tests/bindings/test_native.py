@@ -22,7 +22,7 @@ from finger_fmu.models.finger.pair import OUTPUTS, FingerPair
 from finger_fmu.models.finger.tables import PARAMETERS, FingerParams
 from finger_fmu.models.registry import BY_NAME
 from finger_fmu.models.variables import element_names
-from finger_fmu.native.build import CFLAGS, MODELS
+from finger_fmu.native.build import CFLAGS
 
 OK, WARNING, DISCARD, ERROR = 0, 1, 2, 3
 GCC = shutil.which("gcc")
@@ -56,7 +56,7 @@ def test_the_description_is_the_pythonfmu_one_but_for_guid_tool_and_added_capabi
         del root.attrib["guid"], root.attrib["generationTool"]
     cs_py, cs_nat = py.find("CoSimulation"), nat.find("CoSimulation")
     sources = [f.get("name") for f in cs_nat.find("SourceFiles")]
-    assert sources == list(next(m for m in MODELS if m.name == name).sources)
+    assert sources == list(BY_NAME[name].native_sources)
     cs_nat.remove(cs_nat.find("SourceFiles"))
     added = {"needsExecutionTool": "false", **BY_NAME[name].capabilities}  # C in the host; what its C layer adds
     for key, value in added.items():
