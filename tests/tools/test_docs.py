@@ -132,3 +132,15 @@ def test_the_readme_names_every_input_of_the_finger_and_only_real_outputs():
     for name in named(outputs_table):
         want = {name.replace("*", s) for s in "AP"} if "*" in name else {name}
         assert want <= outputs, name
+
+
+def test_the_schematic_is_drawn_by_its_script(tmp_path):
+    """docs/schematic.py draws the README's schematic from the paper's parameters."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("schematic", DOCS / "schematic.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    assert module.main(["--out", str(tmp_path / "s.png")]) == 0
+    assert (tmp_path / "s.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert "(docs/schematic.png)" in (ROOT / "README.md").read_text(encoding="utf-8")
