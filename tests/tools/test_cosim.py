@@ -263,3 +263,38 @@ def test_lean_master_equals_a_plain_master(fmus):
         assert np.abs(lean[name] - reference[:, names.index(name) + 1]).max() <= 1e-12
     got = np.column_stack([lean[n] for n in lean.dtype.names])
     np.testing.assert_array_equal(got.view(np.uint64), reference.view(np.uint64))
+
+
+def test_a_result_loads_in_pandas_a_spreadsheet_and_the_projects_reader(paper_cosim, tmp_path):
+    """result.csv (RFC 4180: names with commas quoted) in pandas (exact with dtype=float), in
+    the csv module as a spreadsheet reads it, and result.parquet in pandas; fmpy's reader cannot read a name
+    with a comma (docs/results.md), which this test notes so that the page is updated when fmpy can."""
+    import csv
+
+    import pandas as pd
+    from fmpy.util import read_csv as fmpy_read_csv
+
+    result = paper_cosim
+    results.write_csv(result, tmp_path / "result.csv")
+    results.write_result(result, tmp_path / "result.parquet")
+    names = list(result.dtype.names)
+    assert "r_A[1,1]" in names
+    exact_parser = (
+        {} if int(pd.__version__.split(".")[0]) >= 3 else {"float_precision": "round_trip"}
+    )  # pandas 3: default
+    exact = [
+        pd.read_csv(tmp_path / "result.csv", dtype=float, **exact_parser),
+        pd.read_parquet(tmp_path / "result.parquet"),
+    ]
+    for frame in exact:
+        assert list(frame.columns) == names
+        np.testing.assert_array_equal(frame.to_numpy().view(np.uint64), _bits(result))
+    plain = pd.read_csv(tmp_path / "result.csv")  # pandas' defaults: equal numbers (a column of 0 and -0: integers)
+    assert list(plain.columns) == names
+    np.testing.assert_allclose(plain.to_numpy(dtype=float), _bits(result).view(np.float64), rtol=2e-16, atol=0)
+    with open(tmp_path / "result.csv", newline="") as f:
+        rows = list(csv.reader(f))
+    assert rows[0] == names and len(rows) == len(result) + 1 and all(len(r) == len(names) for r in rows)
+    assert float(rows[-1][names.index("r_A[1,1]")]) == result["r_A[1,1]"][-1]
+    with pytest.raises(ValueError, match="occurs more than once"):
+        fmpy_read_csv(tmp_path / "result.csv")
