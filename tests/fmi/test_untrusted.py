@@ -52,9 +52,19 @@ def put_f64(blob: bytes, index: int, value: float) -> bytes:
 
 
 # doubles after the header: par[N_PAR], x[NX], quad, u, h, h_lu, eta, h_k, x_jac, u_jac, k_prev,
-# then 7 counters
+# then 7 counters; per link x holds 12 doubles, its position (3) and then its rotation matrix (9)
 PAR, X, QUAD, U = 0, N_PAR, N_PAR + NX, N_PAR + NX + NQUAD
 H = U + NU
+XJ = H + 4
+
+
+def negated(blob: bytes, index: int) -> bytes:
+    """The state with the three doubles from index on (a row or column of a rotation matrix) negated: still
+    orthonormal, of determinant -1, a reflection."""
+    values = struct.unpack_from("<3d", blob, HEADER + 8 * index)
+    for k, v in enumerate(values):
+        blob = put_f64(blob, index + k, -v)
+    return blob
 
 
 @pytest.fixture
@@ -106,6 +116,10 @@ DAMAGES = [
     pytest.param(lambda b: put_f64(b, X + 5, float("nan")), "model state is not finite", id="nan", marks=SLOW),
     pytest.param(
         lambda b: put_f64(b, X + 3, 2.0), "orientation of link 1 is not a rotation", id="not a rotation", marks=SLOW
+    ),
+    pytest.param(lambda b: negated(b, X + 3), "orientation of link 1 is not a rotation", id="reflection"),
+    pytest.param(
+        lambda b: negated(b, XJ + 3 + 12), "orientation of link 2 is not a rotation", id="reflection in x_jac"
     ),
     pytest.param(lambda b: put_f64(b, H, -1e-3), "step sizes are out of range", id="negative h", marks=SLOW),
     pytest.param(lambda b: put_f64(b, H + 1, 2.0), "step sizes are out of range", id="h_lu 2 s", marks=SLOW),

@@ -98,8 +98,9 @@ FF_API long fp_state_write(const fp_work *w, double t, const double *x, const do
         return code;                                                                                                   \
     } while (0)
 
-/* Largest deviation of a rotation matrix from orthonormality, max |R^T R - I|. */
-static double fs_orthonormality_error(const double *R)
+/* How far R is from a rotation: max |R^T R - I| and |det R - 1| (an orthonormal matrix of determinant -1, a
+ * reflection, passes the first). */
+static double fs_rotation_error(const double *R)
 {
     double e = 0.0;
     for (int i = 0; i < 3; i++)
@@ -108,7 +109,9 @@ static double fs_orthonormality_error(const double *R)
             for (int m = 0; m < 3; m++) s += R[3 * m + i] * R[3 * m + k];
             e = fmax(e, fabs(s - (i == k)));
         }
-    return e;
+    const double det =
+        R[0] * (R[4] * R[8] - R[5] * R[7]) - R[1] * (R[3] * R[8] - R[5] * R[6]) + R[2] * (R[3] * R[7] - R[4] * R[6]);
+    return fmax(e, fabs(det - 1.0));
 }
 
 /* Check and decode buf into the caller's variables; nothing else is touched.  w receives the carried
@@ -151,8 +154,8 @@ FF_API int fp_state_read(const unsigned char *buf, long len, int n_par, double *
         counters[k] = (long)c;
     }
     for (int i = 0; i < NB; i++) {
-        if (fs_orthonormality_error(x + X_ROT(i)) > 1e-6 ||
-            (wf & 1u && fs_orthonormality_error(w->x_jac + X_ROT(i)) > 1e-6))
+        if (!(fs_rotation_error(x + X_ROT(i)) <= 1e-6) ||
+            (wf & 1u && !(fs_rotation_error(w->x_jac + X_ROT(i)) <= 1e-6)))
             FS_REFUSE(FP_STATE_BAD_VALUE, "the Finger state's orientation of link %d is not a rotation", i + 1);
     }
     if (!(scalars[0] >= 0.0 && scalars[0] <= 1.0 && scalars[1] >= 0.0 && scalars[1] <= 1.0 && scalars[2] >= 0.0 &&
