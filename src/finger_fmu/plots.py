@@ -3,13 +3,14 @@
 A result is a structured array with the finger's variable names (as written by
 results.write_csv or `fmpy simulate`).  Needs the 'plot' extra (matplotlib).
 
-Every figure is laid out by matplotlib's constrained layout, keeps its legends outside the
-axes, and draws the active (natural) and the passive (prosthetic) finger in panels of their own
-wherever their curves would lie on top of each other.
+Every figure is laid out by matplotlib's constrained layout (figure: its title centred over the panels), keeps
+its legends outside the axes, gives each kind of quantity one unit prefix, and draws the active (natural) and the
+passive (prosthetic) finger in panels of their own wherever their curves would lie on top of each other.
 """
 
 from __future__ import annotations
 
+import functools
 from pathlib import Path
 from typing import Any
 
@@ -33,8 +34,25 @@ def _col(res, name):
     return np.asarray(res[name], dtype=float)
 
 
-def _figure(width: float, height: float):
-    return pyplot().figure(figsize=(width, height), layout="constrained")
+@functools.cache
+def _title_over_panels():
+    """The class of constrained layout that then centres the figure's title over its axes (a legend beside them
+    would pull a title centred over the whole figure off the panels)."""
+    from matplotlib.layout_engine import ConstrainedLayoutEngine
+
+    class TitleOverPanels(ConstrainedLayoutEngine):
+        def execute(self, fig):
+            super().execute(fig)
+            if fig._suptitle is not None and fig.axes:
+                boxes = [ax.get_position() for ax in fig.axes]
+                fig._suptitle.set_x(0.5 * (min(b.x0 for b in boxes) + max(b.x1 for b in boxes)))
+
+    return TitleOverPanels
+
+
+def figure(width: float, height: float):
+    """A width x height inch figure in constrained layout, its title (suptitle) centred over its panels."""
+    return pyplot().figure(figsize=(width, height), layout=_title_over_panels()())
 
 
 def _prefix(values: np.ndarray, unit: str):
@@ -61,7 +79,7 @@ def fig9_centres_of_mass(res):
     from matplotlib.lines import Line2D
 
     t = _col(res, "time")
-    fig = _figure(14, 6.2)
+    fig = figure(14, 6.2)
     grid = fig.add_gridspec(2, 3, width_ratios=(1.0, 1.2, 1.2))
     path_ax = fig.add_subplot(grid[:, 0])
     time_ax: dict[tuple[str, str], Any] = {}  # matplotlib Axes
@@ -102,7 +120,7 @@ def fig9_centres_of_mass(res):
 def _time_panels(res, rows, title: str, key, width=10.0, height_per_row=2.6):
     """Panels stacked over one time axis; rows: (panel title, ylabel, series), series: (column, scale, style, Ci)."""
     t = _col(res, "time")
-    fig = _figure(width, 1.2 + height_per_row * len(rows))
+    fig = figure(width, 1.2 + height_per_row * len(rows))
     axes = fig.subplots(len(rows), 1, sharex=True, sharey=True, squeeze=False)[:, 0]
     for ax, (panel, ylabel, series) in zip(axes, rows):
         for column, scale, ls, c in series:
@@ -155,7 +173,7 @@ def input_torques(res):
 def joint_reactions(res):
     """Joint reaction force and string-tube torque per joint; one row per finger (they nearly coincide)."""
     t = _col(res, "time")
-    fig = _figure(13, 6.2)
+    fig = figure(13, 6.2)
     axes = fig.subplots(2, 2, sharex=True, sharey="col")
     for row, (side, label) in enumerate(SIDES):
         for i in range(3):
@@ -179,7 +197,7 @@ def power_bookkeeping(res):
     W, K, S, D = (_col(res, n) for n in ("W_in", "E_kin", "E_stored", "E_diss"))
     dS = S - S[0]
     residual = W - K - dS - D
-    fig = _figure(15, 6.2)
+    fig = figure(15, 6.2)
     grid = fig.add_gridspec(2, 3)
     ax = {
         name: fig.add_subplot(grid[cell])
@@ -191,28 +209,29 @@ def power_bookkeeping(res):
             ("residual", (slice(None), 2)),
         )
     }
+    P_in, P_diss = _col(res, "P_in"), _col(res, "P_diss")
+    scale, unit = _prefix(np.concatenate([P_in, P_diss]), "W")  # one prefix for both powers, one for every energy
     for name, values, title, c in (
-        ("P_in", _col(res, "P_in"), "input power P_in", "C0"),
-        ("P_diss", _col(res, "P_diss"), "dissipated power P_diss", "C3"),
+        ("P_in", P_in, "input power P_in", "C0"),
+        ("P_diss", P_diss, "dissipated power P_diss", "C3"),
     ):
-        scale, unit = _prefix(values, "W")
         ax[name].plot(t, values / scale, color=c)
         ax[name].set(title=title, ylabel=f"power ({unit})")
-    scale, unit = _prefix(W, "J")
+    scale, unit = _prefix(np.concatenate([W, K, dS, D, residual]), "J")
     ax["W"].plot(t, W / scale, color="0.75", lw=5, label="work in W_in")
     ax["W"].plot(t, K / scale, color="C1", label="kinetic E_kin")
-    ax["W"].set(title="work in, and the kinetic energy it became", ylabel=f"energy ({unit})")
-    scale, unit = _prefix(np.concatenate([dS, D]), "J")
+    ax["W"].set(title="work in, and the kinetic energy it became")
     ax["small"].plot(t, dS / scale, color="C2", label="stored E_stored - E_stored(0)")
     ax["small"].plot(t, D / scale, color="C3", label="dissipated E_diss")
-    ax["small"].set(title="stored and dissipated energy", ylabel=f"energy ({unit})")
-    scale, unit = _prefix(residual, "J")
+    ax["small"].set(title="stored and dissipated energy")
     ax["residual"].plot(t, residual / scale, color="k")
+    ax["residual"].ticklabel_format(axis="y", style="sci", scilimits=(-2, 3), useMathText=True)
     relative = np.nanmax(np.abs(residual)) / max(abs(D[-1]), 1e-300)
     ax["residual"].set(
-        title=f"balance residual W_in - E_kin - ΔE_stored - E_diss\n(largest: {relative:.1e} of the final E_diss)",
-        ylabel=f"energy ({unit})",
+        title=f"balance residual W_in - E_kin - ΔE_stored - E_diss\n(largest: {relative:.1e} of the final E_diss)"
     )
+    for name in ("W", "small", "residual"):
+        ax[name].set_ylabel(f"energy ({unit})")
     for name in ("W", "small"):
         ax[name].legend(loc="upper left", bbox_to_anchor=(0.0, -0.22), ncol=2, fontsize=8, borderaxespad=0.0)
     for a in ax.values():

@@ -1,12 +1,9 @@
-"""The figures read at a glance: legends and titles never on the data and never clipped, and no curve hidden
-under another (curves that coincide by design, such as the work put in and the kinetic energy, are drawn as a
-wide band under the narrow one), for every figure of plots.ALL on the paper scenario."""
+"""The figures of plots.ALL on the paper scenario read at a glance: every check of figure_checks (words inside and
+off the data, no curve hidden under another, one prefix per unit, the title centred, legend entries told apart)."""
 
-import itertools
-
-import numpy as np
 import pytest
 from conftest import as_result, run
+from figure_checks import CHECKS
 
 from finger_fmu import plots
 
@@ -30,49 +27,16 @@ def figure(request, paper):
     plots.pyplot().close(fig)
 
 
-def extent(artist, fig):
-    return artist.get_window_extent(fig.canvas.get_renderer())
+@pytest.mark.parametrize("check", CHECKS, ids=lambda c: c.__name__)
+def test_the_figure_reads_at_a_glance(figure, check):
+    check(figure)
 
 
-def texts(fig):
-    """The figure's words: suptitle, panel titles, axis labels, legend entries."""
-    found = [fig._suptitle] + [t for legend in fig.legends for t in legend.get_texts()]
-    for ax in fig.axes:
-        found += [ax.title, ax.xaxis.label, ax.yaxis.label]
-        found += ax.get_legend().get_texts() if ax.get_legend() else []
-    return [t for t in found if t is not None and t.get_visible() and t.get_text().strip()]
-
-
-def test_every_text_is_inside_the_figure(figure):
-    page = figure.bbox
-    for t in texts(figure):
-        box = extent(t, figure)
-        assert page.x0 - 1 <= box.x0 and box.x1 <= page.x1 + 1 and page.y0 - 1 <= box.y0 and box.y1 <= page.y1 + 1, (
-            f"{t.get_text()!r} is clipped"
-        )
-
-
-def test_legends_and_titles_are_outside_every_plot_area(figure):
-    areas = [ax.get_window_extent() for ax in figure.axes]
-    legends = figure.legends + [ax.get_legend() for ax in figure.axes if ax.get_legend()]
-    assert legends, "no legend"
-    titles = [ax.title for ax in figure.axes] + [figure._suptitle]
-    for artist in legends + [t for t in titles if t is not None and t.get_text()]:
-        box = extent(artist, figure)
-        for area in areas:
-            assert not box.overlaps(area), f"{artist} overlaps a plot area"
-
-
-def test_no_curve_lies_hidden_under_another(figure):
-    for ax in figure.axes:
-        low, high = ax.get_ylim()
-        curves = [line for line in ax.get_lines() if len(line.get_xdata()) > 10]
-        for a, b in itertools.combinations(curves, 2):
-            if len(a.get_xdata()) != len(b.get_xdata()) or not np.array_equal(a.get_xdata(), b.get_xdata()):
-                continue
-            gap = np.max(np.abs(np.asarray(a.get_ydata()) - np.asarray(b.get_ydata()))) / (high - low)
-            band = max(a.get_linewidth(), b.get_linewidth()) >= 3 * min(a.get_linewidth(), b.get_linewidth())
-            assert gap > 0.01 or band, f"{ax.get_title()!r}: {a.get_label()} hides {b.get_label()}"
+def test_power_and_energy_share_one_prefix_chosen_from_the_data(paper):
+    fig = plots.power_bookkeeping(paper)
+    labels = {ax.yaxis.label.get_text() for ax in fig.axes}
+    plots.pyplot().close(fig)
+    assert labels == {"power (µW)", "energy (µJ)"}  # P_in peaks at 0.7 mW, W_in at 0.33 mJ
 
 
 @pytest.mark.slow

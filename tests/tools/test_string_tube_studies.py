@@ -9,8 +9,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-import test_plots
 from conftest import as_result, held_chain, run
+from figure_checks import legends_and_titles_outside, texts_inside
 
 from finger_fmu import results
 from finger_fmu.models.finger.tables import FingerParams
@@ -156,8 +156,8 @@ def example_figures():
 @pytest.mark.slow
 def test_the_example_figures_keep_their_words_inside_and_off_the_data(example_figures):
     for fig in example_figures:
-        test_plots.test_every_text_is_inside_the_figure(fig)
-        test_plots.test_legends_and_titles_are_outside_every_plot_area(fig)
+        texts_inside(fig)
+        legends_and_titles_outside(fig)
 
 
 @pytest.mark.parametrize("script", ["co_sim/string_tubes.py", "sweep/tube_friction.py", "sweep/pulley_stiffness.py"])
@@ -223,8 +223,8 @@ def test_the_tube_friction_study_maps_friction_and_pretension_to_efficiency_and_
     assert rows[0.0, 0.0]["slack_S[1]"] > rows[0.0, 0.05]["slack_S[1]"]  # pretension keeps strings taut
     fig = load_sweep_example().figure(table)
     fig.canvas.draw()
-    test_plots.test_every_text_is_inside_the_figure(fig)
-    test_plots.test_legends_and_titles_are_outside_every_plot_area(fig)
+    texts_inside(fig)
+    legends_and_titles_outside(fig)
     from finger_fmu.plots import pyplot
 
     pyplot().close(fig)
