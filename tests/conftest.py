@@ -1,5 +1,6 @@
 """Shared helpers: the paper scenario (eqs 7-9) on the model, and the built FMUs."""
 
+import importlib.util
 import sys
 from pathlib import Path
 
@@ -11,6 +12,17 @@ sys.path.insert(0, str(Path(__file__).parent))
 from finger_fmu.models.finger.pair import OUTPUTS, FingerPair  # noqa: E402
 from finger_fmu.models.finger.tables import FingerParams  # noqa: E402
 from finger_fmu.models.registry import MODELS  # noqa: E402
+
+EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
+
+
+def example(script: str):
+    """The example script examples/<script> imported as a module (its main is not run)."""
+    spec = importlib.util.spec_from_file_location(Path(script).stem + "_example", EXAMPLES / script)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
 
 AMPLITUDES = np.array([0.001, 0.00025, 0.00005])  # N m, eqs 7-9
 

@@ -20,7 +20,7 @@ import re
 
 import numpy as np
 from matplotlib.backends.backend_agg import RendererAgg
-from matplotlib.colors import to_rgba
+from matplotlib.colors import to_hex, to_rgba
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
@@ -77,6 +77,12 @@ def _is_curve(artist) -> bool:
     return isinstance(artist, Line2D) or (isinstance(artist, Patch) and not artist.get_fill())
 
 
+def _name(curve, n: int) -> str:
+    colour = to_hex(curve.get_edgecolor() if isinstance(curve, Patch) else curve.get_color())
+    label = curve.get_label()
+    return f"{label!r} ({colour})" if not label.startswith("_") else f"the {colour} curve drawn {n + 1}."
+
+
 def no_curve_hidden(fig) -> None:
     for ax in fig.axes:
         drawn = sorted((a for a in ax._children if a.get_visible()), key=lambda a: a.get_zorder())  # the draw order
@@ -89,7 +95,7 @@ def no_curve_hidden(fig) -> None:
             above = _alpha(fig, drawn[n + 1 :]) > 127
             share = np.count_nonzero(own & ~above) / np.count_nonzero(own)
             assert share >= VISIBLE_SHARE, (
-                f"{ax.get_title()!r}: {curve.get_label()!r} is hidden under the curves drawn after it "
+                f"panel {ax.get_title()!r}: {_name(curve, n)} lies hidden under the curves drawn after it "
                 f"({share:.0%} of it shows)"
             )
 

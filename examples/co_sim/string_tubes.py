@@ -44,6 +44,12 @@ def real_parameters(T0: float, mu: float, wrap: float) -> dict:
     return {"anatomical_limits": True, "one_way": True, "T0_S": T0, "mu_S": mu, "wrap_S": wrap}
 
 
+def run_label(T0: float, mu: float, wrap: float, scale: float) -> str:
+    """The real run's settings in words, for the figures' legends."""
+    label = f"anatomical limits, one-way strings, T0_S = {T0:g} N, mu_S = {mu:g}, wrap_S = {wrap:.3g} rad"
+    return label + (f", {scale:g} x the paper's torques" if scale != 1.0 else "")
+
+
 def start_values(parameters: dict) -> dict:
     """{FMI variable: value} of parameters given by name, an array name set on all its elements."""
     from finger_fmu.models.finger.tables import SPECS, FingerParams
@@ -89,11 +95,11 @@ def angles_figure(real, ideal, label: str):
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
 
+    from finger_fmu import plots
     from finger_fmu.models.finger.tables import FingerParams
-    from finger_fmu.plots import pyplot
 
     p = FingerParams()
-    fig = pyplot().figure(figsize=(12, 7.5), layout="constrained")
+    fig = plots.figure(12, 7.5)
     axes = fig.subplots(3, 2, sharex=True)
     t = _col(real, "time")
     for col, (side, word) in enumerate(SIDES):
@@ -124,9 +130,9 @@ def tensions_figure(real, label: str):
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
 
-    from finger_fmu.plots import pyplot
+    from finger_fmu import plots
 
-    fig = pyplot().figure(figsize=(12, 7.5), layout="constrained")
+    fig = plots.figure(12, 7.5)
     axes = fig.subplots(3, 1, sharex=True)
     t = _col(real, "time")
     colours = ("C0", "C3")
@@ -159,15 +165,15 @@ def efficiency_figure(real, mu: float, wrap: float):
     """eta_S of each joint pair over time, the capstan value e^(-mu wrap), and each pair's work efficiency."""
     from matplotlib.lines import Line2D
 
-    from finger_fmu.plots import pyplot
+    from finger_fmu import plots
     from finger_fmu.sweep.metrics import tube_efficiency
 
-    fig = pyplot().figure(figsize=(12, 6.5), layout="constrained")
+    fig = plots.figure(12, 6.5)
     axes = fig.subplots(3, 1, sharex=True, sharey=True)
     t = _col(real, "time")
     capstan = math.exp(-mu * wrap)
     for ax, i in zip(axes, JOINTS):
-        ax.axhline(capstan, color="k", lw=0.8, ls="--")
+        ax.axhline(capstan, color="k", lw=0.8, ls="--", zorder=3)  # over eta_S, which lies on it while taut
         ax.plot(t, _col(real, f"eta_S[{i}]"), color=f"C{i - 1}", lw=1.4)
         ax.set(
             title=f"joint pair {i}: work efficiency of both its tubes over the run {tube_efficiency(real, i):.0%} "
@@ -261,9 +267,7 @@ def main(argv=None):
         from finger_fmu import animation
         from finger_fmu.plots import pyplot
 
-        label = f"anatomical limits, one-way strings, T0_S = {a.T0:g} N, mu_S = {a.mu:g}, wrap_S = {a.wrap:.3g} rad"
-        if a.scale != 1.0:
-            label += f", {a.scale:g} x the paper's torques"
+        label = run_label(a.T0, a.mu, a.wrap, a.scale)
         for name, fig in (
             ("angles.png", angles_figure(real, ideal, label)),
             ("tensions.png", tensions_figure(real, label)),

@@ -43,21 +43,13 @@ def figure(pinch, cylinder):
     """The figure of the two studies' results tables."""
     from matplotlib.lines import Line2D
 
-    from finger_fmu.plots import pyplot
+    from finger_fmu import plots
 
-    plt = pyplot()
     pinch, cylinder = by_design(pinch), by_design(cylinder)
     T0s = sorted({k[0] for k in pinch} | {k[0] for k in cylinder})
     mus = sorted({k[1] for k in pinch} | {k[1] for k in cylinder})
-    fig, axes = plt.subplots(
-        4,
-        len(T0s),
-        figsize=(4.2 * len(T0s) + 1.5, 12.5),
-        sharex=True,
-        sharey="row",
-        layout="constrained",
-        squeeze=False,
-    )
+    fig = plots.figure(4.2 * len(T0s) + 1.5, 12.5)
+    axes = fig.subplots(4, len(T0s), sharex=True, sharey="row", squeeze=False)
     levers = []
     for c, T0 in enumerate(T0s):
         for n, mu in enumerate(mus):

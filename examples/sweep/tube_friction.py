@@ -27,12 +27,12 @@ def figure(table):
     """The study's figure from its results table (finger_fmu.sweep.read_results)."""
     from matplotlib.lines import Line2D
 
-    from finger_fmu.plots import pyplot
+    from finger_fmu import plots
 
     rows = [r for r in table.to_pylist() if r["status"] == "ok"]
     pretensions = sorted({r["Finger.T0_S"] for r in rows})
     wraps = sorted({r["Finger.wrap_S"] for r in rows})
-    fig = pyplot().figure(figsize=(13, 7), layout="constrained")
+    fig = plots.figure(13, 7)
     axes = fig.subplots(2, 3, sharex=True, sharey="row")
     x_max = max(r["Finger.mu_S"] * r["Finger.wrap_S"] for r in rows)
     x = np.linspace(0.0, x_max, 100)

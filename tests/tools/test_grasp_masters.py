@@ -2,7 +2,6 @@
 the grip is positive in contact, and the pinch torques and metrics follow the lever and the pulley ratio."""
 
 import csv
-import importlib.util
 import math
 import subprocess
 import sys
@@ -10,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import example
 
 from finger_fmu import cosim, results
 from finger_fmu.models.finger.tables import FingerParams
@@ -19,13 +19,6 @@ ROOT = Path(__file__).resolve().parents[2]
 GRASP = ROOT / "examples" / "co_sim" / "grasp.py"
 FIGURES = ("grasp_wrap.png", "grasp_forces.png", "grasp_advantage.png", "grasp_work.png")
 J1 = FingerParams()["r_base_P"]  # m, passive joint 1
-
-
-def load_grasp():
-    spec = importlib.util.spec_from_file_location("grasp", GRASP)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 def fmu_set(fmus) -> dict:
@@ -117,7 +110,7 @@ def test_the_master_answers_a_mistake_in_one_line(tmp_path):
 @pytest.mark.slow
 def test_pinch_per_tau_is_the_pulley_ratio_over_the_lever_arm(fmus, ratio):
     """A held pinch at rest (frictionless pads, the string mode damped): F_grip / tau_A[1] = (r_P/r_A) / lever."""
-    grasp = load_grasp()
+    grasp = example("co_sim/grasp.py")
     start = grasp.pinch_start_values(ratio, 0.01 / ratio * 40, 0.5)
     start["Finger"].update({"mu_c": 0.0, **{f"R_S[{i},{j}]": 500.0 for i in (1, 2, 3) for j in (1, 2)}})
     res = cosim.run(fmu_set(fmus), stop_time=3.0, start_values=start)
@@ -132,7 +125,7 @@ def test_pinch_per_tau_is_the_pulley_ratio_over_the_lever_arm(fmus, ratio):
 def test_the_closing_angles_follow_the_pulley_ratio_until_contact(fmus):
     """Two-way strings at r_P/r_A = 2 and a gentle ramp: up to the first contact the natural finger flexes twice as
     far as the passive finger closes (eq. 3, the strings barely stretched)."""
-    grasp = load_grasp()
+    grasp = example("co_sim/grasp.py")
     start = grasp.cylinder_start_values((0.05, 0.02, 0.005), 1.0)
     start["Finger"].update({f"r_pulley_P[{i},{j}]": 0.01 for i in (1, 2, 3) for j in (1, 2)})
     res = cosim.run(fmu_set(fmus), stop_time=1.0, start_values=start)

@@ -1,7 +1,6 @@
 """The studies of the real string-tubes (issue 11, items 5 and 6): the co-simulation example
 examples/co_sim/string_tubes.py on both builds, and the sweep metrics on cases whose answer is known."""
 
-import importlib.util
 import math
 import subprocess
 import sys
@@ -9,8 +8,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import as_result, held_chain, run
-from figure_checks import legends_and_titles_outside, texts_inside
+from conftest import as_result, example, held_chain, run
+from figure_checks import check_all
 
 from finger_fmu import results
 from finger_fmu.models.finger.tables import FingerParams
@@ -18,13 +17,6 @@ from finger_fmu.sweep.metrics import METRICS, metrics, range_of_motion, slack_fr
 
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLE = ROOT / "examples" / "co_sim" / "string_tubes.py"
-
-
-def load_example():
-    spec = importlib.util.spec_from_file_location("string_tubes_example", EXAMPLE)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 # -- the metrics, on known cases ----------------------------------------------------------------------------
@@ -136,13 +128,14 @@ def test_the_example_runs_on_both_builds_and_its_outputs_make_sense(fmus, tmp_pa
 @pytest.fixture(scope="module")
 def example_figures():
     """The example's three figures of a 3 s run of the model (the same settings as the example's)."""
-    example = load_example()
-    parameters = example.real_parameters(0.05, 0.15, math.pi / 2)
+    tubes = example("co_sim/string_tubes.py")
+    parameters = tubes.real_parameters(0.05, 0.15, math.pi / 2)
     real, ideal = as_result(*run(FingerParams(**parameters), T=3.0)), as_result(*run(T=3.0))
+    label = tubes.run_label(0.05, 0.15, math.pi / 2, 10.0)  # the longest label: with the torques' scale
     figs = [
-        example.angles_figure(real, ideal, "label"),
-        example.tensions_figure(real, "label"),
-        example.efficiency_figure(real, 0.15, math.pi / 2),
+        tubes.angles_figure(real, ideal, label),
+        tubes.tensions_figure(real, label),
+        tubes.efficiency_figure(real, 0.15, math.pi / 2),
     ]
     for fig in figs:
         fig.canvas.draw()
@@ -154,10 +147,9 @@ def example_figures():
 
 
 @pytest.mark.slow
-def test_the_example_figures_keep_their_words_inside_and_off_the_data(example_figures):
+def test_the_example_figures_read_at_a_glance(example_figures):
     for fig in example_figures:
-        texts_inside(fig)
-        legends_and_titles_outside(fig)
+        check_all(fig)
 
 
 @pytest.mark.parametrize("script", ["co_sim/string_tubes.py", "sweep/tube_friction.py", "sweep/pulley_stiffness.py"])
@@ -181,17 +173,10 @@ def test_the_examples_name_missing_fmus_in_one_line(script, tmp_path):
 STUDY = ROOT / "examples" / "sweep" / "tube_friction.toml"
 
 
-def load_sweep_example():
-    spec = importlib.util.spec_from_file_location("tube_friction_example", STUDY.with_suffix(".py"))
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
 @pytest.mark.slow
 def test_the_tube_friction_study_maps_friction_and_pretension_to_efficiency_and_motion(fmus, tmp_path):
     """The study file as shipped (48 cases, one-way strings and anatomical limits in every case), and a smaller
-    grid of it run on Dask: the metrics where the answer is known, and its figure readable."""
+    grid of it run on Dask: the metrics where the answer is known, and its figure reads at a glance."""
     from finger_fmu import sweep
     from finger_fmu.sweep.study import builds, model_variables, parse_study
 
@@ -221,10 +206,8 @@ def test_the_tube_friction_study_maps_friction_and_pretension_to_efficiency_and_
     assert rows[0.3, 0.05]["eta_tube[1]"] < rows[0.3, 0.0]["eta_tube[1]"]  # pretension rubs both strings
     assert rows[0.3, 0.05]["rom_P[3]"] < rows[0.0, 0.05]["rom_P[3]"]  # friction holds the passive finger back
     assert rows[0.0, 0.0]["slack_S[1]"] > rows[0.0, 0.05]["slack_S[1]"]  # pretension keeps strings taut
-    fig = load_sweep_example().figure(table)
-    fig.canvas.draw()
-    texts_inside(fig)
-    legends_and_titles_outside(fig)
+    fig = example("sweep/tube_friction.py").figure(table)
+    check_all(fig)
     from finger_fmu.plots import pyplot
 
     pyplot().close(fig)

@@ -10,8 +10,10 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import example
+from figure_checks import check_all
 
-from finger_fmu import cosim, sweep
+from finger_fmu import cosim, plots, sweep
 from finger_fmu.sweep.study import parse_study
 
 ROOT = __import__("pathlib").Path(__file__).resolve().parents[2]
@@ -421,3 +423,70 @@ def test_the_cases_of_a_worker_that_dies_are_run_again(client, pair, tmp_path):
         return [(s[1], s[2]) for key in keys for s in dask_scheduler.story(key)]
 
     assert ("processing", "released") in client.run_on_scheduler(transitions, keys=killed)  # and then again
+
+
+# -- the example studies' figures, on tables shaped like their results ----------------------------------------
+
+
+def table(rows):
+    """A results table of finished cases."""
+    import pyarrow as pa
+
+    return pa.Table.from_pylist([{"status": "ok", **r} for r in rows])
+
+
+def pulley_stiffness_tables():
+    """Eq. 3's ratio short by 0.75/K_S (a few hundred ppm at the softest): the four curves of K_S coincide."""
+    rows = []
+    for r_P in (0.0035, 0.004, 0.0045, 0.005, 0.0055, 0.006, 0.007):
+        for K in np.geomspace(2e3, 5e4, 4):
+            x = r_P / 0.005
+            F = 0.049 + 0.1 * max(0.0, 1.1 - x) ** 2 + 2.0 / K
+            rows.append({"Finger.r_pulley_P": r_P, "Finger.K_S": K, "ratio_P_A[1]": -(1 - 0.75 / K) / x, "F_S_peak": F})
+    return (table(rows),)
+
+
+def tube_friction_tables():
+    """The capstan law, pretension rubbing the slacker string and holding the passive joints back."""
+    rows = []
+    for mu in (0.0, 0.1, 0.2, 0.3):
+        for wrap in (math.pi / 4, math.pi / 2, math.pi):
+            for T0 in (0.0, 0.02, 0.05, 0.1):
+                row = {"Finger.mu_S": mu, "Finger.wrap_S": wrap, "Finger.T0_S": T0}
+                for i in (1, 2, 3):
+                    row[f"eta_tube[{i}]"] = math.exp(-mu * wrap) / (1 + 20 * i * T0 * mu * wrap)
+                    row[f"rom_P[{i}]"] = (1.8 - 0.2 * i) * math.exp(-mu * wrap * (1 + 30 * T0))
+                rows.append(row)
+    return (table(rows),)
+
+
+def grasp_design_tables():
+    """Pinch force per torque the lever's (r_P/r_A) / 113 mm, less with friction; a cylinder gripped harder at
+    larger ratios."""
+    pinch, cylinder = [], []
+    for r_P in (0.0025, 0.00375, 0.005, 0.0075, 0.01):
+        for T0 in (0.0, 20.0, 50.0):
+            for mu in (0.0, 0.15, 0.3):
+                x, loss = r_P / 0.005, math.exp(-mu * math.pi / 2 * (1 + T0 / 100))
+                case = {"Finger.r_pulley_P": r_P, "Finger.T0_S": T0, "Finger.mu_S": mu}
+                pinch.append({**case, "pinch_per_tau": x / 0.113 * loss, "series.r_c_P[3,2]": [-0.123] * 6})
+                closing = {
+                    "closing_P_end": math.radians(40 + 20 * x * loss),
+                    "closing_A_end": math.radians(300 + 80 * x / loss),
+                }
+                cylinder.append({**case, **closing, "F_grip_end": 5 + 20 * x * loss})
+    return table(pinch), table(cylinder)
+
+
+@pytest.mark.parametrize(
+    "script, tables",
+    [
+        ("sweep/pulley_stiffness.py", pulley_stiffness_tables),
+        ("sweep/tube_friction.py", tube_friction_tables),
+        ("sweep/grasp_design.py", grasp_design_tables),
+    ],
+)
+def test_the_study_figures_read_at_a_glance(script, tables):
+    fig = example(script).figure(*tables())
+    check_all(fig)
+    plots.pyplot().close(fig)
