@@ -37,6 +37,7 @@ from finger_fmu.models.finger.tables import FingerParams
 ROOT = Path(__file__).resolve().parents[2]  # the repository: the default folders are its build/, results/
 
 PINCH_FORCES = (10.0, 15.0)  # N, the fingertip forces asked for
+SAME_POSE = 2e-3  # m: snapshots of the wrap whose links all stay this close are drawn as one
 PLATE = (-0.01, -0.1, 0.0)  # m, a point of the pinch plate (normal +x): 10 mm beyond the passive fingertip
 DEFAULTS = FingerParams()
 R_A = float(DEFAULTS["r_pulley_A"][0, 0])  # m, the active pulleys (sec. 3.1.1)
@@ -232,18 +233,44 @@ def snapshot_rows(res, ramp: float) -> list:
     return sorted(set(rows + [len(res) - 1]))
 
 
-def plot_wrap(res, ramp: float, K_S: float, path: Path, plt):
+def snapshots(res, ramp: float) -> list:
+    """(row, label) of the snapshots (snapshot_rows), a run of rows whose poses stay within SAME_POSE of each other
+    drawn once, at its last row."""
+    t = col(res, "time")
+    runs: list = []
+    for k in snapshot_rows(res, ramp):
+        pose = np.array([chain(res, side, k) for side in "AP"])
+        if runs and np.abs(pose - runs[-1][2]).max() < SAME_POSE:
+            runs[-1][1] = k
+        else:
+            runs.append([k, k, pose])
+    return [
+        (
+            last,
+            f"t = {t[first]:.2f} s"
+            if first == last
+            else f"t = {t[first]:.2f}-{t[last]:.2f} s (moves < {1e3 * SAME_POSE:g} mm)",
+        )
+        for first, last, _ in runs
+    ]
+
+
+def wrap_figure(res, ramp: float, K_S: float):
+    """Snapshots of both fingers in the x-y plane, the passive one's outlines around the cylinder."""
     from matplotlib.lines import Line2D
     from matplotlib.patches import Circle, Polygon
 
-    rows = snapshot_rows(res, ramp)
+    from finger_fmu import plots
+
+    shots = snapshots(res, ramp)
     rho = min(DEFAULTS["t_y_P"][0], DEFAULTS["t_z_P"][0]) / 2
     t = col(res, "time")
-    colours = plt.cm.viridis(np.linspace(0, 0.9, len(rows)))
-    fig, (ax, ax_a) = plt.subplots(1, 2, figsize=(10, 7.0), layout="constrained")
+    colours = [f"C{n}" for n in range(len(shots))]  # tab10: told apart where the outlines overlap
+    fig = plots.figure(10, 7.0)
+    ax, ax_a = fig.subplots(1, 2)
     centre = (col(res, "r_O[1]")[-1], col(res, "r_O[2]")[-1])
     ax.add_patch(Circle((1e3 * centre[0], 1e3 * centre[1]), 1e3 * float(DEFAULTS["R_O"]), color="0.75", zorder=0))
-    for c, k in zip(colours, rows):
+    for c, (k, _) in zip(colours, shots):
         for p0, p1 in chain(res, "P", k):
             ax.add_patch(Polygon(capsule(p0, p1, rho) * 1e3, closed=True, fill=False, ec=c, lw=1.4))
         for p0, p1 in chain(res, "A", k):
@@ -261,7 +288,7 @@ def plot_wrap(res, ramp: float, K_S: float, path: Path, plt):
         angles="xy",
         scale_units="xy",
         scale=1,
-        color="C3",
+        color="k",
         width=0.006,
         zorder=3,
     )
@@ -285,12 +312,12 @@ def plot_wrap(res, ramp: float, K_S: float, path: Path, plt):
         lw=1,
     )
     ax_a.set(title="natural finger at the same times")
-    key = [Line2D([], [], color=c, lw=2, label=f"t = {t[k]:.2f} s") for c, k in zip(colours, rows)]
+    key = [Line2D([], [], color=c, lw=2, label=label) for c, (_, label) in zip(colours, shots)]
     key += [
         Line2D(
             [],
             [],
-            color="C3",
+            color="k",
             lw=2,
             label=f"normal force on the link at t = {t[end]:.2f} s (15 mm = {15.0 / scale:.1f} N)",
         ),
@@ -305,14 +332,16 @@ def plot_wrap(res, ramp: float, K_S: float, path: Path, plt):
         "The natural finger's torque ramp closes the prosthetic finger around a fixed cylinder (x-y plane);\n"
         f"the strings (K_S = {K_S:g} N/m) stretch: the natural finger's joint 1 turns to {top:.0f} deg"
     )
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return path
+    return fig
 
 
-def plot_forces(res, path: Path, plt):
+def forces_figure(res):
+    """The natural finger's torques and the cylinder's contact forces on the passive links over time."""
+    from finger_fmu import plots
+
     t = col(res, "time")
-    fig, (ax_t, ax_f) = plt.subplots(2, 1, figsize=(10, 6.4), sharex=True, layout="constrained")
+    fig = plots.figure(10, 6.4)
+    ax_t, ax_f = fig.subplots(2, 1, sharex=True)
     for i in (1, 2, 3):
         ax_t.plot(t, col(res, f"tau_A[{i}]"), color=f"C{i - 1}", label=f"tau_A[{i}]")
         ax_f.plot(
@@ -326,20 +355,22 @@ def plot_forces(res, path: Path, plt):
     for a in (ax_t, ax_f):
         a.grid(alpha=0.3)
         a.legend(loc="center left", bbox_to_anchor=(1.01, 0.5), fontsize=8)
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return path
+    return fig
 
 
-def plot_advantage(res, pinches: dict, table: list, path: Path, plt):
-    fig, (ax_c, ax_p) = plt.subplots(1, 2, figsize=(12, 4.8), layout="constrained")
+def advantage_figure(res, pinches: dict, table: list):
+    """Grip force of the cylinder and fingertip force of the pinches against tau_A[1], with the lever's statics."""
+    from finger_fmu import plots
+
+    fig = plots.figure(12, 4.8)
+    ax_c, ax_p = fig.subplots(1, 2)
     tau1, F = col(res, "tau_A[1]"), col(res, "F_grip")
     ramp = np.r_[True, np.diff(tau1) > 0]
-    ax_c.plot(tau1[ramp], F[ramp], color="k", label="F_grip over the ramp")
+    ax_c.plot(tau1[ramp], F[ramp], color="k")
     ax_c.set(
         xlabel="tau_A[1] (N m); tau_A[2], tau_A[3] in proportion",
         ylabel="grip force F_grip (N)",
-        title="40 mm cylinder: grip force",
+        title="40 mm cylinder: grip force over the torque ramp",
     )
     for n, (ratio, pres) in enumerate(pinches.items()):
         tp, Fp = col(pres, "tau_A[1]"), col(pres, "F_grip")
@@ -363,18 +394,19 @@ def plot_advantage(res, pinches: dict, table: list, path: Path, plt):
     )
     for a in (ax_c, ax_p):
         a.grid(alpha=0.3)
-    ax_c.legend(loc="upper left", fontsize=8)
     ax_p.legend(handles=key, loc="center left", bbox_to_anchor=(1.01, 0.5), fontsize=8)
     fig.suptitle("Mechanical advantage of the finger-driven prosthesis")
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return path
+    return fig
 
 
-def plot_work(res, path: Path, plt):
+def work_figure(res):
+    """The input work of the cylinder grasp and where it goes."""
+    from finger_fmu import plots
+
     t = col(res, "time")
     W, S, D, K = (col(res, n) for n in ("W_in", "E_stored", "E_diss", "E_kin"))
-    fig, ax = plt.subplots(figsize=(10, 4.2), layout="constrained")
+    fig = plots.figure(10, 4.2)
+    ax = fig.subplots()
     ax.plot(t, W, color="k", lw=4, alpha=0.35, label="W_in: work of the natural finger's torques")
     ax.plot(t, S - S[0], color="C0", label="stored (strings, couplings, contact pads)")
     ax.plot(t, D, color="C3", label="dissipated E_diss")
@@ -383,9 +415,7 @@ def plot_work(res, path: Path, plt):
     ax.set(xlabel="time (s)", ylabel="energy (J)", title="input work and where it goes (cylinder grasp)")
     ax.grid(alpha=0.3)
     ax.legend(loc="center left", bbox_to_anchor=(1.01, 0.5), fontsize=8)
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return path
+    return fig
 
 
 # -- the master -------------------------------------------------------------------------------------------------
@@ -501,13 +531,15 @@ def main(argv=None):
     print("\n".join(lines))
     print(f"results: {a.out / 'cylinder.csv'}, {a.out / 'pinch_torques.csv'}, {a.out / 'summary.txt'}")
     if not a.no_figures:
-        for f in (
-            plot_wrap(cylinder, a.ramp, K_S, a.out / "grasp_wrap.png", plt),
-            plot_forces(cylinder, a.out / "grasp_forces.png", plt),
-            plot_advantage(cylinder, pinches, table, a.out / "grasp_advantage.png", plt),
-            plot_work(cylinder, a.out / "grasp_work.png", plt),
+        for name, fig in (
+            ("grasp_wrap.png", wrap_figure(cylinder, a.ramp, K_S)),
+            ("grasp_forces.png", forces_figure(cylinder)),
+            ("grasp_advantage.png", advantage_figure(cylinder, pinches, table)),
+            ("grasp_work.png", work_figure(cylinder)),
         ):
-            print(f"figure:  {f}")
+            fig.savefig(a.out / name, dpi=120)
+            plt.close(fig)
+            print(f"figure:  {a.out / name}")
         from finger_fmu.animation import export_all
         from finger_fmu.models.finger.tables import FingerParams
 

@@ -10,8 +10,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 from conftest import example
+from figure_checks import check_all
 
-from finger_fmu import cosim, results
+from finger_fmu import cosim, plots, results
 from finger_fmu.models.finger.tables import FingerParams
 from finger_fmu.sweep.metrics import GRASP_METRICS, METRICS, grasp_metrics, metrics
 
@@ -96,6 +97,25 @@ def test_the_pinch_torques_follow_the_lever_and_the_pulley_ratio(grasp_out):
     for force in (10, 15):  # twice the pulley ratio, half the torque
         tau = {r["r_P/r_A"]: r["tau_A1_Nm"] for r in rows if r["F_tip_N"] == force}
         assert abs(2 * tau[2] / tau[1] - 1) < 0.03, tau
+
+
+@pytest.mark.slow
+def test_the_figures_read_at_a_glance(grasp_run):
+    """The master's four figures of its own results (the native build's run)."""
+    folder, _ = grasp_run["native"]
+    grasp = example("co_sim/grasp.py")
+    cylinder = results.read_csv(folder / "cylinder.csv")
+    pinches = {ratio: results.read_csv(folder / f"pinch_{ratio:g}.csv") for ratio in (1.0, 2.0)}
+    table = [row for ratio, res in pinches.items() for row in grasp.pinch_torques(res, ratio)]
+    K_S = float(FingerParams()["K_S"][0, 0])
+    for fig in (
+        grasp.wrap_figure(cylinder, 0.6, K_S),
+        grasp.forces_figure(cylinder),
+        grasp.advantage_figure(cylinder, pinches, table),
+        grasp.work_figure(cylinder),
+    ):
+        check_all(fig)
+        plots.pyplot().close(fig)
 
 
 def test_the_master_answers_a_mistake_in_one_line(tmp_path):
