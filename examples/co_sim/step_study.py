@@ -28,12 +28,43 @@ STEPS = (2e-2, 1e-2, 5e-3, 2e-3, 1e-3)
 REFERENCE_STEP = 1e-4
 MODES = {"held (zero-order hold)": False, "with input derivatives": True}
 ANGLES = [f"theta_{s}[{i}]" for s in "AP" for i in (1, 2, 3)]
+SLOPE_BELOW = 2.0  # the figure's slope lines: this factor under the curves, so that they hide no point
 
 
 def deviation(res, ref) -> float:
     """Max over time and joints of |theta - theta_ref| (rad), on the run's own communication points."""
     idx = np.searchsorted(ref["time"], res["time"] - 1e-12)
     return max(np.abs(res[n] - ref[n][idx]).max() for n in ANGLES)
+
+
+def figure(errors: dict, stop: float, atol: float):
+    """The deviation over the step, one curve per mode of MODES (errors: {mode: {step: deviation}}), with the
+    slopes 1 and 2 drawn a factor SLOPE_BELOW under the curves they belong to."""
+    from matplotlib.lines import Line2D
+
+    from finger_fmu import plots
+
+    fig = plots.figure(8.5, 4.5)
+    ax = fig.subplots()
+    h = np.array(STEPS)
+    key = []
+    for n, (mode, derivatives) in enumerate(MODES.items()):
+        order = 2 if derivatives else 1
+        ax.loglog(h, [errors[mode][s] for s in STEPS], "o-", color=f"C{n}")
+        scale = errors[mode][STEPS[-1]] / STEPS[-1] ** order / SLOPE_BELOW
+        ax.loglog(h, scale * h**order, ":", color=f"C{n}", lw=1.2)
+        key += [
+            Line2D([], [], color=f"C{n}", marker="o", label=mode),
+            Line2D([], [], color=f"C{n}", ls=":", lw=1.2, label=f"slope {order}, for comparison"),
+        ]
+    ax.set(
+        title=f"Coupling error of the paper scenario (0-{stop:g} s, atol {atol:g})",
+        xlabel="communication step (s)",
+        ylabel="max joint-angle deviation\nfrom a 1e-4 s run (rad)",
+    )
+    ax.grid(alpha=0.3, which="both")
+    fig.legend(handles=key, loc="outside right upper", fontsize=8)
+    return fig
 
 
 @one_line("step_study.py")
@@ -60,29 +91,12 @@ def main(argv=None):
                 order = f"{np.log(errors[mode][coarser] / err) / np.log(coarser / h):6.2f}" if coarser else ""
                 print(f"{mode:>24} {h:9.0e} {err:30.3e} {order:>6} {wall:9.2f}")
 
+    a.out.mkdir(parents=True, exist_ok=True)
     from finger_fmu.plots import pyplot
 
-    plt = pyplot()
-    fig, ax = plt.subplots(figsize=(7, 4.5))
-    for mode in MODES:
-        ax.loglog(STEPS, [errors[mode][h] for h in STEPS], "o-", label=mode)
-    h = np.array(STEPS)
-    for order, mode, dy in ((1, "held (zero-order hold)", 10), (2, "with input derivatives", -16)):
-        scale = errors[mode][STEPS[-1]] / STEPS[-1] ** order
-        ax.loglog(h, scale * h**order, ":", color="grey")
-        ax.annotate(
-            f"slope {order}", (h[-2], scale * h[-2] ** order), xytext=(4, dy), textcoords="offset points", color="grey"
-        )
-    ax.set(
-        title=f"Coupling error of the paper scenario (0-{a.stop:g} s, atol {a.atol:g})",
-        xlabel="communication step (s)",
-        ylabel="max joint-angle deviation from a 1e-4 s run (rad)",
-    )
-    ax.legend(loc="upper left")
-    ax.grid(alpha=0.3, which="both")
-    a.out.mkdir(parents=True, exist_ok=True)
-    fig.tight_layout()
+    fig = figure(errors, a.stop, a.atol)
     fig.savefig(a.out / "step_study.png", dpi=120)
+    pyplot().close(fig)
     print(f"figure: {a.out / 'step_study.png'}")
 
 

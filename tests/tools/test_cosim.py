@@ -2,9 +2,10 @@
 
 import numpy as np
 import pytest
-from conftest import paper_torques, run
+from conftest import example, paper_torques, run
+from figure_checks import check_all
 
-from finger_fmu import cosim, results
+from finger_fmu import cosim, plots, results
 from finger_fmu.models.finger.tables import INPUTS, U_START
 
 ROOT = __import__("pathlib").Path(__file__).resolve().parents[2]
@@ -213,6 +214,15 @@ def test_input_derivatives_make_the_coupling_second_order(fmus):
 
     ratio = deviation(1e-2) / deviation(1e-3)
     assert (60.0 < ratio < 140.0) if supported else (5.0 < ratio < 20.0), ratio
+
+
+def test_the_step_study_figure_reads_at_a_glance():
+    """examples/co_sim/step_study.py's figure of the deviations it measured (native build, 0-5 s, atol 1e-10)."""
+    study = example("co_sim/step_study.py")
+    measured = ((3.908e-2, 1.487e-2, 7.269e-3, 2.868e-3, 1.427e-3), (5.596e-2, 1.435e-2, 3.618e-3, 5.789e-4, 1.437e-4))
+    fig = study.figure({mode: dict(zip(study.STEPS, e)) for mode, e in zip(study.MODES, measured)}, 5.0, 1e-10)
+    check_all(fig)
+    plots.pyplot().close(fig)
 
 
 def plain_master(fmus, stop_time, h):
