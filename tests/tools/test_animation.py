@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from conftest import as_result, paper_torques, run
+from figure_checks import check_all, text_px
 from PIL import Image
 from scipy.spatial.transform import Rotation
 
@@ -44,6 +45,7 @@ from finger_fmu.models.finger.tables import FingerParams
 ROOT = Path(__file__).resolve().parents[2]
 CHROMIUM = Path("/usr/bin/chromium")
 POSE_BLOCKS = ("r_A", "r_P", "rot_A", "rot_P")
+GIF_SIDE, TEXT_PX = 600, 12  # px: the GIF's shorter side, its smallest word (legend, ticks) at least
 
 
 @pytest.fixture(scope="module")
@@ -287,10 +289,18 @@ def test_export_all_writes_every_file(exported):
     assert not re.search(r"""(src|href)\s*=\s*["']?(https?:)?//""", page)  # nothing from the network
     gif = Image.open(out / "finger.gif")
     assert gif.n_frames == 51 and gif.info["duration"] == 40  # 2 s at 25 frames per second, real time
+    assert min(gif.size) >= GIF_SIDE, gif.size
     frame = np.asarray(gif.convert("RGB"), dtype=int)
     assert all(colour_mask(frame, side).sum() > 200 for side in "AP")
     plate = np.all(np.abs(frame - 255 * np.array(BASE_COLOUR)) < 10, axis=-1)
     assert plate.sum() > 50  # the base plate
+
+
+def test_the_gif_is_large_and_reads_at_a_glance(keys):
+    fig, _ = gif_frames(keys)
+    check_all(fig)
+    assert min(fig.bbox.width, fig.bbox.height) >= GIF_SIDE and text_px(fig) >= TEXT_PX, (fig.bbox, text_px(fig))
+    plots.pyplot().close(fig)
 
 
 @pytest.mark.slow
@@ -615,8 +625,8 @@ def test_the_gif_shows_strings_stops_the_object_and_the_forces(real, grasp):
             for c in colours:
                 seen[c] += np.count_nonzero(np.all(np.abs(image - 255 * np.array(c)) < 10, axis=-1))  # not the plate
         assert all(v > 20 for v in seen.values()), seen
-        ax, (legend,) = fig.axes[0], fig.legends
-        assert not legend.get_window_extent().overlaps(ax.get_window_extent())
+        check_all(fig)
+        assert min(fig.bbox.width, fig.bbox.height) >= GIF_SIDE and text_px(fig) >= TEXT_PX, (fig.bbox, text_px(fig))
         plots.pyplot().close(fig)
 
 

@@ -30,6 +30,10 @@ from .scene import (
     object_points,
 )
 
+PLOT_HEIGHT = 6.0  # in: the plot's height; its width follows the motion's aspect (3.5 to 12 in)
+DPI = 100  # the frames at least 660 x 690 px
+FONT_SIZE = 11  # pt: the legend's words (15 px at DPI), the time's 3 pt larger
+
 
 def gif_frames(keys, params: FingerParams | None = None):
     """The GIF's figure at keys' first frame and a function draw(n) that moves it to frame n: (fig, draw)."""
@@ -47,8 +51,8 @@ def gif_frames(keys, params: FingerParams | None = None):
     lo, hi = every.min(axis=0), every.max(axis=0)
     margin = 0.05 * (hi - lo).max()
     lo, hi = 1e3 * (lo - margin), 1e3 * (hi + margin)  # mm
-    width = float(np.clip(4.0 * (hi[0] - lo[0]) / (hi[1] - lo[1]), 2.5, 8.0))  # in: the motion's aspect
-    fig = plt.figure(figsize=(width + 0.9, 4.9), dpi=80, layout="constrained")
+    width = float(np.clip(PLOT_HEIGHT * (hi[0] - lo[0]) / (hi[1] - lo[1]), 3.5, 2.0 * PLOT_HEIGHT))  # the aspect
+    fig = plt.figure(figsize=(width + 3.2, PLOT_HEIGHT + 0.9), dpi=DPI, layout="constrained")
     ax = fig.add_subplot()
     ax.set(xlim=(lo[0], hi[0]), ylim=(lo[1], hi[1]), aspect="equal", xlabel="x (mm)", ylabel="y (mm)")
     ax.grid(alpha=0.3)
@@ -66,22 +70,18 @@ def gif_frames(keys, params: FingerParams | None = None):
         for j, link in enumerate(LINKS)
     ]
     proximal = 1e3 * joint_points(keys, params)[:, :, 0, :2]  # (6, n, 2) mm
-    (joints,) = ax.plot(proximal[:, 0, 0], proximal[:, 0, 1], "o", color=JOINT_COLOUR, markersize=3, label="joints")
-    moves = _extras(ax, extras, proximal, (lo, hi), plt) if extras else []
-    fig.legend(
-        loc="outside lower center",
-        ncol=4 if not extras else 3,
-        fontsize=7,
-        frameon=False,
-        handlelength=1.0,
-        columnspacing=1.0,
+    stopped = extras.at_stop if extras.at_stop is not None else np.zeros(proximal.shape[:2], dtype=bool)
+    (joints,) = ax.plot(  # over the strings that end at them; a joint at a stop is drawn red instead (_extras)
+        *proximal[~stopped[:, 0], 0].T, "o", color=JOINT_COLOUR, markersize=4, zorder=3.5, label="joints"
     )
-    title = ax.set_title(f"t = {keys.time[0]:.2f} s", loc="left", fontsize=11)
+    moves = _extras(ax, extras, proximal, (lo, hi), plt) if extras else []
+    fig.legend(loc="outside right upper", fontsize=FONT_SIZE, frameon=False, handlelength=1.2)
+    title = ax.set_title(f"t = {keys.time[0]:.2f} s", loc="left", fontsize=FONT_SIZE + 3)
 
     def draw(n: int) -> None:
         for j, patch in enumerate(links):
             patch.set_xy(1e3 * corners[j, n])
-        joints.set_data(proximal[:, n, 0], proximal[:, n, 1])
+        joints.set_data(*proximal[~stopped[:, n], n].T)
         for move in moves:
             move(n)
         title.set_text(f"t = {keys.time[n]:.2f} s")
@@ -155,7 +155,7 @@ def _extras(ax, extras, proximal, frame, plt) -> list:
 
         moves.append(strings)
     if extras.at_stop is not None:
-        (stopped,) = ax.plot([], [], "o", color=STOP_COLOUR, markersize=4, zorder=4, label="joint at a stop")
+        (stopped,) = ax.plot([], [], "o", color=STOP_COLOUR, markersize=6, zorder=4, label="joint at a stop")
 
         def stops(n):
             at = extras.at_stop[:, n]
