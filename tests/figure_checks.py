@@ -3,8 +3,9 @@
 Each check takes a figure drawn once (fig.canvas.draw()) and fails with what is wrong:
 - texts_inside: no title, label, legend entry or annotation clipped by the figure's edge;
 - legends_and_titles_outside: a legend, and no legend or title on any plot area;
-- no_curve_hidden: every line and outline shows some of itself (rendered pixel by pixel: a curve drawn
-  exactly over another, or over a wider one, hides nothing; a narrow one over a wide band does);
+- no_curve_hidden: every line and outline shows at least VISIBLE_SHARE of its pixels, each artist rendered
+  alone (a curve under one drawn exactly over it, or under a wider one, is hidden; a wide band under a narrow
+  line shows);
 - one_prefix_per_unit: the axis labels of one unit (the last "(...)" of a label: mm, µJ, mN m) share one
   SI prefix across the figure;
 - title_centred: the figure's title centred over its plot areas (not over the legend beside them);
@@ -24,7 +25,7 @@ from matplotlib.colors import to_hex, to_rgba
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
-VISIBLE_SHARE = 0.1  # of a curve's pixels at least this share not under opaque pixels drawn after it
+VISIBLE_SHARE = 0.1  # of a curve's opaque pixels at least this share not under the opaque pixels drawn after it
 UNIT = re.compile(r"\(([pnµumkMG]?)(N m|W|J|N|m|s|Pa|Hz)\)$")
 CENTRED = 0.02  # of the figure's width: how far the title's centre may lie from the plot areas'
 DISTINCT = 25.0  # CIE76: the closest colours of matplotlib's tab10 are 28 apart, neighbours of 7 viridis shades 20
