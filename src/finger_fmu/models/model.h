@@ -6,13 +6,18 @@
  * A model is an opaque struct p_model with the functions that MODEL_FUNCTIONS(p) declares under its prefix p
  * (models/registry.py), here with their contract:
  *   p_new(instance_name, logger, env)  a model with its start values at time 0, or NULL if out of memory;
- *                                      instance_name is copied (for the messages); every message of the model
- *                                      goes to logger(env, status, text)
+ *                                      instance_name is for the model's messages (copied if it keeps it);
+ *                                      every message of the model goes to logger(env, status, text)
  *   p_free(m)                          nothing for NULL
- *   p_setup(m, start_time)             MODEL_OK, or MODEL_ERROR (logged) when start_time is not finite: the
- *                                      time is then kept and p_exit_init refuses
- *   p_exit_init(m)                     initialization: MODEL_OK, or MODEL_ERROR with every problem logged
- *                                      ("invalid parameter: ...")
+ *   p_setup(m, tolerance_defined, tolerance, start_time, told)
+ *                                      fmi2SetupExperiment's arguments, in its order: MODEL_OK, or MODEL_ERROR
+ *                                      (logged) for a start time the model refuses (not finite, or outside its
+ *                                      range) with its time unchanged; told says whether the binding returns
+ *                                      that to the host (the native layer: 1), else (pythonfmu 0.7 cannot: 0)
+ *                                      p_exit_init refuses too.  The host's tolerance (if tolerance_defined) is
+ *                                      for a model with an integrator (the Finger's rtol); others ignore it
+ *   p_exit_init(m)                     initialization: MODEL_OK or MODEL_WARNING (logged), or MODEL_ERROR with
+ *                                      every problem logged ("invalid parameter: ...")
  *   p_do_step(m, t, h)                 from the communication point t over h (both checked here too): MODEL_OK,
  *                                      or MODEL_DISCARD (logged) with the model as it was; only once initialised
  *   p_time(m)                          s: the start time, then the last communication point reached
@@ -30,10 +35,11 @@
  *
  * The prefixes of the project's C, one per meaning:
  *   MODEL_, model_  this interface
+ *   fg_             the Finger model (models/finger/c/finger_model.h)
  *   tq_             the TorqueProfile model (models/torque_profile/c/tq_model.h)
  *   tp_             one torque profile, the physics of a TorqueProfile channel (torque_profile.h)
  *   ob_             the Object model (models/object/c/ob_model.h), its exact step too (ob_step.h)
- *   fp_             the finger pair's core (models/finger/c/finger_core.c); fn_ the Finger's native mapping
+ *   fp_             the finger pair's core (models/finger/c/finger_core.c)
  *   fl_             the native FMI 2.0 layer (native/c/fmi2_layer.h)
  *   tx_             the text helpers: numbers as Python writes them, messages, parameter checks (clib/text.h)
  *   sc_             the state codec (clib/state_codec.h)
@@ -47,7 +53,7 @@
 enum { MODEL_OK = 0, MODEL_WARNING = 1, MODEL_DISCARD = 2, MODEL_ERROR = 3 }; /* statuses, as fmi2Status */
 enum { MODEL_INITIALIZED = 1, MODEL_REFUSED = 2 }; /* state flags: initialised; its parameters were refused */
 
-/* Where a model's messages go: status MODEL_WARNING or MODEL_ERROR, text UTF-8. */
+/* Where a model's messages go: status MODEL_OK (debug), MODEL_WARNING or MODEL_ERROR, text UTF-8. */
 typedef void (*model_logger)(void *env, int status, const char *text);
 
 /* The declarations of the interface's functions for prefix p (see above); p_model.h says MODEL_FUNCTIONS(p); */
@@ -55,7 +61,7 @@ typedef void (*model_logger)(void *env, int status, const char *text);
     typedef struct p##_model p##_model;                                                                                \
     FF_API p##_model *p##_new(const char *instance_name, model_logger logger, void *env);                              \
     FF_API void p##_free(p##_model *m);                                                                                \
-    FF_API int p##_setup(p##_model *m, double start_time);                                                             \
+    FF_API int p##_setup(p##_model *m, int tolerance_defined, double tolerance, double start_time, int told);          \
     FF_API int p##_exit_init(p##_model *m);                                                                            \
     FF_API int p##_do_step(p##_model *m, double t, double h);                                                          \
     FF_API double p##_time(const p##_model *m);                                                                        \

@@ -207,8 +207,9 @@ _TYPES = {"Real": UnitReal, "Integer": Integer, "Boolean": Boolean, "String": St
 
 class CModelSlave(Fmi2Slave):
     """A slave over one of the project's C models, which implement one interface under a prefix p
-    (models/model.h, models/model.py): p_new(instance name, logger, env), p_free, p_setup(start time),
-    p_exit_init, p_do_step(t, h), p_state_size, p_state_write(flags, buf, cap), p_state_read(buf, len, commit).
+    (models/model.h, models/model.py): p_new(instance name, logger, env), p_free, p_setup(tolerance defined,
+    tolerance, start time, told), p_exit_init, p_do_step(t, h), p_state_size, p_state_write(flags, buf, cap),
+    p_state_read(buf, len, commit).
     The model checks every value, step and restored state and logs its refusals; this class keeps pythonfmu's
     side of the state machine and the FMU state as the model's bytes, the same as the native FMU's.  A subclass
     sets `binding` (the ctypes module with LIB), `prefix` and `variables` (its tables' blocks, models/variables.py
@@ -254,7 +255,9 @@ class CModelSlave(Fmi2Slave):
         raise NotImplementedError
 
     def setup_experiment(self, start_time, stop_time=None, tolerance=None):
-        self._c["setup"](self._m, float(start_time))  # a refused start time makes exitInitializationMode refuse
+        # the host's tolerance is the native build's only (docs/numerics.md): this build keeps the model's own; and
+        # pythonfmu 0.7.0 cannot tell the host of a refused start time (told = 0), so the model refuses to initialise
+        self._c["setup"](self._m, 0, 0.0, float(start_time), 0)
 
     def exit_initialization_mode(self):
         self.initialized = self._c["exit_init"](self._m) in (model.OK, model.WARNING)  # a warning is logged

@@ -97,8 +97,8 @@ extern const fl_model FL_MODEL;
  *     const fl_model FL_MODEL = {FL_DESCRIPTION, FL_LIFE_CYCLE(tq), .get_real = get_real, ...};
  * (FL_DESCRIPTION: the name, GUID, variables and derivative orders, in the header the native build makes from
  * the model's tables, native/codegen.py tables_header).
- * The model logs to the instance (fl_model_log); its statuses are fmi2's (fl_status); the host's tolerance is
- * not the model's. */
+ * The model logs to the instance (fl_model_log); its statuses are fmi2's (fl_status); a refusal of its setup is
+ * returned to the host (told). */
 #define FL_ADAPT(p)                                                                                                    \
     static void *fl_##p##_create(fl_instance *fi)                                                                      \
     {                                                                                                                  \
@@ -110,8 +110,8 @@ extern const fl_model FL_MODEL;
     static fmi2Status fl_##p##_setup(fl_instance *fi, void *m, int tolerance_defined, double tolerance,                \
                                      double start_time)                                                                \
     {                                                                                                                  \
-        (void)fi, (void)tolerance_defined, (void)tolerance;                                                            \
-        return fl_status(p##_setup(m, start_time));                                                                    \
+        (void)fi;                                                                                                      \
+        return fl_status(p##_setup(m, tolerance_defined, tolerance, start_time, 1)); /* the host is told */            \
     }                                                                                                                  \
     static fmi2Status fl_##p##_exit_init(fl_instance *fi, void *m)                                                     \
     {                                                                                                                  \

@@ -23,7 +23,7 @@ struct ob_model {
     double r[3], v[3];       /* m, m/s */
     double E_diss, W_F, W_g; /* J, since the start */
     double F[3], dF[3];      /* N, N/s: the input and its derivative over the next step */
-    int bad_start;           /* the last start time was refused (it was start) */
+    int bad_start;           /* a start time was refused that the binding could not refuse to the host */
     ob_axis axis[3];         /* the exponentials of the last step, per axis */
     char *name;
     model_logger log;
@@ -133,10 +133,11 @@ int ob_set_input_derivative(ob_model *m, int i, double v)
     return MODEL_OK;
 }
 
-int ob_setup(ob_model *m, double start_time)
+int ob_setup(ob_model *m, int tolerance_defined, double tolerance, double start_time, int told)
 {
+    (void)tolerance_defined, (void)tolerance; /* the steps are exact */
     if (tx_start_refused(m->log, m->env, MODEL_ERROR, start_time)) {
-        m->bad_start = 1;
+        m->bad_start = !told;
         return MODEL_ERROR;
     }
     m->bad_start = 0;

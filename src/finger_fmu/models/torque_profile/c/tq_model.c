@@ -20,7 +20,7 @@ struct tq_model {
     double time;         /* s: the start time, then the last communication point reached */
     double tau[NC];      /* N m: the profiles at time, as last made from valid parameters */
     tp_profile prof[NC]; /* made from the last parameters that were valid for all channels */
-    int bad_start;       /* the last start time was refused (it was start) */
+    int bad_start;       /* a start time (start) was refused that the binding could not refuse to the host */
     double start;
     char *name; /* the instance's, for the messages */
     model_logger log;
@@ -177,10 +177,11 @@ int tq_set_table(tq_model *m, int i, const char *text, size_t n, int fixed)
     return MODEL_OK;
 }
 
-int tq_setup(tq_model *m, double start_time)
+int tq_setup(tq_model *m, int tolerance_defined, double tolerance, double start_time, int told)
 {
+    (void)tolerance_defined, (void)tolerance; /* the profiles are exact */
     if (tx_start_refused(m->log, m->env, MODEL_ERROR, start_time)) {
-        m->bad_start = 1, m->start = start_time;
+        m->bad_start = !told, m->start = start_time;
         return MODEL_ERROR;
     }
     m->bad_start = 0;
