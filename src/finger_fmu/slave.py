@@ -50,7 +50,7 @@ class Finger(CModelSlave):
     def setup_experiment(self, start_time, stop_time=None, tolerance=None):
         # pythonfmu 0.7.0 passes the start time only: a host's tolerance never reaches (nor tightens) rtol; and it
         # cannot tell the host of a refused start time, so the model refuses to initialise too
-        LIB.fg_setup(self._m, float(start_time), 0, 0.0, 0)
+        LIB.fg_setup(self._m, 0, 0.0, float(start_time), 0)
 
     def get_real(self, vrs):
         # one C call for the whole request, through arrays made once for the references a host asks for every step

@@ -1,11 +1,11 @@
 """The Python side of the C model interface (models/model.h), for the ctypes bindings of the models in C: the
-status of success, the state flags, the logger's type and the signatures of the functions every model implements."""
+statuses, the state flags, the logger's type and the signatures of the functions every model implements."""
 
 from __future__ import annotations
 
 import ctypes
 
-OK, WARNING = 0, 1  # MODEL_OK, MODEL_WARNING (the statuses are numbered as fmi2Status)
+OK, WARNING, ERROR = 0, 1, 3  # MODEL_OK, MODEL_WARNING, MODEL_ERROR (the statuses are numbered as fmi2Status)
 INITIALIZED, REFUSED = 1, 2  # MODEL_INITIALIZED, MODEL_REFUSED: the flags of a serialized state
 LOGGER = ctypes.CFUNCTYPE(None, ctypes.c_void_p, ctypes.c_int, ctypes.c_char_p)  # model_logger(env, status, text)
 

@@ -11,6 +11,7 @@ from pathlib import Path
 from typing import Any
 
 from ...clib import load
+from ..model import LOGGER, signatures
 
 NB, NJ, NPAIR = 6, 6, 3
 NQ = NB * 12 + NJ
@@ -68,11 +69,8 @@ PARAMS: Any = ctypes.POINTER(FpParams)
 WORK = ctypes.POINTER(FpWork)
 DOUBLES = ctypes.POINTER(_d)
 _I, _L, _S = ctypes.c_int, ctypes.c_long, ctypes.c_char_p
-OK, WARNING, DISCARD, ERROR = 0, 1, 2, 3  # the Finger model's statuses, numbered as fmi2Status
-INITIALIZED, REFUSED = 1, 2  # flags of a serialized state
-LOGGER = ctypes.CFUNCTYPE(None, ctypes.c_void_p, _I, _S)  # fg_logger(env, status, text)
 _P, _U = ctypes.c_void_p, ctypes.c_uint
-SIGNATURES = {  # the C prototypes (finger_core.h, finger_model.h)
+SIGNATURES = {  # the C prototypes (finger_core.h; finger_model.h: the model interface's, models/model.py, and its own)
     "fp_sizes": (_I, [ctypes.POINTER(_I)]),
     "fp_param_field": _PARAM_FIELD,
     "fp_state_block": (_I, [_I, ctypes.POINTER(_S), ctypes.POINTER(_I), ctypes.POINTER(_I), ctypes.POINTER(_I)]),
@@ -87,21 +85,13 @@ SIGNATURES = {  # the C prototypes (finger_core.h, finger_model.h)
     "fp_stats": (None, [WORK, ctypes.POINTER(_L)]),
     "fp_max_steps": (_I, []),
     "fp_time_limit": (_d, []),
-    "fg_new": (_P, [_S, LOGGER, _P]),
-    "fg_free": (None, [_P]),
-    "fg_setup": (_I, [_P, _d, _I, _d, _I]),
-    "fg_exit_init": (_I, [_P]),
-    "fg_do_step": (_I, [_P, _d, _d]),
-    "fg_time": (_d, [_P]),
+    **signatures("fg"),
     "fg_prepare": (None, [_P, _I]),
     "fg_get_real": (_d, [_P, _U]),
     "fg_get_boolean": (_I, [_P, _U]),
     "fg_get_reals": (None, [_P, _I, ctypes.POINTER(_U), ctypes.c_size_t, DOUBLES]),
     "fg_set_real": (_I, [_P, _U, _d, _I]),
     "fg_set_boolean": (_I, [_P, _U, _I, _I]),
-    "fg_state_size": (_L, [_P]),
-    "fg_state_write": (_L, [_P, _I, ctypes.c_char_p, _L]),
-    "fg_state_read": (_I, [_P, ctypes.c_char_p, _L, _I]),
     "fg_spec": (None, [ctypes.POINTER(_L)]),
     "fg_name": (_S, [_U]),
     "fg_parameter_problems": (_I, [DOUBLES, LOGGER, _P]),

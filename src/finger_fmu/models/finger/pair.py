@@ -16,7 +16,8 @@ from typing import Any
 
 import numpy as np
 
-from .binding import DOUBLES, ERROR, LIB, LOGGER, N_OUT, N_VARS, NQUAD, NU, NX, WORK, FpParams
+from ..model import ERROR, LOGGER
+from .binding import DOUBLES, LIB, N_OUT, N_VARS, NQUAD, NU, NX, WORK, FpParams
 from .tables import FP_ERRORS, OUTPUTS, U_START, FingerParams, variables
 
 # the tables and the compiled core agree on the layout of the inputs and outputs

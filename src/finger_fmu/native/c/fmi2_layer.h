@@ -18,8 +18,6 @@
 
 enum { FL_REAL, FL_INTEGER, FL_BOOLEAN, FL_STRING };       /* fl_variable.type */
 enum { FL_PARAMETER, FL_CALCULATED, FL_INPUT, FL_OUTPUT }; /* fl_variable.causality */
-/* the Finger's mapping's names of MODEL_INITIALIZED, MODEL_REFUSED (until the Finger is a model of model.h) */
-enum { FL_FLAG_INITIALIZED = MODEL_INITIALIZED, FL_FLAG_REFUSED = MODEL_REFUSED };
 
 typedef struct {
     const char *name;
@@ -96,7 +94,7 @@ extern const fl_model FL_MODEL;
  *     FL_ADAPT(tq);
  *     const fl_model FL_MODEL = {FL_DESCRIPTION, FL_LIFE_CYCLE(tq), .get_real = get_real, ...};
  * (FL_DESCRIPTION: the name, GUID, variables and derivative orders, in the header the native build makes from
- * the model's tables, native/codegen.py tables_header).
+ * the model's tables, native/codegen.py vars_header).
  * The model logs to the instance (fl_model_log); its statuses are fmi2's (fl_status); a refusal of its setup is
  * returned to the host (told). */
 #define FL_ADAPT(p)                                                                                                    \

@@ -76,10 +76,10 @@ static int problem_of(int vr, double v, char *msg, size_t size) { return problem
  * ones written into text, joined by "; ", if it is given. */
 static int problems(tx_sink sink, void *env, const double *par, char *text, size_t size)
 {
-    return tx_problems(FT_N_PAR, par, problem_of, sink, env, FG_ERROR, text, size);
+    return tx_problems(FT_N_PAR, par, problem_of, sink, env, MODEL_ERROR, text, size);
 }
 
-/* Strings of a joint pair with different pulley ratios: each sent to sink (FG_WARNING); their number. */
+/* Strings of a joint pair with different pulley ratios: each sent to sink (MODEL_WARNING); their number. */
 static int warnings(tx_sink sink, void *env, const double *par)
 {
     int n = 0;
@@ -88,7 +88,7 @@ static int warnings(tx_sink sink, void *env, const double *par)
         const double r2 = par[VR_r_pulley_P + 2 * i + 1] / par[VR_r_pulley_A + 2 * i + 1];
         if (fabs(r1 - r2) > 1e-12 * fabs(r1)) {
             char a[TX_NUM], b[TX_NUM];
-            tx_say(sink, env, FG_WARNING,
+            tx_say(sink, env, MODEL_WARNING,
                    "joint pair %d: string 1 has r_P/r_A = %s but string 2 has %s; the strings "
                    "cannot both stay at rest length and will strain (eq. 3)",
                    i + 1, tx_fmt_g(r1, 6, a), tx_fmt_g(r2, 6, b));
@@ -98,16 +98,16 @@ static int warnings(tx_sink sink, void *env, const double *par)
     return n;
 }
 
-int fg_parameter_problems(const double *par, fg_logger log, void *env)
+int fg_parameter_problems(const double *par, model_logger log, void *env)
 {
     char msg[800];
     int n = 0;
     for (unsigned vr = 0; vr < FT_N_PAR; vr++)
-        if (problem(vr, par[vr], msg, sizeof msg)) tx_say(log, env, FG_ERROR, "%s", msg), n++;
+        if (problem(vr, par[vr], msg, sizeof msg)) tx_say(log, env, MODEL_ERROR, "%s", msg), n++;
     return n;
 }
 
-int fg_parameter_warnings(const double *par, fg_logger log, void *env) { return warnings(log, env, par); }
+int fg_parameter_warnings(const double *par, model_logger log, void *env) { return warnings(log, env, par); }
 
 /* ---- the model ---------------------------------------------------------------------------------------- */
 
@@ -126,7 +126,7 @@ struct fg_model {
     double host_tolerance; /* the tolerance of fmi2SetupExperiment, 0 if none */
     int bad_start;         /* a start time was refused that the binding could not refuse to the host */
     fp_work w;
-    fg_logger log;
+    model_logger log;
     void *env;
 };
 
@@ -163,7 +163,7 @@ static void track_input(fg_model *m, int k)
     }
 }
 
-fg_model *fg_new(const char *instance_name, fg_logger log, void *env)
+fg_model *fg_new(const char *instance_name, model_logger log, void *env)
 {
     (void)instance_name; /* the Finger's messages do not name the instance: the host's logger does */
     fg_model *m = calloc(1, sizeof *m);
@@ -178,18 +178,18 @@ fg_model *fg_new(const char *instance_name, fg_logger log, void *env)
 
 void fg_free(fg_model *m) { free(m); }
 
-int fg_setup(fg_model *m, double start_time, int tolerance_defined, double tolerance, int told)
+int fg_setup(fg_model *m, int tolerance_defined, double tolerance, double start_time, int told)
 {
     char a[TX_NUM], b[TX_NUM];
     if (!(fabs(start_time) <= fp_time_limit())) {
         if (!isfinite(start_time)) /* the FMI layer's words */
-            say(m, FG_ERROR, "fmi2SetupExperiment refused: the start time %s must be a finite number",
+            say(m, MODEL_ERROR, "fmi2SetupExperiment refused: the start time %s must be a finite number",
                 tx_repr(start_time, a));
         else
-            say(m, FG_ERROR, "fmi2SetupExperiment refused: start time %s s is not a finite number within +-%s s",
+            say(m, MODEL_ERROR, "fmi2SetupExperiment refused: start time %s s is not a finite number within +-%s s",
                 tx_repr(start_time, a), tx_fmt_g(fp_time_limit(), 6, b));
         m->bad_start = !told;
-        return FG_ERROR;
+        return MODEL_ERROR;
     }
     m->bad_start = 0;
     m->host_tolerance = 0.0;
@@ -197,12 +197,12 @@ int fg_setup(fg_model *m, double start_time, int tolerance_defined, double toler
         if (isfinite(tolerance) && tolerance > 0.0) { /* it can tighten rtol at initialization, never loosen it */
             m->host_tolerance = tolerance;
         } else {
-            say(m, FG_WARNING, "the tolerance %s of fmi2SetupExperiment is not a number > 0; rtol stays %s",
+            say(m, MODEL_WARNING, "the tolerance %s of fmi2SetupExperiment is not a number > 0; rtol stays %s",
                 tx_repr(tolerance, a), tx_repr(m->par[VR_rtol], b));
         }
     }
     m->start_time = m->time = start_time;
-    return FG_OK;
+    return MODEL_OK;
 }
 
 int fg_exit_init(fg_model *m)
@@ -210,25 +210,26 @@ int fg_exit_init(fg_model *m)
     char a[TX_NUM], b[TX_NUM];
     const int n = problems(m->log, m->env, m->par, NULL, 0);
     if (m->bad_start)
-        say(m, FG_ERROR, "the start time is outside +-%s s (see fmi2SetupExperiment)", tx_fmt_g(fp_time_limit(), 6, a));
+        say(m, MODEL_ERROR, "the start time is outside +-%s s (see fmi2SetupExperiment)",
+            tx_fmt_g(fp_time_limit(), 6, a));
     if (n || m->bad_start) {
-        say(m, FG_ERROR,
+        say(m, MODEL_ERROR,
             "Finger refuses to initialise: correct the parameters above after fmi2Reset (or in a new "
             "instance)");
-        return FG_ERROR;
+        return MODEL_ERROR;
     }
     const int warned = warnings(m->log, m->env, m->par);
     /* the integrator runs at the tighter of the parameter rtol and the host's tolerance (within rtol's range) */
     const double tight = fmax(m->host_tolerance, row_of(VR_rtol)->low);
     if (m->host_tolerance > 0.0 && tight < m->par[VR_rtol]) {
-        say(m, FG_OK, "rtol = %s: the tolerance of fmi2SetupExperiment, tighter than the parameter's %s",
+        say(m, MODEL_OK, "rtol = %s: the tolerance of fmi2SetupExperiment, tighter than the parameter's %s",
             tx_repr(tight, a), tx_repr(m->par[VR_rtol], b));
         m->par[VR_rtol] = tight;
     }
     restart(m);
     update_outputs(m);
     m->largest = fp_max_steps() * m->p.h_max;
-    return warned ? FG_WARNING : FG_OK;
+    return warned ? MODEL_WARNING : MODEL_OK;
 }
 
 int fg_advance(fg_model *m, double h, const double *du)
@@ -242,20 +243,20 @@ int fg_do_step(fg_model *m, double t, double h)
 {
     char a[TX_NUM], b[TX_NUM], c[TX_NUM];
     if (!isfinite(t)) { /* the FMI layer's words, here for a binding without its checks */
-        say(m, FG_ERROR, "doStep refused: the communication point %s is not a finite number; the outputs are kept",
+        say(m, MODEL_ERROR, "doStep refused: the communication point %s is not a finite number; the outputs are kept",
             tx_repr(t, a));
-        return FG_DISCARD;
+        return MODEL_DISCARD;
     }
     if (!(isfinite(h) && h > 0.0)) {
-        say(m, FG_ERROR, "doStep refused: communication step size %s must be a finite number > 0", tx_repr(h, a));
-        return FG_DISCARD;
+        say(m, MODEL_ERROR, "doStep refused: communication step size %s must be a finite number > 0", tx_repr(h, a));
+        return MODEL_DISCARD;
     }
     if (h > m->largest) {
-        say(m, FG_ERROR,
+        say(m, MODEL_ERROR,
             "doStep refused: communication step size %s s is larger than one call can take (%d internal "
             "steps of at most h_max = %s s = %s s); split it into smaller steps",
             tx_repr(h, a), fp_max_steps(), tx_repr(m->p.h_max, b), tx_repr(m->largest, c));
-        return FG_DISCARD;
+        return MODEL_DISCARD;
     }
     if (m->n_bad) {
         char list[NU * (16 + TX_NUM)] = "";
@@ -264,24 +265,24 @@ int fg_do_step(fg_model *m, double t, double h)
             snprintf(list + strlen(list), sizeof list - strlen(list), "%s%s = %s", i ? ", " : "",
                      NAMES[FT_VR_INPUT + k], tx_repr(m->u[k], a));
         }
-        say(m, FG_ERROR, "doStep refused: non-finite input %s; set finite values and step again", list);
-        return FG_DISCARD;
+        say(m, MODEL_ERROR, "doStep refused: non-finite input %s; set finite values and step again", list);
+        return MODEL_DISCARD;
     }
     const int status = fg_advance(m, h, m->have_du ? m->du : NULL);
     if (status != 0) {
-        say(m, FG_ERROR,
+        say(m, MODEL_ERROR,
             "doStep refused at t = %s over %s s: %s; the state is kept. Reduce the inputs or the "
             "communication step, or loosen rtol/atol",
             tx_repr(t, a), tx_repr(h, b),
             -status >= 1 && -status <= N_STEP_ERRORS ? STEP_ERRORS[-status - 1] : "the integrator failed");
-        return FG_DISCARD;
+        return MODEL_DISCARD;
     }
     if (m->have_du) { /* the inputs at the new communication point, as fp_advance used them for out */
         for (int k = 0; k < NU; k++) m->u[k] = m->u[k] + m->du[k] * h;
         memset(m->du, 0, sizeof m->du);
         m->have_du = 0;
     }
-    return FG_OK;
+    return MODEL_OK;
 }
 
 double fg_time(const fg_model *m) { return m->time; }
@@ -290,7 +291,7 @@ double fg_time(const fg_model *m) { return m->time; }
 
 void fg_prepare(fg_model *m, int flags)
 {
-    if (!(flags & FG_INITIALIZED) && m->par_dirty && !problems(NULL, NULL, m->par, NULL, 0)) restart(m);
+    if (!(flags & MODEL_INITIALIZED) && m->par_dirty && !problems(NULL, NULL, m->par, NULL, 0)) restart(m);
     if (m->out_stale) update_outputs(m);
 }
 
@@ -318,9 +319,9 @@ void fg_get_reals(fg_model *m, int flags, const unsigned *vr, size_t n, double *
 
 static int fixed_parameter(const fg_model *m, unsigned vr, const char *value)
 {
-    say(m, FG_WARNING, "%s is a fixed parameter: it can only be set before initialization; the value %s is ignored",
+    say(m, MODEL_WARNING, "%s is a fixed parameter: it can only be set before initialization; the value %s is ignored",
         NAMES[vr], value);
-    return FG_WARNING;
+    return MODEL_WARNING;
 }
 
 int fg_set_real(fg_model *m, unsigned vr, double v, int fixed)
@@ -334,27 +335,27 @@ int fg_set_real(fg_model *m, unsigned vr, double v, int fixed)
         m->u[vr - FT_VR_INPUT] = v;
         track_input(m, (int)(vr - FT_VR_INPUT));
     } else {
-        return FG_ERROR;
+        return MODEL_ERROR;
     }
     m->out_stale = 1;
-    return FG_OK;
+    return MODEL_OK;
 }
 
 int fg_set_boolean(fg_model *m, unsigned vr, int v, int fixed)
 {
-    if (vr >= FT_N_PAR) return FG_ERROR;
+    if (vr >= FT_N_PAR) return MODEL_ERROR;
     if (fixed) return fixed_parameter(m, vr, v ? "True" : "False");
     m->par[vr] = v ? 1.0 : 0.0;
     m->par_dirty = m->out_stale = 1;
-    return FG_OK;
+    return MODEL_OK;
 }
 
 int fg_set_input_derivative(fg_model *m, unsigned vr, double v)
 {
-    if (!(vr >= FT_VR_INPUT && vr < FT_VR_OUTPUT) || !isfinite(v)) return FG_ERROR;
+    if (!(vr >= FT_VR_INPUT && vr < FT_VR_OUTPUT) || !isfinite(v)) return MODEL_ERROR;
     m->du[vr - FT_VR_INPUT] = v;
     m->have_du = 1;
-    return FG_OK;
+    return MODEL_OK;
 }
 
 /* ---- the serialized state (fp_state.c) ---------------------------------------------------------- */
@@ -382,44 +383,45 @@ int fg_state_read(fg_model *m, const unsigned char *buf, long len, int commit)
     char why[300], text[2048];
     int flags = -1;
     if (!t) {
-        say(m, FG_ERROR, "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: out of memory");
+        say(m, MODEL_ERROR, "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: out of memory");
         return -1;
     }
     if (fp_state_read(buf, len, FT_N_PAR, t->par, &flags, &t->start_time, &t->time, t->x, t->quad, t->u, &t->w, why,
                       (int)sizeof why) != 0) {
-        say(m, FG_ERROR, "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: %s; the instance keeps its state", why);
+        say(m, MODEL_ERROR, "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: %s; the instance keeps its state", why);
         flags = -1;
     }
     for (unsigned vr = 0; flags >= 0 && vr < FT_N_PAR; vr++)
         if (row_of(vr)->check == TX_CHECK_BOOLEAN && t->par[vr] != 0.0 && t->par[vr] != 1.0) {
             char a[TX_NUM];
-            say(m, FG_ERROR,
+            say(m, MODEL_ERROR,
                 "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: its %s = %s is not a Boolean (0 or 1); "
                 "the instance keeps its state",
                 NAMES[vr], tx_repr(t->par[vr], a));
             flags = -1;
         }
     const int n = flags >= 0 ? problems(NULL, NULL, t->par, text, sizeof text) : 0;
-    if (flags == FG_INITIALIZED && n) {
-        say(m, FG_ERROR,
+    if (flags == MODEL_INITIALIZED && n) {
+        say(m, MODEL_ERROR,
             "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: the Finger state holds invalid parameters: "
             "%s; the instance keeps its state",
             text);
         flags = -1;
-    } else if (flags == (FG_INITIALIZED | FG_REFUSED)) {
-        say(m, FG_ERROR,
+    } else if (flags == (MODEL_INITIALIZED | MODEL_REFUSED)) {
+        say(m, MODEL_ERROR,
             "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: the Finger state's parameters (%d refused) "
             "contradict its flags (%d); the instance keeps its state",
             n, flags);
         flags = -1;
-    } else if (flags == FG_INITIALIZED) {
+    } else if (flags == MODEL_INITIALIZED) {
         fp_params_from(t->par, AT, &t->p);
         if (fp_work_rebuild(&t->p, &t->w, why, (int)sizeof why) != 0) {
-            say(m, FG_ERROR, "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: %s; the instance keeps its state", why);
+            say(m, MODEL_ERROR, "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: %s; the instance keeps its state",
+                why);
             flags = -1;
         }
     } else if (flags >= 0 && t->w.have_jac) {
-        say(m, FG_ERROR,
+        say(m, MODEL_ERROR,
             "fmi2SetFMUstate/fmi2DeSerializeFMUstate refused: a Finger state from before initialization "
             "has integrator history; the instance keeps its state");
         flags = -1;
@@ -430,7 +432,7 @@ int fg_state_read(fg_model *m, const unsigned char *buf, long len, int commit)
         memcpy(m->x, t->x, sizeof m->x);
         memcpy(m->quad, t->quad, sizeof m->quad);
         m->start_time = t->start_time, m->time = t->time;
-        if (flags == FG_INITIALIZED) {
+        if (flags == MODEL_INITIALIZED) {
             m->p = t->p;
             m->w = t->w;
             m->par_dirty = 0;
