@@ -44,21 +44,13 @@ class Finger(CModelSlave):
         }.get(scalar.block.causality)
         return (lambda: LIB.fg_get_real(m, vr)), setter
 
-    def _flags(self) -> int:
-        return 1 * self.initialized | 2 * self.refused
-
-    def setup_experiment(self, start_time, stop_time=None, tolerance=None):
-        # pythonfmu 0.7.0 passes the start time only: a host's tolerance never reaches (nor tightens) rtol; and it
-        # cannot tell the host of a refused start time, so the model refuses to initialise too
-        LIB.fg_setup(self._m, 0, 0.0, float(start_time), 0)
-
     def get_real(self, vrs):
         # one C call for the whole request, through arrays made once for the references a host asks for every step
         # (pythonfmu passes a new list each call), instead of a getter per variable
         if vrs != self._read_vrs:
             self._read_vrs, self._read = list(vrs), self._reader(vrs)
         if self._read is None:  # Booleans asked for as Reals, or references outside the model: logged
-            LIB.fg_prepare(self._m, self._flags())
+            LIB.fg_prepare(self._m, self.flags())
             return super().get_real(vrs)
         return self._read()
 
@@ -70,11 +62,11 @@ class Finger(CModelSlave):
         refs, values = (ctypes.c_uint * n)(*vrs), (ctypes.c_double * n)()
 
         def read():
-            get(m, 1 * self.initialized | 2 * self.refused, refs, n, values)
+            get(m, self.flags(), refs, n, values)
             return values[:]
 
         return read
 
     def get_boolean(self, vrs):
-        LIB.fg_prepare(self._m, self._flags())  # as the native build does before every get
+        LIB.fg_prepare(self._m, self.flags())  # as the native build does before every get
         return super().get_boolean(vrs)

@@ -563,6 +563,17 @@ def test_a_hosts_tolerance_can_tighten_rtol_but_never_loosen_it(native, host_tol
     reference.close()
 
 
+def test_the_pythonfmu_finger_keeps_its_rtol_under_a_hosts_tolerance(fmus):
+    """The rule above is the native build's (docs/numerics.md): pythonfmu hands the slave the host's tolerance,
+    which the slave does not pass on to the model."""
+    host = Host(fmus["Finger"])
+    host.slave.setupExperiment(tolerance=1e-9, startTime=0.0)
+    host.slave.enterInitializationMode()
+    host.slave.exitInitializationMode()
+    assert host.get(["rtol"]) == [1e-6]
+    host.close()
+
+
 def test_a_start_time_out_of_range_is_refused(native):
     host = Host(native["Finger"])
     with pytest.raises(FMICallException) as e:

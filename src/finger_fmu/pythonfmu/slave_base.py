@@ -254,6 +254,10 @@ class CModelSlave(Fmi2Slave):
         """(getter, setter or None) of the variable scalar (models/variables.py Scalar) over the model self._m."""
         raise NotImplementedError
 
+    def flags(self) -> int:
+        """This side's state for the model: model.INITIALIZED, model.REFUSED or 0."""
+        return model.INITIALIZED * self.initialized | model.REFUSED * self.refused
+
     def setup_experiment(self, start_time, stop_time=None, tolerance=None):
         # the host's tolerance is the native build's only (docs/numerics.md): this build keeps the model's own; and
         # pythonfmu 0.7.0 cannot tell the host of a refused start time (told = 0), so the model refuses to initialise
@@ -280,10 +284,9 @@ class CModelSlave(Fmi2Slave):
         return self._c["do_step"](self._m, float(current_time), float(step_size)) == model.OK
 
     def _get_fmu_state(self) -> bytes:
-        flags = model.INITIALIZED * self.initialized | model.REFUSED * self.refused
         n = self._c["state_size"](self._m)
         buf = ctypes.create_string_buffer(n)
-        if self._c["state_write"](self._m, flags, buf, n) != n:
+        if self._c["state_write"](self._m, self.flags(), buf, n) != n:
             raise RuntimeError("the state could not be written")
         return buf.raw
 
