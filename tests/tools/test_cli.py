@@ -97,7 +97,8 @@ def test_a_missing_optional_package_is_named_with_its_extra(pythonfmu_fmus, tmp_
     # the string-tube example needs no Dask; a study does, and says so
     no_dask = blocked(tmp_path, "distributed")
     proc = run(
-        [sys.executable, EXAMPLES / "string_tubes.py", "--stop", "0.02", "--no-figures", "--out", tmp_path / "st"],
+        [sys.executable, EXAMPLES / "string_tubes.py", "--stop", "0.02", "--no-figures", "--out", tmp_path / "st"]
+        + ["--fmus", pythonfmu_fmus["Finger"].parent],
         tmp_path,
         env=no_dask,
     )
@@ -227,3 +228,37 @@ def test_build_writes_no_modeldescription_folder_into_the_current_folder(tmp_pat
     assert proc.returncode == 0, proc.stderr
     assert sorted(p.name for p in tmp_path.iterdir()) == ["fmus"]
     assert (tmp_path / "fmus" / "Finger.fmu").is_file() and not (tmp_path / "fmus" / "modeldescription").exists()
+
+
+@pytest.mark.parametrize(
+    "script, build, out",
+    [
+        ("co_sim/paper_scenario.py", "build/native", "results/paper"),
+        ("co_sim/string_tubes.py", "build/native", "results/string_tubes"),
+        ("co_sim/grasp.py", "build/native", "results/grasp"),
+        ("co_sim/step_study.py", "build/native", "results/step_study"),
+        ("sweep/tube_friction.py", "build", "results/sweep"),
+    ],
+)
+def test_the_examples_default_folders_are_the_repositorys_from_any_folder(script, build, out, tmp_path, monkeypatch):
+    """Run from another folder, an example looks for its FMUs in the repository's build folder (and would write to
+    its results/), not in the current folder."""
+    from conftest import example
+
+    import finger_fmu.errors
+
+    seen = {}
+
+    def built_fmus(folder, *_):
+        seen["fmus"] = Path(folder)
+        raise finger_fmu.errors.UsageError("stop here")
+
+    monkeypatch.chdir(tmp_path)
+    module = example(script)
+    monkeypatch.setattr(module if hasattr(module, "built_fmus") else finger_fmu.sweep.example, "built_fmus", built_fmus)
+    assert module.main([]) == 2
+    assert seen["fmus"] == ROOT / build
+    help_text = subprocess.run(
+        [sys.executable, ROOT / "examples" / script, "--help"], cwd=tmp_path, capture_output=True, text=True
+    ).stdout
+    assert f"(default {out} of the repository)" in " ".join(help_text.split())
