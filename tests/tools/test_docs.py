@@ -6,6 +6,8 @@ import math
 import re
 from pathlib import Path
 
+import pytest
+
 from finger_fmu import doc_tables
 from finger_fmu.models.finger.tables import PARAMETERS
 
@@ -144,3 +146,25 @@ def test_the_schematic_is_drawn_by_its_script(tmp_path):
     assert module.main(["--out", str(tmp_path / "s.png")]) == 0
     assert (tmp_path / "s.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert "(docs/schematic.png)" in (ROOT / "README.md").read_text(encoding="utf-8")
+
+
+def test_the_repository_has_its_licence_and_the_readme_points_fmpy_at_the_native_build():
+    assert (ROOT / "LICENSE").read_text() == (ROOT / "src/finger_fmu/LICENSE.txt").read_text()
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    commands = [line for line in readme.splitlines() if "fmpy simulate" in line and line.strip().startswith(".venv")]
+    assert commands and all("build/native/Finger.fmu" in c for c in commands), commands
+
+
+@pytest.mark.slow
+def test_every_example_describes_itself_in_whole_sentences():
+    """--help of each example: the description is its docstring's first paragraph, not a line cut mid-sentence."""
+    import subprocess
+    import sys
+
+    scripts = sorted((ROOT / "examples").glob("*/*.py"))
+    assert len(scripts) >= 8
+    for script in scripts:
+        help_text = subprocess.run([sys.executable, script, "--help"], capture_output=True, text=True).stdout
+        description = " ".join(help_text.split("\n\n")[1].split())
+        first = " ".join(script.read_text().split('"""')[1].strip().split("\n\n")[0].split())
+        assert description == first and description.endswith((".", ")")), (script.name, description)
