@@ -30,6 +30,11 @@ def main(argv=None):
         default="csv",
         help="of the result file: csv (fmpy's, the default) or parquet",
     )
+    ap.add_argument(
+        "--fmpy-names",
+        action="store_true",
+        help="CSV column names fmpy's read_csv can read: r_A[1;2] for r_A[1,2] (docs/results.md)",
+    )
     ap.add_argument("--no-figures", action="store_true", help="the result only: no figures, no animation")
     a = ap.parse_args(argv)
     fmus = built_fmus(a.fmus)
@@ -53,7 +58,7 @@ def main(argv=None):
     )
     a.out.mkdir(parents=True, exist_ok=True)
     path = a.out / f"result.{a.format}"
-    results.write_result(result, path)
+    results.write_result(result, path, a.fmpy_names)
     figures, animations = [], []
     if not a.no_figures:
         from finger_fmu import animation, plots

@@ -54,6 +54,9 @@ def main(argv=None):
     )
     si.add_argument("--output-variables", nargs="+", metavar="NAME", help="variables to record (default: the outputs)")
     si.add_argument("--output-file", type=Path, help="result CSV (default: results/simulate/<FMU name>.csv)")
+    si.add_argument(
+        "--fmpy-names", action="store_true", help="CSV names fmpy's read_csv can read: K_S[1;2] for K_S[1,2]"
+    )
     si.add_argument("--no-progress", action="store_true", help="no progress bar")
     an = sub.add_parser("animate", help="VRML97, X3D, offline HTML viewer (X3DOM) and GIF of a result (CSV or Parquet)")
     an.add_argument(

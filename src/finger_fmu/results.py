@@ -9,22 +9,38 @@ writing Parquet, need pyarrow (the 'fmu' extra).
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import numpy as np
 
+_INDEX = re.compile(r"\[(\d+(?:[,;]\d+)*)\]$")  # the index of an FMI structured name, ',' or fmpy_name's ';'
 
-def write_csv(result: np.ndarray, path: Path) -> None:
-    """The result as CSV with a header of the quoted variable names, as fmpy writes it: every number in its
-    shortest form that reads back as the same double (csv_text: Ryu's digits, the same bytes as pyarrow's CSV
-    writer makes of the table; 0.03 s for the paper scenario, benchmarks/bench_results.py)."""
+
+def fmpy_name(name: str) -> str:
+    """name with the commas of its index written as ';' (r_A[1;2] for r_A[1,2]): fmpy's read_csv splits a header
+    at every comma, quoted or not."""
+    return _INDEX.sub(lambda m: "[" + m[1].replace(",", ";") + "]", name)
+
+
+def fmi_name(name: str) -> str:
+    """The FMI name of a column named as fmpy_name writes it (any other name as it is)."""
+    return _INDEX.sub(lambda m: "[" + m[1].replace(";", ",") + "]", name)
+
+
+def write_csv(result: np.ndarray, path: Path, fmpy_names: bool = False) -> None:
+    """The result as CSV with a header of the quoted variable names, as fmpy writes it (with fmpy_names, as
+    fmpy_name writes them, for fmpy's read_csv): every number in its shortest form that reads back as the same
+    double (csv_text: Ryu's digits, the same bytes as pyarrow's CSV writer makes of the table; 0.03 s for the
+    paper scenario, benchmarks/bench_results.py)."""
     from numpy.lib.recfunctions import structured_to_unstructured
 
     from .csv_text import write_rows
 
     names = result.dtype.names
     assert names is not None  # a structured array
-    header = ",".join('"' + n.replace('"', '""') + '"' for n in names) + "\n"
+    shown = [fmpy_name(n) for n in names] if fmpy_names else names
+    header = ",".join('"' + n.replace('"', '""') + '"' for n in shown) + "\n"
     path.parent.mkdir(parents=True, exist_ok=True)
     with open(path, "wb") as f:
         f.write(header.encode())
@@ -32,9 +48,9 @@ def write_csv(result: np.ndarray, path: Path) -> None:
 
 
 def read_csv(path: Path) -> np.ndarray:
-    """A result CSV of write_csv or of `fmpy simulate` as a structured array (names may contain commas).  Every
-    column is read as doubles (a column of "0" and "-0" left to pyarrow's inference would become integers
-    and lose the sign of zero)."""
+    """A result CSV of write_csv or of `fmpy simulate` as a structured array with the FMI names (names may
+    contain commas; fmpy_name's are read as their FMI names).  Every column is read as doubles (a column of "0"
+    and "-0" left to pyarrow's inference would become integers and lose the sign of zero)."""
     import csv
 
     import pyarrow as pa
@@ -43,7 +59,8 @@ def read_csv(path: Path) -> np.ndarray:
     with open(path, newline="") as f:
         names = next(csv.reader(f), [])
     doubles = pacsv.ConvertOptions(column_types={n: pa.float64() for n in names})
-    return _structured(pacsv.read_csv(str(path), convert_options=doubles))
+    table = pacsv.read_csv(str(path), convert_options=doubles)
+    return _structured(table.rename_columns([fmi_name(n) for n in table.column_names]))
 
 
 def write_parquet(result: np.ndarray, path: Path) -> None:
@@ -67,9 +84,12 @@ def read_parquet(path: Path) -> np.ndarray:
     return _structured(pq.read_table(str(path)))
 
 
-def write_result(result: np.ndarray, path: Path) -> None:
-    """write_parquet for a path ending in .parquet, write_csv otherwise."""
-    (write_parquet if Path(path).suffix == ".parquet" else write_csv)(result, Path(path))
+def write_result(result: np.ndarray, path: Path, fmpy_names: bool = False) -> None:
+    """write_parquet for a path ending in .parquet, write_csv (with fmpy_names) otherwise."""
+    if Path(path).suffix == ".parquet":
+        write_parquet(result, Path(path))
+    else:
+        write_csv(result, Path(path), fmpy_names)
 
 
 def read_result(path: Path) -> np.ndarray:

@@ -184,7 +184,7 @@ def _logged(messages) -> str:
 
 def main(a) -> int:
     """The `simulate` subcommand of finger-fmu (cli.py parses a)."""
-    from .results import write_csv  # quoted names ("K_S[1,1]"), numbers that read back exactly; fmpy's does neither
+    from .results import write_csv  # quoted names ("K_S[1,1]"), numbers that read back exactly
 
     pairs = a.start_values or []
     if len(pairs) % 2:
@@ -200,6 +200,6 @@ def main(a) -> int:
         progress=not a.no_progress,
     )
     out = a.output_file or Path("results") / "simulate" / f"{Path(a.fmu).stem}.csv"
-    write_csv(result, out)
+    write_csv(result, out, a.fmpy_names)
     print(f"{out}: {len(result)} rows, {result['time'][0]:g} to {result['time'][-1]:g} s at {a.step:g} s")
     return 0

@@ -278,7 +278,8 @@ def test_lean_master_equals_a_plain_master(fmus):
 def test_a_result_loads_in_pandas_a_spreadsheet_and_the_projects_reader(paper_cosim, tmp_path):
     """result.csv (RFC 4180: names with commas quoted) in pandas (exact with dtype=float), in
     the csv module as a spreadsheet reads it, and result.parquet in pandas; fmpy's reader cannot read a name
-    with a comma (docs/results.md), which this test notes so that the page is updated when fmpy can."""
+    with a comma (docs/results.md, noted here so that the page is updated when fmpy can), and reads the CSV with
+    fmpy_names exactly."""
     import csv
 
     import pandas as pd
@@ -308,3 +309,11 @@ def test_a_result_loads_in_pandas_a_spreadsheet_and_the_projects_reader(paper_co
     assert float(rows[-1][names.index("r_A[1,1]")]) == result["r_A[1,1]"][-1]
     with pytest.raises(ValueError, match="occurs more than once"):
         fmpy_read_csv(tmp_path / "result.csv")
+    # with fmpy_names (--fmpy-names): fmpy's reader loads it; the project's reader gives the FMI names back
+    results.write_csv(result, tmp_path / "fmpy.csv", fmpy_names=True)
+    loaded = fmpy_read_csv(tmp_path / "fmpy.csv")
+    assert loaded.dtype.names == tuple(results.fmpy_name(n) for n in names) and "r_A[1;1]" in loaded.dtype.names
+    np.testing.assert_array_equal(_bits(loaded), _bits(result))
+    back = results.read_csv(tmp_path / "fmpy.csv")
+    assert back.dtype.names == result.dtype.names
+    np.testing.assert_array_equal(_bits(back), _bits(result))
