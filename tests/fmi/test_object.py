@@ -214,14 +214,21 @@ def test_a_non_finite_force_refuses_the_step_and_keeps_the_outputs(fmus, bad):
     host.close()
 
 
-def test_a_force_beyond_the_representable_state_is_refused(fmus):
+def test_a_force_or_a_step_beyond_the_models_range_is_refused(fmus):
+    """|F_O| <= 1e9 N at a step, and a step that would take the object beyond |r_O|, |v_O| <= 1e6 (m, m/s) or
+    its energies beyond 1e24 J: refused (fmi2Discard), the outputs kept (docs/object.md)."""
     host = Host(fmus["Object"])
-    assert host.initialize(**{"k_mount[1]": 0.0, "d_mount[1]": 0.0}) == OK
+    assert host.initialize(**{"k_mount[1]": 0.0, "d_mount[1]": 0.0, "m_O": 1e-4}) == OK
     before = host.slave.getReal(outputs(host))
     host.slave.setReal([host.vr["F_O[1]"]], [1e300])
-    assert host.status(host.slave.doStep, 0.0, 1e3) == DISCARD
-    assert "the object would leave the representable state" in host.messages[-1][1]
+    assert host.status(host.slave.doStep, 0.0, 1e-3) == DISCARD
+    assert "doStep refused: input F_O[1] = 1e+300 N is outside +-1e+09 N" in host.messages[-1][1]
+    host.slave.setReal([host.vr["F_O[1]"]], [1e9])  # within: 1e13 m/s2, beyond 1e6 m/s after 1 s
+    assert host.status(host.slave.doStep, 0.0, 1.0) == DISCARD
+    assert "the object would leave the model's range" in host.messages[-1][1]
     assert host.slave.getReal(outputs(host)) == before
+    assert host.status(host.slave.doStep, 0.0, 1e-9) == OK  # a step within the range is taken
+    assert all(abs(v) < 1e24 for v in host.slave.getReal(outputs(host)))
     host.close()
 
 
@@ -250,7 +257,12 @@ DAMAGES = {
     "flags": (lambda b: crc_edit(b, 16, struct.pack("<I", 3)), "unknown flags 3"),
     "time before start": (lambda b: crc_edit(b, TIME, struct.pack("<d", -1.0)), "is before its start time"),
     "position": (lambda b: crc_edit(b, R + 8, struct.pack("<d", float("nan"))), "r_O[2] = nan"),
-    "velocity": (lambda b: crc_edit(b, V, struct.pack("<d", 1e200)), "v_O[1] = 1e+200"),
+    "velocity": (lambda b: crc_edit(b, V, struct.pack("<d", 1e200)), "v_O[1] = 1e+200 m/s is outside the model"),
+    "velocity 1e100": (lambda b: crc_edit(b, V + 16, struct.pack("<d", 1e100)), "v_O[3] = 1e+100 m/s is outside"),
+    "work -1e300": (
+        lambda b: crc_edit(b, ENERGIES + 8, struct.pack("<d", -1e300)),
+        "its energies are not numbers within +-1e+24 J",
+    ),
     "dissipation": (lambda b: crc_edit(b, ENERGIES, struct.pack("<d", -1.0)), "E_diss_O >= 0"),
     "parameter": (lambda b: crc_edit(b, PAR, struct.pack("<d", 0.0)), "m_O = 0.0 kg must be > 0"),
 }
@@ -282,4 +294,20 @@ def test_a_state_from_before_initialization_follows_the_start_values(fmus):
     assert not host.restore(crc_edit(blob, R + 16, struct.pack("<d", 0.02)))  # not at r0_O
     assert "is not at r0_O, v0_O" in host.text()
     assert host.restore(blob)
+    host.close()
+
+
+def test_a_state_holding_a_huge_force_restores_and_its_next_step_is_refused(fmus):
+    """F_O is the host's input: a state may hold any value the setter takes, and a step refuses one beyond the
+    model's range, so no output leaves it."""
+    host = Host(fmus["Object"])
+    assert host.initialize() == OK
+    host.slave.doStep(0.0, 1e-2)
+    blob = host.slave.serializeFMUstate(host.slave.getFMUstate())
+    F = 20 + 8 * 30  # the bytes of F_O[1]
+    assert host.restore(crc_edit(blob, F, struct.pack("<d", 1e100)))
+    before = host.slave.getReal(outputs(host))
+    assert host.status(host.slave.doStep, 1e-2, 1e-2) == DISCARD
+    assert "input F_O[1] = 1e+100 N is outside +-1e+09 N" in host.messages[-1][1]
+    assert host.slave.getReal(outputs(host)) == before and all(abs(v) < 1e24 for v in before)
     host.close()

@@ -12,7 +12,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define OB_MAX     1e100 /* largest |r_O|, |v_O| a state may hold */
+/* The model's range: what a step may reach and a restored state may hold (docs/object.md).  An object in a hand
+ * stays far inside it; the limits keep every output finite and meaningful (E_mount_O <= 3 k_mount,max
+ * (OB_R_MAX + 10 m)^2 / 2 < 1e21 J). */
+#define OB_R_MAX   1e6  /* m, |r_O[k]| */
+#define OB_V_MAX   1e6  /* m/s, |v_O[k]| */
+#define OB_F_MAX   1e9  /* N, |F_O[k]| a step takes */
+#define OB_E_MAX   1e24 /* J, |E_diss_O|, |W_F_O|, |W_g_O| */
 #define SHOWN_SIZE (4 * OB_SHOWN + 32)
 
 /* ---- the model -------------------------------------------------------------------------------------- */
@@ -162,6 +168,14 @@ int ob_exit_init(ob_model *m)
     return MODEL_OK;
 }
 
+/* Whether a position, velocity and the energies lie in the model's range (false for NaN). */
+static int in_range(const double r[3], const double v[3], double diss, double work, double grav)
+{
+    int ok = fabs(diss) <= OB_E_MAX && fabs(work) <= OB_E_MAX && fabs(grav) <= OB_E_MAX;
+    for (int k = 0; k < 3; k++) ok &= fabs(r[k]) <= OB_R_MAX && fabs(v[k]) <= OB_V_MAX;
+    return ok;
+}
+
 int ob_do_step(ob_model *m, double t, double h)
 {
     char a[TX_NUM], b[TX_NUM];
@@ -173,13 +187,20 @@ int ob_do_step(ob_model *m, double t, double h)
             tx_repr(t, a), tx_repr(h, b));
         return MODEL_DISCARD;
     }
-    char list[3 * (16 + TX_NUM)] = "";
-    for (int k = 0; k < 3; k++)
-        if (!isfinite(m->F[k]))
-            snprintf(list + strlen(list), sizeof list - strlen(list), "%sF_O[%d] = %s", list[0] ? ", " : "", k + 1,
+    char list[3 * (16 + TX_NUM)] = "", large[3 * (16 + TX_NUM)] = "";
+    for (int k = 0; k < 3; k++) {
+        char *into = !isfinite(m->F[k]) ? list : fabs(m->F[k]) > OB_F_MAX ? large : NULL;
+        if (into)
+            snprintf(into + strlen(into), sizeof list - strlen(into), "%sF_O[%d] = %s", into[0] ? ", " : "", k + 1,
                      tx_repr(m->F[k], a));
+    }
     if (list[0]) {
         say(m, MODEL_ERROR, "doStep refused: non-finite input %s; set finite values and step again", list);
+        return MODEL_DISCARD;
+    }
+    if (large[0]) {
+        say(m, MODEL_ERROR, "doStep refused: input %s N is outside +-1e+09 N; set smaller forces and step again",
+            large);
         return MODEL_DISCARD;
     }
     const double mass = m->par[OB_PAR_M_O];
@@ -197,12 +218,10 @@ int ob_do_step(ob_model *m, double t, double h)
         work += m->F[k] * (out[0] - e0) + m->dF[k] * (h * out[0] - out[2]);
         grav += mass * g * (out[0] - e0);
     }
-    int ok = isfinite(diss) && isfinite(work) && isfinite(grav);
-    for (int k = 0; k < 3; k++) ok &= fabs(r[k]) <= OB_MAX && fabs(v[k]) <= OB_MAX; /* false for NaN */
-    if (!ok) {
+    if (!in_range(r, v, diss, work, grav)) {
         say(m, MODEL_ERROR,
-            "doStep refused at t = %s over %s s: the object would leave the representable state "
-            "(|r_O|, |v_O| <= 1e+100, finite energies); the state is kept. Reduce F_O or the communication step",
+            "doStep refused at t = %s over %s s: the object would leave the model's range (|r_O| <= 1e+06 m, "
+            "|v_O| <= 1e+06 m/s, |energies| <= 1e+24 J); the state is kept. Reduce F_O or the communication step",
             tx_repr(t, a), tx_repr(h, b));
         return MODEL_DISCARD;
     }
@@ -224,11 +243,12 @@ int ob_do_step(ob_model *m, double t, double h)
  *   u32 CRC-32 (IEEE 802.3, as zlib.crc32) of all bytes before it
  * The input derivatives are not kept (they hold for one step; a restore clears them, as fmi2DoStep does).
  * Everything is checked before any of it is used, in this order: the layout, the checksum, the flags; finite
- * times, the time not before the start (equal to it before initialization); a finite state within 1e100,
- * finite energies with E_diss_O >= 0 (all 0 before initialization); the parameters through initialization's
+ * times, the time not before the start (equal to it before initialization); a position and velocity within
+ * the model's range (OB_R_MAX, OB_V_MAX), energies within OB_E_MAX with E_diss_O >= 0 (all 0 before
+ * initialization); the parameters through initialization's
  * checks: an initialised state must pass them, a refused one must not, and an uninitialised one whose
- * parameters pass must be at r0_O, v0_O bit for bit.  F_O may be anything the setter takes (a non-finite
- * input refuses the next step, as when set). */
+ * parameters pass must be at r0_O, v0_O bit for bit.  F_O may be anything the setter takes (a non-finite one
+ * or one beyond OB_F_MAX refuses the next step, as when set). */
 #define MAGIC       "OBJECTST"
 #define STATE_BYTES (8 + 4 * 3 + 8 * (OB_N_PAR + 2 + 6 + 3 + 3) + 4)
 
@@ -283,11 +303,11 @@ int ob_state_read(ob_model *m, const unsigned char *buf, long len, int commit)
         REFUSED("its time %s s is %s its start time %s s", tx_repr(t.time, a),
                 flags == MODEL_INITIALIZED ? "before" : "not", tx_repr(t.start, c));
     for (int k = 0; k < 3; k++)
-        if (!(fabs(t.r[k]) <= OB_MAX && fabs(t.v[k]) <= OB_MAX))
-            REFUSED("its r_O[%d] = %s m or v_O[%d] = %s m/s is not a finite number within 1e+100", k + 1,
+        if (!(fabs(t.r[k]) <= OB_R_MAX && fabs(t.v[k]) <= OB_V_MAX))
+            REFUSED("its r_O[%d] = %s m or v_O[%d] = %s m/s is outside the model's range (+-1e+06)", k + 1,
                     tx_repr(t.r[k], a), k + 1, tx_repr(t.v[k], c));
-    if (!(isfinite(energies[0]) && isfinite(energies[1]) && isfinite(energies[2]) && energies[0] >= 0.0))
-        REFUSED("its energies are not finite numbers (E_diss_O >= 0)");
+    if (!(in_range(t.r, t.v, energies[0], energies[1], energies[2]) && energies[0] >= 0.0))
+        REFUSED("its energies are not numbers within +-1e+24 J (E_diss_O >= 0)");
     if (flags != MODEL_INITIALIZED && (energies[0] != 0.0 || energies[1] != 0.0 || energies[2] != 0.0))
         REFUSED("a state from before initialization has energies that are not 0");
     const int n = problems(NULL, t.par, text, sizeof text);
