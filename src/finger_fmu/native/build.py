@@ -117,8 +117,9 @@ def _zip(path: Path, members: dict) -> None:
     tmp.replace(path)
 
 
-def build_model(model: Model, dest: Path, description_dir: Path | None = None, toolchains=TOOLCHAINS) -> Path:
-    """dest/<name>.fmu with a binary for every available toolchain and the sources."""
+def _members(model: Model, toolchains) -> tuple:
+    """The archive members of the model's FMU ({name: bytes}: modelDescription, sources, a binary per available
+    toolchain, compiled in parallel) and the compiler command of each binary."""
     xml = model_description(model, "native")
     usable = [t for t in toolchains if t.available()]
     if not usable:
@@ -135,25 +136,29 @@ def build_model(model: Model, dest: Path, description_dir: Path | None = None, t
             if text:
                 print(f"{t.cc} ({model.name}, {t.platform}):\n{text}", file=sys.stderr)
         members.update({f"binaries/{t.platform}/{p.name}": p.read_bytes() for t, p in libs.items()})
-        dest.mkdir(parents=True, exist_ok=True)
-        fmu = dest / f"{model.name}.fmu"
-        _zip(fmu, members)
-        from .. import fmu_docs
-
-        compiled = {f"{t.platform}/{model.name}.{t.ext}": t.describe(model) for t in usable}
-        _zip(fmu, {**members, **fmu_docs.members(model.name, "native", fmu, compiled)})  # run on the FMU just written
-    if description_dir is not None:
-        description_dir.mkdir(parents=True, exist_ok=True)
-        (description_dir / f"{model.name}.xml").write_bytes(xml)
-    return fmu
+    return members, {f"{t.platform}/{model.name}.{t.ext}": t.describe(model) for t in usable}
 
 
 def build_native(dest, description_dir=None, toolchains=TOOLCHAINS) -> dict:
     """Build the native FMU of every registered model into dest; returns {name: path}.
 
-    description_dir: where to write the native modelDescriptions (default: nowhere).  toolchains: the compilers to
-    try; a platform whose compiler is missing is left out of the FMU.
+    Every model's binaries are compiled at once (the compilers in parallel), then each FMU is written with its
+    documentation (fmu_docs runs it, one at a time).  description_dir: where to write the native
+    modelDescriptions (default: nowhere).  toolchains: the compilers to try; a platform whose compiler is missing
+    is left out of the FMU.
     """
+    from .. import fmu_docs
+
     dest = Path(dest)
-    desc = Path(description_dir) if description_dir is not None else None
-    return {m.name: build_model(m, dest, desc, toolchains) for m in MODELS}
+    dest.mkdir(parents=True, exist_ok=True)
+    with ThreadPoolExecutor(len(MODELS)) as pool:
+        built = list(pool.map(lambda m: _members(m, toolchains), MODELS))
+    fmus = {}
+    for model, (members, compiled) in zip(MODELS, built):
+        fmu = fmus[model.name] = dest / f"{model.name}.fmu"
+        _zip(fmu, members)
+        _zip(fmu, {**members, **fmu_docs.members(model.name, "native", fmu, compiled)})  # run on the FMU just written
+        if description_dir is not None:
+            Path(description_dir).mkdir(parents=True, exist_ok=True)
+            (Path(description_dir) / f"{model.name}.xml").write_bytes(members["modelDescription.xml"])
+    return fmus
