@@ -477,7 +477,6 @@ def main(argv=None):
         action="store_true",
         help="cylinder: end stops of all six joints at their anatomical ranges (default off, as in the paper)",
     )
-    ap.add_argument("--no-figures", action="store_true", help="the CSVs only: no figures, no animation")
     a = ap.parse_args(argv)
     fmus = built_fmus(a.fmus)
     for name, duration in (("--ramp", a.ramp + a.hold), ("--pinch-ramp", a.pinch_ramp)):

@@ -24,18 +24,12 @@ ROOT = Path(__file__).resolve().parents[2]  # the repository: the default folder
 def main(argv=None):
     ap = Parser(doc=__doc__)
     ap.add_run_options(ROOT, "results/paper")
-    ap.add_argument(
-        "--format",
-        choices=("csv", "parquet"),
-        default="csv",
-        help="of the result file: csv (fmpy's, the default) or parquet",
-    )
+    ap.add_argument("--format", choices=("csv", "parquet"), default="csv", help="of the result: csv (default), parquet")
     ap.add_argument(
         "--fmpy-names",
         action="store_true",
         help="CSV column names fmpy's read_csv can read: r_A[1;2] for r_A[1,2] (docs/results.md)",
     )
-    ap.add_argument("--no-figures", action="store_true", help="the result only: no figures, no animation")
     a = ap.parse_args(argv)
     fmus = built_fmus(a.fmus)
     check_run(a.stop, a.step)

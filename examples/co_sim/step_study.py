@@ -70,7 +70,7 @@ def figure(errors: dict, stop: float, atol: float):
 @one_line("step_study.py")
 def main(argv=None):
     ap = Parser(doc=__doc__)
-    ap.add_run_options(ROOT, "results/step_study", step=False)
+    ap.add_run_options(ROOT, "results/step_study", step=False, figures=False)
     ap.add_argument("--atol", type=float, default=1e-10, help="the finger's integrator tolerance (default 1e-10)")
     a = ap.parse_args(argv)
     fmus = built_fmus(a.fmus)

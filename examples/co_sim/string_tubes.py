@@ -231,7 +231,6 @@ def main(argv=None):
     ap.add_argument("--T0", type=float, default=0.05, help="pretension T0_S of every string, N (default 0.05)")
     ap.add_argument("--mu", type=float, default=0.15, help="tube friction coefficient mu_S (default 0.15)")
     ap.add_argument("--wrap", type=float, default=math.pi / 2, help="wrap angle wrap_S, rad (default pi/2)")
-    ap.add_argument("--no-figures", action="store_true", help="the CSVs only: no figures, no animation")
     a = ap.parse_args(argv)
     fmus = built_fmus(a.fmus)
     check_run(a.stop, a.step)

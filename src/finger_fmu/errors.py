@@ -70,11 +70,11 @@ class Parser(argparse.ArgumentParser):
                 i += 1
         return super().parse_known_args(merged, namespace)
 
-    def add_run_options(self, root: Path, out: str, fmus: str = "build/native", step=True, stop=True) -> None:
+    def add_run_options(self, root: Path, out: str, fmus: str = "build/native", step=True, stop=True, figures=True):
         """The options of an example's run: --step (s) and --stop (s) unless False, --fmus (the folder with the
-        FMUs) and --out (the results folder), their defaults relative to the repository root, not the current
-        folder.  fmus: "build/native" (the native C FMUs, which report every refusal and pass the torques'
-        first derivatives) or "build" (the pythonfmu FMUs)."""
+        FMUs), --out (the results folder), their defaults relative to the repository root, not the current
+        folder, and with figures --no-figures.  fmus: "build/native" (the native C FMUs, which report every
+        refusal and pass the torques' first derivatives) or "build" (the pythonfmu FMUs)."""
         if step:
             self.add_argument("--step", type=step_size, default=1e-3, help="communication step, s (default 1e-3)")
         if stop:
@@ -89,6 +89,8 @@ class Parser(argparse.ArgumentParser):
         self.add_argument(
             "--out", type=Path, default=root / out, help=f"folder for the results (default {out} of the repository)"
         )
+        if figures:
+            self.add_argument("--no-figures", action="store_true", help="the results only: no figures, no animation")
 
 
 def _negative_number(text: str) -> bool:

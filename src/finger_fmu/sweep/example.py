@@ -33,7 +33,7 @@ def study_main(prog: str, root: Path, study, figure, doc: str, argv=None) -> Non
 
     studies = [Path(study)] if isinstance(study, (str, Path)) else [Path(s) for s in study]
     ap = Parser(prog=prog, doc=doc)
-    ap.add_run_options(root, "results/sweep", fmus="build", step=False, stop=False)
+    ap.add_run_options(root, "results/sweep", fmus="build", step=False, stop=False, figures=False)
     where = ap.add_mutually_exclusive_group()
     where.add_argument("--scheduler", help="address of a running Dask scheduler (default: a local cluster)")
     where.add_argument("--workers", type=int, help="worker processes of the local cluster (default: one per core)")
