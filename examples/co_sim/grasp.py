@@ -31,7 +31,7 @@ from pathlib import Path
 
 import numpy as np
 
-from finger_fmu.errors import Parser, RunError, UsageError, built_fmus, one_line, warn_coarse
+from finger_fmu.errors import Parser, RunError, UsageError, one_line, warn_coarse
 from finger_fmu.models.finger.tables import FingerParams
 
 ROOT = Path(__file__).resolve().parents[2]  # the repository: the default folders are its build/, results/
@@ -477,8 +477,7 @@ def main(argv=None):
         action="store_true",
         help="cylinder: end stops of all six joints at their anatomical ranges (default off, as in the paper)",
     )
-    a = ap.parse_args(argv)
-    fmus = built_fmus(a.fmus)
+    a, fmus = ap.parse_run(argv)
     for name, duration in (("--ramp", a.ramp + a.hold), ("--pinch-ramp", a.pinch_ramp)):
         if a.step > duration:
             raise UsageError(f"--step {a.step:g}: longer than the run ({name})")

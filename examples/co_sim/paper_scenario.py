@@ -15,7 +15,7 @@ import math
 import sys
 from pathlib import Path
 
-from finger_fmu.errors import Parser, RunError, built_fmus, check_run, one_line, warn_coarse
+from finger_fmu.errors import Parser, RunError, check_run, one_line, warn_coarse
 
 ROOT = Path(__file__).resolve().parents[2]  # the repository: the default folders are its build/, results/
 
@@ -30,8 +30,7 @@ def main(argv=None):
         action="store_true",
         help="CSV column names fmpy's read_csv can read: r_A[1;2] for r_A[1,2] (docs/results.md)",
     )
-    a = ap.parse_args(argv)
-    fmus = built_fmus(a.fmus)
+    a, fmus = ap.parse_run(argv)
     check_run(a.stop, a.step)
     warn_coarse(a.step)
     from finger_fmu import cosim, results

@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from finger_fmu import cosim
-from finger_fmu.errors import Parser, built_fmus, one_line
+from finger_fmu.errors import Parser, one_line
 from finger_fmu.progress import ProgressBar
 
 ROOT = Path(__file__).resolve().parents[2]  # the repository: the default folders are its build/, results/
@@ -72,8 +72,7 @@ def main(argv=None):
     ap = Parser(doc=__doc__)
     ap.add_run_options(ROOT, "results/step_study", step=False, figures=False)
     ap.add_argument("--atol", type=float, default=1e-10, help="the finger's integrator tolerance (default 1e-10)")
-    a = ap.parse_args(argv)
-    fmus = built_fmus(a.fmus)
+    a, fmus = ap.parse_run(argv)
     start = {"Finger": {"atol": a.atol}}
     errors = {mode: {} for mode in MODES}
     with cosim.Session(fmus) as session:

@@ -30,7 +30,7 @@ from pathlib import Path
 
 import numpy as np
 
-from finger_fmu.errors import Parser, RunError, UsageError, built_fmus, check_run, one_line, warn_coarse
+from finger_fmu.errors import Parser, RunError, UsageError, check_run, one_line, warn_coarse
 
 ROOT = Path(__file__).resolve().parents[2]  # the repository: the default folders are its build/, results/
 
@@ -231,8 +231,7 @@ def main(argv=None):
     ap.add_argument("--T0", type=float, default=0.05, help="pretension T0_S of every string, N (default 0.05)")
     ap.add_argument("--mu", type=float, default=0.15, help="tube friction coefficient mu_S (default 0.15)")
     ap.add_argument("--wrap", type=float, default=math.pi / 2, help="wrap angle wrap_S, rad (default pi/2)")
-    a = ap.parse_args(argv)
-    fmus = built_fmus(a.fmus)
+    a, fmus = ap.parse_run(argv)
     check_run(a.stop, a.step)
     parameters = real_parameters(a.T0, a.mu, a.wrap)
     from finger_fmu.models.finger.tables import FingerParams

@@ -70,6 +70,11 @@ class Parser(argparse.ArgumentParser):
                 i += 1
         return super().parse_known_args(merged, namespace)
 
+    def parse_run(self, argv=None, names=("TorqueProfile", "Finger")) -> tuple:
+        """(the parsed arguments, {name: FMU} of --fmus: built_fmus) of an example's run."""
+        a = self.parse_args(argv)
+        return a, built_fmus(a.fmus, names)
+
     def add_run_options(self, root: Path, out: str, fmus: str = "build/native", step=True, stop=True, figures=True):
         """The options of an example's run: --step (s) and --stop (s) unless False, --fmus (the folder with the
         FMUs), --out (the results folder), their defaults relative to the repository root, not the current

@@ -255,7 +255,7 @@ def test_the_examples_default_folders_are_the_repositorys_from_any_folder(script
 
     monkeypatch.chdir(tmp_path)
     module = example(script)
-    monkeypatch.setattr(module if hasattr(module, "built_fmus") else finger_fmu.sweep.example, "built_fmus", built_fmus)
+    monkeypatch.setattr(finger_fmu.errors, "built_fmus", built_fmus)
     assert module.main([]) == 2
     assert seen["fmus"] == ROOT / build
     help_text = subprocess.run(

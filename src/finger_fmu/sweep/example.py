@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ..errors import Parser, RunError, UsageError, built_fmus, one_line
+from ..errors import Parser, RunError, UsageError, one_line
 
 
 def study_script(script: str, study, figure, doc: str):
@@ -37,8 +37,7 @@ def study_main(prog: str, root: Path, study, figure, doc: str, argv=None) -> Non
     where = ap.add_mutually_exclusive_group()
     where.add_argument("--scheduler", help="address of a running Dask scheduler (default: a local cluster)")
     where.add_argument("--workers", type=int, help="worker processes of the local cluster (default: one per core)")
-    a = ap.parse_args(argv)
-    fmus = built_fmus(a.fmus, ("Finger", "TorqueProfile"))
+    a, fmus = ap.parse_run(argv, ("Finger", "TorqueProfile"))
     tables, failed = [], {}
     with client_for(a.scheduler, a.workers) as client:
         for path in studies:
