@@ -16,3 +16,21 @@ def compile_host(source: str, exe: Path, *flags: str, cc: str = "cc") -> Path:
     """tests/c_host/<source> compiled into exe with flags (optimisation, -g, ...); returns exe."""
     subprocess.run([cc, *flags, *STRICT, "-o", str(exe), str(HOSTS / source), "-ldl", "-lm"], check=True)
     return exe
+
+
+def threads_host_run(exe: Path, fmus: dict, threads: int, steps: int, h: float, params, values, outs, env=None):
+    """tests/c_host/threads_host.c (compiled into exe with -pthread): one case per value in values, set on the
+    Finger parameters params, on `threads` threads, the native FMUs {"Finger": dir, "TorqueProfile": dir} unzipped;
+    returns ([the outputs outs at the end, per case], wall time of all cases in s)."""
+    md = {name: fmpy.read_model_description(str(d)) for name, d in fmus.items()}
+    vr = {name: {v.name: v.valueReference for v in m.modelVariables} for name, m in md.items()}
+    args = [str(threads), str(steps), repr(h)]
+    for name in ("Finger", "TorqueProfile"):
+        args += [str(fmus[name]), md[name].guid]
+    args += [str(vr["TorqueProfile"][f"tau[{i}]"]) for i in (1, 2, 3)]
+    args += [str(vr["Finger"][f"tau_A[{i}]"]) for i in (1, 2, 3)]
+    for names in (params, outs):
+        args += [str(len(names))] + [str(vr["Finger"][n]) for n in names]
+    res = subprocess.run([str(exe), *args, *map(repr, values)], capture_output=True, text=True, env=env, check=True)
+    lines = res.stdout.splitlines()
+    return [[float.fromhex(x) for x in line.split()[1:]] for line in lines[:-1]], float(lines[-1].split()[1])

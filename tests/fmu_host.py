@@ -5,6 +5,9 @@ own hosts, so that no extracted folder outlives the test process."""
 import atexit
 import shutil
 import tempfile
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 from fmpy import extract, read_model_description
@@ -118,3 +121,26 @@ def step_paper(host, k0, n, h=1e-3) -> list:
         host.slave.setReal(vrs, list(tau[j]))
         host.slave.doStep(currentCommunicationPoint=(k0 + j) * h, communicationStepSize=h)
     return host.slave.getReal(outputs(host))
+
+
+def threaded_runs(fmus: dict, cases: list, threads: int, stop_time=5.0, step_size=1e-3):
+    """finger_fmu.cosim runs of the cases (start values {instance: {variable: value}} each) on `threads` Python
+    threads, each with its own cosim.Session of fmus; (the last result row of each case, in case order; wall s)."""
+    from finger_fmu import cosim
+
+    local, sessions = threading.local(), []
+
+    def run(start_values):
+        if not hasattr(local, "session"):
+            local.session = cosim.Session(fmus)
+            sessions.append(local.session)
+        return local.session.run(stop_time, step_size, start_values)[-1]
+
+    t0 = time.perf_counter()
+    try:
+        with ThreadPoolExecutor(threads) as pool:
+            rows = list(pool.map(run, cases))
+        return rows, time.perf_counter() - t0
+    finally:
+        for session in sessions:
+            session.close()

@@ -1,0 +1,52 @@
+"""Many instances on many threads: 8 threads, each co-simulating the paper scenario (TorqueProfile -> Finger, 5 s,
+1 ms) on its own instances with its own K_S, give each case bit for bit what it gives alone; in a C host (pthreads,
+the native build) and from Python threads through finger_fmu.cosim (both builds; pythonfmu's serialised by the GIL)."""
+
+import shutil
+import zipfile
+
+import numpy as np
+import pytest
+from c_hosts import compile_host, threads_host_run
+from fmpy import read_model_description
+from fmu_host import threaded_runs
+
+from finger_fmu import cosim
+
+K_S = [4e3 + 1.5e3 * k for k in range(8)]  # N/m, one per thread: the strings of every joint pair
+STRINGS = [f"K_S[{i},{j}]" for i in (1, 2, 3) for j in (1, 2)]
+CASES = [{"Finger": dict.fromkeys(STRINGS, k)} for k in K_S]
+
+
+def finger_outputs(fmus) -> list:
+    return [v.name for v in read_model_description(str(fmus["Finger"])).modelVariables if v.causality == "output"]
+
+
+def alone(fmus) -> list:
+    """Each case's last row of the paper scenario, one case after the other on one thread."""
+    return [cosim.run({n: fmus[n] for n in ("TorqueProfile", "Finger")}, start_values=c)[-1] for c in CASES]
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(shutil.which("cc") is None, reason="needs a C compiler")
+def test_eight_pthreads_give_each_case_bit_for_bit(native_fmus, tmp_path):
+    exe = compile_host("threads_host.c", tmp_path / "threads_host", "-O2", "-pthread")
+    unzipped = {}
+    for name in ("Finger", "TorqueProfile"):
+        unzipped[name] = tmp_path / name
+        zipfile.ZipFile(native_fmus[name]).extractall(unzipped[name])
+    outs = finger_outputs(native_fmus)
+    together, _ = threads_host_run(exe, unzipped, 8, 5000, 1e-3, STRINGS, K_S, outs)
+    one_by_one, _ = threads_host_run(exe, unzipped, 1, 5000, 1e-3, STRINGS, K_S, outs)
+    assert np.array(together).tobytes() == np.array(one_by_one).tobytes()
+    assert len({row[outs.index("theta_P[1]")] for row in together}) == len(K_S)  # the cases differ
+    # and the C host's case is the fmpy master's, bit for bit
+    expected = np.array([[row[n] for n in outs] for row in alone(native_fmus)])
+    assert np.array(together).tobytes() == expected.tobytes()
+
+
+@pytest.mark.slow
+def test_eight_python_threads_give_each_case_bit_for_bit(fmus):
+    pair = {n: fmus[n] for n in ("TorqueProfile", "Finger")}
+    rows, _ = threaded_runs(pair, CASES, 8)
+    assert [r.tobytes() for r in rows] == [r.tobytes() for r in alone(fmus)]
