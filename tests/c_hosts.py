@@ -20,11 +20,15 @@ def compile_host(source: str, exe: Path, *flags: str, cc: str = "cc") -> Path:
 
 def threads_host_run(exe: Path, fmus: dict, threads: int, steps: int, h: float, params, values, outs, env=None):
     """tests/c_host/threads_host.c (compiled into exe with -pthread): one case per value in values, set on the
-    Finger parameters params, on `threads` threads, the native FMUs {"Finger": dir, "TorqueProfile": dir} unzipped;
-    returns ([the outputs outs at the end, per case], wall time of all cases in s)."""
+    Finger parameters params, on `threads` threads, the FMUs {"Finger": dir, "TorqueProfile": dir} unzipped (env:
+    the pythonfmu build's host-env); returns ([the outputs outs at the end, per case], wall time of all cases in s)."""
     md = {name: fmpy.read_model_description(str(d)) for name, d in fmus.items()}
     vr = {name: {v.name: v.valueReference for v in m.modelVariables} for name, m in md.items()}
-    args = [str(threads), str(steps), repr(h)]
+    # the torques' derivatives passed where both ends support them, as finger_fmu.cosim does
+    derivatives = (
+        md["Finger"].coSimulation.canInterpolateInputs and md["TorqueProfile"].coSimulation.maxOutputDerivativeOrder
+    )
+    args = [str(threads), str(steps), repr(h), "1" if derivatives else "0"]
     for name in ("Finger", "TorqueProfile"):
         args += [str(fmus[name]), md[name].guid]
     args += [str(vr["TorqueProfile"][f"tau[{i}]"]) for i in (1, 2, 3)]

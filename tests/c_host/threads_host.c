@@ -1,14 +1,15 @@
 /* A multi-threaded FMI 2.0 host in C: TorqueProfile.fmu -> Finger.fmu, several cases at once, each on its own
  * instances (built and run by tests/bindings/test_threads.py and benchmarks/bench_threads.py).
  *
- *   threads_host <threads> <steps> <h> <Finger dir> <Finger GUID> <TorqueProfile dir> <TorqueProfile GUID>
+ *   threads_host <threads> <steps> <h> <derivatives> <Finger dir> <Finger GUID> <TorqueProfile dir> <TorqueProfile GUID>
  *                <vr tau[1..3]> <vr tau_A[1..3]> <n> <vr of n Finger parameters> <m> <vr of m Finger outputs>
  *                <one value per case...>
  *
- * Case i sets its value on the n Finger parameters and co-simulates as finger_fmu.cosim does (the torques and
- * their first derivatives passed at every communication point, then both FMUs step), on thread i mod <threads>:
- * one thread runs the cases one after the other.  Prints per case, in case order, the m outputs at the end (%a,
- * exact), then "wall <s>" of all cases.  Native FMUs only (no Python is loaded).
+ * Case i sets its value on the n Finger parameters and co-simulates as finger_fmu.cosim does (the torques, and
+ * with <derivatives> 1 their first derivatives, passed at every communication point, then both FMUs step), on
+ * thread i mod <threads>: one thread runs the cases one after the other.  Prints per case, in case order, the m
+ * outputs at the end (%a, exact), then "wall <s>" of all cases.  The pythonfmu build needs the environment of
+ * `finger-fmu host-env` (libpython preloaded).
  */
 #include <math.h>
 #include <pthread.h>
@@ -36,7 +37,7 @@ typedef struct {
 
 static struct {
     Fmu finger, torque;
-    int threads, steps, n_par, n_out, n_cases;
+    int threads, steps, derivatives, n_par, n_out, n_cases;
     double h;
     fmi2ValueReference tau[3], tau_A[3], *par, *out;
     double *values, *results; /* one value per case; n_out results per case */
@@ -104,8 +105,10 @@ static int run_case(int k)
         const double time = s * H.h;
         CHECK(H.torque.get(t, H.tau, 3, tau))
         CHECK(H.finger.set(f, H.tau_A, 3, tau))
-        CHECK(H.torque.get_der(t, H.tau, 3, order, tau))
-        CHECK(H.finger.set_der(f, H.tau_A, 3, order, tau))
+        if (H.derivatives) {
+            CHECK(H.torque.get_der(t, H.tau, 3, order, tau))
+            CHECK(H.finger.set_der(f, H.tau_A, 3, order, tau))
+        }
         if (s == H.steps) break;
         CHECK(H.torque.step(t, time, H.h, fmi2True))
         CHECK(H.finger.step(f, time, H.h, fmi2True))
@@ -135,16 +138,19 @@ static fmi2ValueReference *refs(char **argv, int *at, int n)
 
 int main(int argc, char **argv)
 {
-    if (argc < 16) {
-        fprintf(stderr, "usage: %s threads steps h fdir fguid tdir tguid vr_tau*3 vr_tau_A*3 n vr*n m vr*m value...\n",
-                argv[0]);
+    if (argc < 17) {
+        fprintf(
+            stderr,
+            "usage: %s threads steps h derivatives fdir fguid tdir tguid vr_tau*3 vr_tau_A*3 n vr*n m vr*m value...\n",
+            argv[0]);
         return 1;
     }
     H.threads = atoi(argv[1]);
     H.steps = atoi(argv[2]);
     H.h = atof(argv[3]);
-    if (!load(&H.finger, argv[4], "Finger", argv[5]) || !load(&H.torque, argv[6], "TorqueProfile", argv[7])) return 2;
-    int at = 8;
+    H.derivatives = atoi(argv[4]);
+    if (!load(&H.finger, argv[5], "Finger", argv[6]) || !load(&H.torque, argv[7], "TorqueProfile", argv[8])) return 2;
+    int at = 9;
     for (int i = 0; i < 3; i++) H.tau[i] = (fmi2ValueReference)strtoul(argv[at++], NULL, 10);
     for (int i = 0; i < 3; i++) H.tau_A[i] = (fmi2ValueReference)strtoul(argv[at++], NULL, 10);
     H.n_par = atoi(argv[at++]);
