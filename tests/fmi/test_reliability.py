@@ -1,7 +1,12 @@
-"""Reliability of every FMU in both builds: whole-state save and restore, reset, many instances, bad input."""
+"""Reliability of every FMU in both builds: whole-state save and restore, reset, many instances, bad input, a
+long hold."""
 
+import json
 import math
+import subprocess
+import sys
 import time
+from pathlib import Path
 
 import pytest
 from conftest import BUILDS, MODEL_NAMES
@@ -268,3 +273,23 @@ def test_a_torque_too_large_for_the_integrator_is_refused_and_the_state_kept(fmu
     assert host.slave.getReal(outputs(host)) == good  # the last good state
     assert all(math.isfinite(v) for v in good)
     host.close()
+
+
+@pytest.mark.slow
+def test_a_long_hold_keeps_memory_energy_and_state(fmus):
+    """100 000 steps of the grasp scenario (benchmarks/soak.py part 3, which runs a million): memory flat, the energy
+    balance at rest within the rounding of the steps' sum, every 10 000 steps a restored state steps on bit for bit."""
+    soak = Path(__file__).resolve().parents[2] / "benchmarks" / "soak.py"
+    folder = str(fmus["Finger"].parent)
+    res = subprocess.run(
+        [sys.executable, str(soak), "--json", "--grasp-steps", "100000", "--fmus", folder],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert res.returncode == 0, res.stderr
+    f = json.loads(res.stdout)
+    assert f["restored"] == [10, 10]
+    assert f["rss_growth_mb"] < 1.0
+    assert f["drift"] <= f["rounding"]
+    assert abs(f["balance"][-1]) < 1e-3 * f["W_in"]  # the closing's integration error, not a drift
