@@ -292,6 +292,23 @@ def test_metrics_equal_those_of_single_runs(client, pair, tmp_path):
 
 
 @pytest.mark.slow
+def test_a_worker_of_two_threads_gives_the_rows_of_two_processes(client, pair, tmp_path):
+    """client_for(threads=True): one worker process, two threads, each its own instances; every metric and series
+    bit for bit as from the single-threaded worker processes."""
+    study = sweep.load_study(
+        write_study(tmp_path / "s.toml", [0.05, 0.03, 0.04, 0.05], [5e3, 1e4, 2e4, 8e3], [0.005] * 4), pair
+    )
+    with sweep.client_for(workers=2, threads=True) as threaded:
+        assert list(threaded.nthreads().values()) == [2]
+        sweep.run_study(study, pair, tmp_path / "threads", client=threaded, progress=None)
+    sweep.run_study(study, pair, tmp_path / "processes", client=client, progress=None)
+    drop = lambda row: {k: v for k, v in row.items() if k != "wall_s"}  # noqa: E731
+    rows = [{i: drop(r) for i, r in by_id(sweep.read_results(tmp_path / d)).items()} for d in ("threads", "processes")]
+    assert len(rows[0]) == 4 and rows[0].keys() == rows[1].keys()
+    assert all(same_row(rows[0][i], rows[1][i]) for i in rows[0])
+
+
+@pytest.mark.slow
 def test_the_study_tolerance_reaches_the_fmu(client, pair, tmp_path):
     """A case of a study with [scenario] atol ends where a single run at that atol does, and not where one at the
     FMU's default does."""

@@ -17,16 +17,20 @@ from .worker import ShipFMUs, run_case
 
 
 @contextmanager
-def client_for(scheduler: str | None = None, workers: int | None = None):
+def client_for(scheduler: str | None = None, workers: int | None = None, threads: bool = False):
     """A distributed.Client of the cluster at scheduler, else of a new LocalCluster of `workers` processes
-    (default: one per core), each with one thread: the pythonfmu FMUs of a process share its GIL."""
+    (default: one per core), each with one thread; with threads, of one worker process with `workers` threads.
+    Processes are the faster for both builds (benchmarks/bench_threads.py, docs/reliability.md): the pythonfmu FMUs
+    of a process share its GIL, and the master's Python holds it between the native FMUs' calls."""
     from distributed import Client, LocalCluster
 
     with ExitStack() as stack:
         if scheduler is None:
+            n = workers or os.cpu_count() or 1
+            processes, per_process = (1, n) if threads else (n, 1)
             scheduler = stack.enter_context(
                 LocalCluster(
-                    n_workers=workers or os.cpu_count(), threads_per_worker=1, processes=True, dashboard_address=":0"
+                    n_workers=processes, threads_per_worker=per_process, processes=True, dashboard_address=":0"
                 )
             )
         yield stack.enter_context(Client(scheduler))
