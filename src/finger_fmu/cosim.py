@@ -17,6 +17,7 @@ from __future__ import annotations
 import os
 import shutil
 import tempfile
+import threading
 from ctypes import POINTER
 from pathlib import Path
 from typing import Any
@@ -30,6 +31,10 @@ from .fmpy_logging import install_dispatcher, logging_callbacks, release_callbac
 from .scenarios import PAPER
 
 STATUS = ("ok", "warning", "discard", "error", "fatal", "pending")  # fmi2Status by value
+# fmpy's FMU2Slave changes the process's working directory while it loads the library (into its folder and back):
+# instances made in several threads at once leave it in another's folder, removed when that one closes, and a
+# relative path read meanwhile resolves there. Instances are therefore made (and instantiated) one at a time.
+_MAKING = threading.Lock()
 
 
 class CoSimulationError(FMICallException):
@@ -51,6 +56,11 @@ class Instance:
     into a new folder of `scratch` (default: the temporary directory), which close() removes."""
 
     def __init__(self, name: str, fmu: Path, log: list, scratch: Path | None = None):
+        with _MAKING:
+            self._make(name, fmu, log, scratch)
+        self.fresh = True  # False once initialised: the next initialize() resets first
+
+    def _make(self, name: str, fmu: Path, log: list, scratch: Path | None) -> None:
         self.name = name
         self.md = read_model_description(str(fmu))
         self.variables = {v.name: v for v in self.md.modelVariables}
@@ -72,7 +82,6 @@ class Instance:
             release_callbacks(self._callbacks)
             shutil.rmtree(self.unzip_dir, ignore_errors=True)
             raise
-        self.fresh = True  # False once initialised: the next initialize() resets first
 
     def vr(self, name: str) -> int:
         return self.variables[name].valueReference

@@ -6,6 +6,8 @@ import os
 import shutil
 import sysconfig
 import zipfile
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -56,3 +58,19 @@ def test_eight_python_threads_give_each_case_bit_for_bit(fmus):
     pair = {n: fmus[n] for n in ("TorqueProfile", "Finger")}
     rows, _ = threaded_runs(pair, CASES, 8)
     assert [r.tobytes() for r in rows] == [r.tobytes() for r in alone(fmus)]
+
+
+@pytest.mark.slow
+def test_instances_made_in_many_threads_at_once_leave_the_working_directory(fmus):
+    """fmpy's FMU2Slave changes into the library's folder while it loads it: cosim.Instance makes them one at a time,
+    so that no thread returns into another's folder (removed when that instance closes)."""
+    log: list = []
+    cwd = os.getcwd()
+
+    def cycle(k):
+        for j in range(25):
+            cosim.Instance(f"i{k}-{j}", Path(fmus["TorqueProfile"]), log).close()
+
+    with ThreadPoolExecutor(8) as pool:
+        list(pool.map(cycle, range(8)))
+    assert os.getcwd() == cwd
