@@ -8,7 +8,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from .errors import FAILED, Parser, RunError, UsageError, existing, one_line, step_size
+from .errors import FAILED, Parser, RunError, UsageError, built_fmus, existing, one_line, step_size
 from .models.registry import MODELS
 
 # "Finger.fmu, TorqueProfile.fmu and Object.fmu": every registered model's FMU
@@ -153,10 +153,7 @@ def main(argv=None):
             print(path)
     elif a.command == "sweep":
         existing(a.study)
-        folder = existing(a.fmus, "folder")
-        fmus = {name: folder / f"{name}.fmu" for name in ("Finger", "TorqueProfile")}
-        for path in fmus.values():
-            existing(path)
+        fmus = built_fmus(a.fmus, ("Finger", "TorqueProfile"))
         from .sweep import load_study, run_study
 
         out = a.out or Path("results") / "sweep" / a.study.with_suffix(".parquet").name

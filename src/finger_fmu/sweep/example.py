@@ -2,9 +2,9 @@
 
     main = study_script(__file__, STUDY, figure, __doc__)   # the script's main(argv=None) -> exit code
 
-Options --fmus (default build of the repository), --out (default results/sweep of the repository), --scheduler ADDRESS | --workers N; the results
-go to OUT/<study name>.parquet and the figure to OUT/<script name>.png (one figure of one or more studies);
-mistakes raise errors.UsageError.
+Options --fmus (default build of the repository), --out (default results/sweep of the repository),
+--scheduler ADDRESS | --workers N; the results go to OUT/<study name>.parquet and the figure to OUT/<script
+name>.png (one figure of one or more studies); mistakes raise errors.UsageError, failed cases errors.RunError.
 """
 
 from __future__ import annotations
@@ -38,7 +38,8 @@ def study_main(prog: str, root: Path, study, figure, doc: str, argv=None) -> Non
     where.add_argument("--scheduler", help="address of a running Dask scheduler (default: a local cluster)")
     where.add_argument("--workers", type=int, help="worker processes of the local cluster (default: one per core)")
     a, fmus = ap.parse_run(argv, ("Finger", "TorqueProfile"))
-    tables, failed = [], {}
+    tables: list = []
+    failed: dict[str, int] = {}  # the first line of a failed case's error: cases, over all the studies
     with client_for(a.scheduler, a.workers) as client:
         for path in studies:
             results = a.out / path.with_suffix(".parquet").name
@@ -50,7 +51,8 @@ def study_main(prog: str, root: Path, study, figure, doc: str, argv=None) -> Non
                 f"{counts['cases']} cases: {counts['skipped']} finished before, {counts['ran']} ran, "
                 f"{counts['failed']} failed"
             )
-            failed.update(counts["why"])
+            for why, n in counts["why"].items():
+                failed[why] = failed.get(why, 0) + n
             print(f"results: {results}")
             tables.append(read_results(results))
     fig = figure(*tables)
